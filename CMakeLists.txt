@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.22)
+project(handrig VERSION 0.1.0 LANGUAGES CXX)
+
+# handrig: a DFFD hand-rigging editor. One library target per folder of src/, the exe `handrig`.
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+option(HANDRIG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(HANDRIG_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+add_compile_options(-Wall -Wextra)
+
+include(CTest)  # before CGAL, whose config would otherwise leave BUILD_TESTING off
+
+find_package(CGAL 5.5 REQUIRED)
+find_package(OpenMesh REQUIRED CONFIG)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(TBB REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
+
+# CGAL is only used inside a few .cpp files (triangulation, spatial index); its headers never
+# appear in ours. This helper marks such targets.
+function(handrig_use_cgal target)
+  target_link_libraries(${target} PRIVATE CGAL::CGAL)
+  target_compile_definitions(${target} PRIVATE CGAL_DISABLE_ROUNDING_MATH_CHECK)
+endfunction()
+
+add_subdirectory(src)
+
+if(BUILD_TESTING)
+  find_package(GTest REQUIRED)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,388 @@
+#include "dffd/deformer.h"
+
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+
+#include "dffd/bezier.h"
+#include "dffd/delaunay.h"
+#include "dffd/error.h"
+#include "dffd/frozen_block.h"
+#include "dffd/jacobian_fit.h"
+#include "dffd/vertex_index.h"
+
+namespace handrig {
+namespace {
+
+std::vector<std::string> node_labels(int cage_count, std::size_t control_count) {
+  std::vector<std::string> labels;
+  for (int i = 0; i < cage_count; ++i) labels.push_back("cage corner " + std::to_string(i));
+  for (std::size_t k = 0; k < control_count; ++k) labels.push_back("control point " + std::to_string(k));
+  return labels;
+}
+
+std::vector<Vec3> rest_positions(std::span<const ControlPoint> controls) {
+  std::vector<Vec3> p;
+  for (const ControlPoint& c : controls) p.push_back(c.rest);
+  return p;
+}
+
+}  // namespace
+
+/// Everything a freeze produces. Built whole into a new object and swapped in, so a failed
+/// (re)freeze leaves the deformer as it was.
+struct Deformer::Impl {
+  std::vector<Vec3> rest;  // mesh vertices
+  Box3 box;                // the box the cage was made from
+  std::unique_ptr<Delaunay> dt;
+  std::shared_ptr<const VertexIndex> index;
+  std::vector<FrozenBlock> blocks;
+  std::vector<int> constraint_of_vertex;  // control index or -1
+  RowContext ctx;                         // node rest positions, weighted flags, degree
+  std::shared_ptr<tbb::task_arena> arena;
+
+  template <class F>
+  void run(F&& f) {
+    arena->execute(std::forward<F>(f));
+  }
+
+  const TetMesh& tets() const { return dt->tets(); }
+
+  // Recomputes the rows of `vertices` (sorted) and rebuilds the blocks that hold them.
+  void refreeze(const std::vector<int>& vertices, int cage_count) {
+    std::vector<std::pair<std::size_t, std::size_t>> ranges;  // per touched block: [begin, end) in vertices
+    for (std::size_t i = 0; i < vertices.size();) {
+      const std::size_t b = vertices[i] / kBlockSize;
+      std::size_t j = i;
+      while (j < vertices.size() && vertices[j] / kBlockSize == b) ++j;
+      ranges.emplace_back(i, j);
+      i = j;
+    }
+    tbb::enumerable_thread_specific<std::unique_ptr<SibsonQuery>> queries;
+    const TetMesh& t = tets();
+    run([&] {
+      tbb::parallel_for(std::size_t(0), ranges.size(), [&](std::size_t r) {
+        auto& q = queries.local();
+        if (!q) q = std::make_unique<SibsonQuery>(t);
+        const auto [begin, end] = ranges[r];
+        const std::size_t b = vertices[begin] / kBlockSize;
+        FrozenBlock next(blocks[b].first(), blocks[b].size());
+        std::vector<NeighborWeight> row;
+        std::size_t k = begin;
+        for (int local = 0; local < blocks[b].size(); ++local) {
+          const int v = blocks[b].first() + local;
+          if (k < end && vertices[k] == v) {
+            ++k;
+            const VertexBinding binding = compute_row(*q, v, cage_count, row);
+            next.append_row(binding, row, ctx);
+          } else {
+            next.append_copy(blocks[b], local);
+          }
+        }
+        blocks[b] = std::move(next);
+      });
+    });
+  }
+
+  VertexBinding compute_row(SibsonQuery& q, int v, int cage_count, std::vector<NeighborWeight>& row) const {
+    if (constraint_of_vertex[v] >= 0) {
+      row.assign(1, {cage_count + constraint_of_vertex[v], 1.0});
+      return VertexBinding::Constraint;
+    }
+    return q.compute(rest[v], row) == SibsonStatus::Outside ? VertexBinding::Outside : VertexBinding::Free;
+  }
+
+  void set_context(std::span<const ControlPoint> controls, int cage_count, int degree) {
+    ctx.degree = degree;
+    ctx.nodes = tets().points;
+    ctx.weighted.assign(ctx.nodes.size(), 0);
+    for (std::size_t k = 0; k < controls.size(); ++k)
+      ctx.weighted[cage_count + k] = controls[k].kind == PointKind::Inflation || controls[k].weight != 1.0;
+  }
+};
+
+Deformer::Deformer(std::span<const Vec3> rest_vertices, std::vector<ControlPoint> controls, DffdOptions options)
+    : controls_(std::move(controls)), options_(options) {
+  if (options_.degree != 1 && options_.degree != 3)
+    throw InputError("DFFD degree must be 1 or 3, got " + std::to_string(options_.degree));
+  if (rest_vertices.empty()) throw InputError("the mesh has no vertices");
+  for (std::size_t v = 0; v < rest_vertices.size(); ++v)
+    if (!is_finite(rest_vertices[v])) throw InputError("mesh vertex " + std::to_string(v) + " is not finite");
+  if (options_.cage.enabled && !(std::isfinite(options_.cage.scale) && options_.cage.scale > 1.0))
+    throw InputError("cage scale must be a finite number > 1");
+  auto impl = std::make_unique<Impl>();
+  impl->rest.assign(rest_vertices.begin(), rest_vertices.end());
+  impl->index = std::make_shared<VertexIndex>(impl->rest);
+  const int automatic = tbb::task_arena::automatic;  // a copy: the constant has no definition to bind to
+  impl->arena = std::make_shared<tbb::task_arena>(options_.threads > 0 ? options_.threads : automatic);
+  impl_ = std::move(impl);
+  full_freeze(controls_);
+}
+
+Deformer::~Deformer() = default;
+Deformer::Deformer(Deformer&&) noexcept = default;
+Deformer& Deformer::operator=(Deformer&&) noexcept = default;
+
+void Deformer::full_freeze(const std::vector<ControlPoint>& controls) {
+  check_control_set(controls, impl_->rest.size(), "DFFD");
+  if (controls.size() < 4)
+    throw InputError("DFFD needs at least 4 control points, got " + std::to_string(controls.size()));
+  const std::vector<Vec3> control_rest = rest_positions(controls);
+  check_triangulable(control_rest, node_labels(0, controls.size()));
+
+  auto impl = std::make_unique<Impl>();
+  impl->rest = impl_->rest;
+  impl->index = impl_->index;
+  impl->arena = impl_->arena;
+  impl->constraint_of_vertex.assign(impl->rest.size(), -1);
+  for (std::size_t k = 0; k < controls.size(); ++k)
+    if (controls[k].vertex) {
+      int& owner = impl->constraint_of_vertex[*controls[k].vertex];
+      if (owner >= 0) {
+        throw InputError("control points " + std::to_string(owner) + " and " + std::to_string(k) +
+                         " are both bound to vertex " + std::to_string(*controls[k].vertex));
+      }
+      owner = static_cast<int>(k);
+    }
+  std::vector<Vec3> nodes = cage_corners(options_.cage, impl->rest, controls);
+  const int cage_count = static_cast<int>(nodes.size());
+  nodes.insert(nodes.end(), control_rest.begin(), control_rest.end());
+  impl->dt = std::make_unique<Delaunay>(nodes, node_labels(cage_count, controls.size()));
+  impl->box = rig_box(impl->rest, controls);
+  impl->set_context(controls, cage_count, options_.degree);
+  const std::size_t n = impl->rest.size();
+  for (std::size_t first = 0; first < n; first += kBlockSize)
+    impl->blocks.emplace_back(static_cast<int>(first), static_cast<int>(std::min(kBlockSize, n - first)));
+  std::vector<int> all(n);
+  for (std::size_t v = 0; v < n; ++v) all[v] = static_cast<int>(v);
+  impl->refreeze(all, cage_count);
+  impl_ = std::move(impl);
+  cage_count_ = cage_count;
+}
+
+std::size_t Deformer::vertex_count() const { return impl_->rest.size(); }
+std::span<const Vec3> Deformer::nodes() const { return impl_->tets().points; }
+
+std::span<const NeighborWeight> Deformer::row(int v) const {
+  return impl_->blocks.at(v / kBlockSize).row(v % kBlockSize);
+}
+
+VertexBinding Deformer::binding(int v) const { return impl_->blocks.at(v / kBlockSize).binding(v % kBlockSize); }
+
+std::vector<Mat3> Deformer::estimate_jacobians(std::span<const Vec3> deformed) const {
+  if (deformed.size() != controls_.size())
+    throw InputError("expected " + std::to_string(controls_.size()) + " deformed control points, got " +
+                     std::to_string(deformed.size()));
+  std::vector<Mat3> out(controls_.size());
+  std::vector<Vec3> rest_nb, def_nb;
+  for (std::size_t k = 0; k < controls_.size(); ++k) {
+    rest_nb.clear();
+    def_nb.clear();
+    for (int node : impl_->dt->neighbors_of(node_of_control(static_cast<int>(k)))) {
+      if (node < cage_count_) continue;
+      rest_nb.push_back(controls_[node - cage_count_].rest);
+      def_nb.push_back(deformed[node - cage_count_]);
+    }
+    out[k] = fit_jacobian(controls_[k].rest, deformed[k], rest_nb, def_nb);
+  }
+  return out;
+}
+
+FramePose Deformer::frame_pose(const ControlPose& pose) const {
+  const std::size_t n = controls_.size();
+  if (pose.positions.size() != n)
+    throw InputError("expected " + std::to_string(n) + " deformed control points, got " +
+                     std::to_string(pose.positions.size()));
+  if (!pose.jacobians.empty() && pose.jacobians.size() != n)
+    throw InputError("expected " + std::to_string(n) + " Jacobians, got " + std::to_string(pose.jacobians.size()));
+  if (!pose.weights.empty() && pose.weights.size() != n)
+    throw InputError("expected " + std::to_string(n) + " weights, got " + std::to_string(pose.weights.size()));
+  FramePose f;
+  const auto nodes = nodes_span();
+  f.positions.assign(nodes.begin(), nodes.end());
+  f.jacobians.assign(nodes.size(), Mat3::identity());
+  f.weights.assign(nodes.size(), 1.0);
+  for (std::size_t k = 0; k < n; ++k) {
+    f.positions[cage_count_ + k] = pose.positions[k];
+    f.weights[cage_count_ + k] = pose.weights.empty() ? controls_[k].weight : pose.weights[k];
+    if (!is_finite(pose.positions[k])) throw InputError("deformed control point " + std::to_string(k) + " is not finite");
+    if (!(std::isfinite(f.weights[cage_count_ + k]) && f.weights[cage_count_ + k] > 0))
+      throw InputError("weight of control point " + std::to_string(k) + " must be a finite number > 0");
+  }
+  if (options_.degree == 3) {
+    bool missing = pose.jacobians.empty();
+    for (const auto& j : pose.jacobians) missing = missing || !j;
+    std::vector<Mat3> estimated;
+    if (missing) estimated = estimate_jacobians(pose.positions);
+    for (std::size_t k = 0; k < n; ++k)
+      f.jacobians[cage_count_ + k] = (!pose.jacobians.empty() && pose.jacobians[k]) ? *pose.jacobians[k] : estimated[k];
+  }
+  for (std::size_t i = 0; i < f.weights.size(); ++i)
+    if (f.weights[i] != 1.0 && !impl_->ctx.weighted[i]) f.generic = true;
+  return f;
+}
+
+std::span<const Vec3> Deformer::nodes_span() const { return impl_->tets().points; }
+
+void Deformer::deform(const ControlPose& pose, std::span<Vec3> out) const {
+  if (out.size() != vertex_count())
+    throw InputError("output has " + std::to_string(out.size()) + " vertices, the mesh " +
+                     std::to_string(vertex_count()));
+  const FramePose f = frame_pose(pose);
+  const Impl& impl = *impl_;
+  impl_->run([&] {
+    tbb::parallel_for(std::size_t(0), impl.blocks.size(), [&](std::size_t b) {
+      impl.blocks[b].deform(f, impl.ctx, impl.rest, out);
+    });
+  });
+}
+
+std::vector<Vec3> Deformer::deform(const ControlPose& pose) const {
+  std::vector<Vec3> out(vertex_count());
+  deform(pose, out);
+  return out;
+}
+
+std::vector<Vec3> Deformer::deform_reference(const ControlPose& pose) const {
+  const FramePose f = frame_pose(pose);
+  std::vector<Vec3> out(vertex_count());
+  std::vector<double> v;
+  std::vector<Vec3> p, q;
+  std::vector<Mat3> J;
+  for (std::size_t x = 0; x < out.size(); ++x) {
+    const auto r = row(static_cast<int>(x));
+    if (binding(static_cast<int>(x)) == VertexBinding::Outside) {
+      out[x] = impl_->rest[x];
+      continue;
+    }
+    v.clear(), p.clear(), q.clear(), J.clear();
+    double total = 0;
+    for (const auto& e : r) total += f.weights[e.id] * e.u;
+    for (const auto& e : r) {
+      v.push_back(f.weights[e.id] * e.u / total);
+      p.push_back(impl_->ctx.nodes[e.id]);
+      q.push_back(f.positions[e.id]);
+      J.push_back(f.jacobians[e.id]);
+    }
+    if (options_.degree == 1) {
+      Vec3 s;
+      for (std::size_t i = 0; i < v.size(); ++i) s += v[i] * q[i];
+      out[x] = s;
+    } else {
+      out[x] = cubic_bezier_reference(v, p, q, J);
+    }
+  }
+  return out;
+}
+
+std::vector<Influence> Deformer::region_of_influence(int k) const {
+  if (k < 0 || static_cast<std::size_t>(k) >= controls_.size())
+    throw InputError("control point " + std::to_string(k) + " does not exist");
+  const int node = node_of_control(k);
+  std::vector<Influence> out;
+  for (std::size_t v = 0; v < vertex_count(); ++v)
+    for (const auto& e : row(static_cast<int>(v)))
+      if (e.id == node) out.push_back({static_cast<int>(v), e.u});
+  return out;
+}
+
+EditStats Deformer::apply_edit(std::vector<ControlPoint> next, const std::function<Change(Delaunay&)>& edit,
+                               std::vector<int> extra_vertices, int removed_node) {
+  check_control_set(next, vertex_count(), "DFFD");
+  if (next.size() < 4) throw InputError("DFFD needs at least 4 control points, got " + std::to_string(next.size()));
+  check_triangulable(rest_positions(next), node_labels(0, next.size()));
+  EditStats stats;
+  const bool cage_moves = options_.cage.enabled && !(rig_box(impl_->rest, next) == impl_->box);
+  std::vector<int> owners(vertex_count(), -1);
+  for (std::size_t k = 0; k < next.size(); ++k)
+    if (next[k].vertex) {
+      if (owners[*next[k].vertex] >= 0)
+        throw InputError("control points " + std::to_string(owners[*next[k].vertex]) + " and " + std::to_string(k) +
+                         " are both bound to vertex " + std::to_string(*next[k].vertex));
+      owners[*next[k].vertex] = static_cast<int>(k);
+    }
+  if (!cage_moves) {
+    const Change change = edit(*impl_->dt);  // throws (changing nothing) if the point collides
+    if (!change.global) {
+      if (removed_node >= 0)
+        for (FrozenBlock& b : impl_->blocks) b.forget_node(removed_node);
+      std::vector<int> vertices = std::move(extra_vertices);
+      for (const Sphere& s : change.spheres) impl_->index->in_ball(s.center, s.squared_radius, vertices);
+      std::sort(vertices.begin(), vertices.end());
+      vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+      controls_ = std::move(next);
+      impl_->constraint_of_vertex = std::move(owners);
+      impl_->set_context(controls_, cage_count_, options_.degree);
+      impl_->refreeze(vertices, cage_count_);
+      stats.recomputed = vertices.size();
+      return stats;
+    }
+  }
+  full_freeze(next);
+  controls_ = std::move(next);
+  stats.full = true;
+  stats.recomputed = vertex_count();
+  return stats;
+}
+
+EditStats Deformer::insert_control_point(const ControlPoint& point) {
+  std::vector<ControlPoint> next = controls_;
+  next.push_back(point);
+  std::vector<int> extra;
+  if (point.vertex) extra.push_back(*point.vertex);
+  return apply_edit(std::move(next), [&](Delaunay& dt) { return dt.insert(point.rest); }, std::move(extra), -1);
+}
+
+EditStats Deformer::remove_control_point(int k) {
+  if (k < 0 || static_cast<std::size_t>(k) >= controls_.size())
+    throw InputError("control point " + std::to_string(k) + " does not exist");
+  std::vector<ControlPoint> next = controls_;
+  std::vector<int> extra;
+  if (next[k].vertex) extra.push_back(*next[k].vertex);
+  next.erase(next.begin() + k);
+  const int node = node_of_control(k);
+  return apply_edit(std::move(next), [&](Delaunay& dt) { return dt.remove(node); }, std::move(extra), node);
+}
+
+EditStats Deformer::move_control_point(int k, const Vec3& rest) {
+  if (k < 0 || static_cast<std::size_t>(k) >= controls_.size())
+    throw InputError("control point " + std::to_string(k) + " does not exist");
+  std::vector<ControlPoint> next = controls_;
+  next[k].rest = rest;
+  const int node = node_of_control(k);
+  return apply_edit(std::move(next), [&](Delaunay& dt) { return dt.move(node, rest); }, {}, -1);
+}
+
+void Deformer::set_control_point_weight(int k, PointKind kind, double weight) {
+  if (k < 0 || static_cast<std::size_t>(k) >= controls_.size())
+    throw InputError("control point " + std::to_string(k) + " does not exist");
+  if (!(std::isfinite(weight) && weight > 0)) throw InputError("weight must be a finite number > 0");
+  if (kind == PointKind::Constraint && !controls_[k].vertex)
+    throw InputError("control point " + std::to_string(k) + " has no vertex to be a constraint point on");
+  controls_[k].kind = kind;
+  controls_[k].weight = weight;
+  if (kind != PointKind::Constraint && controls_[k].vertex) {
+    // No longer a constraint: its vertex gets natural-neighbour coordinates again.
+    const int v = *controls_[k].vertex;
+    controls_[k].vertex.reset();
+    impl_->constraint_of_vertex[v] = -1;
+    impl_->set_context(controls_, cage_count_, options_.degree);
+    impl_->refreeze({v}, cage_count_);
+  }
+  const int node = node_of_control(k);
+  const bool weighted = kind == PointKind::Inflation || weight != 1.0;
+  if (static_cast<bool>(impl_->ctx.weighted[node]) == weighted) return;
+  impl_->ctx.weighted[node] = weighted;
+  std::vector<int> vertices;
+  for (const Influence& i : region_of_influence(k)) vertices.push_back(i.vertex);
+  impl_->refreeze(vertices, cage_count_);
+}
+
+std::vector<Vec3> dffd_deform(std::span<const Vec3> rest_vertices, std::vector<ControlPoint> controls,
+                              const ControlPose& pose, DffdOptions options) {
+  return Deformer(rest_vertices, std::move(controls), options).deform(pose);
+}
+
+}  // namespace handrig

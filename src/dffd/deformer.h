@@ -1,0 +1,112 @@
+#pragma once
+// Dirichlet free-form deformation of a mesh by control points (DESIGN.md §2): a Deformer is frozen
+// once per rest configuration and then deforms every frame in O(natural neighbours) per vertex.
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "dffd/control_set.h"
+#include "dffd/sibson.h"
+
+namespace handrig {
+
+class Delaunay;
+struct Change;
+struct FramePose;
+
+struct DffdOptions {
+  int degree = 3;  ///< 1 (Sibson-linear) or 3 (Farin's cubic Bezier simplex)
+  CageSpec cage;
+  int threads = 0;  ///< 0: all cores
+};
+
+/// How a mesh vertex is tied to the nodes.
+enum class VertexBinding : std::uint8_t {
+  Free,        ///< natural-neighbour coordinates over the nodes
+  Constraint,  ///< bound to one constraint point: follows it exactly
+  Outside,     ///< outside or on the hull (cage off): does not move
+};
+
+/// The deformed state of the control points for one frame. Sizes are the control point count.
+struct ControlPose {
+  std::vector<Vec3> positions;                ///< p'_i
+  std::vector<std::optional<Mat3>> jacobians;  ///< J_i; empty or nullopt: least-squares estimate
+  std::vector<double> weights;                ///< w_i; empty: the control points' own weights
+};
+
+/// A vertex and its Sibson coordinate with respect to one control point.
+struct Influence {
+  int vertex;
+  double u;
+};
+
+struct EditStats {
+  bool full = false;          ///< the edit changed the cage or the hull: everything was re-frozen
+  std::size_t recomputed = 0;  ///< vertices whose coordinates were recomputed
+};
+
+/// Frozen DFFD of one mesh. Nodes are the cage corners (first, when the cage is on) followed by the
+/// control points; frozen rows refer to node indices and are sorted by them.
+class Deformer {
+ public:
+  /// Freezes. Throws InputError on degenerate input: fewer than 4 control points, all coplanar, two
+  /// at one place (both named), non-finite numbers, an empty mesh, a bad constraint vertex.
+  Deformer(std::span<const Vec3> rest_vertices, std::vector<ControlPoint> controls, DffdOptions options = {});
+  ~Deformer();
+  Deformer(Deformer&&) noexcept;
+  Deformer& operator=(Deformer&&) noexcept;
+
+  std::size_t vertex_count() const;
+  std::size_t control_count() const { return controls_.size(); }
+  int cage_count() const { return cage_count_; }
+  int node_of_control(int k) const { return cage_count_ + k; }
+  const std::vector<ControlPoint>& controls() const { return controls_; }
+  const DffdOptions& options() const { return options_; }
+  /// Rest positions of all nodes (cage corners, then control points).
+  std::span<const Vec3> nodes() const;
+
+  /// Frozen coordinates of vertex v over the nodes, sorted by node index.
+  std::span<const NeighborWeight> row(int v) const;
+  VertexBinding binding(int v) const;
+
+  /// The deformed mesh for `pose`. `out` has vertex_count() entries.
+  void deform(const ControlPose& pose, std::span<Vec3> out) const;
+  std::vector<Vec3> deform(const ControlPose& pose) const;
+  /// The same, summing the Bezier simplex term by term (a reference for tests; slow).
+  std::vector<Vec3> deform_reference(const ControlPose& pose) const;
+
+  /// Least-squares Jacobian of each control point's motion over its Delaunay neighbours (cage
+  /// excluded); identity where they do not span 3D.
+  std::vector<Mat3> estimate_jacobians(std::span<const Vec3> deformed) const;
+
+  /// Edits at rest with local re-freeze: only vertices whose coordinates change are recomputed.
+  EditStats insert_control_point(const ControlPoint& point);
+  EditStats remove_control_point(int k);
+  EditStats move_control_point(int k, const Vec3& rest);
+  /// Changes kind or weight (not position) of control point k; no re-freeze needed.
+  void set_control_point_weight(int k, PointKind kind, double weight);
+
+  /// Vertices whose coordinates involve control point k (its region of influence), by vertex.
+  std::vector<Influence> region_of_influence(int k) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  std::vector<ControlPoint> controls_;
+  void full_freeze(const std::vector<ControlPoint>& controls);
+  FramePose frame_pose(const ControlPose& pose) const;
+  std::span<const Vec3> nodes_span() const;
+  EditStats apply_edit(std::vector<ControlPoint> next, const std::function<Change(Delaunay&)>& edit,
+                       std::vector<int> extra_vertices, int removed_node);
+  DffdOptions options_;
+  int cage_count_ = 0;
+};
+
+/// One-off DFFD: freeze and deform once.
+std::vector<Vec3> dffd_deform(std::span<const Vec3> rest_vertices, std::vector<ControlPoint> controls,
+                              const ControlPose& pose, DffdOptions options = {});
+
+}  // namespace handrig

@@ -1,0 +1,194 @@
+#include "dffd/delaunay.h"
+
+#include <CGAL/Delaunay_triangulation_3.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_cell_base_with_info_3.h>
+#include <CGAL/Triangulation_vertex_base_with_info_3.h>
+
+#include <algorithm>
+#include <numeric>
+
+#include "dffd/error.h"
+
+namespace handrig {
+namespace {
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Vb = CGAL::Triangulation_vertex_base_with_info_3<int, K>;
+using Cb = CGAL::Delaunay_triangulation_cell_base_3<K>;
+using Cbi = CGAL::Triangulation_cell_base_with_info_3<int, K, Cb>;
+using Tds = CGAL::Triangulation_data_structure_3<Vb, Cbi>;
+using DT = CGAL::Delaunay_triangulation_3<K, Tds>;
+using Point = K::Point_3;
+
+Point to_cgal(const Vec3& p) { return {p.x, p.y, p.z}; }
+Vec3 from_cgal(const Point& p) { return {p.x(), p.y(), p.z()}; }
+
+std::string label_of(const std::vector<std::string>& labels, std::size_t i) {
+  return i < labels.size() ? labels[i] : "point " + std::to_string(i);
+}
+
+}  // namespace
+
+void check_triangulable(std::span<const Vec3> points, const std::vector<std::string>& labels) {
+  if (points.size() < 4)
+    throw InputError("DFFD needs at least 4 points to triangulate, got " + std::to_string(points.size()));
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (!is_finite(points[i])) throw InputError(label_of(labels, i) + ": position is not finite");
+  std::vector<std::size_t> order(points.size());
+  std::iota(order.begin(), order.end(), 0);
+  auto key = [&](std::size_t i) { return std::array{points[i].x, points[i].y, points[i].z}; };
+  std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return key(a) < key(b); });
+  for (std::size_t k = 1; k < order.size(); ++k)
+    if (points[order[k]] == points[order[k - 1]]) {
+      auto [a, b] = std::minmax(order[k], order[k - 1]);
+      throw InputError(label_of(labels, a) + " and " + label_of(labels, b) + " are at the same place");
+    }
+  // Span 3D: find a non-degenerate tetrahedron, exactly.
+  const Point p0 = to_cgal(points[0]);
+  std::size_t i1 = 1, i2 = 0, i3 = 0;
+  for (i2 = 2; i2 < points.size(); ++i2)
+    if (!CGAL::collinear(p0, to_cgal(points[i1]), to_cgal(points[i2]))) break;
+  if (i2 < points.size())
+    for (i3 = 3; i3 < points.size(); ++i3)
+      if (i3 != i2 && !CGAL::coplanar(p0, to_cgal(points[i1]), to_cgal(points[i2]), to_cgal(points[i3]))) break;
+  if (i2 >= points.size() || i3 >= points.size())
+    throw InputError("the points do not span 3D: they all lie in one plane");
+}
+
+struct Delaunay::Impl {
+  DT dt;
+  std::vector<DT::Vertex_handle> handles;  // by point index
+
+  Sphere sphere_of(DT::Cell_handle c) const {
+    const Point& p0 = c->vertex(0)->point();
+    const Point cc = CGAL::circumcenter(p0, c->vertex(1)->point(), c->vertex(2)->point(), c->vertex(3)->point());
+    return {from_cgal(cc), CGAL::squared_distance(cc, p0)};
+  }
+  void add_spheres(const std::vector<DT::Cell_handle>& cells, Change& change) const {
+    for (DT::Cell_handle c : cells) {
+      if (dt.is_infinite(c)) change.global = true;
+      else change.spheres.push_back(sphere_of(c));
+    }
+  }
+  void check_new_point(const Vec3& p, int ignore) const {
+    if (!is_finite(p)) throw InputError("control point position is not finite");
+    DT::Locate_type lt;
+    int li, lj;
+    DT::Cell_handle c = dt.locate(to_cgal(p), lt, li, lj);
+    if (lt == DT::VERTEX && c->vertex(li)->info() != ignore)
+      throw InputError("the new position coincides with point " + std::to_string(c->vertex(li)->info()));
+  }
+};
+
+Delaunay::Delaunay(std::span<const Vec3> points, const std::vector<std::string>& labels)
+    : impl_(std::make_unique<Impl>()) {
+  check_triangulable(points, labels);
+  std::vector<std::pair<Point, int>> input;
+  input.reserve(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) input.emplace_back(to_cgal(points[i]), static_cast<int>(i));
+  impl_->dt.insert(input.begin(), input.end());
+  impl_->handles.resize(points.size());
+  for (auto v = impl_->dt.finite_vertices_begin(); v != impl_->dt.finite_vertices_end(); ++v)
+    impl_->handles[v->info()] = v;
+  rebuild_tets();
+}
+
+Delaunay::~Delaunay() = default;
+Delaunay::Delaunay(Delaunay&&) noexcept = default;
+Delaunay& Delaunay::operator=(Delaunay&&) noexcept = default;
+
+Change Delaunay::insert(const Vec3& p) {
+  impl_->check_new_point(p, -1);
+  Change change;
+  const Point q = to_cgal(p);
+  std::vector<DT::Cell_handle> destroyed;
+  DT::Cell_handle start = impl_->dt.locate(q);
+  impl_->dt.find_conflicts(q, start, CGAL::Emptyset_iterator(), std::back_inserter(destroyed));
+  impl_->add_spheres(destroyed, change);
+  DT::Vertex_handle v = impl_->dt.insert(q, start);
+  v->info() = static_cast<int>(impl_->handles.size());
+  impl_->handles.push_back(v);
+  std::vector<DT::Cell_handle> created;
+  impl_->dt.incident_cells(v, std::back_inserter(created));
+  impl_->add_spheres(created, change);
+  rebuild_tets();
+  return change;
+}
+
+Change Delaunay::remove(int index) {
+  Change change;
+  DT::Vertex_handle v = impl_->handles.at(index);
+  std::vector<DT::Cell_handle> destroyed;
+  impl_->dt.incident_cells(v, std::back_inserter(destroyed));
+  impl_->add_spheres(destroyed, change);
+  std::vector<DT::Cell_handle> created;
+  impl_->dt.remove_and_give_new_cells(v, std::back_inserter(created));
+  impl_->add_spheres(created, change);
+  impl_->handles.erase(impl_->handles.begin() + index);
+  for (std::size_t i = index; i < impl_->handles.size(); ++i) impl_->handles[i]->info() = static_cast<int>(i);
+  rebuild_tets();
+  return change;
+}
+
+Change Delaunay::move(int index, const Vec3& p) {
+  impl_->check_new_point(p, index);
+  Change change;
+  DT::Vertex_handle v = impl_->handles.at(index);
+  std::vector<DT::Cell_handle> cells;
+  impl_->dt.incident_cells(v, std::back_inserter(cells));
+  impl_->add_spheres(cells, change);
+  cells.clear();
+  impl_->dt.remove_and_give_new_cells(v, std::back_inserter(cells));
+  impl_->add_spheres(cells, change);
+  const Point q = to_cgal(p);
+  cells.clear();
+  DT::Cell_handle start = impl_->dt.locate(q);
+  impl_->dt.find_conflicts(q, start, CGAL::Emptyset_iterator(), std::back_inserter(cells));
+  impl_->add_spheres(cells, change);
+  v = impl_->dt.insert(q, start);
+  v->info() = index;
+  impl_->handles[index] = v;
+  cells.clear();
+  impl_->dt.incident_cells(v, std::back_inserter(cells));
+  impl_->add_spheres(cells, change);
+  rebuild_tets();
+  return change;
+}
+
+std::vector<int> Delaunay::neighbors_of(int index) const {
+  std::vector<DT::Vertex_handle> adjacent;
+  impl_->dt.finite_adjacent_vertices(impl_->handles.at(index), std::back_inserter(adjacent));
+  std::vector<int> ids;
+  for (auto w : adjacent) ids.push_back(w->info());
+  std::sort(ids.begin(), ids.end());
+  return ids;
+}
+
+void Delaunay::rebuild_tets() {
+  DT& dt = impl_->dt;
+  TetMesh t;
+  t.points.resize(impl_->handles.size());
+  for (std::size_t i = 0; i < impl_->handles.size(); ++i) t.points[i] = from_cgal(impl_->handles[i]->point());
+  int next = 0;
+  for (auto c = dt.all_cells_begin(); c != dt.all_cells_end(); ++c) c->info() = dt.is_infinite(c) ? -1 : next++;
+  t.cells.resize(next);
+  t.neighbors.resize(next);
+  t.circumcenters.resize(next);
+  t.squared_radii.resize(next);
+  t.cell_of_point.assign(t.points.size(), -1);
+  for (auto c = dt.finite_cells_begin(); c != dt.finite_cells_end(); ++c) {
+    const int id = c->info();
+    for (int i = 0; i < 4; ++i) {
+      t.cells[id][i] = c->vertex(i)->info();
+      t.neighbors[id][i] = c->neighbor(i)->info();
+      t.cell_of_point[c->vertex(i)->info()] = id;
+    }
+    const Sphere s = impl_->sphere_of(c);
+    t.circumcenters[id] = s.center;
+    t.squared_radii[id] = s.squared_radius;
+  }
+  tets_ = std::move(t);
+}
+
+}  // namespace handrig

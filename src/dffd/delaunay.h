@@ -1,0 +1,59 @@
+#pragma once
+// The 3D Delaunay triangulation of a DFFD's nodes (cage corners, then control points), kept alive
+// so that control points can be inserted, removed and moved with local updates. CGAL inside.
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "dffd/tet_mesh.h"
+
+namespace handrig {
+
+/// A ball, for "which mesh vertices lie inside the circumsphere of a changed tetrahedron".
+struct Sphere {
+  Vec3 center;
+  double squared_radius = 0;
+};
+
+/// What an edit changed: the circumspheres of every tetrahedron it destroyed or created. `global`
+/// when the convex hull changed (an infinite cell was involved): then anything may have changed.
+struct Change {
+  bool global = false;
+  std::vector<Sphere> spheres;
+};
+
+/// Throws InputError unless `points` can be triangulated in 3D: at least 4, finite, no two at one
+/// place (both named by `labels`), not all in one plane.
+void check_triangulable(std::span<const Vec3> points, const std::vector<std::string>& labels);
+
+class Delaunay {
+ public:
+  /// Triangulates `points`. Throws InputError if there are fewer than 4, if they do not span 3D,
+  /// or if two coincide (both indices named); `labels[i]` names point i in those messages.
+  Delaunay(std::span<const Vec3> points, const std::vector<std::string>& labels);
+  ~Delaunay();
+  Delaunay(Delaunay&&) noexcept;
+  Delaunay& operator=(Delaunay&&) noexcept;
+
+  /// The current triangulation as flat arrays, point indices as given (and as edited below).
+  const TetMesh& tets() const { return tets_; }
+
+  /// Appends a point (index = old point count). Throws InputError if it coincides with a point.
+  Change insert(const Vec3& p);
+  /// Removes point `index`; later indices shift down by one.
+  Change remove(int index);
+  /// Moves point `index` to `p`. Throws InputError if `p` coincides with another point.
+  Change move(int index, const Vec3& p);
+
+  /// Delaunay neighbours of point `index` (indices, ascending).
+  std::vector<int> neighbors_of(int index) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  TetMesh tets_;
+  void rebuild_tets();
+};
+
+}  // namespace handrig

@@ -1,0 +1,78 @@
+#pragma once
+// Frozen coordinates of a run of consecutive mesh vertices, in compressed rows, with the per-entry
+// coefficients that make a deformation frame O(neighbours) per vertex. Internal to the Deformer:
+// an edit rebuilds only the blocks that hold changed vertices, and blocks are the unit of threading.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "dffd/deformer.h"
+
+namespace handrig {
+
+inline constexpr std::size_t kBlockSize = 512;
+
+/// What coefficients depend on besides the coordinates: node rest positions, which nodes carry a
+/// weight that may differ from 1 (inflation points, weights != 1), the degree.
+struct RowContext {
+  int degree = 3;
+  std::vector<Vec3> nodes;
+  std::vector<std::uint8_t> weighted;
+};
+
+/// One frame's node state: deformed positions, Jacobians, weights (cage included). `generic` when a
+/// node not marked weighted has a weight other than 1: every row then takes the general path.
+struct FramePose {
+  std::vector<Vec3> positions;
+  std::vector<Mat3> jacobians;
+  std::vector<double> weights;
+  bool generic = false;
+};
+
+class FrozenBlock {
+ public:
+  FrozenBlock(int first, int size) : first_(first), size_(size) {}
+
+  int first() const { return first_; }
+  int size() const { return size_; }
+  std::span<const NeighborWeight> row(int local) const {
+    return {entries_.data() + offsets_[local], entries_.data() + offsets_[local + 1]};
+  }
+  VertexBinding binding(int local) const { return binding_[local]; }
+
+  /// Appends the next row from its coordinates, computing its coefficients.
+  void append_row(VertexBinding binding, std::span<const NeighborWeight> row, const RowContext& ctx);
+  /// Appends row `local` of `src` as it is.
+  void append_copy(const FrozenBlock& src, int local);
+  /// Node `node` was removed: node indices above it shift down by one.
+  void forget_node(int node);
+
+  /// Writes the deformed positions of this block's vertices into out[first() ...].
+  void deform(const FramePose& f, const RowContext& ctx, std::span<const Vec3> rest, std::span<Vec3> out) const;
+
+ private:
+  enum class Kind : std::uint8_t { Fixed, Plain, OneWeighted, Generic };
+  struct Weighted {
+    int node;      // the one weighted neighbour
+    double u;      // its coordinate
+    int poly = 0;  // first of 4 * row-length poly entries
+  };
+
+  int first_, size_;
+  std::vector<int> offsets_{0};
+  std::vector<NeighborWeight> entries_;
+  std::vector<int> ids_;        // entries_[e].id, contiguous for the per-frame loop
+  std::vector<double> alpha_;   // per entry: coefficient of p'
+  std::vector<Vec3> beta_;      // per entry: coefficient of J (degree 3)
+  std::vector<VertexBinding> binding_;
+  std::vector<Kind> kind_;
+  std::vector<Weighted> weighted_;  // per row (meaningful for OneWeighted rows)
+  // OneWeighted rows: numerator coefficients sampled at weights 1..4 (Lagrange form), [4 * e + s].
+  std::vector<double> poly_alpha_;
+  std::vector<Vec3> poly_beta_;
+
+  Vec3 deform_generic(int local, const FramePose& f, const RowContext& ctx, std::vector<double>& v,
+                      std::vector<Vec3>& p, std::vector<double>& a, std::vector<Vec3>& b) const;
+};
+
+}  // namespace handrig

@@ -1,0 +1,27 @@
+#include "dffd/jacobian_fit.h"
+
+#include <Eigen/Dense>
+
+namespace handrig {
+
+Mat3 fit_jacobian(const Vec3& p, const Vec3& q, std::span<const Vec3> rest_neighbors,
+                  std::span<const Vec3> deformed_neighbors) {
+  Eigen::Matrix3d M = Eigen::Matrix3d::Zero();  // sum d d^T
+  Eigen::Matrix3d B = Eigen::Matrix3d::Zero();  // sum d' d^T
+  for (std::size_t j = 0; j < rest_neighbors.size(); ++j) {
+    const Vec3 a = rest_neighbors[j] - p, b = deformed_neighbors[j] - q;
+    const Eigen::Vector3d d(a.x, a.y, a.z), e(b.x, b.y, b.z);
+    M += d * d.transpose();
+    B += e * d.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(M);
+  const Eigen::Vector3d ev = eig.eigenvalues();  // ascending
+  if (!(ev(2) > 0) || ev(0) <= 1e-10 * ev(2)) return Mat3::identity();
+  const Eigen::Matrix3d A = B * M.inverse();
+  Mat3 out;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) out(r, c) = A(r, c);
+  return out;
+}
+
+}  // namespace handrig

@@ -1,0 +1,29 @@
+#pragma once
+// A Delaunay tetrahedralisation flattened into arrays: what the Sibson queries read, from any number
+// of threads at once. No CGAL type appears here.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "dffd/vec3.h"
+
+namespace handrig {
+
+/// Finite tetrahedra of a 3D Delaunay triangulation of `points`.
+/// - cells[c]: 4 point indices, positively oriented, in CGAL's vertex order (so CGAL's
+///   next_around_edge table applies to the local indices);
+/// - neighbors[c][i]: the cell opposite vertex i, or -1 across a convex-hull facet;
+/// - circumcenters[c]: the centre of c's circumsphere (a Voronoi vertex).
+struct TetMesh {
+  std::vector<Vec3> points;
+  std::vector<std::array<int, 4>> cells;
+  std::vector<std::array<int, 4>> neighbors;
+  std::vector<Vec3> circumcenters;
+  std::vector<double> squared_radii;
+  /// One finite cell incident to each point (a walk start), -1 if the point is not a vertex.
+  std::vector<int> cell_of_point;
+
+  std::size_t cell_count() const { return cells.size(); }
+};
+
+}  // namespace handrig

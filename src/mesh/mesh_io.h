@@ -1,0 +1,38 @@
+#pragma once
+// Mesh files: OBJ, OFF, PLY and STL, chosen by the file's extension (case-insensitive).
+#include <string>
+
+#include "mesh/mesh.h"
+
+namespace handrig {
+
+/// Reads the triangle mesh in the file at `path`.
+///
+/// - Vertices keep the file's order (rig files index them). STL stores no shared vertices: equal
+///   corner positions are merged into one vertex, numbered in order of first appearance.
+/// - Polygons are fan-triangulated from their first corner: corners (p0, ..., pn-1) become the
+///   triangles (p0, pk, pk+1) for k = 1 .. n-2, in that order, keeping the polygon's orientation.
+/// - OBJ: positions are exact doubles; `vt` and `vn` are carried per corner into Mesh::uvs /
+///   uv_triangles and Mesh::normals / normal_triangles (each present on every face or absent).
+///   OFF (ASCII; binary OFF is refused): exact doubles. PLY and STL are read by OpenMesh, with
+///   float precision. Formats other than OBJ give no uvs or normals.
+/// - The mesh may be open (have boundary edges) but must be manifold and consistently oriented:
+///   OpenMesh would otherwise silently duplicate vertices, which would renumber the mesh.
+///
+/// Throws InputError, with a message naming the file, when the file is missing or unreadable,
+/// has an unknown extension, is malformed, has no vertices or no faces, a non-finite number, a
+/// face with a repeated or missing vertex, or is non-manifold.
+Mesh read_mesh(const std::string& path);
+
+/// Writes `mesh` to `path` in the format of its extension (.obj, .off, .ply, .stl), keeping the
+/// vertex order and the triangles. OBJ gets exact (shortest round-trip) decimal coordinates and
+/// the uvs and normals when present (`f v/vt/vn`). OFF, PLY (both ASCII) and STL (binary) are
+/// written by OpenMesh, which rounds coordinates to float, and drop uvs and normals.
+///
+/// The file is replaced atomically: written to a temporary file in the same folder, flushed to
+/// disk, then renamed over `path`. Throws InputError naming the file when the extension is
+/// unknown, the mesh has out-of-range indices or non-finite numbers, OpenMesh cannot store the
+/// mesh (non-manifold, for OFF/PLY/STL), or the file cannot be written; `path` is then unchanged.
+void write_mesh(const std::string& path, const Mesh& mesh);
+
+}  // namespace handrig

@@ -1,0 +1,77 @@
+#include "support/cgal_reference.h"
+
+#include <CGAL/Delaunay_triangulation_3.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_vertex_base_with_info_3.h>
+#include <CGAL/interpolation_functions.h>
+#include <CGAL/natural_neighbor_coordinates_3.h>
+
+#include <algorithm>
+
+namespace handrig::testing {
+namespace {
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Vb = CGAL::Triangulation_vertex_base_with_info_3<int, K>;
+using Tds = CGAL::Triangulation_data_structure_3<Vb, CGAL::Delaunay_triangulation_cell_base_3<K>>;
+using DT = CGAL::Delaunay_triangulation_3<K, Tds>;
+
+// The minimal traits farin_c1_interpolation needs in 3D.
+struct FarinTraits {
+  using FT = double;
+  using Point_d = K::Point_3;
+  using Weighted_point_d = K::Weighted_point_3;
+  using Vector_d = K::Vector_3;
+  K::Construct_vector_3 construct_vector_d_object() const { return {}; }
+  K::Construct_point_3 construct_point_d_object() const { return {}; }
+};
+
+}  // namespace
+
+struct CgalSibson::Impl {
+  DT dt;
+  DT::Cell_handle hint;
+};
+
+CgalSibson::CgalSibson(std::span<const Vec3> points) : impl_(std::make_unique<Impl>()) {
+  std::vector<std::pair<K::Point_3, int>> input;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    input.emplace_back(K::Point_3(points[i].x, points[i].y, points[i].z), static_cast<int>(i));
+  impl_->dt.insert(input.begin(), input.end());
+}
+
+CgalSibson::~CgalSibson() = default;
+
+bool CgalSibson::coordinates(const Vec3& x, std::vector<NeighborWeight>& out) {
+  out.clear();
+  std::vector<std::pair<DT::Vertex_handle, double>> coords;
+  double norm = 0;
+  const K::Point_3 q(x.x, x.y, x.z);
+  const auto result = CGAL::sibson_natural_neighbor_coordinates_3(impl_->dt, q, std::back_inserter(coords), norm,
+                                                                  impl_->hint);
+  if (!coords.empty()) impl_->hint = coords.front().first->cell();
+  if (!result.third) return false;
+  for (const auto& [v, u] : coords) out.push_back({v->info(), u / norm});
+  std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.id < b.id; });
+  return true;
+}
+
+double cgal_farin(std::span<const NeighborWeight> coords, std::span<const Vec3> points, std::span<const double> f,
+                  std::span<const Vec3> g) {
+  std::vector<std::pair<K::Point_3, double>> c;
+  for (const auto& e : coords) c.emplace_back(K::Point_3(points[e.id].x, points[e.id].y, points[e.id].z), e.u);
+  auto index_of = [&](const K::Point_3& p) {
+    for (const auto& e : coords)
+      if (points[e.id] == Vec3{p.x(), p.y(), p.z()}) return e.id;
+    return -1;
+  };
+  auto value = [&](const K::Point_3& p) { return std::make_pair(f[index_of(p)], true); };
+  auto gradient = [&](const K::Point_3& p) {
+    const Vec3& d = g[index_of(p)];
+    return std::make_pair(K::Vector_3(d.x, d.y, d.z), true);
+  };
+  return CGAL::farin_c1_interpolation(c.begin(), c.end(), 1.0, K::Point_3(0, 0, 0), value, gradient, FarinTraits())
+      .first;
+}
+
+}  // namespace handrig::testing

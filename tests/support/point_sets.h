@@ -1,0 +1,30 @@
+#pragma once
+// Deterministic point sets and query points for tests and benchmarks, in arbitrary length units.
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "dffd/control_set.h"
+#include "dffd/vec3.h"
+
+namespace handrig::testing {
+
+/// n points uniform in the unit cube.
+std::vector<Vec3> uniform_points(std::size_t n, std::uint64_t seed);
+/// n points in a few tight Gaussian clusters inside the unit cube, plus its 8 corners.
+std::vector<Vec3> clustered_points(std::size_t n, std::uint64_t seed);
+/// A k x k x k grid of spacing 1/(k-1) with every point jittered by `jitter` of the spacing
+/// (k = round(n^(1/3))).
+std::vector<Vec3> jittered_grid(std::size_t n, double jitter, std::uint64_t seed);
+/// Rings of points on the surface of a tube of radius 0.2 along y in [0, 1], as a rig lays them
+/// around a finger: roughly n points, each ring of ~sqrt(n) points in a plane across the tube,
+/// plus a ring at each end cap's centre.
+std::vector<Vec3> tube_rings(std::size_t n, std::uint64_t seed);
+
+/// n query points uniform in the box of `points`, shrunk by `margin` of its size.
+std::vector<Vec3> queries_in_box(const std::vector<Vec3>& points, std::size_t n, double margin, std::uint64_t seed);
+
+/// Control points for a mesh: as ControlPoint values of kind standard, weight 1.
+std::vector<ControlPoint> as_controls(const std::vector<Vec3>& points);
+
+}  // namespace handrig::testing

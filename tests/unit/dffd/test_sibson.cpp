@@ -1,0 +1,144 @@
+// Sibson coordinates: their defining properties, and agreement with CGAL's reference function.
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "dffd/delaunay.h"
+#include "dffd/sibson.h"
+#include "support/cgal_reference.h"
+#include "support/point_sets.h"
+
+namespace handrig {
+namespace {
+
+using testing::CgalSibson;
+
+double hull_size(const std::vector<Vec3>& points) {
+  Box3 box;
+  for (const auto& p : points) box.extend(p);
+  return box.diagonal();
+}
+
+// Properties every coordinate vector must have: u >= 0, sum 1, sum u p = x.
+void expect_properties(const std::vector<Vec3>& points, const Vec3& x, const std::vector<NeighborWeight>& u,
+                       double tol) {
+  double sum = 0;
+  Vec3 centroid;
+  for (const auto& e : u) {
+    EXPECT_GE(e.u, 0.0);
+    sum += e.u;
+    centroid += e.u * points[e.id];
+  }
+  EXPECT_NEAR(sum, 1.0, 1e-12);
+  EXPECT_LE(distance(centroid, x), tol * hull_size(points)) << "linear precision";
+  for (std::size_t i = 1; i < u.size(); ++i) EXPECT_LT(u[i - 1].id, u[i].id) << "rows sorted by id";
+}
+
+struct Case {
+  const char* name;
+  std::vector<Vec3> points;
+  std::vector<Vec3> queries;
+  double tol;
+};
+
+// Compares ours with CGAL on every query; returns how many were inside (compared).
+std::size_t compare_with_cgal(const Case& c) {
+  Delaunay dt(c.points, {});
+  SibsonQuery ours(dt.tets());
+  CgalSibson cgal(c.points);
+  std::vector<NeighborWeight> a, b;
+  std::size_t compared = 0;
+  for (const Vec3& x : c.queries) {
+    const SibsonStatus status = ours.compute(x, a);
+    const bool inside = cgal.coordinates(x, b);
+    if (!inside) {
+      EXPECT_EQ(status, SibsonStatus::Outside) << c.name;
+      continue;
+    }
+    ++compared;
+    EXPECT_NE(status, SibsonStatus::Outside) << c.name;
+    std::map<int, double> ref;
+    for (const auto& e : b) ref[e.id] += e.u;
+    for (const auto& e : a) ref[e.id] -= e.u;
+    double worst = 0;
+    for (const auto& [id, d] : ref) worst = std::max(worst, std::abs(d));
+    EXPECT_LE(worst, c.tol) << c.name << " at (" << x.x << ", " << x.y << ", " << x.z << ")";
+    if (worst > c.tol) return compared;  // one report per set is enough
+    expect_properties(c.points, x, a, std::max(c.tol, 1e-9));
+  }
+  return compared;
+}
+
+TEST(Sibson, AgreesWithCgalOnUniformAndClusteredPoints) {
+  for (std::size_t n : {10, 100, 1000, 5000}) {
+    auto uniform = testing::uniform_points(n, n);
+    auto clustered = testing::clustered_points(n, n + 1);
+    const Case cases[] = {
+        {"uniform", uniform, testing::queries_in_box(uniform, 10000, 0.0, 7), 1e-9},
+        {"clustered", clustered, testing::queries_in_box(clustered, 10000, 0.0, 8), 1e-9},
+    };
+    for (const Case& c : cases) EXPECT_GT(compare_with_cgal(c), 1000u) << c.name << " n=" << n;
+  }
+}
+
+TEST(Sibson, AgreesWithCgalOnJitteredGridsAndTubeRings) {
+  for (std::size_t n : {10, 100, 1000, 5000}) {
+    auto grid = testing::jittered_grid(n, 1e-4, n);
+    auto tube = testing::tube_rings(n, n + 3);
+    // Tube queries: inside the tube and around its surface, where a finger's skin is.
+    auto tube_queries = testing::queries_in_box(tube, 10000, 0.0, 9);
+    const Case cases[] = {
+        {"jittered grid", grid, testing::queries_in_box(grid, 10000, 0.0, 10), 1e-7},
+        {"tube rings", tube, tube_queries, 1e-7},
+    };
+    for (const Case& c : cases) EXPECT_GT(compare_with_cgal(c), 500u) << c.name << " n=" << n;
+  }
+}
+
+TEST(Sibson, DeltaPropertyAtThePoints) {
+  const auto points = testing::uniform_points(200, 3);
+  Delaunay dt(points, {});
+  SibsonQuery q(dt.tets());
+  std::vector<NeighborWeight> u;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    ASSERT_EQ(q.compute(points[i], u), SibsonStatus::AtPoint);
+    ASSERT_EQ(u.size(), 1u);
+    EXPECT_EQ(u[0].id, static_cast<int>(i));
+    EXPECT_EQ(u[0].u, 1.0);
+  }
+}
+
+TEST(Sibson, OutsideAndOnTheHullHaveNoCoordinates) {
+  // The unit cube's corners plus interior points: the hull is the cube.
+  std::vector<Vec3> points;
+  for (int i = 0; i < 8; ++i) points.push_back({double(i & 1), double((i >> 1) & 1), double((i >> 2) & 1)});
+  for (const auto& p : testing::uniform_points(50, 4)) points.push_back(p * 0.8 + Vec3{0.1, 0.1, 0.1});
+  Delaunay dt(points, {});
+  SibsonQuery q(dt.tets());
+  std::vector<NeighborWeight> u;
+  EXPECT_EQ(q.compute({1.5, 0.5, 0.5}, u), SibsonStatus::Outside);
+  EXPECT_TRUE(u.empty());
+  EXPECT_EQ(q.compute({-1e-9, 0.5, 0.5}, u), SibsonStatus::Outside);
+  EXPECT_EQ(q.compute({0.0, 0.5, 0.5}, u), SibsonStatus::Outside) << "exactly on a hull facet";
+  EXPECT_EQ(q.compute({0.5, 0.0, 0.0}, u), SibsonStatus::Outside) << "exactly on a hull edge";
+  EXPECT_EQ(q.compute({1e-9, 0.5, 0.5}, u), SibsonStatus::Inside);
+  expect_properties(points, {1e-9, 0.5, 0.5}, u, 1e-9);
+}
+
+TEST(Sibson, OneOffFunctionMatchesTheQueryObject) {
+  const auto points = testing::uniform_points(60, 5);
+  const Vec3 x{0.4, 0.5, 0.6};
+  const auto once = sibson_coordinates(points, x);
+  Delaunay dt(points, {});
+  SibsonQuery q(dt.tets());
+  std::vector<NeighborWeight> u;
+  ASSERT_EQ(q.compute(x, u), SibsonStatus::Inside);
+  ASSERT_EQ(once.size(), u.size());
+  for (std::size_t i = 0; i < u.size(); ++i) {
+    EXPECT_EQ(once[i].id, u[i].id);
+    EXPECT_DOUBLE_EQ(once[i].u, u[i].u);
+  }
+}
+
+}  // namespace
+}  // namespace handrig
