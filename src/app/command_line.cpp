@@ -1,0 +1,57 @@
+#include "app/command_line.h"
+
+#include <algorithm>
+
+namespace handrig::app {
+
+bool ParsedArgs::has(const std::string& name) const {
+  return std::any_of(options_.begin(), options_.end(), [&](const auto& o) { return o.first == name; });
+}
+
+std::optional<std::string> ParsedArgs::value(const std::string& name) const {
+  for (auto it = options_.rbegin(); it != options_.rend(); ++it)
+    if (it->first == name) return it->second;
+  return std::nullopt;
+}
+
+std::vector<std::string> ParsedArgs::values(const std::string& name) const {
+  std::vector<std::string> out;
+  for (const auto& [n, v] : options_)
+    if (n == name) out.push_back(v);
+  return out;
+}
+
+void ParsedArgs::add(const std::string& name, const std::string& value) { options_.emplace_back(name, value); }
+
+ParsedArgs parse_args(std::span<const std::string> args, std::span<const OptionSpec> spec, const std::string& usage) {
+  ParsedArgs parsed;
+  bool options_done = false;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& word = args[i];
+    if (options_done || word == "-" || !word.starts_with("-")) {
+      parsed.positionals.push_back(word);
+      continue;
+    }
+    if (word == "--") {
+      options_done = true;
+      continue;
+    }
+    if (!word.starts_with("--")) throw UsageError("unknown option " + word, usage);
+    const std::size_t eq = word.find('=');
+    const std::string name = word.substr(2, eq == std::string::npos ? std::string::npos : eq - 2);
+    const auto option = std::find_if(spec.begin(), spec.end(), [&](const OptionSpec& o) { return o.name == name; });
+    if (option == spec.end()) throw UsageError("unknown option --" + name, usage);
+    if (!option->repeatable && parsed.has(name)) throw UsageError("--" + name + " is given twice", usage);
+    if (!option->takes_value) {
+      if (eq != std::string::npos) throw UsageError("--" + name + " takes no value", usage);
+      parsed.add(name, "");
+    } else {
+      const std::string value = eq != std::string::npos ? word.substr(eq + 1) : i + 1 < args.size() ? args[++i] : "";
+      if (value.empty()) throw UsageError("--" + name + " needs a value", usage);
+      parsed.add(name, value);
+    }
+  }
+  return parsed;
+}
+
+}  // namespace handrig::app

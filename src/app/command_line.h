@@ -1,0 +1,53 @@
+#pragma once
+// Command-line parsing shared by the subcommands: `--name VALUE`, `--name=VALUE`, flags,
+// positional arguments and `--` (everything after it is positional).
+#include <optional>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace handrig::app {
+
+/// Bad usage (unknown command or option, a missing or extra argument): the command line prints the
+/// message and `usage`, and exits with status 2.
+class UsageError : public std::runtime_error {
+ public:
+  UsageError(const std::string& message, std::string usage) : std::runtime_error(message), usage_(std::move(usage)) {}
+  const std::string& usage() const { return usage_; }
+
+ private:
+  std::string usage_;
+};
+
+/// One option a subcommand accepts, e.g. {"out", true} for `--out FILE`.
+struct OptionSpec {
+  std::string name;  ///< without the leading `--`
+  bool takes_value = false;
+  bool repeatable = false;  ///< may be given several times (each value kept, in order)
+};
+
+/// The arguments of one subcommand after parsing.
+class ParsedArgs {
+ public:
+  std::vector<std::string> positionals;
+
+  bool has(const std::string& name) const;
+  /// The value of option `name`, if given.
+  std::optional<std::string> value(const std::string& name) const;
+  /// Every value of a repeatable option, in order.
+  std::vector<std::string> values(const std::string& name) const;
+
+  /// Records option `name` (with its value, empty for flags).
+  void add(const std::string& name, const std::string& value);
+
+ private:
+  std::vector<std::pair<std::string, std::string>> options_;
+};
+
+/// Parses `args` (the words after the subcommand's name) against `spec`. Throws UsageError
+/// (carrying `usage`) for an unknown option, a missing value, a value given to a flag, or a
+/// non-repeatable option given twice.
+ParsedArgs parse_args(std::span<const std::string> args, std::span<const OptionSpec> spec, const std::string& usage);
+
+}  // namespace handrig::app

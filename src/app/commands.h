@@ -1,0 +1,21 @@
+#pragma once
+// The subcommands of `handrig` (DESIGN.md §5), one file each. main.cpp dispatches to them.
+#include <span>
+#include <string>
+
+namespace handrig::app {
+
+/// One subcommand: its name, a one-line usage and summary for `handrig --help`, and its entry
+/// point. `run` gets the words after the name; it returns the exit status and throws UsageError
+/// (status 2) or InputError (status 1), which main() reports.
+struct Command {
+  const char* name;
+  const char* usage;    ///< e.g. "handrig deform JOB.json --out OUT.obj"
+  const char* summary;  ///< what it does, one line
+  int (*run)(std::span<const std::string> args);
+};
+
+/// `handrig deform JOB.json --out OUT.obj` (command_deform.cpp).
+extern const Command kDeformCommand;
+
+}  // namespace handrig::app

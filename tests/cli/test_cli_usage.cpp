@@ -1,0 +1,81 @@
+// `handrig --help`, `--version` and bad usage, run as a user runs them.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "handrig/version.h"
+#include "run_handrig.h"
+
+namespace handrig::cli_test {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::Not;
+using ::testing::StartsWith;
+
+const std::string kJob = source_path("tests/data/jobs/good.job.json");
+
+TEST(Cli, HelpListsTheCommandsThatExist) {
+  const RunResult run = run_handrig({"--help"});
+  EXPECT_EQ(run.status, 0);
+  EXPECT_THAT(run.out, HasSubstr("handrig deform JOB.json --out OUT.obj"));
+  EXPECT_THAT(run.out, HasSubstr("handrig --version"));
+  for (const char* missing :
+       {"handrig pose", "handrig render", "handrig validate", "handrig autorig", "handrig morph", "handrig script"})
+    EXPECT_THAT(run.out, Not(HasSubstr(missing)));
+  EXPECT_EQ(run.err, "");
+}
+
+TEST(Cli, VersionPrintsTheVersion) {
+  const RunResult run = run_handrig({"--version"});
+  EXPECT_EQ(run.status, 0);
+  EXPECT_EQ(run.out, std::string("handrig ") + kVersion + "\n");
+}
+
+TEST(Cli, NoArgumentsPrintsHelpAndExits2) {
+  const RunResult run = run_handrig({});
+  EXPECT_EQ(run.status, 2);
+  EXPECT_THAT(run.err, HasSubstr("handrig deform JOB.json --out OUT.obj"));
+}
+
+TEST(Cli, DeformHelp) {
+  const RunResult run = run_handrig({"deform", "--help"});
+  EXPECT_EQ(run.status, 0);
+  EXPECT_THAT(run.out, StartsWith("usage: handrig deform JOB.json --out OUT.obj"));
+}
+
+struct BadUsage {
+  std::vector<std::string> args;
+  std::string message;
+};
+
+void PrintTo(const BadUsage& bad, std::ostream* os) {
+  for (const std::string& a : bad.args) *os << a << " ";
+}
+
+class CliBadUsage : public ::testing::TestWithParam<BadUsage> {};
+
+TEST_P(CliBadUsage, Exits2WithMessageAndUsage) {
+  const RunResult run = run_handrig(GetParam().args);
+  EXPECT_EQ(run.status, 2);
+  EXPECT_THAT(run.err, StartsWith("handrig: " + GetParam().message + "\n"));
+  EXPECT_THAT(run.err, HasSubstr("usage:"));
+  EXPECT_EQ(run.out, "");
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, CliBadUsage,
+    ::testing::Values(BadUsage{{"frobnicate"}, "unknown command \"frobnicate\""},
+                      BadUsage{{"--frobnicate"}, "unknown option --frobnicate"},
+                      BadUsage{{"deform", kJob}, "deform: missing --out OUT.obj"},
+                      BadUsage{{"deform", "--out", "x.obj"}, "deform: missing JOB.json"},
+                      BadUsage{{"deform", kJob, "--out"}, "--out needs a value"},
+                      BadUsage{{"deform", kJob, "--out="}, "--out needs a value"},
+                      BadUsage{{"deform", kJob, "--out", "a.obj", "--out", "b.obj"}, "--out is given twice"},
+                      BadUsage{{"deform", kJob, "--out", "a.obj", "--degree", "1"}, "unknown option --degree"},
+                      BadUsage{{"deform", kJob, "-o", "a.obj"}, "unknown option -o"},
+                      BadUsage{{"deform", kJob, "other.json", "--out", "a.obj"},
+                               "deform: unexpected argument other.json"},
+                      BadUsage{{"deform", kJob, "--help=yes"}, "--help takes no value"}));
+
+}  // namespace
+}  // namespace handrig::cli_test
