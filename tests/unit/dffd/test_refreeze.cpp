@@ -1,0 +1,129 @@
+// Local re-freeze after inserting, removing and moving control points equals a full freeze.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "dffd/deformer.h"
+#include "dffd/error.h"
+#include "support/point_sets.h"
+
+namespace handrig {
+namespace {
+
+void expect_same_rows(const Deformer& local, const Deformer& full, int edit) {
+  ASSERT_EQ(local.vertex_count(), full.vertex_count());
+  ASSERT_EQ(local.nodes().size(), full.nodes().size());
+  for (int v = 0; v < static_cast<int>(local.vertex_count()); ++v) {
+    ASSERT_EQ(local.binding(v), full.binding(v)) << "edit " << edit << " vertex " << v;
+    const auto a = local.row(v), b = full.row(v);
+    ASSERT_EQ(a.size(), b.size()) << "edit " << edit << " vertex " << v;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      ASSERT_EQ(a[i].id, b[i].id) << "edit " << edit << " vertex " << v;
+      ASSERT_NEAR(a[i].u, b[i].u, 1e-12 * std::max(1.0, std::abs(b[i].u))) << "edit " << edit << " vertex " << v;
+    }
+  }
+}
+
+ControlPose jiggle(const Deformer& d, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> g(0.0, 0.03);
+  ControlPose pose;
+  for (const auto& c : d.controls()) {
+    pose.positions.push_back(c.rest + Vec3{g(rng), g(rng), g(rng)});
+    Mat3 J;
+    for (double& m : J.m) m += g(rng);
+    pose.jacobians.push_back(J);
+  }
+  return pose;
+}
+
+class Refreeze : public ::testing::TestWithParam<bool> {};
+
+TEST_P(Refreeze, HundredRandomEditsEqualAFullFreeze) {
+  const bool cage = GetParam();
+  const auto vertices = testing::uniform_points(2000, 21);
+  auto lattice = testing::jittered_grid(64, 0.2, 22);
+  for (auto& x : lattice) x = x * 1.2 - Vec3{0.1, 0.1, 0.1};
+  std::vector<ControlPoint> controls = testing::as_controls(lattice);
+  controls[10].kind = PointKind::Inflation;
+  controls[10].weight = 1.4;
+  const DffdOptions options{.degree = 3, .cage = {.enabled = cage}};
+  Deformer local(vertices, controls, options);
+
+  std::mt19937_64 rng(23);
+  std::uniform_real_distribution<double> inside(0.02, 0.98);
+  int local_edits = 0, edits = 0;
+  for (int edit = 0; edit < 100; ++edit) {
+    // Edit only points strictly inside the mesh's box, so the cage stays and the edit is local.
+    std::vector<int> movable;
+    for (std::size_t k = 0; k < local.control_count(); ++k) {
+      const Vec3& p = local.controls()[k].rest;
+      if (p.x > 0 && p.x < 1 && p.y > 0 && p.y < 1 && p.z > 0 && p.z < 1) movable.push_back(static_cast<int>(k));
+    }
+    const int op = movable.size() < 10 ? 0 : static_cast<int>(rng() % 3);
+    EditStats stats;
+    if (op == 0) {
+      ControlPoint c{{inside(rng), inside(rng), inside(rng)}, PointKind::Standard, 1.0, std::nullopt};
+      if (rng() % 5 == 0) c.kind = PointKind::Inflation, c.weight = 2.0;
+      if (rng() % 7 == 0) {
+        const int v = static_cast<int>(rng() % vertices.size());
+        bool taken = false;
+        for (const auto& o : local.controls()) taken = taken || o.vertex == v;
+        if (!taken) c = {vertices[v], PointKind::Constraint, 1.0, v};
+      }
+      stats = local.insert_control_point(c);
+    } else if (op == 1) {
+      stats = local.remove_control_point(movable[rng() % movable.size()]);
+    } else {
+      const int k = movable[rng() % movable.size()];
+      if (local.controls()[k].vertex) continue;
+      stats = local.move_control_point(k, {inside(rng), inside(rng), inside(rng)});
+    }
+    ++edits;
+    local_edits += !stats.full;
+    if (!stats.full) {
+      EXPECT_LT(stats.recomputed, vertices.size());
+    }
+    const Deformer full(vertices, local.controls(), options);
+    expect_same_rows(local, full, edit);
+    if (::testing::Test::HasFatalFailure()) return;
+    if (edit % 10 == 0) {
+      const ControlPose pose = jiggle(local, edit);
+      const auto a = local.deform(pose), b = full.deform(pose);
+      for (std::size_t v = 0; v < a.size(); ++v) ASSERT_LE(distance(a[v], b[v]), 1e-11) << "edit " << edit;
+    }
+  }
+  EXPECT_GT(edits, 90);
+  if (cage) EXPECT_EQ(local_edits, edits) << "with the cage on, interior edits never touch the hull";
+  else EXPECT_GT(local_edits, edits / 2);
+}
+
+INSTANTIATE_TEST_SUITE_P(CageOnAndOff, Refreeze, ::testing::Bool());
+
+TEST(RefreezeEdits, AFailedEditChangesNothing) {
+  const auto vertices = testing::uniform_points(500, 31);
+  auto lattice = testing::jittered_grid(27, 0.2, 32);
+  for (auto& x : lattice) x = x * 1.2 - Vec3{0.1, 0.1, 0.1};
+  Deformer d(vertices, testing::as_controls(lattice));
+  const auto before = d.controls().size();
+  EXPECT_THROW(d.insert_control_point({lattice[3], PointKind::Standard, 1.0, std::nullopt}), InputError);
+  EXPECT_THROW(d.move_control_point(4, lattice[5]), InputError);
+  EXPECT_THROW(d.remove_control_point(99), InputError);
+  EXPECT_THROW(d.insert_control_point({{0.5, 0.5, NAN}, PointKind::Standard, 1.0, std::nullopt}), InputError);
+  EXPECT_EQ(d.controls().size(), before);
+  expect_same_rows(d, Deformer(vertices, testing::as_controls(lattice)), -1);
+}
+
+TEST(RefreezeEdits, ChangingAWeightKeepsTheFastPathExact) {
+  const auto vertices = testing::uniform_points(1000, 41);
+  auto lattice = testing::jittered_grid(64, 0.2, 42);
+  for (auto& x : lattice) x = x * 1.2 - Vec3{0.1, 0.1, 0.1};
+  Deformer d(vertices, testing::as_controls(lattice));
+  d.set_control_point_weight(21, PointKind::Inflation, 2.5);
+  ControlPose pose = jiggle(d, 7);
+  const auto a = d.deform(pose), b = d.deform_reference(pose);
+  for (std::size_t v = 0; v < a.size(); ++v) ASSERT_LE(distance(a[v], b[v]), 1e-9);
+}
+
+}  // namespace
+}  // namespace handrig
