@@ -1,1 +1,11 @@
+# handrig_bench: Google Benchmark executable comparing handrig's freeze and deform with CGAL's Sibson
+# coordinates and with linear blend skinning (README.md here). ctest runs it once on a small scene
+# so it keeps building and running; it never checks timings.
+file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(handrig_bench ${bench_sources})
+target_include_directories(handrig_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(handrig_bench PRIVATE benchmark::benchmark handrig_test_support handrig_dffd handrig_mesh
+                      TBB::tbb)
 
+add_test(NAME bench_smoke COMMAND handrig_bench --benchmark_min_time=0.01)
+set_tests_properties(bench_smoke PROPERTIES ENVIRONMENT HANDRIG_BENCH_VERTICES=5000 TIMEOUT 300 LABELS bench)

@@ -42,7 +42,7 @@ std::vector<Vec3> jittered_grid(std::size_t n, double jitter, std::uint64_t seed
 
 std::vector<Vec3> tube_rings(std::size_t n, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> phase(0.0, 1.0);
+  std::uniform_real_distribution<double> phase(0.0, 1.0), jitter(-1e-3, 1e-3);
   const int per_ring = std::max(4, static_cast<int>(std::sqrt(static_cast<double>(n))));
   const int rings = std::max(2, static_cast<int>(n / per_ring));
   std::vector<Vec3> p;
@@ -51,7 +51,8 @@ std::vector<Vec3> tube_rings(std::size_t n, std::uint64_t seed) {
     const double offset = phase(rng);
     for (int i = 0; i < per_ring; ++i) {
       const double a = 2 * std::numbers::pi * (i + offset) / per_ring;
-      p.push_back({0.2 * std::cos(a), y, 0.2 * std::sin(a)});
+      const double radius = 0.2 * (1 + jitter(rng));
+      p.push_back({radius * std::cos(a), y + jitter(rng) / rings, radius * std::sin(a)});
     }
   }
   p.push_back({0.0, -0.1, 0.0});

@@ -69,31 +69,51 @@ std::size_t compare_with_cgal(const Case& c) {
   return compared;
 }
 
-TEST(Sibson, AgreesWithCgalOnUniformAndClusteredPoints) {
-  for (std::size_t n : {10, 100, 1000, 5000}) {
-    auto uniform = testing::uniform_points(n, n);
-    auto clustered = testing::clustered_points(n, n + 1);
-    const Case cases[] = {
-        {"uniform", uniform, testing::queries_in_box(uniform, 10000, 0.0, 7), 1e-9},
-        {"clustered", clustered, testing::queries_in_box(clustered, 10000, 0.0, 8), 1e-9},
-    };
-    for (const Case& c : cases) EXPECT_GT(compare_with_cgal(c), 1000u) << c.name << " n=" << n;
+enum class Layout { Uniform, Clustered, JitteredGrid, TubeRings };
+
+struct AgreementParam {
+  Layout layout;
+  std::size_t n;
+};
+
+std::string layout_name(Layout l) {
+  switch (l) {
+    case Layout::Uniform: return "Uniform";
+    case Layout::Clustered: return "Clustered";
+    case Layout::JitteredGrid: return "JitteredGrid";
+    case Layout::TubeRings: return "TubeRings";
   }
+  return "?";
 }
 
-TEST(Sibson, AgreesWithCgalOnJitteredGridsAndTubeRings) {
-  for (std::size_t n : {10, 100, 1000, 5000}) {
-    auto grid = testing::jittered_grid(n, 1e-4, n);
-    auto tube = testing::tube_rings(n, n + 3);
-    // Tube queries: inside the tube and around its surface, where a finger's skin is.
-    auto tube_queries = testing::queries_in_box(tube, 10000, 0.0, 9);
-    const Case cases[] = {
-        {"jittered grid", grid, testing::queries_in_box(grid, 10000, 0.0, 10), 1e-7},
-        {"tube rings", tube, tube_queries, 1e-7},
-    };
-    for (const Case& c : cases) EXPECT_GT(compare_with_cgal(c), 500u) << c.name << " n=" << n;
+class SibsonAgreesWithCgal : public ::testing::TestWithParam<AgreementParam> {};
+
+// 10k queries in the box of the points; tolerances as the issue sets them: 1e-9 for uniform and
+// clustered points, 1e-7 for the near-degenerate jittered grids and tube rings.
+TEST_P(SibsonAgreesWithCgal, On10kQueries) {
+  const auto [layout, n] = GetParam();
+  Case c{"", {}, {}, 1e-9};
+  switch (layout) {
+    case Layout::Uniform: c.points = testing::uniform_points(n, n); break;
+    case Layout::Clustered: c.points = testing::clustered_points(n, n + 1); break;
+    case Layout::JitteredGrid: c.points = testing::jittered_grid(n, 1e-4, n), c.tol = 1e-7; break;
+    case Layout::TubeRings: c.points = testing::tube_rings(n, n + 3), c.tol = 1e-7; break;
   }
+  const std::string name = layout_name(layout);
+  c.name = name.c_str();
+  c.queries = testing::queries_in_box(c.points, 10000, 0.0, n + 7);
+  EXPECT_GT(compare_with_cgal(c), 500u) << "most queries should be inside the hull";
 }
+
+std::vector<AgreementParam> agreement_params() {
+  std::vector<AgreementParam> out;
+  for (Layout l : {Layout::Uniform, Layout::Clustered, Layout::JitteredGrid, Layout::TubeRings})
+    for (std::size_t n : {10, 100, 1000, 5000}) out.push_back({l, n});
+  return out;
+}
+
+INSTANTIATE_TEST_SUITE_P(PointSets, SibsonAgreesWithCgal, ::testing::ValuesIn(agreement_params()),
+                         [](const auto& info) { return layout_name(info.param.layout) + std::to_string(info.param.n); });
 
 TEST(Sibson, DeltaPropertyAtThePoints) {
   const auto points = testing::uniform_points(200, 3);

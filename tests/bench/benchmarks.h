@@ -1,0 +1,23 @@
+#pragma once
+// The benchmark bodies, registered (with their units, iteration counts, timing modes) in
+// bench_main.cpp in the order they are reported. All run on the shared scene (bench_scene.h).
+#include <benchmark/benchmark.h>
+
+namespace handrig::bench {
+
+/// CGAL's sibson_natural_neighbor_coordinates_3 at every mesh vertex, in mesh order, one thread.
+void freeze_cgal(benchmark::State& state);
+/// A full Deformer construction (triangulate, Sibson rows, coefficients), degree 3, on
+/// `threads` threads (0: all cores).
+void freeze_handrig(benchmark::State& state, int threads);
+/// Only handrig's Sibson queries at every mesh vertex, in mesh order, one thread.
+void sibson_handrig(benchmark::State& state);
+/// Inserting one standard control point into a frozen Deformer (local re-freeze), all cores.
+void refreeze_local(benchmark::State& state);
+
+/// Linear blend skinning of the mesh to the posed bones, 4 influences, all cores.
+void deform_lbs(benchmark::State& state);
+/// Deformer::deform of the posed frame at `degree`, all cores.
+void deform_dffd(benchmark::State& state, int degree);
+
+}  // namespace handrig::bench

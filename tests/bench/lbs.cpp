@@ -1,0 +1,74 @@
+#include "bench/lbs.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+namespace handrig::bench {
+namespace {
+
+double distance_to_segment(const Vec3& p, const Bone& b) {
+  const Vec3 d = b.tail - b.head;
+  const double t = std::clamp(dot(p - b.head, d) / dot(d, d), 0.0, 1.0);
+  return distance(p, b.head + d * t);
+}
+
+}  // namespace
+
+Mat34 to_mat34(const Affine& a) {
+  const auto& r = a.linear.m;
+  return {r[0], r[1], r[2], a.translation.x, r[3], r[4], r[5], a.translation.y, r[6], r[7], r[8], a.translation.z};
+}
+
+LinearBlendSkin::LinearBlendSkin(std::span<const Vec3> rest, std::span<const Bone> bones) : bone_count_(bones.size()) {
+  if (bones.empty() || bones.size() > 256) throw std::invalid_argument("LinearBlendSkin: 1 to 256 bones");
+  skin_.resize(rest.size());
+  std::vector<double> d(bones.size());
+  std::vector<int> order(bones.size());
+  for (std::size_t v = 0; v < rest.size(); ++v) {
+    for (std::size_t b = 0; b < bones.size(); ++b) d[b] = std::max(distance_to_segment(rest[v], bones[b]), 1e-12);
+    std::iota(order.begin(), order.end(), 0);
+    const int used = std::min<int>(kInfluences, static_cast<int>(bones.size()));
+    std::partial_sort(order.begin(), order.begin() + used, order.end(), [&](int a, int b) { return d[a] < d[b]; });
+    SkinVertex& s = skin_[v];
+    s.rest = rest[v];
+    double total = 0;
+    for (int k = 0; k < used; ++k) total += 1 / std::pow(d[order[k]], 4);
+    for (int k = 0; k < kInfluences; ++k) {
+      s.bone[k] = static_cast<std::uint8_t>(k < used ? order[k] : 0);
+      s.weight[k] = k < used ? static_cast<float>(1 / std::pow(d[order[k]], 4) / total) : 0.0f;
+    }
+  }
+}
+
+void LinearBlendSkin::deform(std::span<const Mat34> transforms, std::span<Vec3> out) const {
+  if (transforms.size() != bone_count_ || out.size() != skin_.size())
+    throw std::invalid_argument("LinearBlendSkin::deform: wrong number of transforms or output vertices");
+  const Mat34* T = transforms.data();
+  const SkinVertex* skin = skin_.data();
+  Vec3* o = out.data();
+  const std::size_t n = skin_.size();
+  tbb::parallel_for(std::size_t(0), (n + kBlockSize - 1) / kBlockSize, [=](std::size_t block) {
+    const std::size_t end = std::min(n, (block + 1) * kBlockSize);
+    for (std::size_t v = block * kBlockSize; v < end; ++v) {
+      const SkinVertex& s = skin[v];
+      double m[12];
+      const double* t = T[s.bone[0]].data();
+      const double w0 = s.weight[0];
+      for (int i = 0; i < 12; ++i) m[i] = w0 * t[i];
+      for (int k = 1; k < kInfluences; ++k) {
+        t = T[s.bone[k]].data();
+        const double w = s.weight[k];
+        for (int i = 0; i < 12; ++i) m[i] += w * t[i];
+      }
+      const Vec3& p = s.rest;
+      o[v] = {m[0] * p.x + m[1] * p.y + m[2] * p.z + m[3], m[4] * p.x + m[5] * p.y + m[6] * p.z + m[7],
+              m[8] * p.x + m[9] * p.y + m[10] * p.z + m[11]};
+    }
+  });
+}
+
+}  // namespace handrig::bench
