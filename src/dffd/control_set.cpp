@@ -27,10 +27,18 @@ Box3 rig_box(std::span<const Vec3> vertices, std::span<const ControlPoint> contr
   return box;
 }
 
+Box3 rig_box(Box3 mesh_box, std::span<const ControlPoint> controls) {
+  for (const ControlPoint& c : controls) mesh_box.extend(c.rest);
+  return mesh_box;
+}
+
 std::vector<Vec3> cage_corners(const CageSpec& cage, std::span<const Vec3> vertices,
                                std::span<const ControlPoint> controls) {
+  return cage_corners(cage, rig_box(vertices, controls));
+}
+
+std::vector<Vec3> cage_corners(const CageSpec& cage, const Box3& box) {
   if (!cage.enabled) return {};
-  const Box3 box = rig_box(vertices, controls);
   const Vec3 c = box.center();
   Vec3 half = (box.hi - box.lo) * (0.5 * cage.scale);
   // A flat box (all points in a plane) still needs a 3D cage.

@@ -36,6 +36,10 @@ std::vector<Vec3> cage_corners(const CageSpec& cage, std::span<const Vec3> verti
 
 /// Bounding box of mesh vertices and control points, the box the cage is made from.
 Box3 rig_box(std::span<const Vec3> vertices, std::span<const ControlPoint> controls);
+/// The same from the mesh's box, for repeated calls.
+Box3 rig_box(Box3 mesh_box, std::span<const ControlPoint> controls);
+/// Cage corners for a given rig box.
+std::vector<Vec3> cage_corners(const CageSpec& cage, const Box3& box);
 
 /// Throws InputError for a control set DFFD cannot work with: fewer than 4 points, non-finite
 /// positions or weights, weights <= 0, a constraint vertex out of range. `what` names the source

@@ -35,9 +35,10 @@ std::vector<Vec3> rest_positions(std::span<const ControlPoint> controls) {
 /// (re)freeze leaves the deformer as it was.
 struct Deformer::Impl {
   std::vector<Vec3> rest;  // mesh vertices
+  Box3 mesh_box;
   Box3 box;                // the box the cage was made from
   std::unique_ptr<Delaunay> dt;
-  std::shared_ptr<const VertexIndex> index;
+  std::shared_ptr<const VertexIndex> index;  // built at the first local edit
   std::vector<FrozenBlock> blocks;
   std::vector<int> constraint_of_vertex;  // control index or -1
   RowContext ctx;                         // node rest positions, weighted flags, degree
@@ -69,6 +70,8 @@ struct Deformer::Impl {
         const auto [begin, end] = ranges[r];
         const std::size_t b = vertices[begin] / kBlockSize;
         FrozenBlock next(blocks[b].first(), blocks[b].size());
+        const std::size_t guess = blocks[b].entry_count() ? blocks[b].entry_count() + 64 : 16 * kBlockSize;
+        next.reserve(guess, ctx.degree);
         std::vector<NeighborWeight> row;
         std::size_t k = begin;
         for (int local = 0; local < blocks[b].size(); ++local) {
@@ -114,7 +117,7 @@ Deformer::Deformer(std::span<const Vec3> rest_vertices, std::vector<ControlPoint
     throw InputError("cage scale must be a finite number > 1");
   auto impl = std::make_unique<Impl>();
   impl->rest.assign(rest_vertices.begin(), rest_vertices.end());
-  impl->index = std::make_shared<VertexIndex>(impl->rest);
+  for (const Vec3& v : impl->rest) impl->mesh_box.extend(v);
   const int automatic = tbb::task_arena::automatic;  // a copy: the constant has no definition to bind to
   impl->arena = std::make_shared<tbb::task_arena>(options_.threads > 0 ? options_.threads : automatic);
   impl_ = std::move(impl);
@@ -134,6 +137,7 @@ void Deformer::full_freeze(const std::vector<ControlPoint>& controls) {
 
   auto impl = std::make_unique<Impl>();
   impl->rest = impl_->rest;
+  impl->mesh_box = impl_->mesh_box;
   impl->index = impl_->index;
   impl->arena = impl_->arena;
   impl->constraint_of_vertex.assign(impl->rest.size(), -1);
@@ -146,11 +150,11 @@ void Deformer::full_freeze(const std::vector<ControlPoint>& controls) {
       }
       owner = static_cast<int>(k);
     }
-  std::vector<Vec3> nodes = cage_corners(options_.cage, impl->rest, controls);
+  impl->box = rig_box(impl->mesh_box, controls);
+  std::vector<Vec3> nodes = cage_corners(options_.cage, impl->box);
   const int cage_count = static_cast<int>(nodes.size());
   nodes.insert(nodes.end(), control_rest.begin(), control_rest.end());
   impl->dt = std::make_unique<Delaunay>(nodes, node_labels(cage_count, controls.size()));
-  impl->box = rig_box(impl->rest, controls);
   impl->set_context(controls, cage_count, options_.degree);
   const std::size_t n = impl->rest.size();
   for (std::size_t first = 0; first < n; first += kBlockSize)
@@ -294,7 +298,7 @@ EditStats Deformer::apply_edit(std::vector<ControlPoint> next, const std::functi
   if (next.size() < 4) throw InputError("DFFD needs at least 4 control points, got " + std::to_string(next.size()));
   check_triangulable(rest_positions(next), node_labels(0, next.size()));
   EditStats stats;
-  const bool cage_moves = options_.cage.enabled && !(rig_box(impl_->rest, next) == impl_->box);
+  const bool cage_moves = options_.cage.enabled && !(rig_box(impl_->mesh_box, next) == impl_->box);
   std::vector<int> owners(vertex_count(), -1);
   for (std::size_t k = 0; k < next.size(); ++k)
     if (next[k].vertex) {
@@ -309,6 +313,7 @@ EditStats Deformer::apply_edit(std::vector<ControlPoint> next, const std::functi
       if (removed_node >= 0)
         for (FrozenBlock& b : impl_->blocks) b.forget_node(removed_node);
       std::vector<int> vertices = std::move(extra_vertices);
+      if (!impl_->index) impl_->index = std::make_shared<VertexIndex>(impl_->rest);
       for (const Sphere& s : change.spheres) impl_->index->in_ball(s.center, s.squared_radius, vertices);
       std::sort(vertices.begin(), vertices.end());
       vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());

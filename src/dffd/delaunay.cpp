@@ -174,6 +174,7 @@ void Delaunay::rebuild_tets() {
   for (auto c = dt.all_cells_begin(); c != dt.all_cells_end(); ++c) c->info() = dt.is_infinite(c) ? -1 : next++;
   t.cells.resize(next);
   t.neighbors.resize(next);
+  t.mirror.resize(next);
   t.circumcenters.resize(next);
   t.squared_radii.resize(next);
   t.cell_of_point.assign(t.points.size(), -1);
@@ -182,6 +183,7 @@ void Delaunay::rebuild_tets() {
     for (int i = 0; i < 4; ++i) {
       t.cells[id][i] = c->vertex(i)->info();
       t.neighbors[id][i] = c->neighbor(i)->info();
+      t.mirror[id][i] = static_cast<std::int8_t>(t.neighbors[id][i] < 0 ? -1 : c->neighbor(i)->index(c));
       t.cell_of_point[c->vertex(i)->info()] = id;
     }
     const Sphere s = impl_->sphere_of(c);

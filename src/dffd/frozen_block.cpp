@@ -44,8 +44,9 @@ void FrozenBlock::append_row(VertexBinding binding, std::span<const NeighborWeig
     kind_.push_back(Kind::Plain);
     return;
   }
-  std::vector<double> v(n), a(n);
-  std::vector<Vec3> p(n), b(n);
+  thread_local std::vector<double> v, a;  // scratch: rows are appended millions of times
+  thread_local std::vector<Vec3> p, b;
+  v.resize(n), a.resize(n), p.resize(n), b.resize(n);
   for (std::size_t e = 0; e < n; ++e) p[e] = ctx.nodes[row[e].id];
   if (nweighted == 0) {
     kind_.push_back(Kind::Plain);
@@ -80,6 +81,17 @@ void FrozenBlock::append_row(VertexBinding binding, std::span<const NeighborWeig
       poly_beta_[wt.poly + 4 * e + s] = b[e] * D3;
     }
   }
+}
+
+void FrozenBlock::reserve(std::size_t entries, int degree) {
+  offsets_.reserve(size_ + 1);
+  binding_.reserve(size_);
+  kind_.reserve(size_);
+  weighted_.reserve(size_);
+  entries_.reserve(entries);
+  ids_.reserve(entries);
+  alpha_.reserve(entries);
+  if (degree == 3) beta_.reserve(entries);
 }
 
 void FrozenBlock::append_copy(const FrozenBlock& src, int local) {

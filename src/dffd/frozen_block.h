@@ -40,6 +40,9 @@ class FrozenBlock {
   }
   VertexBinding binding(int local) const { return binding_[local]; }
 
+  /// Room for `entries` row entries in all.
+  void reserve(std::size_t entries, int degree);
+  std::size_t entry_count() const { return entries_.size(); }
   /// Appends the next row from its coordinates, computing its coefficients.
   void append_row(VertexBinding binding, std::span<const NeighborWeight> row, const RowContext& ctx);
   /// Appends row `local` of `src` as it is.

@@ -20,30 +20,19 @@ double volume(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
   return dot(cross(b - a, c - a), d - a) / 6.0;
 }
 
-/// Circumcentre of four points (the Voronoi vertex of the new tetrahedron facet + x).
-Vec3 circumcenter(const Vec3& p, const Vec3& q, const Vec3& r, const Vec3& s) {
-  const K::Point_3 c = CGAL::circumcenter(P(p), P(q), P(r), P(s));
-  return {c.x(), c.y(), c.z()};
-}
-
 Vec3 midpoint(const Vec3& a, const Vec3& b) { return (a + b) * 0.5; }
 
 }  // namespace
 
 SibsonQuery::SibsonQuery(const TetMesh& tets)
     : t_(tets),
-      cell_stamp_(tets.cell_count(), 0),
-      cell_conflict_(tets.cell_count(), 0),
-      facet_stamp_(4 * tets.cell_count(), 0),
-      facet_center_(4 * tets.cell_count()),
+      marks_(tets.cell_count()),
       point_stamp_(tets.points.size(), 0),
       point_slot_(tets.points.size(), 0) {}
 
 void SibsonQuery::next_epoch() {
   if (++epoch_ == 0) {  // wrapped: clear the stamps once every 2^32 queries
-    std::fill(cell_stamp_.begin(), cell_stamp_.end(), 0);
-    std::fill(facet_stamp_.begin(), facet_stamp_.end(), 0);
-    std::fill(point_stamp_.begin(), point_stamp_.end(), 0);
+    std::fill(marks_.begin(), marks_.end(), CellMark{});
     epoch_ = 1;
   }
 }
@@ -75,30 +64,55 @@ int SibsonQuery::locate(const Vec3& x, bool& outside) {
   return c;
 }
 
-bool SibsonQuery::in_conflict(int cell, const Vec3& x) {
-  if (cell_stamp_[cell] != epoch_) {
-    cell_stamp_[cell] = epoch_;
-    const auto& v = t_.cells[cell];
-    cell_conflict_[cell] = CGAL::side_of_bounded_sphere(P(t_.points[v[0]]), P(t_.points[v[1]]), P(t_.points[v[2]]),
-                                                        P(t_.points[v[3]]), P(x)) == CGAL::ON_BOUNDED_SIDE;
-  }
-  return cell_conflict_[cell];
+// Tests an untested cell and, if x is strictly inside its circumsphere, appends it to the region.
+void SibsonQuery::test_cell(int cell, const Vec3& x) {
+  CellMark& mark = marks_[cell];
+  mark.stamp = epoch_;
+  const auto& v = t_.cells[cell];
+  // Cells are positively oriented: the positive side of their oriented sphere is the inside.
+  const bool inside = CGAL::side_of_oriented_sphere(P(t_.points[v[0]]), P(t_.points[v[1]]), P(t_.points[v[2]]),
+                                                    P(t_.points[v[3]]), P(x)) == CGAL::ON_POSITIVE_SIDE;
+  mark.local = inside ? static_cast<int>(conflict_.size()) : -1;
+  if (inside) conflict_.push_back(cell);
 }
 
+// Centre of the sphere through x and the facet of conflict cell `cell` opposite `facet`, computed
+// relative to x once per facet and stored for both conflict cells that share it (the decompositions
+// rely on both seeing the same bits). Also records whether x is clear of the facet's plane.
 const Vec3& SibsonQuery::new_center(int cell, int facet, const Vec3& x) {
-  const int key = 4 * cell + facet;
-  if (facet_stamp_[key] != epoch_) {
-    facet_stamp_[key] = epoch_;
+  const int key = 4 * marks_[cell].local + facet;
+  if (facet_state_[key] == 0) {
     const auto& v = t_.cells[cell];
-    facet_center_[key] = circumcenter(t_.points[v[(facet + 1) & 3]], t_.points[v[(facet + 2) & 3]],
-                                      t_.points[v[(facet + 3) & 3]], x);
+    const Vec3 A = t_.points[v[(facet + 1) & 3]] - x, B = t_.points[v[(facet + 2) & 3]] - x,
+               C = t_.points[v[(facet + 3) & 3]] - x;
+    const Vec3 bc = cross(B, C), ca = cross(C, A), ab = cross(A, B);
+    const double den = 2.0 * dot(A, bc);
+    const double a2 = dot(A, A), b2 = dot(B, B), c2 = dot(C, C);
+    const Vec3 center = x + (a2 * bc + b2 * ca + c2 * ab) / den;
+    const std::uint8_t state = std::isfinite(center.x + center.y + center.z) ? 1 : 2;
+    facet_center_[key] = center;
+    facet_state_[key] = state;
+    const int n = t_.neighbors[cell][facet];
+    if (n >= 0 && in_region(n)) {
+      const int twin = 4 * marks_[n].local + t_.mirror[cell][facet];
+      facet_center_[twin] = center;
+      facet_state_[twin] = state;
+    }
   }
   return facet_center_[key];
 }
 
+void SibsonQuery::clear_accumulator() {
+  acc_.clear();
+  if (++point_epoch_ == 0) {
+    std::fill(point_stamp_.begin(), point_stamp_.end(), 0);
+    point_epoch_ = 1;
+  }
+}
+
 void SibsonQuery::add(int point, double vol) {
-  if (point_stamp_[point] != epoch_) {
-    point_stamp_[point] = epoch_;
+  if (point_stamp_[point] != point_epoch_) {
+    point_stamp_[point] = point_epoch_;
     point_slot_[point] = static_cast<int>(acc_.size());
     acc_.push_back({point, 0.0});
   }
@@ -122,8 +136,7 @@ SibsonStatus SibsonQuery::compute(const Vec3& x, std::vector<NeighborWeight>& ou
   next_epoch();
   // Conflict region: cells whose circumsphere holds x, grown from the cell that contains it.
   const K::Point_3 q = P(x);
-  cell_stamp_[c0] = epoch_;
-  cell_conflict_[c0] = 1;
+  marks_[c0] = {epoch_, 0};
   conflict_.push_back(c0);
   for (std::size_t head = 0; head < conflict_.size(); ++head) {
     const int c = conflict_[head];
@@ -140,18 +153,68 @@ SibsonStatus SibsonQuery::compute(const Vec3& x, std::vector<NeighborWeight>& ou
         }
         continue;
       }
-      if (cell_stamp_[n] != epoch_ && in_conflict(n, x)) conflict_.push_back(n);
+      if (marks_[n].stamp != epoch_) test_cell(n, x);
     }
   }
 
-  // Stolen volumes, decomposed into signed tetrahedra as CGAL's reference does, over flat arrays.
-  acc_.clear();
+  facet_center_.resize(4 * conflict_.size());
+  facet_state_.assign(4 * conflict_.size(), 0);
+  clear_accumulator();
+  if (!watson_volumes(x)) {
+    ++fallbacks_;
+    clear_accumulator();
+    edge_walk_volumes(x);
+  }
+
+  double total = 0;
+  for (const auto& a : acc_) total += a.u;
+  std::sort(acc_.begin(), acc_.end(), [](const auto& a, const auto& b) { return a.id < b.id; });
+  for (const auto& a : acc_) {
+    const double u = a.u / total;
+    if (u > 0) out.push_back({a.id, u});
+    else if (u < -1e-12) out.push_back({a.id, u});  // a real negative is a bug; keep it visible
+  }
+  return SibsonStatus::Inside;
+}
+
+// Watson's compound signed decomposition: for each conflict cell s and each of its vertices a, the
+// tetrahedron (centre of s, new centres of the three facets of s through a) — 4 volumes per cell and
+// no walks. Fails (returns false) when x is nearly coplanar with a facet: that facet's centre is then
+// far out, the signed terms are huge and cancel, and the sum would lose digits. The test is on the
+// cancellation itself: the terms' magnitudes may add up to at most kMaxCancellation times the result.
+bool SibsonQuery::watson_volumes(const Vec3& x) {
+  // (a, b, c, d) even permutations of a positively oriented cell, one per choice of a.
+  static constexpr int kEven[4][4] = {{0, 1, 2, 3}, {1, 0, 3, 2}, {2, 3, 0, 1}, {3, 2, 1, 0}};
+  constexpr double kMaxCancellation = 1e2;  // costs at most ~2 digits of the 16
+  double total = 0, magnitude = 0;
+  for (const int c : conflict_) {
+    const auto& v = t_.cells[c];
+    Vec3 g[4];
+    for (int m = 0; m < 4; ++m) {
+      g[m] = new_center(c, m, x);
+      if (facet_state_[4 * marks_[c].local + m] != 1) return false;
+    }
+    const Vec3& C = t_.circumcenters[c];
+    for (int k = 0; k < 4; ++k) {
+      const auto& P = kEven[k];
+      const double vol = -volume(C, g[P[1]], g[P[2]], g[P[3]]);  // this vertex order is negative
+      total += vol;
+      magnitude += std::abs(vol);
+      add(v[k], vol);
+    }
+  }
+  return total > 0 && magnitude <= kMaxCancellation * total;
+}
+
+// The robust decomposition (CGAL's): per conflict cell and facet, signed tetrahedra between old
+// Voronoi vertices, new ones and edge midpoints, walking around the edges of boundary facets.
+void SibsonQuery::edge_walk_volumes(const Vec3& x) {
   for (const int c1 : conflict_) {
     const Vec3& C1 = t_.circumcenters[c1];
     const auto& v1 = t_.cells[c1];
     for (int i = 0; i < 4; ++i) {
       const int c2 = t_.neighbors[c1][i];
-      const bool inner = c2 >= 0 && cell_conflict_[c2] && cell_stamp_[c2] == epoch_;
+      const bool inner = c2 >= 0 && in_region(c2);
       if (inner) {
         const Vec3& C2 = t_.circumcenters[c2];
         for (int j = 1; j < 4; ++j) {
@@ -170,7 +233,7 @@ SibsonStatus SibsonQuery::compute(const Vec3& x, std::vector<NeighborWeight>& ou
         int c3 = c1;
         int num_next = next_around_edge((i + j) & 3, i);
         int next = t_.neighbors[c3][num_next];
-        while (next >= 0 && cell_stamp_[next] == epoch_ && cell_conflict_[next]) {
+        while (next >= 0 && in_region(next)) {
           c3 = next;
           int ir = 0, ip = 0;
           for (int k = 0; k < 4; ++k) {
@@ -191,15 +254,6 @@ SibsonStatus SibsonQuery::compute(const Vec3& x, std::vector<NeighborWeight>& ou
     }
   }
 
-  double total = 0;
-  for (const auto& a : acc_) total += a.u;
-  std::sort(acc_.begin(), acc_.end(), [](const auto& a, const auto& b) { return a.id < b.id; });
-  for (const auto& a : acc_) {
-    const double u = a.u / total;
-    if (u > 0) out.push_back({a.id, u});
-    else if (u < -1e-12) out.push_back({a.id, u});  // a real negative is a bug; keep it visible
-  }
-  return SibsonStatus::Inside;
 }
 
 std::vector<NeighborWeight> sibson_coordinates(std::span<const Vec3> points, const Vec3& x) {

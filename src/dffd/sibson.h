@@ -34,16 +34,26 @@ class SibsonQuery {
 
   /// Cells whose circumsphere contains the last query strictly (its conflict region).
   std::span<const int> conflict_cells() const { return conflict_; }
+  /// Queries so far that were too close to degenerate for the fast decomposition and took the
+  /// robust one (for benchmarks and tests).
+  std::size_t fallback_count() const { return fallbacks_; }
 
  private:
   const TetMesh& t_;
   int hint_ = 0;
-  std::uint32_t epoch_ = 0;
+  std::uint32_t epoch_ = 0;        // cells and facets
+  std::uint32_t point_epoch_ = 0;  // the accumulator
   std::uint64_t rng_ = 0x9E3779B97F4A7C15ull;
-  std::vector<std::uint32_t> cell_stamp_;  // == epoch_: tested this query
-  std::vector<std::uint8_t> cell_conflict_;
-  std::vector<std::uint32_t> facet_stamp_;  // new circumcentre of (cell, facet) cached this query
+  struct CellMark {
+    std::uint32_t stamp = 0;  // == epoch_: tested this query
+    int local = -1;           // its index in conflict_, or -1 if not in the conflict region
+  };
+  std::vector<CellMark> marks_;
+  // Per conflict cell (by index in conflict_) and facet: new circumcentre, and 0 not computed yet,
+  // 1 computed with x clear of the facet's plane, 2 computed with x nearly on it.
   std::vector<Vec3> facet_center_;
+  std::vector<std::uint8_t> facet_state_;
+  std::size_t fallbacks_ = 0;
   std::vector<std::uint32_t> point_stamp_;
   std::vector<int> point_slot_;
   std::vector<int> conflict_;
@@ -51,8 +61,12 @@ class SibsonQuery {
 
   void next_epoch();
   int locate(const Vec3& x, bool& outside);
-  bool in_conflict(int cell, const Vec3& x);
+  void test_cell(int cell, const Vec3& x);
+  bool in_region(int cell) const { return marks_[cell].stamp == epoch_ && marks_[cell].local >= 0; }
   const Vec3& new_center(int cell, int facet, const Vec3& x);
+  bool watson_volumes(const Vec3& x);
+  void edge_walk_volumes(const Vec3& x);
+  void clear_accumulator();
   void add(int point, double volume);
 };
 

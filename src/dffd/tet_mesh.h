@@ -13,11 +13,14 @@ namespace handrig {
 /// - cells[c]: 4 point indices, positively oriented, in CGAL's vertex order (so CGAL's
 ///   next_around_edge table applies to the local indices);
 /// - neighbors[c][i]: the cell opposite vertex i, or -1 across a convex-hull facet;
+/// - mirror[c][i]: where c sits in its neighbour's list, so a shared facet is found from both sides;
 /// - circumcenters[c]: the centre of c's circumsphere (a Voronoi vertex).
 struct TetMesh {
   std::vector<Vec3> points;
   std::vector<std::array<int, 4>> cells;
   std::vector<std::array<int, 4>> neighbors;
+  /// mirror[c][i]: the index of c among the neighbours of neighbors[c][i] (-1 across the hull).
+  std::vector<std::array<std::int8_t, 4>> mirror;
   std::vector<Vec3> circumcenters;
   std::vector<double> squared_radii;
   /// One finite cell incident to each point (a walk start), -1 if the point is not a vertex.

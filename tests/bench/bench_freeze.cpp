@@ -69,6 +69,8 @@ void sibson_handrig(benchmark::State& state) {
     }
   }
   report(state, s.mesh.vertex_count(), nodes.size(), found ? static_cast<double>(entries) / found : 0.0);
+  state.counters["fallback_fraction"] =
+      static_cast<double>(query.fallback_count()) / static_cast<double>(state.iterations() * s.mesh.vertex_count());
 }
 
 // Times the insertion only: each iteration then removes the point again with the timer paused, so
