@@ -1,5 +1,6 @@
 #include "support/point_sets.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -43,20 +44,23 @@ std::vector<Vec3> jittered_grid(std::size_t n, double jitter, std::uint64_t seed
 std::vector<Vec3> tube_rings(std::size_t n, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> phase(0.0, 1.0), jitter(-1e-3, 1e-3);
-  const int per_ring = std::max(4, static_cast<int>(std::sqrt(static_cast<double>(n))));
-  const int rings = std::max(2, static_cast<int>(n / per_ring));
+  const double radius = 0.2;
+  const int per_ring = std::clamp(static_cast<int>(std::sqrt(static_cast<double>(n))), 4, 16);
+  const int rings = std::max(2, static_cast<int>(n / (per_ring + 1)));
+  const double spacing = 2 * std::numbers::pi * radius / per_ring;  // as far apart as along a ring
   std::vector<Vec3> p;
   for (int r = 0; r < rings; ++r) {
-    const double y = static_cast<double>(r) / (rings - 1);
+    const double y = r * spacing;
     const double offset = phase(rng);
     for (int i = 0; i < per_ring; ++i) {
       const double a = 2 * std::numbers::pi * (i + offset) / per_ring;
-      const double radius = 0.2 * (1 + jitter(rng));
-      p.push_back({radius * std::cos(a), y + jitter(rng) / rings, radius * std::sin(a)});
+      const double rr = radius * (1 + jitter(rng));
+      p.push_back({rr * std::cos(a), y + jitter(rng) * spacing, rr * std::sin(a)});
     }
+    p.push_back({0.0, y, 0.0});
   }
-  p.push_back({0.0, -0.1, 0.0});
-  p.push_back({0.0, 1.1, 0.0});
+  p.push_back({0.0, -spacing, 0.0});
+  p.push_back({0.0, rings * spacing, 0.0});
   return p;
 }
 

@@ -16,10 +16,11 @@ std::vector<Vec3> clustered_points(std::size_t n, std::uint64_t seed);
 /// A k x k x k grid of spacing 1/(k-1) with every point jittered by `jitter` of the spacing
 /// (k = round(n^(1/3))).
 std::vector<Vec3> jittered_grid(std::size_t n, double jitter, std::uint64_t seed);
-/// Rings of points on the surface of a tube of radius 0.2 along y in [0, 1], as a rig lays them
-/// around a finger: roughly n points, each ring of ~sqrt(n) points in a plane across the tube,
-/// plus a point beyond each end. Rings are near-planar and near-circular (jitter 1e-3 of the radius
-/// and of the ring spacing), as placed by hand; exact circles would make every pair of rings cospherical.
+/// Rings of points on the surface of a tube of radius 0.2 along +y, as a rig lays them around a
+/// finger: about n points in rings of up to 16 points across the tube, each with a point at its
+/// centre (where the bone is), rings as far apart as the points along a ring, plus a point beyond
+/// each end. Rings are near-planar and near-circular (jitter 1e-3 of the radius and the spacing), as
+/// placed by hand; exact circles would make every pair of rings cospherical.
 std::vector<Vec3> tube_rings(std::size_t n, std::uint64_t seed);
 
 /// n query points uniform in the box of `points`, shrunk by `margin` of its size.
