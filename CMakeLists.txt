@@ -20,7 +20,7 @@ if(HANDRIG_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
-add_compile_options(-Wall -Wextra)
+add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)  # designated initialisers omit fields on purpose
 
 include(CTest)  # before CGAL, whose config would otherwise leave BUILD_TESTING off
 

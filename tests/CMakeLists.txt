@@ -16,7 +16,7 @@ foreach(folder dffd mesh rig)
     target_link_libraries(test_${folder} PRIVATE handrig_test_support handrig_${folder}
                           GTest::gtest_main GTest::gmock)
     target_compile_definitions(test_${folder} PRIVATE HANDRIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-    gtest_discover_tests(test_${folder} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+    gtest_discover_tests(test_${folder} NO_PRETTY_VALUES DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
   endif()
 endforeach()
 
@@ -28,7 +28,7 @@ if(cli_sources)
   target_compile_definitions(test_cli PRIVATE HANDRIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                              HANDRIG_EXE="$<TARGET_FILE:handrig>")
   add_dependencies(test_cli handrig)
-  gtest_discover_tests(test_cli DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  gtest_discover_tests(test_cli NO_PRETTY_VALUES DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endif()
 
 add_subdirectory(bench)

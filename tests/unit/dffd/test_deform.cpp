@@ -152,8 +152,11 @@ TEST(Deform, MovingOnePointChangesExactlyItsRegion) {
     for (const auto& r : region) u[r.vertex] = r.u;
     for (std::size_t v = 0; v < s.vertices.size(); ++v) {
       const bool changed = !(after[v] == before[v]);
-      if (u[v] == 0) EXPECT_FALSE(changed) << "vertex " << v << " is outside the region but moved";
-      if (u[v] > 1e-12) EXPECT_TRUE(changed) << "vertex " << v << " is in the region but did not move";
+      if (u[v] == 0) {
+        EXPECT_FALSE(changed) << "vertex " << v << " is outside the region but moved";
+      } else if (u[v] > 1e-12) {
+        EXPECT_TRUE(changed) << "vertex " << v << " is in the region but did not move";
+      }
     }
   }
 }
@@ -172,8 +175,11 @@ TEST(Deform, ARaisedWeightPullsItsRegionTowardsThePointAndNothingElse) {
     for (const auto& r : d.region_of_influence(k)) u[r.vertex] = r.u;
     const Vec3 p = s.controls[k].rest;
     for (std::size_t v = 0; v < s.vertices.size(); ++v) {
-      if (u[v] > 1e-12) EXPECT_LT(distance(out[v], p), distance(s.vertices[v], p)) << v;
-      if (u[v] == 0) EXPECT_LE(distance(out[v], s.vertices[v]), 1e-12) << v;
+      if (u[v] > 1e-12) {
+        EXPECT_LT(distance(out[v], p), distance(s.vertices[v], p)) << v;
+      } else if (u[v] == 0) {
+        EXPECT_LE(distance(out[v], s.vertices[v]), 1e-12) << v;
+      }
     }
   }
 }
