@@ -404,7 +404,33 @@ Declared declared_stl(const std::string& bytes) {
   return {std::nullopt, facets};
 }
 
+/// OpenMesh's ASCII PLY reader misreads what is not a finite number (it has been seen to hang on
+/// "nan"), so the body of an ASCII PLY is checked token by token first.
+void check_ascii_ply_numbers(const std::string& path, const std::string& bytes) {
+  const std::size_t header = bytes.find("end_header");
+  if (header == std::string::npos) return;
+  if (bytes.substr(0, header).find("format ascii") == std::string::npos) return;
+  std::size_t line_start = bytes.find('\n', header);
+  int line = 1 + static_cast<int>(std::count(bytes.begin(), bytes.begin() + header, '\n'));
+  while (line_start != std::string::npos && line_start + 1 < bytes.size()) {
+    ++line;
+    const std::size_t begin = line_start + 1;
+    const std::size_t end = std::min(bytes.find('\n', begin), bytes.size());
+    std::istringstream words(bytes.substr(begin, end - begin));
+    for (std::string word; words >> word;) {
+      double value = 0;
+      const auto [ptr, ec] = std::from_chars(word.data(), word.data() + word.size(), value);
+      if (ec == std::errc::result_out_of_range)
+        fail(path, "line " + std::to_string(line) + ": number '" + word + "' is out of range");
+      if (ec != std::errc() || ptr != word.data() + word.size() || !std::isfinite(value))
+        fail(path, "line " + std::to_string(line) + ": non-finite number '" + word + "'");
+    }
+    line_start = end < bytes.size() ? end : std::string::npos;
+  }
+}
+
 Mesh read_with_openmesh(const std::string& path, const std::string& ext, const std::string& bytes, Origins& origins) {
+  if (ext == ".ply") check_ascii_ply_numbers(path, bytes);
   const Declared declared = ext == ".ply" ? declared_ply(bytes) : declared_stl(bytes);
   std::string format = ext.substr(1);
   std::transform(format.begin(), format.end(), format.begin(), [](unsigned char c) { return std::toupper(c); });

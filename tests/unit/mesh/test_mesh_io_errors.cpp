@@ -136,9 +136,11 @@ TEST_F(MeshIoErrors, NonFiniteCoordinates) {
                     "line 4: number '1e999' is out of range");
   EXPECT_READ_ERROR("nan.off", "OFF\n4 4 0\n0 0 0\nnan 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n",
                     "line 4: non-finite number 'nan'");
-  // OpenMesh's PLY reader cannot parse "nan": the faces after it are lost, and that is reported.
+  // Checked before OpenMesh's PLY reader sees it (it misreads, and has hung on, "nan").
   EXPECT_READ_ERROR("nan.ply", kPlyHeader + "0 0 0\nnan 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n",
-                    "declares 4 faces but only 0");
+                    "line 11: non-finite number 'nan'");
+  EXPECT_READ_ERROR("huge.ply", kPlyHeader + "0 0 0\n1e999 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n",
+                    "line 11: number '1e999' is out of range");
 }
 
 TEST_F(MeshIoErrors, RepeatedOrMissingVertexInAFace) {
