@@ -1,5 +1,7 @@
 // Reading and writing meshes: round trips in every format, vertex order, OBJ extras, atomic writes.
 #include <gtest/gtest.h>
+
+#include "support/temp_dir.h"
 #include <unistd.h>
 
 #include <filesystem>
@@ -19,28 +21,14 @@ namespace fs = std::filesystem;
 
 const std::string kFixtures = std::string(HANDRIG_SOURCE_DIR) + "/tests/data/meshes/";
 
-class MeshIo : public ::testing::Test {
+class MeshIo : public testing::TempDirTest {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("handrig_mesh_io_" + std::to_string(::getpid()) + "_" + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  std::string write_text(const std::string& name, const std::string& text) const {
-    std::ofstream(path(name), std::ios::binary) << text;
-    return path(name);
-  }
   std::set<std::string> files() const {
     std::set<std::string> names;
     for (const auto& e : fs::directory_iterator(dir_)) names.insert(e.path().filename().string());
     return names;
   }
 
-  fs::path dir_;
 };
 
 std::string slurp(const std::string& path) {
