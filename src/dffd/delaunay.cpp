@@ -156,6 +156,21 @@ Change Delaunay::move(int index, const Vec3& p) {
   return change;
 }
 
+double center_error(const Vec3& p0, const Vec3& p1, const Vec3& p2, const Vec3& p3, const Vec3& c) {
+  constexpr double eps = 0x1p-52;
+  const Vec3 a = p1 - p0, b = p2 - p0, d = p3 - p0, q = c - p0;
+  // The exact centre c* solves A (c* - p0) = h with rows of A the edges a, b, d and h_k = |edge_k|^2 / 2.
+  const Vec3 r{dot(a, q) - 0.5 * dot(a, a), dot(b, q) - 0.5 * dot(b, b), dot(d, q) - 0.5 * dot(d, d)};
+  const double det = dot(a, cross(b, d));
+  if (!(std::abs(det) > 0)) return INFINITY;
+  const Vec3 c0 = cross(b, d), c1 = cross(d, a), c2 = cross(a, b);  // columns of adj(A)
+  const double inverse_norm = std::sqrt(dot(c0, c0) + dot(c1, c1) + dot(c2, c2)) / std::abs(det);
+  const double edges = std::sqrt(dot(a, a) + dot(b, b) + dot(d, d));
+  const double rounding = 8 * eps * (edges * norm(q) + edges * edges);
+  const double bound = 2.0 * inverse_norm * (norm(r) + rounding) * (1 + 64 * eps);
+  return std::isfinite(bound) ? bound : INFINITY;
+}
+
 std::vector<int> Delaunay::neighbors_of(int index) const {
   std::vector<DT::Vertex_handle> adjacent;
   impl_->dt.finite_adjacent_vertices(impl_->handles.at(index), std::back_inserter(adjacent));
@@ -177,6 +192,7 @@ void Delaunay::rebuild_tets() {
   t.mirror.resize(next);
   t.circumcenters.resize(next);
   t.squared_radii.resize(next);
+  t.center_errors.resize(next);
   t.cell_of_point.assign(t.points.size(), -1);
   for (auto c = dt.finite_cells_begin(); c != dt.finite_cells_end(); ++c) {
     const int id = c->info();
@@ -189,6 +205,8 @@ void Delaunay::rebuild_tets() {
     const Sphere s = impl_->sphere_of(c);
     t.circumcenters[id] = s.center;
     t.squared_radii[id] = s.squared_radius;
+    const auto& v = t.cells[id];
+    t.center_errors[id] = center_error(t.points[v[0]], t.points[v[1]], t.points[v[2]], t.points[v[3]], s.center);
   }
   tets_ = std::move(t);
 }

@@ -69,9 +69,26 @@ void SibsonQuery::test_cell(int cell, const Vec3& x) {
   CellMark& mark = marks_[cell];
   mark.stamp = epoch_;
   const auto& v = t_.cells[cell];
-  // Cells are positively oriented: the positive side of their oriented sphere is the inside.
-  const bool inside = CGAL::side_of_oriented_sphere(P(t_.points[v[0]]), P(t_.points[v[1]]), P(t_.points[v[2]]),
-                                                    P(t_.points[v[3]]), P(x)) == CGAL::ON_POSITIVE_SIDE;
+  // Floating-point filter on the stored sphere: the power of x, (x - p0).(x + p0 - 2c), is negative
+  // inside. Its error is at most |x - p0| 2|c - c*| plus rounding; decide exactly only within that.
+  constexpr double eps = 0x1p-52;
+  const Vec3& p0 = t_.points[v[0]];
+  const Vec3 e = x - p0, f = x + p0 - 2.0 * t_.circumcenters[cell];
+  const double power = dot(e, f);
+  const auto l1 = [](const Vec3& a) { return std::abs(a.x) + std::abs(a.y) + std::abs(a.z); };
+  const double x1 = l1(x), p1 = l1(p0);
+  const double rounding = 8 * eps * (x1 + p1) * (x1 + p1 + 2.0 * l1(t_.circumcenters[cell]));
+  const double bound = l1(e) * 2.0 * t_.center_errors[cell] + rounding;
+  bool inside;
+  if (power < -bound) {
+    inside = true;
+  } else if (power > bound) {
+    inside = false;
+  } else {
+    // Cells are positively oriented: the positive side of their oriented sphere is the inside.
+    inside = CGAL::side_of_oriented_sphere(P(p0), P(t_.points[v[1]]), P(t_.points[v[2]]), P(t_.points[v[3]]), P(x)) ==
+             CGAL::ON_POSITIVE_SIDE;
+  }
   mark.local = inside ? static_cast<int>(conflict_.size()) : -1;
   if (inside) conflict_.push_back(cell);
 }

@@ -23,10 +23,17 @@ struct TetMesh {
   std::vector<std::array<std::int8_t, 4>> mirror;
   std::vector<Vec3> circumcenters;
   std::vector<double> squared_radii;
+  /// A bound on the distance between circumcenters[c] (rounded) and the exact centre, so that the
+  /// in-sphere test can be decided in floating point away from the sphere (see center_error()).
+  std::vector<double> center_errors;
   /// One finite cell incident to each point (a walk start), -1 if the point is not a vertex.
   std::vector<int> cell_of_point;
 
   std::size_t cell_count() const { return cells.size(); }
 };
+
+/// Bound on |c - c*| for the rounded circumcentre c of the tetrahedron (p0, p1, p2, p3): the residual
+/// of the centre's linear system through the norm of the inverse, with rounding allowances, doubled.
+double center_error(const Vec3& p0, const Vec3& p1, const Vec3& p2, const Vec3& p3, const Vec3& c);
 
 }  // namespace handrig

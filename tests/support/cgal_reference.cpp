@@ -1,6 +1,7 @@
 #include "support/cgal_reference.h"
 
 #include <CGAL/Delaunay_triangulation_3.h>
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 #include <CGAL/interpolation_functions.h>
@@ -72,6 +73,13 @@ double cgal_farin(std::span<const NeighborWeight> coords, std::span<const Vec3> 
   };
   return CGAL::farin_c1_interpolation(c.begin(), c.end(), 1.0, K::Point_3(0, 0, 0), value, gradient, FarinTraits())
       .first;
+}
+
+Vec3 exact_circumcenter(const Vec3& p, const Vec3& q, const Vec3& r, const Vec3& s) {
+  using E = CGAL::Exact_predicates_exact_constructions_kernel;
+  auto P = [](const Vec3& v) { return E::Point_3(v.x, v.y, v.z); };
+  const E::Point_3 c = CGAL::circumcenter(P(p), P(q), P(r), P(s));
+  return {CGAL::to_double(c.x()), CGAL::to_double(c.y()), CGAL::to_double(c.z())};
 }
 
 }  // namespace handrig::testing

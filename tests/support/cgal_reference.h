@@ -29,4 +29,7 @@ class CgalSibson {
 double cgal_farin(std::span<const NeighborWeight> coords, std::span<const Vec3> points, std::span<const double> f,
                   std::span<const Vec3> g);
 
+/// The circumcentre of (p, q, r, s) computed exactly (CGAL's exact kernel), rounded to doubles.
+Vec3 exact_circumcenter(const Vec3& p, const Vec3& q, const Vec3& r, const Vec3& s);
+
 }  // namespace handrig::testing

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <random>
 
 #include "dffd/delaunay.h"
 #include "dffd/sibson.h"
@@ -158,6 +159,38 @@ TEST(Sibson, OneOffFunctionMatchesTheQueryObject) {
     EXPECT_EQ(once[i].id, u[i].id);
     EXPECT_DOUBLE_EQ(once[i].u, u[i].u);
   }
+}
+
+}  // namespace
+}  // namespace handrig
+
+namespace handrig {
+namespace {
+
+// The in-sphere filter trusts TetMesh::center_errors: each must bound the rounded centre's true
+// error, for well-shaped cells and for slivers (the cells of near-cospherical rings and grids).
+TEST(Sibson, CenterErrorBoundsTheRoundedCircumcenter) {
+  std::mt19937_64 rng(99);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int slivers = 0;
+  for (int i = 0; i < 3000; ++i) {
+    const Vec3 p0{u(rng), u(rng), u(rng)}, p1{u(rng), u(rng), u(rng)}, p2{u(rng), u(rng), u(rng)};
+    Vec3 p3{u(rng), u(rng), u(rng)};
+    if (i % 2) {  // flatten towards the plane of the first three: slivers down to 1e-12 thick
+      const Vec3 n = cross(p1 - p0, p2 - p0);
+      const double t = std::pow(10.0, -1 - (i % 12));
+      p3 = p3 - (dot(p3 - p0, n) / dot(n, n)) * n + (t / norm(n)) * n;
+      ++slivers;
+    }
+    const Delaunay dt(std::vector<Vec3>{p0, p1, p2, p3}, {});
+    const TetMesh& t = dt.tets();
+    ASSERT_EQ(t.cell_count(), 1u);
+    const auto& v = t.cells[0];
+    const Vec3 exact = testing::exact_circumcenter(t.points[v[0]], t.points[v[1]], t.points[v[2]], t.points[v[3]]);
+    const double actual = distance(t.circumcenters[0], exact);
+    EXPECT_LE(actual, t.center_errors[0] + 1e-16 * norm(exact)) << "tetrahedron " << i;
+  }
+  EXPECT_GT(slivers, 1000);
 }
 
 }  // namespace
