@@ -10,6 +10,7 @@
 #include "dffd/delaunay.h"
 #include "dffd/error.h"
 #include "dffd/frozen_block.h"
+#include "dffd/huge_page_arena.h"
 #include "dffd/jacobian_fit.h"
 #include "dffd/vertex_index.h"
 
@@ -39,6 +40,7 @@ struct Deformer::Impl {
   Box3 box;                // the box the cage was made from
   std::unique_ptr<Delaunay> dt;
   std::shared_ptr<const VertexIndex> index;  // built at the first local edit
+  std::unique_ptr<HugePageArena> arena_memory;  // the full freeze's rows; before `blocks`, outlives them
   std::vector<FrozenBlock> blocks;
   std::vector<int> constraint_of_vertex;  // control index or -1
   RowContext ctx;                         // node rest positions, weighted flags, degree
@@ -52,7 +54,8 @@ struct Deformer::Impl {
   const TetMesh& tets() const { return dt->tets(); }
 
   // Recomputes the rows of `vertices` (sorted) and rebuilds the blocks that hold them.
-  void refreeze(const std::vector<int>& vertices, int cage_count) {
+  // `memory`: where the new blocks live (the full freeze's arena, or the heap for local edits).
+  void refreeze(const std::vector<int>& vertices, int cage_count, std::pmr::memory_resource* memory = nullptr) {
     std::vector<std::pair<std::size_t, std::size_t>> ranges;  // per touched block: [begin, end) in vertices
     for (std::size_t i = 0; i < vertices.size();) {
       const std::size_t b = vertices[i] / kBlockSize;
@@ -69,7 +72,7 @@ struct Deformer::Impl {
         if (!q) q = std::make_unique<SibsonQuery>(t);
         const auto [begin, end] = ranges[r];
         const std::size_t b = vertices[begin] / kBlockSize;
-        FrozenBlock next(blocks[b].first(), blocks[b].size());
+        FrozenBlock next(blocks[b].first(), blocks[b].size(), memory);
         const std::size_t guess = blocks[b].entry_count() ? blocks[b].entry_count() + 64 : 16 * kBlockSize;
         next.reserve(guess, ctx.degree);
         std::vector<NeighborWeight> row;
@@ -84,7 +87,8 @@ struct Deformer::Impl {
             next.append_copy(blocks[b], local);
           }
         }
-        blocks[b] = std::move(next);
+        std::destroy_at(&blocks[b]);  // not move-assignment: that would copy into the old block's memory
+        std::construct_at(&blocks[b], std::move(next));
       });
     });
   }
@@ -161,7 +165,8 @@ void Deformer::full_freeze(const std::vector<ControlPoint>& controls) {
     impl->blocks.emplace_back(static_cast<int>(first), static_cast<int>(std::min(kBlockSize, n - first)));
   std::vector<int> all(n);
   for (std::size_t v = 0; v < n; ++v) all[v] = static_cast<int>(v);
-  impl->refreeze(all, cage_count);
+  impl->arena_memory = std::make_unique<HugePageArena>();
+  impl->refreeze(all, cage_count, impl->arena_memory.get());
   impl_ = std::move(impl);
   cage_count_ = cage_count;
 }

@@ -3,6 +3,7 @@
 // coefficients that make a deformation frame O(neighbours) per vertex. Internal to the Deformer:
 // an edit rebuilds only the blocks that hold changed vertices, and blocks are the unit of threading.
 #include <cstdint>
+#include <memory_resource>
 #include <span>
 #include <vector>
 
@@ -31,7 +32,11 @@ struct FramePose {
 
 class FrozenBlock {
  public:
-  FrozenBlock(int first, int size) : first_(first), size_(size) {}
+  /// Rows of vertices first .. first + size - 1, stored in `memory` (the default heap if null).
+  FrozenBlock(int first, int size, std::pmr::memory_resource* memory = nullptr)
+      : first_(first), size_(size), offsets_(1, 0, alloc(memory)), entries_(alloc(memory)), ids_(alloc(memory)),
+        alpha_(alloc(memory)), beta_(alloc(memory)), binding_(alloc(memory)), kind_(alloc(memory)),
+        weighted_(alloc(memory)), poly_alpha_(alloc(memory)), poly_beta_(alloc(memory)) {}
 
   int first() const { return first_; }
   int size() const { return size_; }
@@ -62,17 +67,20 @@ class FrozenBlock {
   };
 
   int first_, size_;
-  std::vector<int> offsets_{0};
-  std::vector<NeighborWeight> entries_;
-  std::vector<int> ids_;        // entries_[e].id, contiguous for the per-frame loop
-  std::vector<double> alpha_;   // per entry: coefficient of p'
-  std::vector<Vec3> beta_;      // per entry: coefficient of J (degree 3)
-  std::vector<VertexBinding> binding_;
-  std::vector<Kind> kind_;
-  std::vector<Weighted> weighted_;  // per row (meaningful for OneWeighted rows)
+  static std::pmr::memory_resource* alloc(std::pmr::memory_resource* m) {
+    return m ? m : std::pmr::new_delete_resource();
+  }
+  std::pmr::vector<int> offsets_;
+  std::pmr::vector<NeighborWeight> entries_;
+  std::pmr::vector<int> ids_;        // entries_[e].id, contiguous for the per-frame loop
+  std::pmr::vector<double> alpha_;   // per entry: coefficient of p'
+  std::pmr::vector<Vec3> beta_;      // per entry: coefficient of J (degree 3)
+  std::pmr::vector<VertexBinding> binding_;
+  std::pmr::vector<Kind> kind_;
+  std::pmr::vector<Weighted> weighted_;  // per row (meaningful for OneWeighted rows)
   // OneWeighted rows: numerator coefficients sampled at weights 1..4 (Lagrange form), [4 * e + s].
-  std::vector<double> poly_alpha_;
-  std::vector<Vec3> poly_beta_;
+  std::pmr::vector<double> poly_alpha_;
+  std::pmr::vector<Vec3> poly_beta_;
 
   Vec3 deform_generic(int local, const FramePose& f, const RowContext& ctx, std::vector<double>& v,
                       std::vector<Vec3>& p, std::vector<double>& a, std::vector<Vec3>& b) const;
