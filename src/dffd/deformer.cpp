@@ -158,7 +158,8 @@ void Deformer::full_freeze(const std::vector<ControlPoint>& controls) {
   std::vector<Vec3> nodes = cage_corners(options_.cage, impl->box);
   const int cage_count = static_cast<int>(nodes.size());
   nodes.insert(nodes.end(), control_rest.begin(), control_rest.end());
-  impl->dt = std::make_unique<Delaunay>(nodes, node_labels(cage_count, controls.size()));
+  // Inside the arena, so that the triangulation's parallel parts keep to options_.threads too.
+  impl->run([&] { impl->dt = std::make_unique<Delaunay>(nodes, node_labels(cage_count, controls.size())); });
   impl->set_context(controls, cage_count, options_.degree);
   const std::size_t n = impl->rest.size();
   for (std::size_t first = 0; first < n; first += kBlockSize)
@@ -313,15 +314,19 @@ EditStats Deformer::apply_edit(std::vector<ControlPoint> next, const std::functi
       owners[*next[k].vertex] = static_cast<int>(k);
     }
   if (!cage_moves) {
-    const Change change = edit(*impl_->dt);  // throws (changing nothing) if the point collides
+    Change change;  // the edit throws (changing nothing) if the point collides
+    impl_->run([&] { change = edit(*impl_->dt); });
     if (!change.global) {
       if (removed_node >= 0)
         for (FrozenBlock& b : impl_->blocks) b.forget_node(removed_node);
-      std::vector<int> vertices = std::move(extra_vertices);
       if (!impl_->index) impl_->index = std::make_shared<VertexIndex>(impl_->rest);
-      for (const Sphere& s : change.spheres) impl_->index->in_ball(s.center, s.squared_radius, vertices);
+      // The spheres overlap: keep each vertex once (marks), then order the few that remain.
+      std::vector<int> found = std::move(extra_vertices), vertices;
+      for (const Sphere& s : change.spheres) impl_->index->in_ball(s.center, s.squared_radius, found);
+      std::vector<std::uint8_t> seen(vertex_count(), 0);
+      for (const int v : found)
+        if (!seen[v]) seen[v] = 1, vertices.push_back(v);
       std::sort(vertices.begin(), vertices.end());
-      vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
       controls_ = std::move(next);
       impl_->constraint_of_vertex = std::move(owners);
       impl_->set_context(controls_, cage_count_, options_.degree);

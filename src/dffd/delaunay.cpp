@@ -5,6 +5,9 @@
 #include <CGAL/Triangulation_cell_base_with_info_3.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <numeric>
 
@@ -202,12 +205,18 @@ void Delaunay::rebuild_tets() {
       t.mirror[id][i] = static_cast<std::int8_t>(t.neighbors[id][i] < 0 ? -1 : c->neighbor(i)->index(c));
       t.cell_of_point[c->vertex(i)->info()] = id;
     }
-    const Sphere s = impl_->sphere_of(c);
-    t.circumcenters[id] = s.center;
-    t.squared_radii[id] = s.squared_radius;
-    const auto& v = t.cells[id];
-    t.center_errors[id] = center_error(t.points[v[0]], t.points[v[1]], t.points[v[2]], t.points[v[3]], s.center);
   }
+  // The spheres are the costly part: computed from the flat arrays, on all cores.
+  tbb::parallel_for(tbb::blocked_range<int>(0, next, 256), [&](const tbb::blocked_range<int>& range) {
+    for (int id = range.begin(); id != range.end(); ++id) {
+      const auto& v = t.cells[id];
+      const Vec3 &p0 = t.points[v[0]], &p1 = t.points[v[1]], &p2 = t.points[v[2]], &p3 = t.points[v[3]];
+      const Point cc = CGAL::circumcenter(to_cgal(p0), to_cgal(p1), to_cgal(p2), to_cgal(p3));
+      t.circumcenters[id] = from_cgal(cc);
+      t.squared_radii[id] = CGAL::squared_distance(cc, to_cgal(p0));
+      t.center_errors[id] = center_error(p0, p1, p2, p3, t.circumcenters[id]);
+    }
+  });
   tets_ = std::move(t);
 }
 
