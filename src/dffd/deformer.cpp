@@ -210,7 +210,7 @@ FramePose Deformer::frame_pose(const ControlPose& pose) const {
   if (!pose.weights.empty() && pose.weights.size() != n)
     throw InputError("expected " + std::to_string(n) + " weights, got " + std::to_string(pose.weights.size()));
   FramePose f;
-  const auto nodes = nodes_span();
+  const auto nodes = this->nodes();
   f.positions.assign(nodes.begin(), nodes.end());
   f.jacobians.assign(nodes.size(), Mat3::identity());
   f.weights.assign(nodes.size(), 1.0);
@@ -233,8 +233,6 @@ FramePose Deformer::frame_pose(const ControlPose& pose) const {
     if (f.weights[i] != 1.0 && !impl_->ctx.weighted[i]) f.generic = true;
   return f;
 }
-
-std::span<const Vec3> Deformer::nodes_span() const { return impl_->tets().points; }
 
 void Deformer::deform(const ControlPose& pose, std::span<Vec3> out) const {
   if (out.size() != vertex_count())

@@ -98,7 +98,6 @@ class Deformer {
   std::vector<ControlPoint> controls_;
   void full_freeze(const std::vector<ControlPoint>& controls);
   FramePose frame_pose(const ControlPose& pose) const;
-  std::span<const Vec3> nodes_span() const;
   EditStats apply_edit(std::vector<ControlPoint> next, const std::function<Change(Delaunay&)>& edit,
                        std::vector<int> extra_vertices, int removed_node);
   DffdOptions options_;

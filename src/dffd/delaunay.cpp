@@ -194,16 +194,13 @@ void Delaunay::rebuild_tets() {
   t.neighbors.resize(next);
   t.mirror.resize(next);
   t.circumcenters.resize(next);
-  t.squared_radii.resize(next);
   t.center_errors.resize(next);
-  t.cell_of_point.assign(t.points.size(), -1);
   for (auto c = dt.finite_cells_begin(); c != dt.finite_cells_end(); ++c) {
     const int id = c->info();
     for (int i = 0; i < 4; ++i) {
       t.cells[id][i] = c->vertex(i)->info();
       t.neighbors[id][i] = c->neighbor(i)->info();
       t.mirror[id][i] = static_cast<std::int8_t>(t.neighbors[id][i] < 0 ? -1 : c->neighbor(i)->index(c));
-      t.cell_of_point[c->vertex(i)->info()] = id;
     }
   }
   // The spheres are the costly part: computed from the flat arrays, on all cores.
@@ -213,7 +210,6 @@ void Delaunay::rebuild_tets() {
       const Vec3 &p0 = t.points[v[0]], &p1 = t.points[v[1]], &p2 = t.points[v[2]], &p3 = t.points[v[3]];
       const Point cc = CGAL::circumcenter(to_cgal(p0), to_cgal(p1), to_cgal(p2), to_cgal(p3));
       t.circumcenters[id] = from_cgal(cc);
-      t.squared_radii[id] = CGAL::squared_distance(cc, to_cgal(p0));
       t.center_errors[id] = center_error(p0, p1, p2, p3, t.circumcenters[id]);
     }
   });

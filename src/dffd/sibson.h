@@ -32,8 +32,6 @@ class SibsonQuery {
   /// when the result is Outside.
   SibsonStatus compute(const Vec3& x, std::vector<NeighborWeight>& out);
 
-  /// Cells whose circumsphere contains the last query strictly (its conflict region).
-  std::span<const int> conflict_cells() const { return conflict_; }
   /// Queries so far that were too close to degenerate for the fast decomposition and took the
   /// robust one (for benchmarks and tests).
   std::size_t fallback_count() const { return fallbacks_; }

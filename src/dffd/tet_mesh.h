@@ -22,12 +22,9 @@ struct TetMesh {
   /// mirror[c][i]: the index of c among the neighbours of neighbors[c][i] (-1 across the hull).
   std::vector<std::array<std::int8_t, 4>> mirror;
   std::vector<Vec3> circumcenters;
-  std::vector<double> squared_radii;
   /// A bound on the distance between circumcenters[c] (rounded) and the exact centre, so that the
   /// in-sphere test can be decided in floating point away from the sphere (see center_error()).
   std::vector<double> center_errors;
-  /// One finite cell incident to each point (a walk start), -1 if the point is not a vertex.
-  std::vector<int> cell_of_point;
 
   std::size_t cell_count() const { return cells.size(); }
 };
