@@ -30,6 +30,25 @@ std::vector<Vec3> rest_positions(std::span<const ControlPoint> controls) {
   return p;
 }
 
+/// Throws InputError for a control set the deformer cannot freeze; returns, per mesh vertex, the
+/// constraint point bound to it or -1.
+std::vector<int> check_controls(std::span<const ControlPoint> controls, std::size_t vertex_count) {
+  check_control_set(controls, vertex_count, "DFFD");
+  if (controls.size() < 4)
+    throw InputError("DFFD needs at least 4 control points, got " + std::to_string(controls.size()));
+  check_triangulable(rest_positions(controls), node_labels(0, controls.size()));
+  std::vector<int> owners(vertex_count, -1);
+  for (std::size_t k = 0; k < controls.size(); ++k)
+    if (controls[k].vertex) {
+      int& owner = owners[*controls[k].vertex];
+      if (owner >= 0)
+        throw InputError("control points " + std::to_string(owner) + " and " + std::to_string(k) +
+                         " are both bound to vertex " + std::to_string(*controls[k].vertex));
+      owner = static_cast<int>(k);
+    }
+  return owners;
+}
+
 }  // namespace
 
 /// Everything a freeze produces. Built whole into a new object and swapped in, so a failed
@@ -133,27 +152,14 @@ Deformer::Deformer(Deformer&&) noexcept = default;
 Deformer& Deformer::operator=(Deformer&&) noexcept = default;
 
 void Deformer::full_freeze(const std::vector<ControlPoint>& controls) {
-  check_control_set(controls, impl_->rest.size(), "DFFD");
-  if (controls.size() < 4)
-    throw InputError("DFFD needs at least 4 control points, got " + std::to_string(controls.size()));
+  std::vector<int> owners = check_controls(controls, impl_->rest.size());
   const std::vector<Vec3> control_rest = rest_positions(controls);
-  check_triangulable(control_rest, node_labels(0, controls.size()));
-
   auto impl = std::make_unique<Impl>();
   impl->rest = impl_->rest;
   impl->mesh_box = impl_->mesh_box;
   impl->index = impl_->index;
   impl->arena = impl_->arena;
-  impl->constraint_of_vertex.assign(impl->rest.size(), -1);
-  for (std::size_t k = 0; k < controls.size(); ++k)
-    if (controls[k].vertex) {
-      int& owner = impl->constraint_of_vertex[*controls[k].vertex];
-      if (owner >= 0) {
-        throw InputError("control points " + std::to_string(owner) + " and " + std::to_string(k) +
-                         " are both bound to vertex " + std::to_string(*controls[k].vertex));
-      }
-      owner = static_cast<int>(k);
-    }
+  impl->constraint_of_vertex = std::move(owners);
   impl->box = rig_box(impl->mesh_box, controls);
   std::vector<Vec3> nodes = cage_corners(options_.cage, impl->box);
   const int cage_count = static_cast<int>(nodes.size());
@@ -298,19 +304,9 @@ std::vector<Influence> Deformer::region_of_influence(int k) const {
 
 EditStats Deformer::apply_edit(std::vector<ControlPoint> next, const std::function<Change(Delaunay&)>& edit,
                                std::vector<int> extra_vertices, int removed_node) {
-  check_control_set(next, vertex_count(), "DFFD");
-  if (next.size() < 4) throw InputError("DFFD needs at least 4 control points, got " + std::to_string(next.size()));
-  check_triangulable(rest_positions(next), node_labels(0, next.size()));
+  std::vector<int> owners = check_controls(next, vertex_count());
   EditStats stats;
   const bool cage_moves = options_.cage.enabled && !(rig_box(impl_->mesh_box, next) == impl_->box);
-  std::vector<int> owners(vertex_count(), -1);
-  for (std::size_t k = 0; k < next.size(); ++k)
-    if (next[k].vertex) {
-      if (owners[*next[k].vertex] >= 0)
-        throw InputError("control points " + std::to_string(owners[*next[k].vertex]) + " and " + std::to_string(k) +
-                         " are both bound to vertex " + std::to_string(*next[k].vertex));
-      owners[*next[k].vertex] = static_cast<int>(k);
-    }
   if (!cage_moves) {
     Change change;  // the edit throws (changing nothing) if the point collides
     impl_->run([&] { change = edit(*impl_->dt); });
@@ -374,23 +370,24 @@ void Deformer::set_control_point_weight(int k, PointKind kind, double weight) {
   if (!(std::isfinite(weight) && weight > 0)) throw InputError("weight must be a finite number > 0");
   if (kind == PointKind::Constraint && !controls_[k].vertex)
     throw InputError("control point " + std::to_string(k) + " has no vertex to be a constraint point on");
+  const int node = node_of_control(k);
+  const bool was_weighted = impl_->ctx.weighted[node];
   controls_[k].kind = kind;
   controls_[k].weight = weight;
+  std::vector<int> vertices;
   if (kind != PointKind::Constraint && controls_[k].vertex) {
     // No longer a constraint: its vertex gets natural-neighbour coordinates again.
-    const int v = *controls_[k].vertex;
+    vertices.push_back(*controls_[k].vertex);
+    impl_->constraint_of_vertex[*controls_[k].vertex] = -1;
     controls_[k].vertex.reset();
-    impl_->constraint_of_vertex[v] = -1;
-    impl_->set_context(controls_, cage_count_, options_.degree);
-    impl_->refreeze({v}, cage_count_);
   }
-  const int node = node_of_control(k);
-  const bool weighted = kind == PointKind::Inflation || weight != 1.0;
-  if (static_cast<bool>(impl_->ctx.weighted[node]) == weighted) return;
-  impl_->ctx.weighted[node] = weighted;
-  std::vector<int> vertices;
-  for (const Influence& i : region_of_influence(k)) vertices.push_back(i.vertex);
-  impl_->refreeze(vertices, cage_count_);
+  impl_->set_context(controls_, cage_count_, options_.degree);
+  // Rows holding the point were built for its old weighted flag: rebuild them for the new one.
+  if (static_cast<bool>(impl_->ctx.weighted[node]) != was_weighted)
+    for (const Influence& i : region_of_influence(k)) vertices.push_back(i.vertex);
+  std::sort(vertices.begin(), vertices.end());
+  vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+  if (!vertices.empty()) impl_->refreeze(vertices, cage_count_);
 }
 
 std::vector<Vec3> dffd_deform(std::span<const Vec3> rest_vertices, std::vector<ControlPoint> controls,

@@ -127,3 +127,24 @@ TEST(RefreezeEdits, ChangingAWeightKeepsTheFastPathExact) {
 
 }  // namespace
 }  // namespace handrig
+
+namespace handrig {
+namespace {
+
+TEST(RefreezeEdits, AConstraintPointTurnedInflationKeepsTheFastPathExact) {
+  const auto vertices = testing::uniform_points(1000, 51);
+  auto lattice = testing::jittered_grid(64, 0.2, 52);
+  for (auto& x : lattice) x = x * 1.2 - Vec3{0.1, 0.1, 0.1};
+  auto controls = testing::as_controls(lattice);
+  controls.push_back({vertices[17], PointKind::Constraint, 1.0, 17});
+  Deformer d(vertices, controls);
+  const int k = static_cast<int>(controls.size()) - 1;
+  d.set_control_point_weight(k, PointKind::Inflation, 2.5);
+  EXPECT_EQ(d.binding(17), VertexBinding::Free);
+  const ControlPose pose = jiggle(d, 8);
+  const auto a = d.deform(pose), b = d.deform_reference(pose);
+  for (std::size_t v = 0; v < a.size(); ++v) ASSERT_LE(distance(a[v], b[v]), 1e-9) << v;
+}
+
+}  // namespace
+}  // namespace handrig
