@@ -47,11 +47,13 @@ int SibsonQuery::locate(const Vec3& x, bool& outside) {
     const int start = static_cast<int>(rng_ & 3);
     const auto& v = t_.cells[c];
     int next = -2;
+    K::Point_3 p[4] = {P(t_.points[v[0]]), P(t_.points[v[1]]), P(t_.points[v[2]]), P(t_.points[v[3]])};
     for (int k = 0; k < 4 && next == -2; ++k) {
       const int i = (start + k) & 3;
-      K::Point_3 p[4] = {P(t_.points[v[0]]), P(t_.points[v[1]]), P(t_.points[v[2]]), P(t_.points[v[3]])};
+      const K::Point_3 own = p[i];
       p[i] = q;
       if (CGAL::orientation(p[0], p[1], p[2], p[3]) == CGAL::NEGATIVE) next = t_.neighbors[c][i];
+      p[i] = own;
     }
     if (next == -2) return c;
     if (next == -1) {
