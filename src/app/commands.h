@@ -17,5 +17,9 @@ struct Command {
 
 /// `handrig deform JOB.json --out OUT.obj` (command_deform.cpp).
 extern const Command kDeformCommand;
+/// `handrig pose RIG.json [--pose P.json] [--set JOINT.DOF=DEG ...] --out OUT.obj` (command_pose.cpp).
+extern const Command kPoseCommand;
+/// `handrig validate RIG.json` (command_validate.cpp).
+extern const Command kValidateCommand;
 
 }  // namespace handrig::app

@@ -14,7 +14,7 @@
 namespace handrig::app {
 namespace {
 
-const Command* const kCommands[] = {&kDeformCommand};
+const Command* const kCommands[] = {&kDeformCommand, &kPoseCommand, &kValidateCommand};
 
 std::string help_text() {
   std::string text =

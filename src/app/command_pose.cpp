@@ -1,0 +1,78 @@
+// `handrig pose RIG.json [--pose P.json] [--set JOINT.DOF=DEG ...] --out OUT.obj`: the posed skin.
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+
+#include "app/command_line.h"
+#include "app/commands.h"
+#include "app/pose_args.h"
+#include "dffd/error.h"
+#include "mesh/mesh_io.h"
+#include "mesh/normals.h"
+#include "rig/rig_deformer.h"
+#include "rig/rig_file.h"
+
+namespace handrig::app {
+namespace {
+
+constexpr const char* kUsage = "usage: handrig pose RIG.json [--pose POSE.json] [--set JOINT.DOF=DEG ...] --out OUT.obj\n";
+
+constexpr const char* kHelp =
+    "usage: handrig pose RIG.json [--pose POSE.json] [--set JOINT.DOF=DEG ...] --out OUT.obj\n"
+    "\n"
+    "Poses the rig and writes the deformed skin, with the rig mesh's vertex order, faces and\n"
+    "texture coordinates (normals, if the mesh has them, are recomputed). The pose is the rig's\n"
+    "stored pose, or POSE.json (\"handrig-pose\"), with each --set on top. Angles are in degrees;\n"
+    "one outside its joint's limits is clamped, with a warning.\n"
+    "\n"
+    "options:\n"
+    "  --pose POSE.json        the pose to start from\n"
+    "  --set JOINT.DOF=DEG     one angle, e.g. --set index_pip.flex=90 (repeatable)\n"
+    "  --out OUT.obj           where to write the posed mesh (.obj, .off, .ply, .stl; required)\n"
+    "  --help                  show this help\n";
+
+int run_pose(std::span<const std::string> args) {
+  std::vector<OptionSpec> options = pose_options();
+  options.push_back({"out", true});
+  options.push_back({"help", false});
+  const ParsedArgs parsed = parse_args(args, options, kUsage);
+  if (parsed.has("help")) {
+    std::cout << kHelp;
+    return 0;
+  }
+  if (parsed.positionals.size() != 1)
+    throw UsageError(parsed.positionals.empty() ? "pose: missing RIG.json" : "pose: unexpected argument " + parsed.positionals[1], kUsage);
+  const std::optional<std::string> out = parsed.value("out");
+  if (!out) throw UsageError("pose: missing --out OUT.obj", kUsage);
+
+  const auto start = std::chrono::steady_clock::now();
+  LoadedRig loaded = load_rig(parsed.positionals[0]);
+  const ResolvedPose pose = pose_from_args(parsed, loaded.rig, kUsage);
+  const auto frozen = std::chrono::steady_clock::now();
+  std::optional<RigDeformer> rig;
+  try {
+    rig.emplace(loaded.rig, loaded.mesh.positions);
+  } catch (const InputError& e) {
+    throw InputError(loaded.path + ": " + e.what());
+  }
+  const auto posed = std::chrono::steady_clock::now();
+  Mesh mesh = std::move(loaded.mesh);
+  mesh.positions = rig->pose(pose.angles);
+  refresh_normals(mesh);
+  const auto done = std::chrono::steady_clock::now();
+  write_mesh(*out, mesh);
+
+  const auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
+  char summary[512];
+  std::snprintf(summary, sizeof summary, "posed %zu vertices (load %.0f ms, freeze %.0f ms, deform %.1f ms): wrote %s\n",
+                mesh.vertex_count(), ms(start, frozen), ms(frozen, posed), ms(posed, done), out->c_str());
+  std::cout << summary;
+  return 0;
+}
+
+}  // namespace
+
+const Command kPoseCommand{"pose", "handrig pose RIG.json [--pose P.json] [--set J.DOF=DEG ...] --out OUT.obj",
+                           "pose a rig and write the deformed skin", run_pose};
+
+}  // namespace handrig::app

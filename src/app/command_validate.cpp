@@ -1,0 +1,51 @@
+// `handrig validate RIG.json`: checks a rig file and its mesh, prints a one-line summary.
+#include <iostream>
+
+#include "app/command_line.h"
+#include "app/commands.h"
+#include "rig/posing.h"
+#include "rig/rig_file.h"
+
+namespace handrig::app {
+namespace {
+
+constexpr const char* kUsage = "usage: handrig validate RIG.json\n";
+
+constexpr const char* kHelp =
+    "usage: handrig validate RIG.json\n"
+    "\n"
+    "Checks a rig file (\"handrig-rig\") and its mesh: syntax, types, references between control\n"
+    "points, joints and wrinkles, cycles, axes, constraint points on their vertices, the mesh.\n"
+    "Prints one line: joints, wrinkles, control points by kind, mesh vertices; exit status 0.\n"
+    "On the first error, prints it (file, JSON pointer, problem) and exits with status 1.\n"
+    "Warnings (a point in no wrinkle away from the root, a point claimed by two unrelated\n"
+    "joints) are printed to stderr but do not fail.\n";
+
+const OptionSpec kOptions[] = {{"help", false}};
+
+int run_validate(std::span<const std::string> args) {
+  const ParsedArgs parsed = parse_args(args, kOptions, kUsage);
+  if (parsed.has("help")) {
+    std::cout << kHelp;
+    return 0;
+  }
+  if (parsed.positionals.size() != 1)
+    throw UsageError(parsed.positionals.empty() ? "validate: missing RIG.json" : "validate: unexpected argument " + parsed.positionals[1], kUsage);
+  const LoadedRig loaded = load_rig(parsed.positionals[0]);
+  const Rig& rig = loaded.rig;
+  for (const std::string& warning : assign_point_motions(rig).warnings)
+    std::cerr << loaded.path << ": warning: " << warning << "\n";
+  std::size_t counts[3] = {0, 0, 0};
+  for (const RigPoint& p : rig.points) ++counts[static_cast<int>(p.kind)];
+  std::cout << loaded.path << ": valid: " << rig.skeleton.size() << " joints, " << rig.wrinkles.size() << " wrinkles, "
+            << rig.points.size() << " control points (" << counts[0] << " standard, " << counts[1] << " constraint, "
+            << counts[2] << " inflation), mesh " << loaded.mesh_file << " with " << loaded.mesh.vertex_count()
+            << " vertices\n";
+  return 0;
+}
+
+}  // namespace
+
+const Command kValidateCommand{"validate", "handrig validate RIG.json", "check a rig file and its mesh", run_validate};
+
+}  // namespace handrig::app

@@ -1,0 +1,32 @@
+#include "rig/rig_deformer.h"
+
+namespace handrig {
+namespace {
+
+DffdOptions with_threads(DffdOptions options, int threads) {
+  options.threads = threads;
+  return options;
+}
+
+}  // namespace
+
+RigDeformer::RigDeformer(Rig rig, std::span<const Vec3> rest_vertices, int threads)
+    : rig_(std::move(rig)),
+      motions_(assign_point_motions(rig_)),
+      deformer_(rest_vertices, rig_.control_points(), with_threads(rig_.dffd, threads)) {}
+
+ControlPose RigDeformer::control_pose(const JointAngles& angles) const {
+  return pose_control_points(rig_, motions_, angles);
+}
+
+void RigDeformer::pose(const JointAngles& angles, std::span<Vec3> out) const {
+  deformer_.deform(control_pose(angles), out);
+}
+
+std::vector<Vec3> RigDeformer::pose(const JointAngles& angles) const {
+  std::vector<Vec3> out(deformer_.vertex_count());
+  pose(angles, out);
+  return out;
+}
+
+}  // namespace handrig

@@ -1,0 +1,35 @@
+#pragma once
+// A rig frozen once, posed many times: pose -> control points (posing.h) -> DFFD of the skin.
+#include <span>
+#include <vector>
+
+#include "dffd/deformer.h"
+#include "rig/posing.h"
+#include "rig/rig.h"
+
+namespace handrig {
+
+class RigDeformer {
+ public:
+  /// Freezes the rig's control points over `rest_vertices` (V vertices) with the rig's DFFD
+  /// settings on `threads` threads (0: all cores). Throws InputError for a control set DFFD cannot
+  /// use.
+  RigDeformer(Rig rig, std::span<const Vec3> rest_vertices, int threads = 0);
+
+  const Rig& rig() const { return rig_; }
+  const PointMotions& motions() const { return motions_; }
+  const Deformer& deformer() const { return deformer_; }
+
+  /// Deformed positions, Jacobians and weights of the control points for `angles`.
+  ControlPose control_pose(const JointAngles& angles) const;
+  /// The posed skin: `out` has V entries.
+  void pose(const JointAngles& angles, std::span<Vec3> out) const;
+  std::vector<Vec3> pose(const JointAngles& angles) const;
+
+ private:
+  Rig rig_;
+  PointMotions motions_;
+  Deformer deformer_;
+};
+
+}  // namespace handrig
