@@ -20,7 +20,8 @@ std::string help_text() {
   std::string text =
       std::string("handrig ") + kVersion + ": rig hands with Dirichlet free-form deformations (DFFD)\n\nusage:\n";
   const auto line = [&](const std::string& usage, const std::string& summary) {
-    text += "  " + usage + std::string(usage.size() < 40 ? 40 - usage.size() : 1, ' ') + summary + "\n";
+    // A usage too long for the column puts its summary on the next line.
+    text += "  " + usage + (usage.size() < 40 ? std::string(40 - usage.size(), ' ') : "\n" + std::string(42, ' ')) + summary + "\n";
   };
   for (const Command* c : kCommands) line(c->usage, c->summary);
   line("handrig --help", "show this help");

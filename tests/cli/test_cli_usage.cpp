@@ -18,9 +18,10 @@ TEST(Cli, HelpListsTheCommandsThatExist) {
   const RunResult run = run_handrig({"--help"});
   EXPECT_EQ(run.status, 0);
   EXPECT_THAT(run.out, HasSubstr("handrig deform JOB.json --out OUT.obj"));
+  EXPECT_THAT(run.out, HasSubstr("handrig pose RIG.json"));
+  EXPECT_THAT(run.out, HasSubstr("handrig validate RIG.json"));
   EXPECT_THAT(run.out, HasSubstr("handrig --version"));
-  for (const char* missing :
-       {"handrig pose", "handrig render", "handrig validate", "handrig autorig", "handrig morph", "handrig script"})
+  for (const char* missing : {"handrig render", "handrig autorig", "handrig morph", "handrig script"})
     EXPECT_THAT(run.out, Not(HasSubstr(missing)));
   EXPECT_EQ(run.err, "");
 }
