@@ -30,6 +30,13 @@ find_package(nlohmann_json 3.11 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
+# Rendering: libEGL only (GL itself comes through a glad loader per context, never libGL), GLFW for
+# the window, stb for PNG (pkg-config), and glad 2's generator to write the loader at build time.
+find_package(OpenGL REQUIRED COMPONENTS EGL)
+find_package(glfw3 3.3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(stb REQUIRED IMPORTED_TARGET stb)
+find_program(GLAD_GENERATOR glad REQUIRED)
 
 # CGAL is only used inside a few .cpp files (triangulation, spatial index); its headers never
 # appear in ours. This helper marks such targets.

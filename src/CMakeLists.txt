@@ -14,11 +14,40 @@ handrig_use_cgal(handrig_dffd)
 handrig_library(handrig_mesh mesh)
 target_link_libraries(handrig_mesh PUBLIC handrig_dffd PRIVATE OpenMeshCore)
 target_compile_definitions(handrig_mesh PRIVATE _USE_MATH_DEFINES)
+handrig_use_cgal(handrig_mesh)
 
 handrig_library(handrig_rig rig)
-target_link_libraries(handrig_rig PUBLIC handrig_dffd handrig_mesh PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(handrig_rig PUBLIC handrig_dffd handrig_mesh PRIVATE nlohmann_json::nlohmann_json Eigen3::Eigen)
 
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
 add_executable(handrig ${app_sources})
 target_link_libraries(handrig PRIVATE handrig_rig handrig_mesh handrig_dffd)
 set_target_properties(handrig PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+handrig_library(handrig_view view)
+target_link_libraries(handrig_view PUBLIC handrig_mesh)
+handrig_use_cgal(handrig_view)
+
+# The renderer. GL functions come from a glad 2 loader generated here (GL 3.3 core, one function
+# table per context: --mx), compiled as C++; the shaders are embedded from shaders/ into a
+# generated .cpp. Only libEGL, GLFW and stb are linked: never libGL (see render/osmesa_context.h).
+set(glad_dir ${CMAKE_CURRENT_BINARY_DIR}/glad)
+add_custom_command(
+  OUTPUT ${glad_dir}/src/gl.c ${glad_dir}/include/glad/gl.h
+  COMMAND ${GLAD_GENERATOR} --api gl:core=3.3 --extensions "" --out-path ${glad_dir} --reproducible --quiet c --mx
+  COMMENT "Generating the glad loader for OpenGL 3.3 core" VERBATIM)
+set_source_files_properties(${glad_dir}/src/gl.c PROPERTIES LANGUAGE CXX)
+file(GLOB shader_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.glsl ${PROJECT_SOURCE_DIR}/shaders/*.vert
+     ${PROJECT_SOURCE_DIR}/shaders/*.geom ${PROJECT_SOURCE_DIR}/shaders/*.frag)
+set(embedded_shaders ${CMAKE_CURRENT_BINARY_DIR}/render/embedded_shaders.cpp)
+add_custom_command(
+  OUTPUT ${embedded_shaders}
+  COMMAND ${CMAKE_COMMAND} -DSHADER_DIR=${PROJECT_SOURCE_DIR}/shaders -DOUTPUT=${embedded_shaders}
+          -P ${PROJECT_SOURCE_DIR}/shaders/embed_shaders.cmake
+  DEPENDS ${shader_files} ${PROJECT_SOURCE_DIR}/shaders/embed_shaders.cmake
+  COMMENT "Embedding shaders/" VERBATIM)
+handrig_library(handrig_render render)
+target_sources(handrig_render PRIVATE ${glad_dir}/src/gl.c ${embedded_shaders})
+target_include_directories(handrig_render PUBLIC ${glad_dir}/include)
+target_link_libraries(handrig_render PUBLIC handrig_view handrig_mesh
+                      PRIVATE OpenGL::EGL glfw PkgConfig::stb ${CMAKE_DL_LIBS})

@@ -9,7 +9,7 @@ target_link_libraries(handrig_test_support PUBLIC handrig_dffd)
 handrig_use_cgal(handrig_test_support)
 
 # One GoogleTest binary per folder of tests/unit, mirroring src/, linked with that folder's library.
-foreach(folder dffd mesh rig)
+foreach(folder dffd mesh rig view editor)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/${folder}/*.cpp)
   if(sources)
     add_executable(test_${folder} ${sources})
@@ -32,3 +32,24 @@ if(cli_sources)
 endif()
 
 add_subdirectory(bench)
+
+# Render tests (tests/render): golden images and semantic checks, headless. ctest runs every test
+# once per backend (prefix egl. and osmesa., HANDRIG_GL_BACKEND set accordingly) and the window
+# tests again under xvfb-run. Goldens: tests/render/golden/NAME.png; HANDRIG_BLESS=1 re-blesses.
+file(GLOB render_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp)
+if(render_test_sources)
+  add_executable(test_render ${render_test_sources})
+  target_link_libraries(test_render PRIVATE handrig_test_support handrig_render GTest::gtest_main)
+  target_compile_definitions(test_render PRIVATE HANDRIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                             HANDRIG_RENDER_FAILURE_DIR="${CMAKE_CURRENT_BINARY_DIR}/render_failures")
+  foreach(backend egl osmesa)
+    gtest_discover_tests(test_render NO_PRETTY_VALUES DISCOVERY_TIMEOUT 60 TEST_PREFIX "${backend}."
+                         TEST_LIST render_tests_${backend}
+                         PROPERTIES TIMEOUT 300 ENVIRONMENT "HANDRIG_GL_BACKEND=${backend}")
+  endforeach()
+  find_program(XVFB_RUN xvfb-run)
+  if(XVFB_RUN)
+    add_test(NAME window.GlfwWindowUnderXvfb
+             COMMAND ${XVFB_RUN} -a $<TARGET_FILE:test_render> --gtest_filter=GlfwWindow.*)
+  endif()
+endif()

@@ -1,0 +1,220 @@
+// The frame: background gradient, then (opaque) skin and overlays, then the ground grid blended
+// over them; in x-ray the skin comes last, translucent, so overlays inside and behind it show.
+#include "render/renderer.h"
+
+#include <glad/gl.h>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "render/instanced_shapes.h"
+#include "render/overlay_instances.h"
+#include "render/palette.h"
+#include "render/render_target.h"
+#include "render/shader_program.h"
+#include "render/skin_buffers.h"
+#include "render/vertex_normals.h"
+
+namespace handrig::render {
+namespace {
+
+constexpr float kXrayAlpha = 0.38f;
+
+std::array<float, 3> srgb(const Rgb& c) { return {c.r, c.g, c.b}; }
+
+/// The topology and positions versions last uploaded; nullopt: nothing yet.
+struct Uploaded {
+  std::optional<std::uint64_t> topology, positions;
+  std::size_t vertex_count = 0, triangle_count = 0;
+};
+
+/// The camera's matrices for GL and the target's size in pixels.
+struct Matrices {
+  std::array<float, 16> view, projection;
+  int width, height;
+};
+
+}  // namespace
+
+struct Renderer::Gpu {
+  explicit Gpu(const GladGLContext& gl)
+      : gl(gl),
+        target(gl),
+        background(gl, "background", {{GL_VERTEX_SHADER, {"background.vert"}}, {GL_FRAGMENT_SHADER, {"background.frag"}}}),
+        skin_program(gl, "skin",
+                     {{GL_VERTEX_SHADER, {"skin.vert"}},
+                      {GL_GEOMETRY_SHADER, {"skin.geom"}},
+                      {GL_FRAGMENT_SHADER, {"lighting.glsl", "skin.frag"}}}),
+        sphere_program(gl, "sphere",
+                       {{GL_VERTEX_SHADER, {"sphere.vert"}}, {GL_FRAGMENT_SHADER, {"lighting.glsl", "overlay.frag"}}}),
+        tube_program(gl, "segment",
+                     {{GL_VERTEX_SHADER, {"segment.vert"}}, {GL_FRAGMENT_SHADER, {"lighting.glsl", "overlay.frag"}}}),
+        grid_program(gl, "grid", {{GL_VERTEX_SHADER, {"grid.vert"}}, {GL_FRAGMENT_SHADER, {"grid.frag"}}}),
+        skin(gl),
+        sphere(gl, InstancedShape::Shape::sphere),
+        tube(gl, InstancedShape::Shape::tube),
+        empty_vao(gl) {}
+
+  /// Sends the skin's triangles, positions + normals and heat to the GPU, each only if changed.
+  void upload(const Skin& skin, UploadCounts& counts) {
+    const bool topology_changed = skin.topology_version == 0 || uploaded.topology != skin.topology_version ||
+                                  uploaded.vertex_count != skin.positions.size() ||
+                                  uploaded.triangle_count != skin.triangles.size();
+    if (topology_changed) {
+      this->skin.set_topology(skin.triangles, skin.positions.size());
+      uploaded.topology = skin.topology_version;
+      uploaded.vertex_count = skin.positions.size();
+      uploaded.triangle_count = skin.triangles.size();
+      ++counts.topology;
+    }
+    if (topology_changed || skin.positions_version == 0 || uploaded.positions != skin.positions_version) {
+      this->skin.update_positions(skin.positions, area_weighted_normals(skin.positions, skin.triangles));
+      uploaded.positions = skin.positions_version;
+      ++counts.positions;
+      const bool heat_usable = skin.heat.size() == skin.positions.size();
+      this->skin.update_heat(heat_usable ? std::span<const float>(skin.heat) : std::span<const float>());
+      ++counts.heat;
+    }
+  }
+
+  /// Default state (another user of the context, e.g. ImGui, may have changed it), cleared target.
+  void begin(int width, int height) {
+    target.resize(width, height);
+    target.bind();
+    gl.Disable(GL_SCISSOR_TEST);
+    gl.Disable(GL_STENCIL_TEST);
+    gl.Disable(GL_CULL_FACE);
+    gl.Disable(GL_BLEND);
+    gl.Enable(GL_MULTISAMPLE);
+    gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    gl.DepthMask(GL_TRUE);
+    gl.PolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    const Rgb flat = palette::background_bottom;
+    gl.ClearColor(flat.r, flat.g, flat.b, 1.0f);
+    gl.ClearDepth(1.0);
+    gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    gl.DepthFunc(GL_LESS);
+  }
+
+  void draw_background() {
+    gl.Disable(GL_DEPTH_TEST);
+    background.use();
+    background.set("u_top", srgb(palette::background_top));
+    background.set("u_bottom", srgb(palette::background_bottom));
+    gl.BindVertexArray(empty_vao.id());
+    gl.DrawArrays(GL_TRIANGLES, 0, 3);
+    gl.Enable(GL_DEPTH_TEST);
+  }
+
+  /// The skin, opaque (alpha 1) or translucent in x-ray (blended, front faces only, no depth write).
+  void draw_skin(const Scene& scene, const Matrices& m, float alpha) {
+    const bool translucent = alpha < 1;
+    if (translucent) {
+      gl.Enable(GL_BLEND);
+      gl.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+      gl.Enable(GL_CULL_FACE);
+      gl.CullFace(GL_BACK);
+      gl.FrontFace(GL_CCW);
+      gl.DepthMask(GL_FALSE);
+    }
+    const Skin& s = scene.skin;
+    skin_program.use();
+    skin_program.set("u_view", m.view);
+    skin_program.set("u_projection", m.projection);
+    skin_program.set("u_viewport", static_cast<float>(m.width), static_cast<float>(m.height));
+    skin_program.set("u_albedo", to_linear(palette::skin));
+    skin_program.set("u_heat", scene.display.heat && s.heat.size() == s.positions.size() ? 1 : 0);
+    skin_program.set("u_wireframe", scene.display.wireframe ? 1 : 0);
+    skin_program.set("u_wire_color", srgb(palette::wire));
+    skin_program.set("u_alpha", alpha);
+    skin.draw();
+    if (translucent) {
+      gl.DepthMask(GL_TRUE);
+      gl.Disable(GL_CULL_FACE);
+      gl.Disable(GL_BLEND);
+    }
+  }
+
+  void draw_overlays(const Scene& scene, const Matrices& m) {
+    const OverlayInstances instances = overlay_instances(scene);
+    for (ShaderProgram* p : {&sphere_program, &tube_program}) {
+      p->use();
+      p->set("u_view", m.view);
+      p->set("u_projection", m.projection);
+      p->set("u_highlight_color", to_linear(palette::selected));
+      if (p == &sphere_program) sphere.draw(instances.spheres);
+      else tube.draw(instances.tubes);
+    }
+  }
+
+  /// The grid, blended over what is drawn, centred under the scene and sized to it.
+  void draw_grid(const Scene& scene, const view::Camera& camera, const Matrices& m) {
+    Box3 box;
+    for (const auto& p : scene.skin.positions) box.extend(p);
+    for (const auto& s : scene.spheres) box.extend(s.center);
+    for (const auto& j : scene.skeleton.joints) box.extend(j);
+    if (box.empty()) box.extend(camera.target);
+    const double size = std::max(box.diagonal(), 1.0);
+    const double spacing = scene.grid.spacing > 0 ? scene.grid.spacing : 1.0;
+    gl.Enable(GL_BLEND);
+    gl.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+    gl.DepthMask(GL_FALSE);
+    grid_program.use();
+    grid_program.set("u_view", m.view);
+    grid_program.set("u_projection", m.projection);
+    grid_program.set("u_center", static_cast<float>(std::round(box.center().x / spacing) * spacing),
+                     static_cast<float>(std::round(box.center().z / spacing) * spacing));
+    grid_program.set("u_half_extent", static_cast<float>(std::ceil(2.5 * size / spacing) * spacing));
+    grid_program.set("u_height", static_cast<float>(scene.grid.height.value_or(box.lo.y - 0.02 * size)));
+    grid_program.set("u_spacing", static_cast<float>(spacing));
+    grid_program.set("u_line_color", srgb(palette::grid_line));
+    gl.BindVertexArray(empty_vao.id());
+    gl.DrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    gl.DepthMask(GL_TRUE);
+    gl.Disable(GL_BLEND);
+  }
+
+  const GladGLContext& gl;
+  RenderTarget target;
+  ShaderProgram background, skin_program, sphere_program, tube_program, grid_program;
+  SkinBuffers skin;
+  InstancedShape sphere, tube;
+  GlVertexArray empty_vao;  ///< core profile draws need a bound VAO even without attributes
+  Uploaded uploaded;
+};
+
+Renderer::Renderer(GlContext& context) : context_(context), gpu_(std::make_unique<Gpu>(context.gl())) {}
+
+Renderer::~Renderer() = default;
+
+int Renderer::samples() const { return gpu_->target.samples(); }
+
+void Renderer::draw(const Scene& scene, const view::Camera& camera, int width, int height) {
+  Gpu& g = *gpu_;
+  const bool has_skin = scene.display.skin && !scene.skin.triangles.empty() && !scene.skin.positions.empty();
+  if (has_skin) g.upload(scene.skin, uploads_);
+  g.begin(width, height);
+  const Matrices m{camera.view_matrix().column_major_floats(),
+                   camera.projection_matrix(static_cast<double>(width) / height).column_major_floats(), width, height};
+
+  if (scene.display.background_gradient) g.draw_background();
+  const bool xray = scene.display.xray;
+  if (has_skin && !xray) g.draw_skin(scene, m, 1.0f);
+  if (scene.display.overlays) g.draw_overlays(scene, m);
+  if (scene.display.grid) g.draw_grid(scene, camera, m);
+  if (has_skin && xray) g.draw_skin(scene, m, kXrayAlpha);
+
+  const GladGLContext& gl = g.gl;
+  gl.BindVertexArray(0);
+  gl.UseProgram(0);
+  g.target.resolve();
+  if (const GLenum error = gl.GetError(); error != GL_NO_ERROR)
+    throw GlError("OpenGL error " + std::to_string(error) + " while drawing the frame");
+}
+
+Image Renderer::capture() const { return gpu_->target.read(); }
+
+void Renderer::present(int width, int height) const { gpu_->target.blit_to_default(width, height); }
+
+}  // namespace handrig::render

@@ -1,0 +1,51 @@
+#pragma once
+// The OpenGL 3.3 core renderer: draws a Scene seen by a Camera into its own multisampled target,
+// in whatever context it is handed, then captures the frame or presents it in a window.
+#include <cstdint>
+#include <memory>
+
+#include "render/gl_context.h"
+#include "render/image.h"
+#include "render/scene.h"
+#include "view/camera.h"
+
+namespace handrig::render {
+
+/// How often the renderer sent skin data to the GPU, for tests of "only what changed".
+struct UploadCounts {
+  int topology = 0;   ///< triangle uploads
+  int positions = 0;  ///< position + normal uploads (normals recomputed each time)
+  int heat = 0;       ///< heat map uploads
+};
+
+class Renderer {
+ public:
+  /// Compiles the shaders and creates the GPU objects in `context`, which must be current now and
+  /// whenever the renderer is used or destroyed, and must outlive it. Throws GlError (a shader
+  /// that does not compile names its file and quotes the driver's log).
+  explicit Renderer(GlContext& context);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  /// Draws `scene` as `camera` sees it into a `width` x `height` multisampled target (resized on
+  /// demand) and resolves it. The skin's triangles, positions (with their normals) and heat values
+  /// are uploaded only when their versions differ from those last uploaded (scene.h).
+  void draw(const Scene& scene, const view::Camera& camera, int width, int height);
+  /// The last frame drawn, RGBA8, row 0 at the top; alpha is 255.
+  Image capture() const;
+  /// Copies the last frame into the context's default framebuffer (a window), `width` x `height`.
+  void present(int width, int height) const;
+
+  const UploadCounts& uploads() const { return uploads_; }
+  /// Samples per pixel of the multisampled target.
+  int samples() const;
+
+ private:
+  struct Gpu;
+  GlContext& context_;
+  std::unique_ptr<Gpu> gpu_;
+  UploadCounts uploads_;
+};
+
+}  // namespace handrig::render

@@ -1,0 +1,66 @@
+#include "render/skin_buffers.h"
+
+#include <vector>
+
+namespace handrig::render {
+
+SkinBuffers::SkinBuffers(const GladGLContext& gl)
+    : gl_(gl), vao_(gl), positions_(gl), normals_(gl), heat_(gl), indices_(gl) {
+  gl_.BindVertexArray(vao_.id());
+  gl_.BindBuffer(GL_ARRAY_BUFFER, positions_.id());
+  gl_.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+  gl_.EnableVertexAttribArray(0);
+  gl_.BindBuffer(GL_ARRAY_BUFFER, normals_.id());
+  gl_.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+  gl_.EnableVertexAttribArray(1);
+  gl_.BindBuffer(GL_ARRAY_BUFFER, heat_.id());
+  gl_.VertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, 0, nullptr);
+  gl_.VertexAttrib1f(2, 0.0f);
+  gl_.BindVertexArray(0);
+}
+
+void SkinBuffers::set_topology(std::span<const std::array<int, 3>> triangles, std::size_t vertex_count) {
+  vertex_count_ = vertex_count;
+  index_count_ = static_cast<GLsizei>(triangles.size() * 3);
+  gl_.BindVertexArray(vao_.id());
+  gl_.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices_.id());
+  gl_.BufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(triangles.size_bytes()), triangles.data(),
+                 GL_STATIC_DRAW);
+  const auto bytes = static_cast<GLsizeiptr>(vertex_count * 3 * sizeof(float));
+  gl_.BindBuffer(GL_ARRAY_BUFFER, positions_.id());
+  gl_.BufferData(GL_ARRAY_BUFFER, bytes, nullptr, GL_DYNAMIC_DRAW);
+  gl_.BindBuffer(GL_ARRAY_BUFFER, normals_.id());
+  gl_.BufferData(GL_ARRAY_BUFFER, bytes, nullptr, GL_DYNAMIC_DRAW);
+  gl_.BindVertexArray(0);
+}
+
+void SkinBuffers::update_positions(std::span<const Vec3> positions, std::span<const std::array<float, 3>> normals) {
+  std::vector<float> p(positions.size() * 3);
+  for (std::size_t i = 0; i < positions.size(); ++i)
+    for (int k = 0; k < 3; ++k) p[3 * i + k] = static_cast<float>(positions[i][k]);
+  gl_.BindBuffer(GL_ARRAY_BUFFER, positions_.id());
+  gl_.BufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(p.size() * sizeof(float)), p.data());
+  gl_.BindBuffer(GL_ARRAY_BUFFER, normals_.id());
+  gl_.BufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(normals.size_bytes()), normals.data());
+}
+
+void SkinBuffers::update_heat(std::span<const float> heat) {
+  gl_.BindVertexArray(vao_.id());
+  if (heat.empty()) {
+    gl_.DisableVertexAttribArray(2);
+  } else {
+    gl_.BindBuffer(GL_ARRAY_BUFFER, heat_.id());
+    gl_.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(heat.size_bytes()), heat.data(), GL_DYNAMIC_DRAW);
+    gl_.EnableVertexAttribArray(2);
+  }
+  gl_.BindVertexArray(0);
+}
+
+void SkinBuffers::draw() const {
+  if (index_count_ == 0) return;
+  gl_.BindVertexArray(vao_.id());
+  gl_.DrawElements(GL_TRIANGLES, index_count_, GL_UNSIGNED_INT, nullptr);
+  gl_.BindVertexArray(0);
+}
+
+}  // namespace handrig::render

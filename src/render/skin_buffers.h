@@ -1,0 +1,38 @@
+#pragma once
+// The skin on the GPU: triangles (uploaded when the topology changes), positions and normals
+// (when the positions change), heat values (with the positions). Attribute locations: 0 position,
+// 1 normal, 2 heat (constant 0 when there is no heat map).
+#include <array>
+#include <span>
+
+#include <glad/gl.h>
+
+#include "dffd/vec3.h"
+#include "render/gl_objects.h"
+
+namespace handrig::render {
+
+class SkinBuffers {
+ public:
+  explicit SkinBuffers(const GladGLContext& gl);
+
+  /// Uploads F triangles over V vertices; positions must follow before drawing.
+  void set_topology(std::span<const std::array<int, 3>> triangles, std::size_t vertex_count);
+  /// Uploads V positions (cm) and V unit normals.
+  void update_positions(std::span<const Vec3> positions, std::span<const std::array<float, 3>> normals);
+  /// Uploads V heat values, or turns the heat attribute off (constant 0) when empty.
+  void update_heat(std::span<const float> heat);
+  /// Draws the triangles (the program must be in use).
+  void draw() const;
+
+  std::size_t vertex_count() const { return vertex_count_; }
+
+ private:
+  const GladGLContext& gl_;
+  GlVertexArray vao_;
+  GlBuffer positions_, normals_, heat_, indices_;
+  std::size_t vertex_count_ = 0;
+  GLsizei index_count_ = 0;
+};
+
+}  // namespace handrig::render
