@@ -1,0 +1,71 @@
+// CGAL's self-intersection test and point-in-solid query behind the CGAL-free mesh_queries.h.
+#include "mesh/mesh_queries.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Side_of_triangle_mesh.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <boost/iterator/function_output_iterator.hpp>
+
+#include <stdexcept>
+#include <string>
+
+namespace handrig {
+namespace {
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using SurfaceMesh = CGAL::Surface_mesh<K::Point_3>;
+
+SurfaceMesh to_surface_mesh(const Mesh& mesh) {
+  SurfaceMesh surface;
+  surface.reserve(mesh.vertex_count(), 3 * mesh.face_count() / 2, mesh.face_count());
+  for (const Vec3& p : mesh.positions) surface.add_vertex({p.x, p.y, p.z});
+  for (std::size_t f = 0; f < mesh.face_count(); ++f) {
+    const auto& t = mesh.triangles[f];
+    for (int v : t)
+      if (v < 0 || static_cast<std::size_t>(v) >= mesh.vertex_count())
+        throw std::invalid_argument("triangle " + std::to_string(f) + " refers to missing vertex " + std::to_string(v));
+    if (surface.add_face(SurfaceMesh::Vertex_index(t[0]), SurfaceMesh::Vertex_index(t[1]),
+                         SurfaceMesh::Vertex_index(t[2])) == SurfaceMesh::null_face())
+      throw std::invalid_argument("triangle " + std::to_string(f) + " makes the mesh non-manifold");
+  }
+  return surface;
+}
+
+}  // namespace
+
+bool mesh_self_intersects(const Mesh& mesh) {
+  return CGAL::Polygon_mesh_processing::does_self_intersect(to_surface_mesh(mesh));
+}
+
+std::size_t self_intersecting_pairs(const Mesh& mesh) {
+  std::size_t count = 0;
+  CGAL::Polygon_mesh_processing::self_intersections(
+      to_surface_mesh(mesh), boost::make_function_output_iterator([&count](const auto&) { ++count; }));
+  return count;
+}
+
+double enclosed_volume(const Mesh& mesh) {
+  double six_volume = 0;
+  for (const auto& t : mesh.triangles)
+    six_volume += dot(mesh.positions[t[0]], cross(mesh.positions[t[1]], mesh.positions[t[2]]));
+  return six_volume / 6;
+}
+
+struct MeshInsideTest::Impl {
+  SurfaceMesh surface;
+  CGAL::Side_of_triangle_mesh<SurfaceMesh, K> side;
+  explicit Impl(const Mesh& mesh) : surface(to_surface_mesh(mesh)), side(surface) {}
+};
+
+MeshInsideTest::MeshInsideTest(const Mesh& mesh) : impl_(std::make_unique<Impl>(mesh)) {}
+MeshInsideTest::~MeshInsideTest() = default;
+
+bool MeshInsideTest::contains(const Vec3& p) const {
+  return impl_->side(K::Point_3(p.x, p.y, p.z)) == CGAL::ON_BOUNDED_SIDE;
+}
+
+bool point_inside_mesh(const Mesh& mesh, const Vec3& p) { return MeshInsideTest(mesh).contains(p); }
+
+}  // namespace handrig

@@ -1,0 +1,45 @@
+#pragma once
+// Geometric questions about closed triangle meshes: does the surface cross itself, is a point
+// inside, how much does it enclose. CGAL (AABB trees, self-intersection tests) stays inside
+// mesh_queries.cpp.
+#include <cstddef>
+#include <memory>
+
+#include "mesh/mesh.h"
+
+namespace handrig {
+
+/// True when two triangles of `mesh` intersect other than by sharing a vertex or an edge
+/// (CGAL::Polygon_mesh_processing::does_self_intersect). Throws std::invalid_argument when a
+/// triangle refers to a missing vertex.
+bool mesh_self_intersects(const Mesh& mesh);
+
+/// The number of pairs of triangles of `mesh` that intersect other than by sharing a vertex or an
+/// edge (CGAL::Polygon_mesh_processing::self_intersections).
+std::size_t self_intersecting_pairs(const Mesh& mesh);
+
+/// Signed volume enclosed by a closed mesh, mesh units cubed: positive when its triangles are
+/// counter-clockwise seen from outside.
+double enclosed_volume(const Mesh& mesh);
+
+/// Point-in-solid queries against a closed mesh (CGAL::Side_of_triangle_mesh over an AABB tree
+/// built once). The mesh is copied: it may change or go away afterwards.
+class MeshInsideTest {
+ public:
+  explicit MeshInsideTest(const Mesh& mesh);
+  ~MeshInsideTest();
+  MeshInsideTest(const MeshInsideTest&) = delete;
+  MeshInsideTest& operator=(const MeshInsideTest&) = delete;
+
+  /// True when p is strictly inside the surface (false on it or outside).
+  bool contains(const Vec3& p) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// One-off MeshInsideTest(mesh).contains(p).
+bool point_inside_mesh(const Mesh& mesh, const Vec3& p);
+
+}  // namespace handrig
