@@ -28,6 +28,11 @@ handrig_library(handrig_view view)
 target_link_libraries(handrig_view PUBLIC handrig_mesh)
 handrig_use_cgal(handrig_view)
 
+# The editor's model (state, commands, undo, scripting): no GL, no window.
+handrig_library(handrig_editor editor)
+target_link_libraries(handrig_editor PUBLIC handrig_rig handrig_view)
+target_link_libraries(handrig PRIVATE handrig_editor)
+
 # The renderer. GL functions come from a glad 2 loader generated here (GL 3.3 core, one function
 # table per context: --mx), compiled as C++; the shaders are embedded from shaders/ into a
 # generated .cpp. Only libEGL, GLFW and stb are linked: never libGL (see render/osmesa_context.h).
@@ -51,3 +56,8 @@ target_sources(handrig_render PRIVATE ${glad_dir}/src/gl.c ${embedded_shaders})
 target_include_directories(handrig_render PUBLIC ${glad_dir}/include)
 target_link_libraries(handrig_render PUBLIC handrig_view handrig_mesh
                       PRIVATE OpenGL::EGL glfw PkgConfig::stb ${CMAKE_DL_LIBS})
+
+# The rig's picture (rig -> render::Scene), shared by `handrig render` and the editor window.
+handrig_library(handrig_ui ui)
+target_link_libraries(handrig_ui PUBLIC handrig_rig handrig_render handrig_view)
+target_link_libraries(handrig PRIVATE handrig_ui)

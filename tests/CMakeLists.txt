@@ -40,6 +40,7 @@ file(GLOB render_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/rend
 if(render_test_sources)
   add_executable(test_render ${render_test_sources})
   target_link_libraries(test_render PRIVATE handrig_test_support handrig_render GTest::gtest_main)
+  target_link_libraries(test_render PRIVATE handrig_rig handrig_ui)
   target_compile_definitions(test_render PRIVATE HANDRIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                              HANDRIG_RENDER_FAILURE_DIR="${CMAKE_CURRENT_BINARY_DIR}/render_failures")
   foreach(backend egl osmesa)
@@ -53,3 +54,4 @@ if(render_test_sources)
              COMMAND ${XVFB_RUN} -a $<TARGET_FILE:test_render> --gtest_filter=GlfwWindow.*)
   endif()
 endif()
+

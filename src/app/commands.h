@@ -19,7 +19,15 @@ struct Command {
 extern const Command kDeformCommand;
 /// `handrig pose RIG.json [--pose P.json] [--set JOINT.DOF=DEG ...] --out OUT.obj` (command_pose.cpp).
 extern const Command kPoseCommand;
+/// `handrig autorig MESH [--skeleton SKELETON.json] --out RIG.json` (command_autorig.cpp).
+extern const Command kAutorigCommand;
+/// `handrig morph RIG.json --set PARAM=VALUE ... --out NEW.rig.json` (command_morph.cpp).
+extern const Command kMorphCommand;
+/// `handrig make-hand [--resolution N] --out HAND.obj [--skeleton S.json]` (command_make_hand.cpp).
+extern const Command kMakeHandCommand;
 /// `handrig validate RIG.json` (command_validate.cpp).
 extern const Command kValidateCommand;
+extern const Command kScriptCommand;  ///< `handrig script SCRIPT.txt [RIG.json]` (command_script.cpp).
+extern const Command kRenderCommand;  ///< `handrig render RIG.json ... --out SHOT.png` (command_render.cpp).
 
 }  // namespace handrig::app

@@ -14,7 +14,7 @@
 namespace handrig::app {
 namespace {
 
-const Command* const kCommands[] = {&kDeformCommand, &kPoseCommand, &kValidateCommand};
+const Command* const kCommands[] = {&kDeformCommand, &kPoseCommand, &kRenderCommand, &kValidateCommand, &kAutorigCommand, &kMorphCommand, &kMakeHandCommand, &kScriptCommand};
 
 std::string help_text() {
   std::string text =

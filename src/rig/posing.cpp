@@ -55,13 +55,19 @@ PointMotions assign_point_motions(const Rig& rig) {
     }
   }
 
+  const int root = skeleton.order().front();
+  Vec3 root_direction;  // from the root towards its children
+  for (std::size_t j = 0; j < skeleton.size(); ++j)
+    if (skeleton.joint(j).parent == root) root_direction += skeleton.joint(j).center - skeleton.joint(root).center;
   for (std::size_t k = 0; k < rig.points.size(); ++k) {
     PointMotion& motion = out.motions[k];
     const std::vector<Claim>& mine = claims[k];
     const int id = rig.points[k].id;
     if (mine.empty()) {
-      const int near = nearest_joint(skeleton, rig.points[k].position);
-      if (skeleton.joint(near).parent >= 0)
+      // Still points below the root (the forearm) are expected; beyond it, nearer another joint, not.
+      const Vec3& p = rig.points[k].position;
+      const int near = nearest_joint(skeleton, p);
+      if (skeleton.joint(near).parent >= 0 && dot(p - skeleton.joint(root).center, root_direction) > 0)
         out.warnings.push_back("control point " + std::to_string(id) + " is in no wrinkle, so it does not move, but it is nearer to joint " +
                                skeleton.joint(near).name + " than to the root");
       continue;

@@ -22,8 +22,8 @@ struct PointMotion {
 };
 
 /// The motions of all of a rig's points (in Rig::points order) and the warnings found on the way:
-/// a point claimed by joints in different chains, a point in no wrinkle nearer to another joint
-/// than to the root.
+/// a point claimed by joints in different chains, a point in no wrinkle beyond the root (on the side
+/// of its children) and nearer to another joint than to the root.
 struct PointMotions {
   std::vector<PointMotion> motions;
   std::vector<std::string> warnings;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <numeric>
@@ -109,7 +110,7 @@ Skeleton read_joints(const JsonValue& list) {
       const JsonValue axis = d.at("axis");
       const Vec3 a = axis.vec3();
       if (!(norm(a) > 1e-12)) axis.fail("zero-length axis");
-      dof.axis = normalized(a);
+      dof.axis = std::abs(norm(a) - 1) < 1e-12 ? a : normalized(a);  // unit axes round-trip bit for bit
       dof.min = d.at("min").number();
       dof.max = d.at("max").number();
       if (!(dof.min <= dof.max))

@@ -9,3 +9,4 @@ target_link_libraries(handrig_bench PRIVATE benchmark::benchmark handrig_test_su
 
 add_test(NAME bench_smoke COMMAND handrig_bench --benchmark_min_time=0.01)
 set_tests_properties(bench_smoke PROPERTIES ENVIRONMENT HANDRIG_BENCH_VERTICES=5000 TIMEOUT 300 LABELS bench)
+add_subdirectory(quality)

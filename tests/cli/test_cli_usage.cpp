@@ -21,8 +21,10 @@ TEST(Cli, HelpListsTheCommandsThatExist) {
   EXPECT_THAT(run.out, HasSubstr("handrig pose RIG.json"));
   EXPECT_THAT(run.out, HasSubstr("handrig validate RIG.json"));
   EXPECT_THAT(run.out, HasSubstr("handrig --version"));
-  for (const char* missing : {"handrig render", "handrig autorig", "handrig morph", "handrig script"})
-    EXPECT_THAT(run.out, Not(HasSubstr(missing)));
+  EXPECT_THAT(run.out, HasSubstr("handrig autorig MESH"));
+  EXPECT_THAT(run.out, HasSubstr("handrig morph RIG.json"));
+  EXPECT_THAT(run.out, HasSubstr("handrig script SCRIPT.txt"));
+  EXPECT_THAT(run.out, HasSubstr("handrig render RIG.json"));
   EXPECT_EQ(run.err, "");
 }
 

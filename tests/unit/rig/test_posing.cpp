@@ -175,7 +175,9 @@ TEST_F(FingerPose, ARaisedInflationWeightBulgesTheSkinNearItsPointAndNowhereElse
   EXPECT_GT(largest, 0.05);  // a visible bulge on a finger of radius 1
   // Far from the point (the base, below the mcp line) nothing moved at all.
   for (std::size_t v = 0; v < with.size(); ++v)
-    if (mesh().positions[v].y < 1.5) EXPECT_EQ(with[v], without[v]);
+    if (mesh().positions[v].y < 1.5) {
+      EXPECT_EQ(with[v], without[v]);
+    }
 }
 
 /// A palm: a wrist and two sibling metacarpal joints whose wrinkles take the wrist's axis, sharing
@@ -187,8 +189,8 @@ Rig palm_rig() {
   r.points[0].position = {-2, 0, 0};
   r.points[1].position = {2, 0, 0};
   r.skeleton = Skeleton({{"wrist", -1, {0, 0, 0}, {{"flex", {-1, 0, 0}, -80, 80}}},
-                         {"a_cmc", 0, {-1, 0, 0}, {{"flex", {-1, 0, 0}, -30, 30}}},
-                         {"b_cmc", 0, {1, 0, 0}, {{"flex", {-1, 0, 0}, -30, 30}}}});
+                         {"a_cmc", 0, {-1, 1, 0}, {{"flex", {-1, 0, 0}, -30, 30}}},
+                         {"b_cmc", 0, {1, 1, 0}, {{"flex", {-1, 0, 0}, -30, 30}}}});
   r.wrinkles.push_back({"wrist", "wrist", {}, {0, 1}, false, std::pair{1, 0}, {}, {}, {}, {}});
   r.wrinkles.push_back({"a", "a_cmc", {}, {}, false, {}, "wrist", {2, 3}, {}, {}});
   r.wrinkles.push_back({"b", "b_cmc", {}, {}, false, {}, "wrist", {3, 4}, {}, {}});
@@ -207,9 +209,9 @@ TEST(MetacarpalPose, ASharedPointTurnsByTheMeanOfTheSiblingsAngles) {
   a[2][0] = 30;
   const ControlPose pose = pose_control_points(r, motions, a);
   const Vec3 axis{-1, 0, 0};
-  expect_near(pose.positions[3], turned(r.points[3].position, {0, 0, 0}, axis, 20));  // the mean
-  expect_near(pose.positions[2], turned(r.points[2].position, {-1, 0, 0}, axis, 10));
-  expect_near(pose.positions[4], turned(r.points[4].position, {1, 0, 0}, axis, 30));
+  expect_near(pose.positions[3], turned(r.points[3].position, {0, 1, 0}, axis, 20));  // the mean
+  expect_near(pose.positions[2], turned(r.points[2].position, {-1, 1, 0}, axis, 10));
+  expect_near(pose.positions[4], turned(r.points[4].position, {1, 1, 0}, axis, 30));
   expect_near(pose.positions[5], r.points[5].position);  // in no wrinkle
   // On top of the wrist's turn.
   a[0][0] = 40;
@@ -220,8 +222,8 @@ TEST(MetacarpalPose, ASharedPointTurnsByTheMeanOfTheSiblingsAngles) {
 TEST(MetacarpalPose, APointClaimedByUnrelatedJointsIsWarnedAbout) {
   Rig r = palm_rig();
   r.skeleton = Skeleton({{"wrist", -1, {0, 0, 0}, {{"flex", {-1, 0, 0}, -80, 80}}},
-                         {"a_cmc", 0, {-1, 0, 0}, {{"flex", {-1, 0, 0}, -30, 30}}},
-                         {"b_cmc", 0, {1, 0, 0}, {{"flex", {-1, 0, 0}, -30, 30}}},
+                         {"a_cmc", 0, {-1, 1, 0}, {{"flex", {-1, 0, 0}, -30, 30}}},
+                         {"b_cmc", 0, {1, 1, 0}, {{"flex", {-1, 0, 0}, -30, 30}}},
                          {"a_mcp", 1, {-1, 3, 0}, {{"flex", {-1, 0, 0}, -30, 90}}},
                          {"b_mcp", 2, {1, 3, 0}, {{"flex", {-1, 0, 0}, -30, 90}}}});
   r.wrinkles.push_back({"am", "a_mcp", {}, {}, false, {}, "wrist", {5}, {}, {}});

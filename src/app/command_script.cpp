@@ -1,0 +1,66 @@
+// `handrig script SCRIPT.txt [RIG.json]`: runs editor commands headless (README, Scripting).
+#include <filesystem>
+#include <iostream>
+#include <optional>
+
+#include "app/command_line.h"
+#include "app/commands.h"
+#include "editor/document_files.h"
+#include "editor/editor.h"
+#include "editor/script_runner.h"
+
+namespace handrig::app {
+namespace {
+
+constexpr const char* kUsage = "usage: handrig script SCRIPT.txt [RIG.json]\n";
+
+constexpr const char* kHelp =
+    "usage: handrig script SCRIPT.txt [RIG.json]\n"
+    "\n"
+    "Runs editor commands from SCRIPT.txt, one per line (# starts a comment), on RIG.json or, without\n"
+    "it, on the bundled rig (assets/hand.rig.json). Every command goes through the editor's own\n"
+    "command layer, with undo; relative paths in the script are relative to the script's folder.\n"
+    "The first line that fails stops the script: \"SCRIPT.txt:LINE: message\", exit status 1.\n"
+    "The commands are listed in the README, section Scripting.\n";
+
+const OptionSpec kOptions[] = {{"help", false}};
+
+/// assets/hand.rig.json beside the executable or one folder up (the build folder's parent: the
+/// source tree), if it exists.
+std::optional<std::string> bundled_rig() {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", error);
+  if (error) return std::nullopt;
+  for (const fs::path& folder : {exe.parent_path(), exe.parent_path().parent_path()}) {
+    const fs::path rig = folder / "assets" / "hand.rig.json";
+    if (fs::is_regular_file(rig, error)) return rig.string();
+  }
+  return std::nullopt;
+}
+
+int run_script(std::span<const std::string> args) {
+  const ParsedArgs parsed = parse_args(args, kOptions, kUsage);
+  if (parsed.has("help")) {
+    std::cout << kHelp;
+    return 0;
+  }
+  if (parsed.positionals.empty()) throw UsageError("script: missing SCRIPT.txt", kUsage);
+  if (parsed.positionals.size() > 2) throw UsageError("script: unexpected argument " + parsed.positionals[2], kUsage);
+  std::optional<std::string> rig = parsed.positionals.size() == 2 ? std::optional(parsed.positionals[1]) : bundled_rig();
+  if (!rig)
+    throw UsageError("script: needs a rig: give RIG.json (the bundled assets/hand.rig.json is not there)", kUsage);
+  if (const std::optional<std::string> autosave = editor::newer_autosave(*rig))
+    std::cerr << "handrig: note: " << *autosave << " is newer than " << *rig
+              << " (the editor would offer to recover it); the script uses " << *rig << "\n";
+  editor::Editor editor(editor::open_document(*rig));
+  // No renderer is wired to scripts yet: `screenshot` says so.
+  editor::run_script_file(editor, parsed.positionals[0], std::cout, nullptr);
+  return 0;
+}
+
+}  // namespace
+
+const Command kScriptCommand{"script", "handrig script SCRIPT.txt [RIG.json]", "run editor commands from a script", run_script};
+
+}  // namespace handrig::app

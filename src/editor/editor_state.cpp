@@ -1,0 +1,100 @@
+#include "editor/editor_state.h"
+
+#include <utility>
+
+#include "dffd/error.h"
+#include "rig/rig_file.h"
+
+namespace handrig::editor {
+namespace {
+
+/// What posing a rig gives, computed before anything is committed.
+struct Posed {
+  PointMotions motions;
+  JointAngles angles;
+  ControlPose control_pose;
+};
+
+Posed pose_rig(const Rig& rig) {
+  Posed p;
+  p.motions = assign_point_motions(rig);
+  p.angles = rig.pose ? resolve_pose(rig.skeleton, *rig.pose, "pose").angles : rig.skeleton.rest_angles();
+  p.control_pose = pose_control_points(rig, p.motions, p.angles);
+  return p;
+}
+
+/// `document` after check_rig_mesh (vertex and triangle indices, constraint points on their vertices).
+RigDocument checked(RigDocument document) {
+  check_rig_mesh(document.rig, document.mesh, document.path.empty() ? "rig" : document.path);
+  return document;
+}
+
+}  // namespace
+
+Box3 box_of(const std::vector<Vec3>& points) {
+  Box3 box;
+  for (const Vec3& p : points) box.extend(p);
+  return box;
+}
+
+EditorState::EditorState(RigDocument document, view::Viewport viewport, int threads)
+    : document_(checked(std::move(document))), threads_(threads), deformer_(document_.rig, document_.mesh.positions, threads) {
+  repose();
+  view.viewport = viewport;
+  view.camera = view::frame_box(box_of(skin_), view.named_view, viewport.aspect());
+}
+
+void EditorState::repose() {
+  Posed p = pose_rig(document_.rig);
+  std::vector<Vec3> skin(document_.mesh.vertex_count());
+  deformer_.deform(document_.rig, p.control_pose, skin);
+  motions_ = std::move(p.motions);
+  angles_ = std::move(p.angles);
+  control_pose_ = std::move(p.control_pose);
+  skin_ = std::move(skin);
+  ++skin_version_;
+}
+
+void EditorState::change_rig(Rig next, const PointEdits& edits) {
+  Posed p = pose_rig(next);
+  deformer_.update(document_.rig, next, edits);
+  std::vector<Vec3> skin(document_.mesh.vertex_count());
+  try {
+    deformer_.deform(next, p.control_pose, skin);
+  } catch (const InputError&) {
+    deformer_.rebuild(document_.rig);
+    throw;
+  }
+  document_.rig = std::move(next);
+  motions_ = std::move(p.motions);
+  angles_ = std::move(p.angles);
+  control_pose_ = std::move(p.control_pose);
+  skin_ = std::move(skin);
+  ++skin_version_;
+}
+
+void EditorState::swap_document(RigDocument& other) {
+  check_rig_mesh(other.rig, other.mesh, "new rig");
+  LiveDeformer deformer(other.rig, other.mesh.positions, threads_);
+  Posed p = pose_rig(other.rig);
+  std::vector<Vec3> skin(other.mesh.vertex_count());
+  deformer.deform(other.rig, p.control_pose, skin);
+  std::swap(document_.rig, other.rig);
+  std::swap(document_.mesh, other.mesh);
+  std::swap(document_.mesh_file, other.mesh_file);
+  deformer_ = std::move(deformer);
+  motions_ = std::move(p.motions);
+  angles_ = std::move(p.angles);
+  control_pose_ = std::move(p.control_pose);
+  skin_ = std::move(skin);
+  ++skin_version_;
+  ++topology_version_;
+}
+
+void EditorState::relocate(const std::string& path, const std::string& mesh_file, const std::string& mesh_path) {
+  document_.path = path;
+  document_.mesh_file = mesh_file;
+  document_.rig.mesh_path = mesh_path;
+}
+
+}  // namespace handrig::editor

@@ -1,0 +1,89 @@
+#pragma once
+// Everything the editor shows and edits: the document (rig and rest mesh), what is derived from
+// it and kept in step (the frozen DFFD, the point motions, the resolved pose, the posed skin), and
+// the parts no undo step records (view, selection, tool, last pick, dirty flag). Commands change
+// the document only through change_rig() and swap_document(), which keep the derived parts in
+// step and change nothing when they throw. The undo and redo stacks live in the Editor beside it.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "editor/live_deformer.h"
+#include "editor/rig_document.h"
+#include "editor/selection.h"
+#include "editor/skin_pick.h"
+#include "editor/tool.h"
+#include "rig/posing.h"
+#include "view/camera.h"
+#include "view/projection.h"
+
+namespace handrig::editor {
+
+/// The camera, the viewport it renders into, and the named view last chosen.
+struct ViewState {
+  view::Camera camera;
+  view::Viewport viewport{960, 720};
+  view::NamedView named_view = view::NamedView::three_quarter;
+};
+
+class EditorState {
+ public:
+  /// Freezes the document's rig over its rest mesh on `threads` threads (0: all cores), poses it
+  /// with its stored pose, frames `viewport` from the three-quarter view. Throws InputError for a
+  /// rig DFFD cannot use or a pose it does not fit.
+  EditorState(RigDocument document, view::Viewport viewport = {960, 720}, int threads = 0);
+
+  const RigDocument& document() const { return document_; }
+  const Rig& rig() const { return document_.rig; }
+  const Mesh& mesh() const { return document_.mesh; }  ///< rest mesh
+  const LiveDeformer& deformer() const { return deformer_; }
+  const PointMotions& motions() const { return motions_; }
+  /// The rig's pose (rest when it has none), clamped to the joints' limits, per joint index.
+  const JointAngles& angles() const { return angles_; }
+  /// Positions, Jacobians and weights of the posed control points, in the rig's point order.
+  const ControlPose& control_pose() const { return control_pose_; }
+  /// The posed skin, V vertices, mesh units.
+  const std::vector<Vec3>& skin() const { return skin_; }
+  /// Changes whenever skin() does (picking caches compare it); topology_version() whenever the
+  /// mesh's triangles may have.
+  std::uint64_t skin_version() const { return skin_version_; }
+  std::uint64_t topology_version() const { return topology_version_; }
+
+  /// Replaces the rig by `next`, which differs from the current rig by `edits` at the point level
+  /// (and maybe in its DFFD settings): re-freezes only the affected vertices (everything when the
+  /// settings changed), then re-poses and deforms. Throws InputError when `next` cannot be frozen
+  /// or posed; the state is then unchanged.
+  void change_rig(Rig next, const PointEdits& edits);
+  /// Exchanges the document with `other` (a rig and mesh made elsewhere: auto-rig, morphology; or
+  /// the one an undo step kept): full freeze. Keeps the document's path. Throws InputError when
+  /// `other` cannot be frozen or posed; nothing is exchanged then.
+  void swap_document(RigDocument& other);
+  /// Records where the document now lives (after a save), outside the undo history: its path and
+  /// the rig's mesh path as written there.
+  void relocate(const std::string& path, const std::string& mesh_file, const std::string& mesh_path);
+
+  ViewState view;
+  Selection selection;
+  Tool tool = Tool::select;
+  std::optional<SkinPick> pick;  ///< the last pick on the skin, which spawning uses
+  bool dirty = false;            ///< unsaved changes (the Editor keeps it)
+
+ private:
+  void repose();
+
+  RigDocument document_;
+  int threads_;
+  LiveDeformer deformer_;
+  PointMotions motions_;
+  JointAngles angles_;
+  ControlPose control_pose_;
+  std::vector<Vec3> skin_;
+  std::uint64_t skin_version_ = 1;
+  std::uint64_t topology_version_ = 1;
+};
+
+/// The axis-aligned box of a set of points (the posed skin, for framing).
+Box3 box_of(const std::vector<Vec3>& points);
+
+}  // namespace handrig::editor

@@ -1,0 +1,40 @@
+#include "editor/pose_commands.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "dffd/error.h"
+#include "editor/rig_edit_command.h"
+#include "editor/rig_lookup.h"
+
+namespace handrig::editor {
+
+std::unique_ptr<Command> set_joint_angle(std::string joint, std::string dof, double degrees) {
+  return rig_edit("pose " + joint, [=](const EditorState& state) {
+    const Rig& rig = state.rig();
+    const int j = joint_index_of(rig.skeleton, joint);
+    const std::optional<int> d = rig.skeleton.find_dof(j, dof);
+    if (!d) throw InputError("joint " + joint + " has no DOF \"" + dof + "\"");
+    if (!std::isfinite(degrees)) throw InputError(joint + "." + dof + ": the angle must be a finite number");
+    const Dof& limits = rig.skeleton.joint(j).dofs[*d];
+    const double clamped = std::clamp(degrees, limits.min, limits.max);
+    RigEdit edit{rig, state.selection, {}};
+    const bool stored = rig.pose && rig.pose->count(joint) && rig.pose->at(joint).count(dof);
+    if (clamped == state.angles()[j][*d] && !stored) return edit;  // already at that angle: nothing to store
+    if (!edit.rig.pose) edit.rig.pose.emplace();
+    (*edit.rig.pose)[joint][dof] = clamped;
+    if (clamped != degrees)
+      edit.note = joint + "." + dof + ": " + format_value(degrees) + " clamped to " + format_value(clamped) + " (its limit)";
+    return edit;
+  }, "pose joint " + joint);
+}
+
+std::unique_ptr<Command> rest_pose() {
+  return rig_edit("rest pose", [](const EditorState& state) {
+    RigEdit edit{state.rig(), state.selection, {}};
+    edit.rig.pose.reset();
+    return edit;
+  });
+}
+
+}  // namespace handrig::editor

@@ -1,0 +1,17 @@
+#pragma once
+// Commands on the pose the editor shows (the rig's stored pose): posing only deforms, it never
+// re-freezes. Each is one undo step.
+#include <memory>
+#include <string>
+
+#include "editor/command.h"
+
+namespace handrig::editor {
+
+/// Sets DOF `dof` of joint `joint` to `degrees`, clamped to its limits (the note says so).
+/// Consecutive angle changes of one joint in a drag merge into one step.
+std::unique_ptr<Command> set_joint_angle(std::string joint, std::string dof, double degrees);
+/// Back to the rest pose: every angle 0 (the rig stores no pose).
+std::unique_ptr<Command> rest_pose();
+
+}  // namespace handrig::editor

@@ -1,0 +1,19 @@
+#pragma once
+// What the editor edits and saves: a rig, its rest mesh, and where they live on disk.
+#include <string>
+
+#include "mesh/mesh.h"
+#include "rig/rig.h"
+
+namespace handrig::editor {
+
+struct RigDocument {
+  std::string path;       ///< the rig file it was opened from or last saved to; "" for none yet
+  /// The skin's mesh file, resolved (what the rig's `mesh.path` points to); "" when the mesh exists
+  /// only in memory (a generated or morphed hand): saving the rig then writes it beside the rig.
+  std::string mesh_file;
+  Rig rig;
+  Mesh mesh;  ///< the rest mesh
+};
+
+}  // namespace handrig::editor

@@ -1,0 +1,324 @@
+#include "rig/autorig.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "dffd/error.h"
+#include "mesh/mesh_queries.h"
+#include "mesh/normals.h"
+#include "rig/bone_layout.h"
+
+namespace handrig {
+namespace {
+
+/// Points in a uniform grid of `cell`-sized cubes, to ask whether any lies within `cell` of a place.
+class SpacingGrid {
+ public:
+  explicit SpacingGrid(double cell) : cell_(cell) {}
+  void add(const Vec3& p) { cells_[key(cell_of(p))].push_back(p); }
+  bool any_within(const Vec3& p, double r) const {
+    const auto c = cell_of(p);
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz) {
+          const auto it = cells_.find(key({c[0] + dx, c[1] + dy, c[2] + dz}));
+          if (it == cells_.end()) continue;
+          for (const Vec3& q : it->second)
+            if (distance(p, q) < r) return true;
+        }
+    return false;
+  }
+
+ private:
+  std::array<long, 3> cell_of(const Vec3& p) const {
+    return {std::lround(std::floor(p.x / cell_)), std::lround(std::floor(p.y / cell_)), std::lround(std::floor(p.z / cell_))};
+  }
+  static long key(const std::array<long, 3>& c) { return (c[0] * 73856093L) ^ (c[1] * 19349663L) ^ (c[2] * 83492791L); }
+  double cell_;
+  std::unordered_map<long, std::vector<Vec3>> cells_;
+};
+
+/// Builds the rig piece by piece; one per autorig() call.
+class Builder {
+ public:
+  Builder(const Mesh& mesh, const Skeleton& skeleton, const AutorigOptions& options)
+      : mesh_(mesh),
+        skeleton_(skeleton),
+        options_(options),
+        normals_(vertex_normals(mesh.positions, mesh.triangles)),
+        bones_(bone_layout(mesh.positions, skeleton)) {
+    children_.resize(skeleton.size());
+    for (int j = 0; j < static_cast<int>(skeleton.size()); ++j)
+      if (skeleton.joint(j).parent >= 0) children_[skeleton.joint(j).parent].push_back(j);
+    for (const Vec3& t : bones_.tips) length_ = std::max(length_, distance(t, skeleton.joint(root()).center));
+    spacing_ = options.spacing * length_;
+    offset_ = options.offset * length_;
+    // Palm vertices nearly as near to a neighbouring metacarpal turn with both.
+    shared_with_.assign(mesh.vertex_count(), -1);
+    for (std::size_t v = 0; v < mesh.vertex_count(); ++v) {
+      const int a = bones_.owner[v], b = bones_.runner_up[v];
+      if (a >= 0 && b >= 0 && bones_.runner_up_distance[v] < 1.15 * bones_.owner_distance[v] &&
+          skeleton.joint(a).name.ends_with("_cmc") && skeleton.joint(b).name.ends_with("_cmc"))
+        shared_with_[v] = b;
+    }
+    measure_digit_gaps();
+  }
+
+  Rig build(const std::string& mesh_path);
+
+ private:
+  int root() const { return skeleton_.order().front(); }
+  int joint(const std::string& name) const {
+    const std::optional<int> j = skeleton_.find(name);
+    if (!j) throw InputError("autorig: the skeleton has no joint \"" + name + "\" (it needs the default hand's joints)");
+    return *j;
+  }
+  Vec3 bone_out(int j) const { return bone_direction(skeleton_, bones_, j); }
+  Vec3 bone_in(int j) const {
+    const int p = skeleton_.joint(j).parent;
+    return p < 0 ? bone_out(j) : normalized(skeleton_.joint(j).center - skeleton_.joint(p).center);
+  }
+  double bone_length(int j) const { return distance(bones_.tips[j], skeleton_.joint(j).center); }
+
+  int add_point(RigPoint p);
+  int spawn_on_triangle(int t, double offset);
+  void measure_digit_gaps();
+  std::vector<int> wrinkle_line(int j, bool closed, bool standard_on_back);
+  std::vector<int> spawn_over(const std::vector<int>& owners);
+
+  const Mesh& mesh_;
+  const Skeleton& skeleton_;
+  AutorigOptions options_;
+  std::vector<Vec3> normals_;
+  BoneLayout bones_;
+  std::vector<std::vector<int>> children_;
+  std::vector<int> shared_with_;  ///< per vertex: a second metacarpal it turns with, or -1
+  std::vector<double> gap_;       ///< per vertex: distance to the skin of another digit (capped)
+  double length_ = 0, spacing_ = 0, offset_ = 0;
+  std::vector<RigPoint> points_;
+  std::unordered_set<int> bound_vertices_;
+};
+
+void Builder::measure_digit_gaps() {
+  // Digit skin: vertices of bones two or more joints below the root (phalanges); its digit is the
+  // joint one below the root that it hangs from.
+  const int n = static_cast<int>(skeleton_.size());
+  std::vector<int> digit(n, -1);
+  for (int j = 0; j < n; ++j) {
+    if (skeleton_.depth(j) < 2) continue;
+    int a = j;
+    while (skeleton_.depth(a) > 1) a = skeleton_.joint(a).parent;
+    digit[j] = a;
+  }
+  const auto digit_of = [&](int v) { return bones_.owner[v] < 0 ? -1 : digit[bones_.owner[v]]; };
+  const double cap = 2 * spacing_;
+  gap_.assign(mesh_.vertex_count(), cap);
+  std::unordered_map<long, std::vector<int>> cells;
+  const auto cell = [&](const Vec3& p) {
+    return std::array<long, 3>{std::lround(std::floor(p.x / cap)), std::lround(std::floor(p.y / cap)), std::lround(std::floor(p.z / cap))};
+  };
+  const auto key = [](const std::array<long, 3>& c) { return (c[0] * 73856093L) ^ (c[1] * 19349663L) ^ (c[2] * 83492791L); };
+  for (std::size_t v = 0; v < mesh_.vertex_count(); ++v)
+    if (digit_of(static_cast<int>(v)) >= 0) cells[key(cell(mesh_.positions[v]))].push_back(static_cast<int>(v));
+  for (std::size_t v = 0; v < mesh_.vertex_count(); ++v) {
+    const int mine = digit_of(static_cast<int>(v));
+    if (mine < 0) continue;
+    const auto c = cell(mesh_.positions[v]);
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz) {
+          const auto it = cells.find(key({c[0] + dx, c[1] + dy, c[2] + dz}));
+          if (it == cells.end()) continue;
+          for (const int u : it->second)
+            if (digit_of(u) != mine) gap_[v] = std::min(gap_[v], distance(mesh_.positions[v], mesh_.positions[u]));
+        }
+  }
+}
+
+int Builder::add_point(RigPoint p) {
+  p.id = static_cast<int>(points_.size());
+  points_.push_back(p);
+  return p.id;
+}
+
+int Builder::spawn_on_triangle(int t, double offset) {
+  const auto& tri = mesh_.triangles[t];
+  const Vec3 a = mesh_.positions[tri[0]], b = mesh_.positions[tri[1]], c = mesh_.positions[tri[2]];
+  const Vec3 n = normalized(cross(b - a, c - a));
+  return add_point({0, PointKind::Standard, (a + b + c) / 3.0 + n * offset, 1.0, {}, t, offset});
+}
+
+std::vector<int> Builder::wrinkle_line(int j, bool closed, bool standard_on_back) {
+  const Joint& joint = skeleton_.joint(j);
+  const Vec3 n = normalized(bone_in(j) + bone_out(j));
+  Vec3 e1 = joint.dofs[0].axis - n * dot(joint.dofs[0].axis, n);
+  e1 = normalized(e1);
+  const Vec3 e2 = cross(n, e1);
+  const int parent = joint.parent;
+  const int sectors = options_.line_points;
+  std::vector<int> best(sectors, -1);
+  std::vector<double> best_distance(sectors, INFINITY);
+  const double band = 0.25 * spacing_;
+  for (std::size_t v = 0; v < mesh_.vertex_count(); ++v) {
+    const int o = bones_.owner[v];
+    if (o != j && (o != parent || parent < 0) && !(parent < 0 && o == -1)) continue;
+    const Vec3 r = mesh_.positions[v] - joint.center;
+    const double h = std::abs(dot(r, n));
+    if (h > band || bound_vertices_.count(static_cast<int>(v))) continue;
+    double angle = std::atan2(dot(r, e2), dot(r, e1));
+    if (angle < 0) angle += 2 * std::numbers::pi;
+    const int s = std::min(sectors - 1, static_cast<int>(angle / (2 * std::numbers::pi) * sectors));
+    if (h < best_distance[s]) best_distance[s] = h, best[s] = static_cast<int>(v);
+  }
+  // Open lines start after their widest gap, so the points run in one piece.
+  int start = 0;
+  if (!closed) {
+    int gap = 0;
+    for (int s = 0; s < sectors; ++s) {
+      if (best[s] >= 0) continue;
+      int run = 0;
+      while (run < sectors && best[(s + run) % sectors] < 0) ++run;
+      if (run > gap) gap = run, start = (s + run) % sectors;
+    }
+  }
+  std::vector<int> ids;
+  const Vec3 back = -cross(skeleton_.joint(root()).dofs[0].axis, bone_out(root()));  // away from the palm
+  for (int k = 0; k < sectors; ++k) {
+    const int v = best[(start + k) % sectors];
+    if (v < 0) continue;
+    if (standard_on_back && dot(normals_[v], back) > 0.3) {
+      ids.push_back(add_point({0, PointKind::Standard, mesh_.positions[v] + normals_[v] * offset_, 1.0, {}, {}, {}}));
+    } else {
+      bound_vertices_.insert(v);
+      ids.push_back(add_point({0, PointKind::Constraint, mesh_.positions[v], 1.0, v, {}, {}}));
+    }
+  }
+  const int needed = closed ? 3 : 2;
+  if (static_cast<int>(ids.size()) < needed)
+    throw InputError("autorig: found no skin around joint " + joint.name + ": does the skeleton sit in the mesh?");
+  return ids;
+}
+
+/// Standard points spawned over the triangles whose three vertices belong to one of `owners`
+/// at least `spacing_` apart from each other and from the points so far, in triangle order.
+std::vector<int> Builder::spawn_over(const std::vector<int>& owners) {
+  std::vector<int> ids;
+  const auto owned = [&](int v) { return std::find(owners.begin(), owners.end(), bones_.owner[v]) != owners.end(); };
+  SpacingGrid taken(spacing_);
+  for (const RigPoint& p : points_) taken.add(p.position);
+  SpacingGrid outer(2 * spacing_);
+  for (std::size_t t = 0; t < mesh_.triangles.size(); ++t) {
+    const auto& tri = mesh_.triangles[t];
+    const bool mine = owned(tri[0]) && owned(tri[1]) && owned(tri[2]);
+    if (!mine) continue;
+    const Vec3 centre = (mesh_.positions[tri[0]] + mesh_.positions[tri[1]] + mesh_.positions[tri[2]]) / 3.0;
+    // Between digits the points come closer together and nearer the skin, so that each digit's
+    // points, not its neighbour's, are the natural neighbours of its skin.
+    const double gap = std::min({gap_[tri[0]], gap_[tri[1]], gap_[tri[2]]});
+    const double spacing = std::clamp(0.9 * gap, 0.35 * spacing_, spacing_);
+    if (taken.any_within(centre, spacing)) continue;
+    ids.push_back(spawn_on_triangle(static_cast<int>(t), std::min(offset_, 0.3 * gap)));
+    taken.add(points_.back().position);
+    // Where the next digit is far (the fingertips, the outer sides), a second point further out
+    // closes this skin's Voronoi cells, which would otherwise reach across to the next digit.
+    if (gap > spacing_ && !outer.any_within(centre, 2 * spacing_)) {
+      ids.push_back(spawn_on_triangle(static_cast<int>(t), 0.4 * gap));
+      outer.add(centre);
+    }
+  }
+  return ids;
+}
+
+Rig Builder::build(const std::string& mesh_path) {
+  Rig rig;
+  rig.mesh_path = mesh_path;
+  rig.skeleton = skeleton_;
+  const std::vector<std::string> fingers{"index", "middle", "ring", "pinky"};
+  const int wrist = joint("wrist");
+
+  std::vector<Wrinkle> wrinkles;
+  const auto line_wrinkle = [&](const std::string& name, bool closed, bool standard_on_back) {
+    const int j = joint(name);
+    Wrinkle w;
+    w.name = name;
+    w.joint = name;
+    w.wrinkle_points = wrinkle_line(j, closed, standard_on_back);
+    w.closed = closed;
+    const Vec3 axis = skeleton_.joint(j).dofs[0].axis;
+    const auto [lo, hi] = std::minmax_element(w.wrinkle_points.begin(), w.wrinkle_points.end(), [&](int a, int b) {
+      return dot(points_[a].position, axis) < dot(points_[b].position, axis);
+    });
+    w.axis_points = std::pair{*lo, *hi};
+    return w;
+  };
+
+  // Lines first (they take their vertices), then the points over each segment.
+  wrinkles.push_back(line_wrinkle("wrist", true, false));
+  wrinkles.push_back(line_wrinkle("thumb_cmc", false, true));
+  wrinkles.push_back(line_wrinkle("thumb_mcp", true, false));
+  wrinkles.push_back(line_wrinkle("thumb_ip", true, false));
+  for (const std::string& f : fingers) {
+    wrinkles.push_back(line_wrinkle(f + "_mcp", false, false));
+    wrinkles.push_back(line_wrinkle(f + "_pip", true, false));
+    wrinkles.push_back(line_wrinkle(f + "_dip", true, false));
+  }
+  for (const std::string& f : fingers) {
+    Wrinkle w;
+    w.name = f + "_cmc";
+    w.joint = f + "_cmc";
+    w.axis_from = "wrist";
+    wrinkles.push_back(w);
+  }
+  spawn_over({-1});  // the forearm stump: in no wrinkle, it anchors the skin below the wrist
+  for (Wrinkle& w : wrinkles) w.influenced_points = spawn_over({joint(w.joint)});
+  // Palm points between two metacarpals turn with both.
+  for (Wrinkle& w : wrinkles) {
+    const int j = joint(w.joint);
+    if (!w.name.ends_with("_cmc")) continue;
+    for (Wrinkle& other : wrinkles) {
+      if (&other == &w || !other.name.ends_with("_cmc")) continue;
+      for (const int id : other.influenced_points) {
+        const auto& tri = mesh_.triangles[*points_[id].triangle];
+        if (shared_with_[tri[0]] == j || shared_with_[tri[1]] == j || shared_with_[tri[2]] == j)
+          if (std::find(w.influenced_points.begin(), w.influenced_points.end(), id) == w.influenced_points.end())
+            w.influenced_points.push_back(id);
+      }
+    }
+  }
+  // Inflation points under the flexor side of each finger segment.
+  const MeshInsideTest inside(mesh_);
+  for (Wrinkle& w : wrinkles) {
+    const int j = joint(w.joint);
+    if (w.name.ends_with("_cmc") || j == wrist || w.name == "thumb_cmc") continue;
+    const Joint& jj = skeleton_.joint(j);
+    const Vec3 d = bone_out(j);
+    const Vec3 flexor = normalized(cross(jj.dofs[0].axis, d));
+    const Vec3 base = jj.center + d * (0.4 * bone_length(j));
+    double reach = 0;
+    for (std::size_t v = 0; v < mesh_.vertex_count(); ++v) {
+      if (bones_.owner[v] != j) continue;
+      const Vec3 r = mesh_.positions[v] - base;
+      const double along = dot(r, flexor);
+      if (along > reach && norm(r - flexor * along) < 0.25 * bone_length(j)) reach = along;
+    }
+    Vec3 p = base + flexor * (reach + 2 * offset_);
+    while (inside.contains(p)) p += flexor * offset_;
+    w.inflation_point = add_point({0, PointKind::Inflation, p, 1.0, {}, {}, {}});
+    w.inflation_curve = options_.inflation_curve;
+  }
+  rig.points = points_;
+  rig.wrinkles = std::move(wrinkles);
+  return rig;
+}
+
+}  // namespace
+
+Rig autorig(const Mesh& mesh, const Skeleton& skeleton, const std::string& mesh_path, const AutorigOptions& options) {
+  return Builder(mesh, skeleton, options).build(mesh_path);
+}
+
+}  // namespace handrig

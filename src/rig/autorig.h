@@ -1,0 +1,32 @@
+#pragma once
+// The paper's hand rig built automatically from a skin mesh and a skeleton (DESIGN.md §3):
+// for every bending joint a wrinkle — a line of constraint points on the skin around the joint,
+// its two axis points, standard points spawned from triangles over the segment the joint moves,
+// an inflation point on the flexor side — and the metacarpal wrinkles, which take the wrist's
+// axis and share the points between neighbouring metacarpals.
+#include <string>
+
+#include "mesh/mesh.h"
+#include "rig/rig.h"
+
+namespace handrig {
+
+struct AutorigOptions {
+  /// Spacing of the spawned standard points, as a fraction of the hand's length (the skeleton's
+  /// root-to-fingertip extent).
+  double spacing = 0.035;
+  /// How far out along its triangle's normal a spawned point sits, as a fraction of the length.
+  double offset = 0.015;
+  /// Points on a closed wrinkle line (open lines get the share of them that lies in their band).
+  int line_points = 12;
+  /// The inflation curve of every wrinkle that has an inflation point: weight against flex angle.
+  InflationCurve inflation_curve{{0, 1}, {90, 2.5}};
+};
+
+/// Rigs `mesh` (rest pose; `mesh_path` is stored in the rig as written) with `skeleton`, whose
+/// joints use the default hand names of DESIGN.md §3 (`wrist`, `*_cmc`, `*_mcp`, `*_pip`, `*_dip`,
+/// `thumb_mcp`, `thumb_ip`). Deterministic. Throws InputError when a joint the rig needs is
+/// missing or a joint's skin cannot be found (a skeleton that does not sit in the mesh).
+Rig autorig(const Mesh& mesh, const Skeleton& skeleton, const std::string& mesh_path, const AutorigOptions& options = {});
+
+}  // namespace handrig

@@ -1,0 +1,81 @@
+#include "rig/bone_layout.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "dffd/error.h"
+
+namespace handrig {
+
+double segment_distance(const BoneSegment& s, const Vec3& p) {
+  const Vec3 d = s.b - s.a;
+  const double t = std::clamp(dot(p - s.a, d) / dot(d, d), 0.0, 1.0);
+  return distance(p, s.a + d * t);
+}
+
+Vec3 bone_direction(const Skeleton& skeleton, const BoneLayout& layout, int j) {
+  Vec3 mean;
+  int children = 0;
+  for (std::size_t k = 0; k < skeleton.size(); ++k)
+    if (skeleton.joint(k).parent == j) mean += skeleton.joint(k).center, ++children;
+  const Vec3 c = skeleton.joint(j).center;
+  return normalized(children ? mean / children - c : layout.tips[j] - c);
+}
+
+BoneLayout bone_layout(std::span<const Vec3> rest, const Skeleton& skeleton) {
+  BoneLayout layout;
+  const int n = static_cast<int>(skeleton.size());
+  std::vector<std::vector<int>> children(n);
+  for (int j = 0; j < n; ++j)
+    if (skeleton.joint(j).parent >= 0) children[skeleton.joint(j).parent].push_back(j);
+  layout.tips.resize(n);
+  for (int j = 0; j < n; ++j) {
+    const Joint& joint = skeleton.joint(j);
+    for (const int c : children[j]) layout.segments.push_back({j, joint.center, skeleton.joint(c).center});
+    if (!children[j].empty()) {
+      layout.tips[j] = skeleton.joint(children[j].front()).center;
+      continue;
+    }
+    if (joint.parent < 0) throw InputError("the skeleton is a single joint: it has no bones");
+    const Vec3 from = skeleton.joint(joint.parent).center;
+    const Vec3 d = normalized(joint.center - from);
+    const double radius = 0.45 * distance(joint.center, from);
+    double reach = -1;
+    for (const Vec3& x : rest) {
+      const double t = dot(x - joint.center, d);
+      if (t > reach && norm(x - joint.center - d * t) < radius) reach = t;
+    }
+    if (reach <= 0) throw InputError("joint " + joint.name + " has no skin beyond it: does the skeleton sit in the mesh?");
+    layout.tips[j] = joint.center + d * reach;
+    layout.segments.push_back({j, joint.center, layout.tips[j]});
+  }
+
+  const int root = skeleton.order().front();
+  const Vec3 up = bone_direction(skeleton, layout, root);
+  const std::size_t v_count = rest.size();
+  layout.owner.assign(v_count, -1);
+  layout.runner_up.assign(v_count, -1);
+  layout.owner_distance.assign(v_count, INFINITY);
+  layout.runner_up_distance.assign(v_count, INFINITY);
+  for (std::size_t v = 0; v < v_count; ++v) {
+    const Vec3& x = rest[v];
+    double best = INFINITY, second = INFINITY;
+    int best_joint = -1, second_joint = -1;
+    for (const BoneSegment& s : layout.segments) {
+      const double d = segment_distance(s, x);
+      if (d < best) {
+        if (s.joint != best_joint) second = best, second_joint = best_joint;
+        best = d, best_joint = s.joint;
+      } else if (d < second && s.joint != best_joint) {
+        second = d, second_joint = s.joint;
+      }
+    }
+    layout.owner_distance[v] = best;
+    layout.runner_up[v] = second_joint;
+    layout.runner_up_distance[v] = second;
+    if (dot(x - skeleton.joint(root).center, up) >= 0) layout.owner[v] = best_joint;  // below the root: the forearm
+  }
+  return layout;
+}
+
+}  // namespace handrig

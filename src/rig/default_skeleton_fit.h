@@ -1,0 +1,34 @@
+#pragma once
+// Placing the default hand skeleton in a hand mesh that comes without one.
+#include <string>
+
+#include "mesh/mesh.h"
+#include "rig/skeleton.h"
+
+namespace handrig {
+
+/// A hand's principal frame: its centroid, its long axis `y` towards the fingers, `x` across the
+/// palm away from the thumb, `z = x × y` out of the back of a right hand; `length` its extent
+/// along y, mesh units.
+struct HandFrame {
+  Vec3 centre, x, y, z;
+  double length = 0;
+};
+
+/// The frame of `mesh`, a right hand in any position: the long axis is its principal axis, the
+/// finger end is the end whose cross-section splits into several fingers, the thumb side the side
+/// that reaches furthest out over the lower half. Throws InputError naming `name` when it cannot
+/// tell.
+HandFrame hand_frame(const Mesh& mesh, const std::string& name);
+
+/// hand_frame() of the bundled hand (assets/hand.obj), in whose coordinates the default skeleton
+/// is given.
+extern const HandFrame kBundledHandFrame;
+
+/// The default skeleton (the bundled hand's, default_hand_joints()) moved, turned and scaled into
+/// `mesh`, a right hand in any position, mapping the bundled hand's frame onto the mesh's
+/// (hand_frame) and scaling by their lengths. Throws InputError naming `name` when it cannot tell
+/// the frame or when a joint would fall outside the skin.
+Skeleton fit_default_skeleton(const Mesh& mesh, const std::string& name);
+
+}  // namespace handrig

@@ -1,0 +1,82 @@
+#pragma once
+// The picture of a rig: a render::Scene built from the rig, its rest mesh and one posed frame
+// (skin, control points, joint centres), a selection and the layers to show. The window calls
+// build_rig_scene every frame, `handrig render` once; it refills the Scene it is given in place, so
+// once its vectors have grown to the rig's size a frame allocates nothing.
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "mesh/mesh.h"
+#include "render/scene.h"
+#include "rig/rig.h"
+
+namespace handrig::ui {
+
+/// Which layers to draw (the items of `handrig render --show`).
+struct RigLayers {
+  bool skin = true;
+  bool wireframe = false;
+  bool controls = false;  ///< control points as spheres coloured by kind
+  bool wrinkles = false;  ///< wrinkle lines with their axis points marked
+  bool skeleton = false;  ///< bones and joints
+  bool xray = false;      ///< translucent skin: overlays inside and behind it stay visible
+  /// Colour the skin by this control point's region of influence (the heat values given to
+  /// build_rig_scene); nullopt: the skin's own material.
+  std::optional<int> heat_point;
+};
+
+/// What is highlighted: control point ids, one wrinkle and one joint by name (as
+/// editor::Selection holds them). Names or ids the rig does not have highlight nothing.
+struct RigSelection {
+  std::vector<int> points;
+  std::optional<std::string> wrinkle;
+  std::optional<std::string> joint;
+};
+
+/// Overlay sizes in mesh units, as fractions of the rest mesh's bounding-box diagonal, so that
+/// a finger and a whole hand both look right.
+struct OverlaySizes {
+  double point_radius;    ///< a control point of weight 1
+  double line_radius;     ///< a wrinkle line's tube
+  double marker_radius;   ///< a wrinkle's axis points
+  double joint_radius;    ///< a skeleton joint (bones taper from it)
+  /// The sizes for a mesh whose bounding-box diagonal is `diagonal` (> 0, mesh units).
+  static OverlaySizes for_diagonal(double diagonal);
+};
+
+/// One posed frame of a rig, in the rig's orders. Spans must outlive the call only.
+struct RigFrameView {
+  std::span<const Vec3> skin;             ///< V posed skin vertices (RigDeformer::pose)
+  std::span<const Vec3> point_positions;  ///< P posed control points, Rig::points order
+  /// P current weights (ControlPose::weights: inflation points follow their curves); empty: the
+  /// rig's own weights.
+  std::span<const double> point_weights;
+  std::span<const Vec3> joint_centres;  ///< J posed joint centres (posed_joint_centres)
+  /// V values in [0, 1] for the heat layer (heat_of_control); empty: no heat map.
+  std::span<const float> heat;
+  /// Change counters handed to render::Skin (scene.h): bump `topology_version` when the rest
+  /// mesh's triangles change, `positions_version` when the skin or the heat values do. 0 means
+  /// "unknown": the renderer re-uploads every frame.
+  std::uint64_t topology_version = 0;
+  std::uint64_t positions_version = 0;
+};
+
+/// Refills `scene` with the rig's picture: the skin (triangles copied only when
+/// `frame.topology_version` is 0 or differs from the scene's), control points as spheres of
+/// their kind (an inflation point's radius grows with the cube root of its current weight),
+/// each wrinkle with points as a polyline through them (closed or open, its axis points marked),
+/// the skeleton as joints and bones, the selection highlighted, the display flags set from
+/// `layers`. Layers that are off leave their lists empty. The grid and background keep the
+/// scene's settings. Sizes come from `sizes` (OverlaySizes::for_diagonal of the rest mesh).
+/// Throws std::invalid_argument when the frame's sizes do not match the rig and mesh.
+void build_rig_scene(const Rig& rig, const Mesh& rest_mesh, const RigFrameView& frame, const RigSelection& selection,
+                     const RigLayers& layers, const OverlaySizes& sizes, render::Scene& scene);
+
+/// Posed joint centres: `out[j]` = T_j(c_j), where `world` = forward_kinematics(skeleton, angles)
+/// (J entries) and c_j are the rest centres. `out` is resized to J.
+void posed_joint_centres(const Skeleton& skeleton, std::span<const Rigid> world, std::vector<Vec3>& out);
+
+}  // namespace handrig::ui

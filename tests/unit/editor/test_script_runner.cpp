@@ -1,0 +1,129 @@
+// The script runner in-process (src/editor/script_runner.h): words and comments, the first failing
+// line stops with its number, usage messages, screenshots through the renderer it is given.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "dffd/error.h"
+#include "editor/script_runner.h"
+#include "editor/script_words.h"
+#include "editor_fixture.h"
+
+namespace handrig::editor {
+namespace {
+
+using ::testing::HasSubstr;
+using testing::finger_editor;
+
+std::string error_of(Editor& editor, const std::string& script, std::ostream& out) {
+  ScriptRunner runner(editor, out, "/scripts", nullptr);
+  try {
+    runner.run(script, "s.txt");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ScriptWords, SplitsQuotesAndComments) {
+  EXPECT_EQ(split_script_line("  save \"a b.json\"  # the end"), (std::vector<std::string>{"save", "a b.json"}));
+  EXPECT_EQ(split_script_line("# all comment"), std::vector<std::string>{});
+  EXPECT_EQ(split_script_line("pose a#b 3"), (std::vector<std::string>{"pose", "a#b", "3"}));
+  EXPECT_THROW(split_script_line("save \"open"), InputError);
+}
+
+TEST(ScriptRunner, RunsLinesSkipsCommentsAndStopsAtTheFirstFailure) {
+  Editor editor = finger_editor();
+  std::ostringstream out;
+  const std::string error = error_of(editor,
+                                     "# a comment\n"
+                                     "\n"
+                                     "pose pip.flex 30\n"
+                                     "pose pip.flex 500\n"
+                                     "wrinkle axis pip 169 161\n"
+                                     "pose mcp.flex 10\n",
+                                     out);
+  EXPECT_EQ(error, "s.txt:5: axis point 169 is not on the line of wrinkle pip");
+  EXPECT_EQ(out.str(), "pip.flex: 500 clamped to 110 (its limit)\n");
+  EXPECT_EQ((*editor.state().rig().pose).at("pip").at("flex"), 110);
+  EXPECT_FALSE(editor.state().rig().pose->count("mcp"));  // line 6 never ran
+}
+
+TEST(ScriptRunner, UsageAndUnknownCommands) {
+  std::ostringstream out;
+  Editor editor = finger_editor();
+  EXPECT_EQ(error_of(editor, "spwan standard\n", out), "s.txt:1: unknown command \"spwan\" (see README, Scripting)");
+  EXPECT_EQ(error_of(editor, "pick 10\n", out), "s.txt:1: usage: pick X Y");
+  EXPECT_EQ(error_of(editor, "\npick 10 ten\n", out), "s.txt:2: \"ten\" is not a number; usage: pick X Y");
+  EXPECT_EQ(error_of(editor, "spawn standard\n", out), "s.txt:1: nothing is picked: pick X Y on the skin first");
+  EXPECT_EQ(error_of(editor, "size 0x10\n", out), "s.txt:1: the width and height must be positive; usage: size WxH");
+  EXPECT_THAT(error_of(editor, "wrinkle frobnicate pip\n", out), HasSubstr("unknown wrinkle command \"frobnicate\""));
+  EXPECT_EQ(error_of(editor, "undo\n", out), "s.txt:1: nothing to undo");
+}
+
+TEST(ScriptRunner, ScreenshotsNeedARenderer) {
+  Editor editor = finger_editor();
+  std::ostringstream out;
+  EXPECT_EQ(error_of(editor, "screenshot a.png\n", out),
+            "s.txt:1: screenshots are not available: this handrig has no renderer for scripts yet");
+
+  struct Recorder : ScreenshotRenderer {
+    void render(const EditorState& state, const std::string& path) override {
+      paths.push_back(path);
+      widths.push_back(state.view.viewport.width);
+    }
+    std::vector<std::string> paths;
+    std::vector<int> widths;
+  } recorder;
+  ScriptRunner runner(editor, out, "/scripts", &recorder);
+  runner.run("size 320x200\nscreenshot shots/a.png\nscreenshot /tmp/b.png\n", "s.txt");
+  EXPECT_EQ(recorder.paths, (std::vector<std::string>{"/scripts/shots/a.png", "/tmp/b.png"}));
+  EXPECT_EQ(recorder.widths, (std::vector<int>{320, 320}));
+}
+
+TEST(ScriptRunner, SelectPrintAndUndo) {
+  Editor editor = finger_editor();
+  std::ostringstream out;
+  ScriptRunner runner(editor, out, "", nullptr);
+  runner.run("select 170 171 170\nselect add 172\nselect wrinkle pip\nprint selection\n"
+             "weight 2\nundo\nredo\nselect none\nprint selection\n",
+             "s.txt");
+  EXPECT_EQ(out.str(),
+            "selection: points 170 171 172; wrinkle pip; joint none\n"
+            "undid set weight\n"
+            "redid set weight\n"
+            "selection: points none; wrinkle none; joint none\n");
+  EXPECT_EQ(editor.state().rig().points[*editor.state().rig().point_index(172)].weight, 2);
+}
+
+TEST(ScriptRunner, SelectInABoxOnTheScreen) {
+  Editor editor = finger_editor();
+  std::ostringstream out;
+  ScriptRunner runner(editor, out, "", nullptr);
+  runner.run("size 400x400\nview back\nselect box 0 0 400 400\n", "s.txt");
+  EXPECT_EQ(editor.state().selection.points.size(), editor.state().rig().points.size());
+  runner.run("select box 0 0 1 1\n", "s.txt");
+  EXPECT_TRUE(editor.state().selection.points.empty());
+}
+
+TEST(ScriptRunner, PrintSummary) {
+  Editor editor = finger_editor();
+  std::ostringstream out;
+  ScriptRunner runner(editor, out, "", nullptr);
+  runner.run("pose pip.flex 45\nselect 170\nprint summary\n", "s.txt");
+  const std::string& text = out.str();
+  EXPECT_THAT(text, HasSubstr("rig: " + handrig::testing::kFingerRig + " (unsaved changes)\n"));
+  EXPECT_THAT(text, HasSubstr("mesh: "));
+  EXPECT_THAT(text, HasSubstr(", 370 vertices, 736 triangles\n"));
+  EXPECT_THAT(text, HasSubstr("dffd: degree 3, cage box 1.5\n"));
+  EXPECT_THAT(text, HasSubstr("control points: 119 (96 standard, 22 constraint, 1 inflation)\n"));
+  EXPECT_THAT(text, HasSubstr("joints: mcp (root), pip (parent mcp)\n"));
+  EXPECT_THAT(text, HasSubstr("wrinkles: mcp (mcp, 8 closed line, 23 influenced), pip (pip.flex, 8 closed line, 49 influenced, inflation 218)\n"));
+  EXPECT_THAT(text, HasSubstr("pose: pip.flex 45\n"));
+  EXPECT_THAT(text, HasSubstr("selection: points 170; wrinkle none; joint none\n"));
+  EXPECT_THAT(text, HasSubstr("history: 1 undo, 0 redo\n"));
+}
+
+}  // namespace
+}  // namespace handrig::editor
