@@ -90,7 +90,9 @@ TEST_F(BundledHand, APipBendMovesItsFingerAndLeavesTheForearm) {
   double tip = 0;
   for (std::size_t v = 0; v < posed.size(); ++v) {
     ASSERT_TRUE(is_finite(posed[v]));
-    if (mesh_->positions[v].y < 0.5) EXPECT_NEAR(distance(posed[v], mesh_->positions[v]), 0, 1e-9);
+    if (mesh_->positions[v].y < 0.5) {
+      EXPECT_NEAR(distance(posed[v], mesh_->positions[v]), 0, 1e-9);
+    }
     tip = std::max(tip, distance(posed[v], mesh_->positions[v]));
   }
   EXPECT_GT(tip, 3.0);  // the index's middle and distal phalanges (about 4.5 cm) swing through 90 degrees

@@ -212,7 +212,9 @@ TEST_P(RigSaveFailure, LeavesTheOldFileAndBakIntactAndSaysWhatFailed) {
     EXPECT_THAT(message, HasSubstr("hand.rig.json is unchanged"));
     // Up to its rename the .bak is untouched; after it, the .bak holds the old file.
     EXPECT_EQ(bak, f.step == FailingIo::SyncFolder ? old_file : old_bak);
-    if (f.step != FailingIo::SyncFolder) EXPECT_THAT(message, HasSubstr("hand.rig.json.bak: cannot be written"));
+    if (f.step != FailingIo::SyncFolder) {
+      EXPECT_THAT(message, HasSubstr("hand.rig.json.bak: cannot be written"));
+    }
   }
   int files = 0;
   for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(path.substr(0, path.rfind('/')))) ++files;
