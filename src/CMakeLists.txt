@@ -57,7 +57,18 @@ target_include_directories(handrig_render PUBLIC ${glad_dir}/include)
 target_link_libraries(handrig_render PUBLIC handrig_view handrig_mesh
                       PRIVATE OpenGL::EGL glfw PkgConfig::stb ${CMAKE_DL_LIBS})
 
-# The rig's picture (rig -> render::Scene), shared by `handrig render` and the editor window.
+# The rig's picture (rig -> render::Scene), the editor window and its Dear ImGui panels. ImGui
+# comes through pkg-config; its GLFW and OpenGL 3 backends ship as sources in libimgui-dev and are
+# compiled here (the OpenGL 3 backend loads GL with its own loader, which dlopens libGL.so.1: only
+# for the window, a real GLFW context).
+pkg_check_modules(imgui REQUIRED IMPORTED_TARGET imgui)
+find_file(IMGUI_IMPL_GLFW_SOURCE imgui_impl_glfw.cpp PATHS /usr/share/doc/libimgui-dev/examples/backends REQUIRED NO_DEFAULT_PATH)
+find_file(IMGUI_IMPL_OPENGL3_SOURCE imgui_impl_opengl3.cpp PATHS /usr/share/doc/libimgui-dev/examples/backends REQUIRED NO_DEFAULT_PATH)
+find_path(IMGUI_BACKENDS_INCLUDE_DIR imgui_impl_glfw.h PATHS /usr/include/imgui/backends REQUIRED NO_DEFAULT_PATH)
+set_source_files_properties(${IMGUI_IMPL_GLFW_SOURCE} ${IMGUI_IMPL_OPENGL3_SOURCE} PROPERTIES COMPILE_OPTIONS "-w")
 handrig_library(handrig_ui ui)
-target_link_libraries(handrig_ui PUBLIC handrig_rig handrig_render handrig_view)
+target_sources(handrig_ui PRIVATE ${IMGUI_IMPL_GLFW_SOURCE} ${IMGUI_IMPL_OPENGL3_SOURCE})
+target_include_directories(handrig_ui PRIVATE ${IMGUI_BACKENDS_INCLUDE_DIR})
+target_link_libraries(handrig_ui PUBLIC handrig_rig handrig_render handrig_view handrig_editor
+                      PRIVATE PkgConfig::imgui glfw ${CMAKE_DL_LIBS})
 target_link_libraries(handrig PRIVATE handrig_ui)

@@ -55,3 +55,21 @@ if(render_test_sources)
   endif()
 endif()
 
+# Window tests (tests/ui): the real editor under Xvfb, driven by xdotool (real X input), its saved
+# rigs and screenshots checked; plus the start without a display. One ctest entry runs them all
+# under xvfb-run (HANDRIG_UI_SHOTS=FOLDER keeps the screenshots).
+file(GLOB ui_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ui/*.cpp)
+find_program(XDOTOOL xdotool)
+find_program(XVFB_RUN xvfb-run)
+if(ui_test_sources)
+  add_executable(test_ui ${ui_test_sources})
+  target_link_libraries(test_ui PRIVATE handrig_test_support handrig_ui handrig_rig GTest::gtest_main GTest::gmock)
+  target_compile_definitions(test_ui PRIVATE HANDRIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HANDRIG_EXE="$<TARGET_FILE:handrig>")
+  add_dependencies(test_ui handrig)
+  if(XVFB_RUN AND XDOTOOL)
+    add_test(NAME ui.EditorWindowUnderXvfb
+             COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_ui>)
+    set_tests_properties(ui.EditorWindowUnderXvfb PROPERTIES TIMEOUT 600)
+  endif()
+  add_test(NAME ui.StartWithoutDisplay COMMAND $<TARGET_FILE:test_ui> --gtest_filter=StartWithoutDisplay.*)
+endif()

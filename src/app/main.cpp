@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "app/command_editor.h"
 #include "app/command_line.h"
 #include "app/commands.h"
 #include "dffd/error.h"
@@ -14,7 +15,8 @@
 namespace handrig::app {
 namespace {
 
-const Command* const kCommands[] = {&kDeformCommand, &kPoseCommand, &kRenderCommand, &kValidateCommand, &kAutorigCommand, &kMorphCommand, &kMakeHandCommand, &kScriptCommand};
+const Command* const kCommands[] = {&kDeformCommand,  &kPoseCommand,  &kRenderCommand,   &kValidateCommand,
+                                    &kAutorigCommand, &kMorphCommand, &kMakeHandCommand, &kScriptCommand};
 
 std::string help_text() {
   std::string text =
@@ -23,6 +25,7 @@ std::string help_text() {
     // A usage too long for the column puts its summary on the next line.
     text += "  " + usage + (usage.size() < 40 ? std::string(40 - usage.size(), ' ') : "\n" + std::string(42, ' ')) + summary + "\n";
   };
+  line("handrig [RIG.json] [--size WxH]", "the editor window (default: the bundled hand); no display: a picture");
   for (const Command* c : kCommands) line(c->usage, c->summary);
   line("handrig --help", "show this help");
   line("handrig --version", "show the version");
@@ -40,7 +43,7 @@ std::string one_line(std::string message) {
 }
 
 int dispatch(const std::vector<std::string>& args) {
-  if (args.empty()) throw UsageError("no command given (the editor is not there yet)", help_text());
+  if (is_editor_invocation(args)) return run_editor(args);  // `handrig [RIG.json]`: the editor window
   const std::string& first = args[0];
   if (first == "--help" || first == "-h") {
     std::cout << help_text();

@@ -17,7 +17,8 @@ struct ShapeMesh {
 };
 
 ShapeMesh unit_sphere() {
-  const Mesh m = make_uv_sphere(1.0, 16, 32);
+  // 10 x 20: smooth at the few pixels a control point covers, and a thousand of them stay interactive.
+  const Mesh m = make_uv_sphere(1.0, 10, 20);
   ShapeMesh s;
   for (const auto& p : m.positions) s.vertices.push_back({float(p.x), float(p.y), float(p.z)});
   for (const auto& t : m.triangles) s.triangles.push_back({unsigned(t[0]), unsigned(t[1]), unsigned(t[2])});

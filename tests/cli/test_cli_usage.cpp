@@ -2,6 +2,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <filesystem>
+
 #include "handrig/version.h"
 #include "run_handrig.h"
 
@@ -34,10 +37,18 @@ TEST(Cli, VersionPrintsTheVersion) {
   EXPECT_EQ(run.out, std::string("handrig ") + kVersion + "\n");
 }
 
-TEST(Cli, NoArgumentsPrintsHelpAndExits2) {
+TEST(Cli, NoArgumentsWithoutADisplayRendersTheBundledHandInstead) {
+  // With a display, `handrig` opens the editor window (tests/ui); here there must be none.
+  const TempDir dir;
+  const std::string tmp = dir / "";
+  ::unsetenv("DISPLAY");
+  ::setenv("TMPDIR", tmp.c_str(), 1);
   const RunResult run = run_handrig({});
-  EXPECT_EQ(run.status, 2);
-  EXPECT_THAT(run.err, HasSubstr("handrig deform JOB.json --out OUT.obj"));
+  ::unsetenv("TMPDIR");
+  EXPECT_EQ(run.status, 0) << run.err;
+  EXPECT_THAT(run.err, HasSubstr("no display"));
+  EXPECT_THAT(run.err + run.out, HasSubstr("handrig-hand.png"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "handrig-hand.png"));
 }
 
 TEST(Cli, DeformHelp) {

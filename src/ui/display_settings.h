@@ -1,0 +1,23 @@
+#pragma once
+// What the editor window shows (the Display panel's toggles): plain data, no GL.
+#include "ui/rig_scene.h"
+
+namespace handrig::ui {
+
+struct DisplaySettings {
+  bool skin = true;
+  bool wireframe = false;
+  bool xray = false;
+  bool controls = true;  ///< control points
+  bool wrinkles = true;  ///< wrinkle lines
+  bool skeleton = true;  ///< joints and bones
+  bool grid = true;
+  bool heat = false;       ///< colour the skin by the first selected control point's influence
+  bool show_rest = false;  ///< the rest configuration instead of the posed one
+};
+
+/// The layers `handrig render` would draw for `display`, the heat map on `heat_point` (the first
+/// selected control point) when asked for and there is one.
+RigLayers layers_of(const DisplaySettings& display, std::optional<int> heat_point);
+
+}  // namespace handrig::ui

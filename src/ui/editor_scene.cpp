@@ -1,0 +1,73 @@
+#include "ui/editor_scene.h"
+
+#include "ui/heat_map.h"
+#include "view/camera.h"
+
+namespace handrig::ui {
+
+RigLayers layers_of(const DisplaySettings& display, std::optional<int> heat_point) {
+  RigLayers layers;
+  layers.skin = display.skin;
+  layers.wireframe = display.wireframe;
+  layers.xray = display.xray;
+  layers.controls = display.controls;
+  layers.wrinkles = display.wrinkles;
+  layers.skeleton = display.skeleton;
+  if (display.heat) layers.heat_point = heat_point;
+  return layers;
+}
+
+void shown_joint_centres(const editor::EditorState& state, bool rest, std::vector<Vec3>& out) {
+  const Skeleton& skeleton = state.rig().skeleton;
+  posed_joint_centres(skeleton, forward_kinematics(skeleton, rest ? skeleton.rest_angles() : state.angles()), out);
+}
+
+void EditorScene::update_heat(const editor::EditorState& state, std::optional<int> point) {
+  if (!point) {
+    heat_.clear();
+    heat_point_.reset();
+    return;
+  }
+  if (heat_point_ == point && heat_skin_version_ == state.skin_version()) return;
+  heat_of_control(state.deformer().deformer(), state.deformer().control_of_id(*point), heat_);
+  heat_point_ = point;
+  heat_skin_version_ = state.skin_version();
+}
+
+const render::Scene& EditorScene::build(const editor::EditorState& state, const DisplaySettings& display) {
+  const Rig& rig = state.rig();
+  std::optional<int> first_selected;
+  if (!state.selection.points.empty() && rig.point_index(state.selection.points.front()))
+    first_selected = state.selection.points.front();
+  const RigLayers layers = layers_of(display, first_selected);
+  update_heat(state, layers.heat_point);
+
+  if (state.skin_version() != shown_skin_version_ || display.show_rest != shown_rest_ || layers.heat_point != shown_heat_point_) {
+    ++positions_version_;
+    shown_skin_version_ = state.skin_version();
+    shown_rest_ = display.show_rest;
+    shown_heat_point_ = layers.heat_point;
+  }
+  shown_joint_centres(state, display.show_rest, joints_);
+  RigFrameView frame{.skin = state.skin(),
+                     .point_positions = state.control_pose().positions,
+                     .point_weights = state.control_pose().weights,
+                     .joint_centres = joints_,
+                     .heat = heat_,
+                     .topology_version = state.topology_version(),
+                     .positions_version = positions_version_};
+  if (display.show_rest) {
+    rest_points_.clear();
+    for (const RigPoint& p : rig.points) rest_points_.push_back(p.position);
+    frame.skin = state.mesh().positions;
+    frame.point_positions = rest_points_;
+    frame.point_weights = {};
+  }
+  const RigSelection selection{state.selection.points, state.selection.wrinkle, state.selection.joint};
+  const OverlaySizes sizes = OverlaySizes::for_diagonal(view::bounds_of(state.mesh().positions).diagonal());
+  scene_.display.grid = display.grid;
+  build_rig_scene(rig, state.mesh(), frame, selection, layers, sizes, scene_);
+  return scene_;
+}
+
+}  // namespace handrig::ui

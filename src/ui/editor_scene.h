@@ -1,0 +1,39 @@
+#pragma once
+// The picture of the editor's state, refilled every frame (build_rig_scene on the posed or rest
+// configuration, the selection highlighted, the heat map of the first selected point), and the
+// posed joint centres the Pose tool picks from. Buffers are kept between frames, so a frame
+// allocates little once they have grown, and the skin is uploaded only when it changed.
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "editor/editor_state.h"
+#include "render/scene.h"
+#include "ui/display_settings.h"
+
+namespace handrig::ui {
+
+/// Joint centres as the state shows them (posed by its angles, or at rest) into `out`.
+void shown_joint_centres(const editor::EditorState& state, bool rest, std::vector<Vec3>& out);
+
+class EditorScene {
+ public:
+  /// The scene for `state` as `display` asks, valid until the next call.
+  const render::Scene& build(const editor::EditorState& state, const DisplaySettings& display);
+
+ private:
+  void update_heat(const editor::EditorState& state, std::optional<int> point);
+
+  render::Scene scene_;
+  std::vector<Vec3> rest_points_, joints_;
+  std::vector<float> heat_;
+  // What the heat values and the uploaded positions were made from.
+  std::optional<int> heat_point_;
+  std::uint64_t heat_skin_version_ = 0;
+  std::uint64_t shown_skin_version_ = 0;
+  bool shown_rest_ = false;
+  std::optional<int> shown_heat_point_;
+  std::uint64_t positions_version_ = 0;
+};
+
+}  // namespace handrig::ui

@@ -1,0 +1,167 @@
+#include "ui/editor_window.h"
+
+#include <imgui.h>
+#include <imgui_internal.h>
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include <chrono>
+#include <deque>
+#include <exception>
+
+#include "render/glfw_window.h"
+#include "render/renderer.h"
+#include "ui/editor_scene.h"
+#include "ui/glfw_input.h"
+#include "ui/hotkeys.h"
+#include "ui/imgui_session.h"
+#include "ui/panels.h"
+#include "ui/viewport_controller.h"
+#include "ui/window_capture.h"
+
+namespace handrig::ui {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+constexpr int kFramesAfterEvent = 3;  // ImGui settles hover and popups over a few frames
+constexpr double kIdleWaitSeconds = 0.5;
+
+/// Runs `step`; an exception becomes the error modal. Returns false when one was thrown.
+template <typename Step>
+bool guarded(Workspace& workspace, Step&& step) {
+  try {
+    step();
+    return true;
+  } catch (const std::exception& e) {
+    workspace.fail(e.what());
+  } catch (...) {
+    workspace.fail("internal error: unknown exception");
+  }
+  return false;
+}
+
+void draw_selection_box(const ViewportController& viewport) {
+  const auto box = viewport.selection_box();
+  if (!box) return;
+  const ImVec2 scale = ImGui::GetIO().DisplayFramebufferScale;
+  const ImVec2 a{static_cast<float>(box->first.x) / scale.x, static_cast<float>(box->first.y) / scale.y};
+  const ImVec2 b{static_cast<float>(box->second.x) / scale.x, static_cast<float>(box->second.y) / scale.y};
+  ImDrawList* draw = ImGui::GetForegroundDrawList();
+  draw->AddRectFilled(a, b, IM_COL32(120, 170, 255, 40));
+  draw->AddRect(a, b, IM_COL32(120, 170, 255, 220));
+}
+
+}  // namespace
+
+struct EditorWindow::Parts {
+  explicit Parts(const EditorWindowOptions& options)
+      : window({.title = "handrig", .width = options.width, .height = options.height, .visible = true, .vsync = true}),
+        input(window.handle()),
+        imgui(window.handle()),
+        renderer(window) {}
+
+  render::GlfwWindow window;
+  GlfwInput input;  // before imgui: ImGui's backend chains to its callbacks
+  ImGuiSession imgui;
+  render::Renderer renderer;
+  EditorScene scene;
+  ViewportController viewport;
+  PanelScratch scratch;
+  FrameStats stats;
+  std::deque<Clock::time_point> recent_frames;
+  std::string title;
+};
+
+EditorWindow::EditorWindow(const EditorWindowOptions& options) : parts_(std::make_unique<Parts>(options)) {}
+
+EditorWindow::~EditorWindow() {
+  if (parts_) parts_->window.make_current();
+}
+
+int EditorWindow::run(Workspace& workspace) {
+  Parts& p = *parts_;
+  int frames_left = kFramesAfterEvent;
+  while (!workspace.quitting()) {
+    if (frames_left > 0) glfwPollEvents();
+    else glfwWaitEventsTimeout(kIdleWaitSeconds);
+    if (p.window.should_close()) {
+      glfwSetWindowShouldClose(p.window.handle(), GLFW_FALSE);
+      guarded(workspace, [&] { workspace.request_quit(); });
+      frames_left = kFramesAfterEvent;
+    }
+    if (p.input.had_events()) frames_left = kFramesAfterEvent;
+    const std::string status = workspace.status();
+    guarded(workspace, [&] { workspace.tick(); });
+    if (workspace.status() != status) frames_left = std::max(frames_left, 1);
+    if (frames_left > 0) {
+      frame(workspace);
+      --frames_left;
+    }
+  }
+  return 0;
+}
+
+void EditorWindow::frame(Workspace& workspace) {
+  Parts& p = *parts_;
+  const Clock::time_point start = Clock::now();
+  int width = 0, height = 0;
+  p.window.framebuffer_size(width, height);
+  if (width <= 0 || height <= 0) return;  // minimised
+
+  p.imgui.new_frame();
+  const ImGuiIO& io = ImGui::GetIO();
+  Actions actions;
+  const float menu_height = main_menu(workspace, actions);
+  const PanelLayout layout = layout_panels(io.DisplaySize.x, io.DisplaySize.y, menu_height, ImGui::GetFontSize() / 13);
+  workspace.free_fraction = layout.free_fraction;
+  const editor::EditorState& state = workspace.state();
+  const bool drawn = guarded(workspace, [&] {
+    tools_panel(state, layout.tools, actions);
+    outliner_panel(state, layout.outliner, actions);
+    properties_panel(state, layout.properties, p.scratch, actions);
+    display_panel(workspace.display, state, layout.display, actions);
+    status_bar(workspace, p.stats, layout.status);
+    dialogs_panel(workspace, p.scratch, actions);
+    draw_selection_box(p.viewport);
+  });
+  if (!drawn) ImGui::ErrorCheckEndFrameRecover(nullptr);  // a panel threw midway: close what it opened
+
+  const InputFrame input = p.input.take();
+  guarded(workspace, [&] { workspace.set_viewport({width, height}); });
+  guarded(workspace, [&] { actions.run(workspace); });
+  guarded(workspace, [&] { apply_keys(input, io.WantTextInput, workspace); });
+  if (workspace.dialogs.modal()) p.viewport.cancel(workspace);
+  else if (!guarded(workspace, [&] { p.viewport.handle(input, io.WantCaptureMouse, workspace); })) p.viewport.cancel(workspace);
+
+  guarded(workspace, [&] {
+    const render::Scene& scene = p.scene.build(workspace.state(), workspace.display);
+    p.renderer.draw(scene, workspace.state().view.camera, width, height);
+    p.renderer.present(width, height);
+  });
+  p.imgui.render();
+  if (const auto path = workspace.take_screenshot_request()) {
+    int now_width = 0, now_height = 0;
+    p.window.framebuffer_size(now_width, now_height);
+    if (now_width != width || now_height != height) workspace.request_screenshot(*path);  // resized meanwhile: next frame
+    else
+      guarded(workspace, [&] {
+        render::write_png(capture_back_buffer(p.window.gl(), width, height), *path);
+        workspace.note("screenshot: wrote " + *path);
+      });
+  }
+  p.window.swap_buffers();
+
+  if (const std::string title = workspace.title(); title != p.title) {
+    glfwSetWindowTitle(p.window.handle(), title.c_str());
+    p.title = title;
+  }
+  const Clock::time_point end = Clock::now();
+  p.stats.frame_ms = std::chrono::duration<double, std::milli>(end - start).count();
+  p.recent_frames.push_back(end);
+  while (end - p.recent_frames.front() > std::chrono::seconds(1)) p.recent_frames.pop_front();
+  p.stats.fps = static_cast<double>(p.recent_frames.size());
+}
+
+}  // namespace handrig::ui

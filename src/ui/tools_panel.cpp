@@ -1,0 +1,57 @@
+// The toolbar: one button per tool (the active one highlighted), Delete.
+#include <imgui.h>
+
+#include "editor/point_commands.h"
+#include "ui/panels.h"
+
+namespace handrig::ui {
+namespace {
+
+struct ToolButton {
+  const char* label;
+  const char* tip;
+  editor::Tool tool;
+};
+
+constexpr ToolButton kTools[] = {
+    {"Select", "Q: click a point (Shift adds), drag a box; Esc clears", editor::Tool::select},
+    {"Place", "P: click the skin for a point; Shift: constraint, Ctrl: inflation", editor::Tool::spawn_standard},
+    {"Move", "G: drag the selected points at rest", editor::Tool::move_points},
+    {"Pose", "R: drag a joint up or down to turn it; Shift: its second DOF", editor::Tool::pose_joint},
+    {"Joint", "J: drag a joint's rest centre", editor::Tool::move_joint},
+};
+
+bool is_active(const ToolButton& button, editor::Tool tool) {
+  if (button.tool == editor::Tool::spawn_standard)
+    return tool == editor::Tool::spawn_standard || tool == editor::Tool::spawn_constraint || tool == editor::Tool::spawn_inflation;
+  return button.tool == tool;
+}
+
+}  // namespace
+
+void tools_panel(const editor::EditorState& state, const PanelRect& rect, Actions& actions) {
+  ImGui::SetNextWindowPos({rect.x, rect.y});
+  ImGui::SetNextWindowSize({rect.width, rect.height});
+  ImGui::Begin("Tools", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  int n = 0;
+  for (const ToolButton& button : kTools) {
+    if (n++ % 3) ImGui::SameLine();
+    const bool active = is_active(button, state.tool);
+    if (active) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
+    if (ImGui::Button(button.label, {rect.width / 3.4f, 0}))
+      actions.add([tool = button.tool, label = button.label](Workspace& w) {
+        w.editor().set_tool(tool);
+        w.note(std::string(label) + " tool");
+      });
+    if (active) ImGui::PopStyleColor();
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", button.tip);
+  }
+  ImGui::SameLine();
+  ImGui::BeginDisabled(state.selection.points.empty());
+  if (ImGui::Button("Delete", {rect.width / 3.4f, 0}))
+    actions.add([ids = state.selection.points](Workspace& w) { w.edit(editor::delete_points(ids), EditKind::rest); });
+  ImGui::EndDisabled();
+  ImGui::End();
+}
+
+}  // namespace handrig::ui

@@ -1,0 +1,253 @@
+#include "ui/viewport_controller.h"
+
+#include <cmath>
+
+#include "editor/joint_commands.h"
+#include "editor/point_commands.h"
+#include "editor/pose_commands.h"
+#include "editor/rig_lookup.h"
+#include "editor/view_drag.h"
+#include "ui/editor_scene.h"
+#include "ui/framing.h"
+#include "view/point_picking.h"
+
+namespace handrig::ui {
+namespace {
+
+constexpr double kDragThresholdPx = 4;
+constexpr double kOrbitDegPerPx = 0.4;
+constexpr double kPoseDegPerPx = 0.5;
+constexpr double kJointPickRadiusPx = 14;
+
+double distance(view::Pixel a, view::Pixel b) { return std::hypot(a.x - b.x, a.y - b.y); }
+
+bool is_spawn(editor::Tool tool) {
+  return tool == editor::Tool::spawn_standard || tool == editor::Tool::spawn_constraint || tool == editor::Tool::spawn_inflation;
+}
+
+/// Place: Shift makes a constraint point, Ctrl an inflation point, else the tool's own kind.
+PointKind spawn_kind(editor::Tool tool, Modifiers modifiers) {
+  if (modifiers.shift) return PointKind::Constraint;
+  if (modifiers.ctrl) return PointKind::Inflation;
+  if (tool == editor::Tool::spawn_constraint) return PointKind::Constraint;
+  if (tool == editor::Tool::spawn_inflation) return PointKind::Inflation;
+  return PointKind::Standard;
+}
+
+}  // namespace
+
+void ViewportController::handle(const InputFrame& frame, bool panels_have_mouse, Workspace& workspace) {
+  for (const InputEvent& event : frame.events) {
+    switch (event.type) {
+      case InputEvent::Type::press:
+        if (!panels_have_mouse) press(event, workspace);
+        break;
+      case InputEvent::Type::move: move(event, workspace); break;
+      case InputEvent::Type::release: release(event, workspace); break;
+      case InputEvent::Type::scroll:
+        if (!panels_have_mouse) {
+          view::Camera camera = workspace.state().view.camera;
+          camera.dolly(std::pow(0.88, event.scroll));
+          workspace.editor().set_camera(camera);
+        }
+        break;
+      case InputEvent::Type::key: break;
+    }
+  }
+}
+
+void ViewportController::cancel(Workspace& workspace) {
+  if (gesture_ == Gesture::move_points || gesture_ == Gesture::pose_joint || gesture_ == Gesture::move_joint)
+    workspace.end_drag();
+  gesture_ = Gesture::none;
+}
+
+std::optional<int> ViewportController::joint_at(const Workspace& workspace, view::Pixel pixel) const {
+  const editor::EditorState& state = workspace.state();
+  std::vector<Vec3> centres;
+  shown_joint_centres(state, false, centres);
+  const auto hit = view::pick_nearest_point(state.view.camera, state.view.viewport, centres, pixel, kJointPickRadiusPx);
+  if (!hit) return std::nullopt;
+  return hit->index;
+}
+
+void ViewportController::press(const InputEvent& event, Workspace& workspace) {
+  if (gesture_ != Gesture::none) return;
+  button_ = event.button;
+  start_ = last_ = event.position;
+  start_modifiers_ = event.modifiers;
+  const Modifiers m = event.modifiers;
+  if (event.button == MouseButton::middle || (event.button == MouseButton::left && m.alt)) {
+    gesture_ = m.shift ? Gesture::pan : Gesture::orbit;
+  } else if (event.button == MouseButton::right && m.alt) {
+    gesture_ = Gesture::dolly;
+  } else if (event.button == MouseButton::left) {
+    if (workspace.display.show_rest) {
+      workspace.note("the tools work on the posed skin: turn off Display > Rest first");
+      return;
+    }
+    gesture_ = Gesture::click;
+    start_tool_drag(workspace);
+  }
+}
+
+void ViewportController::start_tool_drag(Workspace& workspace) {
+  editor::Editor& editor = workspace.editor();
+  const editor::EditorState& state = workspace.state();
+  switch (state.tool) {
+    case editor::Tool::move_points: {
+      if (const auto id = editor.point_at(start_); id && !editor::contains(state.selection.points, *id)) {
+        if (start_modifiers_.shift) editor.add_to_selection({*id});
+        else editor.select_points({*id});
+      }
+      if (state.selection.points.empty()) {
+        workspace.note("Move: click a control point, or select some first");
+        gesture_ = Gesture::none;
+        return;
+      }
+      ids_ = state.selection.points;
+      base_.clear(), per_dx_.clear(), per_dy_.clear();
+      const auto at = [&](double dx, double dy) { return editor::dragged_points(state, ids_, dx, dy); };
+      const auto zero = at(0, 0), right = at(1, 0), down = at(0, 1);
+      for (std::size_t k = 0; k < ids_.size(); ++k) {
+        base_.push_back(zero[k].second);
+        per_dx_.push_back(right[k].second - zero[k].second);
+        per_dy_.push_back(down[k].second - zero[k].second);
+      }
+      gesture_ = Gesture::move_points;
+      return;
+    }
+    case editor::Tool::pose_joint:
+    case editor::Tool::move_joint: {
+      const std::optional<int> j = joint_at(workspace, start_);
+      if (!j) {
+        workspace.note("no joint under the cursor: click on a joint (Display > Skeleton shows them)");
+        gesture_ = Gesture::none;
+        return;
+      }
+      const Joint& joint = state.rig().skeleton.joint(*j);
+      joint_ = joint.name;
+      editor.select_joint(joint_);
+      if (state.tool == editor::Tool::pose_joint) {
+        dof_ = start_modifiers_.shift && joint.dofs.size() > 1 ? 1 : 0;
+        start_angle_ = state.angles()[*j][dof_];
+        workspace.note("posing " + joint_ + "." + joint.dofs[dof_].name + ": drag up or down");
+        gesture_ = Gesture::pose_joint;
+      } else {
+        base_ = {joint.center};
+        per_dx_ = {editor::dragged_joint_center(state, *j, 1, 0) - joint.center};
+        per_dy_ = {editor::dragged_joint_center(state, *j, 0, 1) - joint.center};
+        gesture_ = Gesture::move_joint;
+      }
+      return;
+    }
+    default: return;  // select and place act on release
+  }
+}
+
+void ViewportController::move(const InputEvent& event, Workspace& workspace) {
+  const double dx = event.position.x - last_.x, dy = event.position.y - last_.y;
+  last_ = event.position;
+  editor::Editor& editor = workspace.editor();
+  switch (gesture_) {
+    case Gesture::orbit: editor.orbit(-dx * kOrbitDegPerPx, dy * kOrbitDegPerPx); break;
+    case Gesture::pan: {
+      view::Camera camera = workspace.state().view.camera;
+      const double unit = units_per_pixel(camera, workspace.state().view.viewport);
+      camera.pan(-dx * unit, dy * unit);
+      editor.set_camera(camera);
+      break;
+    }
+    case Gesture::dolly: {
+      view::Camera camera = workspace.state().view.camera;
+      camera.dolly(std::exp(dy * 0.01));
+      editor.set_camera(camera);
+      break;
+    }
+    case Gesture::click:
+      if (distance(event.position, start_) > kDragThresholdPx) {
+        if (workspace.state().tool == editor::Tool::select) {
+          box_base_ = start_modifiers_.shift ? workspace.state().selection.points : std::vector<int>{};
+          gesture_ = Gesture::box;
+        } else {
+          gesture_ = Gesture::none;  // a drag with the Place tool places nothing
+        }
+      }
+      break;
+    case Gesture::move_points:
+    case Gesture::pose_joint:
+    case Gesture::move_joint: drag_tool(event.position, workspace); break;
+    case Gesture::box:
+    case Gesture::none: break;
+  }
+}
+
+void ViewportController::drag_tool(view::Pixel at, Workspace& workspace) {
+  const double dx = at.x - start_.x, dy = at.y - start_.y;
+  try {
+    if (gesture_ == Gesture::pose_joint) {
+      const editor::EditorState& state = workspace.state();
+      const int j = editor::joint_index_of(state.rig().skeleton, joint_);
+      const std::string& dof = state.rig().skeleton.joint(j).dofs[dof_].name;
+      workspace.drag(editor::set_joint_angle(joint_, dof, start_angle_ - dy * kPoseDegPerPx), EditKind::pose);
+    } else if (gesture_ == Gesture::move_joint) {
+      workspace.drag(editor::move_joint_center(joint_, base_[0] + per_dx_[0] * dx + per_dy_[0] * dy), EditKind::rest);
+    } else {
+      std::vector<std::pair<int, Vec3>> targets;
+      for (std::size_t k = 0; k < ids_.size(); ++k) targets.emplace_back(ids_[k], base_[k] + per_dx_[k] * dx + per_dy_[k] * dy);
+      workspace.drag(editor::move_points(std::move(targets)), EditKind::rest);
+    }
+  } catch (...) {
+    cancel(workspace);
+    throw;
+  }
+}
+
+void ViewportController::release(const InputEvent& event, Workspace& workspace) {
+  if (gesture_ == Gesture::none || event.button != button_) return;
+  const Gesture gesture = gesture_;
+  gesture_ = Gesture::none;
+  editor::Editor& editor = workspace.editor();
+  switch (gesture) {
+    case Gesture::click: click(event, workspace); break;
+    case Gesture::box: {
+      editor.select_in_box(start_, event.position);
+      const std::vector<int> boxed = workspace.state().selection.points;
+      editor.select_points(box_base_);
+      editor.add_to_selection(boxed);
+      workspace.note(std::to_string(workspace.state().selection.points.size()) + " points selected");
+      break;
+    }
+    case Gesture::move_points:
+    case Gesture::pose_joint:
+    case Gesture::move_joint: workspace.end_drag(); break;
+    default: break;
+  }
+}
+
+void ViewportController::click(const InputEvent& event, Workspace& workspace) {
+  editor::Editor& editor = workspace.editor();
+  const editor::Tool tool = workspace.state().tool;
+  if (tool == editor::Tool::select) {
+    if (const auto id = editor.point_at(event.position)) {
+      if (start_modifiers_.shift) editor.add_to_selection({*id});
+      else editor.select_points({*id});
+      workspace.note("control point " + std::to_string(*id));
+    } else if (const auto j = joint_at(workspace, event.position)) {
+      editor.select_joint(workspace.state().rig().skeleton.joint(*j).name);
+      workspace.note("joint " + *workspace.state().selection.joint);
+    } else if (!start_modifiers_.shift) {
+      editor.clear_selection();
+    }
+  } else if (is_spawn(tool)) {
+    const std::optional<editor::SkinPick> pick = editor.pick_skin(event.position);
+    if (!pick) {
+      workspace.note("nothing under the cursor: click on the skin to place a point");
+      return;
+    }
+    workspace.edit(editor::spawn_point(spawn_kind(tool, start_modifiers_), *pick, std::nullopt, editor.options().spawn),
+                   EditKind::rest);
+  }
+}
+
+}  // namespace handrig::ui

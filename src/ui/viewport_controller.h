@@ -1,0 +1,59 @@
+#pragma once
+// The mouse in the 3D view mapped to the camera and to editor commands through the active tool
+// (Blender/Maya conventions):
+// - middle drag or Alt+left drag: orbit; with Shift: pan; Alt+right drag: dolly; wheel: zoom;
+// - left click/drag by tool: Select (click a point, Shift adds, drag a box), Place (click the skin:
+//   standard point, Shift constraint, Ctrl inflation), Move (drag the selected points at rest),
+//   Pose (drag a joint vertically: its first DOF, Shift its second), Move joint (drag a joint's
+//   rest centre).
+// Edits go through the Workspace (undoable, drags merged); errors propagate to the caller, which
+// shows them, and cancel the gesture.
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "ui/input_frame.h"
+#include "ui/workspace.h"
+
+namespace handrig::ui {
+
+class ViewportController {
+ public:
+  /// Consumes the frame's pointer events. `panels_have_mouse`: the panels own the mouse now, so
+  /// a press starts nothing here (drags already started go on).
+  void handle(const InputFrame& frame, bool panels_have_mouse, Workspace& workspace);
+  /// The corners of the box being dragged with the Select tool, for drawing it.
+  std::optional<std::pair<view::Pixel, view::Pixel>> selection_box() const {
+    if (gesture_ != Gesture::box) return std::nullopt;
+    return std::pair{start_, last_};
+  }
+  /// Ends whatever gesture is in progress without finishing it (after an error, or a dialog).
+  void cancel(Workspace& workspace);
+
+ private:
+  enum class Gesture { none, orbit, pan, dolly, click, box, move_points, pose_joint, move_joint };
+
+  void press(const InputEvent& event, Workspace& workspace);
+  void move(const InputEvent& event, Workspace& workspace);
+  void release(const InputEvent& event, Workspace& workspace);
+  void click(const InputEvent& event, Workspace& workspace);
+  void start_tool_drag(Workspace& workspace);
+  void drag_tool(view::Pixel at, Workspace& workspace);
+  std::optional<int> joint_at(const Workspace& workspace, view::Pixel pixel) const;
+
+  Gesture gesture_ = Gesture::none;
+  MouseButton button_ = MouseButton::left;
+  view::Pixel start_, last_;
+  Modifiers start_modifiers_;
+  std::vector<int> box_base_;  // the selection a Shift-box adds to
+  // A drag of points or of a joint centre: rest positions at the start and their motion per pixel
+  // right and down (linear in the drag, so targets are relative to the drag's start).
+  std::vector<int> ids_;
+  std::vector<Vec3> base_, per_dx_, per_dy_;
+  std::string joint_;
+  int dof_ = 0;
+  double start_angle_ = 0;
+};
+
+}  // namespace handrig::ui

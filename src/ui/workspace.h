@@ -1,0 +1,113 @@
+#pragma once
+// The editor window's model, without GL or ImGui: the Editor being edited plus what only the
+// window has — display toggles, dialogs, the status line, edit timings, quit and screenshot
+// requests. Panels read it and queue actions on it (actions.h), the input mapping drives it; the
+// window applies both and shows any exception in the error modal.
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "editor/editor.h"
+#include "ui/dialog_state.h"
+#include "ui/display_settings.h"
+
+namespace handrig::ui {
+
+/// A rest edit re-freezes (locally) and deforms; a pose edit only deforms.
+enum class EditKind { rest, pose };
+
+/// How long the last edits took, milliseconds (nullopt: none yet).
+struct EditTimings {
+  std::optional<double> freeze_ms;  ///< last rest edit: local re-freeze, posing and deform
+  std::optional<double> deform_ms;  ///< last pose edit: posing and deform
+};
+
+/// The answers to "save the changes first?".
+enum class UnsavedAnswer { save, discard, cancel };
+
+class Workspace {
+ public:
+  /// Opens the rig file `path` (throws InputError for a bad rig or mesh); when it has a newer
+  /// autosave, the recovery offer is open.
+  static Workspace open(const std::string& path, editor::EditorOptions options = {});
+  Workspace(editor::Editor editor, editor::EditorOptions options);
+
+  editor::Editor& editor() { return *editor_; }
+  const editor::Editor& editor() const { return *editor_; }
+  const editor::EditorState& state() const { return editor_->state(); }
+
+  // --- edits: InputError for an impossible one, which changes nothing -------------------------
+  void edit(std::unique_ptr<editor::Command> command, EditKind kind);
+  /// One frame of a drag (editor::Editor::drag: merges into one undo step until end_drag()).
+  void drag(std::unique_ptr<editor::Command> command, EditKind kind);
+  void end_drag();
+  void undo();
+  void redo();
+
+  // --- view ---------------------------------------------------------------------------------
+  /// The window's framebuffer size, given every frame: the first call frames the skin in the free
+  /// middle; later ones keep the camera, and change nothing while the size stays.
+  void set_viewport(view::Viewport viewport);
+  void set_view(view::NamedView view);
+  void frame_all();
+  /// The fraction of the viewport's width the side panels leave free (for framing).
+  double free_fraction = 1.0;
+
+  // --- files --------------------------------------------------------------------------------
+  /// Saves to the rig's path (the Save As dialog when it has none).
+  void save();
+  void save_as(const std::string& path);
+  /// Opens another rig, asking first when there are unsaved changes; offers a newer autosave.
+  void open_rig(const std::string& path);
+  /// The recovery offer's answers: load the autosave (unsaved), or keep the file as opened.
+  void recover();
+  void decline_recovery();
+  void export_posed_obj(const std::string& path);
+  /// Pose files (handrig-pose): the current pose written out, or one read in as one undo step.
+  void save_pose(const std::string& path);
+  void load_pose(const std::string& path);
+  /// A screenshot of the window is wanted at `path` (the window takes it after drawing).
+  void request_screenshot(const std::string& path);
+  std::optional<std::string> take_screenshot_request();
+  /// NAME-shot-NNN.png beside the rig (in the current folder when it has no path), the first
+  /// number not taken.
+  std::string next_screenshot_path() const;
+  void show_file_dialog(FilePurpose purpose);
+  /// The file dialog's choice: does what it was opened for, and closes it.
+  void choose_file(const std::string& path);
+
+  /// Quit (Ctrl+Q, the window's close button): asks first when there are unsaved changes.
+  void request_quit();
+  bool quitting() const { return quitting_; }
+  void answer_unsaved(UnsavedAnswer answer);
+
+  // --- messages -----------------------------------------------------------------------------
+  void note(std::string text) { status_ = std::move(text); }
+  const std::string& status() const { return status_; }
+  /// Shows `message` in the error modal.
+  void fail(std::string message);
+  /// "handrig — NAME", with " *" when there are unsaved changes.
+  std::string title() const;
+  /// Autosaves when due (Editor::tick); notes what it did.
+  void tick();
+
+  DisplaySettings display;
+  Dialogs dialogs;
+  EditTimings timings;
+
+ private:
+  void timed(std::unique_ptr<editor::Command> command, EditKind kind, bool drag);
+  void replace_editor(editor::RigDocument document, bool recovered);
+  void open_now(const std::string& path);
+  /// Runs `then` now, or after the unsaved-changes question when the rig is dirty.
+  void after_asking(std::string what, std::function<void(Workspace&)> then);
+
+  editor::EditorOptions options_;
+  std::unique_ptr<editor::Editor> editor_;
+  std::string status_;
+  std::optional<std::string> screenshot_request_;
+  bool framed_ = false;
+  bool quitting_ = false;
+};
+
+}  // namespace handrig::ui
