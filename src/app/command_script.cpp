@@ -5,9 +5,13 @@
 
 #include "app/command_line.h"
 #include "app/commands.h"
+#include "dffd/error.h"
 #include "editor/document_files.h"
 #include "editor/editor.h"
 #include "editor/script_runner.h"
+#include "render/gl_context.h"
+#include "render/image.h"
+#include "ui/offscreen_view.h"
 
 namespace handrig::app {
 namespace {
@@ -39,6 +43,18 @@ std::optional<std::string> bundled_rig() {
   return std::nullopt;
 }
 
+/// `screenshot PATH`: what the window's view would show, rendered without a display.
+class OffscreenScreenshots : public editor::ScreenshotRenderer {
+ public:
+  void render(const editor::EditorState& state, const std::string& path) override {
+    try {
+      render::write_png(ui::render_view_offscreen(state), path);
+    } catch (const render::GlError& e) {
+      throw InputError(std::string("screenshot: cannot render: ") + e.what());
+    }
+  }
+};
+
 int run_script(std::span<const std::string> args) {
   const ParsedArgs parsed = parse_args(args, kOptions, kUsage);
   if (parsed.has("help")) {
@@ -54,8 +70,8 @@ int run_script(std::span<const std::string> args) {
     std::cerr << "handrig: note: " << *autosave << " is newer than " << *rig
               << " (the editor would offer to recover it); the script uses " << *rig << "\n";
   editor::Editor editor(editor::open_document(*rig));
-  // No renderer is wired to scripts yet: `screenshot` says so.
-  editor::run_script_file(editor, parsed.positionals[0], std::cout, nullptr);
+  OffscreenScreenshots screenshots;
+  editor::run_script_file(editor, parsed.positionals[0], std::cout, &screenshots);
   return 0;
 }
 

@@ -86,12 +86,22 @@ TEST(CliScript, BadLinesSayWhatIsWrong) {
   EXPECT_EQ(error("undo\n"), dir / "s.txt" + ":1: nothing to undo\n");
 }
 
-TEST(CliScript, ScreenshotsAreNotAvailableYet) {
+TEST(CliScript, ScreenshotRendersTheViewAtTheViewportSize) {
   const TempDir dir;
-  write_text(dir / "s.txt", "view back\nscreenshot shot.png\n");
+  write_text(dir / "s.txt", "size 320x240\nview back\nscreenshot shot.png\npose pip.flex 90\nscreenshot bent.png\n");
   const RunResult run = run_handrig({"script", dir / "s.txt", kRig});
-  EXPECT_EQ(run.status, 1);
-  EXPECT_EQ(run.err, dir / "s.txt" + ":2: screenshots are not available: this handrig has no renderer for scripts yet\n");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const std::string png = read_file(dir / "shot.png");
+  ASSERT_GT(png.size(), 24u);
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+  // IHDR: width and height, big-endian, at bytes 16 and 20.
+  const auto be32 = [&](std::size_t at) {
+    return (unsigned(static_cast<unsigned char>(png[at])) << 24) | (unsigned(static_cast<unsigned char>(png[at + 1])) << 16) |
+           (unsigned(static_cast<unsigned char>(png[at + 2])) << 8) | unsigned(static_cast<unsigned char>(png[at + 3]));
+  };
+  EXPECT_EQ(be32(16), 320u);
+  EXPECT_EQ(be32(20), 240u);
+  EXPECT_NE(read_file(dir / "bent.png"), png);  // the pose shows
 }
 
 TEST(CliScript, UndoRedoAndSaveThroughTheScript) {
