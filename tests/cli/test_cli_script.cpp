@@ -58,6 +58,30 @@ TEST(CliScript, BuildsAWrinkleFromPicksAndSavesARigThatValidates) {
   EXPECT_LT(bent.positions[369].z, -0.8);
 }
 
+TEST(CliScript, RebuildsAWrinkleOfTheBundledHandFromPicks) {
+  const TempDir dir;
+  fs::copy_file(source_path("tests/data/scripts/hand_index_dip_wrinkle.txt"), dir / "dip.txt");
+  const RunResult run = run_handrig({"script", dir / "dip.txt", source_path("assets/hand.rig.json")});
+  ASSERT_EQ(run.status, 0) << run.err;
+  const RunResult valid = run_handrig({"validate", dir / "index_dip.rig.json"});
+  ASSERT_EQ(valid.status, 0) << valid.err;
+  EXPECT_THAT(valid.out, HasSubstr("valid: 20 joints, 20 wrinkles, 1178 control points"));
+
+  ASSERT_EQ(run_handrig({"pose", dir / "index_dip.rig.json", "--out", dir / "rest.obj"}).status, 0);
+  ASSERT_EQ(run_handrig({"pose", dir / "index_dip.rig.json", "--set", "index_dip.flex=60", "--out", dir / "bent.obj"}).status, 0);
+  const Mesh rest = read_mesh(dir / "rest.obj"), bent = read_mesh(dir / "bent.obj");
+  const Vec3 dip{-3.41, 15.4, -0.62};  // the index DIP's centre (assets/hand.skeleton.json)
+  double segment = 0, far = 0;
+  for (std::size_t v = 0; v < rest.vertex_count(); ++v) {
+    const double moved = distance(rest.positions[v], bent.positions[v]);
+    const double from_dip = distance(rest.positions[v], dip);
+    if (from_dip > 4) far = std::max(far, moved);
+    if (from_dip < 3 && rest.positions[v].y > 16.5) segment = std::max(segment, moved);
+  }
+  EXPECT_GT(segment, 1.5);  // the distal phalanx (about 2.3 cm) turns through 60 degrees
+  EXPECT_EQ(far, 0) << "skin more than 4 cm from the DIP moved";
+}
+
 TEST(CliScript, TheFirstFailingLineStopsWithItsNumber) {
   const TempDir dir;
   write_text(dir / "s.txt",
