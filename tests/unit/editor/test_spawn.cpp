@@ -49,7 +49,7 @@ TEST(Spawn, StandardPointOverTheTriangleBarycentreAtAnOffsetRelativeToTheMesh) {
   const int t = triangle_between(mesh, 6, 8);
   ASSERT_GE(t, 0);
   const std::string note = editor.execute(spawn_point(PointKind::Standard, {t, {0.7, 0.2, 0.1}}));
-  const RigPoint& p = newest(editor);
+  const RigPoint p = newest(editor);  // a copy: the next edit replaces the rig
   Box3 box;
   for (const Vec3& v : mesh.positions) box.extend(v);
   const double offset = 0.015 * box.diagonal();
@@ -68,7 +68,7 @@ TEST(Spawn, ConstraintPointOnTheNearestCornerBoundToIt) {
   const Mesh& mesh = editor.state().mesh();
   const int t = triangle_between(mesh, 6, 8);
   editor.execute(spawn_point(PointKind::Constraint, {t, {0.1, 0.2, 0.7}}));
-  const RigPoint& p = newest(editor);
+  const RigPoint p = newest(editor);  // a copy: the next edit replaces the rig
   EXPECT_EQ(p.vertex, mesh.triangles[t][2]);
   EXPECT_EQ(p.position, mesh.positions[mesh.triangles[t][2]]);
   EXPECT_FALSE(p.offset);
@@ -83,7 +83,7 @@ TEST(Spawn, InflationPointFurtherOut) {
   const Mesh& mesh = editor.state().mesh();
   const int t = triangle_between(mesh, 6, 8);
   editor.execute(spawn_point(PointKind::Inflation, {t, {0.3, 0.3, 0.4}}));
-  const RigPoint& p = newest(editor);
+  const RigPoint p = newest(editor);  // a copy: the next edit replaces the rig
   EXPECT_EQ(p.kind, PointKind::Inflation);
   EXPECT_GT(*p.offset, 0.05 * 10);
   EXPECT_LT(distance(p.position, centroid(mesh, t) + unit_normal(mesh, t) * *p.offset), 1e-12);
@@ -105,7 +105,7 @@ TEST(Spawn, APickOnThePosedSkinMapsBackToRestAndPosingMovesThePointAtOnce) {
   EXPECT_LT(distance(rest, centroid(mesh, t)), 0.3);  // the same place at rest, not where the posed skin is
   EXPECT_GT(distance(rest, posed), 2.0);
   editor.execute(spawn_point(PointKind::Standard, pick));
-  const RigPoint& p = newest(editor);
+  const RigPoint p = newest(editor);  // a copy: the next edit replaces the rig
   EXPECT_GT(p.position.y, 6.5);  // at rest, on the distal segment
   // It rides with pip: turned 90 degrees about -x through (0, 5, 0): (x, y, z) - c -> (x, z, -y).
   const Vec3 r = p.position - Vec3{0, 5, 0};
