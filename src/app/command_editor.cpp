@@ -2,7 +2,6 @@
 // what it would show.
 #include "app/command_editor.h"
 
-#include <charconv>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -29,16 +28,11 @@ struct WindowSize {
   int height = 800;
 };
 
-WindowSize parse_size(const std::string& text) {
-  WindowSize size;
-  const std::size_t x = text.find('x');
-  const auto number = [&](std::size_t from, std::size_t to, int& out) {
-    const auto [end, error] = std::from_chars(text.data() + from, text.data() + to, out);
-    return from < to && error == std::errc() && end == text.data() + to && out >= 64 && out <= 16384;
-  };
-  if (x == std::string::npos || !number(0, x, size.width) || !number(x + 1, text.size(), size.height))
+WindowSize window_size(const std::string& text) {
+  const auto size = parse_size(text, 64, 16384);
+  if (!size)
     throw UsageError("--size " + text + ": expected WIDTHxHEIGHT in screen pixels, each 64 to 16384, e.g. 1280x800", kUsage);
-  return size;
+  return {size->first, size->second};
 }
 
 /// assets/hand.rig.json beside the executable or one folder up (the source tree, for a build
@@ -82,7 +76,7 @@ bool is_editor_invocation(std::span<const std::string> args) {
 int run_editor(std::span<const std::string> args) {
   const ParsedArgs parsed = parse_args(args, kOptions, kUsage);
   if (parsed.positionals.size() > 1) throw UsageError("unexpected argument " + parsed.positionals[1], kUsage);
-  const WindowSize size = parsed.value("size") ? parse_size(*parsed.value("size")) : WindowSize{};
+  const WindowSize size = parsed.value("size") ? window_size(*parsed.value("size")) : WindowSize{};
   const std::optional<std::string> rig = parsed.positionals.empty() ? bundled_rig() : std::optional(parsed.positionals[0]);
   if (!rig) throw UsageError("the bundled rig assets/hand.rig.json is not there: give RIG.json", kUsage);
 

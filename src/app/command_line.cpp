@@ -1,8 +1,32 @@
 #include "app/command_line.h"
 
 #include <algorithm>
+#include <charconv>
+#include <cmath>
 
 namespace handrig::app {
+
+std::optional<double> parse_number(std::string_view text) {
+  double value = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (text.empty() || error != std::errc() || end != text.data() + text.size() || !std::isfinite(value)) return std::nullopt;
+  return value;
+}
+
+std::optional<int> parse_int(std::string_view text) {
+  int value = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (text.empty() || error != std::errc() || end != text.data() + text.size()) return std::nullopt;
+  return value;
+}
+
+std::optional<std::pair<int, int>> parse_size(std::string_view text, int min, int max) {
+  const std::size_t x = text.find('x');
+  if (x == std::string_view::npos) return std::nullopt;
+  const std::optional<int> w = parse_int(text.substr(0, x)), h = parse_int(text.substr(x + 1));
+  if (!w || !h || *w < min || *w > max || *h < min || *h > max) return std::nullopt;
+  return std::pair{*w, *h};
+}
 
 bool ParsedArgs::has(const std::string& name) const {
   return std::any_of(options_.begin(), options_.end(), [&](const auto& o) { return o.first == name; });

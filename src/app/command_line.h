@@ -5,6 +5,8 @@
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 namespace handrig::app {
@@ -44,6 +46,12 @@ class ParsedArgs {
  private:
   std::vector<std::pair<std::string, std::string>> options_;
 };
+
+/// `text`, all of it, as a finite number / an integer; nullopt otherwise.
+std::optional<double> parse_number(std::string_view text);
+std::optional<int> parse_int(std::string_view text);
+/// `text` as "WIDTHxHEIGHT" with both in [min, max]; nullopt otherwise.
+std::optional<std::pair<int, int>> parse_size(std::string_view text, int min, int max);
 
 /// Parses `args` (the words after the subcommand's name) against `spec`. Throws UsageError
 /// (carrying `usage`) for an unknown option, a missing value, a value given to a flag, or a

@@ -1,8 +1,6 @@
 // `handrig morph RIG.json --set PARAM=VALUE ... --out NEW.rig.json`: a new rest hand from the
 // morphology parameters, written as a rig and its mesh beside it.
-#include <charconv>
 #include <cstring>
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -60,12 +58,10 @@ int run_morph(std::span<const std::string> args) {
   MorphParameters parameters;
   for (const std::string& set : parsed.values("set")) {
     const std::size_t equals = set.find('=');
-    double value = 0;
-    const char* begin = set.data() + (equals == std::string::npos ? 0 : equals + 1);
-    const auto [end, error] = std::from_chars(begin, set.data() + set.size(), value);
-    if (equals == std::string::npos || equals == 0 || error != std::errc() || end != set.data() + set.size() || !std::isfinite(value))
-      throw UsageError("--set " + set + ": expected PARAM=NUMBER, e.g. finger_length.middle=1.2", kUsage);
-    parameters[set.substr(0, equals)] = value;
+    const std::optional<double> value =
+        equals == std::string::npos || equals == 0 ? std::nullopt : parse_number(std::string_view(set).substr(equals + 1));
+    if (!value) throw UsageError("--set " + set + ": expected PARAM=NUMBER, e.g. finger_length.middle=1.2", kUsage);
+    parameters[set.substr(0, equals)] = *value;
   }
   if (parameters.empty()) throw UsageError("morph: give at least one --set PARAM=VALUE", kUsage);
 

@@ -1,6 +1,5 @@
 // `handrig render RIG.json [--pose P.json] [--set JOINT.DOF=DEG ...] [--size WxH] [--view NAME]
 // [--show ITEMS] --out SHOT.png`: a picture of the posed rig, without a display.
-#include <charconv>
 #include <iostream>
 
 #include "app/command_line.h"
@@ -55,12 +54,9 @@ void add_show_item(const std::string& item, ui::RigLayers& layers) {
   else if (item == "skeleton") layers.skeleton = true;
   else if (item == "xray") layers.xray = true;
   else if (item.starts_with("heat:")) {
-    const std::string id = item.substr(5);
-    int value = 0;
-    const auto [end, error] = std::from_chars(id.data(), id.data() + id.size(), value);
-    if (id.empty() || error != std::errc() || end != id.data() + id.size())
-      throw UsageError("--show " + item + ": expected heat:ID with ID a control point id, e.g. heat:130", kUsage);
-    layers.heat_point = value;
+    const std::optional<int> id = parse_int(std::string_view(item).substr(5));
+    if (!id) throw UsageError("--show " + item + ": expected heat:ID with ID a control point id, e.g. heat:130", kUsage);
+    layers.heat_point = *id;
     layers.skin = true;  // the heat map colours the skin
   } else {
     throw UsageError("--show: unknown item \"" + item + "\"; valid items: " + kShowNames, kUsage);
@@ -89,19 +85,14 @@ struct ImageSize {
   int height = 600;
 };
 
-ImageSize parse_size(const std::string& text) {
+ImageSize image_size(const std::string& text) {
   constexpr int kMax = 8192;
-  const std::size_t x = text.find('x');
-  ImageSize size;
-  const auto number = [&](std::size_t from, std::size_t to, int& out) {
-    const auto [end, error] = std::from_chars(text.data() + from, text.data() + to, out);
-    return from < to && error == std::errc() && end == text.data() + to && out >= 1 && out <= kMax;
-  };
-  if (x == std::string::npos || !number(0, x, size.width) || !number(x + 1, text.size(), size.height))
+  const auto size = parse_size(text, 1, kMax);
+  if (!size)
     throw UsageError("--size " + text + ": expected WIDTHxHEIGHT in pixels, each 1 to " + std::to_string(kMax) +
                          ", e.g. 800x600",
                      kUsage);
-  return size;
+  return {size->first, size->second};
 }
 
 view::NamedView parse_view(const std::string& name) {
@@ -124,7 +115,7 @@ int run_render(std::span<const std::string> args) {
   const std::optional<std::string> out = parsed.value("out");
   if (!out) throw UsageError("render: missing --out SHOT.png", kUsage);
   if (!out->ends_with(".png")) throw UsageError("render: --out " + *out + ": the picture is written as PNG, name it .png", kUsage);
-  const ImageSize size = parsed.value("size") ? parse_size(*parsed.value("size")) : ImageSize{};
+  const ImageSize size = parsed.value("size") ? image_size(*parsed.value("size")) : ImageSize{};
   const view::NamedView named_view = parse_view(parsed.value("view").value_or("three-quarter"));
   const ui::RigLayers layers = parse_layers(parsed.values("show"));
 

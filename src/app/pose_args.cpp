@@ -1,7 +1,5 @@
 #include "app/pose_args.h"
 
-#include <charconv>
-#include <cmath>
 #include <iostream>
 
 #include "rig/pose_file.h"
@@ -19,11 +17,9 @@ ResolvedPose pose_from_args(const ParsedArgs& args, const Rig& rig, const std::s
     if (dot == std::string::npos || equals == std::string::npos || dot == 0 || equals < dot + 2)
       throw UsageError("--set " + set + ": expected JOINT.DOF=DEGREES, e.g. index_pip.flex=90", usage);
     const std::string value = set.substr(equals + 1);
-    double degrees = 0;
-    const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), degrees);
-    if (error != std::errc() || end != value.data() + value.size() || !std::isfinite(degrees))
-      throw UsageError("--set " + set + ": \"" + value + "\" is not a number of degrees", usage);
-    pose[set.substr(0, dot)][set.substr(dot + 1, equals - dot - 1)] = degrees;
+    const std::optional<double> degrees = parse_number(value);
+    if (!degrees) throw UsageError("--set " + set + ": \"" + value + "\" is not a number of degrees", usage);
+    pose[set.substr(0, dot)][set.substr(dot + 1, equals - dot - 1)] = *degrees;
   }
   ResolvedPose resolved = resolve_pose(rig.skeleton, pose, "--set");
   for (const std::string& line : resolved.clamped) std::cerr << "handrig: warning: " << line << " (its limit)\n";

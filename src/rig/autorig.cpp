@@ -8,6 +8,7 @@
 #include <unordered_set>
 
 #include "dffd/error.h"
+#include "dffd/vertex_index.h"
 #include "mesh/mesh_queries.h"
 #include "mesh/normals.h"
 #include "rig/bone_layout.h"
@@ -117,25 +118,17 @@ void Builder::measure_digit_gaps() {
   const auto digit_of = [&](int v) { return bones_.owner[v] < 0 ? -1 : digit[bones_.owner[v]]; };
   const double cap = 2 * spacing_;
   gap_.assign(mesh_.vertex_count(), cap);
-  std::unordered_map<long, std::vector<int>> cells;
-  const auto cell = [&](const Vec3& p) {
-    return std::array<long, 3>{std::lround(std::floor(p.x / cap)), std::lround(std::floor(p.y / cap)), std::lround(std::floor(p.z / cap))};
-  };
-  const auto key = [](const std::array<long, 3>& c) { return (c[0] * 73856093L) ^ (c[1] * 19349663L) ^ (c[2] * 83492791L); };
+  std::vector<int> skin;  // digit skin vertices; the index's numbers refer to this list
+  std::vector<Vec3> skin_positions;
   for (std::size_t v = 0; v < mesh_.vertex_count(); ++v)
-    if (digit_of(static_cast<int>(v)) >= 0) cells[key(cell(mesh_.positions[v]))].push_back(static_cast<int>(v));
-  for (std::size_t v = 0; v < mesh_.vertex_count(); ++v) {
-    const int mine = digit_of(static_cast<int>(v));
-    if (mine < 0) continue;
-    const auto c = cell(mesh_.positions[v]);
-    for (int dx = -1; dx <= 1; ++dx)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dz = -1; dz <= 1; ++dz) {
-          const auto it = cells.find(key({c[0] + dx, c[1] + dy, c[2] + dz}));
-          if (it == cells.end()) continue;
-          for (const int u : it->second)
-            if (digit_of(u) != mine) gap_[v] = std::min(gap_[v], distance(mesh_.positions[v], mesh_.positions[u]));
-        }
+    if (digit_of(static_cast<int>(v)) >= 0) skin.push_back(static_cast<int>(v)), skin_positions.push_back(mesh_.positions[v]);
+  const VertexIndex index(skin_positions);
+  std::vector<int> near;
+  for (const int v : skin) {
+    near.clear();
+    index.in_ball(mesh_.positions[v], cap * cap, near);
+    for (const int k : near)
+      if (digit_of(skin[k]) != digit_of(v)) gap_[v] = std::min(gap_[v], distance(mesh_.positions[v], skin_positions[k]));
   }
 }
 

@@ -1,13 +1,13 @@
 #include "rig/morphology.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <functional>
 
 #include "dffd/deformer.h"
 #include "dffd/error.h"
 #include "mesh/normals.h"
 #include "rig/posing.h"
+#include "rig/rig_json.h"
 
 namespace handrig {
 namespace {
@@ -34,12 +34,6 @@ std::vector<int> digit_joints(const Skeleton& s, const std::string& digit) {
   return out;
 }
 
-std::string value_text(double x) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%g", x);
-  return buffer;
-}
-
 }  // namespace
 
 std::vector<std::string> morph_parameter_names() {
@@ -61,9 +55,9 @@ MorphResult morph(const Rig& rig, const Mesh& mesh, const MorphParameters& param
     }
     const bool factor = name != "thumb_spread";
     if (factor && !(value > 0.2 && value < 5))
-      throw InputError("morphology: " + name + " is a factor between 0.2 and 5, got " + value_text(value));
+      throw InputError("morphology: " + name + " is a factor between 0.2 and 5, got " + format_number(value, 6));
     if (!factor && !(value >= -30 && value <= 30))
-      throw InputError("morphology: thumb_spread is in degrees between -30 and 30, got " + value_text(value));
+      throw InputError("morphology: thumb_spread is in degrees between -30 and 30, got " + format_number(value, 6));
   }
 
   const PointMotions motions = assign_point_motions(rig);

@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <unordered_map>
 
 #include "dffd/error.h"
+#include "rig/rig_json.h"
 
 namespace handrig {
 namespace {
@@ -16,12 +16,6 @@ struct Claim {
   int joint;
   PointMotion::Role role;
 };
-
-std::string format_angle(double degrees) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%g", degrees);
-  return buffer;
-}
 
 /// The joint nearest to `p` by its rest centre.
 int nearest_joint(const Skeleton& skeleton, const Vec3& p) {
@@ -110,7 +104,7 @@ ResolvedPose resolve_pose(const Skeleton& skeleton, const PoseAngles& pose, cons
       const Dof& dof = skeleton.joint(*j).dofs[*d];
       const double clamped = std::clamp(angle, dof.min, dof.max);
       if (clamped != angle)
-        out.clamped.push_back(joint_name + "." + dof_name + ": " + format_angle(angle) + " clamped to " + format_angle(clamped));
+        out.clamped.push_back(joint_name + "." + dof_name + ": " + format_number(angle, 6) + " clamped to " + format_number(clamped, 6));
       out.angles[*j][*d] = clamped;
     }
   }

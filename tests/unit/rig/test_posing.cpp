@@ -10,15 +10,12 @@
 #include "rig/rig_deformer.h"
 #include "rig/rig_file.h"
 #include "support/rig_fixtures.h"
+#include "support/vec3_expect.h"
 
 namespace handrig {
 namespace {
 
-void expect_near(const Vec3& a, const Vec3& b, double tolerance = 1e-12) {
-  EXPECT_NEAR(a.x, b.x, tolerance);
-  EXPECT_NEAR(a.y, b.y, tolerance);
-  EXPECT_NEAR(a.z, b.z, tolerance);
-}
+using testing::expect_near;
 
 /// p turned by `degrees` about the line through `center` along `axis`.
 Vec3 turned(const Vec3& p, const Vec3& center, const Vec3& axis, double degrees) {

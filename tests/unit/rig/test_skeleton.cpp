@@ -6,15 +6,12 @@
 #include "dffd/error.h"
 #include "rig/posing.h"
 #include "rig/skeleton.h"
+#include "support/vec3_expect.h"
 
 namespace handrig {
 namespace {
 
-void expect_near(const Vec3& a, const Vec3& b, double tolerance = 1e-12) {
-  EXPECT_NEAR(a.x, b.x, tolerance);
-  EXPECT_NEAR(a.y, b.y, tolerance);
-  EXPECT_NEAR(a.z, b.z, tolerance);
-}
+using testing::expect_near;
 
 Joint joint(const std::string& name, int parent, Vec3 center, std::vector<Dof> dofs) {
   return {name, parent, center, std::move(dofs)};

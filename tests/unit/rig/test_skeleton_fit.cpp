@@ -5,15 +5,12 @@
 #include "rig/rig_file.h"
 #include "rig/skeleton_fit.h"
 #include "support/rig_fixtures.h"
+#include "support/vec3_expect.h"
 
 namespace handrig {
 namespace {
 
-void expect_near(const Vec3& a, const Vec3& b, double tolerance = 1e-12) {
-  EXPECT_NEAR(a.x, b.x, tolerance);
-  EXPECT_NEAR(a.y, b.y, tolerance);
-  EXPECT_NEAR(a.z, b.z, tolerance);
-}
+using testing::expect_near;
 
 /// The finger rig with its joints moved off their wrinkles and the pip axis flipped.
 Rig misplaced_finger() {
