@@ -1,5 +1,6 @@
 #include "render_support.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -55,6 +56,18 @@ double chroma_distance(const Rgb& a, const Rgb& b) {
   const double sa = std::max(a.r + a.g + a.b, 1e-3f), sb = std::max(b.r + b.g + b.b, 1e-3f);
   return color_distance({float(a.r / sa), float(a.g / sa), float(a.b / sa)},
                         {float(b.r / sb), float(b.g / sb), float(b.b / sb)});
+}
+
+/// Hue made continuous along the ramp: yellow 60 > orange > red > magenta > purple > indigo.
+double ramp_hue(const Rgb& c) {
+  const double mx = std::max({c.r, c.g, c.b}), mn = std::min({c.r, c.g, c.b});
+  if (mx <= 0 || (mx - mn) / mx < 0.25) return NAN;
+  double h;
+  if (mx == c.r) h = 60 * std::fmod((c.g - c.b) / (mx - mn), 6.0);
+  else if (mx == c.g) h = 60 * ((c.b - c.r) / (mx - mn) + 2);
+  else h = 60 * ((c.r - c.g) / (mx - mn) + 4);
+  if (h > 180) h -= 360;
+  return h;
 }
 
 }  // namespace handrig::render::testing

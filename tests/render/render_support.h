@@ -7,6 +7,7 @@
 //   HANDRIG_GL_BACKEND=egl|osmesa  the backend (ctest runs every test once with each)
 //   HANDRIG_BLESS=1                write the goldens from what is rendered instead of comparing
 //   HANDRIG_RENDER_DUMP_DIR=DIR    also write every image a test renders to DIR/NAME.png
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -14,6 +15,7 @@
 
 #include "image_compare.h"
 #include "render/image.h"
+#include "render/offscreen.h"
 #include "render/palette.h"
 #include "view/projection.h"
 
@@ -38,6 +40,29 @@ double color_distance(const Rgb& a, const Rgb& b);
 /// Hue-ish distance: between the colours' chromaticities (each divided by its r + g + b), so
 /// shading (brightness) matters less than which colour it is.
 double chroma_distance(const Rgb& a, const Rgb& b);
+
+/// Hue in degrees along the heat ramp, continuous from cold indigo (about -125) through magenta
+/// and orange to hot yellow (60); NaN for greys (saturation < 0.25), such as the neutral skin
+/// outside a region of influence.
+double ramp_hue(const Rgb& c);
+
+/// A test fixture with one offscreen context for its whole suite (`Suite` is the fixture itself,
+/// so each suite gets its own) and a viewport the fixture sets.
+template <class Suite>
+class RenderSuite : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { renderer_ = std::make_unique<OffscreenRenderer>(); }
+  static void TearDownTestSuite() { renderer_.reset(); }
+  /// Renders at the viewport's size and dumps the image under `dump_name` (see dump()).
+  Image render(const Scene& scene, const view::Camera& camera, const std::string& dump_name) {
+    Image image = renderer_->render(scene, camera, vp.width, vp.height);
+    dump(image, dump_name);
+    return image;
+  }
+
+  static inline std::unique_ptr<OffscreenRenderer> renderer_;
+  view::Viewport vp{400, 300};
+};
 
 /// Centroid and count of the pixels for which `select(colour)` holds.
 struct Blob {

@@ -51,15 +51,4 @@ bool reads_as(const Rgb& c, SphereKind kind) {
   return true;
 }
 
-double ramp_hue(const Rgb& c) {
-  const double mx = std::max({c.r, c.g, c.b}), mn = std::min({c.r, c.g, c.b});
-  if (mx <= 0 || (mx - mn) / mx < 0.25) return NAN;
-  double h;
-  if (mx == c.r) h = 60 * std::fmod((c.g - c.b) / (mx - mn), 6.0);
-  else if (mx == c.g) h = 60 * ((c.b - c.r) / (mx - mn) + 2);
-  else h = 60 * ((c.r - c.g) / (mx - mn) + 4);
-  if (h > 180) h -= 360;
-  return h;
-}
-
 }  // namespace handrig::render::testing

@@ -49,9 +49,4 @@ view::Camera framing(const RigShot& shot, view::NamedView v, double aspect);
 /// True when `kind`'s palette colour is nearer in chromaticity to `c` than any other kind's.
 bool reads_as(const Rgb& c, SphereKind kind);
 
-/// Hue in degrees along the heat ramp, continuous from cold indigo (about -125) through magenta
-/// and orange to hot yellow (60); NaN for greys (saturation < 0.25), such as the neutral skin
-/// outside a region of influence.
-double ramp_hue(const Rgb& c);
-
 }  // namespace handrig::render::testing

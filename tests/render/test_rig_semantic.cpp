@@ -18,18 +18,9 @@
 namespace handrig::render::testing {
 namespace {
 
-class RigSemantic : public ::testing::Test {
+class RigSemantic : public RenderSuite<RigSemantic> {
  protected:
-  static void SetUpTestSuite() { renderer_ = std::make_unique<OffscreenRenderer>(); }
-  static void TearDownTestSuite() { renderer_.reset(); }
-  Image render(const Scene& scene, const view::Camera& camera, const std::string& dump_name) {
-    Image image = renderer_->render(scene, camera, vp.width, vp.height);
-    dump(image, dump_name);
-    return image;
-  }
-
-  static inline std::unique_ptr<OffscreenRenderer> renderer_;  ///< one context for the suite
-  view::Viewport vp{640, 480};
+  RigSemantic() { vp = {640, 480}; }
 };
 
 /// Distance along `ray` to its first hit on the sphere, or nullopt when it misses.

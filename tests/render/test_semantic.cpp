@@ -20,18 +20,9 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-class Semantic : public ::testing::Test {
+class Semantic : public RenderSuite<Semantic> {
  protected:
-  static void SetUpTestSuite() { renderer_ = std::make_unique<OffscreenRenderer>(); }
-  static void TearDownTestSuite() { renderer_.reset(); }
-  Image render(const Scene& scene, const view::Camera& camera, const std::string& dump_name) {
-    Image image = renderer_->render(scene, camera, vp.width, vp.height);
-    dump(image, dump_name);
-    return image;
-  }
-
-  static inline std::unique_ptr<OffscreenRenderer> renderer_;  ///< one context for the suite
-  view::Viewport vp{400, 300};
+  Semantic() { vp = {400, 300}; }
 };
 
 /// Pixels that differ from `base` by more than `threshold` (colour distance).
@@ -98,19 +89,6 @@ TEST_F(Semantic, ASelectedSphereGetsAGoldRim) {
   };
   const Rgb plain = rim_pixel({-1.5, 0, 0}, -1), selected = rim_pixel({1.5, 0, 0}, 1);
   EXPECT_LT(color_distance(selected, palette::selected), color_distance(plain, palette::selected) - 0.2);
-}
-
-/// Hue in degrees, made continuous along the heat ramp (yellow 60 > orange > red > magenta >
-/// purple > indigo about -125); NaN for greys (saturation < 0.25).
-double ramp_hue(const Rgb& c) {
-  const double mx = std::max({c.r, c.g, c.b}), mn = std::min({c.r, c.g, c.b});
-  if (mx <= 0 || (mx - mn) / mx < 0.25) return NAN;
-  double h;
-  if (mx == c.r) h = 60 * std::fmod((c.g - c.b) / (mx - mn), 6.0);
-  else if (mx == c.g) h = 60 * ((c.b - c.r) / (mx - mn) + 2);
-  else h = 60 * ((c.r - c.g) / (mx - mn) + 4);
-  if (h > 180) h -= 360;
-  return h;
 }
 
 TEST_F(Semantic, TheHeatMapIsHottestAtItsPeakAndNeutralFarFromIt) {
