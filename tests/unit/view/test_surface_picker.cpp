@@ -151,6 +151,30 @@ TEST(SurfacePicker, DegenerateTrianglesAreNeverHitAndBadIndicesThrow) {
   EXPECT_NEAR(hit->distance, 1, 1e-12);
 }
 
+/// A ray aimed at the centre of a closed convex mesh always hits it, also when it passes exactly
+/// through a vertex or along the shared edge of two triangles (the tree's predicates are exact).
+TEST(SurfacePicker, RaysThroughVerticesAndEdgesOfAClosedMeshHit) {
+  const Mesh sphere = make_uv_sphere(1.0, 24, 48);
+  const SurfacePicker picker(sphere);
+  std::vector<Vec3> targets(sphere.positions);
+  for (const auto& t : sphere.triangles)
+    for (int k = 0; k < 3; ++k) targets.push_back((sphere.positions[t[k]] + sphere.positions[t[(k + 1) % 3]]) / 2);
+  int missed = 0;
+  for (const Vec3& target : targets) {
+    for (const double far : {3.0, 7.3}) {
+      const Ray ray{target * far, -target / norm(target)};
+      const auto hit = picker.first_hit(ray);
+      if (!hit) {
+        ++missed;
+        continue;
+      }
+      EXPECT_NEAR(distance(hit->point, target), 0, 1e-9) << "ray from " << far << " x the point (" << target.x << ", " << target.y << ", " << target.z << ")";
+      expect_consistent(sphere, ray, *hit);
+    }
+  }
+  EXPECT_EQ(missed, 0) << "of " << 2 * targets.size() << " rays";
+}
+
 /// The pixel at the projected centroid of a triangle facing the camera picks that triangle, in
 /// every named view, on the rest capsule and on a bent copy of it.
 TEST(SurfacePicker, TheProjectedCentroidOfAFacingTrianglePicksIt) {
