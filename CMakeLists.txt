@@ -47,6 +47,10 @@ endfunction()
 
 add_subdirectory(src)
 
+# `cmake --install`: the executable, and the bundled hand where bundled_rig.cpp looks for it.
+install(TARGETS handrig RUNTIME DESTINATION bin)
+install(FILES assets/hand.rig.json assets/hand.obj assets/hand.skeleton.json DESTINATION share/handrig/assets)
+
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)
   find_package(benchmark REQUIRED)

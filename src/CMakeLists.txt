@@ -23,6 +23,8 @@ file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
 add_executable(handrig ${app_sources})
 target_link_libraries(handrig PRIVATE handrig_rig handrig_mesh handrig_dffd)
 set_target_properties(handrig PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# The last place bundled_rig.cpp looks: the source tree, for a build folder outside it.
+target_compile_definitions(handrig PRIVATE HANDRIG_SOURCE_ASSETS="${PROJECT_SOURCE_DIR}/assets")
 
 handrig_library(handrig_view view)
 target_link_libraries(handrig_view PUBLIC handrig_mesh)

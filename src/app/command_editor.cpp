@@ -7,6 +7,7 @@
 #include <iostream>
 #include <optional>
 
+#include "app/bundled_rig.h"
 #include "app/command_line.h"
 #include "dffd/error.h"
 #include "render/gl_context.h"
@@ -33,17 +34,6 @@ WindowSize window_size(const std::string& text) {
   if (!size)
     throw UsageError("--size " + text + ": expected WIDTHxHEIGHT in screen pixels, each 64 to 16384, e.g. 1280x800", kUsage);
   return {size->first, size->second};
-}
-
-/// assets/hand.rig.json beside the executable or one folder up (the source tree, for a build
-/// folder inside it).
-std::optional<std::string> bundled_rig() {
-  std::error_code error;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", error);
-  if (error) return std::nullopt;
-  for (const fs::path& folder : {exe.parent_path(), exe.parent_path().parent_path()})
-    if (const fs::path rig = folder / "assets" / "hand.rig.json"; fs::is_regular_file(rig, error)) return rig.string();
-  return std::nullopt;
 }
 
 bool have_display() {

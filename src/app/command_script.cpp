@@ -1,8 +1,8 @@
 // `handrig script SCRIPT.txt [RIG.json]`: runs editor commands headless (README, Scripting).
-#include <filesystem>
 #include <iostream>
 #include <optional>
 
+#include "app/bundled_rig.h"
 #include "app/command_line.h"
 #include "app/commands.h"
 #include "dffd/error.h"
@@ -28,20 +28,6 @@ constexpr const char* kHelp =
     "The commands are listed in the README, section Scripting.\n";
 
 const OptionSpec kOptions[] = {{"help", false}};
-
-/// assets/hand.rig.json beside the executable or one folder up (the build folder's parent: the
-/// source tree), if it exists.
-std::optional<std::string> bundled_rig() {
-  namespace fs = std::filesystem;
-  std::error_code error;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", error);
-  if (error) return std::nullopt;
-  for (const fs::path& folder : {exe.parent_path(), exe.parent_path().parent_path()}) {
-    const fs::path rig = folder / "assets" / "hand.rig.json";
-    if (fs::is_regular_file(rig, error)) return rig.string();
-  }
-  return std::nullopt;
-}
 
 /// `screenshot PATH`: what the window's view would show, rendered without a display.
 class OffscreenScreenshots : public editor::ScreenshotRenderer {
