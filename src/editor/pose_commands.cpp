@@ -6,6 +6,7 @@
 #include "dffd/error.h"
 #include "editor/rig_edit_command.h"
 #include "editor/rig_lookup.h"
+#include "rig/posing.h"
 
 namespace handrig::editor {
 
@@ -27,6 +28,16 @@ std::unique_ptr<Command> set_joint_angle(std::string joint, std::string dof, dou
       edit.note = joint + "." + dof + ": " + format_value(degrees) + " clamped to " + format_value(clamped) + " (its limit)";
     return edit;
   }, "pose joint " + joint);
+}
+
+std::unique_ptr<Command> set_pose(PoseAngles pose, std::string name) {
+  return rig_edit(std::move(name), [pose = std::move(pose)](const EditorState& state) {
+    const ResolvedPose resolved = resolve_pose(state.rig().skeleton, pose, "pose");  // checks joints and DOFs
+    RigEdit edit{state.rig(), state.selection, {}};
+    edit.rig.pose = pose;
+    if (!resolved.clamped.empty()) edit.note = std::to_string(resolved.clamped.size()) + " angles clamped to their limits";
+    return edit;
+  });
 }
 
 std::unique_ptr<Command> rest_pose() {

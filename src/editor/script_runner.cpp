@@ -13,6 +13,7 @@
 #include "editor/summary.h"
 #include "editor/view_drag.h"
 #include "editor/wrinkle_commands.h"
+#include "rig/pose_file.h"
 
 namespace handrig::editor {
 
@@ -43,7 +44,7 @@ const ScriptRunner::Entry ScriptRunner::kCommands[] = {
      "joint add NAME PARENT|none X Y Z | joint remove NAME | joint rename NAME NEW | joint parent NAME PARENT|none | "
      "joint center NAME X Y Z",
      &ScriptRunner::joint},
-    {"pose", "pose JOINT.DOF DEG | pose rest", &ScriptRunner::pose},
+    {"pose", "pose JOINT.DOF DEG | pose rest | pose file PATH", &ScriptRunner::pose},
     {"degree", "degree 1|3", &ScriptRunner::degree},
     {"fit-skeleton", "fit-skeleton", &ScriptRunner::fit_skeleton},
     {"autorig", "autorig", &ScriptRunner::autorig},
@@ -282,6 +283,10 @@ void ScriptRunner::pose(const ScriptArgs& args) {
     return;
   }
   args.expect(2);
+  if (args.word(0) == "file") {
+    note(editor_.execute(set_pose(read_pose(resolve(args.word(1)), editor_.state().rig().skeleton))));
+    return;
+  }
   const std::string& target = args.word(0);
   const std::size_t dot = target.find('.');
   if (dot == std::string::npos || dot == 0 || dot + 1 == target.size()) args.fail("\"" + target + "\" is not JOINT.DOF");

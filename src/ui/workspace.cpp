@@ -6,7 +6,7 @@
 
 #include "dffd/error.h"
 #include "editor/document_files.h"
-#include "editor/rig_edit_command.h"
+#include "editor/pose_commands.h"
 #include "mesh/mesh_io.h"
 #include "rig/pose_file.h"
 #include "ui/framing.h"
@@ -138,13 +138,7 @@ void Workspace::save_pose(const std::string& path) {
 }
 
 void Workspace::load_pose(const std::string& path) {
-  const PoseAngles pose = read_pose(path, state().rig().skeleton);  // checks joints and DOFs
-  edit(editor::rig_edit("load pose", [pose](const editor::EditorState& s) {
-         editor::RigEdit next{s.rig(), s.selection, {}};
-         next.rig.pose = pose;
-         return next;
-       }),
-       EditKind::pose);
+  edit(editor::set_pose(read_pose(path, state().rig().skeleton)), EditKind::pose);  // read_pose names the file in its errors
   status_ = "loaded the pose " + path;
 }
 

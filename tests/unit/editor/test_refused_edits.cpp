@@ -86,6 +86,8 @@ std::vector<Refusal> refusals() {
       {"RenameToTakenName", nothing, [](Editor& e) { e.execute(rename_joint("pip", "mcp")); }, "already called \"mcp\""},
       {"AddJointTwice", nothing, [](Editor& e) { e.execute(add_joint("pip", "mcp", {0, 1, 0})); }, "already called \"pip\""},
       {"PoseUnknownDof", nothing, [](Editor& e) { e.execute(set_joint_angle("pip", "abduct", 10)); }, "has no DOF \"abduct\""},
+      {"PoseWithAnUnknownJoint", bent, [](Editor& e) { e.execute(set_pose({{"pip", {{"flex", 10}}}, {"wrist", {{"flex", 5}}}})); },
+       "wrist"},
       {"DegreeTwo", nothing, [](Editor& e) { e.execute(set_degree(2)); }, "1 or 3"},
       {"AutorigWithoutTheHandsJoints", nothing, [](Editor& e) { e.execute(autorig_command()); },
        "autorig: the skeleton has no joint"},

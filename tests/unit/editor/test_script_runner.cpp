@@ -9,6 +9,8 @@
 #include "editor/script_runner.h"
 #include "editor/script_words.h"
 #include "editor_fixture.h"
+#include "rig/pose_file.h"
+#include "support/temp_dir.h"
 
 namespace handrig::editor {
 namespace {
@@ -95,6 +97,24 @@ TEST(ScriptRunner, SelectPrintAndUndo) {
             "redid set weight\n"
             "selection: points none; wrinkle none; joint none\n");
   EXPECT_EQ(editor.state().rig().points[*editor.state().rig().point_index(172)].weight, 2);
+}
+
+class ScriptPoseFile : public handrig::testing::TempDirTest {};
+
+/// `pose file PATH` (relative to the script's folder) sets the whole pose as one step; a file
+/// naming a joint the rig lacks stops the script with the file's name.
+TEST_F(ScriptPoseFile, SetsTheWholePoseAsOneStep) {
+  save_pose(path("bent.pose.json"), {{"mcp", {{"flex", 40}}}, {"pip", {{"flex", 75}}}});
+  save_pose(path("alien.pose.json"), {{"wrist", {{"flex", 10}}}});
+  Editor editor = finger_editor();
+  std::ostringstream out;
+  ScriptRunner runner(editor, out, path(""), nullptr);
+  runner.run("pose pip.flex 10\npose file bent.pose.json\n", "s.txt");
+  const PoseAngles expected{{"mcp", {{"flex", 40}}}, {"pip", {{"flex", 75}}}};
+  EXPECT_EQ(editor.state().rig().pose, expected);
+  runner.run("undo\n", "s.txt");
+  EXPECT_EQ(editor.state().rig().pose, (PoseAngles{{"pip", {{"flex", 10}}}}));
+  EXPECT_THAT(error_of(editor, "pose file " + path("alien.pose.json") + "\n", out), HasSubstr("alien.pose.json"));
 }
 
 TEST(ScriptRunner, SelectInABoxOnTheScreen) {

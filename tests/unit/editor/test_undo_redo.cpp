@@ -76,6 +76,7 @@ std::vector<Case> cases() {
       {"MoveJointCenter", bent, [](const Editor&) { return move_joint_center("pip", {0, 5.3, 0.1}); }},
       {"FitSkeleton", [](Editor& e) { e.execute(move_joint_center("pip", {0, 5.3, 0.1})); }, [](const Editor&) { return fit_skeleton(); }},
       {"SetJointAngle", nothing, [](const Editor&) { return set_joint_angle("mcp", "abduct", 15); }},
+      {"SetPose", bent, [](const Editor&) { return set_pose({{"mcp", {{"flex", 30}, {"abduct", -5}}}}); }},
       {"RestPose", bent, [](const Editor&) { return rest_pose(); }},
       {"SetDegree", bent, [](const Editor&) { return set_degree(1); }},
       {"ReplaceDocument", bent, [](const Editor&) { return replace_document("morph", scaled_finger()); }},
