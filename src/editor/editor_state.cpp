@@ -23,12 +23,6 @@ Posed pose_rig(const Rig& rig) {
   return p;
 }
 
-/// `document` after check_rig_mesh (vertex and triangle indices, constraint points on their vertices).
-RigDocument checked(RigDocument document) {
-  check_rig_mesh(document.rig, document.mesh, document.path.empty() ? "rig" : document.path);
-  return document;
-}
-
 }  // namespace
 
 Box3 box_of(const std::vector<Vec3>& points) {
@@ -38,7 +32,10 @@ Box3 box_of(const std::vector<Vec3>& points) {
 }
 
 EditorState::EditorState(RigDocument document, view::Viewport viewport, int threads)
-    : document_(checked(std::move(document))), threads_(threads), deformer_(document_.rig, document_.mesh.positions, threads) {
+    : EditorState(prepare_document(std::move(document), threads), viewport, threads) {}
+
+EditorState::EditorState(PreparedDocument prepared, view::Viewport viewport, int threads)
+    : document_(std::move(prepared.document)), threads_(threads), deformer_(std::move(prepared.deformer)) {
   repose();
   view.viewport = viewport;
   view.camera = view::frame_box(box_of(skin_), view.named_view, viewport.aspect());
@@ -73,16 +70,14 @@ void EditorState::change_rig(Rig next, const PointEdits& edits) {
   ++skin_version_;
 }
 
-void EditorState::swap_document(RigDocument& other) {
-  check_rig_mesh(other.rig, other.mesh, "new rig");
-  LiveDeformer deformer(other.rig, other.mesh.positions, threads_);
-  Posed p = pose_rig(other.rig);
-  std::vector<Vec3> skin(other.mesh.vertex_count());
-  deformer.deform(other.rig, p.control_pose, skin);
-  std::swap(document_.rig, other.rig);
-  std::swap(document_.mesh, other.mesh);
-  std::swap(document_.mesh_file, other.mesh_file);
-  deformer_ = std::move(deformer);
+void EditorState::swap_document(PreparedDocument& other) {
+  Posed p = pose_rig(other.document.rig);
+  std::vector<Vec3> skin(other.document.mesh.vertex_count());
+  other.deformer.deform(other.document.rig, p.control_pose, skin);
+  std::swap(document_.rig, other.document.rig);
+  std::swap(document_.mesh, other.document.mesh);
+  std::swap(document_.mesh_file, other.document.mesh_file);
+  std::swap(deformer_, other.deformer);
   motions_ = std::move(p.motions);
   angles_ = std::move(p.angles);
   control_pose_ = std::move(p.control_pose);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "editor/live_deformer.h"
+#include "editor/prepared_document.h"
 #include "editor/rig_document.h"
 #include "editor/selection.h"
 #include "editor/skin_pick.h"
@@ -33,6 +34,8 @@ class EditorState {
   /// with its stored pose, frames `viewport` from the three-quarter view. Throws InputError for a
   /// rig DFFD cannot use or a pose it does not fit.
   EditorState(RigDocument document, view::Viewport viewport = {960, 720}, int threads = 0);
+  /// The same for a document already frozen (prepare_document); later edits freeze on `threads`.
+  EditorState(PreparedDocument prepared, view::Viewport viewport = {960, 720}, int threads = 0);
 
   const RigDocument& document() const { return document_; }
   const Rig& rig() const { return document_.rig; }
@@ -55,13 +58,16 @@ class EditorState {
   /// settings changed), then re-poses and deforms. Throws InputError when `next` cannot be frozen
   /// or posed; the state is then unchanged.
   void change_rig(Rig next, const PointEdits& edits);
-  /// Exchanges the document with `other` (a rig and mesh made elsewhere: auto-rig, morphology; or
-  /// the one an undo step kept): full freeze. Keeps the document's path. Throws InputError when
-  /// `other` cannot be frozen or posed; nothing is exchanged then.
-  void swap_document(RigDocument& other);
+  /// Exchanges the document and its frozen deformer with `other` (a rig and mesh made elsewhere:
+  /// auto-rig, morphology; or the one an undo step kept), then poses and deforms; no freeze. Keeps
+  /// the document's path. Throws InputError when `other` cannot be posed; nothing is exchanged then.
+  void swap_document(PreparedDocument& other);
   /// Records where the document now lives (after a save), outside the undo history: its path and
   /// the rig's mesh path as written there.
   void relocate(const std::string& path, const std::string& mesh_file, const std::string& mesh_path);
+
+  /// The threads freezes use (0: all cores).
+  int threads() const { return threads_; }
 
   ViewState view;
   Selection selection;

@@ -1,13 +1,16 @@
 #pragma once
-// The command that replaces the whole rig and mesh at once — where auto-rig and morphology plug
-// in (rig_commands.h): a function computes the new RigDocument from the state on the first
-// apply(). Undo swaps the old document back, redo the new one (a full freeze each way); the step
-// holds the other document whole.
+// The command that replaces the whole rig and mesh at once — where auto-rig, morphology and an
+// imported mesh plug in (rig_commands.h): a function computes the new RigDocument from the state on
+// the first apply() and it is frozen then, or it comes prepared (frozen on the window's worker
+// thread). The step holds the other document whole with its frozen deformer, so undo and redo
+// swap them back without a freeze and give the skin back bit for bit.
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "editor/command.h"
+#include "editor/prepared_document.h"
 
 namespace handrig::editor {
 
@@ -19,6 +22,8 @@ class ReplaceDocumentCommand : public Command {
   /// `name` is the step's name ("auto-rig", "morph"). The new document keeps the current one's
   /// path when applied (only rig, mesh and mesh file are exchanged).
   ReplaceDocumentCommand(std::string name, DocumentFunction make);
+  /// Replaces the document by `next`, frozen already.
+  ReplaceDocumentCommand(std::string name, PreparedDocument next);
 
   std::string name() const override { return name_; }
   std::string apply(EditorState& state) override;
@@ -29,8 +34,7 @@ class ReplaceDocumentCommand : public Command {
 
   std::string name_;
   DocumentFunction make_;
-  bool made_ = false;
-  RigDocument other_;
+  std::optional<PreparedDocument> other_;
   Selection other_selection_;
 };
 
@@ -38,5 +42,7 @@ class ReplaceDocumentCommand : public Command {
 std::unique_ptr<Command> replace_document(std::string name, RigDocument next);
 /// Replaces the document by what `make` computes from the state, as one undo step.
 std::unique_ptr<Command> replace_document(std::string name, DocumentFunction make);
+/// Replaces the document by `next` (prepare_document) as one undo step.
+std::unique_ptr<Command> replace_document(std::string name, PreparedDocument next);
 
 }  // namespace handrig::editor
