@@ -11,6 +11,9 @@
 namespace handrig::editor {
 
 Editor::Editor(RigDocument document, EditorOptions options, bool recovered)
+    : Editor(prepare_document(std::move(document), options.threads), options, recovered) {}
+
+Editor::Editor(PreparedDocument document, EditorOptions options, bool recovered)
     : options_(options), state_(std::move(document), options.viewport, options.threads) {
   if (recovered) history_.mark_never_saved();
   after_change();

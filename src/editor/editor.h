@@ -33,6 +33,8 @@ class Editor {
   /// Edits `document` (freezes it: throws InputError for a rig DFFD cannot use). `recovered`: the
   /// document came from an autosave and differs from its file (the editor starts dirty).
   explicit Editor(RigDocument document, EditorOptions options = {}, bool recovered = false);
+  /// The same for a document frozen already (prepare_document, e.g. on a worker thread).
+  explicit Editor(PreparedDocument document, EditorOptions options = {}, bool recovered = false);
   ~Editor();
   Editor(Editor&&) noexcept;
   Editor& operator=(Editor&&) noexcept;

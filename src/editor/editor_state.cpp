@@ -1,5 +1,6 @@
 #include "editor/editor_state.h"
 
+#include <atomic>
 #include <utility>
 
 #include "dffd/error.h"
@@ -23,6 +24,13 @@ Posed pose_rig(const Rig& rig) {
   return p;
 }
 
+/// A version number no other state of this process has had: a new editor's first skin and mesh
+/// must not pass for the ones a renderer kept from the editor before it.
+std::uint64_t fresh_version() {
+  static std::atomic<std::uint64_t> next{1};
+  return next.fetch_add(1);
+}
+
 }  // namespace
 
 Box3 box_of(const std::vector<Vec3>& points) {
@@ -35,7 +43,10 @@ EditorState::EditorState(RigDocument document, view::Viewport viewport, int thre
     : EditorState(prepare_document(std::move(document), threads), viewport, threads) {}
 
 EditorState::EditorState(PreparedDocument prepared, view::Viewport viewport, int threads)
-    : document_(std::move(prepared.document)), threads_(threads), deformer_(std::move(prepared.deformer)) {
+    : document_(std::move(prepared.document)),
+      threads_(threads),
+      deformer_(std::move(prepared.deformer)),
+      topology_version_(fresh_version()) {
   repose();
   view.viewport = viewport;
   view.camera = view::frame_box(box_of(skin_), view.named_view, viewport.aspect());
@@ -49,7 +60,7 @@ void EditorState::repose() {
   angles_ = std::move(p.angles);
   control_pose_ = std::move(p.control_pose);
   skin_ = std::move(skin);
-  ++skin_version_;
+  skin_version_ = fresh_version();
 }
 
 void EditorState::change_rig(Rig next, const PointEdits& edits) {
@@ -67,7 +78,7 @@ void EditorState::change_rig(Rig next, const PointEdits& edits) {
   angles_ = std::move(p.angles);
   control_pose_ = std::move(p.control_pose);
   skin_ = std::move(skin);
-  ++skin_version_;
+  skin_version_ = fresh_version();
 }
 
 void EditorState::swap_document(PreparedDocument& other) {
@@ -82,8 +93,8 @@ void EditorState::swap_document(PreparedDocument& other) {
   angles_ = std::move(p.angles);
   control_pose_ = std::move(p.control_pose);
   skin_ = std::move(skin);
-  ++skin_version_;
-  ++topology_version_;
+  skin_version_ = fresh_version();
+  topology_version_ = fresh_version();
 }
 
 void EditorState::relocate(const std::string& path, const std::string& mesh_file, const std::string& mesh_path) {

@@ -49,7 +49,7 @@ class EditorState {
   /// The posed skin, V vertices, mesh units.
   const std::vector<Vec3>& skin() const { return skin_; }
   /// Changes whenever skin() does (picking caches compare it); topology_version() whenever the
-  /// mesh's triangles may have.
+  /// mesh's triangles may have. Both are unique in the process: another editor's never match.
   std::uint64_t skin_version() const { return skin_version_; }
   std::uint64_t topology_version() const { return topology_version_; }
 
@@ -85,8 +85,8 @@ class EditorState {
   JointAngles angles_;
   ControlPose control_pose_;
   std::vector<Vec3> skin_;
-  std::uint64_t skin_version_ = 1;
-  std::uint64_t topology_version_ = 1;
+  std::uint64_t skin_version_ = 0;  // fresh_version() from the first pose on
+  std::uint64_t topology_version_;
 };
 
 /// The axis-aligned box of a set of points (the posed skin, for framing).

@@ -14,23 +14,30 @@ std::unique_ptr<Command> set_degree(int degree) {
   });
 }
 
+RigDocument autorigged(RigDocument document, const std::optional<Skeleton>& skeleton, const AutorigOptions& options) {
+  const DffdOptions dffd = document.rig.dffd;
+  document.rig = autorig(document.mesh, skeleton ? *skeleton : document.rig.skeleton, document.rig.mesh_path, options);
+  document.rig.dffd = dffd;
+  return document;
+}
+
+RigDocument morphed(RigDocument document, const MorphParameters& parameters) {
+  MorphResult result = morph(document.rig, document.mesh, parameters);
+  document.rig = std::move(result.rig);
+  document.mesh = std::move(result.mesh);
+  document.mesh_file.clear();
+  return document;
+}
+
 std::unique_ptr<Command> autorig_command(std::optional<Skeleton> skeleton, AutorigOptions options) {
   return replace_document("auto-rig", [skeleton = std::move(skeleton), options](const EditorState& state) {
-    RigDocument next = state.document();
-    next.rig = autorig(state.mesh(), skeleton ? *skeleton : state.rig().skeleton, state.rig().mesh_path, options);
-    next.rig.dffd = state.rig().dffd;
-    return next;
+    return autorigged(state.document(), skeleton, options);
   });
 }
 
 std::unique_ptr<Command> morph_command(MorphParameters parameters) {
   return replace_document("morph", [parameters = std::move(parameters)](const EditorState& state) {
-    MorphResult result = morph(state.rig(), state.mesh(), parameters);
-    RigDocument next = state.document();
-    next.rig = std::move(result.rig);
-    next.mesh = std::move(result.mesh);
-    next.mesh_file.clear();
-    return next;
+    return morphed(state.document(), parameters);
   });
 }
 

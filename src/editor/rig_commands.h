@@ -14,6 +14,13 @@ namespace handrig::editor {
 /// Sets the DFFD degree: 1 (Sibson-linear) or 3 (cubic Bezier simplex). A full re-freeze.
 std::unique_ptr<Command> set_degree(int degree);
 
+/// `document` with its rig replaced by autorig() of its rest mesh with `skeleton` (default: the
+/// rig's own), keeping the DFFD settings. Pure: a worker thread may call it on a copy.
+RigDocument autorigged(RigDocument document, const std::optional<Skeleton>& skeleton = std::nullopt, const AutorigOptions& options = {});
+/// `document` with its rig and rest mesh replaced by morph() with `parameters`; the new mesh is in
+/// memory only (mesh_file ""). Pure, like autorigged().
+RigDocument morphed(RigDocument document, const MorphParameters& parameters);
+
 /// Replaces the rig by autorig() of the rest mesh with `skeleton` (default: the rig's own), keeping
 /// the DFFD settings. Refused (InputError from autorig) for a skeleton without the default hand's
 /// joints or one that does not sit in the mesh.

@@ -10,7 +10,7 @@ namespace handrig::ui {
 class Workspace;
 
 /// What a chosen file is for.
-enum class FilePurpose { open_rig, save_rig_as, export_posed_obj, screenshot, load_pose, save_pose };
+enum class FilePurpose { open_rig, import_mesh, save_rig_as, export_posed_obj, screenshot, load_pose, save_pose };
 
 /// The file dialog: the folder it lists and the name typed or clicked.
 struct FileDialog {
@@ -38,9 +38,10 @@ struct Dialogs {
   std::optional<UnsavedChangesQuestion> unsaved;
   std::optional<RecoveryOffer> recovery;
   bool help = false;  ///< the keys
+  bool working = false;  ///< long work runs (Workspace::work): its progress shows, edits wait
 
   /// A modal is open: viewport input and hotkeys (but the dialog's own keys) are off.
-  bool modal() const { return error || file || unsaved || recovery; }
+  bool modal() const { return error || file || unsaved || recovery || working; }
 };
 
 }  // namespace handrig::ui

@@ -1,4 +1,5 @@
-// The modals (an error, unsaved changes, a newer autosave, the file dialog) and the keys window.
+// The modals (an error, unsaved changes, a newer autosave, the file dialog, long work's progress)
+// and the keys window.
 // Each is open exactly while the workspace's dialog state says so.
 #include <imgui.h>
 
@@ -56,6 +57,12 @@ void help_window(Actions& actions) {
 }  // namespace
 
 void dialogs_panel(const Workspace& workspace, PanelScratch& scratch, Actions& actions) {
+  modal("Working", workspace.dialogs.working, [&] {
+    const WorkProgress::Snapshot progress = workspace.work().progress();
+    ImGui::TextUnformatted(workspace.work().title().c_str());
+    ImGui::ProgressBar(static_cast<float>(progress.fraction), {ImGui::GetFontSize() * 26, 0});
+    ImGui::Text("%s (%.1f s)", progress.stage.c_str(), workspace.work().seconds());
+  });
   const Dialogs& d = workspace.dialogs;
   modal("Error", d.error.has_value(), [&] {
     ImGui::PushTextWrapPos(ImGui::GetFontSize() * 36);

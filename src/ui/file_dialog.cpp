@@ -1,6 +1,8 @@
 // The file dialog: the folder's sub-folders and the files the purpose can use, a name field;
 // clicking a folder enters it, clicking a file takes its name, double-clicking chooses it.
 #include <imgui.h>
+
+#include <cctype>
 #include <imgui_stdlib.h>
 
 #include <algorithm>
@@ -16,6 +18,7 @@ namespace fs = std::filesystem;
 const char* purpose_title(FilePurpose purpose) {
   switch (purpose) {
     case FilePurpose::open_rig: return "Open a rig (.json)";
+    case FilePurpose::import_mesh: return "Import a hand mesh into a new rig (.obj, .ply, .off, .stl)";
     case FilePurpose::save_rig_as: return "Save the rig as (.json)";
     case FilePurpose::export_posed_obj: return "Export the posed skin (.obj)";
     case FilePurpose::screenshot: return "Save a screenshot of the window (.png)";
@@ -26,12 +29,14 @@ const char* purpose_title(FilePurpose purpose) {
 }
 
 bool listed(FilePurpose purpose, const fs::path& file) {
-  const std::string ext = file.extension().string();
+  std::string ext = file.extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   switch (purpose) {
     case FilePurpose::open_rig:
     case FilePurpose::save_rig_as:
     case FilePurpose::load_pose:
     case FilePurpose::save_pose: return ext == ".json" && file.string().find(".autosave.") == std::string::npos;
+    case FilePurpose::import_mesh: return ext == ".obj" || ext == ".ply" || ext == ".off" || ext == ".stl";
     case FilePurpose::export_posed_obj: return ext == ".obj";
     case FilePurpose::screenshot: return ext == ".png";
   }
@@ -87,8 +92,14 @@ void file_dialog(const FileDialog& dialog, PanelScratch& scratch, Actions& actio
     ImGui::EndListBox();
   }
   if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+  // One field per purpose: ImGui keeps a field's edit state by its ID, and the last dialog's text
+  // would otherwise come back instead of this one's proposed name.
+  ImGui::PushID(static_cast<int>(dialog.purpose));
   const bool entered = ImGui::InputText("name", &scratch.file_name, ImGuiInputTextFlags_EnterReturnsTrue);
-  if (ImGui::Button(dialog.purpose == FilePurpose::open_rig || dialog.purpose == FilePurpose::load_pose ? "Open" : "Save", {120, 0}) || entered || dialog.confirmed)
+  ImGui::PopID();
+  const bool opens = dialog.purpose == FilePurpose::open_rig || dialog.purpose == FilePurpose::import_mesh ||
+                     dialog.purpose == FilePurpose::load_pose;
+  if (ImGui::Button(opens ? "Open" : "Save", {120, 0}) || entered || dialog.confirmed)
     actions.add(choose(dialog.folder, scratch.file_name));
   ImGui::SameLine();
   if (ImGui::Button("Cancel", {120, 0})) actions.add([](Workspace& w) { w.dialogs.file.reset(); });

@@ -30,6 +30,7 @@ constexpr Hotkey kHotkeys[] = {
     {GLFW_KEY_S, kCtrl, "Ctrl+S", "save", [](Workspace& w) { w.save(); }},
     {GLFW_KEY_S, kCtrlShift, "Ctrl+Shift+S", "save as", [](Workspace& w) { w.show_file_dialog(FilePurpose::save_rig_as); }},
     {GLFW_KEY_O, kCtrl, "Ctrl+O", "open a rig", [](Workspace& w) { w.show_file_dialog(FilePurpose::open_rig); }},
+    {GLFW_KEY_I, kCtrl, "Ctrl+I", "import a mesh into a new rig", [](Workspace& w) { w.show_file_dialog(FilePurpose::import_mesh); }},
     {GLFW_KEY_Q, kCtrl, "Ctrl+Q", "quit", [](Workspace& w) { w.request_quit(); }},
     {GLFW_KEY_F1, kNone, "F1", "these keys", [](Workspace& w) { w.dialogs.help = true; }},
     {GLFW_KEY_F12, kNone, "F12", "screenshot beside the rig", [](Workspace& w) { w.request_screenshot(w.next_screenshot_path()); }},

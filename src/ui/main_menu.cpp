@@ -9,6 +9,8 @@ namespace {
 void file_menu(Actions& actions) {
   if (!ImGui::BeginMenu("File")) return;
   if (ImGui::MenuItem("Open rig...", "Ctrl+O")) actions.add([](Workspace& w) { w.show_file_dialog(FilePurpose::open_rig); });
+  if (ImGui::MenuItem("Import mesh into a new rig...", "Ctrl+I"))
+    actions.add([](Workspace& w) { w.show_file_dialog(FilePurpose::import_mesh); });
   ImGui::Separator();
   if (ImGui::MenuItem("Save", "Ctrl+S")) actions.add([](Workspace& w) { w.save(); });
   if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) actions.add([](Workspace& w) { w.show_file_dialog(FilePurpose::save_rig_as); });
@@ -31,6 +33,8 @@ void edit_menu(const Workspace& workspace, Actions& actions) {
   const std::string redo = editor.can_redo() ? "Redo " + editor.redo_name() : "Redo";
   if (ImGui::MenuItem(undo.c_str(), "Ctrl+Z", false, editor.can_undo())) actions.add([](Workspace& w) { w.undo(); });
   if (ImGui::MenuItem(redo.c_str(), "Ctrl+Shift+Z / Ctrl+Y", false, editor.can_redo())) actions.add([](Workspace& w) { w.redo(); });
+  ImGui::Separator();
+  if (ImGui::MenuItem("Auto-rig the mesh")) actions.add([](Workspace& w) { w.autorig(); });
   ImGui::Separator();
   if (ImGui::MenuItem("Clear selection", "Esc")) actions.add([](Workspace& w) { w.editor().clear_selection(); });
   ImGui::EndMenu();

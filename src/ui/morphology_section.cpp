@@ -26,7 +26,7 @@ void morphology_section(PanelScratch& scratch, Actions& actions) {
     MorphParameters parameters;
     for (const auto& [name, value] : scratch.morph)
       if (value != neutral(name)) parameters[name] = value;
-    actions.add([parameters](Workspace& w) { w.edit(editor::morph_command(parameters), EditKind::rest); });
+    actions.add([parameters](Workspace& w) { w.morph(parameters); });
   }
   ImGui::SameLine();
   if (ImGui::Button("Reset sliders")) scratch.morph.clear();

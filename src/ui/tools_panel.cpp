@@ -1,4 +1,4 @@
-// The toolbar: one button per tool (the active one highlighted), Delete.
+// The toolbar: one button per tool (the active one highlighted), Delete, Auto-rig.
 #include <imgui.h>
 
 #include "editor/point_commands.h"
@@ -51,6 +51,8 @@ void tools_panel(const editor::EditorState& state, const PanelRect& rect, Action
   if (ImGui::Button("Delete", {rect.width / 3.4f, 0}))
     actions.add([ids = state.selection.points](Workspace& w) { w.edit(editor::delete_points(ids), EditKind::rest); });
   ImGui::EndDisabled();
+  if (ImGui::Button("Auto-rig", {rect.width / 3.4f, 0})) actions.add([](Workspace& w) { w.autorig(); });
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Replace the rig by the paper's rig for this mesh and skeleton (one undo step)");
   ImGui::End();
 }
 

@@ -3,11 +3,15 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 
 #include "dffd/error.h"
 #include "editor/document_files.h"
 #include "editor/pose_commands.h"
+#include "editor/rig_commands.h"
 #include "mesh/mesh_io.h"
+#include "rig/autorig.h"
+#include "rig/default_skeleton_fit.h"
 #include "rig/pose_file.h"
 #include "ui/framing.h"
 
@@ -17,6 +21,12 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string file_name(const std::string& path) { return path.empty() ? "untitled" : fs::path(path).filename().string(); }
+
+/// The progress stage of freezing `document`.
+std::string freezing(const editor::RigDocument& document) {
+  return "freezing " + std::to_string(document.mesh.vertex_count()) + " vertices over " +
+         std::to_string(document.rig.points.size()) + " control points";
+}
 
 /// The rig's name without its extensions: "finger" for finger.rig.json.
 std::string stem_of(const std::string& path) {
@@ -91,7 +101,7 @@ void Workspace::save_as(const std::string& path) {
   status_ = "saved " + path;
 }
 
-void Workspace::replace_editor(editor::RigDocument document, bool recovered) {
+void Workspace::replace_editor(editor::PreparedDocument document, bool recovered) {
   editor::EditorOptions options = options_;
   options.viewport = state().view.viewport;
   auto next = std::make_unique<editor::Editor>(std::move(document), options, recovered);
@@ -100,22 +110,89 @@ void Workspace::replace_editor(editor::RigDocument document, bool recovered) {
   set_viewport(options.viewport);
 }
 
-void Workspace::open_now(const std::string& path) {
-  replace_editor(editor::open_document(path), false);
-  status_ = "opened " + path;
-  if (const auto autosave = editor::newer_autosave(path)) dialogs.recovery = RecoveryOffer{path, *autosave};
+void Workspace::open_now(const std::string& path, bool recover) {
+  const int threads = options_.threads;
+  start_work((recover ? "recover " : "open ") + file_name(path), [path, recover, threads](WorkProgress& progress) -> Action {
+    progress.set("reading " + path, 0.05);
+    editor::RigDocument document = recover ? editor::recover_document(path) : editor::open_document(path);
+    progress.set(freezing(document), 0.3);
+    auto prepared = std::make_shared<editor::PreparedDocument>(editor::prepare_document(std::move(document), threads));
+    return [prepared, path, recover](Workspace& w) {
+      w.replace_editor(std::move(*prepared), recover);
+      if (recover) {
+        w.status_ = "recovered " + editor::autosave_path(path) + " (not saved yet)";
+      } else {
+        w.status_ = "opened " + path;
+        if (const auto autosave = editor::newer_autosave(path)) w.dialogs.recovery = RecoveryOffer{path, *autosave};
+      }
+    };
+  });
+}
+
+void Workspace::import_now(const std::string& path) {
+  const int threads = options_.threads;
+  start_work("import " + file_name(path), [path, threads](WorkProgress& progress) -> Action {
+    progress.set("reading " + path, 0.02);
+    editor::RigDocument document;
+    document.mesh = read_mesh(path);
+    document.mesh_file = fs::absolute(path).string();
+    progress.set("fitting the hand skeleton", 0.1);
+    const Skeleton skeleton = fit_default_skeleton(document.mesh, path);
+    progress.set("placing control points", 0.2);
+    document.rig = handrig::autorig(document.mesh, skeleton, document.mesh_file);
+    progress.set(freezing(document), 0.5);
+    auto prepared = std::make_shared<editor::PreparedDocument>(editor::prepare_document(std::move(document), threads));
+    return [prepared, path](Workspace& w) {
+      const std::size_t points = prepared->document.rig.points.size();
+      w.replace_editor(std::move(*prepared), true);
+      w.status_ = "imported " + path + " as a new rig with " + std::to_string(points) + " control points (not saved yet)";
+    };
+  });
+}
+
+void Workspace::import_mesh(const std::string& path) {
+  after_asking("importing " + file_name(path), [path](Workspace& w) { w.import_now(path); });
+}
+
+void Workspace::autorig() {
+  editor::RigDocument document = state().document();
+  const int threads = options_.threads;
+  start_work("auto-rig", [document = std::move(document), threads](WorkProgress& progress) mutable -> Action {
+    progress.set("placing control points", 0.1);
+    editor::RigDocument next = editor::autorigged(std::move(document));
+    progress.set(freezing(next), 0.4);
+    auto prepared = std::make_shared<editor::PreparedDocument>(editor::prepare_document(std::move(next), threads));
+    return [prepared](Workspace& w) { w.edit(editor::replace_document("auto-rig", std::move(*prepared)), EditKind::rest); };
+  });
+}
+
+void Workspace::morph(MorphParameters parameters) {
+  editor::RigDocument document = state().document();
+  const int threads = options_.threads;
+  start_work("morph", [document = std::move(document), parameters = std::move(parameters), threads](WorkProgress& progress) mutable -> Action {
+    progress.set("moving the control points and the skin", 0.1);
+    editor::RigDocument next = editor::morphed(std::move(document), parameters);
+    progress.set(freezing(next), 0.4);
+    auto prepared = std::make_shared<editor::PreparedDocument>(editor::prepare_document(std::move(next), threads));
+    return [prepared](Workspace& w) { w.edit(editor::replace_document("morph", std::move(*prepared)), EditKind::rest); };
+  });
+}
+
+void Workspace::start_work(std::string title, BackgroundWork::Job job) {
+  work_->start(std::move(title), std::move(job));
+  dialogs.working = true;
+  status_ = work_->title() + "...";
 }
 
 void Workspace::open_rig(const std::string& path) {
-  after_asking("opening " + file_name(path), [path](Workspace& w) { w.open_now(path); });
+  after_asking("opening " + file_name(path), [path](Workspace& w) { w.open_now(path, false); });
 }
 
 void Workspace::recover() {
   if (!dialogs.recovery) return;
   const RecoveryOffer offer = *dialogs.recovery;
   dialogs.recovery.reset();
-  replace_editor(editor::recover_document(offer.rig_path), true);
-  status_ = "recovered " + offer.autosave_path + " (not saved yet)";
+  open_now(offer.rig_path, true);
 }
 
 void Workspace::decline_recovery() {
@@ -166,7 +243,8 @@ void Workspace::show_file_dialog(FilePurpose purpose) {
   FileDialog dialog{purpose, rig.empty() ? fs::current_path().string() : fs::absolute(rig).parent_path().string(), ""};
   switch (purpose) {
     case FilePurpose::open_rig: break;
-    case FilePurpose::save_rig_as: dialog.name = file_name(rig); break;
+    case FilePurpose::import_mesh: break;
+    case FilePurpose::save_rig_as: dialog.name = rig.empty() ? "untitled.rig.json" : file_name(rig); break;
     case FilePurpose::export_posed_obj: dialog.name = stem_of(rig) + "-posed.obj"; break;
     case FilePurpose::screenshot: dialog.name = fs::path(next_screenshot_path()).filename().string(); break;
     case FilePurpose::load_pose: break;
@@ -183,6 +261,7 @@ void Workspace::choose_file(const std::string& path) {
   dialogs.file.reset();
   switch (purpose) {
     case FilePurpose::open_rig: return open_rig(path);
+    case FilePurpose::import_mesh: return import_mesh(path);
     case FilePurpose::save_rig_as: return save_as(path);
     case FilePurpose::export_posed_obj: return export_posed_obj(path);
     case FilePurpose::screenshot: return request_screenshot(path);
@@ -222,6 +301,15 @@ std::string Workspace::title() const {
 }
 
 void Workspace::tick() {
+  if (std::optional<Action> finished = work_->take_finished()) {
+    dialogs.working = false;
+    status_ = work_->title() + ": done";
+    (*finished)(*this);
+  } else if (work_->busy()) {
+    char seconds[32];
+    std::snprintf(seconds, sizeof seconds, " (%.1f s)", work_->seconds());
+    status_ = work_->title() + ": " + work_->progress().stage + seconds;
+  }
   if (const auto note = editor_->tick()) status_ = *note;
 }
 

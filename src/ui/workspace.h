@@ -8,6 +8,8 @@
 #include <string>
 
 #include "editor/editor.h"
+#include "rig/morphology.h"
+#include "ui/background_work.h"
 #include "ui/dialog_state.h"
 #include "ui/display_settings.h"
 
@@ -53,11 +55,23 @@ class Workspace {
   /// The fraction of the viewport's width the side panels leave free (for framing).
   double free_fraction = 1.0;
 
+  // --- long work: on a worker thread, its progress in a modal; the result applies when done -----
+  /// Auto-rig of the rest mesh with the rig's skeleton, as one undo step.
+  void autorig();
+  /// Morphology (a new rest hand) with `parameters`, as one undo step.
+  void morph(MorphParameters parameters);
+  /// A new, unsaved rig from a mesh file (OBJ, PLY, OFF, STL): the default hand skeleton fitted
+  /// to it (scale and orientation from its principal axes and fingertips), then auto-rigged. Asks
+  /// first when there are unsaved changes; a mesh the skeleton cannot be fitted to is an error.
+  void import_mesh(const std::string& path);
+  const BackgroundWork& work() const { return *work_; }
+
   // --- files --------------------------------------------------------------------------------
   /// Saves to the rig's path (the Save As dialog when it has none).
   void save();
   void save_as(const std::string& path);
-  /// Opens another rig, asking first when there are unsaved changes; offers a newer autosave.
+  /// Opens another rig (on the worker thread), asking first when there are unsaved changes;
+  /// offers a newer autosave.
   void open_rig(const std::string& path);
   /// The recovery offer's answers: load the autosave (unsaved), or keep the file as opened.
   void recover();
@@ -88,7 +102,8 @@ class Workspace {
   void fail(std::string message);
   /// "handrig — NAME", with " *" when there are unsaved changes.
   std::string title() const;
-  /// Autosaves when due (Editor::tick); notes what it did.
+  /// Applies finished long work (its error, if any, propagates), shows the progress of running
+  /// work in the status line, and autosaves when due (Editor::tick); notes what it did.
   void tick();
 
   DisplaySettings display;
@@ -97,11 +112,15 @@ class Workspace {
 
  private:
   void timed(std::unique_ptr<editor::Command> command, EditKind kind, bool drag);
-  void replace_editor(editor::RigDocument document, bool recovered);
-  void open_now(const std::string& path);
+  void replace_editor(editor::PreparedDocument document, bool recovered);
+  void open_now(const std::string& path, bool recover);
+  void import_now(const std::string& path);
+  /// Runs `job` on the worker (BackgroundWork::start), the window's modal showing `title`.
+  void start_work(std::string title, BackgroundWork::Job job);
   /// Runs `then` now, or after the unsaved-changes question when the rig is dirty.
   void after_asking(std::string what, std::function<void(Workspace&)> then);
 
+  std::unique_ptr<BackgroundWork> work_ = std::make_unique<BackgroundWork>();  // stays put when the workspace moves
   editor::EditorOptions options_;
   std::unique_ptr<editor::Editor> editor_;
   std::string status_;

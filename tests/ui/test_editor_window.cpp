@@ -377,6 +377,33 @@ TEST_F(EditorWindowTest, SaveAsDialogWritesTheRigUnderTheTypedName) {
   EXPECT_EQ(editor->wait_exit(), 0);
 }
 
+/// Ctrl+I imports the bundled hand's mesh into a new rig: the default skeleton is fitted and the
+/// mesh auto-rigged on the worker thread while the window keeps drawing its progress; the new rig
+/// is unsaved, and Ctrl+S asks for a name and writes a rig that validates against its mesh.
+TEST_F(EditorWindowTest, ImportingAMeshMakesANewAutoRiggedRigThatSaves) {
+  const std::string mesh = std::string(HANDRIG_SOURCE_DIR) + "/assets/hand.obj";
+  const std::string saved = path("imported.rig.json");
+  auto editor = start();
+  editor->key("ctrl+i");
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // the dialog opens, its name field focused
+  editor->type(mesh);
+  editor->key("Return");
+  ASSERT_TRUE(wait_until([&] { return editor->title() == "handrig \xE2\x80\x94 untitled *"; }, std::chrono::seconds(60)))
+      << "no new rig: " << editor->title();
+  editor->key("ctrl+s");  // no path yet: the Save As dialog
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  editor->type(saved);
+  editor->key("Return");
+  ASSERT_TRUE(wait_until([&] { return fs::exists(saved); })) << "Save As wrote nothing";
+  EXPECT_TRUE(wait_until([&] { return editor->title() == "handrig \xE2\x80\x94 imported.rig.json"; })) << editor->title();
+  const LoadedRig loaded = load_rig(saved);
+  EXPECT_GT(loaded.rig.points.size(), 1000u);
+  EXPECT_GE(loaded.rig.wrinkles.size(), 14u);
+  EXPECT_EQ(loaded.mesh.vertex_count(), 26486u);
+  editor->key("ctrl+q");
+  EXPECT_EQ(editor->wait_exit(), 0);
+}
+
 TEST_F(EditorWindowTest, ANewerAutosaveIsOfferedAndRecovered) {
   Rig autosaved = load_rig(rig_).rig;
   autosaved.pose = PoseAngles{{"pip", {{"flex", 30.0}}}};
