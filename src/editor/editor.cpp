@@ -95,6 +95,8 @@ void Editor::select_points(const std::vector<int>& ids) {
   state_.selection.points = std::move(unique);
 }
 
+void Editor::set_wrinkle_step(WrinkleStep step) { state_.wrinkle_step = step; }
+
 void Editor::add_to_selection(const std::vector<int>& ids) {
   std::vector<int> all = state_.selection.points;
   all.insert(all.end(), ids.begin(), ids.end());

@@ -76,6 +76,7 @@ class Editor {
   /// Replaces the camera (the window's orbit, pan and dolly).
   void set_camera(const view::Camera& camera);
   void set_tool(Tool tool);
+  void set_wrinkle_step(WrinkleStep step);
 
   /// Selects exactly these points, in this order; throws InputError for an unknown id.
   void select_points(const std::vector<int>& ids);

@@ -72,6 +72,7 @@ class EditorState {
   ViewState view;
   Selection selection;
   Tool tool = Tool::select;
+  WrinkleStep wrinkle_step = WrinkleStep::line;  ///< what the Wrinkle tool's clicks do
   std::optional<SkinPick> pick;  ///< the last pick on the skin, which spawning uses
   bool dirty = false;            ///< unsaved changes (the Editor keeps it)
 

@@ -44,6 +44,16 @@ std::vector<int> without(const std::vector<int>& list, const std::vector<int>& r
   return out;
 }
 
+const Wrinkle* wrinkle_of_point(const Rig& rig, int id) {
+  for (const Wrinkle& w : rig.wrinkles)
+    if (contains(w.wrinkle_points, id)) return &w;
+  for (const Wrinkle& w : rig.wrinkles) {
+    const bool axis = w.axis_points && (w.axis_points->first == id || w.axis_points->second == id);
+    if (contains(w.influenced_points, id) || axis || w.inflation_point == id) return &w;
+  }
+  return nullptr;
+}
+
 std::string wrinkle_label(const Wrinkle& wrinkle) { return wrinkle.dof ? wrinkle.joint + "." + *wrinkle.dof : wrinkle.joint; }
 
 std::string format_value(double value) {

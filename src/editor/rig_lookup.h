@@ -23,6 +23,10 @@ bool contains(const std::vector<int>& list, int id);
 /// `list` without the ids in `remove`, order kept.
 std::vector<int> without(const std::vector<int>& list, const std::vector<int>& remove);
 
+/// The first wrinkle whose line holds point `id`, else the first whose influenced set, axis or
+/// inflation point does; nullptr when the point is in no wrinkle.
+const Wrinkle* wrinkle_of_point(const Rig& rig, int id);
+
 /// "pip" or "pip.flex": the wrinkle's joint and DOF as a label for messages.
 std::string wrinkle_label(const Wrinkle& wrinkle);
 /// "%g" of a number, for messages.

@@ -15,10 +15,21 @@ enum class Tool {
   move_points,       ///< drag: move the selected points at rest, in the view plane
   pose_joint,        ///< drag: turn the selected joint
   move_joint,        ///< drag: move the selected joint's rest centre in the view plane
+  wrinkle,           ///< click: edit the selected wrinkle's line, influenced set, axis or inflation point
 };
 
+/// What a click does with the Wrinkle tool, on the selected wrinkle.
+enum class WrinkleStep {
+  line,        ///< a point joins its line (at the end) or leaves it
+  influenced,  ///< a point joins its influenced set or leaves it
+  axis,        ///< two clicks: its axis points
+  inflation,   ///< its inflation point
+};
+/// "line", "influenced", "axis", "inflation".
+std::string to_string(WrinkleStep step);
+
 /// "select", "spawn-standard", "spawn-constraint", "spawn-inflation", "move-points", "pose-joint",
-/// "move-joint".
+/// "move-joint", "wrinkle".
 std::string to_string(Tool tool);
 std::optional<Tool> parse_tool(std::string_view name);
 

@@ -23,6 +23,12 @@ void use_tool(Workspace& w, editor::Tool tool, const char* name) {
   w.note(std::string(name) + " tool");
 }
 
+void wrinkle_step(Workspace& w, editor::WrinkleStep step) {
+  w.editor().set_wrinkle_step(step);
+  w.editor().set_tool(editor::Tool::wrinkle);
+  w.note(std::string("Wrinkle tool: clicks edit the ") + to_string(step) + " of the selected wrinkle");
+}
+
 constexpr Hotkey kHotkeys[] = {
     {GLFW_KEY_Z, kCtrl, "Ctrl+Z", "undo", [](Workspace& w) { w.undo(); }},
     {GLFW_KEY_Z, kCtrlShift, "Ctrl+Shift+Z", "redo", [](Workspace& w) { w.redo(); }},
@@ -40,6 +46,13 @@ constexpr Hotkey kHotkeys[] = {
     {GLFW_KEY_G, kNone, "G", "Move tool", [](Workspace& w) { use_tool(w, editor::Tool::move_points, "Move"); }},
     {GLFW_KEY_R, kNone, "R", "Pose tool (Shift: second DOF)", [](Workspace& w) { use_tool(w, editor::Tool::pose_joint, "Pose"); }},
     {GLFW_KEY_J, kNone, "J", "Move joint tool", [](Workspace& w) { use_tool(w, editor::Tool::move_joint, "Move joint"); }},
+    {GLFW_KEY_K, kNone, "K", "Wrinkle tool (Ctrl+click a wrinkle's point to edit that wrinkle)",
+     [](Workspace& w) { use_tool(w, editor::Tool::wrinkle, "Wrinkle"); }},
+    {GLFW_KEY_L, kNone, "L", "Wrinkle tool: clicks put points in or out of the line", [](Workspace& w) { wrinkle_step(w, editor::WrinkleStep::line); }},
+    {GLFW_KEY_I, kNone, "I", "Wrinkle tool: clicks put points in or out of the influenced set",
+     [](Workspace& w) { wrinkle_step(w, editor::WrinkleStep::influenced); }},
+    {GLFW_KEY_A, kNone, "A", "Wrinkle tool: two clicks set the axis points", [](Workspace& w) { wrinkle_step(w, editor::WrinkleStep::axis); }},
+    {GLFW_KEY_N, kNone, "N", "Wrinkle tool: a click sets the inflation point", [](Workspace& w) { wrinkle_step(w, editor::WrinkleStep::inflation); }},
     {GLFW_KEY_DELETE, kNone, "Delete", "delete the selected points", delete_selection},
     {GLFW_KEY_BACKSPACE, kNone, "Backspace", "delete the selected points", delete_selection},
     {GLFW_KEY_ESCAPE, kNone, "Esc", "clear the selection", [](Workspace& w) { w.editor().clear_selection(); }},

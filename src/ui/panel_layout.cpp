@@ -9,7 +9,7 @@ PanelLayout layout_panels(float width, float height, float menu_height, float sc
   const float status = 24 * scale;
   const float top = menu_height, bottom = std::max(top, height - status);
   const float column = bottom - top;
-  const float tools = std::min(108 * scale, column * 0.3f);  // three rows of buttons
+  const float tools = std::min(176 * scale, column * 0.3f);  // three rows of buttons and the Wrinkle tool's steps
   const float properties = column - std::min(192 * scale, column * 0.4f);
   PanelLayout layout;
   layout.tools = {0, top, side, tools};

@@ -12,7 +12,7 @@ namespace handrig::ui {
 
 /// File, Edit, View, Display, Help; returns the menu bar's height.
 float main_menu(const Workspace& workspace, Actions& actions);
-/// The tool buttons and Delete.
+/// The tool buttons, Delete, Auto-rig, and the Wrinkle tool's steps.
 void tools_panel(const editor::EditorState& state, const PanelRect& rect, Actions& actions);
 /// Skeleton tree, wrinkles, control points by kind; clicking selects.
 void outliner_panel(const editor::EditorState& state, const PanelRect& rect, Actions& actions);

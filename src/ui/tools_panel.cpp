@@ -19,7 +19,12 @@ constexpr ToolButton kTools[] = {
     {"Move", "G: drag the selected points at rest", editor::Tool::move_points},
     {"Pose", "R: drag a joint up or down to turn it; Shift: its second DOF", editor::Tool::pose_joint},
     {"Joint", "J: drag a joint's rest centre", editor::Tool::move_joint},
+    {"Wrinkle", "K: Ctrl+click a wrinkle's point to edit that wrinkle, then click points (or drag a box)", editor::Tool::wrinkle},
 };
+
+/// The Wrinkle tool's steps, with their keys.
+constexpr std::pair<editor::WrinkleStep, const char*> kSteps[] = {
+    {editor::WrinkleStep::line, "line (L)"}, {editor::WrinkleStep::influenced, "influenced (I)"}, {editor::WrinkleStep::axis, "axis (A)"}, {editor::WrinkleStep::inflation, "inflation (N)"}};
 
 bool is_active(const ToolButton& button, editor::Tool tool) {
   if (button.tool == editor::Tool::spawn_standard)
@@ -46,13 +51,22 @@ void tools_panel(const editor::EditorState& state, const PanelRect& rect, Action
     if (active) ImGui::PopStyleColor();
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", button.tip);
   }
-  ImGui::SameLine();
   ImGui::BeginDisabled(state.selection.points.empty());
   if (ImGui::Button("Delete", {rect.width / 3.4f, 0}))
     actions.add([ids = state.selection.points](Workspace& w) { w.edit(editor::delete_points(ids), EditKind::rest); });
   ImGui::EndDisabled();
+  ImGui::SameLine();
   if (ImGui::Button("Auto-rig", {rect.width / 3.4f, 0})) actions.add([](Workspace& w) { w.autorig(); });
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Replace the rig by the paper's rig for this mesh and skeleton (one undo step)");
+  if (state.tool == editor::Tool::wrinkle) {
+    if (state.selection.wrinkle) ImGui::Text("editing wrinkle %s:", state.selection.wrinkle->c_str());
+    else ImGui::TextDisabled("Ctrl+click a wrinkle's point to edit it");
+    int n = 0;
+    for (const auto& [step, label] : kSteps) {
+      if (n++ % 2) ImGui::SameLine(rect.width / 2);
+      if (ImGui::RadioButton(label, state.wrinkle_step == step)) actions.add([step = step](Workspace& w) { w.editor().set_wrinkle_step(step); });
+    }
+  }
   ImGui::End();
 }
 

@@ -7,6 +7,7 @@
 #include "editor/pose_commands.h"
 #include "editor/rig_lookup.h"
 #include "editor/view_drag.h"
+#include "editor/wrinkle_commands.h"
 #include "ui/editor_scene.h"
 #include "ui/framing.h"
 #include "view/point_picking.h"
@@ -166,7 +167,7 @@ void ViewportController::move(const InputEvent& event, Workspace& workspace) {
     }
     case Gesture::click:
       if (distance(event.position, start_) > kDragThresholdPx) {
-        if (workspace.state().tool == editor::Tool::select) {
+        if (workspace.state().tool == editor::Tool::select || workspace.state().tool == editor::Tool::wrinkle) {
           box_base_ = start_modifiers_.shift ? workspace.state().selection.points : std::vector<int>{};
           gesture_ = Gesture::box;
         } else {
@@ -211,6 +212,10 @@ void ViewportController::release(const InputEvent& event, Workspace& workspace) 
   switch (gesture) {
     case Gesture::click: click(event, workspace); break;
     case Gesture::box: {
+      if (workspace.state().tool == editor::Tool::wrinkle && workspace.state().selection.wrinkle) {
+        wrinkle_box(event.position, workspace);
+        break;
+      }
       editor.select_in_box(start_, event.position);
       const std::vector<int> boxed = workspace.state().selection.points;
       editor.select_points(box_base_);
@@ -239,6 +244,8 @@ void ViewportController::click(const InputEvent& event, Workspace& workspace) {
     } else if (!start_modifiers_.shift) {
       editor.clear_selection();
     }
+  } else if (tool == editor::Tool::wrinkle) {
+    wrinkle_click(event, workspace);
   } else if (is_spawn(tool)) {
     const std::optional<editor::SkinPick> pick = editor.pick_skin(event.position);
     if (!pick) {
@@ -248,6 +255,67 @@ void ViewportController::click(const InputEvent& event, Workspace& workspace) {
     workspace.edit(editor::spawn_point(spawn_kind(tool, start_modifiers_), *pick, std::nullopt, editor.options().spawn),
                    EditKind::rest);
   }
+}
+
+void ViewportController::wrinkle_click(const InputEvent& event, Workspace& workspace) {
+  editor::Editor& editor = workspace.editor();
+  const editor::EditorState& state = workspace.state();
+  const std::optional<int> id = editor.point_at(event.position);
+  if (start_modifiers_.ctrl) {
+    const Wrinkle* w = id ? editor::wrinkle_of_point(state.rig(), *id) : nullptr;
+    if (!w) return workspace.note(id ? "point " + std::to_string(*id) + " is in no wrinkle" : "Ctrl+click a point of a wrinkle to edit that wrinkle");
+    editor.select_wrinkle(w->name);
+    axis_first_.reset();
+    return workspace.note("wrinkle " + w->name + ": clicks edit its " + to_string(workspace.state().wrinkle_step));
+  }
+  if (!state.selection.wrinkle) {  // the points of a new wrinkle, in click order
+    if (!id) return workspace.note("Wrinkle: click points for a new wrinkle's line, or Ctrl+click a wrinkle's point");
+    if (editor::contains(state.selection.points, *id)) editor.select_points(editor::without(state.selection.points, {*id}));
+    else editor.add_to_selection({*id});
+    return workspace.note(std::to_string(state.selection.points.size()) + " points selected for a new wrinkle (Properties > Wrinkle)");
+  }
+  if (!id) return workspace.note("nothing under the cursor: click a control point");
+  const std::string name = *state.selection.wrinkle;
+  const Wrinkle& w = state.rig().wrinkles[editor::wrinkle_index_of(state.rig(), name)];
+  using editor::WrinkleRole;
+  switch (workspace.state().wrinkle_step) {
+    case editor::WrinkleStep::line:
+    case editor::WrinkleStep::influenced: {
+      const bool line = workspace.state().wrinkle_step == editor::WrinkleStep::line;
+      const WrinkleRole role = line ? WrinkleRole::line : WrinkleRole::influenced;
+      const bool member = editor::contains(line ? w.wrinkle_points : w.influenced_points, *id);
+      workspace.edit(member ? editor::remove_from_wrinkle(name, role, {*id}) : editor::add_to_wrinkle(name, role, {*id}), EditKind::rest);
+      return;
+    }
+    case editor::WrinkleStep::axis:
+      if (!axis_first_) {
+        axis_first_ = *id;
+        return workspace.note("axis of " + name + ": point " + std::to_string(*id) + "; now click the second");
+      } else {
+        const int first = *axis_first_;
+        axis_first_.reset();
+        workspace.edit(editor::set_axis_points(name, first, *id), EditKind::rest);
+        return;
+      }
+    case editor::WrinkleStep::inflation: workspace.edit(editor::set_inflation_point(name, *id), EditKind::rest); return;
+  }
+}
+
+void ViewportController::wrinkle_box(view::Pixel corner, Workspace& workspace) {
+  editor::Editor& editor = workspace.editor();
+  const editor::EditorState& state = workspace.state();
+  const std::string name = *state.selection.wrinkle;
+  if (workspace.state().wrinkle_step != editor::WrinkleStep::line && workspace.state().wrinkle_step != editor::WrinkleStep::influenced)
+    return workspace.note("a box adds to the line or the influenced set: pick one of those steps");
+  const std::vector<int> kept = state.selection.points;
+  editor.select_in_box(start_, corner);
+  std::vector<int> boxed = state.selection.points;
+  editor.select_points(kept);
+  const bool line = workspace.state().wrinkle_step == editor::WrinkleStep::line;
+  const Wrinkle& w = state.rig().wrinkles[editor::wrinkle_index_of(state.rig(), name)];
+  boxed = editor::without(boxed, line ? w.wrinkle_points : w.influenced_points);
+  if (boxed.empty()) return workspace.note("no new points in the box");
+  workspace.edit(editor::add_to_wrinkle(name, line ? editor::WrinkleRole::line : editor::WrinkleRole::influenced, boxed), EditKind::rest);
 }
 
 }  // namespace handrig::ui

@@ -5,7 +5,10 @@
 // - left click/drag by tool: Select (click a point, Shift adds, drag a box), Place (click the skin:
 //   standard point, Shift constraint, Ctrl inflation), Move (drag the selected points at rest),
 //   Pose (drag a joint vertically: its first DOF, Shift its second), Move joint (drag a joint's
-//   rest centre).
+//   rest centre), Wrinkle (Ctrl+click a wrinkle's point: that wrinkle; then a click puts a point in
+//   or out of its line or influenced set, or makes it the axis (two clicks) or inflation point, as
+//   EditorState::wrinkle_step says; a box adds to the line or influenced set; with no wrinkle
+//   selected, clicks and boxes select points for a new one).
 // Edits go through the Workspace (undoable, drags merged); errors propagate to the caller, which
 // shows them, and cancel the gesture.
 #include <optional>
@@ -38,6 +41,8 @@ class ViewportController {
   void move(const InputEvent& event, Workspace& workspace);
   void release(const InputEvent& event, Workspace& workspace);
   void click(const InputEvent& event, Workspace& workspace);
+  void wrinkle_click(const InputEvent& event, Workspace& workspace);
+  void wrinkle_box(view::Pixel corner, Workspace& workspace);
   void start_tool_drag(Workspace& workspace);
   void drag_tool(view::Pixel at, Workspace& workspace);
   std::optional<int> joint_at(const Workspace& workspace, view::Pixel pixel) const;
@@ -54,6 +59,7 @@ class ViewportController {
   std::string joint_;
   int dof_ = 0;
   double start_angle_ = 0;
+  std::optional<int> axis_first_;  // the Wrinkle tool's first axis point, waiting for the second
 };
 
 }  // namespace handrig::ui

@@ -361,6 +361,68 @@ TEST_F(EditorWindowTest, MoveToolDragsTheSelectedPointInTheViewPlane) {
   EXPECT_EQ(editor->wait_exit(), 0);
 }
 
+/// The Wrinkle tool: I (influenced step), Ctrl+click a point of the pip line selects wrinkle pip,
+/// a click on a point in no wrinkle puts it in pip's influenced set; L (line step) and a click on
+/// another appends it to pip's line; two Ctrl+Z give the rig back as it was.
+TEST_F(EditorWindowTest, WrinkleToolPutsClickedPointsIntoTheSelectedWrinkle) {
+  const Rig before = load_rig(rig_).rig;
+  const WindowGeometry geometry(rig_, kWidth, kHeight, view::NamedView::back);
+  const Wrinkle& pip = before.wrinkles[*before.wrinkle_index("pip")];
+  // Points nearest the camera (largest z), where nothing hides them: one of pip's line, two in no wrinkle.
+  const auto in_any_wrinkle = [&](int id) {
+    for (const Wrinkle& w : before.wrinkles)
+      if (std::count(w.wrinkle_points.begin(), w.wrinkle_points.end(), id) ||
+          std::count(w.influenced_points.begin(), w.influenced_points.end(), id) || w.inflation_point == id)
+        return true;
+    return false;
+  };
+  std::vector<const RigPoint*> free, line;
+  for (const RigPoint& p : before.points) {
+    if (std::count(pip.wrinkle_points.begin(), pip.wrinkle_points.end(), p.id)) line.push_back(&p);
+    else if (p.kind == PointKind::Standard && !in_any_wrinkle(p.id)) free.push_back(&p);
+  }
+  const auto nearest_first = [](const RigPoint* a, const RigPoint* b) { return a->position.z > b->position.z; };
+  std::sort(free.begin(), free.end(), nearest_first);
+  std::sort(line.begin(), line.end(), nearest_first);
+  ASSERT_GE(free.size(), 2u);
+  ASSERT_FALSE(line.empty());
+  // Two free points at least 30 pixels apart, so each click finds its own.
+  const RigPoint* second = nullptr;
+  for (const RigPoint* p : free) {
+    const auto a = geometry.of(free[0]->position), b = geometry.of(p->position);
+    if (std::hypot(a.x - b.x, a.y - b.y) > 30) {
+      second = p;
+      break;
+    }
+  }
+  ASSERT_NE(second, nullptr);
+
+  auto editor = start();
+  editor->key("2");
+  editor->key("i");
+  const auto on_line = geometry.of(line[0]->position);
+  editor->click(on_line.x, on_line.y, "ctrl");
+  const auto a = geometry.of(free[0]->position);
+  editor->click(a.x, a.y);
+  editor->key("l");
+  const auto b = geometry.of(second->position);
+  editor->click(b.x, b.y);
+  save(*editor);
+  const Rig after = load_rig(rig_).rig;
+  const Wrinkle& edited = after.wrinkles[*after.wrinkle_index("pip")];
+  EXPECT_EQ(edited.influenced_points.back(), free[0]->id);
+  EXPECT_EQ(edited.influenced_points.size(), pip.influenced_points.size() + 1);
+  EXPECT_EQ(edited.wrinkle_points.back(), second->id);
+  EXPECT_EQ(edited.wrinkle_points.size(), pip.wrinkle_points.size() + 1);
+
+  editor->key("ctrl+z");
+  editor->key("ctrl+z");
+  save(*editor);
+  EXPECT_EQ(load_rig(rig_).rig, before);
+  editor->key("ctrl+q");
+  EXPECT_EQ(editor->wait_exit(), 0);
+}
+
 TEST_F(EditorWindowTest, SaveAsDialogWritesTheRigUnderTheTypedName) {
   const std::string original = path("finger.rig.json"), copy = path("copy.rig.json");
   const auto before = fs::last_write_time(original);
@@ -384,14 +446,17 @@ TEST_F(EditorWindowTest, ImportingAMeshMakesANewAutoRiggedRigThatSaves) {
   const std::string mesh = std::string(HANDRIG_SOURCE_DIR) + "/assets/hand.obj";
   const std::string saved = path("imported.rig.json");
   auto editor = start();
+  // A dialog's name field takes the keyboard a frame after the dialog opens; under Xvfb a frame
+  // of the 26k-vertex hand takes up to a second.
+  constexpr auto kDialogOpens = std::chrono::milliseconds(3000);
   editor->key("ctrl+i");
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // the dialog opens, its name field focused
+  std::this_thread::sleep_for(kDialogOpens);
   editor->type(mesh);
   editor->key("Return");
   ASSERT_TRUE(wait_until([&] { return editor->title() == "handrig \xE2\x80\x94 untitled *"; }, std::chrono::seconds(60)))
       << "no new rig: " << editor->title();
   editor->key("ctrl+s");  // no path yet: the Save As dialog
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  std::this_thread::sleep_for(kDialogOpens);
   editor->type(saved);
   editor->key("Return");
   ASSERT_TRUE(wait_until([&] { return fs::exists(saved); })) << "Save As wrote nothing";
