@@ -483,7 +483,8 @@ TEST_F(EditorWindowTest, ANewerAutosaveIsOfferedAndRecovered) {
   const Rig saved = load_rig(rig_).rig;
   ASSERT_TRUE(saved.pose.has_value());
   EXPECT_EQ(saved.pose->at("pip").at("flex"), 30);
-  EXPECT_FALSE(fs::exists(autosave)) << "saving keeps no stale autosave";
+  // The editor removes the autosave right after writing the rig.
+  EXPECT_TRUE(wait_until([&] { return !fs::exists(autosave); })) << "saving keeps no stale autosave";
   editor->key("ctrl+q");
   EXPECT_EQ(editor->wait_exit(), 0);
 }
