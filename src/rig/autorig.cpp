@@ -1,47 +1,19 @@
 #include "rig/autorig.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <numbers>
-#include <unordered_map>
 #include <unordered_set>
 
 #include "dffd/error.h"
-#include "dffd/vertex_index.h"
 #include "mesh/mesh_queries.h"
 #include "mesh/normals.h"
 #include "rig/bone_layout.h"
+#include "rig/digit_gap_layers.h"
+#include "rig/spacing_grid.h"
 
 namespace handrig {
 namespace {
-
-/// Points in a uniform grid of `cell`-sized cubes, to ask whether any lies within `cell` of a place.
-class SpacingGrid {
- public:
-  explicit SpacingGrid(double cell) : cell_(cell) {}
-  void add(const Vec3& p) { cells_[key(cell_of(p))].push_back(p); }
-  bool any_within(const Vec3& p, double r) const {
-    const auto c = cell_of(p);
-    for (int dx = -1; dx <= 1; ++dx)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dz = -1; dz <= 1; ++dz) {
-          const auto it = cells_.find(key({c[0] + dx, c[1] + dy, c[2] + dz}));
-          if (it == cells_.end()) continue;
-          for (const Vec3& q : it->second)
-            if (distance(p, q) < r) return true;
-        }
-    return false;
-  }
-
- private:
-  std::array<long, 3> cell_of(const Vec3& p) const {
-    return {std::lround(std::floor(p.x / cell_)), std::lround(std::floor(p.y / cell_)), std::lround(std::floor(p.z / cell_))};
-  }
-  static long key(const std::array<long, 3>& c) { return (c[0] * 73856093L) ^ (c[1] * 19349663L) ^ (c[2] * 83492791L); }
-  double cell_;
-  std::unordered_map<long, std::vector<Vec3>> cells_;
-};
 
 /// Builds the rig piece by piece; one per autorig() call.
 class Builder {
@@ -66,7 +38,8 @@ class Builder {
           skeleton.joint(a).name.ends_with("_cmc") && skeleton.joint(b).name.ends_with("_cmc"))
         shared_with_[v] = b;
     }
-    measure_digit_gaps();
+    digit_ = vertex_digits(skeleton, bones_);
+    gaps_ = digit_gaps(mesh.positions, digit_, std::max(2 * spacing_, options.gap_layer_reach * length_));
   }
 
   Rig build(const std::string& mesh_path);
@@ -87,7 +60,7 @@ class Builder {
 
   int add_point(RigPoint p);
   int spawn_on_triangle(int t, double offset);
-  void measure_digit_gaps();
+  void add_gap_layers(std::vector<Wrinkle>& wrinkles);
   std::vector<int> wrinkle_line(int j, bool closed, bool standard_on_back);
   std::vector<int> spawn_over(const std::vector<int>& owners);
 
@@ -98,39 +71,12 @@ class Builder {
   BoneLayout bones_;
   std::vector<std::vector<int>> children_;
   std::vector<int> shared_with_;  ///< per vertex: a second metacarpal it turns with, or -1
-  std::vector<double> gap_;       ///< per vertex: distance to the skin of another digit (capped)
+  std::vector<int> digit_;        ///< per vertex: its digit (vertex_digits), or -1
+  DigitGaps gaps_;                ///< per vertex: distance to the skin of another digit (capped), and its vertex
   double length_ = 0, spacing_ = 0, offset_ = 0;
   std::vector<RigPoint> points_;
   std::unordered_set<int> bound_vertices_;
 };
-
-void Builder::measure_digit_gaps() {
-  // Digit skin: vertices of bones two or more joints below the root (phalanges); its digit is the
-  // joint one below the root that it hangs from.
-  const int n = static_cast<int>(skeleton_.size());
-  std::vector<int> digit(n, -1);
-  for (int j = 0; j < n; ++j) {
-    if (skeleton_.depth(j) < 2) continue;
-    int a = j;
-    while (skeleton_.depth(a) > 1) a = skeleton_.joint(a).parent;
-    digit[j] = a;
-  }
-  const auto digit_of = [&](int v) { return bones_.owner[v] < 0 ? -1 : digit[bones_.owner[v]]; };
-  const double cap = 2 * spacing_;
-  gap_.assign(mesh_.vertex_count(), cap);
-  std::vector<int> skin;  // digit skin vertices; the index's numbers refer to this list
-  std::vector<Vec3> skin_positions;
-  for (std::size_t v = 0; v < mesh_.vertex_count(); ++v)
-    if (digit_of(static_cast<int>(v)) >= 0) skin.push_back(static_cast<int>(v)), skin_positions.push_back(mesh_.positions[v]);
-  const VertexIndex index(skin_positions);
-  std::vector<int> near;
-  for (const int v : skin) {
-    near.clear();
-    index.in_ball(mesh_.positions[v], cap * cap, near);
-    for (const int k : near)
-      if (digit_of(skin[k]) != digit_of(v)) gap_[v] = std::min(gap_[v], distance(mesh_.positions[v], skin_positions[k]));
-  }
-}
 
 int Builder::add_point(RigPoint p) {
   p.id = static_cast<int>(points_.size());
@@ -211,7 +157,7 @@ std::vector<int> Builder::spawn_over(const std::vector<int>& owners) {
     const Vec3 centre = (mesh_.positions[tri[0]] + mesh_.positions[tri[1]] + mesh_.positions[tri[2]]) / 3.0;
     // Between digits the points come closer together and nearer the skin, so that each digit's
     // points, not its neighbour's, are the natural neighbours of its skin.
-    const double gap = std::min({gap_[tri[0]], gap_[tri[1]], gap_[tri[2]]});
+    const double gap = std::min({gaps_.gap[tri[0]], gaps_.gap[tri[1]], gaps_.gap[tri[2]], 2 * spacing_});
     const double spacing = std::clamp(0.9 * gap, 0.35 * spacing_, spacing_);
     if (taken.any_within(centre, spacing)) continue;
     ids.push_back(spawn_on_triangle(static_cast<int>(t), std::min(offset_, 0.3 * gap)));
@@ -224,6 +170,18 @@ std::vector<int> Builder::spawn_over(const std::vector<int>& owners) {
     }
   }
   return ids;
+}
+
+void Builder::add_gap_layers(std::vector<Wrinkle>& wrinkles) {
+  if (options_.gap_layer_reach <= 0) return;
+  const GapLayerOptions layer{options_.gap_layer_fraction, options_.gap_layer_spacing, options_.gap_layer_reach * length_,
+                              options_.gap_layer_min_gap * length_, options_.gap_layer_facing};
+  for (const GapLayerPoint& g : digit_gap_layers(mesh_, normals_, bones_, digit_, gaps_, layer)) {
+    const std::string& name = skeleton_.joint(g.joint).name;
+    const auto w = std::find_if(wrinkles.begin(), wrinkles.end(), [&](const Wrinkle& w) { return w.joint == name; });
+    if (w == wrinkles.end()) continue;
+    w->influenced_points.push_back(add_point({0, PointKind::Standard, g.position, 1.0, {}, {}, {}}));
+  }
 }
 
 Rig Builder::build(const std::string& mesh_path) {
@@ -266,8 +224,12 @@ Rig Builder::build(const std::string& mesh_path) {
     w.axis_from = "wrist";
     wrinkles.push_back(w);
   }
+  add_gap_layers(wrinkles);  // first: the spawned points keep clear of the layers
   spawn_over({-1});  // the forearm stump: in no wrinkle, it anchors the skin below the wrist
-  for (Wrinkle& w : wrinkles) w.influenced_points = spawn_over({joint(w.joint)});
+  for (Wrinkle& w : wrinkles) {
+    const std::vector<int> spawned = spawn_over({joint(w.joint)});
+    w.influenced_points.insert(w.influenced_points.end(), spawned.begin(), spawned.end());
+  }
   // Palm points between two metacarpals turn with both.
   for (Wrinkle& w : wrinkles) {
     const int j = joint(w.joint);

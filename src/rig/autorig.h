@@ -3,7 +3,8 @@
 // for every bending joint a wrinkle — a line of constraint points on the skin around the joint,
 // its two axis points, standard points spawned from triangles over the segment the joint moves,
 // an inflation point on the flexor side — and the metacarpal wrinkles, which take the wrist's
-// axis and share the points between neighbouring metacarpals.
+// axis and share the points between neighbouring metacarpals; dense layers of points in the gaps
+// between the digits keep one finger's bend from moving the others.
 #include <string>
 
 #include "mesh/mesh.h"
@@ -19,6 +20,16 @@ struct AutorigOptions {
   double offset = 0.015;
   /// Points on a closed wrinkle line (open lines get the share of them that lies in their band).
   int line_points = 12;
+  /// Dense layers of points in the gaps between digits (digit_gap_layers.h), so that bending one
+  /// finger leaves the others' skin still: over skin nearer than `gap_layer_reach` (a fraction of
+  /// the length) to another digit and facing it (normal within acos(`gap_layer_facing`) of the way
+  /// there, which leaves out the webs) and wider than `gap_layer_min_gap`, a `gap_layer_fraction`
+  /// of the gap out, `gap_layer_spacing` gaps apart. Reach 0: no layers.
+  double gap_layer_reach = 0.09;
+  double gap_layer_min_gap = 0.003;
+  double gap_layer_facing = 0.2;
+  double gap_layer_fraction = 0.4;
+  double gap_layer_spacing = 0.4;
   /// The inflation curve of every wrinkle that has an inflation point: weight against flex angle.
   InflationCurve inflation_curve{{0, 1}, {90, 2.5}};
 };

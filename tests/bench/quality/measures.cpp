@@ -66,16 +66,17 @@ double region_volume(const Mesh& mesh, std::span<const Vec3> positions, const Bo
   return volume;
 }
 
-double largest_displacement(std::span<const Vec3> rest, std::span<const Vec3> posed, const BoneLayout& bones,
-                            const std::vector<int>& joints, double from) {
-  double largest = 0;
+Displacement largest_displacement(std::span<const Vec3> rest, std::span<const Vec3> posed, const BoneLayout& bones,
+                                  const std::vector<int>& joints, double from) {
+  Displacement largest;
   for (std::size_t v = 0; v < rest.size(); ++v) {
     const int j = bones.owner[v];
     if (std::find(joints.begin(), joints.end(), j) == joints.end()) continue;
     bool beyond = from <= 0;
     for (const BoneSegment& s : bones.segments)
       if (s.joint == j && dot(rest[v] - s.a, s.b - s.a) >= from * dot(s.b - s.a, s.b - s.a)) beyond = true;
-    if (beyond) largest = std::max(largest, distance(rest[v], posed[v]));
+    const double d = distance(rest[v], posed[v]);
+    if (beyond && d > largest.distance) largest = {d, static_cast<int>(v)};
   }
   return largest;
 }

@@ -29,8 +29,12 @@ double region_volume(const Mesh& mesh, std::span<const Vec3> positions, const Bo
                      const std::vector<int>& joints);
 
 /// The largest displacement from rest of a vertex whose bone belongs to one of `joints` and that
-/// lies at least `from` (a fraction of the bone's length) along its bone, mesh units.
-double largest_displacement(std::span<const Vec3> rest, std::span<const Vec3> posed, const BoneLayout& bones,
-                            const std::vector<int>& joints, double from = 0);
+/// lies at least `from` (a fraction of the bone's length) along its bone, and the vertex (-1: none).
+struct Displacement {
+  double distance = 0;  ///< mesh units
+  int vertex = -1;
+};
+Displacement largest_displacement(std::span<const Vec3> rest, std::span<const Vec3> posed, const BoneLayout& bones,
+                                  const std::vector<int>& joints, double from = 0);
 
 }  // namespace handrig::quality

@@ -2,7 +2,10 @@
 // skinning on the bundled hand, for a 90-degree PIP bend, a 90-degree MCP bend and a fist
 // (README.md here). Prints a Markdown table.
 //
-//   handrig_quality [--rig RIG.json] [--pictures DIR]   (DIR/fist-<method>.png, 480x360, headless)
+//   handrig_quality [--rig RIG.json] [--pictures DIR] [--where]
+//   (DIR/fist-<method>.png, 480x360, headless; --where: after the table, the vertex of the largest
+//   crosstalk at degree 3 and the moved control points that reach it)
+#include <algorithm>
 #include <cctype>
 #include <chrono>
 #include <cstdio>
@@ -11,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/quality/crosstalk_report.h"
 #include "bench/quality/measures.h"
 #include "dffd/error.h"
 #include "mesh/mesh_queries.h"
@@ -72,6 +76,15 @@ std::vector<int> other_fingers(const Skeleton& s, bool beyond_base) {
   return out;
 }
 
+/// The vertices whose bones are the other digits' phalanges.
+std::vector<int> other_digit_vertices(const BoneLayout& bones, const Skeleton& s) {
+  const std::vector<int> joints = other_fingers(s, false);
+  std::vector<int> out;
+  for (std::size_t v = 0; v < bones.owner.size(); ++v)
+    if (std::find(joints.begin(), joints.end(), bones.owner[v]) != joints.end()) out.push_back(static_cast<int>(v));
+  return out;
+}
+
 /// "DFFD degree 3 + inflation" -> "dffd-degree-3-inflation".
 std::string file_name(const std::string& method) {
   std::string out;
@@ -95,9 +108,11 @@ void save_picture(const Mesh& posed, const std::string& path) {
 int run(int argc, char** argv) {
   std::string rig_path = std::string(HANDRIG_SOURCE_DIR) + "/assets/hand.rig.json";
   std::string pictures;
+  bool where = false;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--rig") && i + 1 < argc) rig_path = argv[++i];
     if (!std::strcmp(argv[i], "--pictures") && i + 1 < argc) pictures = argv[++i];
+    if (!std::strcmp(argv[i], "--where")) where = true;
   }
   const LoadedRig loaded = load_rig(rig_path);
   const Mesh& rest = loaded.mesh;
@@ -137,6 +152,7 @@ int run(int argc, char** argv) {
   std::printf("| pose | method | non-finite | faces turned over | of them away from creases | segment-pair volume vs rest | self-intersecting pairs | crosstalk: other fingers beyond their first phalanx; with it and the webs |\n");
   std::printf("|---|---|---|---|---|---|---|---|\n");
   const int self_rest = static_cast<int>(self_intersecting_pairs(rest));
+  std::vector<std::string> notes;
   for (const Pose& pose : poses()) {
     const JointAngles angles = resolve_pose(skeleton, pose.angles, pose.name).angles;
     const std::vector<Rigid> world = forward_kinematics(skeleton, angles);
@@ -154,10 +170,17 @@ int run(int argc, char** argv) {
       if (pose.crosstalk) {
         // Beyond the other fingers' bases (their middle and distal phalanges, the thumb's distal
         // one), and over their whole phalanges, webs included.
-        const double fingers = largest_displacement(rest.positions, posed.positions, bones, other_fingers(skeleton, true));
-        const double all = largest_displacement(rest.positions, posed.positions, bones, other_fingers(skeleton, false));
-        std::snprintf(crosstalk, sizeof crosstalk, "%.3f cm (%.2f%%); %.3f cm (%.2f%%)", fingers, 100 * fingers / hand_length,
-                      all, 100 * all / hand_length);
+        const Displacement fingers = largest_displacement(rest.positions, posed.positions, bones, other_fingers(skeleton, true));
+        const Displacement all = largest_displacement(rest.positions, posed.positions, bones, other_fingers(skeleton, false));
+        std::snprintf(crosstalk, sizeof crosstalk, "%.3f cm (%.2f%%); %.3f cm (%.2f%%)", fingers.distance,
+                      100 * fingers.distance / hand_length, all.distance, 100 * all.distance / hand_length);
+        if (where && &m == &methods[1]) {
+          notes.push_back(pose.name + ", " + m.name + ": " + std::to_string(vertices_reached(d3, angles, other_digit_vertices(bones, skeleton))) +
+                          " vertices of the other digits' phalanges reached by moved points; largest beyond the first phalanx:");
+          for (const std::string& n : crosstalk_report(d3, bones, angles, fingers.vertex, rest.positions)) notes.push_back(n);
+          notes.push_back("largest with the first phalanx and the webs:");
+          for (const std::string& n : crosstalk_report(d3, bones, angles, all.vertex, rest.positions)) notes.push_back(n);
+        }
       }
       std::printf("| %s | %s | %d | %d (%.2f%%) | %d | %+.1f%% | %ld | %s |\n", pose.name.c_str(), m.name.c_str(), broken,
                   flips.count, 100.0 * flips.count / rest.face_count(), flips.away_from_creases, 100 * (volume - 1), self,
@@ -165,6 +188,17 @@ int run(int argc, char** argv) {
       if (!pictures.empty() && pose.name == "fist") save_picture(posed, pictures + "/fist-" + file_name(m.name) + ".png");
     }
   }
+  if (where) {
+    std::size_t sum = 0, most = 0;
+    for (std::size_t v = 0; v < rest.vertex_count(); ++v) {
+      sum += d3.deformer().row(static_cast<int>(v)).size();
+      most = std::max(most, d3.deformer().row(static_cast<int>(v)).size());
+    }
+    notes.push_back("natural neighbours per vertex: " + std::to_string(static_cast<double>(sum) / rest.vertex_count()) + " on average, " +
+                    std::to_string(most) + " at most");
+  }
+  if (!notes.empty()) std::printf("\n");
+  for (const std::string& n : notes) std::printf("%s\n", n.c_str());
   return 0;
 }
 

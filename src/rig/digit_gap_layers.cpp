@@ -1,0 +1,113 @@
+#include "rig/digit_gap_layers.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <unordered_map>
+
+#include "dffd/vertex_index.h"
+#include "mesh/mesh_queries.h"
+#include "rig/spacing_grid.h"
+
+namespace handrig {
+namespace {
+
+/// A place a layer point may go: on skin of `digit`, whose bone is `joint`, with its gap.
+struct Candidate {
+  Vec3 skin, normal;
+  int digit, joint;
+  double gap;
+};
+
+}  // namespace
+
+std::vector<int> vertex_digits(const Skeleton& skeleton, const BoneLayout& bones) {
+  const int n = static_cast<int>(skeleton.size());
+  std::vector<int> of_joint(n, -1);
+  for (int j = 0; j < n; ++j) {
+    if (skeleton.depth(j) < 2) continue;
+    int a = j;
+    while (skeleton.depth(a) > 1) a = skeleton.joint(a).parent;
+    of_joint[j] = a;
+  }
+  std::vector<int> digit(bones.owner.size(), -1);
+  for (std::size_t v = 0; v < digit.size(); ++v)
+    if (bones.owner[v] >= 0) digit[v] = of_joint[bones.owner[v]];
+  return digit;
+}
+
+DigitGaps digit_gaps(std::span<const Vec3> positions, const std::vector<int>& digit, double cap) {
+  DigitGaps gaps{std::vector<double>(positions.size(), cap), std::vector<int>(positions.size(), -1)};
+  std::vector<int> skin;  // digit skin vertices; the index's numbers refer to this list
+  std::vector<Vec3> skin_positions;
+  for (std::size_t v = 0; v < positions.size(); ++v)
+    if (digit[v] >= 0) skin.push_back(static_cast<int>(v)), skin_positions.push_back(positions[v]);
+  const VertexIndex index(skin_positions);
+  std::vector<int> near;
+  for (const int v : skin) {
+    near.clear();
+    index.in_ball(positions[v], cap * cap, near);
+    for (const int k : near) {
+      const double d = distance(positions[v], skin_positions[k]);
+      if (digit[skin[k]] != digit[v] && d < gaps.gap[v]) gaps.gap[v] = d, gaps.across[v] = skin[k];
+    }
+  }
+  return gaps;
+}
+
+std::vector<GapLayerPoint> digit_gap_layers(const Mesh& mesh, std::span<const Vec3> normals, const BoneLayout& bones,
+                                            const std::vector<int>& digit, const DigitGaps& gaps,
+                                            const GapLayerOptions& options) {
+  const auto& x = mesh.positions;
+  // Skin that faces its gap across air; where the nearest other digit lies along the skin (the webs)
+  // there is no gap to fill.
+  std::vector<bool> faces(x.size());
+  for (std::size_t v = 0; v < x.size(); ++v)
+    faces[v] = digit[v] >= 0 && gaps.across[v] >= 0 && gaps.gap[v] < options.reach && gaps.gap[v] > options.min_gap &&
+               dot(normals[v], normalized(x[gaps.across[v]] - x[v])) > options.facing;
+  std::vector<Candidate> candidates;
+  for (std::size_t v = 0; v < x.size(); ++v)
+    if (faces[v]) candidates.push_back({x[v], normals[v], digit[v], bones.owner[v], gaps.gap[v]});
+  for (const auto& t : mesh.triangles) {
+    if (!faces[t[0]] || !faces[t[1]] || !faces[t[2]] || digit[t[0]] != digit[t[1]] || digit[t[0]] != digit[t[2]]) continue;
+    const double gap = (gaps.gap[t[0]] + gaps.gap[t[1]] + gaps.gap[t[2]]) / 3;
+    if (gap >= options.reach || gap <= options.min_gap) continue;
+    const Vec3 n = normalized(cross(x[t[1]] - x[t[0]], x[t[2]] - x[t[0]]));
+    candidates.push_back({(x[t[0]] + x[t[1]] + x[t[2]]) / 3.0, n, digit[t[0]], bones.owner[t[0]], gap});
+  }
+  // Narrowest first, so the tight places get the dense points and the wider ones fill in around.
+  std::vector<int> order(candidates.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return candidates[a].gap < candidates[b].gap; });
+
+  std::vector<int> skin;  // digit skin vertices; the index's numbers refer to this list
+  std::vector<Vec3> skin_positions;
+  for (std::size_t v = 0; v < x.size(); ++v)
+    if (digit[v] >= 0) skin.push_back(static_cast<int>(v)), skin_positions.push_back(x[v]);
+  const VertexIndex index(skin_positions);
+  const MeshInsideTest inside(mesh);
+  std::unordered_map<int, SpacingGrid> taken;  // per digit
+  const double cell = options.spacing * options.reach;
+  std::vector<GapLayerPoint> out;
+  std::vector<int> near;
+  for (const int i : order) {
+    const Candidate& c = candidates[i];
+    const Vec3 p = c.skin + c.normal * (options.fraction * c.gap);
+    const double r = options.spacing * c.gap;
+    SpacingGrid& grid = taken.try_emplace(c.digit, cell).first->second;
+    if (grid.any_within(p, r)) continue;
+    // Its own digit's skin must be the nearest: a normal that leans over another digit is no use.
+    near.clear();
+    index.in_ball(p, c.gap * c.gap, near);
+    double nearest = INFINITY;
+    int nearest_digit = -1;
+    for (const int k : near)
+      if (const double d = distance(p, skin_positions[k]); d < nearest) nearest = d, nearest_digit = digit[skin[k]];
+    if (nearest_digit != c.digit || inside.contains(p)) continue;
+    grid.add(p);
+    out.push_back({p, c.joint, c.gap});
+  }
+  return out;
+}
+
+}  // namespace handrig
