@@ -205,10 +205,9 @@ TEST_F(RigSemantic, BendingTheFingerMovesItsPixelsAndLeavesItsBaseWhereItWas) {
   EXPECT_EQ(changed_in_patch(a, b, tip->pixel, 3), 49);
 }
 
-// Disabled while the bundled rig misses issue 5's crosstalk target: curling the index still moves
-// the middle finger's skin by about 2 mm at its PIP (11 of the 49 pixels around it change). It is
-// the check that will say when the rig is good enough: run it with --gtest_also_run_disabled_tests.
-TEST_F(RigSemantic, DISABLED_CurlingTheHandsIndexFingerLeavesTheOtherFingersPixelsAlone) {
+// Curling the bundled hand's index finger (MCP 80, PIP 95, DIP 60) changes no pixel round the other
+// fingers' PIP and DIP joints or the thumb's IP; the index tip leaves its own.
+TEST_F(RigSemantic, CurlingTheHandsIndexFingerLeavesTheOtherFingersPixelsAlone) {
   if (!std::filesystem::exists(hand_rig_path())) GTEST_SKIP() << hand_rig_path() << " does not exist yet";
   const TestRig rig = load_test_rig(hand_rig_path());
   const PoseAngles curl{{"index_mcp", {{"flex", 80}}}, {"index_pip", {{"flex", 95}}}, {"index_dip", {{"flex", 60}}}};
