@@ -1,6 +1,7 @@
 // Checks of rig pictures that do not trust the goldens: every visible control point's sphere covers
 // the pixel its centre projects to, in its kind's colour; the heat map of a point is hottest
-// around the point's nearest vertex and neutral where the point has no influence; posing moves the
+// around the point's nearest vertex and neutral where the point has no influence (on the hand:
+// on the other fingers); posing moves the
 // posed part's pixels and leaves the rest where it was (the finger's base; the hand's other fingers).
 #include <gtest/gtest.h>
 
@@ -9,10 +10,13 @@
 #include <filesystem>
 #include <memory>
 
+#include "mesh/normals.h"
 #include "render/offscreen.h"
 #include "render_support.h"
 #include "rig_shots.h"
 #include "view/projection.h"
+#include "rig/bone_layout.h"
+#include "rig/digit_gap_layers.h"
 #include "view/surface_picker.h"
 
 namespace handrig::render::testing {
@@ -167,6 +171,55 @@ TEST_F(RigSemantic, TheHeatMapIsHottestAtThePointsNearestVertexAndNeutralWhereIt
         << "vertex " << v << " has no heat but its pixel is on the ramp";
   }
   EXPECT_GE(checked, 20);
+}
+
+/// On the bundled hand, the heat map of a standard point over the back of the index finger's middle
+/// phalanx: no vertex of another digit has any heat (the gap layers cut them off), and their
+/// pixels facing the camera show the neutral skin.
+TEST_F(RigSemantic, TheHandsHeatMapOfAnIndexPointIsColdOnTheOtherFingers) {
+  if (!std::filesystem::exists(hand_rig_path())) GTEST_SKIP() << hand_rig_path() << " does not exist yet";
+  const TestRig rig = load_test_rig(hand_rig_path());
+  const Rig& r = rig.loaded.rig;
+  const Mesh& mesh = rig.loaded.mesh;
+  const Wrinkle& dip = r.wrinkles[*r.wrinkle_index("index_dip")];
+  const Vec3 mid = (r.skeleton.joint(*r.skeleton.find("index_pip")).center + r.skeleton.joint(*r.skeleton.find("index_dip")).center) / 2;
+  // The standard point nearest the back (+z) of the middle phalanx that no wrinkle of the DIP moves.
+  int point = -1;
+  double best = 1e9;
+  for (const RigPoint& p : r.points) {
+    if (p.kind != PointKind::Standard || std::count(dip.influenced_points.begin(), dip.influenced_points.end(), p.id)) continue;
+    const double d = distance(p.position, mid + Vec3{0, 0, 1});
+    if (d < best) best = d, point = p.id;
+  }
+  ASSERT_GE(point, 0);
+  RigShot shot = shoot(rig, {}, {.heat_point = point});
+  shot.scene.display.grid = false;
+  const view::Camera cam = framing(shot, view::NamedView::back, vp.aspect());
+  const Image image = render(shot.scene, cam, "rig_semantic_hand_heat");
+
+  const std::vector<int> digit = vertex_digits(r.skeleton, bone_layout(mesh.positions, r.skeleton));
+  const int index = *r.skeleton.find("index_cmc");
+  const std::vector<float>& heat = shot.posed.heat;
+  std::vector<bool> cold(mesh.positions.size(), true);
+  for (const auto& t : mesh.triangles)
+    if (heat[t[0]] > 0 || heat[t[1]] > 0 || heat[t[2]] > 0) cold[t[0]] = cold[t[1]] = cold[t[2]] = false;
+  const std::vector<Vec3> normals = vertex_normals(mesh.positions, mesh.triangles);
+  int others = 0, warm = 0, checked = 0, on_ramp = 0, on_index = 0;
+  for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
+    if (digit[v] == index && heat[v] > 0) ++on_index;
+    if (digit[v] < 0 || digit[v] == index) continue;
+    ++others;
+    warm += heat[v] > 0;
+    if (!cold[v] || normals[v].z < 0.8) continue;  // facing the back view's camera (+z)
+    const auto s = view::project(cam, vp, mesh.positions[v]);
+    ++checked;
+    on_ramp += !std::isnan(ramp_hue(color_at(image, int(s->pixel.x), int(s->pixel.y))));
+  }
+  EXPECT_GT(on_index, 50) << "the point heats its own finger";
+  EXPECT_GT(others, 5000);
+  EXPECT_EQ(warm, 0) << "vertices of other digits with heat";
+  EXPECT_GT(checked, 500);
+  EXPECT_EQ(on_ramp, 0) << "of " << checked << " cold pixels of other digits facing the camera";
 }
 
 TEST_F(RigSemantic, BendingTheFingerMovesItsPixelsAndLeavesItsBaseWhereItWas) {
