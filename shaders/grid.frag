@@ -15,9 +15,10 @@ float grid_line(vec2 coord) {
 }
 
 void main() {
+  float fade = 1.0 - smoothstep(0.15, 1.0, length(v_ground - u_center) / u_half_extent);
+  if (fade <= 0.0) discard;  // the square's corners beyond the fade: nothing to draw
   float minor = grid_line(v_ground / u_spacing);
   float major = grid_line(v_ground / (5.0 * u_spacing));
-  float fade = 1.0 - smoothstep(0.15, 1.0, length(v_ground - u_center) / u_half_extent);
   vec2 axis_width = max(fwidth(v_ground), vec2(1e-5)) * 1.2;
   float x_axis = 1.0 - min(abs(v_ground.y) / axis_width.y, 1.0);  // the line z = 0, along x
   float z_axis = 1.0 - min(abs(v_ground.x) / axis_width.x, 1.0);  // the line x = 0, along z

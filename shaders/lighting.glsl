@@ -22,6 +22,12 @@ vec3 to_display(vec3 x) {
 
 vec3 hemisphere_ambient(vec3 n) { return mix(kGroundAmbient, kSkyAmbient, n.y * 0.5 + 0.5); }
 
+// Integer powers by multiplication: cheaper than pow() (exp2 of log2) on a CPU rasteriser.
+float pow3(float x) { return x * x * x; }
+float pow5(float x) { float x2 = x * x; return x2 * x2 * x; }
+float pow24(float x) { float x3 = x * x * x; float x6 = x3 * x3; float x12 = x6 * x6; return x12 * x12; }
+float pow60(float x) { float x5 = pow5(x); float x15 = x5 * x5 * x5; float x30 = x15 * x15; return x30 * x30; }
+
 /// Skin: a diffuse term that wraps further round the terminator in red than in green and blue
 /// (light scattered under the skin warms the shadow edge), a broad weak sheen, and a warm rim where
 /// the surface turns away from the eye. n, v unit, view space; albedo linear.
@@ -36,10 +42,10 @@ vec3 shade_skin(vec3 n, vec3 v, vec3 albedo) {
 
   float ndv = max(dot(n, v), 0.0);
   vec3 h = normalize(kKeyDir + v);
-  float fresnel = 0.028 + 0.972 * pow(1.0 - max(dot(h, v), 0.0), 5.0);
-  float sheen = pow(max(dot(n, h), 0.0), 24.0) * (0.6 + 3.0 * fresnel) * smoothstep(0.0, 0.3, key_ndl);
+  float fresnel = 0.028 + 0.972 * pow5(1.0 - max(dot(h, v), 0.0));
+  float sheen = pow24(max(dot(n, h), 0.0)) * (0.6 + 3.0 * fresnel) * smoothstep(0.0, 0.3, key_ndl);
 
-  float rim_mask = pow(1.0 - ndv, 3.0);
+  float rim_mask = pow3(1.0 - ndv);
   float rim = rim_mask * (0.45 + 0.55 * max(dot(n, kRimDir) + 0.4, 0.0));
 
   vec3 color = albedo * (kKeyColor * key_diffuse + kFillColor * fill_diffuse);
@@ -55,10 +61,18 @@ vec3 shade_glossy(vec3 n, vec3 v, vec3 albedo) {
   float key_ndl = max(dot(n, kKeyDir), 0.0);
   float fill_ndl = max(dot(n, kFillDir), 0.0);
   vec3 h = normalize(kKeyDir + v);
-  float spec = pow(max(dot(n, h), 0.0), 60.0) * step(0.0, dot(n, kKeyDir));
-  float rim = pow(1.0 - max(dot(n, v), 0.0), 3.0);
+  float spec = pow60(max(dot(n, h), 0.0)) * step(0.0, dot(n, kKeyDir));
+  float rim = pow3(1.0 - max(dot(n, v), 0.0));
   vec3 color = albedo * (kKeyColor * 0.85 * key_ndl + kFillColor * fill_ndl + hemisphere_ambient(n) * 1.2);
   color += vec3(0.9) * spec * 0.55;
   color += kRimColor * rim * 0.18 * albedo;
   return color;
+}
+
+/// An overlay (sphere or tube) of colour `albedo`: glossy; a selected one (highlight 1) is lifted and
+/// ringed in `highlight_color` at its silhouette, keeping its own colour inside.
+vec3 shade_overlay(vec3 n, vec3 v, vec3 albedo, float highlight, vec3 highlight_color) {
+  vec3 color = shade_glossy(n, v, albedo) * (1.0 + 0.35 * highlight);
+  float ring = smoothstep(0.45, 0.70, 1.0 - max(dot(n, v), 0.0));  // the outer band of the silhouette
+  return mix(color, highlight_color * 1.6, ring * highlight);
 }

@@ -1,9 +1,12 @@
-// The skin's material, or the heat map over it, with an optional wireframe; translucent in x-ray.
+// The skin's material, or the heat map over it, with an optional wireframe (not with SKIN_DIRECT:
+// then there is no geometry shader to measure edges); translucent in x-ray.
 in vec3 v_view_position;
 in vec3 v_view_normal;
 in float v_heat;
+#ifndef SKIN_DIRECT
 noperspective in vec3 v_edge_distance;
 flat in float v_triangle_size;
+#endif
 
 uniform vec3 u_albedo;        // linear
 uniform bool u_heat;
@@ -46,11 +49,13 @@ void main() {
   }
 
   vec3 display = to_display(color);
+#ifndef SKIN_DIRECT
   if (u_wireframe) {
     float d = min(v_edge_distance.x, min(v_edge_distance.y, v_edge_distance.z));
     float wire = 1.0 - smoothstep(0.2, 1.0, d);
     float density = smoothstep(2.0, 10.0, v_triangle_size);  // fade lines that would fill tiny triangles
     display = mix(display, u_wire_color, wire * mix(0.18, 0.5, density));
   }
+#endif
   frag_color = vec4(display, u_alpha);
 }

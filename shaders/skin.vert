@@ -1,7 +1,14 @@
-// The skin: positions and normals in world space (cm), a heat value per vertex in [0, 1].
+// The skin: positions and normals in world space (cm), a heat value per vertex in [0, 1]. Feeds
+// skin.geom (wireframe) or, with SKIN_DIRECT defined (skin_direct.glsl), skin.frag itself.
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in float a_heat;
+
+#ifdef SKIN_DIRECT
+#define g_view_position v_view_position
+#define g_view_normal v_view_normal
+#define g_heat v_heat
+#endif
 
 uniform mat4 u_view;
 uniform mat4 u_projection;

@@ -17,11 +17,13 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: handrig render RIG.json [--pose POSE.json] [--set JOINT.DOF=DEG ...] [--size WxH] [--view NAME]\n"
-    "                      [--show skin,wireframe,controls,wrinkles,skeleton,xray,heat:ID] --out SHOT.png\n";
+    "                      [--show skin,wireframe,controls,wrinkles,skeleton,cage,unassigned,xray,heat:ID]\n"
+    "                      --out SHOT.png\n";
 
 constexpr const char* kHelp =
     "usage: handrig render RIG.json [--pose POSE.json] [--set JOINT.DOF=DEG ...] [--size WxH] [--view NAME]\n"
-    "                      [--show skin,wireframe,controls,wrinkles,skeleton,xray,heat:ID] --out SHOT.png\n"
+    "                      [--show skin,wireframe,controls,wrinkles,skeleton,cage,unassigned,xray,heat:ID]\n"
+    "                      --out SHOT.png\n"
     "\n"
     "Poses the rig (as `handrig pose` does) and renders it to a PNG without a display: EGL\n"
     "surfaceless, or OSMesa when EGL is unavailable (HANDRIG_GL_BACKEND=egl|osmesa chooses).\n"
@@ -38,12 +40,15 @@ constexpr const char* kHelp =
     "                            controls   control points, coloured by kind\n"
     "                            wrinkles   wrinkle lines, axis points marked\n"
     "                            skeleton   bones and joints\n"
+    "                            cage       the DFFD cage's corners and edges\n"
+    "                            unassigned control points in no wrinkle, ringed in magenta\n"
+    "                                       (with controls: every point, those flagged)\n"
     "                            xray       translucent skin: what is inside shows\n"
     "                            heat:ID    the skin coloured by control point ID's influence\n"
     "  --out SHOT.png          where to write the picture (required)\n"
     "  --help                  show this help\n";
 
-constexpr const char* kShowNames = "skin, wireframe, controls, wrinkles, skeleton, xray, heat:ID";
+constexpr const char* kShowNames = "skin, wireframe, controls, wrinkles, skeleton, xray, heat:ID, cage, unassigned";
 
 /// Adds one `--show` item to `layers`; throws UsageError naming the valid items.
 void add_show_item(const std::string& item, ui::RigLayers& layers) {
@@ -52,6 +57,8 @@ void add_show_item(const std::string& item, ui::RigLayers& layers) {
   else if (item == "controls") layers.controls = true;
   else if (item == "wrinkles") layers.wrinkles = true;
   else if (item == "skeleton") layers.skeleton = true;
+  else if (item == "cage") layers.cage = true;
+  else if (item == "unassigned") layers.unassigned = true;
   else if (item == "xray") layers.xray = true;
   else if (item.starts_with("heat:")) {
     const std::optional<int> id = parse_int(std::string_view(item).substr(5));

@@ -1,34 +1,24 @@
-#include "render/instanced_shapes.h"
+#include "render/instanced_tubes.h"
 
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <vector>
-
-#include "mesh/primitives.h"
 
 namespace handrig::render {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-struct ShapeMesh {
+struct TubeMesh {
   std::vector<std::array<float, 3>> vertices;
   std::vector<std::array<unsigned, 3>> triangles;
 };
 
-ShapeMesh unit_sphere() {
-  // 10 x 20: smooth at the few pixels a control point covers, and a thousand of them stay interactive.
-  const Mesh m = make_uv_sphere(1.0, 10, 20);
-  ShapeMesh s;
-  for (const auto& p : m.positions) s.vertices.push_back({float(p.x), float(p.y), float(p.z)});
-  for (const auto& t : m.triangles) s.triangles.push_back({unsigned(t[0]), unsigned(t[1]), unsigned(t[2])});
-  return s;
-}
-
 /// Open tube: 24 sectors, rings at z = 0 and z = 1, outward (counter-clockwise seen from outside).
-ShapeMesh unit_tube() {
+TubeMesh unit_tube() {
   constexpr int sectors = 24;
-  ShapeMesh s;
+  TubeMesh s;
   for (int ring = 0; ring < 2; ++ring)
     for (int i = 0; i < sectors; ++i) {
       const double a = 2 * kPi * i / sectors;
@@ -44,10 +34,8 @@ ShapeMesh unit_tube() {
 
 }  // namespace
 
-InstancedShape::InstancedShape(const GladGLContext& gl, Shape shape)
-    : gl_(gl), vao_(gl), vertices_(gl), indices_(gl), instances_(gl) {
-  const ShapeMesh mesh = shape == Shape::sphere ? unit_sphere() : unit_tube();
-  const int vec4s = shape == Shape::sphere ? 2 : 3;
+InstancedTubes::InstancedTubes(const GladGLContext& gl) : gl_(gl), vao_(gl), vertices_(gl), indices_(gl), instances_(gl) {
+  const TubeMesh mesh = unit_tube();
   index_count_ = static_cast<GLsizei>(mesh.triangles.size() * 3);
   gl_.BindVertexArray(vao_.id());
   gl_.BindBuffer(GL_ARRAY_BUFFER, vertices_.id());
@@ -59,10 +47,9 @@ InstancedShape::InstancedShape(const GladGLContext& gl, Shape shape)
   gl_.BufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.triangles.size() * sizeof(mesh.triangles[0])),
                  mesh.triangles.data(), GL_STATIC_DRAW);
   gl_.BindBuffer(GL_ARRAY_BUFFER, instances_.id());
-  const auto stride = static_cast<GLsizei>(vec4s * 4 * sizeof(float));
-  for (int k = 0; k < vec4s; ++k) {
+  for (int k = 0; k < 3; ++k) {
     const GLuint location = 2 + k;
-    gl_.VertexAttribPointer(location, 4, GL_FLOAT, GL_FALSE, stride,
+    gl_.VertexAttribPointer(location, 4, GL_FLOAT, GL_FALSE, sizeof(TubeInstance),
                             reinterpret_cast<const void*>(static_cast<std::uintptr_t>(k * 4 * sizeof(float))));
     gl_.EnableVertexAttribArray(location);
     gl_.VertexAttribDivisor(location, 1);
@@ -70,12 +57,12 @@ InstancedShape::InstancedShape(const GladGLContext& gl, Shape shape)
   gl_.BindVertexArray(0);
 }
 
-void InstancedShape::draw_raw(const void* data, std::size_t count, std::size_t stride) {
-  if (count == 0) return;
+void InstancedTubes::draw(std::span<const TubeInstance> instances) {
+  if (instances.empty()) return;
   gl_.BindBuffer(GL_ARRAY_BUFFER, instances_.id());
-  gl_.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(count * stride), data, GL_STREAM_DRAW);
+  gl_.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(instances.size_bytes()), instances.data(), GL_STREAM_DRAW);
   gl_.BindVertexArray(vao_.id());
-  gl_.DrawElementsInstanced(GL_TRIANGLES, index_count_, GL_UNSIGNED_INT, nullptr, static_cast<GLsizei>(count));
+  gl_.DrawElementsInstanced(GL_TRIANGLES, index_count_, GL_UNSIGNED_INT, nullptr, static_cast<GLsizei>(instances.size()));
   gl_.BindVertexArray(0);
 }
 

@@ -1,7 +1,6 @@
 #pragma once
-// Unit shapes drawn once per instance: a sphere (for SphereInstance) and an open tube (for
-// TubeInstance), each with its own instance buffer, re-filled every frame (overlays are small).
-// Attribute locations: 0 the shape's vertex; instances from 2 on, one vec4 per location.
+// A unit open tube drawn once per TubeInstance, with its own instance buffer re-filled every frame
+// (overlays are small). Attribute locations: 0 the tube's vertex; instances 2, 3, 4 (one vec4 each).
 #include <span>
 
 #include <glad/gl.h>
@@ -11,19 +10,14 @@
 
 namespace handrig::render {
 
-class InstancedShape {
+class InstancedTubes {
  public:
-  enum class Shape { sphere, tube };
-  /// A sphere reads 2 vec4s per instance (SphereInstance), a tube 3 (TubeInstance).
-  InstancedShape(const GladGLContext& gl, Shape shape);
+  explicit InstancedTubes(const GladGLContext& gl);
 
-  /// Draws one shape per instance record of the shape's type (the program must be in use).
-  void draw(std::span<const SphereInstance> instances) { draw_raw(instances.data(), instances.size(), sizeof(SphereInstance)); }
-  void draw(std::span<const TubeInstance> instances) { draw_raw(instances.data(), instances.size(), sizeof(TubeInstance)); }
+  /// Draws one tube per instance (the program must be in use).
+  void draw(std::span<const TubeInstance> instances);
 
  private:
-  void draw_raw(const void* data, std::size_t count, std::size_t stride);
-
   const GladGLContext& gl_;
   GlVertexArray vao_;
   GlBuffer vertices_, indices_, instances_;

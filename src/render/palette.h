@@ -27,6 +27,8 @@ inline constexpr Rgb wrinkle_line{0.85f, 0.20f, 0.32f};      ///< crimson
 inline constexpr Rgb bone{0.86f, 0.84f, 0.78f};              ///< ivory
 inline constexpr Rgb joint{0.18f, 0.72f, 0.78f};             ///< teal
 inline constexpr Rgb selected{1.00f, 0.86f, 0.25f};          ///< selection highlight, gold
+inline constexpr Rgb flag{0.96f, 0.18f, 0.86f};              ///< warning ring of a flagged sphere, magenta
+inline constexpr Rgb cage{0.68f, 0.48f, 0.95f};              ///< DFFD cage corners and edges, violet
 
 inline constexpr Rgb of(SphereKind kind) {
   switch (kind) {

@@ -8,18 +8,22 @@
 #include <cmath>
 #include <optional>
 
-#include "render/instanced_shapes.h"
+#include "render/closed_surface.h"
+#include "render/frame_key.h"
+#include "render/instanced_tubes.h"
 #include "render/overlay_instances.h"
 #include "render/palette.h"
 #include "render/render_target.h"
 #include "render/shader_program.h"
 #include "render/skin_buffers.h"
+#include "render/sphere_impostors.h"
 #include "render/vertex_normals.h"
 
 namespace handrig::render {
 namespace {
 
 constexpr float kXrayAlpha = 0.38f;
+constexpr float kRingInner = 1.3f, kRingOuter = 1.7f;  // a flagged sphere's warning ring, in its radii
 
 std::array<float, 3> srgb(const Rgb& c) { return {c.r, c.g, c.b}; }
 
@@ -46,14 +50,17 @@ struct Renderer::Gpu {
                      {{GL_VERTEX_SHADER, {"skin.vert"}},
                       {GL_GEOMETRY_SHADER, {"skin.geom"}},
                       {GL_FRAGMENT_SHADER, {"lighting.glsl", "skin.frag"}}}),
+        skin_direct_program(gl, "skin (no wireframe)",
+                            {{GL_VERTEX_SHADER, {"skin_direct.glsl", "skin.vert"}},
+                             {GL_FRAGMENT_SHADER, {"skin_direct.glsl", "lighting.glsl", "skin.frag"}}}),
         sphere_program(gl, "sphere",
-                       {{GL_VERTEX_SHADER, {"sphere.vert"}}, {GL_FRAGMENT_SHADER, {"lighting.glsl", "overlay.frag"}}}),
+                       {{GL_VERTEX_SHADER, {"sphere.vert"}}, {GL_FRAGMENT_SHADER, {"lighting.glsl", "sphere.frag"}}}),
         tube_program(gl, "segment",
                      {{GL_VERTEX_SHADER, {"segment.vert"}}, {GL_FRAGMENT_SHADER, {"lighting.glsl", "overlay.frag"}}}),
         grid_program(gl, "grid", {{GL_VERTEX_SHADER, {"grid.vert"}}, {GL_FRAGMENT_SHADER, {"grid.frag"}}}),
         skin(gl),
-        sphere(gl, InstancedShape::Shape::sphere),
-        tube(gl, InstancedShape::Shape::tube),
+        spheres(gl),
+        tubes(gl),
         empty_vao(gl) {}
 
   /// Sends the skin's triangles, positions + normals and heat to the GPU, each only if changed.
@@ -63,6 +70,7 @@ struct Renderer::Gpu {
                                   uploaded.triangle_count != skin.triangles.size();
     if (topology_changed) {
       this->skin.set_topology(skin.triangles, skin.positions.size());
+      cull_skin = is_closed_outward(skin.positions, skin.triangles);
       uploaded.topology = skin.topology_version;
       uploaded.vertex_count = skin.positions.size();
       uploaded.triangle_count = skin.triangles.size();
@@ -108,44 +116,54 @@ struct Renderer::Gpu {
   }
 
   /// The skin, opaque (alpha 1) or translucent in x-ray (blended, front faces only, no depth write).
+  /// Opaque, a closed outward skin's back faces are culled: hidden anyway, they would cost as much
+  /// as the front ones.
   void draw_skin(const Scene& scene, const Matrices& m, float alpha) {
     const bool translucent = alpha < 1;
-    if (translucent) {
-      gl.Enable(GL_BLEND);
-      gl.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+    if (translucent || cull_skin) {
       gl.Enable(GL_CULL_FACE);
       gl.CullFace(GL_BACK);
       gl.FrontFace(GL_CCW);
+    }
+    if (translucent) {
+      gl.Enable(GL_BLEND);
+      gl.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
       gl.DepthMask(GL_FALSE);
     }
     const Skin& s = scene.skin;
-    skin_program.use();
-    skin_program.set("u_view", m.view);
-    skin_program.set("u_projection", m.projection);
-    skin_program.set("u_viewport", static_cast<float>(m.width), static_cast<float>(m.height));
-    skin_program.set("u_albedo", to_linear(palette::skin));
-    skin_program.set("u_heat", scene.display.heat && s.heat.size() == s.positions.size() ? 1 : 0);
-    skin_program.set("u_wireframe", scene.display.wireframe ? 1 : 0);
-    skin_program.set("u_wire_color", srgb(palette::wire));
-    skin_program.set("u_alpha", alpha);
+    const ShaderProgram& program = scene.display.wireframe ? skin_program : skin_direct_program;
+    program.use();
+    program.set("u_view", m.view);
+    program.set("u_projection", m.projection);
+    program.set("u_viewport", static_cast<float>(m.width), static_cast<float>(m.height));
+    program.set("u_albedo", to_linear(palette::skin));
+    program.set("u_heat", scene.display.heat && s.heat.size() == s.positions.size() ? 1 : 0);
+    program.set("u_wireframe", scene.display.wireframe ? 1 : 0);
+    program.set("u_wire_color", srgb(palette::wire));
+    program.set("u_alpha", alpha);
     skin.draw();
+    gl.Disable(GL_CULL_FACE);
     if (translucent) {
       gl.DepthMask(GL_TRUE);
-      gl.Disable(GL_CULL_FACE);
       gl.Disable(GL_BLEND);
     }
   }
 
-  void draw_overlays(const Scene& scene, const Matrices& m) {
-    const OverlayInstances instances = overlay_instances(scene);
+  void draw_overlays(const OverlayInstances& instances, const Matrices& m) {
     for (ShaderProgram* p : {&sphere_program, &tube_program}) {
       p->use();
       p->set("u_view", m.view);
       p->set("u_projection", m.projection);
       p->set("u_highlight_color", to_linear(palette::selected));
-      if (p == &sphere_program) sphere.draw(instances.spheres);
-      else tube.draw(instances.tubes);
     }
+    sphere_program.use();
+    sphere_program.set("u_viewport_height", static_cast<float>(m.height));
+    sphere_program.set("u_flag_color", srgb(palette::flag));
+    sphere_program.set("u_ring_inner", kRingInner);
+    sphere_program.set("u_ring_outer", kRingOuter);
+    spheres.draw(instances.spheres);
+    tube_program.use();
+    tubes.draw(instances.tubes);
   }
 
   /// The grid, blended over what is drawn, centred under the scene and sized to it.
@@ -177,11 +195,15 @@ struct Renderer::Gpu {
 
   const GladGLContext& gl;
   RenderTarget target;
-  ShaderProgram background, skin_program, sphere_program, tube_program, grid_program;
+  ShaderProgram background, skin_program, skin_direct_program, sphere_program, tube_program, grid_program;
   SkinBuffers skin;
-  InstancedShape sphere, tube;
+  SphereImpostors spheres;
+  InstancedTubes tubes;
   GlVertexArray empty_vao;  ///< core profile draws need a bound VAO even without attributes
   Uploaded uploaded;
+  bool cull_skin = false;  ///< the uploaded skin is closed and faces outwards
+  FrameKey next, last;  ///< the frame being drawn, the last one drawn (valid when `drawn`)
+  bool drawn = false;
 };
 
 Renderer::Renderer(GlContext& context) : context_(context), gpu_(std::make_unique<Gpu>(context.gl())) {}
@@ -191,17 +213,28 @@ Renderer::~Renderer() = default;
 int Renderer::samples() const { return gpu_->target.samples(); }
 
 void Renderer::draw(const Scene& scene, const view::Camera& camera, int width, int height) {
+  draw_frame(scene, camera, width, height, true);
+}
+
+bool Renderer::draw_if_changed(const Scene& scene, const view::Camera& camera, int width, int height) {
+  return draw_frame(scene, camera, width, height, false);
+}
+
+bool Renderer::draw_frame(const Scene& scene, const view::Camera& camera, int width, int height, bool always) {
   Gpu& g = *gpu_;
-  const bool has_skin = scene.display.skin && !scene.skin.triangles.empty() && !scene.skin.positions.empty();
-  if (has_skin) g.upload(scene.skin, uploads_);
-  g.begin(width, height);
   const Matrices m{camera.view_matrix().column_major_floats(),
                    camera.projection_matrix(static_cast<double>(width) / height).column_major_floats(), width, height};
+  make_frame_key(scene, m.view, m.projection, width, height, g.next);
+  if (!always && g.drawn && same_picture(g.next, g.last)) return false;
+  g.drawn = false;
+  const bool has_skin = g.next.has_skin;
+  if (has_skin) g.upload(scene.skin, uploads_);
+  g.begin(width, height);
 
   if (scene.display.background_gradient) g.draw_background();
   const bool xray = scene.display.xray;
   if (has_skin && !xray) g.draw_skin(scene, m, 1.0f);
-  if (scene.display.overlays) g.draw_overlays(scene, m);
+  if (scene.display.overlays) g.draw_overlays(g.next.overlays, m);
   if (scene.display.grid) g.draw_grid(scene, camera, m);
   if (has_skin && xray) g.draw_skin(scene, m, kXrayAlpha);
 
@@ -211,10 +244,16 @@ void Renderer::draw(const Scene& scene, const view::Camera& camera, int width, i
   g.target.resolve();
   if (const GLenum error = gl.GetError(); error != GL_NO_ERROR)
     throw GlError("OpenGL error " + std::to_string(error) + " while drawing the frame");
+  std::swap(g.next, g.last);
+  g.drawn = true;
+  ++frames_drawn_;
+  return true;
 }
 
 Image Renderer::capture() const { return gpu_->target.read(); }
 
 void Renderer::present(int width, int height) const { gpu_->target.blit_to_default(width, height); }
+
+void Renderer::finish() const { gpu_->gl.Finish(); }
 
 }  // namespace handrig::render

@@ -32,20 +32,32 @@ class Renderer {
   /// demand) and resolves it. The skin's triangles, positions (with their normals) and heat values
   /// are uploaded only when their versions differ from those last uploaded (scene.h).
   void draw(const Scene& scene, const view::Camera& camera, int width, int height);
+  /// As draw(), unless the frame would be the last one again: the same size, camera, display and
+  /// grid, the skin's versions known (non-zero) and unchanged, the same overlays. Then nothing is
+  /// drawn and the last frame stands (capture() and present() give it). Returns whether it drew.
+  /// For a window that redraws on every event, most of which change nothing in the scene.
+  bool draw_if_changed(const Scene& scene, const view::Camera& camera, int width, int height);
   /// The last frame drawn, RGBA8, row 0 at the top; alpha is 255.
   Image capture() const;
   /// Copies the last frame into the context's default framebuffer (a window), `width` x `height`.
   void present(int width, int height) const;
+  /// Waits until the GPU has finished every command issued so far (for timing frames).
+  void finish() const;
 
   const UploadCounts& uploads() const { return uploads_; }
+  /// Frames drawn (draw() and draw_if_changed() that drew), for tests of "only what changed".
+  int frames_drawn() const { return frames_drawn_; }
   /// Samples per pixel of the multisampled target.
   int samples() const;
 
  private:
+  bool draw_frame(const Scene& scene, const view::Camera& camera, int width, int height, bool always);
+
   struct Gpu;
   GlContext& context_;
   std::unique_ptr<Gpu> gpu_;
   UploadCounts uploads_;
+  int frames_drawn_ = 0;
 };
 
 }  // namespace handrig::render

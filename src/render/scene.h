@@ -34,6 +34,7 @@ struct Sphere {
   double radius = 0.2;  ///< cm
   SphereKind kind = SphereKind::standard;
   bool selected = false;  ///< drawn with the selection highlight
+  bool flagged = false;   ///< drawn with a warning ring around it (e.g. a control point in no wrinkle)
 };
 
 /// A line through points (a wrinkle line), drawn as a thin tube; some points are marked with a
@@ -55,10 +56,18 @@ struct Skeleton {
   int selected = -1;          ///< joint drawn highlighted, -1 for none
 };
 
+/// The DFFD cage: its corners drawn as small spheres and its edges as thin tubes, in the cage colour.
+struct Cage {
+  std::vector<Vec3> corners;              ///< cm
+  std::vector<std::array<int, 2>> edges;  ///< pairs of indices into `corners`
+  double radius = 0.03;                   ///< edge tube radius, cm; corners are 2.5x as large
+};
+
 /// The ground grid: a plane y = height seen through a fading grid of lines.
 struct Grid {
   std::optional<double> height;  ///< cm; nullopt: just below the skin's lowest point
   double spacing = 1;            ///< between minor lines, cm; every fifth line is major
+  friend bool operator==(const Grid&, const Grid&) = default;
 };
 
 /// Which layers to draw and how.
@@ -66,10 +75,11 @@ struct Display {
   bool skin = true;
   bool wireframe = false;  ///< the skin's edges over its shading
   bool heat = false;       ///< colour the skin by Skin::heat instead of its material
-  bool overlays = true;    ///< spheres, polylines, skeleton
+  bool overlays = true;    ///< spheres, polylines, skeleton, cage
   bool xray = false;       ///< translucent skin: overlays inside and behind it stay visible
   bool grid = true;
   bool background_gradient = true;  ///< else a flat background
+  friend bool operator==(const Display&, const Display&) = default;
 };
 
 struct Scene {
@@ -77,6 +87,7 @@ struct Scene {
   std::vector<Sphere> spheres;
   std::vector<Polyline> polylines;
   Skeleton skeleton;
+  Cage cage;
   Grid grid;
   Display display;
 };

@@ -26,7 +26,8 @@ void display_panel(const DisplaySettings& display, const editor::EditorState& st
     } flags[] = {{"skin", &DisplaySettings::skin},         {"wireframe (W)", &DisplaySettings::wireframe},
                  {"x-ray (X)", &DisplaySettings::xray},     {"control points", &DisplaySettings::controls},
                  {"wrinkles", &DisplaySettings::wrinkles}, {"skeleton", &DisplaySettings::skeleton},
-                 {"grid", &DisplaySettings::grid},         {"heat map (H)", &DisplaySettings::heat}};
+                 {"grid", &DisplaySettings::grid},         {"heat map (H)", &DisplaySettings::heat},
+                 {"cage", &DisplaySettings::cage},         {"no wrinkle", &DisplaySettings::unassigned}};
     for (const auto& f : flags) {
       ImGui::TableNextColumn();
       toggle(f.label, display.*f.flag, f.flag, actions);

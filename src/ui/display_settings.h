@@ -11,6 +11,8 @@ struct DisplaySettings {
   bool controls = true;  ///< control points
   bool wrinkles = true;  ///< wrinkle lines
   bool skeleton = true;  ///< joints and bones
+  bool cage = false;        ///< the DFFD box cage's corners and edges
+  bool unassigned = false;  ///< control points in no wrinkle flagged with a warning ring
   bool grid = true;
   bool heat = false;       ///< colour the skin by the first selected control point's influence
   bool show_rest = false;  ///< the rest configuration instead of the posed one

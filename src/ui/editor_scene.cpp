@@ -13,6 +13,8 @@ RigLayers layers_of(const DisplaySettings& display, std::optional<int> heat_poin
   layers.controls = display.controls;
   layers.wrinkles = display.wrinkles;
   layers.skeleton = display.skeleton;
+  layers.cage = display.cage;
+  layers.unassigned = display.unassigned;
   if (display.heat) layers.heat_point = heat_point;
   return layers;
 }
@@ -54,6 +56,7 @@ const render::Scene& EditorScene::build(const editor::EditorState& state, const 
                      .point_weights = state.control_pose().weights,
                      .joint_centres = joints_,
                      .heat = heat_,
+                     .cage = cage_of(state.deformer().deformer()),
                      .topology_version = state.topology_version(),
                      .positions_version = positions_version_};
   if (display.show_rest) {

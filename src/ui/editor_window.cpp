@@ -137,7 +137,8 @@ void EditorWindow::frame(Workspace& workspace) {
 
   guarded(workspace, [&] {
     const render::Scene& scene = p.scene.build(workspace.state(), workspace.display);
-    p.renderer.draw(scene, workspace.state().view.camera, width, height);
+    // Hovering and panel work change nothing in the scene: the last 3D frame stands.
+    p.renderer.draw_if_changed(scene, workspace.state().view.camera, width, height);
     p.renderer.present(width, height);
   });
   p.imgui.render();

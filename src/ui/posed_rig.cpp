@@ -11,6 +11,7 @@ RigFrameView PosedRig::view() const {
           .point_weights = controls.weights,
           .joint_centres = joint_centres,
           .heat = heat,
+          .cage = cage,
           .topology_version = 0,
           .positions_version = 0};
 }
@@ -21,6 +22,8 @@ PosedRig pose_rig(const RigDeformer& rig, const JointAngles& angles, std::option
   posed.controls = rig.control_pose(angles);
   posed_joint_centres(rig.rig().skeleton, forward_kinematics(rig.rig().skeleton, angles), posed.joint_centres);
   if (heat_point) posed.heat = rig_point_heat(rig, *heat_point);
+  const auto cage = cage_of(rig.deformer());
+  posed.cage.assign(cage.begin(), cage.end());
   return posed;
 }
 

@@ -17,6 +17,7 @@ struct PosedRig {
   ControlPose controls;             ///< P control points (positions, Jacobians, weights), Rig::points order
   std::vector<Vec3> joint_centres;  ///< J posed joint centres
   std::vector<float> heat;          ///< V values in [0, 1], or empty when no heat was asked for
+  std::vector<Vec3> cage;           ///< the DFFD cage's corners (they never move), empty without a cage
 
   /// The frame as build_rig_scene takes it, with versions 0 ("unknown"): a renderer that drew
   /// other scenes before re-uploads this one whole.
@@ -24,7 +25,7 @@ struct PosedRig {
 };
 
 /// Poses `rig` for `angles` (clamped already, e.g. resolve_pose): the skin through DFFD, the control
-/// points, the joints by forward kinematics, and the heat of control point `heat_point` if given
+/// points, the joints by forward kinematics, the cage's corners, and the heat of control point `heat_point` if given
 /// (throws InputError when the rig has no point with that id).
 PosedRig pose_rig(const RigDeformer& rig, const JointAngles& angles, std::optional<int> heat_point = std::nullopt);
 

@@ -38,27 +38,38 @@ void check_sizes(const Rig& rig, const Mesh& mesh, const RigFrameView& frame) {
     mismatch("the joint centres", frame.joint_centres.size(), rig.skeleton.size());
   if (!frame.heat.empty() && frame.heat.size() != mesh.positions.size())
     mismatch("the heat values", frame.heat.size(), mesh.positions.size());
+  if (!frame.cage.empty() && frame.cage.size() != 8) mismatch("the cage", frame.cage.size(), 8);
 }
 
 void fill_skin(const Mesh& mesh, const RigFrameView& frame, bool heat, render::Skin& skin) {
-  if (frame.topology_version == 0 || skin.topology_version != frame.topology_version) skin.triangles = mesh.triangles;
+  const bool new_topology = frame.topology_version == 0 || skin.topology_version != frame.topology_version;
+  if (new_topology) skin.triangles = mesh.triangles;
+  const bool same_positions = !new_topology && frame.positions_version != 0 &&
+                              skin.positions_version == frame.positions_version &&
+                              skin.positions.size() == frame.skin.size() && skin.heat.empty() != heat;
   skin.topology_version = frame.topology_version;
-  skin.positions.assign(frame.skin.begin(), frame.skin.end());
   skin.positions_version = frame.positions_version;
+  if (same_positions) return;  // an idle frame: nothing to copy
+  skin.positions.assign(frame.skin.begin(), frame.skin.end());
   if (heat) skin.heat.assign(frame.heat.begin(), frame.heat.end());
   else skin.heat.clear();
 }
 
-void fill_controls(const Rig& rig, const RigFrameView& frame, const RigSelection& selection, const OverlaySizes& sizes,
-                   std::vector<render::Sphere>& spheres) {
+/// Every control point (`controls`), or only those in no wrinkle, flagged (`unassigned`), or both.
+void fill_controls(const Rig& rig, const RigFrameView& frame, const RigSelection& selection, const RigLayers& layers,
+                   const OverlaySizes& sizes, std::vector<render::Sphere>& spheres) {
+  std::vector<bool> unassigned;
+  if (layers.unassigned) points_in_no_wrinkle(rig, unassigned);
   for (std::size_t k = 0; k < rig.points.size(); ++k) {
+    const bool flagged = layers.unassigned && unassigned[k];
+    if (!layers.controls && !flagged) continue;
     const RigPoint& p = rig.points[k];
     double radius = sizes.point_radius;
     if (p.kind == PointKind::Inflation) {
       const double weight = frame.point_weights.empty() ? p.weight : frame.point_weights[k];
       radius *= std::cbrt(std::max(weight, 0.0));
     }
-    spheres.push_back({frame.point_positions[k], radius, sphere_kind(p.kind), contains(selection.points, p.id)});
+    spheres.push_back({frame.point_positions[k], radius, sphere_kind(p.kind), contains(selection.points, p.id), flagged});
   }
 }
 
@@ -96,13 +107,40 @@ void fill_skeleton(const Rig& rig, const RigFrameView& frame, const RigSelection
   skeleton.selected = selected ? *selected : -1;
 }
 
+/// The box's 8 corners and its 12 edges, each joining two corners whose indices differ in one bit.
+void fill_cage(const RigFrameView& frame, const OverlaySizes& sizes, render::Cage& cage) {
+  cage.corners.assign(frame.cage.begin(), frame.cage.end());
+  cage.radius = sizes.cage_radius;
+  for (int bit : {1, 2, 4})
+    for (int i = 0; i < static_cast<int>(cage.corners.size()); ++i)
+      if (!(i & bit)) cage.edges.push_back({i, i | bit});
+}
+
 }  // namespace
+
+std::span<const Vec3> cage_of(const Deformer& deformer) {
+  return deformer.nodes().first(static_cast<std::size_t>(deformer.cage_count()));
+}
+
+void points_in_no_wrinkle(const Rig& rig, std::vector<bool>& out) {
+  std::vector<int> used;
+  for (const Wrinkle& w : rig.wrinkles) {
+    used.insert(used.end(), w.wrinkle_points.begin(), w.wrinkle_points.end());
+    used.insert(used.end(), w.influenced_points.begin(), w.influenced_points.end());
+    if (w.inflation_point) used.push_back(*w.inflation_point);
+  }
+  std::sort(used.begin(), used.end());
+  out.resize(rig.points.size());
+  for (std::size_t k = 0; k < rig.points.size(); ++k)
+    out[k] = !std::binary_search(used.begin(), used.end(), rig.points[k].id);
+}
 
 OverlaySizes OverlaySizes::for_diagonal(double diagonal) {
   return {.point_radius = 0.0095 * diagonal,
           .line_radius = 0.003 * diagonal,
           .marker_radius = 0.013 * diagonal,
-          .joint_radius = 0.014 * diagonal};
+          .joint_radius = 0.014 * diagonal,
+          .cage_radius = 0.0025 * diagonal};
 }
 
 void build_rig_scene(const Rig& rig, const Mesh& rest_mesh, const RigFrameView& frame, const RigSelection& selection,
@@ -112,20 +150,23 @@ void build_rig_scene(const Rig& rig, const Mesh& rest_mesh, const RigFrameView& 
   fill_skin(rest_mesh, frame, heat, scene.skin);
 
   scene.spheres.clear();
-  if (layers.controls) fill_controls(rig, frame, selection, sizes, scene.spheres);
+  if (layers.controls || layers.unassigned) fill_controls(rig, frame, selection, layers, sizes, scene.spheres);
   if (layers.wrinkles) fill_wrinkles(rig, frame, selection, sizes, scene.polylines);
   else scene.polylines.clear();
   scene.skeleton.joints.clear();
   scene.skeleton.parents.clear();
   scene.skeleton.selected = -1;
   if (layers.skeleton) fill_skeleton(rig, frame, selection, sizes, scene.skeleton);
+  scene.cage.corners.clear();
+  scene.cage.edges.clear();
+  if (layers.cage) fill_cage(frame, sizes, scene.cage);
 
   render::Display& d = scene.display;
   d.skin = layers.skin;
   d.wireframe = layers.wireframe;
   d.heat = heat;
   d.xray = layers.xray;
-  d.overlays = layers.controls || layers.wrinkles || layers.skeleton;
+  d.overlays = layers.controls || layers.wrinkles || layers.skeleton || layers.cage || layers.unassigned;
 }
 
 void posed_joint_centres(const Skeleton& skeleton, std::span<const Rigid> world, std::vector<Vec3>& out) {

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "dffd/deformer.h"
 #include "mesh/mesh.h"
 #include "render/scene.h"
 #include "rig/rig.h"
@@ -22,6 +23,10 @@ struct RigLayers {
   bool controls = false;  ///< control points as spheres coloured by kind
   bool wrinkles = false;  ///< wrinkle lines with their axis points marked
   bool skeleton = false;  ///< bones and joints
+  bool cage = false;      ///< the DFFD cage's corners and edges (RigFrameView::cage)
+  /// Control points in no wrinkle (not on its line, in its influenced set or its inflation point)
+  /// ringed in the warning colour; with `controls` off, only those points are drawn.
+  bool unassigned = false;
   bool xray = false;      ///< translucent skin: overlays inside and behind it stay visible
   /// Colour the skin by this control point's region of influence (the heat values given to
   /// build_rig_scene); nullopt: the skin's own material.
@@ -43,6 +48,7 @@ struct OverlaySizes {
   double line_radius;     ///< a wrinkle line's tube
   double marker_radius;   ///< a wrinkle's axis points
   double joint_radius;    ///< a skeleton joint (bones taper from it)
+  double cage_radius;     ///< the cage's edges (its corners are 2.5x as large)
   /// The sizes for a mesh whose bounding-box diagonal is `diagonal` (> 0, mesh units).
   static OverlaySizes for_diagonal(double diagonal);
 };
@@ -57,6 +63,9 @@ struct RigFrameView {
   std::span<const Vec3> joint_centres;  ///< J posed joint centres (posed_joint_centres)
   /// V values in [0, 1] for the heat layer (heat_of_control); empty: no heat map.
   std::span<const float> heat;
+  /// The DFFD cage's 8 corners (Deformer::nodes() before cage_count(), as control_set.h orders
+  /// them: bit 0 of the index is x, bit 1 y, bit 2 z); empty: the rig has no cage.
+  std::span<const Vec3> cage;
   /// Change counters handed to render::Skin (scene.h): bump `topology_version` when the rest
   /// mesh's triangles change, `positions_version` when the skin or the heat values do. 0 means
   /// "unknown": the renderer re-uploads every frame.
@@ -65,15 +74,24 @@ struct RigFrameView {
 };
 
 /// Refills `scene` with the rig's picture: the skin (triangles copied only when
-/// `frame.topology_version` is 0 or differs from the scene's), control points as spheres of
+/// `frame.topology_version` is 0 or differs from the scene's, positions and heat only when
+/// `frame.positions_version` is 0 or differs), control points as spheres of
 /// their kind (an inflation point's radius grows with the cube root of its current weight),
 /// each wrinkle with points as a polyline through them (closed or open, its axis points marked),
-/// the skeleton as joints and bones, the selection highlighted, the display flags set from
+/// the skeleton as joints and bones, the cage's corners and its 12 edges, control points in no
+/// wrinkle flagged, the selection highlighted, the display flags set from
 /// `layers`. Layers that are off leave their lists empty. The grid and background keep the
 /// scene's settings. Sizes come from `sizes` (OverlaySizes::for_diagonal of the rest mesh).
 /// Throws std::invalid_argument when the frame's sizes do not match the rig and mesh.
 void build_rig_scene(const Rig& rig, const Mesh& rest_mesh, const RigFrameView& frame, const RigSelection& selection,
                      const RigLayers& layers, const OverlaySizes& sizes, render::Scene& scene);
+
+/// The cage corners of a frozen DFFD (its first cage_count() nodes), for RigFrameView::cage.
+std::span<const Vec3> cage_of(const Deformer& deformer);
+
+/// Whether each control point (Rig::points order) is in no wrinkle: on no wrinkle's line, in no
+/// influenced set, no wrinkle's inflation point. `out` is resized to P.
+void points_in_no_wrinkle(const Rig& rig, std::vector<bool>& out);
 
 /// Posed joint centres: `out[j]` = T_j(c_j), where `world` = forward_kinematics(skeleton, angles)
 /// (J entries) and c_j are the rest centres. `out` is resized to J.

@@ -6,6 +6,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <regex>
+#include <string>
 
 #include "mesh/mesh_io.h"
 #include "run_handrig.h"
@@ -65,7 +67,11 @@ TEST(CliScript, RebuildsAWrinkleOfTheBundledHandFromPicks) {
   ASSERT_EQ(run.status, 0) << run.err;
   const RunResult valid = run_handrig({"validate", dir / "index_dip.rig.json"});
   ASSERT_EQ(valid.status, 0) << valid.err;
-  EXPECT_THAT(valid.out, HasSubstr("valid: 20 joints, 20 wrinkles, 1178 control points"));
+  // The script spawns 8 constraint points on top of the bundled rig's.
+  const RunResult bundled = run_handrig({"validate", source_path("assets/hand.rig.json")});
+  std::smatch count;
+  ASSERT_TRUE(std::regex_search(bundled.out, count, std::regex("20 wrinkles, ([0-9]+) control points"))) << bundled.out;
+  EXPECT_THAT(valid.out, HasSubstr("valid: 20 joints, 20 wrinkles, " + std::to_string(std::stoi(count[1]) + 8) + " control points"));
 
   ASSERT_EQ(run_handrig({"pose", dir / "index_dip.rig.json", "--out", dir / "rest.obj"}).status, 0);
   ASSERT_EQ(run_handrig({"pose", dir / "index_dip.rig.json", "--set", "index_dip.flex=60", "--out", dir / "bent.obj"}).status, 0);

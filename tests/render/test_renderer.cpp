@@ -10,6 +10,7 @@
 #include "dffd/error.h"
 #include "image_compare.h"
 #include "mesh/primitives.h"
+#include "render/closed_surface.h"
 #include "render/offscreen.h"
 #include "render/overlay_instances.h"
 #include "render/vertex_normals.h"
@@ -45,6 +46,35 @@ TEST(Renderer, UploadsTheTopologyOnceAndPositionsOnlyWhenTheirVersionChanges) {
   scene.skin = skin_of(make_uv_sphere(2, 8, 16));  // a new mesh, same versions: sizes differ
   r.render(scene, cam, 64, 64);
   EXPECT_EQ(r.renderer().uploads().topology, 2);
+}
+
+TEST(Renderer, RedrawsOnlyWhenTheFrameWouldChange) {
+  OffscreenRenderer r;
+  Scene scene = finger_scene(10);
+  scene.skin.topology_version = 1;
+  scene.skin.positions_version = 1;
+  view::Camera cam = view::frame_box(view::bounds_of(bent_finger(10).positions), view::NamedView::back, 1.0);
+  Renderer& renderer = r.renderer();
+  EXPECT_TRUE(renderer.draw_if_changed(scene, cam, 64, 64));
+  const Image first = renderer.capture();
+  EXPECT_FALSE(renderer.draw_if_changed(scene, cam, 64, 64));  // nothing changed
+  EXPECT_EQ(renderer.capture().rgba, first.rgba);
+  EXPECT_EQ(renderer.frames_drawn(), 1);
+  scene.spheres[0].center.x += 0.1;  // an overlay moved
+  EXPECT_TRUE(renderer.draw_if_changed(scene, cam, 64, 64));
+  cam.orbit(5, 0);
+  EXPECT_TRUE(renderer.draw_if_changed(scene, cam, 64, 64));
+  EXPECT_TRUE(renderer.draw_if_changed(scene, cam, 64, 48));  // resized
+  scene.display.wireframe = true;
+  EXPECT_TRUE(renderer.draw_if_changed(scene, cam, 64, 48));
+  scene.skin.positions_version = 2;
+  EXPECT_TRUE(renderer.draw_if_changed(scene, cam, 64, 48));
+  EXPECT_FALSE(renderer.draw_if_changed(scene, cam, 64, 48));
+  scene.skin.positions_version = 0;  // unknown: always drawn
+  EXPECT_TRUE(renderer.draw_if_changed(scene, cam, 64, 48));
+  EXPECT_TRUE(renderer.draw_if_changed(scene, cam, 64, 48));
+  renderer.draw(scene, cam, 64, 48);  // draw() always draws
+  EXPECT_EQ(renderer.frames_drawn(), 9);
 }
 
 TEST(Renderer, CapturesOpaqueRgbaOfTheRequestedSizeWithMultisampling) {
@@ -146,15 +176,44 @@ TEST(OverlayInstances, FlattenSpheresPolylinesAndTheSkeletonInTheirColours) {
   ASSERT_EQ(o.spheres.size(), 7u);
   ASSERT_EQ(o.tubes.size(), 4u);
   EXPECT_EQ(o.spheres[0].center_radius, (std::array<float, 4>{1, 2, 3, 0.5}));
-  EXPECT_EQ(o.spheres[0].color_highlight[3], 1.0f);
-  EXPECT_FLOAT_EQ(o.spheres[0].color_highlight[1], to_linear(palette::inflation_point)[1]);
+  EXPECT_EQ(o.spheres[0].color_marks[3], 1.0f);
+  EXPECT_FLOAT_EQ(o.spheres[0].color_marks[1], to_linear(palette::inflation_point)[1]);
   EXPECT_EQ(o.tubes[2].to_radius[0], 0.0f);  // closing segment back to the first point
-  EXPECT_FLOAT_EQ(o.spheres[4].color_highlight[0], to_linear(palette::marker)[0]);
-  EXPECT_FLOAT_EQ(o.spheres[6].color_highlight[0], to_linear(palette::joint)[0]);
-  EXPECT_EQ(o.spheres[6].color_highlight[3], 1.0f);  // the selected joint
-  EXPECT_EQ(o.spheres[5].color_highlight[3], 0.0f);
+  EXPECT_FLOAT_EQ(o.spheres[4].color_marks[0], to_linear(palette::marker)[0]);
+  EXPECT_FLOAT_EQ(o.spheres[6].color_marks[0], to_linear(palette::joint)[0]);
+  EXPECT_EQ(o.spheres[6].color_marks[3], 1.0f);  // the selected joint
+  EXPECT_EQ(o.spheres[5].color_marks[3], 0.0f);
   EXPECT_FLOAT_EQ(o.tubes[3].from_radius[3], 0.55f * 0.4f);
   EXPECT_FLOAT_EQ(o.tubes[3].to_radius[3], 0.25f * 0.4f);
+}
+
+TEST(OverlayInstances, MarkFlaggedSpheresAndDrawTheCageInItsColour) {
+  Scene scene;
+  scene.spheres = {{{0, 0, 0}, 0.5, SphereKind::standard, false, true}, {{1, 0, 0}, 0.5, SphereKind::standard, true, true}};
+  scene.cage.corners = {{0, 0, 0}, {2, 0, 0}, {0, 2, 0}};
+  scene.cage.edges = {{0, 1}, {0, 2}, {1, 5}};  // 5 is out of range: skipped
+  scene.cage.radius = 0.1;
+  const OverlayInstances o = overlay_instances(scene);
+  ASSERT_EQ(o.spheres.size(), 5u);
+  EXPECT_EQ(o.spheres[0].color_marks[3], 2.0f);  // flag
+  EXPECT_EQ(o.spheres[1].color_marks[3], 3.0f);  // flag and highlight
+  EXPECT_FLOAT_EQ(o.spheres[2].center_radius[3], 0.25f);
+  EXPECT_FLOAT_EQ(o.spheres[4].color_marks[2], to_linear(palette::cage)[2]);
+  ASSERT_EQ(o.tubes.size(), 2u);
+  EXPECT_EQ(o.tubes[1].to_radius, (std::array<float, 4>{0, 2, 0, 0.1f}));
+}
+
+TEST(ClosedSurface, OnlyAClosedOutwardMeshMayHaveItsBackFacesCulled) {
+  const Mesh sphere = make_uv_sphere(1.0, 8, 16);
+  EXPECT_TRUE(is_closed_outward(sphere.positions, sphere.triangles));
+  std::vector<std::array<int, 3>> inward = sphere.triangles;
+  for (auto& t : inward) std::swap(t[1], t[2]);
+  EXPECT_FALSE(is_closed_outward(sphere.positions, inward));
+  const std::vector<std::array<int, 3>> open(sphere.triangles.begin() + 1, sphere.triangles.end());
+  EXPECT_FALSE(is_closed_outward(sphere.positions, open));
+  EXPECT_FALSE(is_closed_outward(sphere.positions, {}));
+  const Mesh finger = bent_finger(30);
+  EXPECT_TRUE(is_closed_outward(finger.positions, finger.triangles));
 }
 
 class PngFiles : public handrig::testing::TempDirTest {};
