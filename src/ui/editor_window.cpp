@@ -6,6 +6,7 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
+#include <algorithm>
 #include <chrono>
 #include <deque>
 #include <exception>
@@ -27,6 +28,7 @@ using Clock = std::chrono::steady_clock;
 
 constexpr int kFramesAfterEvent = 3;  // ImGui settles hover and popups over a few frames
 constexpr double kIdleWaitSeconds = 0.5;
+constexpr int kDragDownscale = 2;  // per axis, while something is dragged
 
 /// Runs `step`; an exception becomes the error modal. Returns false when one was thrown.
 template <typename Step>
@@ -137,8 +139,11 @@ void EditorWindow::frame(Workspace& workspace) {
 
   guarded(workspace, [&] {
     const render::Scene& scene = p.scene.build(workspace.state(), workspace.display);
-    // Hovering and panel work change nothing in the scene: the last 3D frame stands.
-    p.renderer.draw_if_changed(scene, workspace.state().view.camera, width, height);
+    // Hovering and panel work change nothing in the scene: the last 3D frame stands. While the
+    // view or the rig is dragged, a quarter of the pixels (the CPU rasteriser's cost is per pixel),
+    // scaled up by present(); the frame after the drag is full size again (the size is in the key).
+    const int scale = p.viewport.moving() ? kDragDownscale : 1;
+    p.renderer.draw_if_changed(scene, workspace.state().view.camera, std::max(1, width / scale), std::max(1, height / scale));
     p.renderer.present(width, height);
   });
   p.imgui.render();

@@ -31,6 +31,12 @@ class ViewportController {
     if (gesture_ != Gesture::box) return std::nullopt;
     return std::pair{start_, last_};
   }
+  /// A drag that moves the picture is in progress: orbit, pan, dolly, or points, a joint or a
+  /// joint centre being dragged.
+  bool moving() const {
+    return gesture_ == Gesture::orbit || gesture_ == Gesture::pan || gesture_ == Gesture::dolly ||
+           gesture_ == Gesture::move_points || gesture_ == Gesture::pose_joint || gesture_ == Gesture::move_joint;
+  }
   /// Ends whatever gesture is in progress without finishing it (after an error, or a dialog).
   void cancel(Workspace& workspace);
 
