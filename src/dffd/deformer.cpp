@@ -91,17 +91,29 @@ struct Deformer::Impl {
         if (!q) q = std::make_unique<SibsonQuery>(t);
         const auto [begin, end] = ranges[r];
         const std::size_t b = vertices[begin] / kBlockSize;
+        // The new rows first, so that the block is allocated at its final size (a guess would touch,
+        // and have the kernel clear, memory it never uses).
+        std::vector<NeighborWeight> rows, row;
+        std::vector<std::pair<VertexBinding, std::size_t>> ends;  // per new row: binding, end in rows
+        for (std::size_t k = begin; k < end; ++k) {
+          const VertexBinding binding = compute_row(*q, vertices[k], cage_count, row);
+          if (binding != VertexBinding::Outside) rows.insert(rows.end(), row.begin(), row.end());
+          ends.emplace_back(binding, rows.size());
+        }
+        std::size_t entries = rows.size();
+        for (int local = 0, k = static_cast<int>(begin); local < blocks[b].size(); ++local) {
+          if (k < static_cast<int>(end) && vertices[k] == blocks[b].first() + local) ++k;
+          else entries += blocks[b].row(local).size();
+        }
         FrozenBlock next(blocks[b].first(), blocks[b].size(), memory);
-        const std::size_t guess = blocks[b].entry_count() ? blocks[b].entry_count() + 64 : 16 * kBlockSize;
-        next.reserve(guess, ctx.degree);
-        std::vector<NeighborWeight> row;
+        next.reserve(entries, ctx.degree);
         std::size_t k = begin;
         for (int local = 0; local < blocks[b].size(); ++local) {
-          const int v = blocks[b].first() + local;
-          if (k < end && vertices[k] == v) {
+          if (k < end && vertices[k] == blocks[b].first() + local) {
+            const std::size_t first = k == begin ? 0 : ends[k - begin - 1].second;
+            const auto [binding, last] = ends[k - begin];
+            next.append_row(binding, std::span(rows).subspan(first, last - first), ctx);
             ++k;
-            const VertexBinding binding = compute_row(*q, v, cage_count, row);
-            next.append_row(binding, row, ctx);
           } else {
             next.append_copy(blocks[b], local);
           }

@@ -24,6 +24,8 @@ using Tds = CGAL::Triangulation_data_structure_3<Vb, Cbi>;
 using DT = CGAL::Delaunay_triangulation_3<K, Tds>;
 using Point = K::Point_3;
 
+constexpr int kChangedCell = -2;  // a cell's info between an edit and rebuild_tets()
+
 Point to_cgal(const Vec3& p) { return {p.x, p.y, p.z}; }
 Vec3 from_cgal(const Point& p) { return {p.x(), p.y(), p.z()}; }
 
@@ -68,10 +70,12 @@ struct Delaunay::Impl {
     const Point cc = CGAL::circumcenter(p0, c->vertex(1)->point(), c->vertex(2)->point(), c->vertex(3)->point());
     return {from_cgal(cc), CGAL::squared_distance(cc, p0)};
   }
+  // Also marks the cells as changed, so that rebuild_tets() recomputes their spheres and planes.
   void add_spheres(const std::vector<DT::Cell_handle>& cells, Change& change) const {
     for (DT::Cell_handle c : cells) {
       if (dt.is_infinite(c)) change.global = true;
       else change.spheres.push_back(sphere_of(c));
+      c->info() = kChangedCell;
     }
   }
   void check_new_point(const Vec3& p, int ignore) const {
@@ -94,7 +98,7 @@ Delaunay::Delaunay(std::span<const Vec3> points, const std::vector<std::string>&
   impl_->handles.resize(points.size());
   for (auto v = impl_->dt.finite_vertices_begin(); v != impl_->dt.finite_vertices_end(); ++v)
     impl_->handles[v->info()] = v;
-  rebuild_tets();
+  rebuild_tets(false);
 }
 
 Delaunay::~Delaunay() = default;
@@ -115,7 +119,7 @@ Change Delaunay::insert(const Vec3& p) {
   std::vector<DT::Cell_handle> created;
   impl_->dt.incident_cells(v, std::back_inserter(created));
   impl_->add_spheres(created, change);
-  rebuild_tets();
+  rebuild_tets(true);
   return change;
 }
 
@@ -130,7 +134,7 @@ Change Delaunay::remove(int index) {
   impl_->add_spheres(created, change);
   impl_->handles.erase(impl_->handles.begin() + index);
   for (std::size_t i = index; i < impl_->handles.size(); ++i) impl_->handles[i]->info() = static_cast<int>(i);
-  rebuild_tets();
+  rebuild_tets(true);
   return change;
 }
 
@@ -155,23 +159,8 @@ Change Delaunay::move(int index, const Vec3& p) {
   cells.clear();
   impl_->dt.incident_cells(v, std::back_inserter(cells));
   impl_->add_spheres(cells, change);
-  rebuild_tets();
+  rebuild_tets(true);
   return change;
-}
-
-double center_error(const Vec3& p0, const Vec3& p1, const Vec3& p2, const Vec3& p3, const Vec3& c) {
-  constexpr double eps = 0x1p-52;
-  const Vec3 a = p1 - p0, b = p2 - p0, d = p3 - p0, q = c - p0;
-  // The exact centre c* solves A (c* - p0) = h with rows of A the edges a, b, d and h_k = |edge_k|^2 / 2.
-  const Vec3 r{dot(a, q) - 0.5 * dot(a, a), dot(b, q) - 0.5 * dot(b, b), dot(d, q) - 0.5 * dot(d, d)};
-  const double det = dot(a, cross(b, d));
-  if (!(std::abs(det) > 0)) return INFINITY;
-  const Vec3 c0 = cross(b, d), c1 = cross(d, a), c2 = cross(a, b);  // columns of adj(A)
-  const double inverse_norm = std::sqrt(dot(c0, c0) + dot(c1, c1) + dot(c2, c2)) / std::abs(det);
-  const double edges = std::sqrt(dot(a, a) + dot(b, b) + dot(d, d));
-  const double rounding = 8 * eps * (edges * norm(q) + edges * edges);
-  const double bound = 2.0 * inverse_norm * (norm(r) + rounding) * (1 + 64 * eps);
-  return std::isfinite(bound) ? bound : INFINITY;
 }
 
 std::vector<int> Delaunay::neighbors_of(int index) const {
@@ -183,34 +172,47 @@ std::vector<int> Delaunay::neighbors_of(int index) const {
   return ids;
 }
 
-void Delaunay::rebuild_tets() {
+void Delaunay::rebuild_tets(bool keep_unchanged) {
   DT& dt = impl_->dt;
   TetMesh t;
   t.points.resize(impl_->handles.size());
   for (std::size_t i = 0; i < impl_->handles.size(); ++i) t.points[i] = from_cgal(impl_->handles[i]->point());
+  // Cells an edit left alone still hold their previous index: their spheres and planes are copied.
+  std::vector<int> previous;
   int next = 0;
-  for (auto c = dt.all_cells_begin(); c != dt.all_cells_end(); ++c) c->info() = dt.is_infinite(c) ? -1 : next++;
+  for (auto c = dt.all_cells_begin(); c != dt.all_cells_end(); ++c) {
+    if (dt.is_infinite(c)) {
+      c->info() = -1;
+      continue;
+    }
+    previous.push_back(keep_unchanged ? c->info() : kChangedCell);
+    c->info() = next++;
+  }
   t.cells.resize(next);
   t.neighbors.resize(next);
-  t.mirror.resize(next);
-  t.circumcenters.resize(next);
-  t.center_errors.resize(next);
+  t.spheres.resize(next);
+  t.planes.resize(next);
+  std::vector<int> changed;
   for (auto c = dt.finite_cells_begin(); c != dt.finite_cells_end(); ++c) {
     const int id = c->info();
     for (int i = 0; i < 4; ++i) {
       t.cells[id][i] = c->vertex(i)->info();
       t.neighbors[id][i] = c->neighbor(i)->info();
-      t.mirror[id][i] = static_cast<std::int8_t>(t.neighbors[id][i] < 0 ? -1 : c->neighbor(i)->index(c));
+    }
+    if (const int old = previous[id]; old >= 0) {
+      t.spheres[id] = tets_.spheres[old];
+      t.planes[id] = tets_.planes[old];
+    } else {
+      changed.push_back(id);
     }
   }
   // The spheres are the costly part: computed from the flat arrays, on all cores.
-  tbb::parallel_for(tbb::blocked_range<int>(0, next, 256), [&](const tbb::blocked_range<int>& range) {
-    for (int id = range.begin(); id != range.end(); ++id) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, changed.size(), 256), [&](const auto& range) {
+    for (std::size_t k = range.begin(); k != range.end(); ++k) {
+      const int id = changed[k];
       const auto& v = t.cells[id];
-      const Vec3 &p0 = t.points[v[0]], &p1 = t.points[v[1]], &p2 = t.points[v[2]], &p3 = t.points[v[3]];
-      const Point cc = CGAL::circumcenter(to_cgal(p0), to_cgal(p1), to_cgal(p2), to_cgal(p3));
-      t.circumcenters[id] = from_cgal(cc);
-      t.center_errors[id] = center_error(p0, p1, p2, p3, t.circumcenters[id]);
+      t.spheres[id] = cell_sphere(t.points[v[0]], t.points[v[1]], t.points[v[2]], t.points[v[3]]);
+      t.planes[id] = facet_planes(t, id);
     }
   });
   tets_ = std::move(t);

@@ -53,7 +53,9 @@ class Delaunay {
   struct Impl;
   std::unique_ptr<Impl> impl_;
   TetMesh tets_;
-  void rebuild_tets();
+  /// Flattens the triangulation into tets_; with `keep_unchanged`, cells not marked changed by the
+  /// edit keep their spheres and planes from the previous tets_.
+  void rebuild_tets(bool keep_unchanged);
 };
 
 }  // namespace handrig

@@ -15,12 +15,30 @@ K::Point_3 P(const Vec3& p) { return {p.x, p.y, p.z}; }
 
 int next_around_edge(int i, int j) { return CGAL::Triangulation_utils_3::next_around_edge(i, j); }
 
-/// Signed volume of the tetrahedron (a, b, c, d), as CGAL's Compute_volume_3.
-double volume(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
-  return dot(cross(b - a, c - a), d - a) / 6.0;
-}
+/// Six times the signed volume of the tetrahedron (a, b, c, d): the edge walk's volumes all carry
+/// the factor, which the normalisation removes.
+double volume6(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) { return dot(cross(b - a, c - a), d - a); }
 
 Vec3 midpoint(const Vec3& a, const Vec3& b) { return (a + b) * 0.5; }
+
+/// CGAL's orientation(a, b, c, d), the sign of det(b - a, c - a, d - a), decided in floating point
+/// when Shewchuk's static bound allows and exactly otherwise.
+CGAL::Orientation orientation(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  const Vec3 u = b - a, v = c - a, w = d - a;
+  const double vw_x = v.y * w.z - v.z * w.y, vw_y = v.z * w.x - v.x * w.z, vw_z = v.x * w.y - v.y * w.x;
+  const double det = u.x * vw_x + u.y * vw_y + u.z * vw_z;
+  const double permanent = std::abs(u.x) * (std::abs(v.y * w.z) + std::abs(v.z * w.y)) +
+                           std::abs(u.y) * (std::abs(v.z * w.x) + std::abs(v.x * w.z)) +
+                           std::abs(u.z) * (std::abs(v.x * w.y) + std::abs(v.y * w.x));
+  constexpr double kBound = (7.0 + 56.0 * 0x1p-53) * 0x1p-53;
+  if (det > kBound * permanent) return CGAL::POSITIVE;
+  if (-det > kBound * permanent) return CGAL::NEGATIVE;
+  return CGAL::orientation(P(a), P(b), P(c), P(d));
+}
+
+/// Power of x with respect to the circumsphere (centre c) through p0, in the form that stays accurate
+/// for the large spheres of flat cells.
+double power(const Vec3& x, const Vec3& p0, const Vec3& c) { return dot(x - p0, x + p0 - 2.0 * c); }
 
 }  // namespace
 
@@ -41,18 +59,17 @@ void SibsonQuery::next_epoch() {
 int SibsonQuery::locate(const Vec3& x, bool& outside) {
   outside = false;
   int c = (hint_ >= 0 && hint_ < static_cast<int>(t_.cell_count())) ? hint_ : 0;
-  const K::Point_3 q = P(x);
   for (std::size_t steps = 0; steps < 4 * t_.cell_count() + 16; ++steps) {
     rng_ ^= rng_ << 13, rng_ ^= rng_ >> 7, rng_ ^= rng_ << 17;
     const int start = static_cast<int>(rng_ & 3);
     const auto& v = t_.cells[c];
     int next = -2;
-    K::Point_3 p[4] = {P(t_.points[v[0]]), P(t_.points[v[1]]), P(t_.points[v[2]]), P(t_.points[v[3]])};
+    const Vec3* p[4] = {&t_.points[v[0]], &t_.points[v[1]], &t_.points[v[2]], &t_.points[v[3]]};
     for (int k = 0; k < 4 && next == -2; ++k) {
       const int i = (start + k) & 3;
-      const K::Point_3 own = p[i];
-      p[i] = q;
-      if (CGAL::orientation(p[0], p[1], p[2], p[3]) == CGAL::NEGATIVE) next = t_.neighbors[c][i];
+      const Vec3* own = p[i];
+      p[i] = &x;
+      if (orientation(*p[0], *p[1], *p[2], *p[3]) == CGAL::NEGATIVE) next = t_.neighbors[c][i];
       p[i] = own;
     }
     if (next == -2) return c;
@@ -70,52 +87,53 @@ int SibsonQuery::locate(const Vec3& x, bool& outside) {
 void SibsonQuery::test_cell(int cell, const Vec3& x) {
   CellMark& mark = marks_[cell];
   mark.stamp = epoch_;
-  const auto& v = t_.cells[cell];
-  // Floating-point filter on the stored sphere: the power of x, (x - p0).(x + p0 - 2c), is negative
-  // inside. Its error is at most |x - p0| 2|c - c*| plus rounding; decide exactly only within that.
+  // Floating-point filter on the stored sphere (TetMesh::spheres); decide exactly only near it.
   constexpr double eps = 0x1p-52;
-  const Vec3& p0 = t_.points[v[0]];
-  const Vec3 e = x - p0, f = x + p0 - 2.0 * t_.circumcenters[cell];
-  const double power = dot(e, f);
-  const auto l1 = [](const Vec3& a) { return std::abs(a.x) + std::abs(a.y) + std::abs(a.z); };
-  const double x1 = l1(x), p1 = l1(p0);
-  const double rounding = 8 * eps * (x1 + p1) * (x1 + p1 + 2.0 * l1(t_.circumcenters[cell]));
-  const double bound = l1(e) * 2.0 * t_.center_errors[cell] + rounding;
+  const CellSphere& sphere = t_.spheres[cell];
+  const Vec3 d = x - sphere.center;
+  const double d2 = dot(d, d);
+  const double value = d2 - sphere.squared_radius;
+  const double l1 = std::abs(d.x) + std::abs(d.y) + std::abs(d.z);
+  const double bound = sphere.error_slope * l1 + sphere.error_offset + 8 * eps * d2;
   bool inside;
-  if (power < -bound) {
+  if (value < -bound) {
     inside = true;
-  } else if (power > bound) {
+  } else if (value > bound) {
     inside = false;
   } else {
     // Cells are positively oriented: the positive side of their oriented sphere is the inside.
-    inside = CGAL::side_of_oriented_sphere(P(p0), P(t_.points[v[1]]), P(t_.points[v[2]]), P(t_.points[v[3]]), P(x)) ==
+    const auto& v = t_.cells[cell];
+    const auto& p = t_.points;
+    inside = CGAL::side_of_oriented_sphere(P(p[v[0]]), P(p[v[1]]), P(p[v[2]]), P(p[v[3]]), P(x)) ==
              CGAL::ON_POSITIVE_SIDE;
   }
   mark.local = inside ? static_cast<int>(conflict_.size()) : -1;
   if (inside) conflict_.push_back(cell);
 }
 
-// Centre of the sphere through x and the facet of conflict cell `cell` opposite `facet`, computed
-// relative to x once per facet and stored for both conflict cells that share it (the decompositions
-// rely on both seeing the same bits). Also records whether x is clear of the facet's plane.
+// Centre of the sphere through x and the boundary facet of conflict cell `cell` opposite `facet`
+// (a vertex of x's new Voronoi cell), computed once per facet. It lies on the old Voronoi edge
+// between the centres of the two cells that share the facet, where the power of x, affine along
+// that edge, goes from negative (inside `cell`'s sphere) to non-negative: found there, it stays
+// on the edge even where x is within rounding of the facet's circumcircle (cospherical points),
+// where the sphere through x and the facet is undetermined and a direct solve blows up.
 const Vec3& SibsonQuery::new_center(int cell, int facet, const Vec3& x) {
   const int key = 4 * marks_[cell].local + facet;
   if (facet_state_[key] == 0) {
+    facet_state_[key] = 1;
     const auto& v = t_.cells[cell];
-    const Vec3 A = t_.points[v[(facet + 1) & 3]] - x, B = t_.points[v[(facet + 2) & 3]] - x,
-               C = t_.points[v[(facet + 3) & 3]] - x;
-    const Vec3 bc = cross(B, C), ca = cross(C, A), ab = cross(A, B);
-    const double den = 2.0 * dot(A, bc);
-    const double a2 = dot(A, A), b2 = dot(B, B), c2 = dot(C, C);
-    const Vec3 center = x + (a2 * bc + b2 * ca + c2 * ab) / den;
-    const std::uint8_t state = std::isfinite(center.x + center.y + center.z) ? 1 : 2;
-    facet_center_[key] = center;
-    facet_state_[key] = state;
     const int n = t_.neighbors[cell][facet];
-    if (n >= 0 && in_region(n)) {
-      const int twin = 4 * marks_[n].local + t_.mirror[cell][facet];
-      facet_center_[twin] = center;
-      facet_state_[twin] = state;
+    if (n >= 0) {
+      const Vec3& c = t_.spheres[cell].center;
+      const Vec3& d = t_.spheres[n].center;
+      const double inside = power(x, t_.points[v[0]], c), outside = power(x, t_.points[t_.cells[n][0]], d);
+      const double along = inside / (inside - outside);
+      facet_center_[key] = c + (std::isfinite(along) ? std::clamp(along, 0.0, 1.0) : 0.5) * (d - c);
+    } else {  // a hull facet, which x is clear of: solve for the sphere through x and the facet
+      const Vec3 A = t_.points[v[(facet + 1) & 3]] - x, B = t_.points[v[(facet + 2) & 3]] - x,
+                 C = t_.points[v[(facet + 3) & 3]] - x;
+      const Vec3 bc = cross(B, C), ca = cross(C, A), ab = cross(A, B);
+      facet_center_[key] = x + (dot(A, A) * bc + dot(B, B) * ca + dot(C, C) * ab) / (2.0 * dot(A, bc));
     }
   }
   return facet_center_[key];
@@ -127,15 +145,6 @@ void SibsonQuery::clear_accumulator() {
     std::fill(point_stamp_.begin(), point_stamp_.end(), 0);
     point_epoch_ = 1;
   }
-}
-
-void SibsonQuery::add(int point, double vol) {
-  if (point_stamp_[point] != point_epoch_) {
-    point_stamp_[point] = point_epoch_;
-    point_slot_[point] = static_cast<int>(acc_.size());
-    acc_.push_back({point, 0.0});
-  }
-  acc_[point_slot_[point]].u += vol;
 }
 
 SibsonStatus SibsonQuery::compute(const Vec3& x, std::vector<NeighborWeight>& out) {
@@ -176,18 +185,24 @@ SibsonStatus SibsonQuery::compute(const Vec3& x, std::vector<NeighborWeight>& ou
     }
   }
 
-  facet_center_.resize(4 * conflict_.size());
-  facet_state_.assign(4 * conflict_.size(), 0);
   clear_accumulator();
   if (!watson_volumes(x)) {
     ++fallbacks_;
     clear_accumulator();
+    facet_center_.resize(4 * conflict_.size());
+    facet_state_.assign(4 * conflict_.size(), 0);
     edge_walk_volumes(x);
   }
 
   double total = 0;
   for (const auto& a : acc_) total += a.u;
-  std::sort(acc_.begin(), acc_.end(), [](const auto& a, const auto& b) { return a.id < b.id; });
+  // Insertion sort: rows are short.
+  for (std::size_t i = 1; i < acc_.size(); ++i) {
+    const NeighborWeight a = acc_[i];
+    std::size_t j = i;
+    for (; j > 0 && acc_[j - 1].id > a.id; --j) acc_[j] = acc_[j - 1];
+    acc_[j] = a;
+  }
   for (const auto& a : acc_) {
     const double u = a.u / total;
     if (u > 0) out.push_back({a.id, u});
@@ -197,26 +212,28 @@ SibsonStatus SibsonQuery::compute(const Vec3& x, std::vector<NeighborWeight>& ou
 }
 
 // Watson's compound signed decomposition: for each conflict cell s and each of its vertices a, the
-// tetrahedron (centre of s, new centres of the three facets of s through a) — 4 volumes per cell and
-// no walks. Fails (returns false) when x is nearly coplanar with a facet: that facet's centre is then
-// far out, the signed terms are huge and cancel, and the sum would lose digits. The test is on the
-// cancellation itself: the terms' magnitudes may add up to at most kMaxCancellation times the result.
+// tetrahedron (centre c of s, new centres g_f of the three facets f of s through a) — 4 volumes per
+// cell and no walks. g_f = c + t_f n_f lies on the facet's axis, with t_f = power / (2 h_f), power
+// = |x - c|^2 - r^2 and h_f = n_f . (x - anchor_f); so the volume is -power^3 det(n_f, n_f', n_f'')
+// / (48 h_f h_f' h_f''): four dot products per cell with the determinants of TetMesh::planes. A
+// cell x is within rounding of the sphere of contributes ~power^3, nothing, as in the limit.
+// Fails (returns false) when x is nearly coplanar with a facet: its centre is then far out, the
+// signed terms are huge and cancel, and the sum would lose digits. The test is on the cancellation
+// itself: the terms' magnitudes may add up to at most kMaxCancellation times the result.
 bool SibsonQuery::watson_volumes(const Vec3& x) {
-  // (a, b, c, d) even permutations of a positively oriented cell, one per choice of a.
-  static constexpr int kEven[4][4] = {{0, 1, 2, 3}, {1, 0, 3, 2}, {2, 3, 0, 1}, {3, 2, 1, 0}};
   constexpr double kMaxCancellation = 1e2;  // costs at most ~2 digits of the 16
   double total = 0, magnitude = 0;
   for (const int c : conflict_) {
     const auto& v = t_.cells[c];
-    Vec3 g[4];
-    for (int m = 0; m < 4; ++m) {
-      g[m] = new_center(c, m, x);
-      if (facet_state_[4 * marks_[c].local + m] != 1) return false;
-    }
-    const Vec3& C = t_.circumcenters[c];
+    const FacetPlanes& f = t_.planes[c];
+    double h[4];
+    for (int m = 0; m < 4; ++m) h[m] = dot(f.normal[m], x - t_.points[v[f.anchor[m]]]);
+    const double p = power(x, t_.points[v[0]], t_.spheres[c].center);
+    // One division per cell: 1 / (h_b h_c h_d) = h_k / (h_0 h_1 h_2 h_3).
+    const double q = -(p * p * p) / (48.0 * ((h[0] * h[1]) * (h[2] * h[3])));
     for (int k = 0; k < 4; ++k) {
-      const auto& P = kEven[k];
-      const double vol = -volume(C, g[P[1]], g[P[2]], g[P[3]]);  // this vertex order is negative
+      const double vol = q * f.det[k] * h[k];
+      if (!std::isfinite(vol)) return false;  // x on a facet's plane
       total += vol;
       magnitude += std::abs(vol);
       add(v[k], vol);
@@ -229,18 +246,18 @@ bool SibsonQuery::watson_volumes(const Vec3& x) {
 // Voronoi vertices, new ones and edge midpoints, walking around the edges of boundary facets.
 void SibsonQuery::edge_walk_volumes(const Vec3& x) {
   for (const int c1 : conflict_) {
-    const Vec3& C1 = t_.circumcenters[c1];
+    const Vec3& C1 = t_.spheres[c1].center;
     const auto& v1 = t_.cells[c1];
     for (int i = 0; i < 4; ++i) {
       const int c2 = t_.neighbors[c1][i];
       const bool inner = c2 >= 0 && in_region(c2);
       if (inner) {
-        const Vec3& C2 = t_.circumcenters[c2];
+        const Vec3& C2 = t_.spheres[c2].center;
         for (int j = 1; j < 4; ++j) {
           const int vp = v1[(i + j) & 3];
           const int vr = v1[next_around_edge(i, (i + j) & 3)];
           const Vec3& Pp = t_.points[vp];
-          add(vp, volume(C2, C1, midpoint(Pp, t_.points[vr]), midpoint(Pp, x)));
+          add(vp, volume6(C2, C1, midpoint(Pp, t_.points[vr]), midpoint(Pp, x)));
         }
         continue;
       }
@@ -262,13 +279,13 @@ void SibsonQuery::edge_walk_volumes(const Vec3& x) {
           num_next = next_around_edge(ir, ip);
           next = t_.neighbors[c3][num_next];
         }
-        const Vec3& C3 = t_.circumcenters[c3];
+        const Vec3& C3 = t_.spheres[c3].center;
         const Vec3& C_3 = new_center(c3, num_next, x);
         const Vec3& Pp = t_.points[vp];
         const Vec3 mid_pr = midpoint(Pp, t_.points[vr]);
         const Vec3 mid_pq = midpoint(Pp, x);
-        add(vp, volume(C_1, C1, mid_pr, mid_pq) - volume(C_1, C_3, mid_pr, mid_pq) +
-                    volume(C3, C_3, mid_pr, mid_pq));
+        add(vp, volume6(C_1, C1, mid_pr, mid_pq) - volume6(C_1, C_3, mid_pr, mid_pq) +
+                    volume6(C3, C_3, mid_pr, mid_pq));
       }
     }
   }

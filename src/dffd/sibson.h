@@ -47,8 +47,8 @@ class SibsonQuery {
     int local = -1;           // its index in conflict_, or -1 if not in the conflict region
   };
   std::vector<CellMark> marks_;
-  // Per conflict cell (by index in conflict_) and facet: new circumcentre, and 0 not computed yet,
-  // 1 computed with x clear of the facet's plane, 2 computed with x nearly on it.
+  // The edge walk's boundary facets, by conflict cell (index in conflict_) and facet: the new
+  // Voronoi vertex, and whether it is computed yet.
   std::vector<Vec3> facet_center_;
   std::vector<std::uint8_t> facet_state_;
   std::size_t fallbacks_ = 0;
@@ -65,7 +65,14 @@ class SibsonQuery {
   bool watson_volumes(const Vec3& x);
   void edge_walk_volumes(const Vec3& x);
   void clear_accumulator();
-  void add(int point, double volume);
+  void add(int point, double volume) {
+    if (point_stamp_[point] != point_epoch_) {
+      point_stamp_[point] = point_epoch_;
+      point_slot_[point] = static_cast<int>(acc_.size());
+      acc_.push_back({point, 0.0});
+    }
+    acc_[point_slot_[point]].u += volume;
+  }
 };
 
 /// One-off: coordinates of `x` among `points` (builds a triangulation; use SibsonQuery for many).

@@ -167,8 +167,8 @@ TEST(Sibson, OneOffFunctionMatchesTheQueryObject) {
 namespace handrig {
 namespace {
 
-// The in-sphere filter trusts TetMesh::center_errors: each must bound the rounded centre's true
-// error, for well-shaped cells and for slivers (the cells of near-cospherical rings and grids).
+// The in-sphere filter trusts center_error(): it must bound the stored centre's true error, for
+// well-shaped cells and for slivers (the cells of near-cospherical rings and grids).
 TEST(Sibson, CenterErrorBoundsTheRoundedCircumcenter) {
   std::mt19937_64 rng(99);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -187,8 +187,10 @@ TEST(Sibson, CenterErrorBoundsTheRoundedCircumcenter) {
     ASSERT_EQ(t.cell_count(), 1u);
     const auto& v = t.cells[0];
     const Vec3 exact = testing::exact_circumcenter(t.points[v[0]], t.points[v[1]], t.points[v[2]], t.points[v[3]]);
-    const double actual = distance(t.circumcenters[0], exact);
-    EXPECT_LE(actual, t.center_errors[0] + 1e-16 * norm(exact)) << "tetrahedron " << i;
+    const Vec3& center = t.spheres[0].center;
+    const double actual = distance(center, exact);
+    const double bound = center_error(t.points[v[0]], t.points[v[1]], t.points[v[2]], t.points[v[3]], center);
+    EXPECT_LE(actual, bound + 1e-16 * norm(exact)) << "tetrahedron " << i;
   }
   EXPECT_GT(slivers, 1000);
 }

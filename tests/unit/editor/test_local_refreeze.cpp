@@ -62,13 +62,12 @@ TEST(LocalRefreeze, AfterSpawnsMovesKindChangesAndDeletesEqualsFullFreeze) {
   EXPECT_LE(testing::skin_difference(posed, expected), 1e-12);
 }
 
-// Known failure of the DFFD core, not of the editor: a constraint point re-bound onto vertex 131
-// (ring y = 2.5 of the capsule) makes every vertex of that ring cospherical with the mcp ring of
-// constraint points (two coaxial circles of radius 1 lie on one sphere). There handrig's Sibson
-// coordinates differ between local re-freeze and full freeze, and both from the limit CGAL gives
-// 1e-9 off the sphere (vertex 141, coordinate of the moved point: local 0.0083, full 0.0172,
-// limit 0.0169). Enable when src/dffd handles query points on a Delaunay sphere.
-TEST(LocalRefreeze, DISABLED_AConstraintPointReboundOntoACosphericalRing) {
+// A constraint point re-bound onto vertex 131 (ring y = 2.5 of the capsule) makes every vertex of
+// that ring cospherical with the mcp ring of constraint points (two coaxial circles of radius 1 lie
+// on one sphere), within rounding of circumcircles of Delaunay facets. Local re-freeze and full
+// freeze triangulate the cospherical points differently; both must give the continuous value
+// (vertex 141, coordinate of the moved point: 0.0169, as CGAL gives 1e-9 off the sphere).
+TEST(LocalRefreeze, AConstraintPointReboundOntoACosphericalRing) {
   Editor editor = finger_editor();
   editor.execute(move_points({{131, {0.8, 2.4, 0.75}}}));
   EXPECT_LE(largest_row_difference(editor.state()), 1e-12);
