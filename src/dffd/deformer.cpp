@@ -5,6 +5,7 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "dffd/bezier.h"
 #include "dffd/delaunay.h"
@@ -74,7 +75,9 @@ struct Deformer::Impl {
 
   // Recomputes the rows of `vertices` (sorted) and rebuilds the blocks that hold them.
   // `memory`: where the new blocks live (the full freeze's arena, or the heap for local edits).
-  void refreeze(const std::vector<int>& vertices, int cage_count, std::pmr::memory_resource* memory = nullptr) {
+  // With `given`, the rows of `vertices` are taken from it (same vertices) instead of computed.
+  void refreeze(const std::vector<int>& vertices, int cage_count, std::pmr::memory_resource* memory = nullptr,
+                const SavedRows* given = nullptr) {
     std::vector<std::pair<std::size_t, std::size_t>> ranges;  // per touched block: [begin, end) in vertices
     for (std::size_t i = 0; i < vertices.size();) {
       const std::size_t b = vertices[i] / kBlockSize;
@@ -99,9 +102,13 @@ struct Deformer::Impl {
         for (int local = 0; local < blocks[b].size(); ++local) {
           const int v = blocks[b].first() + local;
           if (k < end && vertices[k] == v) {
+            if (given) {
+              next.append_row(given->bindings[k], given->row(k), ctx);
+            } else {
+              const VertexBinding binding = compute_row(*q, v, cage_count, row);
+              next.append_row(binding, row, ctx);
+            }
             ++k;
-            const VertexBinding binding = compute_row(*q, v, cage_count, row);
-            next.append_row(binding, row, ctx);
           } else {
             next.append_copy(blocks[b], local);
           }
@@ -306,13 +313,10 @@ EditStats Deformer::apply_edit(std::vector<ControlPoint> next, const std::functi
                                std::vector<int> extra_vertices, int removed_node) {
   std::vector<int> owners = check_controls(next, vertex_count());
   EditStats stats;
-  const bool cage_moves = options_.cage.enabled && !(rig_box(impl_->mesh_box, next) == impl_->box);
-  if (!cage_moves) {
+  if (!moves_cage(next)) {
     Change change;  // the edit throws (changing nothing) if the point collides
     impl_->run([&] { change = edit(*impl_->dt); });
     if (!change.global) {
-      if (removed_node >= 0)
-        for (FrozenBlock& b : impl_->blocks) b.forget_node(removed_node);
       if (!impl_->index) impl_->index = std::make_shared<VertexIndex>(impl_->rest);
       // The spheres overlap: keep each vertex once (marks), then order the few that remain.
       std::vector<int> found = std::move(extra_vertices), vertices;
@@ -321,6 +325,9 @@ EditStats Deformer::apply_edit(std::vector<ControlPoint> next, const std::functi
       for (const int v : found)
         if (!seen[v]) seen[v] = 1, vertices.push_back(v);
       std::sort(vertices.begin(), vertices.end());
+      stats.previous = saved_rows(vertices);  // before forget_node renumbers them
+      if (removed_node >= 0)
+        for (FrozenBlock& b : impl_->blocks) b.forget_node(removed_node);
       controls_ = std::move(next);
       impl_->constraint_of_vertex = std::move(owners);
       impl_->set_context(controls_, cage_count_, options_.degree);
@@ -364,7 +371,7 @@ EditStats Deformer::move_control_point(int k, const Vec3& rest) {
   return apply_edit(std::move(next), [&](Delaunay& dt) { return dt.move(node, rest); }, {}, -1);
 }
 
-void Deformer::set_control_point_weight(int k, PointKind kind, double weight) {
+EditStats Deformer::set_control_point_weight(int k, PointKind kind, double weight) {
   if (k < 0 || static_cast<std::size_t>(k) >= controls_.size())
     throw InputError("control point " + std::to_string(k) + " does not exist");
   if (!(std::isfinite(weight) && weight > 0)) throw InputError("weight must be a finite number > 0");
@@ -387,7 +394,38 @@ void Deformer::set_control_point_weight(int k, PointKind kind, double weight) {
     for (const Influence& i : region_of_influence(k)) vertices.push_back(i.vertex);
   std::sort(vertices.begin(), vertices.end());
   vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
-  if (!vertices.empty()) impl_->refreeze(vertices, cage_count_);
+  EditStats stats;
+  if (vertices.empty()) return stats;
+  stats.previous = saved_rows(vertices);
+  impl_->refreeze(vertices, cage_count_);
+  stats.recomputed = vertices.size();
+  return stats;
+}
+
+bool Deformer::moves_cage(std::span<const ControlPoint> controls) const {
+  return options_.cage.enabled && !(rig_box(impl_->mesh_box, controls) == impl_->box);
+}
+
+SavedRows Deformer::saved_rows(std::span<const int> vertices) const {
+  SavedRows saved;
+  saved.vertices.assign(vertices.begin(), vertices.end());
+  for (const int v : vertices) {
+    if (v < 0 || static_cast<std::size_t>(v) >= vertex_count() || (!saved.bindings.empty() && v <= saved.vertices[saved.bindings.size() - 1]))
+      throw std::invalid_argument("Deformer::saved_rows: vertices must be sorted, unique and < " + std::to_string(vertex_count()));
+    saved.bindings.push_back(binding(v));
+    const std::span<const NeighborWeight> r = row(v);
+    saved.entries.insert(saved.entries.end(), r.begin(), r.end());
+    saved.ends.push_back(saved.entries.size());
+  }
+  return saved;
+}
+
+void Deformer::restore_rows(const SavedRows& rows) {
+  if (rows.vertices.empty()) return;
+  for (const NeighborWeight& e : rows.entries)
+    if (e.id < 0 || static_cast<std::size_t>(e.id) >= impl_->ctx.nodes.size())
+      throw std::invalid_argument("Deformer::restore_rows: node " + std::to_string(e.id) + " does not exist");
+  impl_->refreeze(rows.vertices, cage_count_, nullptr, &rows);
 }
 
 std::vector<Vec3> dffd_deform(std::span<const Vec3> rest_vertices, std::vector<ControlPoint> controls,

@@ -43,9 +43,25 @@ struct Influence {
   double u;
 };
 
+/// The frozen rows of some vertices, copied out (Deformer::saved_rows) to be put back later
+/// (Deformer::restore_rows). Node ids are as the Deformer numbered its nodes when they were copied.
+struct SavedRows {
+  std::vector<int> vertices;  ///< sorted, unique
+  std::vector<VertexBinding> bindings;
+  std::vector<std::size_t> ends;        ///< per vertex: the end of its row in `entries`
+  std::vector<NeighborWeight> entries;  ///< the rows, one after another
+  std::span<const NeighborWeight> row(std::size_t k) const {
+    const std::size_t begin = k ? ends[k - 1] : 0;
+    return {entries.data() + begin, entries.data() + ends[k]};
+  }
+};
+
 struct EditStats {
   bool full = false;          ///< the edit changed the cage or the hull: everything was re-frozen
   std::size_t recomputed = 0;  ///< vertices whose coordinates were recomputed
+  /// A local edit's recomputed rows as they were before it (node ids as before it: a removed
+  /// node still has its old id there). Empty after a full freeze.
+  SavedRows previous;
 };
 
 /// Frozen DFFD of one mesh. Nodes are the cage corners (first, when the cage is on) followed by the
@@ -86,8 +102,21 @@ class Deformer {
   EditStats insert_control_point(const ControlPoint& point);
   EditStats remove_control_point(int k);
   EditStats move_control_point(int k, const Vec3& rest);
-  /// Changes kind or weight (not position) of control point k; no re-freeze needed.
-  void set_control_point_weight(int k, PointKind kind, double weight);
+  /// Changes kind or weight (not position) of control point k; rows are rebuilt only where the
+  /// point's weighted flag or its bound vertex changes.
+  EditStats set_control_point_weight(int k, PointKind kind, double weight);
+
+  /// Whether the control set `controls` needs another cage than the one frozen (an edit to it then
+  /// re-freezes everything).
+  bool moves_cage(std::span<const ControlPoint> controls) const;
+
+  /// Copies the rows of `vertices` (sorted, unique, each < vertex_count()).
+  SavedRows saved_rows(std::span<const int> vertices) const;
+  /// Puts rows copied earlier back, their node ids as the nodes are numbered now, and recomputes
+  /// their coefficients: an undo then gives back exactly what the freeze computed instead of
+  /// recomputing it (which sums the same coordinates in another order). The caller makes sure the
+  /// rows fit the current control set.
+  void restore_rows(const SavedRows& rows);
 
   /// Vertices whose coordinates involve control point k (its region of influence), by vertex.
   std::vector<Influence> region_of_influence(int k) const;

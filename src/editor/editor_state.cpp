@@ -1,6 +1,7 @@
 #include "editor/editor_state.h"
 
 #include <atomic>
+#include <functional>
 #include <utility>
 
 #include "dffd/error.h"
@@ -63,9 +64,19 @@ void EditorState::repose() {
   skin_version_ = fresh_version();
 }
 
-void EditorState::change_rig(Rig next, const PointEdits& edits) {
+FrozenChange EditorState::change_rig(Rig next, const PointEdits& edits) {
+  FrozenChange change;
+  adopt(std::move(next), [&](const Rig& to) { change = deformer_.update(document_.rig, to, edits); });
+  return change;
+}
+
+void EditorState::replay_rig(Rig next, const PointEdits& edits, FrozenChange& change, bool undo) {
+  adopt(std::move(next), [&](const Rig& to) { deformer_.replay(document_.rig, to, edits, change, undo); });
+}
+
+void EditorState::adopt(Rig next, const std::function<void(const Rig&)>& refreeze) {
   Posed p = pose_rig(next);
-  deformer_.update(document_.rig, next, edits);
+  refreeze(next);
   std::vector<Vec3> skin(document_.mesh.vertex_count());
   try {
     deformer_.deform(next, p.control_pose, skin);

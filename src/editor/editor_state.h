@@ -5,6 +5,7 @@
 // the document only through change_rig() and swap_document(), which keep the derived parts in
 // step and change nothing when they throw. The undo and redo stacks live in the Editor beside it.
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -56,8 +57,11 @@ class EditorState {
   /// Replaces the rig by `next`, which differs from the current rig by `edits` at the point level
   /// (and maybe in its DFFD settings): re-freezes only the affected vertices (everything when the
   /// settings changed), then re-poses and deforms. Throws InputError when `next` cannot be frozen
-  /// or posed; the state is then unchanged.
-  void change_rig(Rig next, const PointEdits& edits);
+  /// or posed; the state is then unchanged. Returns what the freeze changed, for replay_rig().
+  FrozenChange change_rig(Rig next, const PointEdits& edits);
+  /// The same for the undo (`undo`) or redo of the step that recorded `change`: the frozen rows
+  /// come back bit for bit as they were before (undo) or after (redo) that step.
+  void replay_rig(Rig next, const PointEdits& edits, FrozenChange& change, bool undo);
   /// Exchanges the document and its frozen deformer with `other` (a rig and mesh made elsewhere:
   /// auto-rig, morphology; or the one an undo step kept), then poses and deforms; no freeze. Keeps
   /// the document's path. Throws InputError when `other` cannot be posed; nothing is exchanged then.
@@ -78,6 +82,8 @@ class EditorState {
 
  private:
   void repose();
+  /// Poses `next`, re-freezes through `refreeze(next)`, deforms, and only then takes it.
+  void adopt(Rig next, const std::function<void(const Rig&)>& refreeze);
 
   RigDocument document_;
   int threads_;

@@ -19,40 +19,75 @@ bool same_settings(const DffdOptions& a, const DffdOptions& b) {
   return a.degree == b.degree && a.cage.enabled == b.cage.enabled && a.cage.scale == b.cage.scale;
 }
 
+/// `rows` without the vertices of `skip` (sorted).
+SavedRows without(const SavedRows& rows, const std::vector<int>& skip) {
+  SavedRows kept;
+  for (std::size_t k = 0; k < rows.vertices.size(); ++k) {
+    if (std::binary_search(skip.begin(), skip.end(), rows.vertices[k])) continue;
+    kept.vertices.push_back(rows.vertices[k]);
+    kept.bindings.push_back(rows.bindings[k]);
+    const auto r = rows.row(k);
+    kept.entries.insert(kept.entries.end(), r.begin(), r.end());
+    kept.ends.push_back(kept.entries.size());
+  }
+  return kept;
+}
+
+/// `into` with the rows of `more` for the vertices it does not hold yet (both sorted).
+SavedRows merge_first(const SavedRows& into, const SavedRows& more) {
+  SavedRows out;
+  std::size_t a = 0, b = 0;
+  const auto take = [&out](const SavedRows& from, std::size_t k) {
+    out.vertices.push_back(from.vertices[k]);
+    out.bindings.push_back(from.bindings[k]);
+    const auto r = from.row(k);
+    out.entries.insert(out.entries.end(), r.begin(), r.end());
+    out.ends.push_back(out.entries.size());
+  };
+  while (a < into.vertices.size() || b < more.vertices.size()) {
+    if (b == more.vertices.size() || (a < into.vertices.size() && into.vertices[a] <= more.vertices[b])) {
+      if (b < more.vertices.size() && into.vertices[a] == more.vertices[b]) ++b;
+      take(into, a++);
+    } else {
+      take(more, b++);
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 LiveDeformer::LiveDeformer(const Rig& rig, std::span<const Vec3> rest_vertices, int threads)
-    : rest_(rest_vertices.begin(), rest_vertices.end()),
-      threads_(threads),
-      deformer_(rest_, rig.control_points(), options_of(rig, threads)) {
+    : rest_(rest_vertices.begin(), rest_vertices.end()), threads_(threads), now_(frozen(rig)) {}
+
+FrozenRig LiveDeformer::frozen(const Rig& rig) const {
+  FrozenRig f{Deformer(rest_, rig.control_points(), options_of(rig, threads_)), {}, {}};
   for (const RigPoint& p : rig.points) {
-    control_[p.id] = static_cast<int>(ids_.size());
-    ids_.push_back(p.id);
+    f.control[p.id] = static_cast<int>(f.ids.size());
+    f.ids.push_back(p.id);
   }
+  return f;
 }
 
 void LiveDeformer::rebuild(const Rig& rig) {
-  Deformer fresh(rest_, rig.control_points(), options_of(rig, threads_));
-  std::vector<int> ids;
-  std::unordered_map<int, int> control;
-  for (const RigPoint& p : rig.points) {
-    control[p.id] = static_cast<int>(ids.size());
-    ids.push_back(p.id);
-  }
-  deformer_ = std::move(fresh);
-  ids_ = std::move(ids);
-  control_ = std::move(control);
+  now_ = frozen(rig);
   last_update_ = {true, rest_.size()};
 }
 
-void LiveDeformer::update(const Rig& from, const Rig& to, const PointEdits& edits) {
-  if (!same_settings(from.dffd, to.dffd)) {
-    rebuild(to);
-    return;
+FrozenChange LiveDeformer::update(const Rig& from, const Rig& to, const PointEdits& edits) {
+  FrozenChange change;
+  // A full freeze either way: done here, so that the step can keep the deformer it replaces.
+  if (!same_settings(from.dffd, to.dffd) || now_.deformer.moves_cage(to.control_points())) {
+    change.other = std::make_shared<FrozenRig>(frozen(to));
+    std::swap(now_, *change.other);
+    last_update_ = {true, rest_.size()};
+    change.kind = FrozenChange::Kind::full;
+    return change;
   }
   last_update_ = {};
+  SavedRows first_seen;
   try {
-    apply_locally(edits);
+    apply_locally(edits, first_seen);
   } catch (const InputError&) {
     // A local edit failed part-way: the deformer matches neither rig. Freeze one of them whole.
     try {
@@ -61,45 +96,121 @@ void LiveDeformer::update(const Rig& from, const Rig& to, const PointEdits& edit
       rebuild(from);
       throw;
     }
+    change.kind = FrozenChange::Kind::inexact;
+    return change;
   }
+  if (last_update_.full) {  // the cage moved: the Deformer froze everything anew
+    change.kind = FrozenChange::Kind::inexact;
+  } else if (!first_seen.vertices.empty()) {
+    change.kind = FrozenChange::Kind::local;
+    change.after = current(first_seen.vertices);
+    change.before = std::move(first_seen);
+  }
+  return change;
 }
 
-void LiveDeformer::apply_locally(const PointEdits& edits) {
-  for (const int id : edits.removed) remove(id);
-  for (const RigPoint& p : edits.inserted) insert(p);
-  for (const auto& [before, after] : edits.changed) change(before, after);
+void LiveDeformer::replay(const Rig& from, const Rig& to, const PointEdits& edits, FrozenChange& change, bool undo) {
+  if (change.kind == FrozenChange::Kind::full) {
+    std::swap(now_, *change.other);
+    last_update_ = {true, rest_.size()};
+    return;
+  }
+  if (change.kind != FrozenChange::Kind::local) {
+    update(from, to, edits);
+    return;
+  }
+  last_update_ = {};
+  SavedRows first_seen;
+  try {
+    apply_locally(edits, first_seen);
+  } catch (const InputError&) {
+    rebuild(to);
+    return;
+  }
+  if (last_update_.full) return;
+  const SavedRows& target = undo ? change.before : change.after;
+  // What only this replay touched goes back to how it was; the step's own rows to the target.
+  if (restore(without(first_seen, target.vertices))) restore(target);
 }
 
-void LiveDeformer::record(const EditStats& stats) {
+FrozenChange LiveDeformer::merged(const FrozenChange& first, const FrozenChange& second) const {
+  using Kind = FrozenChange::Kind;
+  if (first.kind == Kind::none) return second;
+  if (second.kind == Kind::none || first.kind == Kind::full) return first;
+  FrozenChange m;
+  if (first.kind == Kind::local && second.kind == Kind::local) {
+    m.kind = Kind::local;
+    m.before = merge_first(first.before, second.before);
+    m.after = current(m.before.vertices);
+  } else {
+    m.kind = Kind::inexact;
+  }
+  return m;
+}
+
+void LiveDeformer::apply_locally(const PointEdits& edits, SavedRows& first_seen) {
+  for (const int id : edits.removed) remove(id, first_seen);
+  for (const RigPoint& p : edits.inserted) insert(p, first_seen);
+  for (const auto& [before, after] : edits.changed) change(before, after, first_seen);
+}
+
+void LiveDeformer::record(const EditStats& stats, SavedRows& first_seen) {
   last_update_.full = last_update_.full || stats.full;
   last_update_.recomputed = std::min(rest_.size(), last_update_.recomputed + stats.recomputed);
+  if (!stats.previous.vertices.empty()) first_seen = merge_first(first_seen, keyed(stats.previous));
 }
 
-void LiveDeformer::insert(const RigPoint& point) {
-  record(deformer_.insert_control_point(control_of(point)));
-  control_[point.id] = static_cast<int>(ids_.size());
-  ids_.push_back(point.id);
+SavedRows LiveDeformer::keyed(const SavedRows& rows) const {
+  SavedRows out = rows;
+  const int cage = now_.deformer.cage_count();
+  for (NeighborWeight& e : out.entries) e.id = e.id < cage ? -1 - e.id : now_.ids.at(e.id - cage);
+  return out;
 }
 
-void LiveDeformer::remove(int id) {
-  const int k = control_.at(id);
-  record(deformer_.remove_control_point(k));
-  ids_.erase(ids_.begin() + k);
-  control_.erase(id);
-  for (int i = k; i < static_cast<int>(ids_.size()); ++i) control_[ids_[i]] = i;
+SavedRows LiveDeformer::current(const std::vector<int>& vertices) const { return keyed(now_.deformer.saved_rows(vertices)); }
+
+bool LiveDeformer::restore(const SavedRows& rows) {
+  SavedRows out = rows;
+  const int cage = now_.deformer.cage_count();
+  for (NeighborWeight& e : out.entries) {
+    if (e.id < 0) {
+      e.id = -1 - e.id;
+      continue;
+    }
+    const auto k = now_.control.find(e.id);
+    if (k == now_.control.end()) return false;
+    e.id = cage + k->second;
+  }
+  now_.deformer.restore_rows(out);
+  return true;
 }
 
-void LiveDeformer::change(const RigPoint& before, const RigPoint& after) {
+void LiveDeformer::insert(const RigPoint& point, SavedRows& first_seen) {
+  record(now_.deformer.insert_control_point(control_of(point)), first_seen);  // keyed before the ids change
+  now_.control[point.id] = static_cast<int>(now_.ids.size());
+  now_.ids.push_back(point.id);
+}
+
+void LiveDeformer::remove(int id, SavedRows& first_seen) {
+  const int k = now_.control.at(id);
+  record(now_.deformer.remove_control_point(k), first_seen);
+  now_.ids.erase(now_.ids.begin() + k);
+  now_.control.erase(id);
+  for (int i = k; i < static_cast<int>(now_.ids.size()); ++i) now_.control[now_.ids[i]] = i;
+}
+
+void LiveDeformer::change(const RigPoint& before, const RigPoint& after, SavedRows& first_seen) {
   const bool binds = after.kind == PointKind::Constraint && (before.kind != PointKind::Constraint || before.vertex != after.vertex);
   if (binds) {
     // The Deformer binds a vertex only when a point is inserted.
-    remove(before.id);
-    insert(after);
+    remove(before.id, first_seen);
+    insert(after, first_seen);
     return;
   }
-  const int k = control_.at(after.id);
-  if (!(before.position == after.position)) record(deformer_.move_control_point(k, after.position));
-  if (before.kind != after.kind || before.weight != after.weight) deformer_.set_control_point_weight(k, after.kind, after.weight);
+  const int k = now_.control.at(after.id);
+  if (!(before.position == after.position)) record(now_.deformer.move_control_point(k, after.position), first_seen);
+  if (before.kind != after.kind || before.weight != after.weight)
+    record(now_.deformer.set_control_point_weight(k, after.kind, after.weight), first_seen);
 }
 
 void LiveDeformer::deform(const Rig& rig, const ControlPose& pose, std::span<Vec3> out) const {
@@ -109,12 +220,12 @@ void LiveDeformer::deform(const Rig& rig, const ControlPose& pose, std::span<Vec
   ordered.jacobians.resize(n);
   ordered.weights.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const int k = control_.at(rig.points[i].id);
+    const int k = now_.control.at(rig.points[i].id);
     ordered.positions[k] = pose.positions[i];
     ordered.jacobians[k] = pose.jacobians.empty() ? std::nullopt : pose.jacobians[i];
     ordered.weights[k] = pose.weights.empty() ? rig.points[i].weight : pose.weights[i];
   }
-  deformer_.deform(ordered, out);
+  now_.deformer.deform(ordered, out);
 }
 
 }  // namespace handrig::editor

@@ -4,6 +4,7 @@
 // deletion undone, the rig has it back at its old index while the Deformer has it appended, so
 // the Deformer's control order is a permutation of the rig's.
 #include <cstddef>
+#include <memory>
 #include <span>
 #include <unordered_map>
 #include <utility>
@@ -30,6 +31,28 @@ struct UpdateStats {
   std::size_t recomputed = 0;
 };
 
+/// A frozen Deformer with its map between rig ids and the Deformer's control order.
+struct FrozenRig {
+  Deformer deformer;
+  std::vector<int> ids;                 // Deformer control index -> rig id
+  std::unordered_map<int, int> control;  // rig id -> Deformer control index
+};
+
+/// What one update() changed, kept by an undo step so that its undo and redo put back bit for bit
+/// what the first freeze computed (a re-freeze sums the same coordinates in another order). Rows
+/// name their nodes by key: a rig id, or -1 - corner for a cage corner.
+struct FrozenChange {
+  enum class Kind {
+    none,   ///< nothing re-frozen
+    local,  ///< `before` and `after` hold the re-frozen rows
+    full,   ///< `other` holds the whole frozen rig on the other side of the step
+    inexact,  ///< no record (a local edit failed part-way): undo and redo re-freeze
+  };
+  Kind kind = Kind::none;
+  SavedRows before, after;
+  std::shared_ptr<FrozenRig> other;
+};
+
 class LiveDeformer {
  public:
   /// Freezes `rig`'s control points over the rest mesh `rest_vertices` (V vertices, mesh units)
@@ -37,17 +60,24 @@ class LiveDeformer {
   /// control set DFFD cannot use.
   LiveDeformer(const Rig& rig, std::span<const Vec3> rest_vertices, int threads = 0);
 
-  const Deformer& deformer() const { return deformer_; }
+  const Deformer& deformer() const { return now_.deformer; }
   /// The rig id of the Deformer's control point k.
-  int id_of_control(int k) const { return ids_[k]; }
+  int id_of_control(int k) const { return now_.ids[k]; }
   /// The Deformer's index of the point with rig id `id`.
-  int control_of_id(int id) const { return control_.at(id); }
+  int control_of_id(int id) const { return now_.control.at(id); }
 
   /// Brings the deformer from the rig `from` to the rig `to`, which differ by `edits` and possibly
   /// their DFFD settings: local re-freeze of the affected vertices, or a full freeze when the
-  /// settings differ or a local edit fails. Throws InputError when `to` cannot be frozen; the
-  /// deformer then still matches `from`.
-  void update(const Rig& from, const Rig& to, const PointEdits& edits);
+  /// settings differ or a local edit fails. Returns what it changed, for replay(). Throws
+  /// InputError when `to` cannot be frozen; the deformer then still matches `from`.
+  FrozenChange update(const Rig& from, const Rig& to, const PointEdits& edits);
+  /// The undo (`undo`) or redo of the step that recorded `change`: update(from, to, edits), then
+  /// the rows it recorded put back — those before the step for an undo, after it for a redo — so
+  /// the deformer is bit for bit what it was. `change` is updated for the next replay.
+  void replay(const Rig& from, const Rig& to, const PointEdits& edits, FrozenChange& change, bool undo);
+  /// The record of two consecutive updates as one (`first` then `second`), the rows now as
+  /// `second` left them (a drag merged into one undo step).
+  FrozenChange merged(const FrozenChange& first, const FrozenChange& second) const;
   /// Full freeze of `rig` (control order = the rig's order).
   void rebuild(const Rig& rig);
   const UpdateStats& last_update() const { return last_update_; }
@@ -57,17 +87,21 @@ class LiveDeformer {
   void deform(const Rig& rig, const ControlPose& pose, std::span<Vec3> out) const;
 
  private:
-  void apply_locally(const PointEdits& edits);
-  void insert(const RigPoint& point);
-  void remove(int id);
-  void change(const RigPoint& before, const RigPoint& after);
-  void record(const EditStats& stats);
+  FrozenRig frozen(const Rig& rig) const;
+  void apply_locally(const PointEdits& edits, SavedRows& first_seen);
+  void insert(const RigPoint& point, SavedRows& first_seen);
+  void remove(int id, SavedRows& first_seen);
+  void change(const RigPoint& before, const RigPoint& after, SavedRows& first_seen);
+  /// Counts the edit and keeps, keyed, the rows it replaced that `first_seen` does not hold yet.
+  void record(const EditStats& stats, SavedRows& first_seen);
+  SavedRows keyed(const SavedRows& rows) const;
+  SavedRows current(const std::vector<int>& vertices) const;
+  /// Puts keyed rows back; false (and nothing restored) when one names a point not here.
+  bool restore(const SavedRows& rows);
 
   std::vector<Vec3> rest_;
   int threads_;
-  Deformer deformer_;
-  std::vector<int> ids_;                 // Deformer control index -> rig id
-  std::unordered_map<int, int> control_;  // rig id -> Deformer control index
+  FrozenRig now_;
   UpdateStats last_update_;
 };
 

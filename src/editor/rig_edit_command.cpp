@@ -11,21 +11,21 @@ std::string RigEditCommand::apply(EditorState& state) {
   if (!recorded_) {
     RigEdit edit = edit_(state);
     RigDelta delta = RigDelta::between(state.rig(), edit.rig);
-    state.change_rig(std::move(edit.rig), delta.point_edits(true));
+    frozen_ = state.change_rig(std::move(edit.rig), delta.point_edits(true));
     delta_ = std::move(delta);
     selection_before_ = state.selection;
     selection_after_ = std::move(edit.selection);
     note_ = std::move(edit.note);
     recorded_ = true;
   } else {
-    state.change_rig(delta_.apply(state.rig()), delta_.point_edits(true));
+    state.replay_rig(delta_.apply(state.rig()), delta_.point_edits(true), frozen_, false);
   }
   state.selection = selection_after_;
   return note_;
 }
 
 void RigEditCommand::revert(EditorState& state) {
-  state.change_rig(delta_.revert(state.rig()), delta_.point_edits(false));
+  state.replay_rig(delta_.revert(state.rig()), delta_.point_edits(false), frozen_, true);
   state.selection = selection_before_;
 }
 
@@ -36,6 +36,7 @@ void RigEditCommand::absorb(Command& next, const EditorState& state) {
   if (!other) throw std::logic_error("RigEditCommand::absorb: " + next.name() + " is not a rig edit");
   const Rig between = other->delta_.revert(state.rig());
   delta_ = RigDelta::between(delta_.revert(between), state.rig());
+  frozen_ = state.deformer().merged(frozen_, other->frozen_);
   selection_after_ = other->selection_after_;
   note_ = other->note_;
 }

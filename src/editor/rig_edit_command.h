@@ -38,6 +38,7 @@ class RigEditCommand : public Command {
   std::string merge_key_;
   bool recorded_ = false;
   RigDelta delta_;
+  FrozenChange frozen_;  // what the first apply() re-froze, put back by undo and redo
   Selection selection_before_, selection_after_;
   std::string note_;
 };

@@ -1,7 +1,9 @@
 // Local re-freeze after inserting, removing and moving control points equals a full freeze.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
+#include <stdexcept>
 
 #include "dffd/deformer.h"
 #include "dffd/error.h"
@@ -144,6 +146,60 @@ TEST(RefreezeEdits, AConstraintPointTurnedInflationKeepsTheFastPathExact) {
   const ControlPose pose = jiggle(d, 8);
   const auto a = d.deform(pose), b = d.deform_reference(pose);
   for (std::size_t v = 0; v < a.size(); ++v) ASSERT_LE(distance(a[v], b[v]), 1e-9) << v;
+}
+
+/// `rows` without the vertices of `skip` (both sorted).
+SavedRows without(const SavedRows& rows, const std::vector<int>& skip) {
+  SavedRows kept;
+  for (std::size_t k = 0; k < rows.vertices.size(); ++k) {
+    if (std::binary_search(skip.begin(), skip.end(), rows.vertices[k])) continue;
+    kept.vertices.push_back(rows.vertices[k]);
+    kept.bindings.push_back(rows.bindings[k]);
+    const auto r = rows.row(k);
+    kept.entries.insert(kept.entries.end(), r.begin(), r.end());
+    kept.ends.push_back(kept.entries.size());
+  }
+  return kept;
+}
+
+/// Undoing an insertion by removing the point again recomputes its region, which sums the same
+/// coordinates in another order; putting back the rows each edit replaced gives the first freeze
+/// back bit for bit, and its deformation too.
+TEST(RefreezeEdits, RestoringTheRowsTheEditsReplacedGivesTheFreezeBackBitForBit) {
+  const auto vertices = testing::uniform_points(2000, 31);
+  auto lattice = testing::jittered_grid(64, 0.2, 32);
+  for (auto& x : lattice) x = x * 1.2 - Vec3{0.1, 0.1, 0.1};
+  Deformer d(vertices, testing::as_controls(lattice), {.degree = 3, .cage = {.enabled = false}});
+  const SavedRows all = d.saved_rows([&] {
+    std::vector<int> v(d.vertex_count());
+    for (std::size_t k = 0; k < v.size(); ++k) v[k] = static_cast<int>(k);
+    return v;
+  }());
+  const ControlPose pose = jiggle(d, 33);
+  const std::vector<Vec3> deformed = d.deform(pose);
+
+  const EditStats inserted = d.insert_control_point({{0.52, 0.47, 0.55}, PointKind::Standard, 1.0, std::nullopt});
+  ASSERT_FALSE(inserted.full);
+  ASSERT_GT(inserted.previous.vertices.size(), 0u);
+  EXPECT_EQ(inserted.previous.vertices.size(), inserted.recomputed);
+  const EditStats removed = d.remove_control_point(static_cast<int>(d.control_count()) - 1);
+  d.restore_rows(without(removed.previous, inserted.previous.vertices));  // what the removal alone touched
+  d.restore_rows(inserted.previous);
+
+  for (std::size_t k = 0; k < all.vertices.size(); ++k) {
+    const int v = all.vertices[k];
+    ASSERT_EQ(d.binding(v), all.bindings[k]) << "vertex " << v;
+    const auto now = d.row(v), then = all.row(k);
+    ASSERT_EQ(now.size(), then.size()) << "vertex " << v;
+    for (std::size_t i = 0; i < now.size(); ++i) {
+      EXPECT_EQ(now[i].id, then[i].id) << "vertex " << v;
+      EXPECT_EQ(now[i].u, then[i].u) << "vertex " << v;
+    }
+  }
+  EXPECT_EQ(d.deform(pose), deformed);
+  SavedRows bad = inserted.previous;
+  bad.entries[0].id = 10000;
+  EXPECT_THROW(d.restore_rows(bad), std::invalid_argument) << "a node that does not exist";
 }
 
 }  // namespace

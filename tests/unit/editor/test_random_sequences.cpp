@@ -1,5 +1,5 @@
-// 1000 random command sequences on the one-finger rig, each undone to the start: the rig comes
-// back exactly, the skin to 1e-12; every 10th sequence is also redone to its end and undone again.
+// 1000 random command sequences on the one-finger rig, each undone to the start: the rig and the
+// skin come back bit for bit; every 10th sequence is also redone to its end and undone again.
 // Commands are drawn from every kind the editor has, with random (often impossible) arguments:
 // refused ones must change nothing.
 #include <gtest/gtest.h>
@@ -137,12 +137,15 @@ TEST(RandomSequences, UndoingEverySequenceGoesBackToTheStart) {
     const std::size_t steps = editor.undo_depth();
     while (editor.can_undo()) editor.undo();
     ASSERT_TRUE(same_state(start, editor)) << "sequence " << sequence;
+    ASSERT_EQ(editor.state().skin(), start.skin) << "sequence " << sequence;
     ASSERT_FALSE(editor.dirty());
     if (sequence % 10 == 0) {
       for (std::size_t k = 0; k < steps; ++k) editor.redo();
       ASSERT_TRUE(same_state(end, editor)) << "sequence " << sequence << " redone";
+      ASSERT_EQ(editor.state().skin(), end.skin) << "sequence " << sequence << " redone";
       while (editor.can_undo()) editor.undo();
       ASSERT_TRUE(same_state(start, editor)) << "sequence " << sequence << " undone again";
+      ASSERT_EQ(editor.state().skin(), start.skin) << "sequence " << sequence << " undone again";
     }
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();

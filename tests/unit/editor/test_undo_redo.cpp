@@ -97,24 +97,18 @@ TEST_P(UndoRedo, UndoRestoresThePreviousStateAndRedoTheNext) {
   ASSERT_FALSE(after.rig == before.rig && after.selection == before.selection) << "the command changed nothing";
   EXPECT_TRUE(editor.dirty());
 
-  // An edit that leaves the control points at rest alone never re-freezes: its undo and redo give
-  // the skin back bit for bit. One that moves them re-freezes locally both ways, which sums the
-  // same coordinates in another order (same_state: to 1e-12).
-  const bool at_rest = !(after.rig.points == before.rig.points) || after.rig.dffd.degree != before.rig.dffd.degree ||
-                       !(editor.state().mesh().positions == finger_document().mesh.positions);
+  // Undo and redo give the skin back bit for bit: an edit at rest puts back the frozen rows it
+  // replaced instead of re-freezing them (which would sum the same coordinates in another order).
   const std::string undone = editor.undo();
   EXPECT_EQ(undone, editor.redo_name());
   EXPECT_TRUE(same_state(before, editor));
-  if (!at_rest) {
-    EXPECT_EQ(editor.state().skin(), before.skin);
-  }
+  EXPECT_EQ(editor.state().skin(), before.skin);
   editor.redo();
   EXPECT_TRUE(same_state(after, editor));
-  if (!at_rest) {
-    EXPECT_EQ(editor.state().skin(), after.skin);
-  }
+  EXPECT_EQ(editor.state().skin(), after.skin);
   editor.undo();
   EXPECT_TRUE(same_state(before, editor));
+  EXPECT_EQ(editor.state().skin(), before.skin);
   EXPECT_EQ(editor.undo_depth(), depth);
 }
 
