@@ -40,6 +40,7 @@ struct VertexIndex::Impl {
 VertexIndex::VertexIndex(std::span<const Vec3> vertices) : impl_(std::make_unique<Impl>()) {
   impl_->points.reserve(vertices.size());
   for (const Vec3& v : vertices) impl_->points.emplace_back(v.x, v.y, v.z);
+  if (impl_->points.empty()) return;  // CGAL's tree asserts it has points; in_ball() finds none
   impl_->tree = std::make_unique<Tree>(boost::counting_iterator<std::size_t>(0),
                                        boost::counting_iterator<std::size_t>(vertices.size()), Tree::Splitter(),
                                        Traits(PositionMap{&impl_->points}));
