@@ -416,6 +416,19 @@ EditStats Deformer::set_control_point_weight(int k, PointKind kind, double weigh
   return stats;
 }
 
+SavedRows rows_without(const SavedRows& rows, const std::vector<int>& skip) {
+  SavedRows kept;
+  for (std::size_t k = 0; k < rows.vertices.size(); ++k) {
+    if (std::binary_search(skip.begin(), skip.end(), rows.vertices[k])) continue;
+    kept.vertices.push_back(rows.vertices[k]);
+    kept.bindings.push_back(rows.bindings[k]);
+    const auto r = rows.row(k);
+    kept.entries.insert(kept.entries.end(), r.begin(), r.end());
+    kept.ends.push_back(kept.entries.size());
+  }
+  return kept;
+}
+
 bool Deformer::moves_cage(std::span<const ControlPoint> controls) const {
   return options_.cage.enabled && !(rig_box(impl_->mesh_box, controls) == impl_->box);
 }

@@ -56,6 +56,9 @@ struct SavedRows {
   }
 };
 
+/// `rows` without the vertices of `skip` (sorted).
+SavedRows rows_without(const SavedRows& rows, const std::vector<int>& skip);
+
 struct EditStats {
   bool full = false;          ///< the edit changed the cage or the hull: everything was re-frozen
   std::size_t recomputed = 0;  ///< vertices whose coordinates were recomputed

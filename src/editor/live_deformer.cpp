@@ -19,20 +19,6 @@ bool same_settings(const DffdOptions& a, const DffdOptions& b) {
   return a.degree == b.degree && a.cage.enabled == b.cage.enabled && a.cage.scale == b.cage.scale;
 }
 
-/// `rows` without the vertices of `skip` (sorted).
-SavedRows without(const SavedRows& rows, const std::vector<int>& skip) {
-  SavedRows kept;
-  for (std::size_t k = 0; k < rows.vertices.size(); ++k) {
-    if (std::binary_search(skip.begin(), skip.end(), rows.vertices[k])) continue;
-    kept.vertices.push_back(rows.vertices[k]);
-    kept.bindings.push_back(rows.bindings[k]);
-    const auto r = rows.row(k);
-    kept.entries.insert(kept.entries.end(), r.begin(), r.end());
-    kept.ends.push_back(kept.entries.size());
-  }
-  return kept;
-}
-
 /// `into` with the rows of `more` for the vertices it does not hold yet (both sorted).
 SavedRows merge_first(const SavedRows& into, const SavedRows& more) {
   SavedRows out;
@@ -130,7 +116,7 @@ void LiveDeformer::replay(const Rig& from, const Rig& to, const PointEdits& edit
   if (last_update_.full) return;
   const SavedRows& target = undo ? change.before : change.after;
   // What only this replay touched goes back to how it was; the step's own rows to the target.
-  if (restore(without(first_seen, target.vertices))) restore(target);
+  if (restore(rows_without(first_seen, target.vertices))) restore(target);
 }
 
 FrozenChange LiveDeformer::merged(const FrozenChange& first, const FrozenChange& second) const {

@@ -148,20 +148,6 @@ TEST(RefreezeEdits, AConstraintPointTurnedInflationKeepsTheFastPathExact) {
   for (std::size_t v = 0; v < a.size(); ++v) ASSERT_LE(distance(a[v], b[v]), 1e-9) << v;
 }
 
-/// `rows` without the vertices of `skip` (both sorted).
-SavedRows without(const SavedRows& rows, const std::vector<int>& skip) {
-  SavedRows kept;
-  for (std::size_t k = 0; k < rows.vertices.size(); ++k) {
-    if (std::binary_search(skip.begin(), skip.end(), rows.vertices[k])) continue;
-    kept.vertices.push_back(rows.vertices[k]);
-    kept.bindings.push_back(rows.bindings[k]);
-    const auto r = rows.row(k);
-    kept.entries.insert(kept.entries.end(), r.begin(), r.end());
-    kept.ends.push_back(kept.entries.size());
-  }
-  return kept;
-}
-
 /// Undoing an insertion by removing the point again recomputes its region, which sums the same
 /// coordinates in another order; putting back the rows each edit replaced gives the first freeze
 /// back bit for bit, and its deformation too.
@@ -183,7 +169,7 @@ TEST(RefreezeEdits, RestoringTheRowsTheEditsReplacedGivesTheFreezeBackBitForBit)
   ASSERT_GT(inserted.previous.vertices.size(), 0u);
   EXPECT_EQ(inserted.previous.vertices.size(), inserted.recomputed);
   const EditStats removed = d.remove_control_point(static_cast<int>(d.control_count()) - 1);
-  d.restore_rows(without(removed.previous, inserted.previous.vertices));  // what the removal alone touched
+  d.restore_rows(rows_without(removed.previous, inserted.previous.vertices));  // what the removal alone touched
   d.restore_rows(inserted.previous);
 
   for (std::size_t k = 0; k < all.vertices.size(); ++k) {
