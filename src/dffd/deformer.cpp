@@ -436,8 +436,9 @@ bool Deformer::moves_cage(std::span<const ControlPoint> controls) const {
 SavedRows Deformer::saved_rows(std::span<const int> vertices) const {
   SavedRows saved;
   saved.vertices.assign(vertices.begin(), vertices.end());
-  for (const int v : vertices) {
-    if (v < 0 || static_cast<std::size_t>(v) >= vertex_count() || (!saved.bindings.empty() && v <= saved.vertices[saved.bindings.size() - 1]))
+  for (std::size_t k = 0; k < vertices.size(); ++k) {
+    const int v = vertices[k];
+    if (v < 0 || static_cast<std::size_t>(v) >= vertex_count() || (k > 0 && v <= vertices[k - 1]))
       throw std::invalid_argument("Deformer::saved_rows: vertices must be sorted, unique and < " + std::to_string(vertex_count()));
     saved.bindings.push_back(binding(v));
     const std::span<const NeighborWeight> r = row(v);

@@ -103,7 +103,9 @@ void Editor::add_to_selection(const std::vector<int>& ids) {
   select_points(all);
 }
 
-void Editor::select_in_box(view::Pixel a, view::Pixel b) {
+void Editor::select_in_box(view::Pixel a, view::Pixel b) { state_.selection.points = points_in_box(a, b); }
+
+std::vector<int> Editor::points_in_box(view::Pixel a, view::Pixel b) const {
   const double x0 = std::min(a.x, b.x), x1 = std::max(a.x, b.x), y0 = std::min(a.y, b.y), y1 = std::max(a.y, b.y);
   std::vector<int> ids;
   const Rig& rig = state_.rig();
@@ -111,7 +113,7 @@ void Editor::select_in_box(view::Pixel a, view::Pixel b) {
     const auto s = view::project(state_.view.camera, state_.view.viewport, state_.control_pose().positions[k]);
     if (s && s->pixel.x >= x0 && s->pixel.x <= x1 && s->pixel.y >= y0 && s->pixel.y <= y1) ids.push_back(rig.points[k].id);
   }
-  state_.selection.points = std::move(ids);
+  return ids;
 }
 
 void Editor::select_wrinkle(const std::string& name) {

@@ -82,7 +82,9 @@ class Editor {
   void select_points(const std::vector<int>& ids);
   /// Adds points to the selection (at its end; ids already selected stay where they are).
   void add_to_selection(const std::vector<int>& ids);
-  /// Selects the points whose posed positions project inside the pixel rectangle (any corners).
+  /// The ids of the points whose posed positions project inside the pixel rectangle (any corners).
+  std::vector<int> points_in_box(view::Pixel a, view::Pixel b) const;
+  /// Selects exactly points_in_box(a, b).
   void select_in_box(view::Pixel a, view::Pixel b);
   /// Selects one wrinkle / one joint (throws InputError for an unknown name).
   void select_wrinkle(const std::string& name);

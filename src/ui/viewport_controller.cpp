@@ -216,10 +216,8 @@ void ViewportController::release(const InputEvent& event, Workspace& workspace) 
         wrinkle_box(event.position, workspace);
         break;
       }
-      editor.select_in_box(start_, event.position);
-      const std::vector<int> boxed = workspace.state().selection.points;
       editor.select_points(box_base_);
-      editor.add_to_selection(boxed);
+      editor.add_to_selection(editor.points_in_box(start_, event.position));
       workspace.note(std::to_string(workspace.state().selection.points.size()) + " points selected");
       break;
     }
@@ -307,10 +305,7 @@ void ViewportController::wrinkle_box(view::Pixel corner, Workspace& workspace) {
   const std::string name = *state.selection.wrinkle;
   if (workspace.state().wrinkle_step != editor::WrinkleStep::line && workspace.state().wrinkle_step != editor::WrinkleStep::influenced)
     return workspace.note("a box adds to the line or the influenced set: pick one of those steps");
-  const std::vector<int> kept = state.selection.points;
-  editor.select_in_box(start_, corner);
-  std::vector<int> boxed = state.selection.points;
-  editor.select_points(kept);
+  std::vector<int> boxed = editor.points_in_box(start_, corner);
   const bool line = workspace.state().wrinkle_step == editor::WrinkleStep::line;
   const Wrinkle& w = state.rig().wrinkles[editor::wrinkle_index_of(state.rig(), name)];
   boxed = editor::without(boxed, line ? w.wrinkle_points : w.influenced_points);

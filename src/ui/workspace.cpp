@@ -22,12 +22,13 @@ namespace {
 
 std::string file_name(const std::string& path) { return path.empty() ? "untitled" : fs::path(path).filename().string(); }
 
-/// The progress stage of freezing `document`.
-std::string freezing(const editor::RigDocument& document) {
-  return "freezing " + std::to_string(document.mesh.vertex_count()) + " vertices over " +
-         std::to_string(document.rig.points.size()) + " control points";
+/// `document` checked and frozen (on the worker), the progress saying so from `fraction` on.
+std::shared_ptr<editor::PreparedDocument> frozen(editor::RigDocument document, int threads, WorkProgress& progress, double fraction) {
+  progress.set("freezing " + std::to_string(document.mesh.vertex_count()) + " vertices over " +
+                   std::to_string(document.rig.points.size()) + " control points",
+               fraction);
+  return std::make_shared<editor::PreparedDocument>(editor::prepare_document(std::move(document), threads));
 }
-
 /// The rig's name without its extensions: "finger" for finger.rig.json.
 std::string stem_of(const std::string& path) {
   std::string name = file_name(path);
@@ -115,8 +116,7 @@ void Workspace::open_now(const std::string& path, bool recover) {
   start_work((recover ? "recover " : "open ") + file_name(path), [path, recover, threads](WorkProgress& progress) -> Action {
     progress.set("reading " + path, 0.05);
     editor::RigDocument document = recover ? editor::recover_document(path) : editor::open_document(path);
-    progress.set(freezing(document), 0.3);
-    auto prepared = std::make_shared<editor::PreparedDocument>(editor::prepare_document(std::move(document), threads));
+    auto prepared = frozen(std::move(document), threads, progress, 0.3);
     return [prepared, path, recover](Workspace& w) {
       w.replace_editor(std::move(*prepared), recover);
       if (recover) {
@@ -140,8 +140,7 @@ void Workspace::import_now(const std::string& path) {
     const Skeleton skeleton = fit_default_skeleton(document.mesh, path);
     progress.set("placing control points", 0.2);
     document.rig = handrig::autorig(document.mesh, skeleton, document.mesh_file);
-    progress.set(freezing(document), 0.5);
-    auto prepared = std::make_shared<editor::PreparedDocument>(editor::prepare_document(std::move(document), threads));
+    auto prepared = frozen(std::move(document), threads, progress, 0.5);
     return [prepared, path](Workspace& w) {
       const std::size_t points = prepared->document.rig.points.size();
       w.replace_editor(std::move(*prepared), true);
@@ -155,26 +154,22 @@ void Workspace::import_mesh(const std::string& path) {
 }
 
 void Workspace::autorig() {
-  editor::RigDocument document = state().document();
-  const int threads = options_.threads;
-  start_work("auto-rig", [document = std::move(document), threads](WorkProgress& progress) mutable -> Action {
-    progress.set("placing control points", 0.1);
-    editor::RigDocument next = editor::autorigged(std::move(document));
-    progress.set(freezing(next), 0.4);
-    auto prepared = std::make_shared<editor::PreparedDocument>(editor::prepare_document(std::move(next), threads));
-    return [prepared](Workspace& w) { w.edit(editor::replace_document("auto-rig", std::move(*prepared)), EditKind::rest); };
-  });
+  replace_in_background("auto-rig", "placing control points", [](editor::RigDocument d) { return editor::autorigged(std::move(d)); });
 }
 
 void Workspace::morph(MorphParameters parameters) {
-  editor::RigDocument document = state().document();
+  replace_in_background("morph", "moving the control points and the skin", [parameters = std::move(parameters)](editor::RigDocument d) {
+    return editor::morphed(std::move(d), parameters);
+  });
+}
+
+void Workspace::replace_in_background(std::string name, std::string stage,
+                                      std::function<editor::RigDocument(editor::RigDocument)> make) {
   const int threads = options_.threads;
-  start_work("morph", [document = std::move(document), parameters = std::move(parameters), threads](WorkProgress& progress) mutable -> Action {
-    progress.set("moving the control points and the skin", 0.1);
-    editor::RigDocument next = editor::morphed(std::move(document), parameters);
-    progress.set(freezing(next), 0.4);
-    auto prepared = std::make_shared<editor::PreparedDocument>(editor::prepare_document(std::move(next), threads));
-    return [prepared](Workspace& w) { w.edit(editor::replace_document("morph", std::move(*prepared)), EditKind::rest); };
+  start_work(name, [document = state().document(), name, stage, make = std::move(make), threads](WorkProgress& progress) mutable -> Action {
+    progress.set(stage, 0.1);
+    auto prepared = frozen(make(std::move(document)), threads, progress, 0.4);
+    return [prepared, name](Workspace& w) { w.edit(editor::replace_document(name, std::move(*prepared)), EditKind::rest); };
   });
 }
 

@@ -3,6 +3,7 @@
 // window has — display toggles, dialogs, the status line, edit timings, quit and screenshot
 // requests. Panels read it and queue actions on it (actions.h), the input mapping drives it; the
 // window applies both and shows any exception in the error modal.
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -115,6 +116,9 @@ class Workspace {
   void replace_editor(editor::PreparedDocument document, bool recovered);
   void open_now(const std::string& path, bool recover);
   void import_now(const std::string& path);
+  /// Replaces the document by `make` of a copy of it, computed and frozen on the worker, as the
+  /// undo step `name`; `stage` is the progress shown while `make` runs.
+  void replace_in_background(std::string name, std::string stage, std::function<editor::RigDocument(editor::RigDocument)> make);
   /// Runs `job` on the worker (BackgroundWork::start), the window's modal showing `title`.
   void start_work(std::string title, BackgroundWork::Job job);
   /// Runs `then` now, or after the unsaved-changes question when the rig is dirty.

@@ -82,7 +82,9 @@ TEST(RigLayers, ExactlyThePointsInNoWrinkleAreFlagged) {
   for (std::size_t k = 0; k < all.spheres.size(); ++k) {
     const int id = f.edited.points[k].id;
     const bool stray = std::find(f.strays.begin(), f.strays.end(), id) != f.strays.end();
-    if (stray) EXPECT_TRUE(all.spheres[k].flagged) << id;
+    if (stray) {
+      EXPECT_TRUE(all.spheres[k].flagged) << id;
+    }
     flagged += all.spheres[k].flagged;
   }
   EXPECT_EQ(flagged, original_strays + 2);
