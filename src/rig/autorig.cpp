@@ -40,6 +40,12 @@ class Builder {
     }
     digit_ = vertex_digits(skeleton, bones_);
     gaps_ = digit_gaps(mesh.positions, digit_, std::max(2 * spacing_, options.gap_layer_reach * length_));
+    // Where the other digit lies along the skin (a web's crotch) rather than across air, there is no
+    // gap to keep apart, and dense points pinned to the skin there only shear it when both bend.
+    air_gaps_ = gaps_.gap;
+    for (std::size_t v = 0; v < mesh.vertex_count(); ++v)
+      if (const int a = gaps_.across[v]; a >= 0 && dot(normals_[v], normalized(mesh.positions[a] - mesh.positions[v])) <= options.gap_layer_facing)
+        air_gaps_[v] = 2 * spacing_;
   }
 
   Rig build(const std::string& mesh_path);
@@ -73,6 +79,7 @@ class Builder {
   std::vector<int> shared_with_;  ///< per vertex: a second metacarpal it turns with, or -1
   std::vector<int> digit_;        ///< per vertex: its digit (vertex_digits), or -1
   DigitGaps gaps_;                ///< per vertex: distance to the skin of another digit (capped), and its vertex
+  std::vector<double> air_gaps_;  ///< per vertex: that distance where the skin faces the other digit, else 2 spacings
   double length_ = 0, spacing_ = 0, offset_ = 0;
   std::vector<RigPoint> points_;
   std::unordered_set<int> bound_vertices_;
@@ -157,7 +164,7 @@ std::vector<int> Builder::spawn_over(const std::vector<int>& owners) {
     const Vec3 centre = (mesh_.positions[tri[0]] + mesh_.positions[tri[1]] + mesh_.positions[tri[2]]) / 3.0;
     // Between digits the points come closer together and nearer the skin, so that each digit's
     // points, not its neighbour's, are the natural neighbours of its skin.
-    const double gap = std::min({gaps_.gap[tri[0]], gaps_.gap[tri[1]], gaps_.gap[tri[2]], 2 * spacing_});
+    const double gap = std::min({air_gaps_[tri[0]], air_gaps_[tri[1]], air_gaps_[tri[2]], 2 * spacing_});
     const double spacing = std::clamp(0.9 * gap, 0.35 * spacing_, spacing_);
     if (taken.any_within(centre, spacing)) continue;
     ids.push_back(spawn_on_triangle(static_cast<int>(t), std::min(offset_, 0.3 * gap)));

@@ -23,10 +23,12 @@ struct AutorigOptions {
   /// Dense layers of points in the gaps between digits (digit_gap_layers.h), so that bending one
   /// finger leaves the others' skin still: over skin nearer than `gap_layer_reach` (a fraction of
   /// the length) to another digit and facing it (normal within acos(`gap_layer_facing`) of the way
-  /// there, which leaves out the webs) and wider than `gap_layer_min_gap`, a `gap_layer_fraction`
-  /// of the gap out, `gap_layer_spacing` gaps apart. Reach 0: no layers.
+  /// there, which leaves out the webs) and wider than `gap_layer_min_gap` (narrower, at a web's
+  /// crotch, two digits' dense points shear the skin between them when both bend), a
+  /// `gap_layer_fraction` of the gap out, `gap_layer_spacing` gaps apart. The palm counts as a digit,
+  /// so the thumb is kept apart from it too. Reach 0: no layers.
   double gap_layer_reach = 0.09;
-  double gap_layer_min_gap = 0.003;
+  double gap_layer_min_gap = 0.01;
   double gap_layer_facing = 0.2;
   double gap_layer_fraction = 0.4;
   double gap_layer_spacing = 0.4;

@@ -17,14 +17,16 @@ struct Candidate {
   Vec3 skin, normal;
   int digit, joint;
   double gap;
+  int across;
 };
 
 }  // namespace
 
-std::vector<int> vertex_digits(const Skeleton& skeleton, const BoneLayout& bones) {
+std::vector<int> vertex_digits(const Skeleton& skeleton, const BoneLayout& bones, const std::string& thumb_metacarpal) {
   const int n = static_cast<int>(skeleton.size());
   std::vector<int> of_joint(n, -1);
   for (int j = 0; j < n; ++j) {
+    if (skeleton.depth(j) == 1) of_joint[j] = skeleton.joint(j).name == thumb_metacarpal ? j : skeleton.joint(j).parent;
     if (skeleton.depth(j) < 2) continue;
     int a = j;
     while (skeleton.depth(a) > 1) a = skeleton.joint(a).parent;
@@ -67,13 +69,13 @@ std::vector<GapLayerPoint> digit_gap_layers(const Mesh& mesh, std::span<const Ve
                dot(normals[v], normalized(x[gaps.across[v]] - x[v])) > options.facing;
   std::vector<Candidate> candidates;
   for (std::size_t v = 0; v < x.size(); ++v)
-    if (faces[v]) candidates.push_back({x[v], normals[v], digit[v], bones.owner[v], gaps.gap[v]});
+    if (faces[v]) candidates.push_back({x[v], normals[v], digit[v], bones.owner[v], gaps.gap[v], gaps.across[v]});
   for (const auto& t : mesh.triangles) {
     if (!faces[t[0]] || !faces[t[1]] || !faces[t[2]] || digit[t[0]] != digit[t[1]] || digit[t[0]] != digit[t[2]]) continue;
     const double gap = (gaps.gap[t[0]] + gaps.gap[t[1]] + gaps.gap[t[2]]) / 3;
     if (gap >= options.reach || gap <= options.min_gap) continue;
     const Vec3 n = normalized(cross(x[t[1]] - x[t[0]], x[t[2]] - x[t[0]]));
-    candidates.push_back({(x[t[0]] + x[t[1]] + x[t[2]]) / 3.0, n, digit[t[0]], bones.owner[t[0]], gap});
+    candidates.push_back({(x[t[0]] + x[t[1]] + x[t[2]]) / 3.0, n, digit[t[0]], bones.owner[t[0]], gap, gaps.across[t[0]]});
   }
   // Narrowest first, so the tight places get the dense points and the wider ones fill in around.
   std::vector<int> order(candidates.size());
@@ -105,7 +107,7 @@ std::vector<GapLayerPoint> digit_gap_layers(const Mesh& mesh, std::span<const Ve
       if (const double d = distance(p, skin_positions[k]); d < nearest) nearest = d, nearest_digit = digit[skin[k]];
     if (nearest_digit != c.digit || inside.contains(p)) continue;
     grid.add(p);
-    out.push_back({p, c.joint, c.gap});
+    out.push_back({p, c.joint, c.gap, c.across});
   }
   return out;
 }

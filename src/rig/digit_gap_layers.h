@@ -4,6 +4,7 @@
 // came from, so that no empty Delaunay sphere reaches from one digit's skin to the points of the
 // other: bending one finger then leaves its neighbours' skin where it was (no crosstalk).
 #include <span>
+#include <string>
 #include <vector>
 
 #include "mesh/mesh.h"
@@ -12,8 +13,10 @@
 namespace handrig {
 
 /// Per mesh vertex, the digit of its skin: for vertices of bones two or more joints below the root
-/// (phalanges), the joint one below the root that their bone hangs from; -1 elsewhere.
-std::vector<int> vertex_digits(const Skeleton& skeleton, const BoneLayout& bones);
+/// (phalanges), the joint one below the root that their bone hangs from; the palm (the bones of the
+/// root's children but the thumb's metacarpal, `thumb_metacarpal`, which goes with its thumb) is
+/// one more digit, numbered by the root; -1 elsewhere (the root's own bone, the forearm).
+std::vector<int> vertex_digits(const Skeleton& skeleton, const BoneLayout& bones, const std::string& thumb_metacarpal = "thumb_cmc");
 
 /// Per vertex of a digit: the distance to the nearest skin vertex of another digit, capped at `cap`
 /// (also for vertices of no digit), and that vertex (-1 when none lies within `cap`).
@@ -37,6 +40,7 @@ struct GapLayerPoint {
   Vec3 position;
   int joint = -1;
   double gap = 0;  ///< the local gap it sits in, mesh units
+  int across = -1;  ///< the nearest skin vertex of the other digit, across the gap
 };
 
 /// The layers of all digits over `mesh` (closed, rest pose) with vertex normals `normals`: points

@@ -92,5 +92,25 @@ TEST_F(GapLayers, BendingTheMiddleFingerLeavesTheOtherFingersStill) {
   }
 }
 
+// The palm is a digit of its own: the thumb, which lies against the index's metacarpal at rest,
+// gets layers between its skin and the palm's, each side moved by its own bone.
+TEST_F(GapLayers, KeepTheThumbApartFromThePalm) {
+  const BoneLayout bones = bone_layout(mesh_->positions, *skeleton_);
+  const std::vector<int> digit = vertex_digits(*skeleton_, bones);
+  const int palm = *skeleton_->find("wrist"), thumb = *skeleton_->find("thumb_cmc");
+  const DigitGaps gaps = digit_gaps(mesh_->positions, digit, 1.6);
+  const std::vector<GapLayerPoint> layers =
+      digit_gap_layers(*mesh_, vertex_normals(mesh_->positions, mesh_->triangles), bones, digit, gaps, {0.4, 0.4, 1.6, 0.18, 0.2});
+  int on_palm = 0, on_thumb_facing_palm = 0;
+  for (const GapLayerPoint& g : layers) {
+    const std::string& name = skeleton_->joint(g.joint).name;
+    ASSERT_GE(g.across, 0);
+    if (name.ends_with("_cmc") && name != "thumb_cmc" && digit[g.across] == thumb) ++on_palm;
+    if (name.starts_with("thumb") && digit[g.across] == palm) ++on_thumb_facing_palm;
+  }
+  EXPECT_GT(on_palm, 20);
+  EXPECT_GT(on_thumb_facing_palm, 20);
+}
+
 }  // namespace
 }  // namespace handrig
