@@ -64,6 +64,7 @@ class Builder {
   }
   double bone_length(int j) const { return distance(bones_.tips[j], skeleton_.joint(j).center); }
 
+  void add_inflation_points(std::vector<Wrinkle>& wrinkles);
   int add_point(RigPoint p);
   int spawn_on_triangle(int t, double offset);
   void add_gap_layers(std::vector<Wrinkle>& wrinkles);
@@ -83,6 +84,7 @@ class Builder {
   double length_ = 0, spacing_ = 0, offset_ = 0;
   std::vector<RigPoint> points_;
   std::unordered_set<int> bound_vertices_;
+  std::vector<bool> no_spawn_;
 };
 
 int Builder::add_point(RigPoint p) {
@@ -160,7 +162,7 @@ std::vector<int> Builder::spawn_over(const std::vector<int>& owners) {
   for (std::size_t t = 0; t < mesh_.triangles.size(); ++t) {
     const auto& tri = mesh_.triangles[t];
     const bool mine = owned(tri[0]) && owned(tri[1]) && owned(tri[2]);
-    if (!mine) continue;
+    if (!mine || no_spawn_[t]) continue;
     const Vec3 centre = (mesh_.positions[tri[0]] + mesh_.positions[tri[1]] + mesh_.positions[tri[2]]) / 3.0;
     // Between digits the points come closer together and nearer the skin, so that each digit's
     // points, not its neighbour's, are the natural neighbours of its skin.
@@ -191,12 +193,44 @@ void Builder::add_gap_layers(std::vector<Wrinkle>& wrinkles) {
   }
 }
 
+/// An inflation point over the flexor side of each finger and thumb segment, 0.4 along its bone.
+void Builder::add_inflation_points(std::vector<Wrinkle>& wrinkles) {
+  const int wrist = joint("wrist");
+  const MeshInsideTest inside(mesh_);
+  for (Wrinkle& w : wrinkles) {
+    const int j = joint(w.joint);
+    if (w.name.ends_with("_cmc") || j == wrist || w.name == "thumb_cmc") continue;
+    const Joint& jj = skeleton_.joint(j);
+    const Vec3 d = bone_out(j);
+    const Vec3 flexor = normalized(cross(jj.dofs[0].axis, d));
+    const Vec3 base = jj.center + d * (0.4 * bone_length(j));
+    double reach = 0;
+    for (std::size_t v = 0; v < mesh_.vertex_count(); ++v) {
+      if (bones_.owner[v] != j) continue;
+      const Vec3 r = mesh_.positions[v] - base;
+      const double along = dot(r, flexor);
+      if (along > reach && norm(r - flexor * along) < 0.25 * bone_length(j)) reach = along;
+    }
+    Vec3 p = base + flexor * (reach + 2 * offset_);
+    while (inside.contains(p)) p += flexor * offset_;
+    w.inflation_point = add_point({0, PointKind::Inflation, p, 1.0, {}, {}, {}});
+    w.inflation_curve = options_.inflation_curve;
+    // No spawned points over the skin under it, so that it is that skin's natural neighbour and its
+    // weight pulls the skin out.
+    const double clear = options_.inflation_clearance * spacing_;
+    const Vec3 foot = base + flexor * reach;
+    for (std::size_t t = 0; t < mesh_.triangles.size(); ++t)
+      for (const int k : mesh_.triangles[t])
+        if (distance(mesh_.positions[k], foot) < clear) no_spawn_[t] = true;
+  }
+}
+
 Rig Builder::build(const std::string& mesh_path) {
+  no_spawn_.assign(mesh_.triangles.size(), false);
   Rig rig;
   rig.mesh_path = mesh_path;
   rig.skeleton = skeleton_;
   const std::vector<std::string> fingers{"index", "middle", "ring", "pinky"};
-  const int wrist = joint("wrist");
 
   std::vector<Wrinkle> wrinkles;
   const auto line_wrinkle = [&](const std::string& name, bool closed, bool standard_on_back) {
@@ -232,6 +266,7 @@ Rig Builder::build(const std::string& mesh_path) {
     wrinkles.push_back(w);
   }
   add_gap_layers(wrinkles);  // first: the spawned points keep clear of the layers
+  add_inflation_points(wrinkles);  // before the spawned points, which keep clear of their skin
   spawn_over({-1});  // the forearm stump: in no wrinkle, it anchors the skin below the wrist
   for (Wrinkle& w : wrinkles) {
     const std::vector<int> spawned = spawn_over({joint(w.joint)});
@@ -250,27 +285,6 @@ Rig Builder::build(const std::string& mesh_path) {
             w.influenced_points.push_back(id);
       }
     }
-  }
-  // Inflation points under the flexor side of each finger segment.
-  const MeshInsideTest inside(mesh_);
-  for (Wrinkle& w : wrinkles) {
-    const int j = joint(w.joint);
-    if (w.name.ends_with("_cmc") || j == wrist || w.name == "thumb_cmc") continue;
-    const Joint& jj = skeleton_.joint(j);
-    const Vec3 d = bone_out(j);
-    const Vec3 flexor = normalized(cross(jj.dofs[0].axis, d));
-    const Vec3 base = jj.center + d * (0.4 * bone_length(j));
-    double reach = 0;
-    for (std::size_t v = 0; v < mesh_.vertex_count(); ++v) {
-      if (bones_.owner[v] != j) continue;
-      const Vec3 r = mesh_.positions[v] - base;
-      const double along = dot(r, flexor);
-      if (along > reach && norm(r - flexor * along) < 0.25 * bone_length(j)) reach = along;
-    }
-    Vec3 p = base + flexor * (reach + 2 * offset_);
-    while (inside.contains(p)) p += flexor * offset_;
-    w.inflation_point = add_point({0, PointKind::Inflation, p, 1.0, {}, {}, {}});
-    w.inflation_curve = options_.inflation_curve;
   }
   rig.points = points_;
   rig.wrinkles = std::move(wrinkles);

@@ -33,7 +33,10 @@ struct AutorigOptions {
   double gap_layer_fraction = 0.4;
   double gap_layer_spacing = 0.4;
   /// The inflation curve of every wrinkle that has an inflation point: weight against flex angle.
-  InflationCurve inflation_curve{{0, 1}, {90, 2.5}};
+  InflationCurve inflation_curve{{0, 1}, {90, 4}};
+  /// No standard points are spawned over the skin within this many `spacing`s of an inflation
+  /// point's foot, so that the skin there has it for a natural neighbour and bulges as it weighs more.
+  double inflation_clearance = 0.8;
 };
 
 /// Rigs `mesh` (rest pose; `mesh_path` is stored in the rig as written) with `skeleton`, whose

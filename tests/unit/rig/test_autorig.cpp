@@ -11,6 +11,7 @@
 #include "dffd/error.h"
 #include "mesh/hand_generator.h"
 #include "mesh/mesh_io.h"
+#include "mesh/normals.h"
 #include "mesh/primitives.h"
 #include "rig/autorig.h"
 #include "rig/default_skeleton_fit.h"
@@ -96,6 +97,26 @@ TEST_F(BundledHand, APipBendMovesItsFingerAndLeavesTheForearm) {
     tip = std::max(tip, distance(posed[v], mesh_->positions[v]));
   }
   EXPECT_GT(tip, 3.0);  // the index's middle and distal phalanges (about 4.5 cm) swing through 90 degrees
+}
+
+// The inflation point's weight rises with the bend and pulls the flexor skin under it out: a pad of
+// a millimetre or more, with nothing pulled in.
+TEST_F(BundledHand, APipBendsInflationBulgesTheFlexorSkinOut) {
+  Rig plain = *rig_;
+  for (Wrinkle& w : plain.wrinkles) w.inflation_curve.clear();
+  const RigDeformer inflated(*rig_, mesh_->positions), flat(plain, mesh_->positions);
+  JointAngles a = skeleton_->rest_angles();
+  a[*skeleton_->find("middle_pip")][0] = 90;
+  const std::vector<Vec3> with = inflated.pose(a), without = flat.pose(a);
+  const std::vector<Vec3> normals = vertex_normals(without, mesh_->triangles);
+  double out = 0, in = 0;
+  for (std::size_t v = 0; v < with.size(); ++v) {
+    const double along = dot(with[v] - without[v], normals[v]);
+    out = std::max(out, along);
+    in = std::min(in, along);
+  }
+  EXPECT_GT(out, 0.1);   // cm
+  EXPECT_GT(in, -0.025);  // cm
 }
 
 TEST_F(BundledHand, IsDeterministicAndEqualsTheCommittedAssets) {
