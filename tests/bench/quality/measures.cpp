@@ -11,7 +11,7 @@ int non_finite_vertices(std::span<const Vec3> posed) {
 }
 
 Flips turned_over_faces(const Mesh& rest, std::span<const Vec3> posed, const BoneLayout& bones,
-                        const std::vector<Rigid>& world, const std::vector<int>& bent_joints, double crease_radius) {
+                        const std::vector<Rigid>& world, const std::vector<Vec3>& crease_centres, double crease_radius) {
   Flips flips;
   for (const auto& t : rest.triangles) {
     const Vec3 n0 = cross(rest.positions[t[1]] - rest.positions[t[0]], rest.positions[t[2]] - rest.positions[t[0]]);
@@ -22,10 +22,7 @@ Flips turned_over_faces(const Mesh& rest, std::span<const Vec3> posed, const Bon
     ++flips.count;
     const Vec3 centre = (rest.positions[t[0]] + rest.positions[t[1]] + rest.positions[t[2]]) / 3.0;
     double nearest = INFINITY;
-    for (const int j : bent_joints) {
-      for (const BoneSegment& s : bones.segments)
-        if (s.joint == j) nearest = std::min(nearest, distance(centre, s.a));
-    }
+    for (const Vec3& c : crease_centres) nearest = std::min(nearest, distance(centre, c));
     if (nearest > crease_radius) ++flips.away_from_creases;
   }
   return flips;
@@ -66,19 +63,81 @@ double region_volume(const Mesh& mesh, std::span<const Vec3> positions, const Bo
   return volume;
 }
 
-Displacement largest_displacement(std::span<const Vec3> rest, std::span<const Vec3> posed, const BoneLayout& bones,
-                                  const std::vector<int>& joints, double from) {
+Displacement largest_displacement(std::span<const Vec3> rest, std::span<const Vec3> posed, const std::vector<int>& vertices) {
   Displacement largest;
-  for (std::size_t v = 0; v < rest.size(); ++v) {
-    const int j = bones.owner[v];
-    if (std::find(joints.begin(), joints.end(), j) == joints.end()) continue;
-    bool beyond = from <= 0;
-    for (const BoneSegment& s : bones.segments)
-      if (s.joint == j && dot(rest[v] - s.a, s.b - s.a) >= from * dot(s.b - s.a, s.b - s.a)) beyond = true;
-    const double d = distance(rest[v], posed[v]);
-    if (beyond && d > largest.distance) largest = {d, static_cast<int>(v)};
-  }
+  for (const int v : vertices)
+    if (const double d = distance(rest[v], posed[v]); d > largest.distance) largest = {d, v};
   return largest;
+}
+
+double along_bone(const BoneLayout& bones, int j, const Vec3& p) {
+  double t = -INFINITY;
+  for (const BoneSegment& s : bones.segments)
+    if (s.joint == j) t = std::max(t, dot(p - s.a, s.b - s.a) / dot(s.b - s.a, s.b - s.a));
+  return t;
+}
+
+std::vector<Crotch> web_crotches(const Mesh& rest, const BoneLayout& bones, const Skeleton& skeleton,
+                                 const std::vector<int>& digit, const std::vector<int>& fingers) {
+  const auto finger = [&](int v) { return std::find(fingers.begin(), fingers.end(), digit[v]) != fingers.end(); };
+  std::map<std::pair<int, int>, Crotch> webs;
+  std::map<std::pair<int, int>, double> highest;
+  for (const auto& t : rest.triangles) {
+    int a = -1, b = -1;
+    for (const int k : t) {
+      if (!finger(k)) continue;
+      if (a < 0) a = digit[k];
+      else if (digit[k] != a) b = digit[k];
+    }
+    if (b < 0) continue;  // not a triangle of the seam between two fingers
+    Crotch& c = webs[std::minmax(a, b)];
+    c.digit_a = std::min(a, b), c.digit_b = std::max(a, b);
+    for (const int k : t) {
+      const int j = bones.owner[k];
+      if (!finger(k) || skeleton.depth(j) != 2) continue;  // the finger's proximal bone
+      const double level = along_bone(bones, j, rest.positions[k]);
+      double& mine = digit[k] == c.digit_a ? c.level_a : c.level_b;
+      mine = std::max(mine, level);
+      double& top = highest[std::minmax(a, b)];
+      if (c.vertex < 0 || level > top) c.vertex = k, top = level;
+    }
+  }
+  std::vector<Crotch> out;
+  for (const auto& [pair, c] : webs)
+    if (c.vertex >= 0) out.push_back(c);
+  return out;
+}
+
+std::vector<Vec3> crease_centres(const Mesh& rest, const Skeleton& skeleton, const std::vector<Crotch>& crotches,
+                                 const std::vector<int>& joints) {
+  std::vector<Vec3> out;
+  for (const int j : joints) {
+    out.push_back(skeleton.joint(j).center);
+    if (skeleton.depth(j) != 2) continue;
+    const int d = skeleton.joint(j).parent;  // the digit a proximal joint's finger hangs from
+    for (const Crotch& c : crotches)
+      if (c.digit_a == d || c.digit_b == d) out.push_back(rest.positions[c.vertex]);
+  }
+  return out;
+}
+
+DigitSkin digit_skin(const Mesh& rest, const BoneLayout& bones, const Skeleton& skeleton, const std::vector<int>& digit,
+                     const std::vector<Crotch>& crotches, const std::vector<int>& digits, int except, double margin) {
+  DigitSkin out;
+  for (std::size_t v = 0; v < rest.vertex_count(); ++v) {
+    const int d = digit[v], j = bones.owner[v];
+    if (d == except || std::find(digits.begin(), digits.end(), d) == digits.end() || j < 0 || skeleton.depth(j) < 2) continue;
+    double web = -INFINITY;  // how far along the proximal bone this digit's webs reach
+    if (skeleton.depth(j) == 2)
+      for (const Crotch& c : crotches) {
+        if (c.digit_a == d) web = std::max(web, c.level_a);
+        if (c.digit_b == d) web = std::max(web, c.level_b);
+      }
+    const double length = distance(bones.tips[j], skeleton.joint(j).center);
+    const bool beyond = along_bone(bones, j, rest.positions[v]) > web + margin / length;
+    (beyond ? out.beyond_webs : out.webs).push_back(static_cast<int>(v));
+  }
+  return out;
 }
 
 }  // namespace handrig::quality

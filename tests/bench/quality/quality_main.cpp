@@ -1,10 +1,15 @@
 // handrig_quality: how DFFD (degree 1, degree 3, degree 3 with inflation) compares with linear blend
 // skinning on the bundled hand, for a 90-degree PIP bend, a 90-degree MCP bend and a fist
-// (README.md here). Prints a Markdown table.
+// (README.md, "DFFD against linear blend skinning"). Prints a Markdown table.
 //
 //   handrig_quality [--rig RIG.json] [--pictures DIR] [--where]
 //   (DIR/fist-<method>.png, 480x360, headless; --where: after the table, the vertex of the largest
 //   crosstalk at degree 3 and the moved control points that reach it)
+//
+// A face counts as turned over at a crease when it lies within 0.1 hand lengths of a crease centre:
+// a bent joint's centre or, for a digit's proximal joint, the crotch of a web beside that digit (the
+// digital crease runs there). Crosstalk is measured over the other digits' skin beyond their webs'
+// crotches, and separately over the webs.
 #include <algorithm>
 #include <cctype>
 #include <chrono>
@@ -21,6 +26,7 @@
 #include "render/image.h"
 #include "render/offscreen.h"
 #include "view/camera.h"
+#include "rig/digit_gap_layers.h"
 #include "rig/linear_blend_skinning.h"
 #include "rig/posing.h"
 #include "rig/rig_deformer.h"
@@ -64,25 +70,11 @@ std::vector<int> joints_named(const Skeleton& s, const std::vector<std::string>&
   return out;
 }
 
-/// The phalanges of every digit but the middle finger: the joints that move them.
-std::vector<int> other_fingers(const Skeleton& s, bool beyond_base) {
-  std::vector<int> out;
-  for (int j = 0; j < static_cast<int>(s.size()); ++j) {
-    const std::string& n = s.joint(j).name;
-    if (n.starts_with("middle") || n.ends_with("_cmc")) continue;
-    if (n.ends_with("_pip") || n.ends_with("_dip") || n == "thumb_ip" || (!beyond_base && (n.ends_with("_mcp"))))
-      out.push_back(j);
-  }
-  return out;
-}
-
-/// The vertices whose bones are the other digits' phalanges.
-std::vector<int> other_digit_vertices(const BoneLayout& bones, const Skeleton& s) {
-  const std::vector<int> joints = other_fingers(s, false);
-  std::vector<int> out;
-  for (std::size_t v = 0; v < bones.owner.size(); ++v)
-    if (std::find(joints.begin(), joints.end(), bones.owner[v]) != joints.end()) out.push_back(static_cast<int>(v));
-  return out;
+double mean_edge_length(const Mesh& mesh) {
+  double sum = 0;
+  for (const auto& t : mesh.triangles)
+    for (int k = 0; k < 3; ++k) sum += distance(mesh.positions[t[k]], mesh.positions[t[(k + 1) % 3]]);
+  return sum / (3.0 * static_cast<double>(mesh.face_count()));
 }
 
 /// "DFFD degree 3 + inflation" -> "dffd-degree-3-inflation".
@@ -120,6 +112,18 @@ int run(int argc, char** argv) {
   const BoneLayout bones = bone_layout(rest.positions, skeleton);
   const double hand_length = distance(skeleton.joint(*skeleton.find("wrist")).center, bones.tips[*skeleton.find("middle_dip")]);
   const SkinWeights lbs = distance_skin_weights(rest.positions, skeleton, bones);
+  const std::vector<int> digit = vertex_digits(skeleton, bones);
+  // The digits (vertex_digits numbers them by their first joint) and the palm (by the root).
+  const int palm = skeleton.order().front(), thumb = *skeleton.find("thumb_cmc");
+  const std::vector<int> fingers = joints_named(skeleton, {"index_cmc", "middle_cmc", "ring_cmc", "pinky_cmc"});
+  std::vector<int> digits = fingers;
+  digits.push_back(thumb);
+  // The webs between the fingers, and the thumb's first web, whose skin is the palm's.
+  std::vector<Crotch> crotches = web_crotches(rest, bones, skeleton, digit, fingers);
+  for (const Crotch& c : web_crotches(rest, bones, skeleton, digit, {thumb, palm})) crotches.push_back(c);
+  const auto digit_name = [&](int d) { return d == palm ? std::string("palm") : skeleton.joint(d).name.substr(0, skeleton.joint(d).name.find('_')); };
+  // The other digits' skin when the middle finger bends, beyond their webs and in them.
+  const DigitSkin others = digit_skin(rest, bones, skeleton, digit, crotches, digits, *skeleton.find("middle_cmc"), mean_edge_length(rest));
 
   Rig plain = loaded.rig;
   for (Wrinkle& w : plain.wrinkles) w.inflation_curve.clear();
@@ -149,7 +153,13 @@ int run(int argc, char** argv) {
 
   std::printf("Bundled hand: %zu vertices, %zu triangles, %zu control points; hand length %.2f cm; freeze %.2f s.\n\n",
               rest.vertex_count(), rest.face_count(), loaded.rig.points.size(), hand_length, freeze_s);
-  std::printf("| pose | method | non-finite | faces turned over | of them away from creases | segment-pair volume vs rest | self-intersecting pairs | crosstalk: other fingers beyond their first phalanx; with it and the webs |\n");
+  std::printf("Webs' crotches (crease centres for their digits' proximal joints, with the joints' centres):");
+  for (const Crotch& c : crotches) {
+    const Vec3& x = rest.positions[c.vertex];
+    std::printf(" %s-%s (%.2f, %.2f, %.2f);", digit_name(c.digit_a).c_str(), digit_name(c.digit_b).c_str(), x.x, x.y, x.z);
+  }
+  std::printf("\n\n");
+  std::printf("| pose | method | non-finite | faces turned over | of them away from creases | segment-pair volume vs rest | self-intersecting pairs | crosstalk: other digits beyond their webs; in the webs |\n");
   std::printf("|---|---|---|---|---|---|---|---|\n");
   const int self_rest = static_cast<int>(self_intersecting_pairs(rest));
   std::vector<std::string> notes;
@@ -163,23 +173,24 @@ int run(int argc, char** argv) {
       Mesh posed = rest;
       posed.positions = m.pose(angles);
       const int broken = non_finite_vertices(posed.positions);
-      const Flips flips = turned_over_faces(rest, posed.positions, bones, world, bent, 0.1 * hand_length);
+      const Flips flips =
+          turned_over_faces(rest, posed.positions, bones, world, crease_centres(rest, skeleton, crotches, bent), 0.1 * hand_length);
       const double volume = region_volume(rest, posed.positions, bones, pair) / rest_volume;
       const long self = broken ? -1 : static_cast<long>(self_intersecting_pairs(posed)) - self_rest;
       char crosstalk[128] = "—";
       if (pose.crosstalk) {
-        // Beyond the other fingers' bases (their middle and distal phalanges, the thumb's distal
-        // one), and over their whole phalanges, webs included.
-        const Displacement fingers = largest_displacement(rest.positions, posed.positions, bones, other_fingers(skeleton, true));
-        const Displacement all = largest_displacement(rest.positions, posed.positions, bones, other_fingers(skeleton, false));
-        std::snprintf(crosstalk, sizeof crosstalk, "%.3f cm (%.2f%%); %.3f cm (%.2f%%)", fingers.distance,
-                      100 * fingers.distance / hand_length, all.distance, 100 * all.distance / hand_length);
+        const Displacement fingers_out = largest_displacement(rest.positions, posed.positions, others.beyond_webs);
+        const Displacement webs = largest_displacement(rest.positions, posed.positions, others.webs);
+        std::snprintf(crosstalk, sizeof crosstalk, "%.4f cm (%.3f%%); %.3f cm (%.2f%%)", fingers_out.distance,
+                      100 * fingers_out.distance / hand_length, webs.distance, 100 * webs.distance / hand_length);
         if (where && &m == &methods[1]) {
-          notes.push_back(pose.name + ", " + m.name + ": " + std::to_string(vertices_reached(d3, angles, other_digit_vertices(bones, skeleton))) +
-                          " vertices of the other digits' phalanges reached by moved points; largest beyond the first phalanx:");
-          for (const std::string& n : crosstalk_report(d3, bones, angles, fingers.vertex, rest.positions)) notes.push_back(n);
-          notes.push_back("largest with the first phalanx and the webs:");
-          for (const std::string& n : crosstalk_report(d3, bones, angles, all.vertex, rest.positions)) notes.push_back(n);
+          std::vector<int> all = others.beyond_webs;
+          all.insert(all.end(), others.webs.begin(), others.webs.end());
+          notes.push_back(pose.name + ", " + m.name + ": " + std::to_string(vertices_reached(d3, angles, all)) +
+                          " vertices of the other digits reached by moved points; largest beyond their webs:");
+          for (const std::string& n : crosstalk_report(d3, bones, angles, fingers_out.vertex, rest.positions)) notes.push_back(n);
+          notes.push_back("largest in the webs:");
+          for (const std::string& n : crosstalk_report(d3, bones, angles, webs.vertex, rest.positions)) notes.push_back(n);
         }
       }
       std::printf("| %s | %s | %d | %d (%.2f%%) | %d | %+.1f%% | %ld | %s |\n", pose.name.c_str(), m.name.c_str(), broken,
