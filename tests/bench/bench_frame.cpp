@@ -151,22 +151,12 @@ void frame_cpu_scene(benchmark::State& state) {
 const bool registered = [] {
   using benchmark::RegisterBenchmark;
   const auto ms = benchmark::kMillisecond;
-  RegisterBenchmark("frame_full_idle", [](benchmark::State& s) { frame_idle(s, {true, true, true, true}); })
-      ->Unit(ms)
-      ->MeasureProcessCPUTime()
-      ->UseRealTime();
-  RegisterBenchmark("frame_skin_idle", [](benchmark::State& s) { frame_idle(s, {true, false, false, false}); })
-      ->Unit(ms)
-      ->MeasureProcessCPUTime()
-      ->UseRealTime();
-  RegisterBenchmark("frame_controls_idle", [](benchmark::State& s) { frame_idle(s, {false, true, false, false}); })
-      ->Unit(ms)
-      ->MeasureProcessCPUTime()
-      ->UseRealTime();
-  RegisterBenchmark("frame_empty_idle", [](benchmark::State& s) { frame_idle(s, {false, false, false, false}); })
-      ->Unit(ms)
-      ->MeasureProcessCPUTime()
-      ->UseRealTime();
+  const std::pair<const char*, Layers> idle[] = {{"frame_full_idle", {true, true, true, true}},
+                                                     {"frame_skin_idle", {true, false, false, false}},
+                                                     {"frame_controls_idle", {false, true, false, false}},
+                                                     {"frame_empty_idle", {false, false, false, false}}};
+  for (const auto& [name, layers] : idle)
+    RegisterBenchmark(name, [layers](benchmark::State& s) { frame_idle(s, layers); })->Unit(ms)->MeasureProcessCPUTime()->UseRealTime();
   RegisterBenchmark("frame_full_drag", frame_drag)->Unit(ms)->MeasureProcessCPUTime()->UseRealTime();
   RegisterBenchmark("frame_cpu_deform", frame_cpu_deform)->Unit(ms)->UseRealTime();
   RegisterBenchmark("frame_cpu_normals", frame_cpu_normals)->Unit(ms)->UseRealTime();

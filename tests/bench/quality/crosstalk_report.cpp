@@ -1,4 +1,5 @@
 #include "bench/quality/crosstalk_report.h"
+#include "bench/quality/measures.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -29,9 +30,7 @@ std::vector<std::string> crosstalk_report(const RigDeformer& deformer, const Bon
   if (v < 0) return out;
   const Skeleton& s = deformer.rig().skeleton;
   const int j = bones.owner[v];
-  double along = 0;
-  for (const BoneSegment& b : bones.segments)
-    if (b.joint == j) along = std::max(along, dot(rest[v] - b.a, b.b - b.a) / dot(b.b - b.a, b.b - b.a));
+  const double along = j < 0 ? 0 : std::max(0.0, along_bone(bones, j, rest[v]));
   char line[256];
   std::snprintf(line, sizeof line, "vertex %d of %s at %.2f of its bone, (%.3f, %.3f, %.3f), %.3f cm from the bone", v,
                 j < 0 ? "-" : s.joint(j).name.c_str(), along, rest[v].x, rest[v].y, rest[v].z, bones.owner_distance[v]);
