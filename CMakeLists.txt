@@ -29,6 +29,10 @@ find_package(OpenMesh REQUIRED CONFIG)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+# GLM: the vector and matrix types of every layer. Default-constructed vectors are zero and matrices
+# the identity (GLM_FORCE_CTOR_INIT), in every translation unit alike.
+find_package(glm REQUIRED CONFIG)
+add_compile_definitions(GLM_FORCE_CTOR_INIT)
 find_package(Threads REQUIRED)
 # Rendering: libEGL only (GL itself comes through a glad loader per context, never libGL), GLFW for
 # the window, stb for PNG (pkg-config), and glad 2's generator to write the loader at build time.

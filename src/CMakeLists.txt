@@ -8,7 +8,7 @@ function(handrig_library name folder)
 endfunction()
 
 handrig_library(handrig_dffd dffd)
-target_link_libraries(handrig_dffd PRIVATE TBB::tbb Eigen3::Eigen)
+target_link_libraries(handrig_dffd PUBLIC glm::glm PRIVATE TBB::tbb Eigen3::Eigen)
 handrig_use_cgal(handrig_dffd)
 
 handrig_library(handrig_mesh mesh)

@@ -1,6 +1,8 @@
 #include "dffd/control_set.h"
 
+#include "dffd/box3.h"
 #include "dffd/error.h"
+#include "dffd/finite.h"
 
 namespace handrig {
 
@@ -20,9 +22,9 @@ std::optional<PointKind> point_kind_from_string(const std::string& name) {
   return std::nullopt;
 }
 
-Box3 rig_box(std::span<const Vec3> vertices, std::span<const ControlPoint> controls) {
+Box3 rig_box(std::span<const glm::dvec3> vertices, std::span<const ControlPoint> controls) {
   Box3 box;
-  for (const Vec3& v : vertices) box.extend(v);
+  for (const glm::dvec3& v : vertices) box.extend(v);
   for (const ControlPoint& c : controls) box.extend(c.rest);
   return box;
 }
@@ -32,20 +34,20 @@ Box3 rig_box(Box3 mesh_box, std::span<const ControlPoint> controls) {
   return mesh_box;
 }
 
-std::vector<Vec3> cage_corners(const CageSpec& cage, std::span<const Vec3> vertices,
+std::vector<glm::dvec3> cage_corners(const CageSpec& cage, std::span<const glm::dvec3> vertices,
                                std::span<const ControlPoint> controls) {
   return cage_corners(cage, rig_box(vertices, controls));
 }
 
-std::vector<Vec3> cage_corners(const CageSpec& cage, const Box3& box) {
+std::vector<glm::dvec3> cage_corners(const CageSpec& cage, const Box3& box) {
   if (!cage.enabled) return {};
-  const Vec3 c = box.center();
-  Vec3 half = (box.hi - box.lo) * (0.5 * cage.scale);
+  const glm::dvec3 c = box.center();
+  glm::dvec3 half = (box.hi - box.lo) * (0.5 * cage.scale);
   // A flat box (all points in a plane) still needs a 3D cage.
   const double pad = 0.5 * cage.scale * box.diagonal();
   for (int i = 0; i < 3; ++i)
     if (half[i] < 1e-3 * pad) half[i] = std::fmax(1e-3 * pad, 1e-9);
-  std::vector<Vec3> corners;
+  std::vector<glm::dvec3> corners;
   for (int i = 0; i < 8; ++i)
     corners.push_back({c.x + ((i & 1) ? half.x : -half.x), c.y + ((i & 2) ? half.y : -half.y),
                        c.z + ((i & 4) ? half.z : -half.z)});

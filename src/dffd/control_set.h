@@ -5,7 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "dffd/vec3.h"
+#include <glm/glm.hpp>
+
+#include "dffd/box3.h"
 
 namespace handrig {
 
@@ -17,7 +19,7 @@ std::optional<PointKind> point_kind_from_string(const std::string& name);
 /// One control point at rest. A constraint point names the mesh vertex it sits on: that vertex
 /// follows it exactly.
 struct ControlPoint {
-  Vec3 rest;
+  glm::dvec3 rest;
   PointKind kind = PointKind::Standard;
   double weight = 1.0;
   std::optional<int> vertex;  ///< bound mesh vertex (constraint points only)
@@ -31,15 +33,15 @@ struct CageSpec {
 };
 
 /// The 8 cage corners for the box of `vertices` and `controls` (empty if the cage is off).
-std::vector<Vec3> cage_corners(const CageSpec& cage, std::span<const Vec3> vertices,
+std::vector<glm::dvec3> cage_corners(const CageSpec& cage, std::span<const glm::dvec3> vertices,
                                std::span<const ControlPoint> controls);
 
 /// Bounding box of mesh vertices and control points, the box the cage is made from.
-Box3 rig_box(std::span<const Vec3> vertices, std::span<const ControlPoint> controls);
+Box3 rig_box(std::span<const glm::dvec3> vertices, std::span<const ControlPoint> controls);
 /// The same from the mesh's box, for repeated calls.
 Box3 rig_box(Box3 mesh_box, std::span<const ControlPoint> controls);
 /// Cage corners for a given rig box.
-std::vector<Vec3> cage_corners(const CageSpec& cage, const Box3& box);
+std::vector<glm::dvec3> cage_corners(const CageSpec& cage, const Box3& box);
 
 /// Throws InputError for a control set DFFD cannot work with: fewer than 4 points, non-finite
 /// positions or weights, weights <= 0, a constraint vertex out of range. `what` names the source

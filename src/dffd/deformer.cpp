@@ -8,8 +8,10 @@
 #include <stdexcept>
 
 #include "dffd/bezier.h"
+#include "dffd/box3.h"
 #include "dffd/delaunay.h"
 #include "dffd/error.h"
+#include "dffd/finite.h"
 #include "dffd/frozen_block.h"
 #include "dffd/huge_page_arena.h"
 #include "dffd/jacobian_fit.h"
@@ -25,8 +27,8 @@ std::vector<std::string> node_labels(int cage_count, std::size_t control_count) 
   return labels;
 }
 
-std::vector<Vec3> rest_positions(std::span<const ControlPoint> controls) {
-  std::vector<Vec3> p;
+std::vector<glm::dvec3> rest_positions(std::span<const ControlPoint> controls) {
+  std::vector<glm::dvec3> p;
   for (const ControlPoint& c : controls) p.push_back(c.rest);
   return p;
 }
@@ -55,7 +57,7 @@ std::vector<int> check_controls(std::span<const ControlPoint> controls, std::siz
 /// Everything a freeze produces. Built whole into a new object and swapped in, so a failed
 /// (re)freeze leaves the deformer as it was.
 struct Deformer::Impl {
-  std::vector<Vec3> rest;  // mesh vertices
+  std::vector<glm::dvec3> rest;  // mesh vertices
   Box3 mesh_box;
   Box3 box;                // the box the cage was made from
   std::unique_ptr<Delaunay> dt;
@@ -150,7 +152,7 @@ struct Deformer::Impl {
   }
 };
 
-Deformer::Deformer(std::span<const Vec3> rest_vertices, std::vector<ControlPoint> controls, DffdOptions options)
+Deformer::Deformer(std::span<const glm::dvec3> rest_vertices, std::vector<ControlPoint> controls, DffdOptions options)
     : controls_(std::move(controls)), options_(options) {
   if (options_.degree != 1 && options_.degree != 3)
     throw InputError("DFFD degree must be 1 or 3, got " + std::to_string(options_.degree));
@@ -161,7 +163,7 @@ Deformer::Deformer(std::span<const Vec3> rest_vertices, std::vector<ControlPoint
     throw InputError("cage scale must be a finite number > 1");
   auto impl = std::make_unique<Impl>();
   impl->rest.assign(rest_vertices.begin(), rest_vertices.end());
-  for (const Vec3& v : impl->rest) impl->mesh_box.extend(v);
+  for (const glm::dvec3& v : impl->rest) impl->mesh_box.extend(v);
   const int automatic = tbb::task_arena::automatic;  // a copy: the constant has no definition to bind to
   impl->arena = std::make_shared<tbb::task_arena>(options_.threads > 0 ? options_.threads : automatic);
   impl_ = std::move(impl);
@@ -174,7 +176,7 @@ Deformer& Deformer::operator=(Deformer&&) noexcept = default;
 
 void Deformer::full_freeze(const std::vector<ControlPoint>& controls) {
   std::vector<int> owners = check_controls(controls, impl_->rest.size());
-  const std::vector<Vec3> control_rest = rest_positions(controls);
+  const std::vector<glm::dvec3> control_rest = rest_positions(controls);
   auto impl = std::make_unique<Impl>();
   impl->rest = impl_->rest;
   impl->mesh_box = impl_->mesh_box;
@@ -182,7 +184,7 @@ void Deformer::full_freeze(const std::vector<ControlPoint>& controls) {
   impl->arena = impl_->arena;
   impl->constraint_of_vertex = std::move(owners);
   impl->box = rig_box(impl->mesh_box, controls);
-  std::vector<Vec3> nodes = cage_corners(options_.cage, impl->box);
+  std::vector<glm::dvec3> nodes = cage_corners(options_.cage, impl->box);
   const int cage_count = static_cast<int>(nodes.size());
   nodes.insert(nodes.end(), control_rest.begin(), control_rest.end());
   // Inside the arena, so that the triangulation's parallel parts keep to options_.threads too.
@@ -200,7 +202,7 @@ void Deformer::full_freeze(const std::vector<ControlPoint>& controls) {
 }
 
 std::size_t Deformer::vertex_count() const { return impl_->rest.size(); }
-std::span<const Vec3> Deformer::nodes() const { return impl_->tets().points; }
+std::span<const glm::dvec3> Deformer::nodes() const { return impl_->tets().points; }
 
 std::span<const NeighborWeight> Deformer::row(int v) const {
   return impl_->blocks.at(v / kBlockSize).row(v % kBlockSize);
@@ -208,12 +210,12 @@ std::span<const NeighborWeight> Deformer::row(int v) const {
 
 VertexBinding Deformer::binding(int v) const { return impl_->blocks.at(v / kBlockSize).binding(v % kBlockSize); }
 
-std::vector<Mat3> Deformer::estimate_jacobians(std::span<const Vec3> deformed) const {
+std::vector<glm::dmat3> Deformer::estimate_jacobians(std::span<const glm::dvec3> deformed) const {
   if (deformed.size() != controls_.size())
     throw InputError("expected " + std::to_string(controls_.size()) + " deformed control points, got " +
                      std::to_string(deformed.size()));
-  std::vector<Mat3> out(controls_.size());
-  std::vector<Vec3> rest_nb, def_nb;
+  std::vector<glm::dmat3> out(controls_.size());
+  std::vector<glm::dvec3> rest_nb, def_nb;
   for (std::size_t k = 0; k < controls_.size(); ++k) {
     rest_nb.clear();
     def_nb.clear();
@@ -239,7 +241,7 @@ FramePose Deformer::frame_pose(const ControlPose& pose) const {
   FramePose f;
   const auto nodes = this->nodes();
   f.positions.assign(nodes.begin(), nodes.end());
-  f.jacobians.assign(nodes.size(), Mat3::identity());
+  f.jacobians.assign(nodes.size(), glm::dmat3(1.0));
   f.weights.assign(nodes.size(), 1.0);
   for (std::size_t k = 0; k < n; ++k) {
     f.positions[cage_count_ + k] = pose.positions[k];
@@ -251,7 +253,7 @@ FramePose Deformer::frame_pose(const ControlPose& pose) const {
   if (options_.degree == 3) {
     bool missing = pose.jacobians.empty();
     for (const auto& j : pose.jacobians) missing = missing || !j;
-    std::vector<Mat3> estimated;
+    std::vector<glm::dmat3> estimated;
     if (missing) estimated = estimate_jacobians(pose.positions);
     for (std::size_t k = 0; k < n; ++k)
       f.jacobians[cage_count_ + k] = (!pose.jacobians.empty() && pose.jacobians[k]) ? *pose.jacobians[k] : estimated[k];
@@ -261,7 +263,7 @@ FramePose Deformer::frame_pose(const ControlPose& pose) const {
   return f;
 }
 
-void Deformer::deform(const ControlPose& pose, std::span<Vec3> out) const {
+void Deformer::deform(const ControlPose& pose, std::span<glm::dvec3> out) const {
   if (out.size() != vertex_count())
     throw InputError("output has " + std::to_string(out.size()) + " vertices, the mesh " +
                      std::to_string(vertex_count()));
@@ -274,18 +276,18 @@ void Deformer::deform(const ControlPose& pose, std::span<Vec3> out) const {
   });
 }
 
-std::vector<Vec3> Deformer::deform(const ControlPose& pose) const {
-  std::vector<Vec3> out(vertex_count());
+std::vector<glm::dvec3> Deformer::deform(const ControlPose& pose) const {
+  std::vector<glm::dvec3> out(vertex_count());
   deform(pose, out);
   return out;
 }
 
-std::vector<Vec3> Deformer::deform_reference(const ControlPose& pose) const {
+std::vector<glm::dvec3> Deformer::deform_reference(const ControlPose& pose) const {
   const FramePose f = frame_pose(pose);
-  std::vector<Vec3> out(vertex_count());
+  std::vector<glm::dvec3> out(vertex_count());
   std::vector<double> v;
-  std::vector<Vec3> p, q;
-  std::vector<Mat3> J;
+  std::vector<glm::dvec3> p, q;
+  std::vector<glm::dmat3> J;
   for (std::size_t x = 0; x < out.size(); ++x) {
     const auto r = row(static_cast<int>(x));
     if (binding(static_cast<int>(x)) == VertexBinding::Outside) {
@@ -302,7 +304,7 @@ std::vector<Vec3> Deformer::deform_reference(const ControlPose& pose) const {
       J.push_back(f.jacobians[e.id]);
     }
     if (options_.degree == 1) {
-      Vec3 s;
+      glm::dvec3 s;
       for (std::size_t i = 0; i < v.size(); ++i) s += v[i] * q[i];
       out[x] = s;
     } else {
@@ -376,7 +378,7 @@ EditStats Deformer::remove_control_point(int k) {
   return apply_edit(std::move(next), [&](Delaunay& dt) { return dt.remove(node); }, std::move(extra), node);
 }
 
-EditStats Deformer::move_control_point(int k, const Vec3& rest) {
+EditStats Deformer::move_control_point(int k, const glm::dvec3& rest) {
   if (k < 0 || static_cast<std::size_t>(k) >= controls_.size())
     throw InputError("control point " + std::to_string(k) + " does not exist");
   std::vector<ControlPoint> next = controls_;
@@ -456,7 +458,7 @@ void Deformer::restore_rows(const SavedRows& rows) {
   impl_->refreeze(rows.vertices, cage_count_, nullptr, &rows);
 }
 
-std::vector<Vec3> dffd_deform(std::span<const Vec3> rest_vertices, std::vector<ControlPoint> controls,
+std::vector<glm::dvec3> dffd_deform(std::span<const glm::dvec3> rest_vertices, std::vector<ControlPoint> controls,
                               const ControlPose& pose, DffdOptions options) {
   return Deformer(rest_vertices, std::move(controls), options).deform(pose);
 }

@@ -32,8 +32,8 @@ enum class VertexBinding : std::uint8_t {
 
 /// The deformed state of the control points for one frame. Sizes are the control point count.
 struct ControlPose {
-  std::vector<Vec3> positions;                ///< p'_i
-  std::vector<std::optional<Mat3>> jacobians;  ///< J_i; empty or nullopt: least-squares estimate
+  std::vector<glm::dvec3> positions;                ///< p'_i
+  std::vector<std::optional<glm::dmat3>> jacobians;  ///< J_i; empty or nullopt: least-squares estimate
   std::vector<double> weights;                ///< w_i; empty: the control points' own weights
 };
 
@@ -73,7 +73,7 @@ class Deformer {
  public:
   /// Freezes. Throws InputError on degenerate input: fewer than 4 control points, all coplanar, two
   /// at one place (both named), non-finite numbers, an empty mesh, a bad constraint vertex.
-  Deformer(std::span<const Vec3> rest_vertices, std::vector<ControlPoint> controls, DffdOptions options = {});
+  Deformer(std::span<const glm::dvec3> rest_vertices, std::vector<ControlPoint> controls, DffdOptions options = {});
   ~Deformer();
   Deformer(Deformer&&) noexcept;
   Deformer& operator=(Deformer&&) noexcept;
@@ -85,26 +85,26 @@ class Deformer {
   const std::vector<ControlPoint>& controls() const { return controls_; }
   const DffdOptions& options() const { return options_; }
   /// Rest positions of all nodes (cage corners, then control points).
-  std::span<const Vec3> nodes() const;
+  std::span<const glm::dvec3> nodes() const;
 
   /// Frozen coordinates of vertex v over the nodes, sorted by node index.
   std::span<const NeighborWeight> row(int v) const;
   VertexBinding binding(int v) const;
 
   /// The deformed mesh for `pose`. `out` has vertex_count() entries.
-  void deform(const ControlPose& pose, std::span<Vec3> out) const;
-  std::vector<Vec3> deform(const ControlPose& pose) const;
+  void deform(const ControlPose& pose, std::span<glm::dvec3> out) const;
+  std::vector<glm::dvec3> deform(const ControlPose& pose) const;
   /// The same, summing the Bezier simplex term by term (a reference for tests; slow).
-  std::vector<Vec3> deform_reference(const ControlPose& pose) const;
+  std::vector<glm::dvec3> deform_reference(const ControlPose& pose) const;
 
   /// Least-squares Jacobian of each control point's motion over its Delaunay neighbours (cage
   /// excluded); identity where they do not span 3D.
-  std::vector<Mat3> estimate_jacobians(std::span<const Vec3> deformed) const;
+  std::vector<glm::dmat3> estimate_jacobians(std::span<const glm::dvec3> deformed) const;
 
   /// Edits at rest with local re-freeze: only vertices whose coordinates change are recomputed.
   EditStats insert_control_point(const ControlPoint& point);
   EditStats remove_control_point(int k);
-  EditStats move_control_point(int k, const Vec3& rest);
+  EditStats move_control_point(int k, const glm::dvec3& rest);
   /// Changes kind or weight (not position) of control point k; rows are rebuilt only where the
   /// point's weighted flag or its bound vertex changes.
   EditStats set_control_point_weight(int k, PointKind kind, double weight);
@@ -137,7 +137,7 @@ class Deformer {
 };
 
 /// One-off DFFD: freeze and deform once.
-std::vector<Vec3> dffd_deform(std::span<const Vec3> rest_vertices, std::vector<ControlPoint> controls,
+std::vector<glm::dvec3> dffd_deform(std::span<const glm::dvec3> rest_vertices, std::vector<ControlPoint> controls,
                               const ControlPose& pose, DffdOptions options = {});
 
 }  // namespace handrig

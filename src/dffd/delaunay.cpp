@@ -12,6 +12,7 @@
 #include <numeric>
 
 #include "dffd/error.h"
+#include "dffd/finite.h"
 
 namespace handrig {
 namespace {
@@ -26,8 +27,8 @@ using Point = K::Point_3;
 
 constexpr int kChangedCell = -2;  // a cell's info between an edit and rebuild_tets()
 
-Point to_cgal(const Vec3& p) { return {p.x, p.y, p.z}; }
-Vec3 from_cgal(const Point& p) { return {p.x(), p.y(), p.z()}; }
+Point to_cgal(const glm::dvec3& p) { return {p.x, p.y, p.z}; }
+glm::dvec3 from_cgal(const Point& p) { return {p.x(), p.y(), p.z()}; }
 
 std::string label_of(const std::vector<std::string>& labels, std::size_t i) {
   return i < labels.size() ? labels[i] : "point " + std::to_string(i);
@@ -35,7 +36,7 @@ std::string label_of(const std::vector<std::string>& labels, std::size_t i) {
 
 }  // namespace
 
-void check_triangulable(std::span<const Vec3> points, const std::vector<std::string>& labels) {
+void check_triangulable(std::span<const glm::dvec3> points, const std::vector<std::string>& labels) {
   if (points.size() < 4)
     throw InputError("DFFD needs at least 4 points to triangulate, got " + std::to_string(points.size()));
   for (std::size_t i = 0; i < points.size(); ++i)
@@ -78,7 +79,7 @@ struct Delaunay::Impl {
       c->info() = kChangedCell;
     }
   }
-  void check_new_point(const Vec3& p, int ignore) const {
+  void check_new_point(const glm::dvec3& p, int ignore) const {
     if (!is_finite(p)) throw InputError("control point position is not finite");
     DT::Locate_type lt;
     int li, lj;
@@ -88,7 +89,7 @@ struct Delaunay::Impl {
   }
 };
 
-Delaunay::Delaunay(std::span<const Vec3> points, const std::vector<std::string>& labels)
+Delaunay::Delaunay(std::span<const glm::dvec3> points, const std::vector<std::string>& labels)
     : impl_(std::make_unique<Impl>()) {
   check_triangulable(points, labels);
   std::vector<std::pair<Point, int>> input;
@@ -105,7 +106,7 @@ Delaunay::~Delaunay() = default;
 Delaunay::Delaunay(Delaunay&&) noexcept = default;
 Delaunay& Delaunay::operator=(Delaunay&&) noexcept = default;
 
-Change Delaunay::insert(const Vec3& p) {
+Change Delaunay::insert(const glm::dvec3& p) {
   impl_->check_new_point(p, -1);
   Change change;
   const Point q = to_cgal(p);
@@ -138,7 +139,7 @@ Change Delaunay::remove(int index) {
   return change;
 }
 
-Change Delaunay::move(int index, const Vec3& p) {
+Change Delaunay::move(int index, const glm::dvec3& p) {
   impl_->check_new_point(p, index);
   Change change;
   DT::Vertex_handle v = impl_->handles.at(index);

@@ -12,7 +12,7 @@ namespace handrig {
 
 /// A ball, for "which mesh vertices lie inside the circumsphere of a changed tetrahedron".
 struct Sphere {
-  Vec3 center;
+  glm::dvec3 center;
   double squared_radius = 0;
 };
 
@@ -25,13 +25,13 @@ struct Change {
 
 /// Throws InputError unless `points` can be triangulated in 3D: at least 4, finite, no two at one
 /// place (both named by `labels`), not all in one plane.
-void check_triangulable(std::span<const Vec3> points, const std::vector<std::string>& labels);
+void check_triangulable(std::span<const glm::dvec3> points, const std::vector<std::string>& labels);
 
 class Delaunay {
  public:
   /// Triangulates `points`. Throws InputError if there are fewer than 4, if they do not span 3D,
   /// or if two coincide (both indices named); `labels[i]` names point i in those messages.
-  Delaunay(std::span<const Vec3> points, const std::vector<std::string>& labels);
+  Delaunay(std::span<const glm::dvec3> points, const std::vector<std::string>& labels);
   ~Delaunay();
   Delaunay(Delaunay&&) noexcept;
   Delaunay& operator=(Delaunay&&) noexcept;
@@ -40,11 +40,11 @@ class Delaunay {
   const TetMesh& tets() const { return tets_; }
 
   /// Appends a point (index = old point count). Throws InputError if it coincides with a point.
-  Change insert(const Vec3& p);
+  Change insert(const glm::dvec3& p);
   /// Removes point `index`; later indices shift down by one.
   Change remove(int index);
   /// Moves point `index` to `p`. Throws InputError if `p` coincides with another point.
-  Change move(int index, const Vec3& p);
+  Change move(int index, const glm::dvec3& p);
 
   /// Delaunay neighbours of point `index` (indices, ascending).
   std::vector<int> neighbors_of(int index) const;

@@ -31,7 +31,7 @@ void FrozenBlock::append_row(VertexBinding binding, std::span<const NeighborWeig
   offsets_.push_back(static_cast<int>(entries_.size()));
   const std::size_t n = row.size();
   alpha_.resize(base + n, 0.0);
-  if (ctx.degree == 3) beta_.resize(base + n, Vec3{});
+  if (ctx.degree == 3) beta_.resize(base + n, glm::dvec3{});
   if (binding == VertexBinding::Outside) {
     kind_.push_back(Kind::Fixed);
     return;
@@ -45,7 +45,7 @@ void FrozenBlock::append_row(VertexBinding binding, std::span<const NeighborWeig
     return;
   }
   thread_local std::vector<double> v, a;  // scratch: rows are appended millions of times
-  thread_local std::vector<Vec3> p, b;
+  thread_local std::vector<glm::dvec3> p, b;
   v.resize(n), a.resize(n), p.resize(n), b.resize(n);
   for (std::size_t e = 0; e < n; ++e) p[e] = ctx.nodes[row[e].id];
   if (nweighted == 0) {
@@ -121,8 +121,8 @@ void FrozenBlock::forget_node(int node) {
     if (w.node > node) --w.node;
 }
 
-Vec3 FrozenBlock::deform_generic(int local, const FramePose& f, const RowContext& ctx, std::vector<double>& v,
-                                 std::vector<Vec3>& p, std::vector<double>& a, std::vector<Vec3>& b) const {
+glm::dvec3 FrozenBlock::deform_generic(int local, const FramePose& f, const RowContext& ctx, std::vector<double>& v,
+                                 std::vector<glm::dvec3>& p, std::vector<double>& a, std::vector<glm::dvec3>& b) const {
   const auto r = row(local);
   const std::size_t n = r.size();
   double total = 0;
@@ -132,7 +132,7 @@ Vec3 FrozenBlock::deform_generic(int local, const FramePose& f, const RowContext
     v[e] = f.weights[r[e].id] * r[e].u / total;
     p[e] = ctx.nodes[r[e].id];
   }
-  Vec3 x;
+  glm::dvec3 x;
   if (ctx.degree == 1) {
     for (std::size_t e = 0; e < n; ++e) x += v[e] * f.positions[r[e].id];
     return x;
@@ -142,18 +142,18 @@ Vec3 FrozenBlock::deform_generic(int local, const FramePose& f, const RowContext
   return x;
 }
 
-void FrozenBlock::deform(const FramePose& f, const RowContext& ctx, std::span<const Vec3> rest,
-                         std::span<Vec3> out) const {
+void FrozenBlock::deform(const FramePose& f, const RowContext& ctx, std::span<const glm::dvec3> rest,
+                         std::span<glm::dvec3> out) const {
   std::vector<double> v, a;
-  std::vector<Vec3> p, b;
-  const Vec3* P = f.positions.data();
-  const Mat3* J = f.jacobians.data();
+  std::vector<glm::dvec3> p, b;
+  const glm::dvec3* P = f.positions.data();
+  const glm::dmat3* J = f.jacobians.data();
   for (int local = 0; local < size_; ++local) {
     const int vtx = first_ + local;
     const int begin = offsets_[local], end = offsets_[local + 1];
     Kind kind = kind_[local];
     if (f.generic && kind != Kind::Fixed && end - begin > 1) kind = Kind::Generic;
-    Vec3 x;
+    glm::dvec3 x;
     switch (kind) {
       case Kind::Fixed:
         x = rest[vtx];
@@ -174,12 +174,12 @@ void FrozenBlock::deform(const FramePose& f, const RowContext& ctx, std::span<co
           const int q = wt.poly + 4 * (e - begin);
           const double al = L[0] * poly_alpha_[q] + L[1] * poly_alpha_[q + 1] + L[2] * poly_alpha_[q + 2] +
                             L[3] * poly_alpha_[q + 3];
-          const Vec3 be = L[0] * poly_beta_[q] + L[1] * poly_beta_[q + 1] + L[2] * poly_beta_[q + 2] +
+          const glm::dvec3 be = L[0] * poly_beta_[q] + L[1] * poly_beta_[q + 1] + L[2] * poly_beta_[q + 2] +
                           L[3] * poly_beta_[q + 3];
           x += al * P[ids_[e]] + J[ids_[e]] * be;
         }
         const double D = 1.0 + (w - 1.0) * wt.u;
-        x = x / (D * D * D);
+        x = x * (1.0 / (D * D * D));
         break;
       }
       case Kind::Generic:

@@ -17,15 +17,15 @@ inline constexpr std::size_t kBlockSize = 512;
 /// weight that may differ from 1 (inflation points, weights != 1), the degree.
 struct RowContext {
   int degree = 3;
-  std::vector<Vec3> nodes;
+  std::vector<glm::dvec3> nodes;
   std::vector<std::uint8_t> weighted;
 };
 
 /// One frame's node state: deformed positions, Jacobians, weights (cage included). `generic` when a
 /// node not marked weighted has a weight other than 1: every row then takes the general path.
 struct FramePose {
-  std::vector<Vec3> positions;
-  std::vector<Mat3> jacobians;
+  std::vector<glm::dvec3> positions;
+  std::vector<glm::dmat3> jacobians;
   std::vector<double> weights;
   bool generic = false;
 };
@@ -56,7 +56,7 @@ class FrozenBlock {
   void forget_node(int node);
 
   /// Writes the deformed positions of this block's vertices into out[first() ...].
-  void deform(const FramePose& f, const RowContext& ctx, std::span<const Vec3> rest, std::span<Vec3> out) const;
+  void deform(const FramePose& f, const RowContext& ctx, std::span<const glm::dvec3> rest, std::span<glm::dvec3> out) const;
 
  private:
   enum class Kind : std::uint8_t { Fixed, Plain, OneWeighted, Generic };
@@ -74,16 +74,16 @@ class FrozenBlock {
   std::pmr::vector<NeighborWeight> entries_;
   std::pmr::vector<int> ids_;        // entries_[e].id, contiguous for the per-frame loop
   std::pmr::vector<double> alpha_;   // per entry: coefficient of p'
-  std::pmr::vector<Vec3> beta_;      // per entry: coefficient of J (degree 3)
+  std::pmr::vector<glm::dvec3> beta_;      // per entry: coefficient of J (degree 3)
   std::pmr::vector<VertexBinding> binding_;
   std::pmr::vector<Kind> kind_;
   std::pmr::vector<Weighted> weighted_;  // per row (meaningful for OneWeighted rows)
   // OneWeighted rows: numerator coefficients sampled at weights 1..4 (Lagrange form), [4 * e + s].
   std::pmr::vector<double> poly_alpha_;
-  std::pmr::vector<Vec3> poly_beta_;
+  std::pmr::vector<glm::dvec3> poly_beta_;
 
-  Vec3 deform_generic(int local, const FramePose& f, const RowContext& ctx, std::vector<double>& v,
-                      std::vector<Vec3>& p, std::vector<double>& a, std::vector<Vec3>& b) const;
+  glm::dvec3 deform_generic(int local, const FramePose& f, const RowContext& ctx, std::vector<double>& v,
+                      std::vector<glm::dvec3>& p, std::vector<double>& a, std::vector<glm::dvec3>& b) const;
 };
 
 }  // namespace handrig

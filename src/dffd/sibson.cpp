@@ -11,20 +11,20 @@ namespace handrig {
 namespace {
 
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-K::Point_3 P(const Vec3& p) { return {p.x, p.y, p.z}; }
+K::Point_3 P(const glm::dvec3& p) { return {p.x, p.y, p.z}; }
 
 int next_around_edge(int i, int j) { return CGAL::Triangulation_utils_3::next_around_edge(i, j); }
 
 /// Six times the signed volume of the tetrahedron (a, b, c, d): the edge walk's volumes all carry
 /// the factor, which the normalisation removes.
-double volume6(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) { return dot(cross(b - a, c - a), d - a); }
+double volume6(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d) { return glm::dot(glm::cross(b - a, c - a), d - a); }
 
-Vec3 midpoint(const Vec3& a, const Vec3& b) { return (a + b) * 0.5; }
+glm::dvec3 midpoint(const glm::dvec3& a, const glm::dvec3& b) { return (a + b) * 0.5; }
 
 /// CGAL's orientation(a, b, c, d), the sign of det(b - a, c - a, d - a), decided in floating point
 /// when Shewchuk's static bound allows and exactly otherwise.
-CGAL::Orientation orientation(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
-  const Vec3 u = b - a, v = c - a, w = d - a;
+CGAL::Orientation orientation(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d) {
+  const glm::dvec3 u = b - a, v = c - a, w = d - a;
   const double vw_x = v.y * w.z - v.z * w.y, vw_y = v.z * w.x - v.x * w.z, vw_z = v.x * w.y - v.y * w.x;
   const double det = u.x * vw_x + u.y * vw_y + u.z * vw_z;
   const double permanent = std::abs(u.x) * (std::abs(v.y * w.z) + std::abs(v.z * w.y)) +
@@ -38,7 +38,7 @@ CGAL::Orientation orientation(const Vec3& a, const Vec3& b, const Vec3& c, const
 
 /// Power of x with respect to the circumsphere (centre c) through p0, in the form that stays accurate
 /// for the large spheres of flat cells.
-double power(const Vec3& x, const Vec3& p0, const Vec3& c) { return dot(x - p0, x + p0 - 2.0 * c); }
+double power(const glm::dvec3& x, const glm::dvec3& p0, const glm::dvec3& c) { return glm::dot(x - p0, x + p0 - 2.0 * c); }
 
 }  // namespace
 
@@ -56,7 +56,7 @@ void SibsonQuery::next_epoch() {
 }
 
 // Visibility walk with a random facet order (terminates in a Delaunay triangulation).
-int SibsonQuery::locate(const Vec3& x, bool& outside) {
+int SibsonQuery::locate(const glm::dvec3& x, bool& outside) {
   outside = false;
   int c = (hint_ >= 0 && hint_ < static_cast<int>(t_.cell_count())) ? hint_ : 0;
   for (std::size_t steps = 0; steps < 4 * t_.cell_count() + 16; ++steps) {
@@ -64,10 +64,10 @@ int SibsonQuery::locate(const Vec3& x, bool& outside) {
     const int start = static_cast<int>(rng_ & 3);
     const auto& v = t_.cells[c];
     int next = -2;
-    const Vec3* p[4] = {&t_.points[v[0]], &t_.points[v[1]], &t_.points[v[2]], &t_.points[v[3]]};
+    const glm::dvec3* p[4] = {&t_.points[v[0]], &t_.points[v[1]], &t_.points[v[2]], &t_.points[v[3]]};
     for (int k = 0; k < 4 && next == -2; ++k) {
       const int i = (start + k) & 3;
-      const Vec3* own = p[i];
+      const glm::dvec3* own = p[i];
       p[i] = &x;
       if (orientation(*p[0], *p[1], *p[2], *p[3]) == CGAL::NEGATIVE) next = t_.neighbors[c][i];
       p[i] = own;
@@ -84,14 +84,14 @@ int SibsonQuery::locate(const Vec3& x, bool& outside) {
 }
 
 // Tests an untested cell and, if x is strictly inside its circumsphere, appends it to the region.
-void SibsonQuery::test_cell(int cell, const Vec3& x) {
+void SibsonQuery::test_cell(int cell, const glm::dvec3& x) {
   CellMark& mark = marks_[cell];
   mark.stamp = epoch_;
   // Floating-point filter on the stored sphere (TetMesh::spheres); decide exactly only near it.
   constexpr double eps = 0x1p-52;
   const CellSphere& sphere = t_.spheres[cell];
-  const Vec3 d = x - sphere.center;
-  const double d2 = dot(d, d);
+  const glm::dvec3 d = x - sphere.center;
+  const double d2 = glm::dot(d, d);
   const double value = d2 - sphere.squared_radius;
   const double l1 = std::abs(d.x) + std::abs(d.y) + std::abs(d.z);
   const double bound = sphere.error_slope * l1 + sphere.error_offset + 8 * eps * d2;
@@ -117,23 +117,23 @@ void SibsonQuery::test_cell(int cell, const Vec3& x) {
 // that edge, goes from negative (inside `cell`'s sphere) to non-negative: found there, it stays
 // on the edge even where x is within rounding of the facet's circumcircle (cospherical points),
 // where the sphere through x and the facet is undetermined and a direct solve blows up.
-const Vec3& SibsonQuery::new_center(int cell, int facet, const Vec3& x) {
+const glm::dvec3& SibsonQuery::new_center(int cell, int facet, const glm::dvec3& x) {
   const int key = 4 * marks_[cell].local + facet;
   if (facet_state_[key] == 0) {
     facet_state_[key] = 1;
     const auto& v = t_.cells[cell];
     const int n = t_.neighbors[cell][facet];
     if (n >= 0) {
-      const Vec3& c = t_.spheres[cell].center;
-      const Vec3& d = t_.spheres[n].center;
+      const glm::dvec3& c = t_.spheres[cell].center;
+      const glm::dvec3& d = t_.spheres[n].center;
       const double inside = power(x, t_.points[v[0]], c), outside = power(x, t_.points[t_.cells[n][0]], d);
       const double along = inside / (inside - outside);
       facet_center_[key] = c + (std::isfinite(along) ? std::clamp(along, 0.0, 1.0) : 0.5) * (d - c);
     } else {  // a hull facet, which x is clear of: solve for the sphere through x and the facet
-      const Vec3 A = t_.points[v[(facet + 1) & 3]] - x, B = t_.points[v[(facet + 2) & 3]] - x,
+      const glm::dvec3 A = t_.points[v[(facet + 1) & 3]] - x, B = t_.points[v[(facet + 2) & 3]] - x,
                  C = t_.points[v[(facet + 3) & 3]] - x;
-      const Vec3 bc = cross(B, C), ca = cross(C, A), ab = cross(A, B);
-      facet_center_[key] = x + (dot(A, A) * bc + dot(B, B) * ca + dot(C, C) * ab) / (2.0 * dot(A, bc));
+      const glm::dvec3 bc = glm::cross(B, C), ca = glm::cross(C, A), ab = glm::cross(A, B);
+      facet_center_[key] = x + (glm::dot(A, A) * bc + glm::dot(B, B) * ca + glm::dot(C, C) * ab) * (1.0 / (2.0 * glm::dot(A, bc)));
     }
   }
   return facet_center_[key];
@@ -147,7 +147,7 @@ void SibsonQuery::clear_accumulator() {
   }
 }
 
-SibsonStatus SibsonQuery::compute(const Vec3& x, std::vector<NeighborWeight>& out) {
+SibsonStatus SibsonQuery::compute(const glm::dvec3& x, std::vector<NeighborWeight>& out) {
   out.clear();
   conflict_.clear();
   if (t_.cell_count() == 0) return SibsonStatus::Outside;
@@ -220,14 +220,14 @@ SibsonStatus SibsonQuery::compute(const Vec3& x, std::vector<NeighborWeight>& ou
 // Fails (returns false) when x is nearly coplanar with a facet: its centre is then far out, the
 // signed terms are huge and cancel, and the sum would lose digits. The test is on the cancellation
 // itself: the terms' magnitudes may add up to at most kMaxCancellation times the result.
-bool SibsonQuery::watson_volumes(const Vec3& x) {
+bool SibsonQuery::watson_volumes(const glm::dvec3& x) {
   constexpr double kMaxCancellation = 1e2;  // costs at most ~2 digits of the 16
   double total = 0, magnitude = 0;
   for (const int c : conflict_) {
     const auto& v = t_.cells[c];
     const FacetPlanes& f = t_.planes[c];
     double h[4];
-    for (int m = 0; m < 4; ++m) h[m] = dot(f.normal[m], x - t_.points[v[f.anchor[m]]]);
+    for (int m = 0; m < 4; ++m) h[m] = glm::dot(f.normal[m], x - t_.points[v[f.anchor[m]]]);
     const double p = power(x, t_.points[v[0]], t_.spheres[c].center);
     // One division per cell: 1 / (h_b h_c h_d) = h_k / (h_0 h_1 h_2 h_3).
     const double q = -(p * p * p) / (48.0 * ((h[0] * h[1]) * (h[2] * h[3])));
@@ -244,24 +244,24 @@ bool SibsonQuery::watson_volumes(const Vec3& x) {
 
 // The robust decomposition (CGAL's): per conflict cell and facet, signed tetrahedra between old
 // Voronoi vertices, new ones and edge midpoints, walking around the edges of boundary facets.
-void SibsonQuery::edge_walk_volumes(const Vec3& x) {
+void SibsonQuery::edge_walk_volumes(const glm::dvec3& x) {
   for (const int c1 : conflict_) {
-    const Vec3& C1 = t_.spheres[c1].center;
+    const glm::dvec3& C1 = t_.spheres[c1].center;
     const auto& v1 = t_.cells[c1];
     for (int i = 0; i < 4; ++i) {
       const int c2 = t_.neighbors[c1][i];
       const bool inner = c2 >= 0 && in_region(c2);
       if (inner) {
-        const Vec3& C2 = t_.spheres[c2].center;
+        const glm::dvec3& C2 = t_.spheres[c2].center;
         for (int j = 1; j < 4; ++j) {
           const int vp = v1[(i + j) & 3];
           const int vr = v1[next_around_edge(i, (i + j) & 3)];
-          const Vec3& Pp = t_.points[vp];
+          const glm::dvec3& Pp = t_.points[vp];
           add(vp, volume6(C2, C1, midpoint(Pp, t_.points[vr]), midpoint(Pp, x)));
         }
         continue;
       }
-      const Vec3 C_1 = new_center(c1, i, x);
+      const glm::dvec3 C_1 = new_center(c1, i, x);
       for (int j = 1; j < 4; ++j) {
         const int vp = v1[(i + j) & 3];
         const int vr = v1[next_around_edge(i, (i + j) & 3)];
@@ -279,11 +279,11 @@ void SibsonQuery::edge_walk_volumes(const Vec3& x) {
           num_next = next_around_edge(ir, ip);
           next = t_.neighbors[c3][num_next];
         }
-        const Vec3& C3 = t_.spheres[c3].center;
-        const Vec3& C_3 = new_center(c3, num_next, x);
-        const Vec3& Pp = t_.points[vp];
-        const Vec3 mid_pr = midpoint(Pp, t_.points[vr]);
-        const Vec3 mid_pq = midpoint(Pp, x);
+        const glm::dvec3& C3 = t_.spheres[c3].center;
+        const glm::dvec3& C_3 = new_center(c3, num_next, x);
+        const glm::dvec3& Pp = t_.points[vp];
+        const glm::dvec3 mid_pr = midpoint(Pp, t_.points[vr]);
+        const glm::dvec3 mid_pq = midpoint(Pp, x);
         add(vp, volume6(C_1, C1, mid_pr, mid_pq) - volume6(C_1, C_3, mid_pr, mid_pq) +
                     volume6(C3, C_3, mid_pr, mid_pq));
       }
@@ -292,7 +292,7 @@ void SibsonQuery::edge_walk_volumes(const Vec3& x) {
 
 }
 
-std::vector<NeighborWeight> sibson_coordinates(std::span<const Vec3> points, const Vec3& x) {
+std::vector<NeighborWeight> sibson_coordinates(std::span<const glm::dvec3> points, const glm::dvec3& x) {
   Delaunay dt(points, {});
   SibsonQuery query(dt.tets());
   std::vector<NeighborWeight> out;

@@ -30,7 +30,7 @@ class SibsonQuery {
 
   /// Coordinates of `x`, written to `out` sorted by point index (u > 0, sum 1). `out` is empty
   /// when the result is Outside.
-  SibsonStatus compute(const Vec3& x, std::vector<NeighborWeight>& out);
+  SibsonStatus compute(const glm::dvec3& x, std::vector<NeighborWeight>& out);
 
   /// Queries so far that were too close to degenerate for the fast decomposition and took the
   /// robust one (for benchmarks and tests).
@@ -49,7 +49,7 @@ class SibsonQuery {
   std::vector<CellMark> marks_;
   // The edge walk's boundary facets, by conflict cell (index in conflict_) and facet: the new
   // Voronoi vertex, and whether it is computed yet.
-  std::vector<Vec3> facet_center_;
+  std::vector<glm::dvec3> facet_center_;
   std::vector<std::uint8_t> facet_state_;
   std::size_t fallbacks_ = 0;
   std::vector<std::uint32_t> point_stamp_;
@@ -58,12 +58,12 @@ class SibsonQuery {
   std::vector<NeighborWeight> acc_;
 
   void next_epoch();
-  int locate(const Vec3& x, bool& outside);
-  void test_cell(int cell, const Vec3& x);
+  int locate(const glm::dvec3& x, bool& outside);
+  void test_cell(int cell, const glm::dvec3& x);
   bool in_region(int cell) const { return marks_[cell].stamp == epoch_ && marks_[cell].local >= 0; }
-  const Vec3& new_center(int cell, int facet, const Vec3& x);
-  bool watson_volumes(const Vec3& x);
-  void edge_walk_volumes(const Vec3& x);
+  const glm::dvec3& new_center(int cell, int facet, const glm::dvec3& x);
+  bool watson_volumes(const glm::dvec3& x);
+  void edge_walk_volumes(const glm::dvec3& x);
   void clear_accumulator();
   void add(int point, double volume) {
     if (point_stamp_[point] != point_epoch_) {
@@ -76,6 +76,6 @@ class SibsonQuery {
 };
 
 /// One-off: coordinates of `x` among `points` (builds a triangulation; use SibsonQuery for many).
-std::vector<NeighborWeight> sibson_coordinates(std::span<const Vec3> points, const Vec3& x);
+std::vector<NeighborWeight> sibson_coordinates(std::span<const glm::dvec3> points, const glm::dvec3& x);
 
 }  // namespace handrig

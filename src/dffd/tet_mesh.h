@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "dffd/vec3.h"
+#include <glm/glm.hpp>
 
 namespace handrig {
 
@@ -15,7 +15,7 @@ namespace handrig {
 /// det[k]: the determinant of the normals of the three facets through vertex k, in the order
 /// (k, b, c, d) of an even permutation of the cell's vertices.
 struct FacetPlanes {
-  std::array<Vec3, 4> normal;
+  std::array<glm::dvec3, 4> normal;
   std::array<double, 4> det;
   std::array<std::int8_t, 4> anchor;
 };
@@ -25,7 +25,7 @@ struct FacetPlanes {
 /// error_slope |x - center|_1 + error_offset + 8 eps |x - center|^2 of the exact sphere's (see
 /// cell_sphere()), so the in-sphere test is decided in floating point away from the sphere.
 struct alignas(64) CellSphere {
-  Vec3 center;
+  glm::dvec3 center;
   double squared_radius = 0;
   double error_slope = 0;
   double error_offset = 0;
@@ -38,7 +38,7 @@ struct alignas(64) CellSphere {
 /// - spheres[c]: c's circumsphere (its centre is a Voronoi vertex);
 /// - planes[c]: its facets' planes.
 struct TetMesh {
-  std::vector<Vec3> points;
+  std::vector<glm::dvec3> points;
   std::vector<std::array<int, 4>> cells;
   std::vector<std::array<int, 4>> neighbors;
   std::vector<CellSphere> spheres;
@@ -50,14 +50,14 @@ struct TetMesh {
 /// The circumcentre of the tetrahedron (p0, p1, p2, p3), computed in extended precision and rounded:
 /// Watson's decomposition (sibson.cpp) puts the new Voronoi vertices on lines through it, so its
 /// error reaches the coordinates amplified where x is near a facet's plane.
-Vec3 circumcenter(const Vec3& p0, const Vec3& p1, const Vec3& p2, const Vec3& p3);
+glm::dvec3 circumcenter(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& p2, const glm::dvec3& p3);
 
 /// Bound on |c - c*| for the rounded circumcentre c of the tetrahedron (p0, p1, p2, p3): the residual
 /// of the centre's linear system through the norm of the inverse, with rounding allowances, doubled.
-double center_error(const Vec3& p0, const Vec3& p1, const Vec3& p2, const Vec3& p3, const Vec3& c);
+double center_error(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& p2, const glm::dvec3& p3, const glm::dvec3& c);
 
 /// The circumsphere of the tetrahedron (p0, p1, p2, p3), with its error bound.
-CellSphere cell_sphere(const Vec3& p0, const Vec3& p1, const Vec3& p2, const Vec3& p3);
+CellSphere cell_sphere(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& p2, const glm::dvec3& p3);
 
 /// Even permutations (k, b, c, d) of a cell's local vertex indices, one per choice of k.
 inline constexpr int kEvenPermutations[4][4] = {{0, 1, 2, 3}, {1, 0, 3, 2}, {2, 3, 0, 1}, {3, 2, 1, 0}};

@@ -37,9 +37,9 @@ struct VertexIndex::Impl {
   std::unique_ptr<Tree> tree;
 };
 
-VertexIndex::VertexIndex(std::span<const Vec3> vertices) : impl_(std::make_unique<Impl>()) {
+VertexIndex::VertexIndex(std::span<const glm::dvec3> vertices) : impl_(std::make_unique<Impl>()) {
   impl_->points.reserve(vertices.size());
-  for (const Vec3& v : vertices) impl_->points.emplace_back(v.x, v.y, v.z);
+  for (const glm::dvec3& v : vertices) impl_->points.emplace_back(v.x, v.y, v.z);
   if (impl_->points.empty()) return;  // CGAL's tree asserts it has points; in_ball() finds none
   impl_->tree = std::make_unique<Tree>(boost::counting_iterator<std::size_t>(0),
                                        boost::counting_iterator<std::size_t>(vertices.size()), Tree::Splitter(),
@@ -51,7 +51,7 @@ VertexIndex::~VertexIndex() = default;
 VertexIndex::VertexIndex(VertexIndex&&) noexcept = default;
 VertexIndex& VertexIndex::operator=(VertexIndex&&) noexcept = default;
 
-void VertexIndex::in_ball(const Vec3& center, double squared_radius, std::vector<int>& out) const {
+void VertexIndex::in_ball(const glm::dvec3& center, double squared_radius, std::vector<int>& out) const {
   if (impl_->points.empty()) return;
   const double r = std::sqrt(squared_radius);
   const Ball ball(Point(center.x, center.y, center.z), r * (1 + 1e-9) + 1e-300, 0.0,

@@ -4,6 +4,7 @@
 #include <functional>
 #include <utility>
 
+#include "dffd/box3.h"
 #include "dffd/error.h"
 #include "rig/rig_file.h"
 
@@ -34,9 +35,9 @@ std::uint64_t fresh_version() {
 
 }  // namespace
 
-Box3 box_of(const std::vector<Vec3>& points) {
+Box3 box_of(const std::vector<glm::dvec3>& points) {
   Box3 box;
-  for (const Vec3& p : points) box.extend(p);
+  for (const glm::dvec3& p : points) box.extend(p);
   return box;
 }
 
@@ -55,7 +56,7 @@ EditorState::EditorState(PreparedDocument prepared, view::Viewport viewport, int
 
 void EditorState::repose() {
   Posed p = pose_rig(document_.rig);
-  std::vector<Vec3> skin(document_.mesh.vertex_count());
+  std::vector<glm::dvec3> skin(document_.mesh.vertex_count());
   deformer_.deform(document_.rig, p.control_pose, skin);
   motions_ = std::move(p.motions);
   angles_ = std::move(p.angles);
@@ -77,7 +78,7 @@ void EditorState::replay_rig(Rig next, const PointEdits& edits, FrozenChange& ch
 void EditorState::adopt(Rig next, const std::function<void(const Rig&)>& refreeze) {
   Posed p = pose_rig(next);
   refreeze(next);
-  std::vector<Vec3> skin(document_.mesh.vertex_count());
+  std::vector<glm::dvec3> skin(document_.mesh.vertex_count());
   try {
     deformer_.deform(next, p.control_pose, skin);
   } catch (const InputError&) {
@@ -94,7 +95,7 @@ void EditorState::adopt(Rig next, const std::function<void(const Rig&)>& refreez
 
 void EditorState::swap_document(PreparedDocument& other) {
   Posed p = pose_rig(other.document.rig);
-  std::vector<Vec3> skin(other.document.mesh.vertex_count());
+  std::vector<glm::dvec3> skin(other.document.mesh.vertex_count());
   other.deformer.deform(other.document.rig, p.control_pose, skin);
   std::swap(document_.rig, other.document.rig);
   std::swap(document_.mesh, other.document.mesh);

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "dffd/box3.h"
 #include "editor/live_deformer.h"
 #include "editor/prepared_document.h"
 #include "editor/rig_document.h"
@@ -48,7 +49,7 @@ class EditorState {
   /// Positions, Jacobians and weights of the posed control points, in the rig's point order.
   const ControlPose& control_pose() const { return control_pose_; }
   /// The posed skin, V vertices, mesh units.
-  const std::vector<Vec3>& skin() const { return skin_; }
+  const std::vector<glm::dvec3>& skin() const { return skin_; }
   /// Changes whenever skin() does (picking caches compare it); topology_version() whenever the
   /// mesh's triangles may have. Both are unique in the process: another editor's never match.
   std::uint64_t skin_version() const { return skin_version_; }
@@ -91,12 +92,12 @@ class EditorState {
   PointMotions motions_;
   JointAngles angles_;
   ControlPose control_pose_;
-  std::vector<Vec3> skin_;
+  std::vector<glm::dvec3> skin_;
   std::uint64_t skin_version_ = 0;  // fresh_version() from the first pose on
   std::uint64_t topology_version_;
 };
 
 /// The axis-aligned box of a set of points (the posed skin, for framing).
-Box3 box_of(const std::vector<Vec3>& points);
+Box3 box_of(const std::vector<glm::dvec3>& points);
 
 }  // namespace handrig::editor

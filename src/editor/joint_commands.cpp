@@ -1,6 +1,7 @@
 #include "editor/joint_commands.h"
 
 #include "dffd/error.h"
+#include "dffd/finite.h"
 #include "editor/rig_edit_command.h"
 #include "editor/rig_lookup.h"
 #include "rig/skeleton_fit.h"
@@ -20,7 +21,7 @@ std::optional<int> parent_index(const Skeleton& skeleton, const std::optional<st
 
 }  // namespace
 
-std::unique_ptr<Command> add_joint(std::string name, std::optional<std::string> parent, Vec3 center) {
+std::unique_ptr<Command> add_joint(std::string name, std::optional<std::string> parent, glm::dvec3 center) {
   return rig_edit("add joint", [=](const EditorState& state) {
     const Skeleton& skeleton = state.rig().skeleton;
     check_new_name(skeleton, name);
@@ -106,7 +107,7 @@ std::unique_ptr<Command> set_joint_parent(std::string name, std::optional<std::s
   });
 }
 
-std::unique_ptr<Command> move_joint_center(std::string name, Vec3 center) {
+std::unique_ptr<Command> move_joint_center(std::string name, glm::dvec3 center) {
   return rig_edit("move joint", [=](const EditorState& state) {
     const int j = joint_index_of(state.rig().skeleton, name);
     if (!is_finite(center)) throw InputError("joint " + name + ": the centre is not finite");

@@ -13,7 +13,7 @@ namespace handrig::editor {
 /// A new joint `name` under `parent` (a root when nullopt) with its rest centre at `center` (mesh
 /// units). It copies its parent's DOFs (names, axes, limits) — fitting the skeleton to its wrinkle
 /// sets the axis later; a root gets one DOF, `flex` about -x, limits -90..90. Selects it.
-std::unique_ptr<Command> add_joint(std::string name, std::optional<std::string> parent, Vec3 center);
+std::unique_ptr<Command> add_joint(std::string name, std::optional<std::string> parent, glm::dvec3 center);
 /// Removes a joint no wrinkle uses; its children move up to its parent, its pose goes. Refused
 /// for the last joint.
 std::unique_ptr<Command> remove_joint(std::string name);
@@ -24,7 +24,7 @@ std::unique_ptr<Command> rename_joint(std::string name, std::string new_name);
 std::unique_ptr<Command> set_joint_parent(std::string name, std::optional<std::string> parent);
 /// Moves a joint's rest centre to `center` (mesh units). Consecutive moves of one joint in a drag
 /// merge into one step.
-std::unique_ptr<Command> move_joint_center(std::string name, Vec3 center);
+std::unique_ptr<Command> move_joint_center(std::string name, glm::dvec3 center);
 /// Fits the joints' centres and axes to the wrinkles (fit_skeleton_to_wrinkles).
 std::unique_ptr<Command> fit_skeleton();
 

@@ -9,8 +9,8 @@ namespace {
 /// A bone of joint `joint`: from `start` along unit `direction` for `length` (infinite for a ray).
 struct Bone {
   int joint;
-  Vec3 start;
-  Vec3 direction;
+  glm::dvec3 start;
+  glm::dvec3 direction;
   double length;
 };
 
@@ -22,29 +22,29 @@ std::vector<Bone> bones_of(const Skeleton& skeleton) {
     const int j = skeleton.joint(c).parent;
     if (j < 0) continue;
     has_child[j] = true;
-    const Vec3 d = skeleton.joint(c).center - skeleton.joint(j).center;
-    if (norm(d) > 0) bones.push_back({j, skeleton.joint(j).center, d / norm(d), norm(d)});
+    const glm::dvec3 d = skeleton.joint(c).center - skeleton.joint(j).center;
+    if (glm::length(d) > 0) bones.push_back({j, skeleton.joint(j).center, glm::normalize(d), glm::length(d)});
   }
   for (int j = 0; j < n; ++j) {
     const int parent = skeleton.joint(j).parent;
     if (has_child[j] || parent < 0) continue;
-    const Vec3 d = skeleton.joint(j).center - skeleton.joint(parent).center;
-    if (norm(d) > 0) bones.push_back({j, skeleton.joint(j).center, d / norm(d), std::numeric_limits<double>::infinity()});
+    const glm::dvec3 d = skeleton.joint(j).center - skeleton.joint(parent).center;
+    if (glm::length(d) > 0) bones.push_back({j, skeleton.joint(j).center, glm::normalize(d), std::numeric_limits<double>::infinity()});
   }
   return bones;
 }
 
 }  // namespace
 
-std::optional<int> segment_joint(const Skeleton& skeleton, const Vec3& p) {
+std::optional<int> segment_joint(const Skeleton& skeleton, const glm::dvec3& p) {
   const std::vector<Bone> bones = bones_of(skeleton);
   if (bones.empty()) return skeleton.size() == 1 ? std::optional<int>(0) : std::nullopt;
   const Bone* best = nullptr;
   double best_distance = std::numeric_limits<double>::infinity();
   double best_t = 0;
   for (const Bone& bone : bones) {
-    const double t = dot(p - bone.start, bone.direction);
-    const double d = distance(p, bone.start + bone.direction * std::clamp(t, 0.0, bone.length));
+    const double t = glm::dot(p - bone.start, bone.direction);
+    const double d = glm::distance(p, bone.start + bone.direction * std::clamp(t, 0.0, bone.length));
     const bool deeper = best && skeleton.depth(bone.joint) > skeleton.depth(best->joint);
     if (d < best_distance || (d == best_distance && deeper)) {
       best = &bone;

@@ -12,6 +12,6 @@ namespace handrig::editor {
 /// The joint (index in `skeleton`) whose segment holds the rest point `p` (mesh units), or nullopt
 /// when no joint moves that part. Ties go to the deeper joint. A skeleton of one joint without a
 /// parent or children holds everything.
-std::optional<int> segment_joint(const Skeleton& skeleton, const Vec3& p);
+std::optional<int> segment_joint(const Skeleton& skeleton, const glm::dvec3& p);
 
 }  // namespace handrig::editor

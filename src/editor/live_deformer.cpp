@@ -43,7 +43,7 @@ SavedRows merge_first(const SavedRows& into, const SavedRows& more) {
 
 }  // namespace
 
-LiveDeformer::LiveDeformer(const Rig& rig, std::span<const Vec3> rest_vertices, int threads)
+LiveDeformer::LiveDeformer(const Rig& rig, std::span<const glm::dvec3> rest_vertices, int threads)
     : rest_(rest_vertices.begin(), rest_vertices.end()), threads_(threads), now_(frozen(rig)) {}
 
 FrozenRig LiveDeformer::frozen(const Rig& rig) const {
@@ -199,7 +199,7 @@ void LiveDeformer::change(const RigPoint& before, const RigPoint& after, SavedRo
     record(now_.deformer.set_control_point_weight(k, after.kind, after.weight), first_seen);
 }
 
-void LiveDeformer::deform(const Rig& rig, const ControlPose& pose, std::span<Vec3> out) const {
+void LiveDeformer::deform(const Rig& rig, const ControlPose& pose, std::span<glm::dvec3> out) const {
   const std::size_t n = rig.points.size();
   ControlPose ordered;
   ordered.positions.resize(n);

@@ -58,7 +58,7 @@ class LiveDeformer {
   /// Freezes `rig`'s control points over the rest mesh `rest_vertices` (V vertices, mesh units)
   /// with the rig's DFFD settings on `threads` threads (0: all cores). Throws InputError for a
   /// control set DFFD cannot use.
-  LiveDeformer(const Rig& rig, std::span<const Vec3> rest_vertices, int threads = 0);
+  LiveDeformer(const Rig& rig, std::span<const glm::dvec3> rest_vertices, int threads = 0);
 
   const Deformer& deformer() const { return now_.deformer; }
   /// The rig id of the Deformer's control point k.
@@ -84,7 +84,7 @@ class LiveDeformer {
 
   /// The posed skin: `pose` holds the control points in the rig's order (pose_control_points);
   /// `out` has V entries.
-  void deform(const Rig& rig, const ControlPose& pose, std::span<Vec3> out) const;
+  void deform(const Rig& rig, const ControlPose& pose, std::span<glm::dvec3> out) const;
 
  private:
   FrozenRig frozen(const Rig& rig) const;
@@ -99,7 +99,7 @@ class LiveDeformer {
   /// Puts keyed rows back; false (and nothing restored) when one names a point not here.
   bool restore(const SavedRows& rows);
 
-  std::vector<Vec3> rest_;
+  std::vector<glm::dvec3> rest_;
   int threads_;
   FrozenRig now_;
   UpdateStats last_update_;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "dffd/error.h"
+#include "dffd/finite.h"
 #include "editor/joint_segments.h"
 #include "editor/rig_edit_command.h"
 #include "editor/rig_lookup.h"
@@ -17,12 +18,12 @@ int next_id(const Rig& rig) {
   return id;
 }
 
-std::string describe(const Vec3& p) {
+std::string describe(const glm::dvec3& p) {
   return "(" + format_value(p.x) + ", " + format_value(p.y) + ", " + format_value(p.z) + ")";
 }
 
 /// Throws when a point other than `id` sits at `p`.
-void check_free_position(const Rig& rig, int id, const Vec3& p) {
+void check_free_position(const Rig& rig, int id, const glm::dvec3& p) {
   for (const RigPoint& q : rig.points)
     if (q.id != id && q.position == p)
       throw InputError("control point " + std::to_string(q.id) + " is already at " + describe(p) + "; two points cannot share a place");
@@ -37,7 +38,7 @@ std::vector<bool> taken_vertices(const Rig& rig, std::size_t vertex_count, const
 }
 
 /// Binds `p` to the free vertex nearest to `target` and puts it there.
-void bind_nearest(RigPoint& p, const Vec3& target, const Mesh& rest, std::vector<bool>& taken) {
+void bind_nearest(RigPoint& p, const glm::dvec3& target, const Mesh& rest, std::vector<bool>& taken) {
   const std::optional<int> v = nearest_free_vertex(rest, target, taken);
   if (!v) throw InputError("every mesh vertex already holds a constraint point");
   taken[*v] = true;
@@ -122,7 +123,7 @@ std::unique_ptr<Command> delete_points(std::vector<int> ids) {
   });
 }
 
-std::unique_ptr<Command> move_points(std::vector<std::pair<int, Vec3>> targets) {
+std::unique_ptr<Command> move_points(std::vector<std::pair<int, glm::dvec3>> targets) {
   std::vector<int> ids;
   for (const auto& [id, p] : targets) ids.push_back(id);
   const std::string key = "move points " + join_ids(ids);

@@ -28,7 +28,7 @@ std::unique_ptr<Command> delete_points(std::vector<int> ids);
 /// free vertex nearest to where it is dropped and sits on it. Refused when a point would land on
 /// another. Consecutive moves of one set of points in a drag merge into one step: give each the
 /// targets relative to the drag's start.
-std::unique_ptr<Command> move_points(std::vector<std::pair<int, Vec3>> targets);
+std::unique_ptr<Command> move_points(std::vector<std::pair<int, glm::dvec3>> targets);
 
 /// Changes the kind of the points `ids`. Becoming a constraint point binds to the free vertex
 /// nearest to the point and moves it there; leaving constraint unbinds it where it is. Refused

@@ -75,7 +75,7 @@ std::optional<std::string> parent_word(const ScriptArgs& args, std::size_t i) {
   return args.word(i);
 }
 
-Vec3 vec3_words(const ScriptArgs& args, std::size_t i) { return {args.number(i), args.number(i + 1), args.number(i + 2)}; }
+glm::dvec3 vec3_words(const ScriptArgs& args, std::size_t i) { return {args.number(i), args.number(i + 1), args.number(i + 2)}; }
 
 }  // namespace
 

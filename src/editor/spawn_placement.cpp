@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "dffd/box3.h"
 #include "dffd/error.h"
 
 namespace handrig::editor {
@@ -10,7 +11,7 @@ namespace {
 
 Box3 mesh_box(const Mesh& mesh) {
   Box3 box;
-  for (const Vec3& p : mesh.positions) box.extend(p);
+  for (const glm::dvec3& p : mesh.positions) box.extend(p);
   return box;
 }
 
@@ -23,9 +24,9 @@ const std::array<int, 3>& triangle_of(const Mesh& rest, int t) {
 
 }  // namespace
 
-Vec3 rest_point(const Mesh& rest, const SkinPick& pick) {
+glm::dvec3 rest_point(const Mesh& rest, const SkinPick& pick) {
   const auto& tri = triangle_of(rest, pick.triangle);
-  Vec3 p;
+  glm::dvec3 p;
   for (int k = 0; k < 3; ++k) p += rest.positions[tri[k]] * pick.barycentric[k];
   return p;
 }
@@ -38,31 +39,31 @@ RigPoint spawned_point(const Mesh& rest, const SkinPick& pick, PointKind kind, i
   point.kind = kind;
   point.triangle = pick.triangle;
   if (kind == PointKind::Constraint) {
-    const Vec3 at = rest_point(rest, pick);
+    const glm::dvec3 at = rest_point(rest, pick);
     int best = tri[0];
     for (int k = 1; k < 3; ++k)
-      if (distance(rest.positions[tri[k]], at) < distance(rest.positions[best], at)) best = tri[k];
+      if (glm::distance(rest.positions[tri[k]], at) < glm::distance(rest.positions[best], at)) best = tri[k];
     point.vertex = best;
     point.position = rest.positions[best];
     return point;
   }
-  const Vec3 a = rest.positions[tri[0]], b = rest.positions[tri[1]], c = rest.positions[tri[2]];
-  const Vec3 n = cross(b - a, c - a);
-  if (!(norm(n) > 0)) throw InputError("triangle " + std::to_string(pick.triangle) + " has no area: it has no normal to spawn along");
+  const glm::dvec3 a = rest.positions[tri[0]], b = rest.positions[tri[1]], c = rest.positions[tri[2]];
+  const glm::dvec3 n = glm::cross(b - a, c - a);
+  if (!(glm::length(n) > 0)) throw InputError("triangle " + std::to_string(pick.triangle) + " has no area: it has no normal to spawn along");
   const double fraction = kind == PointKind::Inflation ? defaults.inflation : defaults.standard;
   const double out = offset ? *offset : fraction * mesh_box(rest).diagonal();
   if (!std::isfinite(out)) throw InputError("the offset must be a finite number, got " + std::to_string(out));
   point.offset = out;
-  point.position = (a + b + c) / 3.0 + n / norm(n) * out;
+  point.position = (a + b + c) * (1.0 / 3.0) + glm::normalize(n) * out;
   return point;
 }
 
-std::optional<int> nearest_free_vertex(const Mesh& rest, const Vec3& p, const std::vector<bool>& taken) {
+std::optional<int> nearest_free_vertex(const Mesh& rest, const glm::dvec3& p, const std::vector<bool>& taken) {
   std::optional<int> best;
   double best_distance = std::numeric_limits<double>::infinity();
   for (std::size_t v = 0; v < rest.vertex_count(); ++v) {
     if (taken[v]) continue;
-    const double d = distance(rest.positions[v], p);
+    const double d = glm::distance(rest.positions[v], p);
     if (d < best_distance) best = static_cast<int>(v), best_distance = d;
   }
   return best;

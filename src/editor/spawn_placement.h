@@ -18,7 +18,7 @@ struct SpawnOffsets {
 };
 
 /// The rest point a pick means: the barycentric combination of the triangle's rest corners.
-Vec3 rest_point(const Mesh& rest, const SkinPick& pick);
+glm::dvec3 rest_point(const Mesh& rest, const SkinPick& pick);
 
 /// The point spawned of `kind` from `pick` on the rest mesh `rest`, with id `id` and weight 1.
 /// `offset` (mesh units, standard and inflation points) defaults to the fraction in `defaults` of
@@ -28,6 +28,6 @@ RigPoint spawned_point(const Mesh& rest, const SkinPick& pick, PointKind kind, i
 
 /// The vertex of `rest` nearest to `p` that `taken` does not hold (taken[v]: vertex v is bound
 /// to a constraint point already), or nullopt when every vertex is taken.
-std::optional<int> nearest_free_vertex(const Mesh& rest, const Vec3& p, const std::vector<bool>& taken);
+std::optional<int> nearest_free_vertex(const Mesh& rest, const glm::dvec3& p, const std::vector<bool>& taken);
 
 }  // namespace handrig::editor

@@ -13,7 +13,7 @@ const InflationCurve kDefaultCurve{{0, 1}, {90, 3}};
 
 const char* role_name(WrinkleRole role) { return role == WrinkleRole::line ? "line" : "influenced set"; }
 
-Vec3 position_of(const Rig& rig, int id) { return rig.points[point_index_of(rig, id)].position; }
+glm::dvec3 position_of(const Rig& rig, int id) { return rig.points[point_index_of(rig, id)].position; }
 
 bool is_axis_point(const Wrinkle& w, int id) { return w.axis_points && (w.axis_points->first == id || w.axis_points->second == id); }
 
@@ -29,15 +29,15 @@ void open_if_short(Wrinkle& w) {
 
 /// The pair (a, b) of `line` whose b - a runs furthest along `axis`; the furthest apart pair when
 /// every direction is square to it.
-std::pair<int, int> axis_pair(const Rig& rig, const std::vector<int>& line, const Vec3& axis) {
+std::pair<int, int> axis_pair(const Rig& rig, const std::vector<int>& line, const glm::dvec3& axis) {
   std::pair<int, int> along{line[0], line[1]}, apart = along;
   double best_along = -INFINITY, best_apart = -INFINITY;
   for (const int a : line)
     for (const int b : line) {
       if (a == b) continue;
-      const Vec3 d = position_of(rig, b) - position_of(rig, a);
-      if (dot(d, axis) > best_along) best_along = dot(d, axis), along = {a, b};
-      if (norm(d) > best_apart) best_apart = norm(d), apart = {a, b};
+      const glm::dvec3 d = position_of(rig, b) - position_of(rig, a);
+      if (glm::dot(d, axis) > best_along) best_along = glm::dot(d, axis), along = {a, b};
+      if (glm::length(d) > best_apart) best_apart = glm::length(d), apart = {a, b};
     }
   return best_along > 1e-9 * best_apart ? along : apart;
 }

@@ -15,7 +15,7 @@ constexpr double kDefaultFacetSize = 0.105;
 
 /// Rounds coordinates to 1e-6 cm: far below the mesh's resolution, and a compact OBJ.
 void round_positions(Mesh& mesh) {
-  for (Vec3& p : mesh.positions)
+  for (glm::dvec3& p : mesh.positions)
     for (int i = 0; i < 3; ++i) p[i] = std::round(p[i] * 1e6) / 1e6 + 0.0;
 }
 

@@ -20,7 +20,7 @@ namespace handrig {
 /// about `axis` (unit, rest world space) by the right-hand rule; limits in degrees.
 struct HandDof {
   std::string name;  ///< "flex", "abduct" or "deviation"
-  Vec3 axis;
+  glm::dvec3 axis;
   double min_deg = 0, max_deg = 0;
 };
 
@@ -29,7 +29,7 @@ struct HandDof {
 struct HandJoint {
   std::string name;
   std::string parent;  ///< "" for the root, `wrist`
-  Vec3 center;         ///< rest centre, cm, inside the skin
+  glm::dvec3 center;         ///< rest centre, cm, inside the skin
   std::vector<HandDof> dofs;
 };
 

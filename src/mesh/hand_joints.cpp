@@ -7,18 +7,17 @@ namespace handrig {
 namespace {
 
 using hand_detail::Digit;
-using implicit::normalized;
 
-HandDof flex(const Vec3& axis, double min_deg, double max_deg) { return {"flex", normalized(axis), min_deg, max_deg}; }
-HandDof abduct(const Vec3& axis, double min_deg, double max_deg) {
-  return {"abduct", normalized(axis), min_deg, max_deg};
+HandDof flex(const glm::dvec3& axis, double min_deg, double max_deg) { return {"flex", glm::normalize(axis), min_deg, max_deg}; }
+HandDof abduct(const glm::dvec3& axis, double min_deg, double max_deg) {
+  return {"abduct", glm::normalize(axis), min_deg, max_deg};
 }
 
 /// Flex axis of a metacarpal in the palm's arch: across the bone, positive towards the palm.
-Vec3 metacarpal_flex_axis(const Digit& d) {
-  const Vec3 bone = normalized(d.chain[0] - d.cmc);
-  const Vec3 palm{0, 0, -1};
-  return cross(bone, palm - bone * dot(palm, bone));
+glm::dvec3 metacarpal_flex_axis(const Digit& d) {
+  const glm::dvec3 bone = glm::normalize(d.chain[0] - d.cmc);
+  const glm::dvec3 palm{0, 0, -1};
+  return glm::cross(bone, palm - bone * glm::dot(palm, bone));
 }
 
 }  // namespace
@@ -34,7 +33,7 @@ std::vector<HandJoint> default_hand_joints() {
     const std::string cmc = d.name + "_cmc", mcp = d.name + "_mcp", pip = d.name + "_pip";
     // Spreading away from the middle finger: the index (and the middle finger itself) towards
     // the thumb, the ring and little fingers towards +x.
-    const Vec3 abduct_axis = i < 2 ? -d.palmar[0] : d.palmar[0];
+    const glm::dvec3 abduct_axis = i < 2 ? -d.palmar[0] : d.palmar[0];
     joints.push_back({cmc, "wrist", d.cmc, {flex(metacarpal_flex_axis(d), 0, cmc_flex_max[i])}});
     joints.push_back({mcp, cmc, d.chain[0], {flex(d.flex_axis(0), -20, 90), abduct(abduct_axis, -20, 20)}});
     joints.push_back({pip, mcp, d.chain[1], {flex(d.flex_axis(1), 0, 110)}});

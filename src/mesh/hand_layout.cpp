@@ -15,7 +15,7 @@ constexpr double kDegree = 3.14159265358979323846 / 180;
 /// at the mcp, pip, dip and tip.
 struct FingerSpec {
   const char* name;
-  Vec3 cmc, mcp;
+  glm::dvec3 cmc, mcp;
   double fan_deg;
   std::array<double, 3> rest_flex_deg;
   std::array<double, 3> length;
@@ -29,8 +29,8 @@ Digit make_finger(const FingerSpec& s) {
   d.cmc = s.cmc;
   d.radius = s.radius;
   d.depth = s.depth;
-  const Vec3 along0{std::sin(s.fan_deg * kDegree), std::cos(s.fan_deg * kDegree), 0};
-  const Vec3 palmar0{0, 0, -1};
+  const glm::dvec3 along0{std::sin(s.fan_deg * kDegree), std::cos(s.fan_deg * kDegree), 0};
+  const glm::dvec3 palmar0{0, 0, -1};
   d.chain[0] = s.mcp;
   double flex = 0;
   for (int k = 0; k < 3; ++k) {
@@ -47,7 +47,6 @@ Digit make_finger(const FingerSpec& s) {
 /// flexion contains `phalanx_dir`; `pad_side` is the direction its pad faces (towards the palm
 /// and the index), made perpendicular to each segment.
 Digit make_thumb() {
-  using implicit::normalized;
   Digit d;
   d.name = "thumb";
   d.cmc = {-1.75, 2.0, -0.55};
@@ -55,14 +54,14 @@ Digit make_thumb() {
   d.depth = 0.86;
   const std::array<double, 3> length{4.4, 3.1, 2.75};
   const std::array<double, 3> rest_flex_deg{0, 6, 12};
-  const Vec3 metacarpal_dir = normalized({-0.55, 0.80, -0.22});
-  const Vec3 phalanx_dir = normalized({-0.33, 0.93, -0.12});
-  const Vec3 pad_side = normalized({0.82, 0.0, -0.57});
+  const glm::dvec3 metacarpal_dir = glm::normalize(glm::dvec3{-0.55, 0.80, -0.22});
+  const glm::dvec3 phalanx_dir = glm::normalize(glm::dvec3{-0.33, 0.93, -0.12});
+  const glm::dvec3 pad_side = glm::normalize(glm::dvec3{0.82, 0.0, -0.57});
   d.chain[0] = d.cmc;
   d.along[0] = metacarpal_dir;
-  d.palmar[0] = normalized(pad_side - metacarpal_dir * dot(pad_side, metacarpal_dir));
-  const Vec3 along1 = phalanx_dir;
-  const Vec3 palmar1 = normalized(pad_side - along1 * dot(pad_side, along1));
+  d.palmar[0] = glm::normalize(pad_side - metacarpal_dir * glm::dot(pad_side, metacarpal_dir));
+  const glm::dvec3 along1 = phalanx_dir;
+  const glm::dvec3 palmar1 = glm::normalize(pad_side - along1 * glm::dot(pad_side, along1));
   double flex = 0;
   for (int k = 0; k < 3; ++k) {
     if (k > 0) {

@@ -9,7 +9,7 @@
 #include <array>
 #include <string>
 
-#include "dffd/vec3.h"
+#include <glm/glm.hpp>
 
 namespace handrig::hand_detail {
 
@@ -17,28 +17,28 @@ namespace handrig::hand_detail {
 struct Digit {
   std::string name;  ///< "thumb", "index", "middle", "ring" or "pinky"
   /// Carpometacarpal joint: the base of the metacarpal. For the thumb it is also chain[0].
-  Vec3 cmc;
+  glm::dvec3 cmc;
   /// Joint centres from proximal to distal, then the centre of the fingertip's end sphere:
   /// fingers mcp, pip, dip, tip; the thumb cmc, mcp, ip, tip.
-  std::array<Vec3, 4> chain;
+  std::array<glm::dvec3, 4> chain;
   /// Half-width of the digit's skin at each chain point, cm.
   std::array<double, 4> radius;
   /// Per segment k (chain[k] -> chain[k+1]): unit direction along the bone.
-  std::array<Vec3, 3> along;
+  std::array<glm::dvec3, 3> along;
   /// Per segment: unit direction perpendicular to `along` towards the pad (palmar) side.
-  std::array<Vec3, 3> palmar;
+  std::array<glm::dvec3, 3> palmar;
   /// Thickness (palmar to dorsal) over width of the cross-section.
   double depth = 0.9;
 
   /// Flex axis of the joint at chain[k] (unit, across the digit): positive rotation about it
   /// (right-hand rule) turns segment k towards its palmar side.
-  Vec3 flex_axis(int k) const { return cross(along[k], palmar[k]); }
+  glm::dvec3 flex_axis(int k) const { return glm::cross(along[k], palmar[k]); }
   /// The skin's extreme point at the tip, cm.
-  Vec3 tip() const { return chain[3] + along[2] * radius[3]; }
+  glm::dvec3 tip() const { return chain[3] + along[2] * radius[3]; }
 };
 
 struct HandLayout {
-  Vec3 wrist;                  ///< centre of the wrist joint
+  glm::dvec3 wrist;                  ///< centre of the wrist joint
   std::array<Digit, 5> digits;  ///< thumb, index, middle, ring, pinky
   const Digit& thumb() const { return digits[0]; }
 };

@@ -9,7 +9,6 @@ namespace {
 
 using implicit::Frame;
 using implicit::frame_from;
-using implicit::normalized;
 using implicit::smooth_min;
 
 /// The palm's cross-section at height y: half-width, centre x, and how far it reaches towards the
@@ -66,15 +65,15 @@ void HandShape::bound_digit(DigitParts& parts, const Digit& d) {
   // A segment's value is at least the distance to its (shifted) axis minus its larger radius:
   // its section is scaled up across the depth, never down.
   for (const Segment& s : parts.segments) {
-    const Vec3 end = s.frame.origin + s.frame.w * s.length;
+    const glm::dvec3 end = s.frame.origin + s.frame.w * s.length;
     const double reach = std::max(s.r0, s.r1) * (1 + std::abs(s.shift));
-    parts.segment_reach = std::max({parts.segment_reach, distance(parts.bound_center, s.frame.origin) + reach,
-                                    distance(parts.bound_center, end) + reach});
+    parts.segment_reach = std::max({parts.segment_reach, glm::distance(parts.bound_center, s.frame.origin) + reach,
+                                    glm::distance(parts.bound_center, end) + reach});
   }
   std::vector<Blob> blobs = parts.pads;
   blobs.insert(blobs.end(), parts.nails.begin(), parts.nails.end());
   for (const Blob& b : blobs) {
-    parts.pad_reach = std::max(parts.pad_reach, distance(parts.bound_center, b.frame.origin) + b.r_max);
+    parts.pad_reach = std::max(parts.pad_reach, glm::distance(parts.bound_center, b.frame.origin) + b.r_max);
     parts.pad_ratio = std::min(parts.pad_ratio, b.r_min / b.r_max);
     parts.pad_depth = std::max(parts.pad_depth, b.r_max);
   }
@@ -87,43 +86,43 @@ HandShape::HandShape(const HandLayout& layout) {
   const Digit& thumb = layout.thumb();
   // Thenar eminence: the muscles over the thumb's metacarpal, on its palm side.
   {
-    const Vec3 base = thumb.chain[0], head = thumb.chain[1];
+    const glm::dvec3 base = thumb.chain[0], head = thumb.chain[1];
     Frame f = frame_from(base + (head - base) * 0.4 + thumb.palmar[0] * 0.55, head - base, -thumb.palmar[0]);
     palm_parts_.push_back({{f, {1.6, 1.4, 2.9}}, 1.2});
     // First web space: the skin between the thumb and the index's metacarpal.
     const Digit& index = layout.digits[1];
-    const Vec3 a = thumb.chain[1] + thumb.along[1] * 0.5, b = index.chain[0] - index.along[0] * 1.2;
-    palm_parts_.push_back({{frame_from((a + b) * 0.5 + Vec3{0.1, -0.7, -0.3}, b - a, {0, 0, 1}),
-                            {1.0, 0.55, 0.5 * distance(a, b)}}, 0.6});
+    const glm::dvec3 a = thumb.chain[1] + thumb.along[1] * 0.5, b = index.chain[0] - index.along[0] * 1.2;
+    palm_parts_.push_back({{frame_from((a + b) * 0.5 + glm::dvec3{0.1, -0.7, -0.3}, b - a, {0, 0, 1}),
+                            {1.0, 0.55, 0.5 * glm::distance(a, b)}}, 0.6});
   }
   // Hypothenar eminence along the little-finger edge of the palm.
   palm_parts_.push_back({{frame_from({2.85, 4.2, -0.55}, {0.12, 1, 0}, {0, 0, 1}), {1.3, 1.1, 3.6}}, 1.0});
 
   for (int i = 0; i < 4; ++i) {
     const Digit& d = layout.digits[i + 1];
-    const Vec3 mcp = d.chain[0];
+    const glm::dvec3 mcp = d.chain[0];
     const double r = d.radius[0];
     knuckle_x_[i] = mcp.x;
     knuckle_y_[i] = mcp.y;
     // Knuckle: the metacarpal head under the skin of the back of the hand.
     palm_parts_.push_back(
-        {{frame_from(mcp + Vec3{0, 0, 0.5}, d.along[0], {0, 0, 1}), {0.72 * r, 0.78 * r, 0.85 * r}}, 0.4});
+        {{frame_from(mcp + glm::dvec3{0, 0, 0.5}, d.along[0], {0, 0, 1}), {0.72 * r, 0.78 * r, 0.85 * r}}, 0.4});
     // Extensor tendon from the knuckle towards the middle of the wrist.
-    const Vec3 tendon_end = {0.3 * mcp.x, 1.5, 1.45};
-    const Vec3 tendon_start = mcp + Vec3{0, -0.4, 1.0};
+    const glm::dvec3 tendon_end = {0.3 * mcp.x, 1.5, 1.45};
+    const glm::dvec3 tendon_start = mcp + glm::dvec3{0, -0.4, 1.0};
     tendons_.push_back({{frame_from(tendon_end, tendon_start - tendon_end, {0, 0, 1}),
-                         distance(tendon_start, tendon_end), 0.2, 0.16, 0.5, 0, 0},
+                         glm::distance(tendon_start, tendon_end), 0.2, 0.16, 0.5, 0, 0},
                         0.5});
     // Distal palmar pad under the metacarpal head.
     palm_parts_.push_back(
-        {{frame_from(mcp + Vec3{0, 0.45, -0.5}, d.along[0], {0, 0, 1}), {0.95 * r, 0.62, 1.25}}, 0.5});
+        {{frame_from(mcp + glm::dvec3{0, 0.45, -0.5}, d.along[0], {0, 0, 1}), {0.95 * r, 0.62, 1.25}}, 0.5});
     // Web between this finger and the next, up to a third of the proximal phalanges.
     if (i < 3) {
       const Digit& e = layout.digits[i + 2];
-      const Vec3 a = d.chain[0] + d.along[0] * 0.7, b = e.chain[0] + e.along[0] * 0.7;
-      const double half_gap = 0.5 * distance(a, b);
+      const glm::dvec3 a = d.chain[0] + d.along[0] * 0.7, b = e.chain[0] + e.along[0] * 0.7;
+      const double half_gap = 0.5 * glm::distance(a, b);
       palm_parts_.push_back(
-          {{frame_from((a + b) * 0.5 + Vec3{0, 0, -0.2}, d.along[0] + e.along[0], {0, 0, 1}), {half_gap, 0.5, 0.95}},
+          {{frame_from((a + b) * 0.5 + glm::dvec3{0, 0, -0.2}, d.along[0] + e.along[0], {0, 0, 1}), {half_gap, 0.5, 0.95}},
            0.6});
     }
   }
@@ -131,7 +130,7 @@ HandShape::HandShape(const HandLayout& layout) {
   const auto make_digit = [](const Digit& d, bool pad_on_first) {
     DigitParts parts;
     for (int k = 0; k < 3; ++k) {
-      const double length = distance(d.chain[k], d.chain[k + 1]);
+      const double length = glm::distance(d.chain[k], d.chain[k + 1]);
       parts.segments.push_back({segment_frame(d, k), length, d.radius[k], d.radius[k + 1], d.depth, kCoreShift,
                                 k < 2 ? 0.035 : 0.02});
       if (k > 0) {
@@ -179,7 +178,7 @@ double HandShape::palm_top(double x) const {
   return knuckle_y_[3];
 }
 
-double HandShape::palm_body(const Vec3& p) const {
+double HandShape::palm_body(const glm::dvec3& p) const {
   const PalmSection s = palm_section(p.y);
   const double half_depth = 0.5 * (s.back + s.front);
   const double center_z = 0.5 * (s.back - s.front);
@@ -196,7 +195,7 @@ double HandShape::palm_body(const Vec3& p) const {
   return std::min(std::max(a, b), 0.0) + std::hypot(std::max(a, 0.0), std::max(b, 0.0)) - rr;
 }
 
-double HandShape::palm(const Vec3& p) const {
+double HandShape::palm(const glm::dvec3& p) const {
   double d = palm_body(p);
   for (const PalmPart& part : palm_parts_)
     if (part.blob.lower_bound(p) < d + part.blend) d = smooth_min(d, part.blob.value(p), part.blend);
@@ -206,7 +205,7 @@ double HandShape::palm(const Vec3& p) const {
   return d;
 }
 
-double HandShape::digit(const DigitParts& parts, const Vec3& p) {
+double HandShape::digit(const DigitParts& parts, const glm::dvec3& p) {
   // Parts that cannot change the value (their lower bound is beyond the blend) are skipped.
   double d = parts.segments[0].value(p);
   for (std::size_t k = 1; k < parts.segments.size(); ++k)
@@ -219,7 +218,7 @@ double HandShape::digit(const DigitParts& parts, const Vec3& p) {
   return d;
 }
 
-double HandShape::operator()(const Vec3& p) const {
+double HandShape::operator()(const glm::dvec3& p) const {
   // Fingers blend with one another (a narrow fillet where they meet at the webs) and with the
   // palm; the thumb with both. Parts are skipped only where their lower bound shows they cannot
   // change the result: smooth_min(a, b, k) = a when b >= a + k.
@@ -239,12 +238,12 @@ double HandShape::operator()(const Vec3& p) const {
   return smooth_min(hand, digit(thumb_, p), thumb_blend);
 }
 
-Vec3 HandShape::gradient(const Vec3& p) const {
+glm::dvec3 HandShape::gradient(const glm::dvec3& p) const {
   constexpr double h = 1e-5;
   const auto& f = *this;
-  return Vec3{f(p + Vec3{h, 0, 0}) - f(p - Vec3{h, 0, 0}), f(p + Vec3{0, h, 0}) - f(p - Vec3{0, h, 0}),
-              f(p + Vec3{0, 0, h}) - f(p - Vec3{0, 0, h})} /
-         (2 * h);
+  return glm::dvec3{f(p + glm::dvec3{h, 0, 0}) - f(p - glm::dvec3{h, 0, 0}), f(p + glm::dvec3{0, h, 0}) - f(p - glm::dvec3{0, h, 0}),
+              f(p + glm::dvec3{0, 0, h}) - f(p - glm::dvec3{0, 0, h})} *
+         (1.0 / (2 * h));
 }
 
 }  // namespace handrig::hand_detail

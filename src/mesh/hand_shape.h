@@ -18,27 +18,27 @@ class HandShape {
   explicit HandShape(const HandLayout& layout);
 
   /// Approximate signed distance to the skin at p, cm; negative inside.
-  double operator()(const Vec3& p) const;
+  double operator()(const glm::dvec3& p) const;
   /// Gradient of operator() by central differences (length about 1 near the skin).
-  Vec3 gradient(const Vec3& p) const;
+  glm::dvec3 gradient(const glm::dvec3& p) const;
 
   /// A sphere that holds the whole solid with a margin: the value is positive on it.
-  Vec3 bound_center() const { return {-1.0, 8.0, -0.5}; }
+  glm::dvec3 bound_center() const { return {-1.0, 8.0, -0.5}; }
   double bound_radius() const { return 13.5; }
 
  private:
   /// An ellipsoid in its own frame.
   struct Blob {
-    Blob(const implicit::Frame& f, const Vec3& r)
+    Blob(const implicit::Frame& f, const glm::dvec3& r)
         : frame(f), radii(r), r_min(std::min({r.x, r.y, r.z})), r_max(std::max({r.x, r.y, r.z})) {}
     implicit::Frame frame;
-    Vec3 radii;
+    glm::dvec3 radii;
     double r_min, r_max;
-    double value(const Vec3& p) const { return implicit::ellipsoid(frame.local(p), radii); }
+    double value(const glm::dvec3& p) const { return implicit::ellipsoid(frame.local(p), radii); }
     /// A lower bound of value(p), cheap: parts whose bound exceeds what they are blended with
     /// by more than the blend radius cannot change the result and are skipped.
-    double lower_bound(const Vec3& p) const {
-      const double d = distance(p, frame.origin);
+    double lower_bound(const glm::dvec3& p) const {
+      const double d = glm::distance(p, frame.origin);
       return d >= r_max ? r_min * (d / r_max - 1) : -r_max;
     }
   };
@@ -47,13 +47,13 @@ class HandShape {
   struct Segment {
     implicit::Frame frame;
     double length, r0, r1, depth, shift, waist;
-    double value(const Vec3& p) const {
+    double value(const glm::dvec3& p) const {
       return implicit::tapered_capsule(frame.local(p), length, r0, r1, depth, shift, waist);
     }
     /// At least the distance to its (shifted) axis minus its larger radius: the section is
     /// scaled up across the depth, never down.
-    double lower_bound(const Vec3& p) const {
-      return distance(p, frame.origin + frame.w * (0.5 * length)) -
+    double lower_bound(const glm::dvec3& p) const {
+      return glm::distance(p, frame.origin + frame.w * (0.5 * length)) -
              (0.5 * length + std::max(r0, r1) * (1 + std::abs(shift)));
     }
   };
@@ -64,10 +64,10 @@ class HandShape {
     /// Lower bound of the digit's value from the distance d to `bound_center`: at least
     /// d - segment_reach from the segments, pad_ratio * (d - pad_reach) beyond pad_reach from
     /// the pads (see Blob::lower_bound), less what the smooth unions can take off.
-    Vec3 bound_center;
+    glm::dvec3 bound_center;
     double segment_reach = 0, pad_reach = 0, pad_ratio = 1, pad_depth = 0, blend_loss = 0;
-    double lower_bound(const Vec3& p) const {
-      const double d = distance(p, bound_center);
+    double lower_bound(const glm::dvec3& p) const {
+      const double d = glm::distance(p, bound_center);
       const double pads = d >= pad_reach ? pad_ratio * (d - pad_reach) : -pad_depth;
       return std::min(d - segment_reach, pads) - blend_loss;
     }
@@ -83,10 +83,10 @@ class HandShape {
     double blend;
   };
 
-  double palm(const Vec3& p) const;
-  double palm_body(const Vec3& p) const;
+  double palm(const glm::dvec3& p) const;
+  double palm_body(const glm::dvec3& p) const;
   double palm_top(double x) const;
-  static double digit(const DigitParts& d, const Vec3& p);
+  static double digit(const DigitParts& d, const glm::dvec3& p);
   static void bound_digit(DigitParts& parts, const Digit& d);
 
   std::vector<PalmPart> palm_parts_;

@@ -10,13 +10,13 @@ namespace {
 
 /// Newton's method for shape(p) = 0 along the gradient, restricted to the plane y = const when
 /// `in_plane`.
-Vec3 project(const HandShape& shape, Vec3 p, bool in_plane) {
+glm::dvec3 project(const HandShape& shape, glm::dvec3 p, bool in_plane) {
   for (int i = 0; i < 10; ++i) {
     const double f = shape(p);
     if (std::abs(f) < 1e-10) break;
-    Vec3 g = shape.gradient(p);
+    glm::dvec3 g = shape.gradient(p);
     if (in_plane) g.y = 0;
-    const double g2 = dot(g, g);
+    const double g2 = glm::dot(g, g);
     if (!(g2 > 1e-12)) break;
     p -= g * (f / g2);
   }
@@ -34,7 +34,7 @@ Mesh mesh_hand_skin(const HandShape& shape, double edge_length) {
   options.cut_normal = {0, 1, 0};
   options.cut_offset = 0;
   options.cut_center = {0, 0, 0};
-  Mesh mesh = mesh_implicit_solid([&shape](const Vec3& p) { return shape(p); }, options);
+  Mesh mesh = mesh_implicit_solid([&shape](const glm::dvec3& p) { return shape(p); }, options);
   snap_to_skin(mesh, shape);
   return mesh;
 }

@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "dffd/vec3.h"
+#include <glm/glm.hpp>
 
 namespace handrig::implicit {
 
@@ -28,36 +28,34 @@ inline double smoothstep(double edge0, double edge1, double x) {
   return t * t * (3 - 2 * t);
 }
 
-inline Vec3 normalized(const Vec3& v) { return v / norm(v); }
-
 /// An orthonormal frame: local coordinates of a point are its components along u, v, w from the
 /// origin.
 struct Frame {
-  Vec3 origin;
-  Vec3 u{1, 0, 0}, v{0, 1, 0}, w{0, 0, 1};
+  glm::dvec3 origin;
+  glm::dvec3 u{1, 0, 0}, v{0, 1, 0}, w{0, 0, 1};
 
-  Vec3 local(const Vec3& p) const {
-    const Vec3 d = p - origin;
-    return {dot(d, u), dot(d, v), dot(d, w)};
+  glm::dvec3 local(const glm::dvec3& p) const {
+    const glm::dvec3 d = p - origin;
+    return {glm::dot(d, u), glm::dot(d, v), glm::dot(d, w)};
   }
 };
 
 /// Frame with w along `axis` and v along the part of `up` perpendicular to it (u = v x w).
-inline Frame frame_from(const Vec3& origin, const Vec3& axis, const Vec3& up) {
+inline Frame frame_from(const glm::dvec3& origin, const glm::dvec3& axis, const glm::dvec3& up) {
   Frame f;
   f.origin = origin;
-  f.w = normalized(axis);
-  f.v = normalized(up - f.w * dot(up, f.w));
-  f.u = cross(f.v, f.w);
+  f.w = glm::normalize(axis);
+  f.v = glm::normalize(up - f.w * glm::dot(up, f.w));
+  f.u = glm::cross(f.v, f.w);
   return f;
 }
 
 /// Ellipsoid centred at the local origin with semi-axes r (all > 0), evaluated on local
 /// coordinates q (Quilez's bound-corrected approximation: exact on the surface, good near it).
-inline double ellipsoid(const Vec3& q, const Vec3& r) {
-  const Vec3 a{q.x / r.x, q.y / r.y, q.z / r.z};
-  const Vec3 b{a.x / r.x, a.y / r.y, a.z / r.z};
-  const double k0 = norm(a), k1 = norm(b);
+inline double ellipsoid(const glm::dvec3& q, const glm::dvec3& r) {
+  const glm::dvec3 a{q.x / r.x, q.y / r.y, q.z / r.z};
+  const glm::dvec3 b{a.x / r.x, a.y / r.y, a.z / r.z};
+  const double k0 = glm::length(a), k1 = glm::length(b);
   if (k1 == 0) return -std::min({r.x, r.y, r.z});
   return k0 * (k0 - 1) / k1;
 }
@@ -80,7 +78,7 @@ inline double rounded_rectangle(double x, double y, double hx, double hy, double
 /// elliptical in cross-section: half-width r in u and `depth` * r in v, the section's centre
 /// shifted by `shift` * r along v; the radius dips by `waist` * r at the middle (a phalanx is
 /// narrower between its joints). Approximate distance on local coordinates q.
-inline double tapered_capsule(const Vec3& q, double length, double r0, double r1, double depth, double shift,
+inline double tapered_capsule(const glm::dvec3& q, double length, double r0, double r1, double depth, double shift,
                               double waist) {
   const double t = std::clamp(q.z / length, 0.0, 1.0);
   const double r = (r0 + (r1 - r0) * t) * (1 - waist * 4 * t * (1 - t));

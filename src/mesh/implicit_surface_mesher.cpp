@@ -35,8 +35,8 @@ using SurfaceMesh = CGAL::Surface_mesh<Point>;
 
 constexpr double kPi = 3.14159265358979323846;
 
-Point to_point(const Vec3& v) { return {v.x, v.y, v.z}; }
-Vec3 to_vec(const Point& p) { return {p.x(), p.y(), p.z()}; }
+Point to_point(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
+glm::dvec3 to_vec(const Point& p) { return {p.x(), p.y(), p.z()}; }
 
 /// Throws when f is not positive all over the bounding sphere (sampled at Fibonacci points):
 /// Mesh_3 would otherwise refine the surface where it leaves the ball without end.
@@ -45,7 +45,7 @@ void check_bound(const ImplicitFunction& f, const ImplicitMeshingOptions& o) {
   const double golden = kPi * (3 - std::sqrt(5.0));
   for (int i = 0; i < samples; ++i) {
     const double z = 1 - 2 * (i + 0.5) / samples, r = std::sqrt(1 - z * z);
-    const Vec3 p = o.bound_center + Vec3{r * std::cos(golden * i), r * std::sin(golden * i), z} * o.bound_radius;
+    const glm::dvec3 p = o.bound_center + glm::dvec3{r * std::cos(golden * i), r * std::sin(golden * i), z} * o.bound_radius;
     if (!(f(p) > 0)) throw std::invalid_argument("mesh_implicit_solid: the solid reaches the bounding sphere");
   }
 }
@@ -53,11 +53,11 @@ void check_bound(const ImplicitFunction& f, const ImplicitMeshingOptions& o) {
 /// The border of the cut: where rays in the plane from the cut centre first leave {f < 0},
 /// one every `spacing` / 4 of arc or closer, as a closed polyline (first point repeated).
 std::vector<Point> cut_border(const ImplicitFunction& f, const ImplicitMeshingOptions& o) {
-  const Vec3 n = o.cut_normal;
-  const Vec3 e1 = std::abs(n.x) < 0.9 ? cross(n, Vec3{1, 0, 0}) : cross(n, Vec3{0, 1, 0});
-  const Vec3 u = e1 / norm(e1), v = cross(n, u);
+  const glm::dvec3 n = o.cut_normal;
+  const glm::dvec3 e1 = std::abs(n.x) < 0.9 ? glm::cross(n, glm::dvec3{1, 0, 0}) : glm::cross(n, glm::dvec3{0, 1, 0});
+  const glm::dvec3 u = glm::normalize(e1), v = glm::cross(n, u);
   const double step = o.facet_size / 8;
-  const auto leave = [&](const Vec3& d) {
+  const auto leave = [&](const glm::dvec3& d) {
     double inside = 0, r = step;
     while (f(o.cut_center + d * r) < 0) {
       inside = r;
@@ -81,7 +81,7 @@ std::vector<Point> cut_border(const ImplicitFunction& f, const ImplicitMeshingOp
   std::vector<Point> polyline;
   for (int i = 0; i < count; ++i) {
     const double a = 2 * kPi * i / count;
-    const Vec3 d = u * std::cos(a) + v * std::sin(a);
+    const glm::dvec3 d = u * std::cos(a) + v * std::sin(a);
     polyline.push_back(to_point(o.cut_center + d * leave(d)));
   }
   polyline.push_back(polyline.front());
@@ -107,18 +107,18 @@ Mesh to_mesh(const SurfaceMesh& surface) {
 Mesh mesh_implicit_solid(const ImplicitFunction& f, const ImplicitMeshingOptions& options) {
   if (!(options.facet_size > 0) || !(options.approximation > 0) || !(options.bound_radius > 0))
     throw std::invalid_argument("mesh_implicit_solid: sizes must be positive");
-  if (!(norm(options.cut_normal) > 0)) throw std::invalid_argument("mesh_implicit_solid: zero cut normal");
+  if (!(glm::length(options.cut_normal) > 0)) throw std::invalid_argument("mesh_implicit_solid: zero cut normal");
   ImplicitMeshingOptions o = options;
-  o.cut_normal = options.cut_normal / norm(options.cut_normal);
-  o.cut_offset = options.cut_offset / norm(options.cut_normal);
-  if (std::abs(dot(o.cut_center, o.cut_normal) - o.cut_offset) > 1e-9 * o.bound_radius || !(f(o.cut_center) < 0))
+  o.cut_normal = glm::normalize(options.cut_normal);
+  o.cut_offset = options.cut_offset / glm::length(options.cut_normal);
+  if (std::abs(glm::dot(o.cut_center, o.cut_normal) - o.cut_offset) > 1e-9 * o.bound_radius || !(f(o.cut_center) < 0))
     throw std::invalid_argument("mesh_implicit_solid: the cut centre must be inside the solid, on the plane");
   check_bound(f, o);
 
   // The cut solid: inside f and on the kept side of the plane; its sharp edge is protected.
   const std::function<K::FT(const Point&)> cut_solid = [&f, &o](const Point& p) {
-    const Vec3 q = to_vec(p);
-    return std::max(f(q), o.cut_offset - dot(q, o.cut_normal));
+    const glm::dvec3 q = to_vec(p);
+    return std::max(f(q), o.cut_offset - glm::dot(q, o.cut_normal));
   };
   CGAL::Random rng(o.seed);
   CGAL::get_default_random() = CGAL::Random(o.seed);

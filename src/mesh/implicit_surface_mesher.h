@@ -10,24 +10,24 @@ namespace handrig {
 
 /// A solid given by a function negative inside, zero on its surface, positive outside, close to
 /// a signed distance (gradient length about 1 near the surface), in mesh units.
-using ImplicitFunction = std::function<double(const Vec3&)>;
+using ImplicitFunction = std::function<double(const glm::dvec3&)>;
 
 struct ImplicitMeshingOptions {
   /// A ball holding the solid: the function must be positive on its sphere.
-  Vec3 bound_center;
+  glm::dvec3 bound_center;
   double bound_radius = 1;
   /// Largest radius of the surface Delaunay balls (Mesh_3's facet_size), also the spacing of
   /// the vertices along the cut's border, mesh units: edges are about this long or shorter.
   double facet_size = 0.1;
   /// Largest distance from a triangle's circumcentre to the level set, mesh units.
   double approximation = 0.005;
-  /// The solid keeps the side dot(p, cut_normal) >= cut_offset of the cutting plane, closed by
+  /// The solid keeps the side glm::dot(p, cut_normal) >= cut_offset of the cutting plane, closed by
   /// a flat cap whose border stays a sharp edge.
-  Vec3 cut_normal{0, 1, 0};
+  glm::dvec3 cut_normal{0, 1, 0};
   double cut_offset = 0;
   /// A point of the plane inside the solid from which the cut's cross-section is star-shaped:
   /// its border is found along rays from it.
-  Vec3 cut_center;
+  glm::dvec3 cut_center;
   /// Seed of the random choices of meshing: same seed, same mesh.
   unsigned seed = 0;
 };

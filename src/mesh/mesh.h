@@ -5,12 +5,12 @@
 #include <string>
 #include <vector>
 
-#include "dffd/vec3.h"
+#include <glm/glm.hpp>
 
 namespace handrig {
 
 struct Mesh {
-  std::vector<Vec3> positions;               ///< V vertices, mesh units
+  std::vector<glm::dvec3> positions;               ///< V vertices, mesh units
   std::vector<std::array<int, 3>> triangles;  ///< F triangles, counter-clockwise seen from outside
 
   /// Optional per-corner texture coordinates: uv_triangles[f][k] indexes uvs for corner k of face
@@ -18,7 +18,7 @@ struct Mesh {
   std::vector<std::array<double, 2>> uvs;
   std::vector<std::array<int, 3>> uv_triangles;
   /// Optional per-corner normals, as uvs.
-  std::vector<Vec3> normals;
+  std::vector<glm::dvec3> normals;
   std::vector<std::array<int, 3>> normal_triangles;
 
   std::size_t vertex_count() const { return positions.size(); }

@@ -1,6 +1,7 @@
 #include <cmath>
 #include <string>
 
+#include "dffd/finite.h"
 #include "mesh/mesh_io_detail.h"
 
 namespace handrig::mesh_io_detail {

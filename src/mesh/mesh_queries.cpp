@@ -20,7 +20,7 @@ using SurfaceMesh = CGAL::Surface_mesh<K::Point_3>;
 SurfaceMesh to_surface_mesh(const Mesh& mesh) {
   SurfaceMesh surface;
   surface.reserve(mesh.vertex_count(), 3 * mesh.face_count() / 2, mesh.face_count());
-  for (const Vec3& p : mesh.positions) surface.add_vertex({p.x, p.y, p.z});
+  for (const glm::dvec3& p : mesh.positions) surface.add_vertex({p.x, p.y, p.z});
   for (std::size_t f = 0; f < mesh.face_count(); ++f) {
     const auto& t = mesh.triangles[f];
     for (int v : t)
@@ -49,7 +49,7 @@ std::size_t self_intersecting_pairs(const Mesh& mesh) {
 double enclosed_volume(const Mesh& mesh) {
   double six_volume = 0;
   for (const auto& t : mesh.triangles)
-    six_volume += dot(mesh.positions[t[0]], cross(mesh.positions[t[1]], mesh.positions[t[2]]));
+    six_volume += glm::dot(mesh.positions[t[0]], glm::cross(mesh.positions[t[1]], mesh.positions[t[2]]));
   return six_volume / 6;
 }
 
@@ -62,10 +62,10 @@ struct MeshInsideTest::Impl {
 MeshInsideTest::MeshInsideTest(const Mesh& mesh) : impl_(std::make_unique<Impl>(mesh)) {}
 MeshInsideTest::~MeshInsideTest() = default;
 
-bool MeshInsideTest::contains(const Vec3& p) const {
+bool MeshInsideTest::contains(const glm::dvec3& p) const {
   return impl_->side(K::Point_3(p.x, p.y, p.z)) == CGAL::ON_BOUNDED_SIDE;
 }
 
-bool point_inside_mesh(const Mesh& mesh, const Vec3& p) { return MeshInsideTest(mesh).contains(p); }
+bool point_inside_mesh(const Mesh& mesh, const glm::dvec3& p) { return MeshInsideTest(mesh).contains(p); }
 
 }  // namespace handrig

@@ -32,7 +32,7 @@ class MeshInsideTest {
   MeshInsideTest& operator=(const MeshInsideTest&) = delete;
 
   /// True when p is strictly inside the surface (false on it or outside).
-  bool contains(const Vec3& p) const;
+  bool contains(const glm::dvec3& p) const;
 
  private:
   struct Impl;
@@ -40,6 +40,6 @@ class MeshInsideTest {
 };
 
 /// One-off MeshInsideTest(mesh).contains(p).
-bool point_inside_mesh(const Mesh& mesh, const Vec3& p);
+bool point_inside_mesh(const Mesh& mesh, const glm::dvec3& p);
 
 }  // namespace handrig

@@ -4,14 +4,15 @@
 #include <span>
 #include <vector>
 
-#include "dffd/vec3.h"
+#include <glm/glm.hpp>
+
 #include "mesh/mesh.h"
 
 namespace handrig {
 
 /// Area-weighted vertex normals (unit length; (0,0,0) for a vertex in no triangle of non-zero
 /// area). `positions` has V entries, `triangles` index them counter-clockwise seen from outside.
-std::vector<Vec3> vertex_normals(std::span<const Vec3> positions, std::span<const std::array<int, 3>> triangles);
+std::vector<glm::dvec3> vertex_normals(std::span<const glm::dvec3> positions, std::span<const std::array<int, 3>> triangles);
 
 /// Replaces `mesh`'s normals, if it has any, by vertex normals of its current positions (one per
 /// vertex, indexed like the triangles), so an OBJ written after a deformation shades correctly.

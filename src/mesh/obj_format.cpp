@@ -140,7 +140,7 @@ std::string obj_text(const Mesh& mesh) {
   const bool with_uvs = !mesh.uv_triangles.empty(), with_normals = !mesh.normal_triangles.empty();
   std::string out = "# handrig mesh: " + std::to_string(mesh.positions.size()) + " vertices, " +
                     std::to_string(mesh.triangles.size()) + " triangles\n";
-  for (const Vec3& p : mesh.positions) {
+  for (const glm::dvec3& p : mesh.positions) {
     out += 'v';
     for (int i = 0; i < 3; ++i) append_number(out, p[i]);
     out += '\n';
@@ -153,7 +153,7 @@ std::string obj_text(const Mesh& mesh) {
       out += '\n';
     }
   if (with_normals)
-    for (const Vec3& n : mesh.normals) {
+    for (const glm::dvec3& n : mesh.normals) {
       out += "vn";
       for (int i = 0; i < 3; ++i) append_number(out, n[i]);
       out += '\n';

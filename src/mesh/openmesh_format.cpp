@@ -118,7 +118,7 @@ std::optional<std::size_t> build_openmesh(const Mesh& mesh, OmMesh& om) {
   om.reserve(mesh.positions.size(), mesh.triangles.size() * 3 / 2 + 3, mesh.triangles.size());
   std::vector<OmMesh::VertexHandle> vertices;
   vertices.reserve(mesh.positions.size());
-  for (const Vec3& p : mesh.positions) vertices.push_back(om.add_vertex({p.x, p.y, p.z}));
+  for (const glm::dvec3& p : mesh.positions) vertices.push_back(om.add_vertex({p.x, p.y, p.z}));
   OpenMeshSession session;
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     const auto& tri = mesh.triangles[t];

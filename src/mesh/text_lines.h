@@ -9,7 +9,8 @@
 #include <system_error>
 #include <vector>
 
-#include "dffd/vec3.h"
+#include <glm/glm.hpp>
+
 #include "mesh/mesh_io_detail.h"
 
 namespace handrig::mesh_io_detail {
@@ -67,7 +68,7 @@ class TextLines {
     return value;
   }
 
-  Vec3 point(std::size_t first) const {
+  glm::dvec3 point(std::size_t first) const {
     return {number(tokens_[first]), number(tokens_[first + 1]), number(tokens_[first + 2])};
   }
 

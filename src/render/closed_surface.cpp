@@ -6,7 +6,7 @@
 
 namespace handrig::render {
 
-bool is_closed_outward(std::span<const Vec3> positions, std::span<const std::array<int, 3>> triangles) {
+bool is_closed_outward(std::span<const glm::dvec3> positions, std::span<const std::array<int, 3>> triangles) {
   if (triangles.empty()) return false;
   const auto key = [](int a, int b) { return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b); };
   std::vector<std::uint64_t> edges;
@@ -22,7 +22,7 @@ bool is_closed_outward(std::span<const Vec3> positions, std::span<const std::arr
   for (const std::uint64_t e : edges)
     if (!std::binary_search(edges.begin(), edges.end(), (e << 32) | (e >> 32))) return false;
   double volume = 0;
-  for (const auto& t : triangles) volume += dot(positions[t[0]], cross(positions[t[1]], positions[t[2]]));
+  for (const auto& t : triangles) volume += glm::dot(positions[t[0]], glm::cross(positions[t[1]], positions[t[2]]));
   return volume > 0;
 }
 

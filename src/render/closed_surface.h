@@ -4,13 +4,13 @@
 #include <array>
 #include <span>
 
-#include "dffd/vec3.h"
+#include <glm/glm.hpp>
 
 namespace handrig::render {
 
 /// True when every directed edge (a, b) of a triangle is matched by exactly one (b, a) of another
 /// (closed and consistently oriented) and the enclosed signed volume is positive (counter-clockwise
 /// seen from outside). False for an empty mesh.
-bool is_closed_outward(std::span<const Vec3> positions, std::span<const std::array<int, 3>> triangles);
+bool is_closed_outward(std::span<const glm::dvec3> positions, std::span<const std::array<int, 3>> triangles);
 
 }  // namespace handrig::render

@@ -2,7 +2,7 @@
 
 namespace handrig::render {
 
-void make_frame_key(const Scene& scene, const std::array<float, 16>& view, const std::array<float, 16>& projection,
+void make_frame_key(const Scene& scene, const glm::mat4& view, const glm::mat4& projection,
                     int width, int height, FrameKey& key) {
   key.width = width;
   key.height = height;

@@ -5,6 +5,8 @@
 #include <array>
 #include <cstdint>
 
+#include <glm/mat4x4.hpp>
+
 #include "render/overlay_instances.h"
 #include "render/scene.h"
 
@@ -12,7 +14,7 @@ namespace handrig::render {
 
 struct FrameKey {
   int width = 0, height = 0;
-  std::array<float, 16> view{}, projection{};  ///< column-major, as uploaded
+  glm::mat4 view{0.0f}, projection{0.0f};  ///< as uploaded
   Display display;
   Grid grid;
   bool has_skin = false;  ///< the skin is drawn (shown and not empty)
@@ -23,7 +25,7 @@ struct FrameKey {
 };
 
 /// Refills `key` (keeping its storage) for `scene` drawn with these matrices at this size.
-void make_frame_key(const Scene& scene, const std::array<float, 16>& view, const std::array<float, 16>& projection,
+void make_frame_key(const Scene& scene, const glm::mat4& view, const glm::mat4& projection,
                     int width, int height, FrameKey& key);
 
 /// True when a frame of `next` would repeat the one drawn from `last`: equal keys, and skin

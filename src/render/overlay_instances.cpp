@@ -5,7 +5,7 @@
 namespace handrig::render {
 namespace {
 
-std::array<float, 4> xyzw(const Vec3& p, double w) {
+std::array<float, 4> xyzw(const glm::dvec3& p, double w) {
   return {static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z), static_cast<float>(w)};
 }
 
@@ -25,7 +25,7 @@ void add_polylines(const Scene& scene, OverlayInstances& out) {
       out.spheres.push_back({xyzw(line.points[i], line.radius), color});
       const bool last = i + 1 == n;
       if (last && !(line.closed && n > 2)) continue;
-      const Vec3& next = line.points[last ? 0 : i + 1];
+      const glm::dvec3& next = line.points[last ? 0 : i + 1];
       out.tubes.push_back({xyzw(line.points[i], line.radius), xyzw(next, line.radius), color});
     }
     for (int m : line.marked)
@@ -46,7 +46,7 @@ void add_skeleton(const Skeleton& sk, OverlayInstances& out) {
 
 void add_cage(const Cage& cage, OverlayInstances& out) {
   const auto color = rgba(palette::cage, false);
-  for (const Vec3& c : cage.corners) out.spheres.push_back({xyzw(c, 2.5 * cage.radius), color});
+  for (const glm::dvec3& c : cage.corners) out.spheres.push_back({xyzw(c, 2.5 * cage.radius), color});
   const std::size_t n = cage.corners.size();
   for (const auto& [a, b] : cage.edges)
     if (in_range(a, n) && in_range(b, n))

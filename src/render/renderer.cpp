@@ -8,6 +8,7 @@
 #include <cmath>
 #include <optional>
 
+#include "dffd/box3.h"
 #include "render/closed_surface.h"
 #include "render/frame_key.h"
 #include "render/instanced_tubes.h"
@@ -35,7 +36,7 @@ struct Uploaded {
 
 /// The camera's matrices for GL and the target's size in pixels.
 struct Matrices {
-  std::array<float, 16> view, projection;
+  glm::mat4 view, projection;  ///< the camera's matrices in the floats GL takes
   int width, height;
 };
 
@@ -222,8 +223,8 @@ bool Renderer::draw_if_changed(const Scene& scene, const view::Camera& camera, i
 
 bool Renderer::draw_frame(const Scene& scene, const view::Camera& camera, int width, int height, bool always) {
   Gpu& g = *gpu_;
-  const Matrices m{camera.view_matrix().column_major_floats(),
-                   camera.projection_matrix(static_cast<double>(width) / height).column_major_floats(), width, height};
+  const Matrices m{glm::mat4(camera.view_matrix()), glm::mat4(camera.projection_matrix(static_cast<double>(width) / height)),
+                   width, height};
   make_frame_key(scene, m.view, m.projection, width, height, g.next);
   if (!always && g.drawn && same_picture(g.next, g.last)) return false;
   g.drawn = false;

@@ -7,14 +7,14 @@
 #include <optional>
 #include <vector>
 
-#include "dffd/vec3.h"
+#include <glm/glm.hpp>
 
 namespace handrig::render {
 
 /// The skin: a triangle mesh, drawn with vertex normals recomputed from `positions` (area-weighted)
 /// whenever they change.
 struct Skin {
-  std::vector<Vec3> positions;               ///< V vertices, cm (rest or deformed)
+  std::vector<glm::dvec3> positions;               ///< V vertices, cm (rest or deformed)
   std::vector<std::array<int, 3>> triangles;  ///< F triangles, counter-clockwise seen from outside
   /// Change counters: the renderer re-uploads the triangles when `topology_version` differs from
   /// the one it holds, the positions (and normals) when `positions_version` does. The value 0
@@ -30,7 +30,7 @@ struct Skin {
 enum class SphereKind : std::uint8_t { standard, constraint, inflation, marker };
 
 struct Sphere {
-  Vec3 center;
+  glm::dvec3 center;
   double radius = 0.2;  ///< cm
   SphereKind kind = SphereKind::standard;
   bool selected = false;  ///< drawn with the selection highlight
@@ -40,7 +40,7 @@ struct Sphere {
 /// A line through points (a wrinkle line), drawn as a thin tube; some points are marked with a
 /// small sphere (a wrinkle's axis points).
 struct Polyline {
-  std::vector<Vec3> points;
+  std::vector<glm::dvec3> points;
   bool closed = false;          ///< join the last point back to the first
   double radius = 0.05;         ///< tube radius, cm
   std::vector<int> marked;      ///< indices into `points` drawn as markers
@@ -50,7 +50,7 @@ struct Polyline {
 
 /// The skeleton: joints (drawn as spheres) and one bone from each joint's parent to it.
 struct Skeleton {
-  std::vector<Vec3> joints;   ///< J joint centres, cm
+  std::vector<glm::dvec3> joints;   ///< J joint centres, cm
   std::vector<int> parents;   ///< J entries: the parent's index, or -1 for a root
   double joint_radius = 0.3;  ///< cm; bones taper from 0.8x this at the parent to 0.3x at the child
   int selected = -1;          ///< joint drawn highlighted, -1 for none
@@ -58,7 +58,7 @@ struct Skeleton {
 
 /// The DFFD cage: its corners drawn as small spheres and its edges as thin tubes, in the cage colour.
 struct Cage {
-  std::vector<Vec3> corners;              ///< cm
+  std::vector<glm::dvec3> corners;              ///< cm
   std::vector<std::array<int, 2>> edges;  ///< pairs of indices into `corners`
   double radius = 0.03;                   ///< edge tube radius, cm; corners are 2.5x as large
 };

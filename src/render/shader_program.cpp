@@ -7,6 +7,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <glm/gtc/type_ptr.hpp>
+
 #include "render/gl_context.h"
 #include "render/shader_sources.h"
 
@@ -109,8 +111,8 @@ void ShaderProgram::set(const char* uniform, float x, float y) const { gl_.Unifo
 void ShaderProgram::set(const char* uniform, const std::array<float, 3>& v) const {
   gl_.Uniform3f(location(uniform), v[0], v[1], v[2]);
 }
-void ShaderProgram::set(const char* uniform, const std::array<float, 16>& m) const {
-  gl_.UniformMatrix4fv(location(uniform), 1, GL_FALSE, m.data());
+void ShaderProgram::set(const char* uniform, const glm::mat4& m) const {
+  gl_.UniformMatrix4fv(location(uniform), 1, GL_FALSE, glm::value_ptr(m));
 }
 
 }  // namespace handrig::render

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <glad/gl.h>
+#include <glm/mat4x4.hpp>
 
 namespace handrig::render {
 
@@ -31,7 +32,7 @@ class ShaderProgram {
   void set(const char* uniform, int value) const;
   void set(const char* uniform, float x, float y) const;
   void set(const char* uniform, const std::array<float, 3>& value) const;
-  void set(const char* uniform, const std::array<float, 16>& column_major) const;
+  void set(const char* uniform, const glm::mat4& matrix) const;
 
  private:
   GLint location(const char* uniform) const;

@@ -34,7 +34,7 @@ void SkinBuffers::set_topology(std::span<const std::array<int, 3>> triangles, st
   gl_.BindVertexArray(0);
 }
 
-void SkinBuffers::update_positions(std::span<const Vec3> positions, std::span<const std::array<float, 3>> normals) {
+void SkinBuffers::update_positions(std::span<const glm::dvec3> positions, std::span<const std::array<float, 3>> normals) {
   std::vector<float> p(positions.size() * 3);
   for (std::size_t i = 0; i < positions.size(); ++i)
     for (int k = 0; k < 3; ++k) p[3 * i + k] = static_cast<float>(positions[i][k]);

@@ -7,7 +7,8 @@
 
 #include <glad/gl.h>
 
-#include "dffd/vec3.h"
+#include <glm/glm.hpp>
+
 #include "render/gl_objects.h"
 
 namespace handrig::render {
@@ -19,7 +20,7 @@ class SkinBuffers {
   /// Uploads F triangles over V vertices; positions must follow before drawing.
   void set_topology(std::span<const std::array<int, 3>> triangles, std::size_t vertex_count);
   /// Uploads V positions (cm) and V unit normals.
-  void update_positions(std::span<const Vec3> positions, std::span<const std::array<float, 3>> normals);
+  void update_positions(std::span<const glm::dvec3> positions, std::span<const std::array<float, 3>> normals);
   /// Uploads V heat values, or turns the heat attribute off (constant 0) when empty.
   void update_heat(std::span<const float> heat);
   /// Draws the triangles (the program must be in use).

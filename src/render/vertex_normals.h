@@ -4,7 +4,7 @@
 #include <span>
 #include <vector>
 
-#include "dffd/vec3.h"
+#include <glm/glm.hpp>
 
 namespace handrig::render {
 
@@ -12,7 +12,7 @@ namespace handrig::render {
 /// (b - a) x (c - a) of its triangles (twice their area times their unit normal), so it points
 /// outwards for counter-clockwise triangles. A vertex in no triangle, or only in degenerate ones,
 /// gets (0, 0, 1). V unit vectors as floats, ready to upload.
-std::vector<std::array<float, 3>> area_weighted_normals(std::span<const Vec3> positions,
+std::vector<std::array<float, 3>> area_weighted_normals(std::span<const glm::dvec3> positions,
                                                         std::span<const std::array<int, 3>> triangles);
 
 }  // namespace handrig::render

@@ -27,7 +27,7 @@ class Builder {
     children_.resize(skeleton.size());
     for (int j = 0; j < static_cast<int>(skeleton.size()); ++j)
       if (skeleton.joint(j).parent >= 0) children_[skeleton.joint(j).parent].push_back(j);
-    for (const Vec3& t : bones_.tips) length_ = std::max(length_, distance(t, skeleton.joint(root()).center));
+    for (const glm::dvec3& t : bones_.tips) length_ = std::max(length_, glm::distance(t, skeleton.joint(root()).center));
     spacing_ = options.spacing * length_;
     offset_ = options.offset * length_;
     // Palm vertices nearly as near to a neighbouring metacarpal turn with both.
@@ -44,7 +44,7 @@ class Builder {
     // gap to keep apart, and dense points pinned to the skin there only shear it when both bend.
     air_gaps_ = gaps_.gap;
     for (std::size_t v = 0; v < mesh.vertex_count(); ++v)
-      if (const int a = gaps_.across[v]; a >= 0 && dot(normals_[v], normalized(mesh.positions[a] - mesh.positions[v])) <= options.gap_layer_facing)
+      if (const int a = gaps_.across[v]; a >= 0 && glm::dot(normals_[v], glm::normalize(mesh.positions[a] - mesh.positions[v])) <= options.gap_layer_facing)
         air_gaps_[v] = 2 * spacing_;
   }
 
@@ -57,12 +57,12 @@ class Builder {
     if (!j) throw InputError("autorig: the skeleton has no joint \"" + name + "\" (it needs the default hand's joints)");
     return *j;
   }
-  Vec3 bone_out(int j) const { return bone_direction(skeleton_, bones_, j); }
-  Vec3 bone_in(int j) const {
+  glm::dvec3 bone_out(int j) const { return bone_direction(skeleton_, bones_, j); }
+  glm::dvec3 bone_in(int j) const {
     const int p = skeleton_.joint(j).parent;
-    return p < 0 ? bone_out(j) : normalized(skeleton_.joint(j).center - skeleton_.joint(p).center);
+    return p < 0 ? bone_out(j) : glm::normalize(skeleton_.joint(j).center - skeleton_.joint(p).center);
   }
-  double bone_length(int j) const { return distance(bones_.tips[j], skeleton_.joint(j).center); }
+  double bone_length(int j) const { return glm::distance(bones_.tips[j], skeleton_.joint(j).center); }
 
   void add_inflation_points(std::vector<Wrinkle>& wrinkles);
   int add_point(RigPoint p);
@@ -74,7 +74,7 @@ class Builder {
   const Mesh& mesh_;
   const Skeleton& skeleton_;
   AutorigOptions options_;
-  std::vector<Vec3> normals_;
+  std::vector<glm::dvec3> normals_;
   BoneLayout bones_;
   std::vector<std::vector<int>> children_;
   std::vector<int> shared_with_;  ///< per vertex: a second metacarpal it turns with, or -1
@@ -95,17 +95,17 @@ int Builder::add_point(RigPoint p) {
 
 int Builder::spawn_on_triangle(int t, double offset) {
   const auto& tri = mesh_.triangles[t];
-  const Vec3 a = mesh_.positions[tri[0]], b = mesh_.positions[tri[1]], c = mesh_.positions[tri[2]];
-  const Vec3 n = normalized(cross(b - a, c - a));
-  return add_point({0, PointKind::Standard, (a + b + c) / 3.0 + n * offset, 1.0, {}, t, offset});
+  const glm::dvec3 a = mesh_.positions[tri[0]], b = mesh_.positions[tri[1]], c = mesh_.positions[tri[2]];
+  const glm::dvec3 n = glm::normalize(glm::cross(b - a, c - a));
+  return add_point({0, PointKind::Standard, (a + b + c) * (1.0 / 3.0) + n * offset, 1.0, {}, t, offset});
 }
 
 std::vector<int> Builder::wrinkle_line(int j, bool closed, bool standard_on_back) {
   const Joint& joint = skeleton_.joint(j);
-  const Vec3 n = normalized(bone_in(j) + bone_out(j));
-  Vec3 e1 = joint.dofs[0].axis - n * dot(joint.dofs[0].axis, n);
-  e1 = normalized(e1);
-  const Vec3 e2 = cross(n, e1);
+  const glm::dvec3 n = glm::normalize(bone_in(j) + bone_out(j));
+  glm::dvec3 e1 = joint.dofs[0].axis - n * glm::dot(joint.dofs[0].axis, n);
+  e1 = glm::normalize(e1);
+  const glm::dvec3 e2 = glm::cross(n, e1);
   const int parent = joint.parent;
   const int sectors = options_.line_points;
   std::vector<int> best(sectors, -1);
@@ -114,10 +114,10 @@ std::vector<int> Builder::wrinkle_line(int j, bool closed, bool standard_on_back
   for (std::size_t v = 0; v < mesh_.vertex_count(); ++v) {
     const int o = bones_.owner[v];
     if (o != j && (o != parent || parent < 0) && !(parent < 0 && o == -1)) continue;
-    const Vec3 r = mesh_.positions[v] - joint.center;
-    const double h = std::abs(dot(r, n));
+    const glm::dvec3 r = mesh_.positions[v] - joint.center;
+    const double h = std::abs(glm::dot(r, n));
     if (h > band || bound_vertices_.count(static_cast<int>(v))) continue;
-    double angle = std::atan2(dot(r, e2), dot(r, e1));
+    double angle = std::atan2(glm::dot(r, e2), glm::dot(r, e1));
     if (angle < 0) angle += 2 * std::numbers::pi;
     const int s = std::min(sectors - 1, static_cast<int>(angle / (2 * std::numbers::pi) * sectors));
     if (h < best_distance[s]) best_distance[s] = h, best[s] = static_cast<int>(v);
@@ -134,11 +134,11 @@ std::vector<int> Builder::wrinkle_line(int j, bool closed, bool standard_on_back
     }
   }
   std::vector<int> ids;
-  const Vec3 back = -cross(skeleton_.joint(root()).dofs[0].axis, bone_out(root()));  // away from the palm
+  const glm::dvec3 back = -glm::cross(skeleton_.joint(root()).dofs[0].axis, bone_out(root()));  // away from the palm
   for (int k = 0; k < sectors; ++k) {
     const int v = best[(start + k) % sectors];
     if (v < 0) continue;
-    if (standard_on_back && dot(normals_[v], back) > 0.3) {
+    if (standard_on_back && glm::dot(normals_[v], back) > 0.3) {
       ids.push_back(add_point({0, PointKind::Standard, mesh_.positions[v] + normals_[v] * offset_, 1.0, {}, {}, {}}));
     } else {
       bound_vertices_.insert(v);
@@ -163,7 +163,7 @@ std::vector<int> Builder::spawn_over(const std::vector<int>& owners) {
     const auto& tri = mesh_.triangles[t];
     const bool mine = owned(tri[0]) && owned(tri[1]) && owned(tri[2]);
     if (!mine || no_spawn_[t]) continue;
-    const Vec3 centre = (mesh_.positions[tri[0]] + mesh_.positions[tri[1]] + mesh_.positions[tri[2]]) / 3.0;
+    const glm::dvec3 centre = (mesh_.positions[tri[0]] + mesh_.positions[tri[1]] + mesh_.positions[tri[2]]) * (1.0 / 3.0);
     // Between digits the points come closer together and nearer the skin, so that each digit's
     // points, not its neighbour's, are the natural neighbours of its skin.
     const double gap = std::min({air_gaps_[tri[0]], air_gaps_[tri[1]], air_gaps_[tri[2]], 2 * spacing_});
@@ -201,27 +201,27 @@ void Builder::add_inflation_points(std::vector<Wrinkle>& wrinkles) {
     const int j = joint(w.joint);
     if (w.name.ends_with("_cmc") || j == wrist || w.name == "thumb_cmc") continue;
     const Joint& jj = skeleton_.joint(j);
-    const Vec3 d = bone_out(j);
-    const Vec3 flexor = normalized(cross(jj.dofs[0].axis, d));
-    const Vec3 base = jj.center + d * (0.4 * bone_length(j));
+    const glm::dvec3 d = bone_out(j);
+    const glm::dvec3 flexor = glm::normalize(glm::cross(jj.dofs[0].axis, d));
+    const glm::dvec3 base = jj.center + d * (0.4 * bone_length(j));
     double reach = 0;
     for (std::size_t v = 0; v < mesh_.vertex_count(); ++v) {
       if (bones_.owner[v] != j) continue;
-      const Vec3 r = mesh_.positions[v] - base;
-      const double along = dot(r, flexor);
-      if (along > reach && norm(r - flexor * along) < 0.25 * bone_length(j)) reach = along;
+      const glm::dvec3 r = mesh_.positions[v] - base;
+      const double along = glm::dot(r, flexor);
+      if (along > reach && glm::length(r - flexor * along) < 0.25 * bone_length(j)) reach = along;
     }
-    Vec3 p = base + flexor * (reach + 2 * offset_);
+    glm::dvec3 p = base + flexor * (reach + 2 * offset_);
     while (inside.contains(p)) p += flexor * offset_;
     w.inflation_point = add_point({0, PointKind::Inflation, p, 1.0, {}, {}, {}});
     w.inflation_curve = options_.inflation_curve;
     // No spawned points over the skin under it, so that it is that skin's natural neighbour and its
     // weight pulls the skin out.
     const double clear = options_.inflation_clearance * spacing_;
-    const Vec3 foot = base + flexor * reach;
+    const glm::dvec3 foot = base + flexor * reach;
     for (std::size_t t = 0; t < mesh_.triangles.size(); ++t)
       for (const int k : mesh_.triangles[t])
-        if (distance(mesh_.positions[k], foot) < clear) no_spawn_[t] = true;
+        if (glm::distance(mesh_.positions[k], foot) < clear) no_spawn_[t] = true;
   }
 }
 
@@ -240,9 +240,9 @@ Rig Builder::build(const std::string& mesh_path) {
     w.joint = name;
     w.wrinkle_points = wrinkle_line(j, closed, standard_on_back);
     w.closed = closed;
-    const Vec3 axis = skeleton_.joint(j).dofs[0].axis;
+    const glm::dvec3 axis = skeleton_.joint(j).dofs[0].axis;
     const auto [lo, hi] = std::minmax_element(w.wrinkle_points.begin(), w.wrinkle_points.end(), [&](int a, int b) {
-      return dot(points_[a].position, axis) < dot(points_[b].position, axis);
+      return glm::dot(points_[a].position, axis) < glm::dot(points_[b].position, axis);
     });
     w.axis_points = std::pair{*lo, *hi};
     return w;

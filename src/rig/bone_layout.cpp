@@ -7,22 +7,22 @@
 
 namespace handrig {
 
-double segment_distance(const BoneSegment& s, const Vec3& p) {
-  const Vec3 d = s.b - s.a;
-  const double t = std::clamp(dot(p - s.a, d) / dot(d, d), 0.0, 1.0);
-  return distance(p, s.a + d * t);
+double segment_distance(const BoneSegment& s, const glm::dvec3& p) {
+  const glm::dvec3 d = s.b - s.a;
+  const double t = std::clamp(glm::dot(p - s.a, d) / glm::dot(d, d), 0.0, 1.0);
+  return glm::distance(p, s.a + d * t);
 }
 
-Vec3 bone_direction(const Skeleton& skeleton, const BoneLayout& layout, int j) {
-  Vec3 mean;
+glm::dvec3 bone_direction(const Skeleton& skeleton, const BoneLayout& layout, int j) {
+  glm::dvec3 mean;
   int children = 0;
   for (std::size_t k = 0; k < skeleton.size(); ++k)
     if (skeleton.joint(k).parent == j) mean += skeleton.joint(k).center, ++children;
-  const Vec3 c = skeleton.joint(j).center;
-  return normalized(children ? mean / children - c : layout.tips[j] - c);
+  const glm::dvec3 c = skeleton.joint(j).center;
+  return glm::normalize(children ? mean * (1.0 / children) - c : layout.tips[j] - c);
 }
 
-BoneLayout bone_layout(std::span<const Vec3> rest, const Skeleton& skeleton) {
+BoneLayout bone_layout(std::span<const glm::dvec3> rest, const Skeleton& skeleton) {
   BoneLayout layout;
   const int n = static_cast<int>(skeleton.size());
   std::vector<std::vector<int>> children(n);
@@ -37,13 +37,13 @@ BoneLayout bone_layout(std::span<const Vec3> rest, const Skeleton& skeleton) {
       continue;
     }
     if (joint.parent < 0) throw InputError("the skeleton is a single joint: it has no bones");
-    const Vec3 from = skeleton.joint(joint.parent).center;
-    const Vec3 d = normalized(joint.center - from);
-    const double radius = 0.45 * distance(joint.center, from);
+    const glm::dvec3 from = skeleton.joint(joint.parent).center;
+    const glm::dvec3 d = glm::normalize(joint.center - from);
+    const double radius = 0.45 * glm::distance(joint.center, from);
     double reach = -1;
-    for (const Vec3& x : rest) {
-      const double t = dot(x - joint.center, d);
-      if (t > reach && norm(x - joint.center - d * t) < radius) reach = t;
+    for (const glm::dvec3& x : rest) {
+      const double t = glm::dot(x - joint.center, d);
+      if (t > reach && glm::length(x - joint.center - d * t) < radius) reach = t;
     }
     if (reach <= 0) throw InputError("joint " + joint.name + " has no skin beyond it: does the skeleton sit in the mesh?");
     layout.tips[j] = joint.center + d * reach;
@@ -51,14 +51,14 @@ BoneLayout bone_layout(std::span<const Vec3> rest, const Skeleton& skeleton) {
   }
 
   const int root = skeleton.order().front();
-  const Vec3 up = bone_direction(skeleton, layout, root);
+  const glm::dvec3 up = bone_direction(skeleton, layout, root);
   const std::size_t v_count = rest.size();
   layout.owner.assign(v_count, -1);
   layout.runner_up.assign(v_count, -1);
   layout.owner_distance.assign(v_count, INFINITY);
   layout.runner_up_distance.assign(v_count, INFINITY);
   for (std::size_t v = 0; v < v_count; ++v) {
-    const Vec3& x = rest[v];
+    const glm::dvec3& x = rest[v];
     double best = INFINITY, second = INFINITY;
     int best_joint = -1, second_joint = -1;
     for (const BoneSegment& s : layout.segments) {
@@ -73,7 +73,7 @@ BoneLayout bone_layout(std::span<const Vec3> rest, const Skeleton& skeleton) {
     layout.owner_distance[v] = best;
     layout.runner_up[v] = second_joint;
     layout.runner_up_distance[v] = second;
-    if (dot(x - skeleton.joint(root).center, up) >= 0) layout.owner[v] = best_joint;  // below the root: the forearm
+    if (glm::dot(x - skeleton.joint(root).center, up) >= 0) layout.owner[v] = best_joint;  // below the root: the forearm
   }
   return layout;
 }

@@ -12,15 +12,15 @@ namespace handrig {
 /// A bone, moved by `joint`: the segment from the joint's centre `a` to `b`.
 struct BoneSegment {
   int joint;
-  Vec3 a, b;
+  glm::dvec3 a, b;
 };
 
 /// Distance from `p` to the segment, mesh units.
-double segment_distance(const BoneSegment& s, const Vec3& p);
+double segment_distance(const BoneSegment& s, const glm::dvec3& p);
 
 struct BoneLayout {
   std::vector<BoneSegment> segments;
-  std::vector<Vec3> tips;  ///< per joint: where its bone ends (a child's centre, or the skin's tip)
+  std::vector<glm::dvec3> tips;  ///< per joint: where its bone ends (a child's centre, or the skin's tip)
   /// Per vertex: the joint whose bone is nearest, or -1 below the root joint (the forearm stump,
   /// which no joint moves).
   std::vector<int> owner;
@@ -32,9 +32,9 @@ struct BoneLayout {
 /// The bones of `skeleton` in the skin `rest` (V vertices). A last joint's bone runs along its
 /// parent's direction to the farthest skin within 0.45 parent-bone lengths of that line. Throws
 /// InputError when a last joint has no skin beyond it (the skeleton does not sit in the mesh).
-BoneLayout bone_layout(std::span<const Vec3> rest, const Skeleton& skeleton);
+BoneLayout bone_layout(std::span<const glm::dvec3> rest, const Skeleton& skeleton);
 
 /// Unit direction of joint j's bone: towards the mean of its children's centres, or its tip.
-Vec3 bone_direction(const Skeleton& skeleton, const BoneLayout& layout, int j);
+glm::dvec3 bone_direction(const Skeleton& skeleton, const BoneLayout& layout, int j);
 
 }  // namespace handrig

@@ -48,21 +48,21 @@ HandFrame hand_frame(const Mesh& mesh, const std::string& name) {
   };
   if (mesh.vertex_count() < 100) cannot("the mesh has too few vertices for a hand");
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (const Vec3& p : mesh.positions) mean += Eigen::Vector3d(p.x, p.y, p.z);
+  for (const glm::dvec3& p : mesh.positions) mean += Eigen::Vector3d(p.x, p.y, p.z);
   mean /= static_cast<double>(mesh.vertex_count());
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-  for (const Vec3& p : mesh.positions) {
+  for (const glm::dvec3& p : mesh.positions) {
     const Eigen::Vector3d d = Eigen::Vector3d(p.x, p.y, p.z) - mean;
     covariance += d * d.transpose();
   }
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
-  const auto column = [&](int k) { return Vec3{solver.eigenvectors()(0, k), solver.eigenvectors()(1, k), solver.eigenvectors()(2, k)}; };
-  Vec3 length_axis = column(2);  // eigenvalues ascend
-  const Vec3 breadth_axis = column(1);
-  const Vec3 centre{mean.x(), mean.y(), mean.z()};
+  const auto column = [&](int k) { return glm::dvec3{solver.eigenvectors()(0, k), solver.eigenvectors()(1, k), solver.eigenvectors()(2, k)}; };
+  glm::dvec3 length_axis = column(2);  // eigenvalues ascend
+  const glm::dvec3 breadth_axis = column(1);
+  const glm::dvec3 centre{mean.x(), mean.y(), mean.z()};
 
   std::vector<double> along(mesh.vertex_count());
-  for (std::size_t v = 0; v < along.size(); ++v) along[v] = dot(mesh.positions[v] - centre, length_axis);
+  for (std::size_t v = 0; v < along.size(); ++v) along[v] = glm::dot(mesh.positions[v] - centre, length_axis);
   const auto [lo_it, hi_it] = std::minmax_element(along.begin(), along.end());
   const double lo = *lo_it, hi = *hi_it, extent = hi - lo;
   // The finger end's cross-section splits into fingers; the wrist end's is one piece.
@@ -78,7 +78,7 @@ HandFrame hand_frame(const Mesh& mesh, const std::string& name) {
   double plus = 0, minus = 0;
   for (std::size_t v = 0; v < along.size(); ++v) {
     if (along[v] > wrist_end + 0.55 * extent) continue;
-    const double side = dot(mesh.positions[v] - centre, breadth_axis);
+    const double side = glm::dot(mesh.positions[v] - centre, breadth_axis);
     plus = std::max(plus, side);
     minus = std::max(minus, -side);
   }
@@ -87,7 +87,7 @@ HandFrame hand_frame(const Mesh& mesh, const std::string& name) {
   frame.centre = centre;
   frame.x = plus > minus ? -breadth_axis : breadth_axis;  // a right hand's thumb is on -x
   frame.y = length_axis;
-  frame.z = cross(frame.x, frame.y);  // the back of a right hand
+  frame.z = glm::cross(frame.x, frame.y);  // the back of a right hand
   frame.length = extent;
   return frame;
 }
@@ -97,14 +97,14 @@ Skeleton fit_default_skeleton(const Mesh& mesh, const std::string& name) {
   const HandFrame& ref = kBundledHandFrame;
   const double scale = in.length / ref.length;
   // Reference coordinates -> the input's: through both hands' principal frames.
-  const auto turn = [&](const Vec3& a) {
-    return in.x * dot(a, ref.x) + in.y * dot(a, ref.y) + in.z * dot(a, ref.z);
+  const auto turn = [&](const glm::dvec3& a) {
+    return in.x * glm::dot(a, ref.x) + in.y * glm::dot(a, ref.y) + in.z * glm::dot(a, ref.z);
   };
-  const auto place = [&](const Vec3& p) { return in.centre + turn(p - ref.centre) * scale; };
+  const auto place = [&](const glm::dvec3& p) { return in.centre + turn(p - ref.centre) * scale; };
   std::vector<HandJoint> joints = default_hand_joints();
   for (HandJoint& j : joints) {
     j.center = place(j.center);
-    for (HandDof& d : j.dofs) d.axis = normalized(turn(d.axis));
+    for (HandDof& d : j.dofs) d.axis = glm::normalize(turn(d.axis));
   }
   const MeshInsideTest inside(mesh);
   for (const HandJoint& j : joints)

@@ -11,7 +11,7 @@ namespace handrig {
 /// palm away from the thumb, `z = x × y` out of the back of a right hand; `length` its extent
 /// along y, mesh units.
 struct HandFrame {
-  Vec3 centre, x, y, z;
+  glm::dvec3 centre, x, y, z;
   double length = 0;
 };
 

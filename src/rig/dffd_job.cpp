@@ -21,7 +21,7 @@ constexpr int kMajorVersion = 1;
 std::string point_pointer(std::size_t k) { return json_pointer_index("/control_points", k); }
 
 /// One element of `control_points`: its rest point and its deformed state.
-void read_control_point(const JsonValue& value, ControlPoint& point, Vec3& deformed, std::optional<Mat3>& jacobian) {
+void read_control_point(const JsonValue& value, ControlPoint& point, glm::dvec3& deformed, std::optional<glm::dmat3>& jacobian) {
   value.expect_object();
   point.rest = value.at("rest").vec3();
   deformed = value.at("deformed").vec3();
@@ -31,8 +31,9 @@ void read_control_point(const JsonValue& value, ControlPoint& point, Vec3& defor
   }
   if (const auto matrix = value.find("jacobian")) {
     const std::vector<double> m = matrix->numbers(9);
-    jacobian.emplace();
-    std::copy(m.begin(), m.end(), jacobian->m.begin());
+    jacobian.emplace();  // the file is row-major, glm::dmat3 column-major
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) (*jacobian)[c][r] = m[3 * r + c];
   }
   const auto vertex = value.find("constraint_vertex");
   if (vertex) {
@@ -68,7 +69,7 @@ DffdJob read_dffd_job(const std::string& path) {
   job.pose.jacobians.resize(points.size());
   for (std::size_t k = 0; k < points.size(); ++k)
     read_control_point(points[k], job.controls[k], job.pose.positions[k], job.pose.jacobians[k]);
-  std::vector<Vec3> rest;
+  std::vector<glm::dvec3> rest;
   for (const ControlPoint& c : job.controls) rest.push_back(c.rest);
   check_control_geometry(list, rest, [](std::size_t k) { return point_pointer(k) + "/rest"; });
   return job;

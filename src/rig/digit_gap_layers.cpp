@@ -14,7 +14,7 @@ namespace {
 
 /// A place a layer point may go: on skin of `digit`, whose bone is `joint`, with its gap.
 struct Candidate {
-  Vec3 skin, normal;
+  glm::dvec3 skin, normal;
   int digit, joint;
   double gap;
   int across;
@@ -38,10 +38,10 @@ std::vector<int> vertex_digits(const Skeleton& skeleton, const BoneLayout& bones
   return digit;
 }
 
-DigitGaps digit_gaps(std::span<const Vec3> positions, const std::vector<int>& digit, double cap) {
+DigitGaps digit_gaps(std::span<const glm::dvec3> positions, const std::vector<int>& digit, double cap) {
   DigitGaps gaps{std::vector<double>(positions.size(), cap), std::vector<int>(positions.size(), -1)};
   std::vector<int> skin;  // digit skin vertices; the index's numbers refer to this list
-  std::vector<Vec3> skin_positions;
+  std::vector<glm::dvec3> skin_positions;
   for (std::size_t v = 0; v < positions.size(); ++v)
     if (digit[v] >= 0) skin.push_back(static_cast<int>(v)), skin_positions.push_back(positions[v]);
   const VertexIndex index(skin_positions);
@@ -50,14 +50,14 @@ DigitGaps digit_gaps(std::span<const Vec3> positions, const std::vector<int>& di
     near.clear();
     index.in_ball(positions[v], cap * cap, near);
     for (const int k : near) {
-      const double d = distance(positions[v], skin_positions[k]);
+      const double d = glm::distance(positions[v], skin_positions[k]);
       if (digit[skin[k]] != digit[v] && d < gaps.gap[v]) gaps.gap[v] = d, gaps.across[v] = skin[k];
     }
   }
   return gaps;
 }
 
-std::vector<GapLayerPoint> digit_gap_layers(const Mesh& mesh, std::span<const Vec3> normals, const BoneLayout& bones,
+std::vector<GapLayerPoint> digit_gap_layers(const Mesh& mesh, std::span<const glm::dvec3> normals, const BoneLayout& bones,
                                             const std::vector<int>& digit, const DigitGaps& gaps,
                                             const GapLayerOptions& options) {
   const auto& x = mesh.positions;
@@ -66,7 +66,7 @@ std::vector<GapLayerPoint> digit_gap_layers(const Mesh& mesh, std::span<const Ve
   std::vector<bool> faces(x.size());
   for (std::size_t v = 0; v < x.size(); ++v)
     faces[v] = digit[v] >= 0 && gaps.across[v] >= 0 && gaps.gap[v] < options.reach && gaps.gap[v] > options.min_gap &&
-               dot(normals[v], normalized(x[gaps.across[v]] - x[v])) > options.facing;
+               glm::dot(normals[v], glm::normalize(x[gaps.across[v]] - x[v])) > options.facing;
   std::vector<Candidate> candidates;
   for (std::size_t v = 0; v < x.size(); ++v)
     if (faces[v]) candidates.push_back({x[v], normals[v], digit[v], bones.owner[v], gaps.gap[v], gaps.across[v]});
@@ -74,8 +74,8 @@ std::vector<GapLayerPoint> digit_gap_layers(const Mesh& mesh, std::span<const Ve
     if (!faces[t[0]] || !faces[t[1]] || !faces[t[2]] || digit[t[0]] != digit[t[1]] || digit[t[0]] != digit[t[2]]) continue;
     const double gap = (gaps.gap[t[0]] + gaps.gap[t[1]] + gaps.gap[t[2]]) / 3;
     if (gap >= options.reach || gap <= options.min_gap) continue;
-    const Vec3 n = normalized(cross(x[t[1]] - x[t[0]], x[t[2]] - x[t[0]]));
-    candidates.push_back({(x[t[0]] + x[t[1]] + x[t[2]]) / 3.0, n, digit[t[0]], bones.owner[t[0]], gap, gaps.across[t[0]]});
+    const glm::dvec3 n = glm::normalize(glm::cross(x[t[1]] - x[t[0]], x[t[2]] - x[t[0]]));
+    candidates.push_back({(x[t[0]] + x[t[1]] + x[t[2]]) * (1.0 / 3.0), n, digit[t[0]], bones.owner[t[0]], gap, gaps.across[t[0]]});
   }
   // Narrowest first, so the tight places get the dense points and the wider ones fill in around.
   std::vector<int> order(candidates.size());
@@ -83,7 +83,7 @@ std::vector<GapLayerPoint> digit_gap_layers(const Mesh& mesh, std::span<const Ve
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return candidates[a].gap < candidates[b].gap; });
 
   std::vector<int> skin;  // digit skin vertices; the index's numbers refer to this list
-  std::vector<Vec3> skin_positions;
+  std::vector<glm::dvec3> skin_positions;
   for (std::size_t v = 0; v < x.size(); ++v)
     if (digit[v] >= 0) skin.push_back(static_cast<int>(v)), skin_positions.push_back(x[v]);
   const VertexIndex index(skin_positions);
@@ -94,7 +94,7 @@ std::vector<GapLayerPoint> digit_gap_layers(const Mesh& mesh, std::span<const Ve
   std::vector<int> near;
   for (const int i : order) {
     const Candidate& c = candidates[i];
-    const Vec3 p = c.skin + c.normal * (options.fraction * c.gap);
+    const glm::dvec3 p = c.skin + c.normal * (options.fraction * c.gap);
     const double r = options.spacing * c.gap;
     SpacingGrid& grid = taken.try_emplace(c.digit, cell).first->second;
     if (grid.any_within(p, r)) continue;
@@ -104,7 +104,7 @@ std::vector<GapLayerPoint> digit_gap_layers(const Mesh& mesh, std::span<const Ve
     double nearest = INFINITY;
     int nearest_digit = -1;
     for (const int k : near)
-      if (const double d = distance(p, skin_positions[k]); d < nearest) nearest = d, nearest_digit = digit[skin[k]];
+      if (const double d = glm::distance(p, skin_positions[k]); d < nearest) nearest = d, nearest_digit = digit[skin[k]];
     if (nearest_digit != c.digit || inside.contains(p)) continue;
     grid.add(p);
     out.push_back({p, c.joint, c.gap, c.across});

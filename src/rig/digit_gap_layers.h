@@ -24,7 +24,7 @@ struct DigitGaps {
   std::vector<double> gap;
   std::vector<int> across;
 };
-DigitGaps digit_gaps(std::span<const Vec3> positions, const std::vector<int>& digit, double cap);
+DigitGaps digit_gaps(std::span<const glm::dvec3> positions, const std::vector<int>& digit, double cap);
 
 struct GapLayerOptions {
   double fraction = 0.4;  ///< how far out from its own skin a layer sits, as a fraction of the local gap
@@ -37,7 +37,7 @@ struct GapLayerOptions {
 
 /// A layer point: where it sits and the joint whose bone owns the skin it stands on.
 struct GapLayerPoint {
-  Vec3 position;
+  glm::dvec3 position;
   int joint = -1;
   double gap = 0;  ///< the local gap it sits in, mesh units
   int across = -1;  ///< the nearest skin vertex of the other digit, across the gap
@@ -47,7 +47,7 @@ struct GapLayerPoint {
 /// out along the normal of digit skin narrower than `reach` from another digit and facing it, a `fraction` of its
 /// gap out, spread by Poisson-disk sampling of the vertices and triangle centres, narrowest first;
 /// none inside the skin or nearer another digit's skin than its own. Deterministic.
-std::vector<GapLayerPoint> digit_gap_layers(const Mesh& mesh, std::span<const Vec3> normals, const BoneLayout& bones,
+std::vector<GapLayerPoint> digit_gap_layers(const Mesh& mesh, std::span<const glm::dvec3> normals, const BoneLayout& bones,
                                             const std::vector<int>& digit, const DigitGaps& gaps,
                                             const GapLayerOptions& options);
 

@@ -13,7 +13,7 @@ Skeleton hand_skeleton(const std::vector<HandJoint>& hand) {
         if (joints[k].name == h.parent) j.parent = static_cast<int>(k);
       if (j.parent < 0) throw std::invalid_argument("hand_skeleton: " + h.name + "'s parent " + h.parent + " comes later");
     }
-    for (const HandDof& d : h.dofs) j.dofs.push_back({d.name, normalized(d.axis), d.min_deg, d.max_deg});
+    for (const HandDof& d : h.dofs) j.dofs.push_back({d.name, glm::normalize(d.axis), d.min_deg, d.max_deg});
     joints.push_back(std::move(j));
   }
   return Skeleton(std::move(joints));

@@ -313,7 +313,7 @@ std::vector<double> JsonValue::numbers(std::size_t count) const {
   return out;
 }
 
-Vec3 JsonValue::vec3() const {
+glm::dvec3 JsonValue::vec3() const {
   const std::vector<double> v = numbers(3);
   return {v[0], v[1], v[2]};
 }

@@ -16,7 +16,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "dffd/vec3.h"
+#include <glm/glm.hpp>
 
 namespace handrig {
 
@@ -84,7 +84,7 @@ class JsonValue {
   /// An array of exactly `count` finite numbers.
   std::vector<double> numbers(std::size_t count) const;
   /// `[x, y, z]`.
-  Vec3 vec3() const;
+  glm::dvec3 vec3() const;
 
  private:
   [[noreturn]] void fail_type(const char* expected) const;

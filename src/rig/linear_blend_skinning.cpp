@@ -5,13 +5,13 @@
 
 namespace handrig {
 
-SkinWeights distance_skin_weights(std::span<const Vec3> rest, const Skeleton& skeleton, const BoneLayout& bones,
+SkinWeights distance_skin_weights(std::span<const glm::dvec3> rest, const Skeleton& skeleton, const BoneLayout& bones,
                                   double power) {
   std::vector<BoneSegment> segments = bones.segments;
   const int root = skeleton.order().front();
-  const Vec3 c = skeleton.joint(root).center;
-  const Vec3 up = bone_direction(skeleton, bones, root);
-  segments.push_back({-1, c, c - up * distance(c, bones.tips[root])});  // the forearm
+  const glm::dvec3 c = skeleton.joint(root).center;
+  const glm::dvec3 up = bone_direction(skeleton, bones, root);
+  segments.push_back({-1, c, c - up * glm::distance(c, bones.tips[root])});  // the forearm
   SkinWeights out;
   out.joints.resize(rest.size());
   out.weights.resize(rest.size());
@@ -39,10 +39,10 @@ SkinWeights distance_skin_weights(std::span<const Vec3> rest, const Skeleton& sk
   return out;
 }
 
-void linear_blend_skin(std::span<const Vec3> rest, const SkinWeights& weights, const std::vector<Rigid>& world,
-                       std::span<Vec3> out) {
+void linear_blend_skin(std::span<const glm::dvec3> rest, const SkinWeights& weights, const std::vector<Rigid>& world,
+                       std::span<glm::dvec3> out) {
   for (std::size_t v = 0; v < rest.size(); ++v) {
-    Vec3 x;
+    glm::dvec3 x;
     for (int k = 0; k < 4; ++k) {
       const double w = weights.weights[v][k];
       if (w == 0) continue;

@@ -19,12 +19,12 @@ struct SkinWeights {
 
 /// Weights from the distance d to each bone: the four nearest bones of different joints (the
 /// forearm's bone, below the root joint, counts as one) weighted by 1 / d^power, normalised.
-SkinWeights distance_skin_weights(std::span<const Vec3> rest, const Skeleton& skeleton, const BoneLayout& bones,
+SkinWeights distance_skin_weights(std::span<const glm::dvec3> rest, const Skeleton& skeleton, const BoneLayout& bones,
                                   double power = 4);
 
 /// x' = sum_k w_k T_{j_k}(x), with T from forward_kinematics (identity for the forearm). `out`
 /// has as many entries as `rest`.
-void linear_blend_skin(std::span<const Vec3> rest, const SkinWeights& weights, const std::vector<Rigid>& world,
-                       std::span<Vec3> out);
+void linear_blend_skin(std::span<const glm::dvec3> rest, const SkinWeights& weights, const std::vector<Rigid>& world,
+                       std::span<glm::dvec3> out);
 
 }  // namespace handrig

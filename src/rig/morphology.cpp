@@ -16,9 +16,9 @@ const char* const kDigits[] = {"thumb", "index", "middle", "ring", "pinky"};
 
 /// The rig's movable geometry: control point positions and joint centres and axes.
 struct Shape {
-  std::vector<Vec3> points;
-  std::vector<Vec3> centers;
-  std::vector<std::array<Vec3, 2>> axes;
+  std::vector<glm::dvec3> points;
+  std::vector<glm::dvec3> centers;
+  std::vector<std::array<glm::dvec3, 2>> axes;
 };
 
 /// The joints of a digit from its base joint on (the thumb's from its CMC).
@@ -65,7 +65,7 @@ MorphResult morph(const Rig& rig, const Mesh& mesh, const MorphParameters& param
   for (const RigPoint& p : rig.points) shape.points.push_back(p.position);
   for (const Joint& j : skeleton.joints()) {
     shape.centers.push_back(j.center);
-    shape.axes.push_back({j.dofs[0].axis, j.dofs.size() > 1 ? j.dofs[1].axis : Vec3{}});
+    shape.axes.push_back({j.dofs[0].axis, j.dofs.size() > 1 ? j.dofs[1].axis : glm::dvec3{}});
   }
   // The joint moving each point; a digit's edit moves the points of its joints.
   const auto moved_by = [&](std::size_t k, const std::vector<int>& joints) {
@@ -75,20 +75,20 @@ MorphResult morph(const Rig& rig, const Mesh& mesh, const MorphParameters& param
 
   if (const auto it = parameters.find("hand_thickness"); it != parameters.end()) {
     const int wrist = *skeleton.find("wrist");
-    const Vec3 up = normalized(shape.centers[*skeleton.find("middle_mcp")] - shape.centers[wrist]);
-    const Vec3 back = normalized(cross(up, shape.axes[wrist][0]));  // away from the palm
-    const Vec3 origin = shape.centers[wrist];
-    const auto squash = [&](Vec3& p) { p += back * ((it->second - 1) * dot(p - origin, back)); };
-    for (Vec3& p : shape.points) squash(p);
-    for (Vec3& c : shape.centers) squash(c);
+    const glm::dvec3 up = glm::normalize(shape.centers[*skeleton.find("middle_mcp")] - shape.centers[wrist]);
+    const glm::dvec3 back = glm::normalize(glm::cross(up, shape.axes[wrist][0]));  // away from the palm
+    const glm::dvec3 origin = shape.centers[wrist];
+    const auto squash = [&](glm::dvec3& p) { p += back * ((it->second - 1) * glm::dot(p - origin, back)); };
+    for (glm::dvec3& p : shape.points) squash(p);
+    for (glm::dvec3& c : shape.centers) squash(c);
   }
   for (const char* digit : kDigits) {
     const auto it = parameters.find(std::string("finger_length.") + digit);
     if (it == parameters.end()) continue;
     const std::vector<int> joints = digit_joints(skeleton, digit);
-    const Vec3 base = shape.centers[joints[0]];
-    const Vec3 along = normalized(shape.centers[joints[2]] - base);
-    const auto stretch = [&](Vec3& p) { p += along * ((it->second - 1) * std::max(0.0, dot(p - base, along))); };
+    const glm::dvec3 base = shape.centers[joints[0]];
+    const glm::dvec3 along = glm::normalize(shape.centers[joints[2]] - base);
+    const auto stretch = [&](glm::dvec3& p) { p += along * ((it->second - 1) * std::max(0.0, glm::dot(p - base, along))); };
     for (std::size_t k = 0; k < shape.points.size(); ++k)
       if (moved_by(k, joints)) stretch(shape.points[k]);
     for (std::size_t j = 1; j < joints.size(); ++j) stretch(shape.centers[joints[j]]);
@@ -103,7 +103,7 @@ MorphResult morph(const Rig& rig, const Mesh& mesh, const MorphParameters& param
       if (moved_by(k, joints)) shape.points[k] = turn(shape.points[k]);
     for (const int j : joints) {
       shape.centers[j] = turn(shape.centers[j]);
-      for (Vec3& a : shape.axes[j]) a = turn.rotation * a;
+      for (glm::dvec3& a : shape.axes[j]) a = turn.rotation * a;
     }
   }
 
@@ -117,7 +117,7 @@ MorphResult morph(const Rig& rig, const Mesh& mesh, const MorphParameters& param
   for (std::size_t j = 0; j < skeleton.size(); ++j) {
     out.rig.skeleton.set_center(static_cast<int>(j), shape.centers[j]);
     for (std::size_t d = 0; d < skeleton.joint(j).dofs.size(); ++d)
-      out.rig.skeleton.set_axis(static_cast<int>(j), static_cast<int>(d), normalized(shape.axes[j][d]));
+      out.rig.skeleton.set_axis(static_cast<int>(j), static_cast<int>(d), glm::normalize(shape.axes[j][d]));
   }
   return out;
 }

@@ -18,10 +18,10 @@ struct Claim {
 };
 
 /// The joint nearest to `p` by its rest centre.
-int nearest_joint(const Skeleton& skeleton, const Vec3& p) {
+int nearest_joint(const Skeleton& skeleton, const glm::dvec3& p) {
   int best = 0;
   for (int j = 1; j < static_cast<int>(skeleton.size()); ++j)
-    if (distance(p, skeleton.joint(j).center) < distance(p, skeleton.joint(best).center)) best = j;
+    if (glm::distance(p, skeleton.joint(j).center) < glm::distance(p, skeleton.joint(best).center)) best = j;
   return best;
 }
 
@@ -50,7 +50,7 @@ PointMotions assign_point_motions(const Rig& rig) {
   }
 
   const int root = skeleton.order().front();
-  Vec3 root_direction;  // from the root towards its children
+  glm::dvec3 root_direction;  // from the root towards its children
   for (std::size_t j = 0; j < skeleton.size(); ++j)
     if (skeleton.joint(j).parent == root) root_direction += skeleton.joint(j).center - skeleton.joint(root).center;
   for (std::size_t k = 0; k < rig.points.size(); ++k) {
@@ -59,9 +59,9 @@ PointMotions assign_point_motions(const Rig& rig) {
     const int id = rig.points[k].id;
     if (mine.empty()) {
       // Still points below the root (the forearm) are expected; beyond it, nearer another joint, not.
-      const Vec3& p = rig.points[k].position;
+      const glm::dvec3& p = rig.points[k].position;
       const int near = nearest_joint(skeleton, p);
-      if (skeleton.joint(near).parent >= 0 && dot(p - skeleton.joint(root).center, root_direction) > 0)
+      if (skeleton.joint(near).parent >= 0 && glm::dot(p - skeleton.joint(root).center, root_direction) > 0)
         out.warnings.push_back("control point " + std::to_string(id) + " is in no wrinkle, so it does not move, but it is nearer to joint " +
                                skeleton.joint(near).name + " than to the root");
       continue;
@@ -134,9 +134,9 @@ Rigid point_transform(const Skeleton& skeleton, const PointMotion& m, const Join
       }
     }
     const double n = static_cast<double>(m.joints.size());
-    joint.center = joint.center / n;
+    joint.center = joint.center * (1.0 / n);
     for (std::size_t d = 0; d < dofs; ++d) {
-      joint.dofs[d].axis = normalized(joint.dofs[d].axis);
+      joint.dofs[d].axis = glm::normalize(joint.dofs[d].axis);
       a[d] /= n;
     }
   }

@@ -17,7 +17,7 @@ namespace handrig {
 struct RigPoint {
   int id = 0;
   PointKind kind = PointKind::Standard;
-  Vec3 position;               ///< rest position, mesh units
+  glm::dvec3 position;               ///< rest position, mesh units
   double weight = 1.0;         ///< > 0
   std::optional<int> vertex;   ///< constraint points: the mesh vertex they sit on
   std::optional<int> triangle;  ///< provenance of a point spawned from a pick: the triangle...

@@ -10,7 +10,7 @@ DffdOptions with_threads(DffdOptions options, int threads) {
 
 }  // namespace
 
-RigDeformer::RigDeformer(Rig rig, std::span<const Vec3> rest_vertices, int threads)
+RigDeformer::RigDeformer(Rig rig, std::span<const glm::dvec3> rest_vertices, int threads)
     : rig_(std::move(rig)),
       motions_(assign_point_motions(rig_)),
       deformer_(rest_vertices, rig_.control_points(), with_threads(rig_.dffd, threads)) {}
@@ -19,12 +19,12 @@ ControlPose RigDeformer::control_pose(const JointAngles& angles) const {
   return pose_control_points(rig_, motions_, angles);
 }
 
-void RigDeformer::pose(const JointAngles& angles, std::span<Vec3> out) const {
+void RigDeformer::pose(const JointAngles& angles, std::span<glm::dvec3> out) const {
   deformer_.deform(control_pose(angles), out);
 }
 
-std::vector<Vec3> RigDeformer::pose(const JointAngles& angles) const {
-  std::vector<Vec3> out(deformer_.vertex_count());
+std::vector<glm::dvec3> RigDeformer::pose(const JointAngles& angles) const {
+  std::vector<glm::dvec3> out(deformer_.vertex_count());
   pose(angles, out);
   return out;
 }

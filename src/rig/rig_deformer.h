@@ -14,7 +14,7 @@ class RigDeformer {
   /// Freezes the rig's control points over `rest_vertices` (V vertices) with the rig's DFFD
   /// settings on `threads` threads (0: all cores). Throws InputError for a control set DFFD cannot
   /// use.
-  RigDeformer(Rig rig, std::span<const Vec3> rest_vertices, int threads = 0);
+  RigDeformer(Rig rig, std::span<const glm::dvec3> rest_vertices, int threads = 0);
 
   const Rig& rig() const { return rig_; }
   const PointMotions& motions() const { return motions_; }
@@ -23,8 +23,8 @@ class RigDeformer {
   /// Deformed positions, Jacobians and weights of the control points for `angles`.
   ControlPose control_pose(const JointAngles& angles) const;
   /// The posed skin: `out` has V entries.
-  void pose(const JointAngles& angles, std::span<Vec3> out) const;
-  std::vector<Vec3> pose(const JointAngles& angles) const;
+  void pose(const JointAngles& angles, std::span<glm::dvec3> out) const;
+  std::vector<glm::dvec3> pose(const JointAngles& angles) const;
 
  private:
   Rig rig_;

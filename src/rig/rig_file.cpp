@@ -196,7 +196,7 @@ Rig rig_from_file(const JsonFile& file) {
   const JsonValue list = root.at("control_points");
   for (const JsonValue& item : list.elements()) rig.points.push_back(read_point(item));
   const PointIds ids(rig.points, list);
-  std::vector<Vec3> positions;
+  std::vector<glm::dvec3> positions;
   for (const RigPoint& p : rig.points) positions.push_back(p.position);
   check_control_geometry(list, positions, [](std::size_t k) { return point_pointer(k) + "/position"; });
 

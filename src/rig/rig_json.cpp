@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "dffd/box3.h"
 #include "dffd/delaunay.h"
 #include "dffd/error.h"
 
@@ -18,7 +19,7 @@ namespace {
 
 using Ordered = nlohmann::ordered_json;
 
-Ordered vec3_json(const Vec3& v) { return Ordered::array({v.x, v.y, v.z}); }
+Ordered vec3_json(const glm::dvec3& v) { return Ordered::array({v.x, v.y, v.z}); }
 
 }  // namespace
 
@@ -28,7 +29,7 @@ std::string format_number(double x, int digits) {
   return buffer;
 }
 
-std::string format_vec3(const Vec3& p) {
+std::string format_vec3(const glm::dvec3& p) {
   char buffer[96];
   std::snprintf(buffer, sizeof buffer, "(%.9g, %.9g, %.9g)", p.x, p.y, p.z);
   return buffer;
@@ -108,9 +109,9 @@ Skeleton read_joints(const JsonValue& list) {
       for (const Dof& other : joints[j].dofs)
         if (other.name == dof.name) dof_name.fail("duplicate DOF name \"" + dof.name + "\" in joint " + joints[j].name);
       const JsonValue axis = d.at("axis");
-      const Vec3 a = axis.vec3();
-      if (!(norm(a) > 1e-12)) axis.fail("zero-length axis");
-      dof.axis = std::abs(norm(a) - 1) < 1e-12 ? a : normalized(a);  // unit axes round-trip bit for bit
+      const glm::dvec3 a = axis.vec3();
+      if (!(glm::length(a) > 1e-12)) axis.fail("zero-length axis");
+      dof.axis = std::abs(glm::length(a) - 1) < 1e-12 ? a : glm::normalize(a);  // unit axes round-trip bit for bit
       dof.min = d.at("min").number();
       dof.max = d.at("max").number();
       if (!(dof.min <= dof.max))
@@ -177,7 +178,7 @@ Ordered pose_json(const PoseAngles& pose) {
   return out;
 }
 
-void check_control_geometry(const JsonValue& list, const std::vector<Vec3>& positions,
+void check_control_geometry(const JsonValue& list, const std::vector<glm::dvec3>& positions,
                             const std::function<std::string(std::size_t)>& pointer_of) {
   if (positions.size() < 4) list.fail("DFFD needs at least 4 control points, got " + std::to_string(positions.size()));
   std::vector<std::size_t> order(positions.size());
@@ -203,7 +204,7 @@ void check_constraints_on_mesh(const std::string& file, const std::string& mesh_
   constexpr double kTolerance = 1e-6;  // relative to the mesh's box diagonal
   if (mesh.vertex_count() == 0) throw InputError(file + ": the mesh " + mesh_path + " has no vertices");
   Box3 box;
-  for (const Vec3& p : mesh.positions) box.extend(p);
+  for (const glm::dvec3& p : mesh.positions) box.extend(p);
   const double tolerance = kTolerance * box.diagonal();
   std::vector<int> owner(mesh.vertex_count(), -1);
   for (std::size_t k = 0; k < controls.size(); ++k) {
@@ -218,7 +219,7 @@ void check_constraints_on_mesh(const std::string& file, const std::string& mesh_
     if (owner[v] >= 0)
       throw_json_error(file, at + vertex_field, "vertex " + std::to_string(v) + " is already bound to " + pointer_of(owner[v]));
     owner[v] = static_cast<int>(k);
-    const double d = distance(c.rest, mesh.positions[v]);
+    const double d = glm::distance(c.rest, mesh.positions[v]);
     if (!(d <= tolerance))
       throw_json_error(file, at + position_field,
                        "a constraint point must sit on its vertex: vertex " + std::to_string(v) + " is at " +

@@ -16,7 +16,7 @@ namespace handrig {
 
 /// "%.9g"-style numbers and "(x, y, z)" points for messages.
 std::string format_number(double x, int digits = 9);
-std::string format_vec3(const Vec3& p);
+std::string format_vec3(const glm::dvec3& p);
 
 /// The mesh path in `field`, resolved against the folder of `file_path` unless absolute; it must
 /// name an existing file, not a folder.
@@ -38,7 +38,7 @@ nlohmann::ordered_json pose_json(const PoseAngles& pose);
 
 /// At least 4 points, no two at one place (both named), not all in one plane. `pointer_of(k)` is
 /// the pointer of point k's position.
-void check_control_geometry(const JsonValue& list, const std::vector<Vec3>& positions,
+void check_control_geometry(const JsonValue& list, const std::vector<glm::dvec3>& positions,
                             const std::function<std::string(std::size_t)>& pointer_of);
 
 /// Checks the constraint points of `controls` against `mesh` (read from `mesh_path`): vertex in

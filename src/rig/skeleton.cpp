@@ -20,7 +20,7 @@ Skeleton::Skeleton(std::vector<Joint> joints) : joints_(std::move(joints)) {
       throw InputError("skeleton: joint \"" + joint.name + "\" has " + std::to_string(joint.dofs.size()) +
                        " degrees of freedom; a joint has one or two");
     for (const Dof& dof : joint.dofs) {
-      if (!(std::abs(norm(dof.axis) - 1) < 1e-9))
+      if (!(std::abs(glm::length(dof.axis) - 1) < 1e-9))
         throw InputError("skeleton: joint \"" + joint.name + "\" DOF \"" + dof.name + "\": the axis is not a unit vector");
       if (!(dof.min <= dof.max))
         throw InputError("skeleton: joint \"" + joint.name + "\" DOF \"" + dof.name + "\": min is above max");
@@ -66,8 +66,8 @@ bool Skeleton::is_ancestor(int ancestor, int j) const {
   return false;
 }
 
-Mat3 joint_rotation(const Joint& joint, const std::array<double, 2>& angles, double fraction) {
-  Mat3 r = axis_rotation(joint.dofs[0].axis, fraction * angles[0]);
+glm::dmat3 joint_rotation(const Joint& joint, const std::array<double, 2>& angles, double fraction) {
+  glm::dmat3 r = axis_rotation(joint.dofs[0].axis, fraction * angles[0]);
   if (joint.dofs.size() > 1) r = r * axis_rotation(joint.dofs[1].axis, fraction * angles[1]);
   return r;
 }

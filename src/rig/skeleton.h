@@ -13,7 +13,7 @@ namespace handrig {
 /// One rotational degree of freedom: a unit axis in rest world space and limits in degrees.
 struct Dof {
   std::string name;  ///< e.g. "flex", "abduct"
-  Vec3 axis;         ///< unit length
+  glm::dvec3 axis;         ///< unit length
   double min = -180;  ///< degrees
   double max = 180;   ///< degrees
   friend bool operator==(const Dof&, const Dof&) = default;
@@ -22,7 +22,7 @@ struct Dof {
 struct Joint {
   std::string name;
   int parent = -1;       ///< index in Skeleton::joints, -1 for a root
-  Vec3 center;           ///< rest centre, mesh units
+  glm::dvec3 center;           ///< rest centre, mesh units
   std::vector<Dof> dofs;  ///< one or two
   friend bool operator==(const Joint&, const Joint&) = default;
 };
@@ -59,8 +59,8 @@ class Skeleton {
   JointAngles rest_angles() const { return JointAngles(joints_.size(), {0.0, 0.0}); }
 
   /// Changes a joint's rest centre or DOF axes (skeleton fitting, the editor); keeps the tree.
-  void set_center(int j, const Vec3& center) { joints_[j].center = center; }
-  void set_axis(int j, int dof, const Vec3& unit_axis) { joints_[j].dofs[dof].axis = unit_axis; }
+  void set_center(int j, const glm::dvec3& center) { joints_[j].center = center; }
+  void set_axis(int j, int dof, const glm::dvec3& unit_axis) { joints_[j].dofs[dof].axis = unit_axis; }
 
   friend bool operator==(const Skeleton& a, const Skeleton& b) { return a.joints_ == b.joints_; }
 
@@ -72,7 +72,7 @@ class Skeleton {
 
 /// Joint j's local rotation for `angles` scaled by `fraction`:
 /// R(ax_0, f a_0) R(ax_1, f a_1) — the second DOF is applied first.
-Mat3 joint_rotation(const Joint& joint, const std::array<double, 2>& angles, double fraction = 1.0);
+glm::dmat3 joint_rotation(const Joint& joint, const std::array<double, 2>& angles, double fraction = 1.0);
 
 /// World transforms T_j = T_parent(j) o Rot(c_j; R_j), one per joint.
 std::vector<Rigid> forward_kinematics(const Skeleton& skeleton, const JointAngles& angles);

@@ -19,7 +19,7 @@ RigLayers layers_of(const DisplaySettings& display, std::optional<int> heat_poin
   return layers;
 }
 
-void shown_joint_centres(const editor::EditorState& state, bool rest, std::vector<Vec3>& out) {
+void shown_joint_centres(const editor::EditorState& state, bool rest, std::vector<glm::dvec3>& out) {
   const Skeleton& skeleton = state.rig().skeleton;
   posed_joint_centres(skeleton, forward_kinematics(skeleton, rest ? skeleton.rest_angles() : state.angles()), out);
 }

@@ -14,7 +14,7 @@
 namespace handrig::ui {
 
 /// Joint centres as the state shows them (posed by its angles, or at rest) into `out`.
-void shown_joint_centres(const editor::EditorState& state, bool rest, std::vector<Vec3>& out);
+void shown_joint_centres(const editor::EditorState& state, bool rest, std::vector<glm::dvec3>& out);
 
 class EditorScene {
  public:
@@ -25,7 +25,7 @@ class EditorScene {
   void update_heat(const editor::EditorState& state, std::optional<int> point);
 
   render::Scene scene_;
-  std::vector<Vec3> rest_points_, joints_;
+  std::vector<glm::dvec3> rest_points_, joints_;
   std::vector<float> heat_;
   // What the heat values and the uploaded positions were made from.
   std::optional<int> heat_point_;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "dffd/box3.h"
+
 namespace handrig::ui {
 namespace {
 
@@ -30,12 +32,12 @@ view::Camera framed_all(const editor::EditorState& state, double free_fraction) 
   // The nearest distance at which every corner of the box projects inside the free middle.
   constexpr double kMargin = 0.08;
   const double ty = std::tan(radians(current.fov_y_deg) / 2) * (1 - kMargin), tx = ty * aspect;
-  const Vec3 right = camera.right(), up = camera.up(), forward = camera.forward();
+  const glm::dvec3 right = camera.right(), up = camera.up(), forward = camera.forward();
   double distance = 0.5;
   for (int k = 0; k < 8; ++k) {
-    const Vec3 corner{k & 1 ? box.hi.x : box.lo.x, k & 2 ? box.hi.y : box.lo.y, k & 4 ? box.hi.z : box.lo.z};
-    const Vec3 c = corner - box.center();
-    distance = std::max({distance, std::abs(dot(c, right)) / tx - dot(c, forward), std::abs(dot(c, up)) / ty - dot(c, forward)});
+    const glm::dvec3 corner{k & 1 ? box.hi.x : box.lo.x, k & 2 ? box.hi.y : box.lo.y, k & 4 ? box.hi.z : box.lo.z};
+    const glm::dvec3 c = corner - box.center();
+    distance = std::max({distance, std::abs(glm::dot(c, right)) / tx - glm::dot(c, forward), std::abs(glm::dot(c, up)) / ty - glm::dot(c, forward)});
   }
   camera.dolly(distance / camera.distance);
   return camera;

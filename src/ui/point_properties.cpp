@@ -69,7 +69,7 @@ void point_properties(const editor::EditorState& state, PanelScratch& scratch, A
     float position[3] = {static_cast<float>(p.position.x), static_cast<float>(p.position.y), static_cast<float>(p.position.z)};
     if (buffered_drag("rest position", position, 3, scratch, 0.01f))
       actions.add([id = p.id, position](Workspace& w) {
-        w.edit(editor::move_points({{id, Vec3{position[0], position[1], position[2]}}}), EditKind::rest);
+        w.edit(editor::move_points({{id, glm::dvec3{position[0], position[1], position[2]}}}), EditKind::rest);
       });
     if (p.vertex) ImGui::TextDisabled("on vertex %d", *p.vertex);
     if (p.triangle) ImGui::TextDisabled("spawned on triangle %d, offset %.3f", *p.triangle, p.offset.value_or(0));

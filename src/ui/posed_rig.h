@@ -13,11 +13,11 @@ namespace handrig::ui {
 
 /// One pose of a rig: what RigFrameView looks at.
 struct PosedRig {
-  std::vector<Vec3> skin;           ///< V posed skin vertices
+  std::vector<glm::dvec3> skin;           ///< V posed skin vertices
   ControlPose controls;             ///< P control points (positions, Jacobians, weights), Rig::points order
-  std::vector<Vec3> joint_centres;  ///< J posed joint centres
+  std::vector<glm::dvec3> joint_centres;  ///< J posed joint centres
   std::vector<float> heat;          ///< V values in [0, 1], or empty when no heat was asked for
-  std::vector<Vec3> cage;           ///< the DFFD cage's corners (they never move), empty without a cage
+  std::vector<glm::dvec3> cage;           ///< the DFFD cage's corners (they never move), empty without a cage
 
   /// The frame as build_rig_scene takes it, with versions 0 ("unknown"): a renderer that drew
   /// other scenes before re-uploads this one whole.

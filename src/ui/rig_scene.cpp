@@ -118,7 +118,7 @@ void fill_cage(const RigFrameView& frame, const OverlaySizes& sizes, render::Cag
 
 }  // namespace
 
-std::span<const Vec3> cage_of(const Deformer& deformer) {
+std::span<const glm::dvec3> cage_of(const Deformer& deformer) {
   return deformer.nodes().first(static_cast<std::size_t>(deformer.cage_count()));
 }
 
@@ -169,7 +169,7 @@ void build_rig_scene(const Rig& rig, const Mesh& rest_mesh, const RigFrameView& 
   d.overlays = layers.controls || layers.wrinkles || layers.skeleton || layers.cage || layers.unassigned;
 }
 
-void posed_joint_centres(const Skeleton& skeleton, std::span<const Rigid> world, std::vector<Vec3>& out) {
+void posed_joint_centres(const Skeleton& skeleton, std::span<const Rigid> world, std::vector<glm::dvec3>& out) {
   if (world.size() != skeleton.size())
     throw std::invalid_argument("posed_joint_centres: " + std::to_string(world.size()) + " transforms for " +
                                 std::to_string(skeleton.size()) + " joints");

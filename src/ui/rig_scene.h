@@ -55,17 +55,17 @@ struct OverlaySizes {
 
 /// One posed frame of a rig, in the rig's orders. Spans must outlive the call only.
 struct RigFrameView {
-  std::span<const Vec3> skin;             ///< V posed skin vertices (RigDeformer::pose)
-  std::span<const Vec3> point_positions;  ///< P posed control points, Rig::points order
+  std::span<const glm::dvec3> skin;             ///< V posed skin vertices (RigDeformer::pose)
+  std::span<const glm::dvec3> point_positions;  ///< P posed control points, Rig::points order
   /// P current weights (ControlPose::weights: inflation points follow their curves); empty: the
   /// rig's own weights.
   std::span<const double> point_weights;
-  std::span<const Vec3> joint_centres;  ///< J posed joint centres (posed_joint_centres)
+  std::span<const glm::dvec3> joint_centres;  ///< J posed joint centres (posed_joint_centres)
   /// V values in [0, 1] for the heat layer (heat_of_control); empty: no heat map.
   std::span<const float> heat;
   /// The DFFD cage's 8 corners (Deformer::nodes() before cage_count(), as control_set.h orders
   /// them: bit 0 of the index is x, bit 1 y, bit 2 z); empty: the rig has no cage.
-  std::span<const Vec3> cage;
+  std::span<const glm::dvec3> cage;
   /// Change counters handed to render::Skin (scene.h): bump `topology_version` when the rest
   /// mesh's triangles change, `positions_version` when the skin or the heat values do. 0 means
   /// "unknown": the renderer re-uploads every frame.
@@ -87,7 +87,7 @@ void build_rig_scene(const Rig& rig, const Mesh& rest_mesh, const RigFrameView& 
                      const RigLayers& layers, const OverlaySizes& sizes, render::Scene& scene);
 
 /// The cage corners of a frozen DFFD (its first cage_count() nodes), for RigFrameView::cage.
-std::span<const Vec3> cage_of(const Deformer& deformer);
+std::span<const glm::dvec3> cage_of(const Deformer& deformer);
 
 /// Whether each control point (Rig::points order) is in no wrinkle: on no wrinkle's line, in no
 /// influenced set, no wrinkle's inflation point. `out` is resized to P.
@@ -95,6 +95,6 @@ void points_in_no_wrinkle(const Rig& rig, std::vector<bool>& out);
 
 /// Posed joint centres: `out[j]` = T_j(c_j), where `world` = forward_kinematics(skeleton, angles)
 /// (J entries) and c_j are the rest centres. `out` is resized to J.
-void posed_joint_centres(const Skeleton& skeleton, std::span<const Rigid> world, std::vector<Vec3>& out);
+void posed_joint_centres(const Skeleton& skeleton, std::span<const Rigid> world, std::vector<glm::dvec3>& out);
 
 }  // namespace handrig::ui

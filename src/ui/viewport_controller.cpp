@@ -65,7 +65,7 @@ void ViewportController::cancel(Workspace& workspace) {
 
 std::optional<int> ViewportController::joint_at(const Workspace& workspace, view::Pixel pixel) const {
   const editor::EditorState& state = workspace.state();
-  std::vector<Vec3> centres;
+  std::vector<glm::dvec3> centres;
   shown_joint_centres(state, false, centres);
   const auto hit = view::pick_nearest_point(state.view.camera, state.view.viewport, centres, pixel, kJointPickRadiusPx);
   if (!hit) return std::nullopt;
@@ -194,7 +194,7 @@ void ViewportController::drag_tool(view::Pixel at, Workspace& workspace) {
     } else if (gesture_ == Gesture::move_joint) {
       workspace.drag(editor::move_joint_center(joint_, base_[0] + per_dx_[0] * dx + per_dy_[0] * dy), EditKind::rest);
     } else {
-      std::vector<std::pair<int, Vec3>> targets;
+      std::vector<std::pair<int, glm::dvec3>> targets;
       for (std::size_t k = 0; k < ids_.size(); ++k) targets.emplace_back(ids_[k], base_[k] + per_dx_[k] * dx + per_dy_[k] * dy);
       workspace.drag(editor::move_points(std::move(targets)), EditKind::rest);
     }

@@ -61,7 +61,7 @@ class ViewportController {
   // A drag of points or of a joint centre: rest positions at the start and their motion per pixel
   // right and down (linear in the drag, so targets are relative to the drag's start).
   std::vector<int> ids_;
-  std::vector<Vec3> base_, per_dx_, per_dy_;
+  std::vector<glm::dvec3> base_, per_dx_, per_dy_;
   std::string joint_;
   int dof_ = 0;
   double start_angle_ = 0;

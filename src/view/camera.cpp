@@ -6,11 +6,13 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "dffd/box3.h"
+#include "dffd/finite.h"
+
 namespace handrig::view {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-double radians(double deg) { return deg * kPi / 180.0; }
 
 struct ViewAngles {
   NamedView view;
@@ -34,42 +36,23 @@ const ViewAngles& angles_of(NamedView view) {
 
 }  // namespace
 
-Vec3 Camera::forward() const {
-  const double y = radians(yaw_deg), p = radians(pitch_deg);
-  return -Vec3{std::cos(p) * std::sin(y), std::sin(p), std::cos(p) * std::cos(y)};
+glm::dquat Camera::orientation() const {
+  return glm::angleAxis(glm::radians(yaw_deg), glm::dvec3{0, 1, 0}) *
+         glm::angleAxis(-glm::radians(pitch_deg), glm::dvec3{1, 0, 0});
 }
 
-Vec3 Camera::right() const {
-  const double y = radians(yaw_deg);
-  return {std::cos(y), 0, -std::sin(y)};
-}
+glm::dvec3 Camera::forward() const { return orientation() * glm::dvec3{0, 0, -1}; }
 
-Vec3 Camera::up() const { return cross(right(), forward()); }
+glm::dvec3 Camera::right() const { return orientation() * glm::dvec3{1, 0, 0}; }
 
-Vec3 Camera::eye() const { return target - forward() * distance; }
+glm::dvec3 Camera::up() const { return orientation() * glm::dvec3{0, 1, 0}; }
 
-Mat4 Camera::view_matrix() const {
-  const Vec3 r = right(), u = up(), b = -forward(), e = eye();
-  Mat4 v;
-  const Vec3 rows[3] = {r, u, b};
-  for (int i = 0; i < 3; ++i) {
-    v(i, 0) = rows[i].x;
-    v(i, 1) = rows[i].y;
-    v(i, 2) = rows[i].z;
-    v(i, 3) = -dot(rows[i], e);
-  }
-  return v;
-}
+glm::dvec3 Camera::eye() const { return target - forward() * distance; }
 
-Mat4 Camera::projection_matrix(double aspect) const {
-  const double f = 1.0 / std::tan(radians(fov_y_deg) / 2);
-  const double n = near_plane, fa = far_plane;
-  Mat4 p;
-  p.m = {f / aspect, 0, 0, 0,  //
-         0, f, 0, 0,           //
-         0, 0, (fa + n) / (n - fa), 2 * fa * n / (n - fa),
-         0, 0, -1, 0};
-  return p;
+glm::dmat4 Camera::view_matrix() const { return glm::lookAt(eye(), target, up()); }
+
+glm::dmat4 Camera::projection_matrix(double aspect) const {
+  return glm::perspective(glm::radians(fov_y_deg), aspect, near_plane, far_plane);
 }
 
 void Camera::orbit(double dyaw_deg, double dpitch_deg) {
@@ -101,7 +84,7 @@ std::optional<NamedView> parse_named_view(std::string_view name) {
   return std::nullopt;
 }
 
-Box3 bounds_of(std::span<const Vec3> points) {
+Box3 bounds_of(std::span<const glm::dvec3> points) {
   Box3 box;
   for (const auto& p : points) box.extend(p);
   return box;
@@ -113,7 +96,7 @@ Camera frame_box(const Box3& box, NamedView view, double aspect, double fov_y_de
   Box3 b = box;
   if (b.empty() || !is_finite(b.lo) || !is_finite(b.hi)) b = Box3{{0, 0, 0}, {0, 0, 0}};
   if (b.diagonal() < 1e-9) {
-    const Vec3 c = b.center(), h{0.5, 0.5, 0.5};
+    const glm::dvec3 c = b.center(), h{0.5, 0.5, 0.5};
     b = Box3{c - h, c + h};
   }
 
@@ -123,14 +106,14 @@ Camera frame_box(const Box3& box, NamedView view, double aspect, double fov_y_de
   cam.pitch_deg = angles_of(view).pitch_deg;
   cam.fov_y_deg = fov_y_deg;
 
-  const Vec3 r = cam.right(), u = cam.up(), back = -cam.forward();
-  const double ty = std::tan(radians(fov_y_deg) / 2) * (1 - margin), tx = ty * aspect;
+  const glm::dvec3 r = cam.right(), u = cam.up(), back = -cam.forward();
+  const double ty = std::tan(glm::radians(fov_y_deg) / 2) * (1 - margin), tx = ty * aspect;
   const double size = b.diagonal();
   double distance = 0, z_max = -INFINITY, z_min = INFINITY;
   for (int k = 0; k < 8; ++k) {
-    const Vec3 corner{(k & 1) ? b.hi.x : b.lo.x, (k & 2) ? b.hi.y : b.lo.y, (k & 4) ? b.hi.z : b.lo.z};
-    const Vec3 o = corner - cam.target;
-    const double x = dot(o, r), y = dot(o, u), z = dot(o, back);
+    const glm::dvec3 corner{(k & 1) ? b.hi.x : b.lo.x, (k & 2) ? b.hi.y : b.lo.y, (k & 4) ? b.hi.z : b.lo.z};
+    const glm::dvec3 o = corner - cam.target;
+    const double x = glm::dot(o, r), y = glm::dot(o, u), z = glm::dot(o, back);
     distance = std::max({distance, z + std::abs(x) / tx, z + std::abs(y) / ty});
     z_max = std::max(z_max, z);
     z_min = std::min(z_min, z);

@@ -10,8 +10,10 @@
 #include <string_view>
 #include <vector>
 
-#include "dffd/vec3.h"
-#include "view/mat4.h"
+#include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+#include "dffd/box3.h"
 
 namespace handrig::view {
 
@@ -19,9 +21,10 @@ namespace handrig::view {
 /// from the target to the eye is (cos(pitch) sin(yaw), sin(pitch), cos(pitch) cos(yaw)): yaw 0,
 /// pitch 0 puts the eye on +z (looking at the back of the hand), yaw 90 on +x, pitch 90 straight
 /// above on +y. The image's right axis is (cos(yaw), 0, -sin(yaw)), whatever the pitch, so the
-/// camera stays well defined looking straight up or down.
+/// camera stays well defined looking straight up or down. The basis is the orientation quaternion
+/// (turn by yaw about +y after -pitch about +x) applied to view space's axes.
 struct Camera {
-  Vec3 target;               ///< orbit centre, cm
+  glm::dvec3 target;               ///< orbit centre, cm
   double distance = 40;      ///< eye to target, cm, > 0
   double yaw_deg = 0;        ///< about +y, degrees
   double pitch_deg = 0;      ///< elevation, degrees, in [-90, 90]
@@ -29,15 +32,18 @@ struct Camera {
   double near_plane = 0.1;   ///< distance of the near clipping plane from the eye, cm, > 0
   double far_plane = 1000;   ///< distance of the far clipping plane, cm, > near_plane
 
-  Vec3 eye() const;
-  Vec3 forward() const;  ///< unit, from the eye towards the target
-  Vec3 right() const;    ///< unit, the image's +x
-  Vec3 up() const;       ///< unit, the image's +y (y grows upwards, unlike pixel rows)
+  /// View space -> world directions: view space's -z goes to forward(), +x to right(), +y to up().
+  glm::dquat orientation() const;
+  glm::dvec3 eye() const;
+  glm::dvec3 forward() const;  ///< unit, from the eye towards the target
+  glm::dvec3 right() const;    ///< unit, the image's +x
+  glm::dvec3 up() const;       ///< unit, the image's +y (y grows upwards, unlike pixel rows)
 
-  /// World -> view space (rigid).
-  Mat4 view_matrix() const;
+  /// World -> view space (rigid): glm::lookAt from the eye to the target with up().
+  glm::dmat4 view_matrix() const;
   /// View space -> clip space, OpenGL convention (NDC z in [-1, 1]); `aspect` = width / height.
-  Mat4 projection_matrix(double aspect) const;
+  /// glm::perspective (right-handed, NDC z in [-1, 1]).
+  glm::dmat4 projection_matrix(double aspect) const;
 
   /// Turns the camera about the target by the given angles (pitch clamped to [-90, 90]).
   void orbit(double dyaw_deg, double dpitch_deg);
@@ -65,7 +71,7 @@ std::string to_string(NamedView view);
 std::optional<NamedView> parse_named_view(std::string_view name);
 
 /// The axis-aligned box of `points` (empty when there are none), e.g. a mesh's positions to frame.
-Box3 bounds_of(std::span<const Vec3> points);
+Box3 bounds_of(std::span<const glm::dvec3> points);
 
 /// A camera with `view`'s direction and field of view `fov_y_deg`, aimed at the centre of `box`,
 /// at the smallest distance where all eight corners of the box project inside the image of

@@ -6,7 +6,7 @@
 namespace handrig::view {
 
 std::optional<PointHit> pick_nearest_point(const Camera& camera, const Viewport& viewport,
-                                           std::span<const Vec3> points, const Pixel& pixel, double radius_px) {
+                                           std::span<const glm::dvec3> points, const Pixel& pixel, double radius_px) {
   std::optional<PointHit> best;
   for (std::size_t i = 0; i < points.size(); ++i) {
     const auto s = project(camera, viewport, points[i]);

@@ -3,7 +3,8 @@
 #include <optional>
 #include <span>
 
-#include "dffd/vec3.h"
+#include <glm/glm.hpp>
+
 #include "view/camera.h"
 #include "view/projection.h"
 
@@ -19,6 +20,6 @@ struct PointHit {
 /// points behind the eye are ignored. Projections less than 0.5 pixel apart count as a tie, won by
 /// the point nearer the eye. Nullopt when no point is close enough (a click on nothing).
 std::optional<PointHit> pick_nearest_point(const Camera& camera, const Viewport& viewport,
-                                           std::span<const Vec3> points, const Pixel& pixel, double radius_px);
+                                           std::span<const glm::dvec3> points, const Pixel& pixel, double radius_px);
 
 }  // namespace handrig::view

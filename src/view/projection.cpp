@@ -1,34 +1,30 @@
-// Pixels to rays and points to pixels, in the camera's pinhole model.
+// Pixels to rays and points to pixels through the camera's matrices (glm::unProject, glm::project).
+// GLM's window coordinates have y up from the bottom row; ours have y down from the top.
 #include "view/projection.h"
 
-#include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
 
 namespace handrig::view {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
-/// tan of half the vertical field of view.
-double half_height(const Camera& camera) { return std::tan(camera.fov_y_deg * kPi / 360.0); }
+glm::dvec4 window(const Viewport& viewport) { return {0, 0, viewport.width, viewport.height}; }
 
 }  // namespace
 
 Ray pixel_ray(const Camera& camera, const Viewport& viewport, const Pixel& pixel) {
-  const double ty = half_height(camera), tx = ty * viewport.aspect();
-  const double ndc_x = 2 * pixel.x / viewport.width - 1;
-  const double ndc_y = 1 - 2 * pixel.y / viewport.height;
-  const Vec3 d = camera.forward() + camera.right() * (ndc_x * tx) + camera.up() * (ndc_y * ty);
-  return {camera.eye(), d / norm(d)};
+  const glm::dmat4 view = camera.view_matrix(), projection = camera.projection_matrix(viewport.aspect());
+  const double y = viewport.height - pixel.y;
+  const glm::dvec3 near = glm::unProject(glm::dvec3{pixel.x, y, 0}, view, projection, window(viewport));
+  const glm::dvec3 far = glm::unProject(glm::dvec3{pixel.x, y, 1}, view, projection, window(viewport));
+  return {camera.eye(), glm::normalize(far - near)};
 }
 
-std::optional<ScreenPoint> project(const Camera& camera, const Viewport& viewport, const Vec3& point) {
-  const Vec3 o = point - camera.eye();
-  const double depth = dot(o, camera.forward());
+std::optional<ScreenPoint> project(const Camera& camera, const Viewport& viewport, const glm::dvec3& point) {
+  const glm::dmat4 view = camera.view_matrix();
+  const double depth = -(view * glm::dvec4(point, 1)).z;
   if (!(depth > 0)) return std::nullopt;
-  const double ty = half_height(camera), tx = ty * viewport.aspect();
-  const double ndc_x = dot(o, camera.right()) / (depth * tx);
-  const double ndc_y = dot(o, camera.up()) / (depth * ty);
-  return ScreenPoint{{(ndc_x + 1) * 0.5 * viewport.width, (1 - ndc_y) * 0.5 * viewport.height}, depth};
+  const glm::dvec3 w = glm::project(point, view, camera.projection_matrix(viewport.aspect()), window(viewport));
+  return ScreenPoint{{w.x, viewport.height - w.y}, depth};
 }
 
 }  // namespace handrig::view

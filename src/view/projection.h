@@ -5,7 +5,8 @@
 // camera's view and projection matrices and with the rows of a captured image (row 0 at the top).
 #include <optional>
 
-#include "dffd/vec3.h"
+#include <glm/glm.hpp>
+
 #include "view/camera.h"
 
 namespace handrig::view {
@@ -28,9 +29,9 @@ inline Pixel pixel_center(int i, int j) { return {i + 0.5, j + 0.5}; }
 
 /// A half-line: `origin` and unit `direction`, world units (cm).
 struct Ray {
-  Vec3 origin;
-  Vec3 direction;
-  Vec3 at(double t) const { return origin + direction * t; }
+  glm::dvec3 origin;
+  glm::dvec3 direction;
+  glm::dvec3 at(double t) const { return origin + direction * t; }
 };
 
 /// The ray from the eye through `pixel`.
@@ -43,6 +44,6 @@ struct ScreenPoint {
 };
 
 /// Projects `point` to the image; nullopt when it lies behind the eye (depth <= 0).
-std::optional<ScreenPoint> project(const Camera& camera, const Viewport& viewport, const Vec3& point);
+std::optional<ScreenPoint> project(const Camera& camera, const Viewport& viewport, const glm::dvec3& point);
 
 }  // namespace handrig::view

@@ -7,7 +7,8 @@
 #include <span>
 #include <vector>
 
-#include "dffd/vec3.h"
+#include <glm/glm.hpp>
+
 #include "mesh/mesh.h"
 #include "view/projection.h"
 
@@ -17,7 +18,7 @@ namespace handrig::view {
 struct SurfaceHit {
   int triangle = -1;                   ///< index into the triangles
   std::array<double, 3> barycentric{};  ///< weights of the triangle's corners 0, 1, 2; >= 0, sum 1
-  Vec3 point;                          ///< the hit, world units; = sum of barycentric[k] * corner k
+  glm::dvec3 point;                          ///< the hit, world units; = sum of barycentric[k] * corner k
   double distance = 0;                 ///< along the ray from its origin, cm
 };
 
@@ -28,7 +29,7 @@ class SurfacePicker {
  public:
   /// `triangles` index `positions` (V vertices, cm); an index outside [0, V) throws
   /// std::invalid_argument.
-  SurfacePicker(std::span<const Vec3> positions, std::span<const std::array<int, 3>> triangles);
+  SurfacePicker(std::span<const glm::dvec3> positions, std::span<const std::array<int, 3>> triangles);
   explicit SurfacePicker(const Mesh& mesh);
   ~SurfacePicker();
   SurfacePicker(SurfacePicker&&) noexcept;
@@ -36,7 +37,7 @@ class SurfacePicker {
 
   /// New positions for the same V vertices (a deformed skin); a different count throws
   /// std::invalid_argument.
-  void update_positions(std::span<const Vec3> positions);
+  void update_positions(std::span<const glm::dvec3> positions);
 
   /// The nearest intersection of `ray` with the surface, or nullopt when it misses.
   std::optional<SurfaceHit> first_hit(const Ray& ray) const;
@@ -50,7 +51,7 @@ class SurfacePicker {
 };
 
 /// One-off query: builds a picker and casts one ray. Prefer a SurfacePicker for repeated clicks.
-std::optional<SurfaceHit> pick_surface(const Ray& ray, std::span<const Vec3> positions,
+std::optional<SurfaceHit> pick_surface(const Ray& ray, std::span<const glm::dvec3> positions,
                                        std::span<const std::array<int, 3>> triangles);
 
 }  // namespace handrig::view

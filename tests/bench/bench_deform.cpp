@@ -12,7 +12,7 @@ void deform_lbs(benchmark::State& state) {
   static const LinearBlendSkin skin(s.mesh.positions, s.bones);
   std::vector<Mat34> transforms;
   for (const Affine& a : s.bone_pose) transforms.push_back(to_mat34(a));
-  std::vector<Vec3> out(skin.vertex_count());
+  std::vector<glm::dvec3> out(skin.vertex_count());
   for (auto _ : state) {
     skin.deform(transforms, out);
     benchmark::DoNotOptimize(out.data());
@@ -27,7 +27,7 @@ void deform_lbs(benchmark::State& state) {
 void deform_dffd(benchmark::State& state, int degree) {
   const Scene& s = shared_scene();
   const Deformer& d = shared_deformer(degree);
-  std::vector<Vec3> out(d.vertex_count());
+  std::vector<glm::dvec3> out(d.vertex_count());
   for (auto _ : state) {
     d.deform(s.pose, out);
     benchmark::DoNotOptimize(out.data());

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "dffd/box3.h"
 #include "render/offscreen.h"
 #include "render/overlay_instances.h"
 #include "render/vertex_normals.h"
@@ -121,7 +122,7 @@ void frame_drag(benchmark::State& state) {
 /// CPU only: the DFFD deform of the skin for one pose (all cores).
 void frame_cpu_deform(benchmark::State& state) {
   const Hand& h = hand();
-  std::vector<Vec3> out(h.loaded.mesh.positions.size());
+  std::vector<glm::dvec3> out(h.loaded.mesh.positions.size());
   for (auto _ : state) {
     h.deformer->pose(h.bent, out);
     benchmark::DoNotOptimize(out.data());
@@ -131,7 +132,7 @@ void frame_cpu_deform(benchmark::State& state) {
 /// CPU only: the skin's vertex normals from posed positions.
 void frame_cpu_normals(benchmark::State& state) {
   const Hand& h = hand();
-  const std::vector<Vec3> posed = h.deformer->pose(h.bent);
+  const std::vector<glm::dvec3> posed = h.deformer->pose(h.bent);
   for (auto _ : state) benchmark::DoNotOptimize(render::area_weighted_normals(posed, h.loaded.mesh.triangles));
 }
 

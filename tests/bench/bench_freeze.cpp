@@ -10,7 +10,7 @@
 namespace handrig::bench {
 namespace {
 
-std::vector<Vec3> scene_nodes() {
+std::vector<glm::dvec3> scene_nodes() {
   const auto nodes = shared_deformer(3).nodes();
   return {nodes.begin(), nodes.end()};
 }
@@ -29,12 +29,12 @@ void report(benchmark::State& state, std::size_t vertices, std::size_t nodes, do
 // what costs (triangulating ~1000 points takes about a millisecond).
 void freeze_cgal(benchmark::State& state) {
   const Scene& s = shared_scene();
-  const std::vector<Vec3> nodes = scene_nodes();
+  const std::vector<glm::dvec3> nodes = scene_nodes();
   testing::CgalSibson cgal(nodes);
   std::vector<NeighborWeight> row;
   std::size_t entries = 0, found = 0, failed = 0;
   for (auto _ : state) {
-    for (const Vec3& x : s.mesh.positions) {
+    for (const glm::dvec3& x : s.mesh.positions) {
       if (!cgal.coordinates(x, row)) ++failed;
       else if (row.size() > 1) ++found, entries += row.size();
     }
@@ -58,13 +58,13 @@ void freeze_handrig(benchmark::State& state, int threads) {
 // Same queries as freeze_cgal (every vertex, constraint-bound ones included), triangulation untimed.
 void sibson_handrig(benchmark::State& state) {
   const Scene& s = shared_scene();
-  const std::vector<Vec3> nodes = scene_nodes();
+  const std::vector<glm::dvec3> nodes = scene_nodes();
   const Delaunay dt(nodes, {});
   SibsonQuery query(dt.tets());
   std::vector<NeighborWeight> row;
   std::size_t entries = 0, found = 0;
   for (auto _ : state) {
-    for (const Vec3& x : s.mesh.positions) {
+    for (const glm::dvec3& x : s.mesh.positions) {
       if (query.compute(x, row) == SibsonStatus::Inside) ++found, entries += row.size();
     }
   }

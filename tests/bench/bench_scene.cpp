@@ -22,7 +22,7 @@ constexpr double kLength = 0.8;
 constexpr double kCreases[3] = {0.2, 0.48, 0.66};
 constexpr double kBoneEnds[5] = {-kRadius, kCreases[0], kCreases[1], kCreases[2], kLength + kRadius};
 constexpr double kFlexDegrees[3] = {30, 50, 35};
-const Vec3 kFlexAxis{-1, 0, 0};  // positive flex curls the tip towards -Z, the palm
+const glm::dvec3 kFlexAxis{-1, 0, 0};  // positive flex curls the tip towards -Z, the palm
 
 constexpr std::size_t kControls = 1000;
 constexpr int kCreaseLine = 48;         // constraint points on each crease line
@@ -38,7 +38,7 @@ double bump(double t) { return std::exp(-t * t); }
 /// Radial scale of the tube at height y towards unit direction `dir` from the axis: thinner towards
 /// the tip, knuckles on the back (+Z) at the creases, folds on the palm side (-Z) at the creases,
 /// pads on the palm side in the middle of each phalanx.
-double radial_scale(double y, const Vec3& dir) {
+double radial_scale(double y, const glm::dvec3& dir) {
   const double back = std::pow(std::max(0.0, dir.z), 2), palm = std::pow(std::max(0.0, -dir.z), 2);
   double bulge = 0;
   for (double c : kCreases)
@@ -58,31 +58,31 @@ Mesh plain_capsule(std::size_t vertices) {
 }
 
 /// The point of the plain capsule at height y in [-r, L + r] and angle (from +X towards +Z).
-Vec3 capsule_point(double y, double angle) {
+glm::dvec3 capsule_point(double y, double angle) {
   const double h = y < 0 ? -y : std::max(0.0, y - kLength);
   const double rho = std::sqrt(std::max(0.0, kRadius * kRadius - h * h));
   return {rho * std::cos(angle), y, rho * std::sin(angle)};
 }
 
-std::vector<Vec3> vertex_normals(const Mesh& mesh) {
-  std::vector<Vec3> n(mesh.vertex_count());
+std::vector<glm::dvec3> vertex_normals(const Mesh& mesh) {
+  std::vector<glm::dvec3> n(mesh.vertex_count());
   for (const auto& t : mesh.triangles) {
-    const Vec3& p = mesh.positions[t[0]];
-    const Vec3 f = cross(mesh.positions[t[1]] - p, mesh.positions[t[2]] - p);
+    const glm::dvec3& p = mesh.positions[t[0]];
+    const glm::dvec3 f = glm::cross(mesh.positions[t[1]] - p, mesh.positions[t[2]] - p);
     for (int v : t) n[v] += f;
   }
-  for (Vec3& v : n) v = v / norm(v);
+  for (glm::dvec3& v : n) v = glm::normalize(v);
   return n;
 }
 
 /// Index of the vertex nearest to each target (brute force, once per scene).
-std::vector<int> nearest_vertices(const std::vector<Vec3>& vertices, const std::vector<Vec3>& targets) {
+std::vector<int> nearest_vertices(const std::vector<glm::dvec3>& vertices, const std::vector<glm::dvec3>& targets) {
   std::vector<int> out(targets.size());
   tbb::parallel_for(std::size_t(0), targets.size(), [&](std::size_t i) {
     double best = std::numeric_limits<double>::infinity();
     for (std::size_t v = 0; v < vertices.size(); ++v) {
-      const Vec3 d = vertices[v] - targets[i];
-      const double d2 = dot(d, d);
+      const glm::dvec3 d = vertices[v] - targets[i];
+      const double d2 = glm::dot(d, d);
       if (d2 < best) best = d2, out[i] = static_cast<int>(v);
     }
   });
@@ -90,12 +90,13 @@ std::vector<int> nearest_vertices(const std::vector<Vec3>& vertices, const std::
 }
 
 /// Rotation by `degrees` about the line through `centre` along unit `axis` (right-hand rule).
-Affine rotation_about(const Vec3& centre, const Vec3& axis, double degrees) {
+Affine rotation_about(const glm::dvec3& centre, const glm::dvec3& axis, double degrees) {
   const double a = degrees * kPi / 180, c = std::cos(a), s = std::sin(a), t = 1 - c;
   const double x = axis.x, y = axis.y, z = axis.z;
-  Mat3 r;
-  r.m = {t * x * x + c,     t * x * y - s * z, t * x * z + s * y, t * x * y + s * z, t * y * y + c,
-         t * y * z - s * x, t * x * z - s * y, t * y * z + s * x, t * z * z + c};
+  // glm::dmat3 takes its entries column by column: the transpose of the rows written here.
+  const glm::dmat3 r = glm::transpose(glm::dmat3(t * x * x + c, t * x * y - s * z, t * x * z + s * y, t * x * y + s * z,
+                                                 t * y * y + c, t * y * z - s * x, t * x * z - s * y, t * y * z + s * x,
+                                                 t * z * z + c));
   return {r, centre - r * centre};
 }
 
@@ -108,7 +109,7 @@ int bone_at(double y) {
 /// Where a site of the rig comes from, and how it moves in the posed frame.
 struct Site {
   enum Role { CreaseLine, Surface, Shell, Inside } role;
-  Vec3 target;  // on the plain capsule (surface roles) or the rest position (inside)
+  glm::dvec3 target;  // on the plain capsule (surface roles) or the rest position (inside)
   int crease = -1;
 };
 
@@ -147,7 +148,7 @@ void pose_scene(Scene& s, const std::vector<Site>& sites) {
     s.bone_pose.push_back(s.bone_pose.back() * joint.back());
   }
   for (std::size_t k = 0; k < s.controls.size(); ++k) {
-    const Vec3& p = s.controls[k].rest;
+    const glm::dvec3& p = s.controls[k].rest;
     const int j = sites[k].crease;
     // Crease lines turn by half their joint's angle, as a rig's wrinkle points do.
     const Affine t = j >= 0 ? s.bone_pose[j] * rotation_about({0, kCreases[j], 0}, kFlexAxis, kFlexDegrees[j] / 2)
@@ -168,16 +169,16 @@ Scene make_scene(std::size_t vertices) {
   for (int b = 0; b < 4; ++b) s.bones.push_back({{0, kBoneEnds[b], 0}, {0, kBoneEnds[b + 1], 0}});
 
   s.mesh = plain_capsule(vertices);
-  const std::vector<Vec3> plain = s.mesh.positions;
-  for (Vec3& p : s.mesh.positions) {
-    const Vec3 axis{0, std::clamp(p.y, 0.0, kLength), 0};
-    const Vec3 d = p - axis;
-    p = axis + d * radial_scale(p.y, d / norm(d));
+  const std::vector<glm::dvec3> plain = s.mesh.positions;
+  for (glm::dvec3& p : s.mesh.positions) {
+    const glm::dvec3 axis{0, std::clamp(p.y, 0.0, kLength), 0};
+    const glm::dvec3 d = p - axis;
+    p = axis + d * radial_scale(p.y, glm::normalize(d));
   }
   s.normals = vertex_normals(s.mesh);
 
   std::vector<Site> candidates = rig_sites();
-  std::vector<Vec3> targets;
+  std::vector<glm::dvec3> targets;
   for (const Site& c : candidates) targets.push_back(c.target);
   targets.push_back(capsule_point((kCreases[0] + kCreases[1]) / 2, 1.0));  // the probe's vertex
   const std::vector<int> nearest = nearest_vertices(plain, targets);
@@ -196,7 +197,7 @@ Scene make_scene(std::size_t vertices) {
       ++s.constraint_count;
     } else if (shelled.insert(v).second) {
       site.role = Site::Shell, site.crease = -1;
-      const Vec3 p = s.mesh.positions[v] + s.normals[v] * (kShellOffset * kRadius);
+      const glm::dvec3 p = s.mesh.positions[v] + s.normals[v] * (kShellOffset * kRadius);
       s.controls.push_back({p, PointKind::Standard, 1.0, std::nullopt});
     } else {
       continue;

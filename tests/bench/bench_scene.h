@@ -11,10 +11,10 @@ namespace handrig::bench {
 
 /// A rigid motion x -> linear * x + translation.
 struct Affine {
-  Mat3 linear;
-  Vec3 translation;
+  glm::dmat3 linear;
+  glm::dvec3 translation;
 
-  Vec3 operator()(const Vec3& p) const { return linear * p + translation; }
+  glm::dvec3 operator()(const glm::dvec3& p) const { return linear * p + translation; }
   friend Affine operator*(const Affine& a, const Affine& b) {
     return {a.linear * b.linear, a.linear * b.translation + a.translation};
   }
@@ -22,12 +22,12 @@ struct Affine {
 
 /// A bone as a segment of the skeleton (rest pose, mesh units).
 struct Bone {
-  Vec3 head, tail;
+  glm::dvec3 head, tail;
 };
 
 struct Scene {
   Mesh mesh;                    ///< closed capsule with knuckle, pad and crease bulges
-  std::vector<Vec3> normals;    ///< unit area-weighted vertex normals
+  std::vector<glm::dvec3> normals;    ///< unit area-weighted vertex normals
   double radius = 0;            ///< tube radius before bulges
   double length = 0;            ///< axis from y = 0 to y = length; the surface spans [-radius, length + radius]
   std::vector<double> creases;  ///< heights of the three joints, bottom to top

@@ -10,20 +10,21 @@
 namespace handrig::bench {
 namespace {
 
-double distance_to_segment(const Vec3& p, const Bone& b) {
-  const Vec3 d = b.tail - b.head;
-  const double t = std::clamp(dot(p - b.head, d) / dot(d, d), 0.0, 1.0);
-  return distance(p, b.head + d * t);
+double distance_to_segment(const glm::dvec3& p, const Bone& b) {
+  const glm::dvec3 d = b.tail - b.head;
+  const double t = std::clamp(glm::dot(p - b.head, d) / glm::dot(d, d), 0.0, 1.0);
+  return glm::distance(p, b.head + d * t);
 }
 
 }  // namespace
 
 Mat34 to_mat34(const Affine& a) {
-  const auto& r = a.linear.m;
-  return {r[0], r[1], r[2], a.translation.x, r[3], r[4], r[5], a.translation.y, r[6], r[7], r[8], a.translation.z};
+  const glm::dmat3& r = a.linear;  // column-major: r[c][row]
+  return {r[0][0], r[1][0], r[2][0], a.translation.x, r[0][1], r[1][1], r[2][1], a.translation.y,
+          r[0][2], r[1][2], r[2][2], a.translation.z};
 }
 
-LinearBlendSkin::LinearBlendSkin(std::span<const Vec3> rest, std::span<const Bone> bones) : bone_count_(bones.size()) {
+LinearBlendSkin::LinearBlendSkin(std::span<const glm::dvec3> rest, std::span<const Bone> bones) : bone_count_(bones.size()) {
   if (bones.empty() || bones.size() > 256) throw std::invalid_argument("LinearBlendSkin: 1 to 256 bones");
   skin_.resize(rest.size());
   std::vector<double> d(bones.size());
@@ -44,12 +45,12 @@ LinearBlendSkin::LinearBlendSkin(std::span<const Vec3> rest, std::span<const Bon
   }
 }
 
-void LinearBlendSkin::deform(std::span<const Mat34> transforms, std::span<Vec3> out) const {
+void LinearBlendSkin::deform(std::span<const Mat34> transforms, std::span<glm::dvec3> out) const {
   if (transforms.size() != bone_count_ || out.size() != skin_.size())
     throw std::invalid_argument("LinearBlendSkin::deform: wrong number of transforms or output vertices");
   const Mat34* T = transforms.data();
   const SkinVertex* skin = skin_.data();
-  Vec3* o = out.data();
+  glm::dvec3* o = out.data();
   const std::size_t n = skin_.size();
   tbb::parallel_for(std::size_t(0), (n + kBlockSize - 1) / kBlockSize, [=](std::size_t block) {
     const std::size_t end = std::min(n, (block + 1) * kBlockSize);
@@ -64,7 +65,7 @@ void LinearBlendSkin::deform(std::span<const Mat34> transforms, std::span<Vec3> 
         const double w = s.weight[k];
         for (int i = 0; i < 12; ++i) m[i] += w * t[i];
       }
-      const Vec3& p = s.rest;
+      const glm::dvec3& p = s.rest;
       o[v] = {m[0] * p.x + m[1] * p.y + m[2] * p.z + m[3], m[4] * p.x + m[5] * p.y + m[6] * p.z + m[7],
               m[8] * p.x + m[9] * p.y + m[10] * p.z + m[11]};
     }

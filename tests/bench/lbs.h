@@ -24,18 +24,18 @@ class LinearBlendSkin {
   /// Binds each vertex to its kInfluences nearest bones (padded with zero weights when there are
   /// fewer), weights proportional to 1 / distance^4 to the bone segment, normalised to sum 1.
   /// At most 256 bones.
-  LinearBlendSkin(std::span<const Vec3> rest, std::span<const Bone> bones);
+  LinearBlendSkin(std::span<const glm::dvec3> rest, std::span<const Bone> bones);
 
   std::size_t vertex_count() const { return skin_.size(); }
   std::size_t bone_count() const { return bone_count_; }
 
   /// out[v] = (sum_k w_k M_{b_k}) rest[v], on all cores: blends the matrices, then applies them.
   /// `transforms` has bone_count() entries, `out` vertex_count().
-  void deform(std::span<const Mat34> transforms, std::span<Vec3> out) const;
+  void deform(std::span<const Mat34> transforms, std::span<glm::dvec3> out) const;
 
  private:
   struct SkinVertex {
-    Vec3 rest;
+    glm::dvec3 rest;
     std::array<float, kInfluences> weight;
     std::array<std::uint8_t, kInfluences> bone;
   };

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "dffd/box3.h"
 #include "dffd/error.h"
 #include "mesh/mesh_io.h"
 #include "run_handrig.h"
@@ -20,7 +21,7 @@ std::string job(const std::string& name) { return source_path("tests/data/jobs/"
 
 double mesh_size(const Mesh& mesh) {
   Box3 box;
-  for (const Vec3& p : mesh.positions) box.extend(p);
+  for (const glm::dvec3& p : mesh.positions) box.extend(p);
   return box.diagonal();
 }
 
@@ -46,7 +47,7 @@ TEST(CliDeform, GoodJobKeepsVerticesAndFaces) {
   EXPECT_THAT(run.out, HasSubstr(dir / "out.obj"));
   EXPECT_EQ(run.out.find('\n'), run.out.size() - 1) << "a one-line summary";
   // The constraint point of the job carries its vertex exactly.
-  EXPECT_NEAR(distance(out.positions[25], Vec3{1.1, 1, 1}), 0, 1e-12);
+  EXPECT_NEAR(glm::distance(out.positions[25], glm::dvec3{1.1, 1, 1}), 0, 1e-12);
 }
 
 TEST(CliDeform, IdentityJobReproducesTheInput) {
@@ -56,7 +57,7 @@ TEST(CliDeform, IdentityJobReproducesTheInput) {
   ASSERT_EQ(out.vertex_count(), in.vertex_count());
   const double tolerance = 1e-9 * mesh_size(in);
   for (std::size_t v = 0; v < in.vertex_count(); ++v)
-    EXPECT_LE(distance(out.positions[v], in.positions[v]), tolerance) << "vertex " << v;
+    EXPECT_LE(glm::distance(out.positions[v], in.positions[v]), tolerance) << "vertex " << v;
 }
 
 TEST(CliDeform, TranslatedJobTranslatesTheMesh) {
@@ -64,10 +65,10 @@ TEST(CliDeform, TranslatedJobTranslatesTheMesh) {
   const Mesh out = deform(job("translated.job.json"), dir / "out.obj");
   const Mesh in = read_mesh(job("cube.obj"));
   ASSERT_EQ(out.vertex_count(), in.vertex_count());
-  const Vec3 t{0.25, -0.5, 1.0};
+  const glm::dvec3 t{0.25, -0.5, 1.0};
   const double tolerance = 1e-9 * mesh_size(in);
   for (std::size_t v = 0; v < in.vertex_count(); ++v)
-    EXPECT_LE(distance(out.positions[v], in.positions[v] + t), tolerance) << "vertex " << v;
+    EXPECT_LE(glm::distance(out.positions[v], in.positions[v] + t), tolerance) << "vertex " << v;
 }
 
 TEST(CliDeform, OutputFormatFollowsTheExtension) {
@@ -130,17 +131,17 @@ TEST(CliDeform, BundledExampleBendsTheFinger) {
   EXPECT_EQ(out.triangles, in.triangles);
   const double pi = std::acos(-1.0);
   const double c = std::cos(pi / 4), s = std::sin(pi / 4);
-  const auto rotated = [&](const Vec3& p) { return Vec3{p.x, 5 + c * (p.y - 5) - s * p.z, s * (p.y - 5) + c * p.z}; };
+  const auto rotated = [&](const glm::dvec3& p) { return glm::dvec3{p.x, 5 + c * (p.y - 5) - s * p.z, s * (p.y - 5) + c * p.z}; };
   double tip_error = 0, base_error = 0;
   for (std::size_t v = 0; v < in.vertex_count(); ++v) {
-    const Vec3& p = in.positions[v];
-    if (p.y > 8) tip_error = std::max(tip_error, distance(out.positions[v], rotated(p)));
-    if (p.y < 2) base_error = std::max(base_error, distance(out.positions[v], p));
+    const glm::dvec3& p = in.positions[v];
+    if (p.y > 8) tip_error = std::max(tip_error, glm::distance(out.positions[v], rotated(p)));
+    if (p.y < 2) base_error = std::max(base_error, glm::distance(out.positions[v], p));
   }
   EXPECT_LT(tip_error, 0.1) << "the tip turns with the rotation (tube radius 1)";
   EXPECT_LT(base_error, 0.05) << "the base stays";
   // The tip pole itself (the last vertex, at (0, 10, 0)) ends near (0, 5 + 5 cos 45, 5 sin 45).
-  EXPECT_LT(distance(out.positions.back(), rotated(in.positions.back())), 0.1);
+  EXPECT_LT(glm::distance(out.positions.back(), rotated(in.positions.back())), 0.1);
 }
 
 }  // namespace

@@ -80,7 +80,7 @@ TEST(CliPose, KeepsVertexOrderFacesAndTextureCoordinates) {
   EXPECT_EQ(posed.uv_triangles, mesh.uv_triangles);
   // The base stays, the tip (vertex 369, the top pole at (0, 9, 0)) turns 90 degrees about pip:
   // towards -z (the palm). DFFD moves it close to its rigid place, not exactly onto it.
-  EXPECT_NEAR(distance(posed.positions[0], mesh.positions[0]), 0, 1e-12);
+  EXPECT_NEAR(glm::distance(posed.positions[0], mesh.positions[0]), 0, 1e-12);
   EXPECT_NEAR(posed.positions[369].y, 5, 0.3);
   EXPECT_NEAR(posed.positions[369].z, -4, 0.3);
 }

@@ -27,7 +27,7 @@ void write_text(const std::string& path, const std::string& text) { std::ofstrea
 double largest_motion(const Mesh& a, const Mesh& b, double lo, double hi) {
   double largest = 0;
   for (std::size_t v = 0; v < a.vertex_count(); ++v)
-    if (a.positions[v].y >= lo && a.positions[v].y < hi) largest = std::max(largest, distance(a.positions[v], b.positions[v]));
+    if (a.positions[v].y >= lo && a.positions[v].y < hi) largest = std::max(largest, glm::distance(a.positions[v], b.positions[v]));
   return largest;
 }
 
@@ -53,7 +53,7 @@ TEST(CliScript, BuildsAWrinkleFromPicksAndSavesARigThatValidates) {
   EXPECT_GT(largest_motion(rest, bent, 8.5, 10), 1.0);
   for (std::size_t v = 0; v < rest.vertex_count(); ++v) {
     if (rest.positions[v].y > 8.2) {
-      EXPECT_GT(distance(rest.positions[v], bent.positions[v]), 0.3) << "vertex " << v;
+      EXPECT_GT(glm::distance(rest.positions[v], bent.positions[v]), 0.3) << "vertex " << v;
     }
   }
   // The tip (vertex 369, (0, 9, 0)) turns 60 degrees about the crease towards the palm (-z).
@@ -76,11 +76,11 @@ TEST(CliScript, RebuildsAWrinkleOfTheBundledHandFromPicks) {
   ASSERT_EQ(run_handrig({"pose", dir / "index_dip.rig.json", "--out", dir / "rest.obj"}).status, 0);
   ASSERT_EQ(run_handrig({"pose", dir / "index_dip.rig.json", "--set", "index_dip.flex=60", "--out", dir / "bent.obj"}).status, 0);
   const Mesh rest = read_mesh(dir / "rest.obj"), bent = read_mesh(dir / "bent.obj");
-  const Vec3 dip{-3.41, 15.4, -0.62};  // the index DIP's centre (assets/hand.skeleton.json)
+  const glm::dvec3 dip{-3.41, 15.4, -0.62};  // the index DIP's centre (assets/hand.skeleton.json)
   double segment = 0, far = 0;
   for (std::size_t v = 0; v < rest.vertex_count(); ++v) {
-    const double moved = distance(rest.positions[v], bent.positions[v]);
-    const double from_dip = distance(rest.positions[v], dip);
+    const double moved = glm::distance(rest.positions[v], bent.positions[v]);
+    const double from_dip = glm::distance(rest.positions[v], dip);
     if (from_dip > 4) far = std::max(far, moved);
     if (from_dip < 3 && rest.positions[v].y > 16.5) segment = std::max(segment, moved);
   }

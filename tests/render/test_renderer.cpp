@@ -145,17 +145,17 @@ TEST(VertexNormals, AreAreaWeightedUnitAndOutward) {
   const auto normals = area_weighted_normals(sphere.positions, sphere.triangles);
   ASSERT_EQ(normals.size(), sphere.positions.size());
   for (std::size_t i = 0; i < normals.size(); ++i) {
-    const Vec3 n{normals[i][0], normals[i][1], normals[i][2]};
-    EXPECT_NEAR(norm(n), 1, 1e-6);
-    EXPECT_GT(dot(n, sphere.positions[i] / 2), 0.99) << "vertex " << i;
+    const glm::dvec3 n{normals[i][0], normals[i][1], normals[i][2]};
+    EXPECT_NEAR(glm::length(n), 1, 1e-6);
+    EXPECT_GT(glm::dot(n, sphere.positions[i] * 0.5), 0.99) << "vertex " << i;
   }
   // Vertex 0 shared by a triangle facing +z (cross product 16) and one facing -x (1): weighted 16:1.
-  const std::vector<Vec3> p{{0, 0, 0}, {4, 0, 0}, {0, 4, 0}, {0, 0, -1}, {0, 1, 0}};
+  const std::vector<glm::dvec3> p{{0, 0, 0}, {4, 0, 0}, {0, 4, 0}, {0, 0, -1}, {0, 1, 0}};
   const std::vector<std::array<int, 3>> t{{0, 1, 2}, {0, 4, 3}};
   const auto n = area_weighted_normals(p, t);
   EXPECT_NEAR(n[0][2], 16 / std::sqrt(16.0 * 16 + 1), 1e-6);
   EXPECT_NEAR(n[0][0], -1 / std::sqrt(16.0 * 16 + 1), 1e-6);
-  const std::vector<Vec3> lonely{{0, 0, 0}};
+  const std::vector<glm::dvec3> lonely{{0, 0, 0}};
   EXPECT_EQ(area_weighted_normals(lonely, {})[0], (std::array<float, 3>{0, 0, 1}));
 }
 

@@ -60,7 +60,7 @@ TEST(RigLayers, TheCageHasTheDeformersEightCornersAndTwelveEdges) {
   for (int i = 0; i < 8; ++i) EXPECT_EQ(cage.corners[i], nodes[i]);
   ASSERT_EQ(cage.edges.size(), 12u);
   for (const auto& [a, b] : cage.edges) {
-    const Vec3 d = cage.corners[b] - cage.corners[a];
+    const glm::dvec3 d = cage.corners[b] - cage.corners[a];
     EXPECT_EQ((d.x != 0) + (d.y != 0) + (d.z != 0), 1) << a << "-" << b << " is not along an axis";
   }
   EXPECT_TRUE(shot.scene.display.overlays);

@@ -10,13 +10,14 @@
 #include <filesystem>
 #include <memory>
 
+#include "dffd/box3.h"
 #include "mesh/normals.h"
 #include "render/offscreen.h"
 #include "render_support.h"
-#include "rig_shots.h"
-#include "view/projection.h"
 #include "rig/bone_layout.h"
 #include "rig/digit_gap_layers.h"
+#include "rig_shots.h"
+#include "view/projection.h"
 #include "view/surface_picker.h"
 
 namespace handrig::render::testing {
@@ -29,8 +30,8 @@ class RigSemantic : public RenderSuite<RigSemantic> {
 
 /// Distance along `ray` to its first hit on the sphere, or nullopt when it misses.
 std::optional<double> sphere_hit(const view::Ray& ray, const Sphere& s) {
-  const Vec3 oc = ray.origin - s.center;
-  const double b = dot(oc, ray.direction), c = dot(oc, oc) - s.radius * s.radius, disc = b * b - c;
+  const glm::dvec3 oc = ray.origin - s.center;
+  const double b = glm::dot(oc, ray.direction), c = glm::dot(oc, oc) - s.radius * s.radius, disc = b * b - c;
   if (disc < 0) return std::nullopt;
   return -b - std::sqrt(disc);
 }
@@ -97,7 +98,7 @@ TEST_F(RigSemantic, TheSelectionHighlightsExactlyTheSelectedPointWrinkleAndJoint
   const view::Camera cam = framing(plain, view::NamedView::three_quarter, vp.aspect());
   const Image a = render(plain.scene, cam, "rig_semantic_unselected"), b = render(picked.scene, cam, "rig_semantic_selected");
 
-  const auto px = [&](const Vec3& p) { return view::project(cam, vp, p)->pixel; };
+  const auto px = [&](const glm::dvec3& p) { return view::project(cam, vp, p)->pixel; };
   const view::Pixel point = px(picked.posed.controls.positions[*r.point_index(149)]);
   const view::Pixel joint = px(picked.posed.joint_centres[*r.skeleton.find("pip")]);
   std::vector<view::Pixel> line;  // the pip wrinkle's closed line
@@ -131,10 +132,10 @@ TEST_F(RigSemantic, TheHeatMapIsHottestAtThePointsNearestVertexAndNeutralWhereIt
   const Image image = render(shot.scene, cam, "rig_semantic_heat");
   const Mesh& mesh = rig.loaded.mesh;
 
-  const Vec3 p = rig.loaded.rig.points[*rig.loaded.rig.point_index(point)].position;
+  const glm::dvec3 p = rig.loaded.rig.points[*rig.loaded.rig.point_index(point)].position;
   std::size_t nearest = 0;
   for (std::size_t v = 1; v < mesh.positions.size(); ++v)
-    if (distance(mesh.positions[v], p) < distance(mesh.positions[nearest], p)) nearest = v;
+    if (glm::distance(mesh.positions[v], p) < glm::distance(mesh.positions[nearest], p)) nearest = v;
   const auto peak = view::project(cam, vp, mesh.positions[nearest]);
   ASSERT_TRUE(peak);
 
@@ -148,9 +149,9 @@ TEST_F(RigSemantic, TheHeatMapIsHottestAtThePointsNearestVertexAndNeutralWhereIt
   std::partial_sort(hot.begin(), hot.begin() + top, hot.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
   double sx = 0, sy = 0;
   for (std::size_t i = 0; i < top; ++i) sx += hot[i].second.x, sy += hot[i].second.y;
-  const double px_per_cm = distance({peak->pixel.x, peak->pixel.y, 0}, [&] {
+  const double px_per_cm = glm::distance({peak->pixel.x, peak->pixel.y, 0}, [&] {
     const auto q = view::project(cam, vp, mesh.positions[nearest] + cam.right());
-    return Vec3{q->pixel.x, q->pixel.y, 0};
+    return glm::dvec3{q->pixel.x, q->pixel.y, 0};
   }());
   // Within one edge of the mesh (0.5 cm): the point floats 0.3 cm off the skin, so the largest
   // coordinate may sit on a neighbour of the nearest vertex.
@@ -163,7 +164,7 @@ TEST_F(RigSemantic, TheHeatMapIsHottestAtThePointsNearestVertexAndNeutralWhereIt
     if (heat[t[0]] > 0 || heat[t[1]] > 0 || heat[t[2]] > 0) cold[t[0]] = cold[t[1]] = cold[t[2]] = false;
   int checked = 0;
   for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
-    const Vec3& x = mesh.positions[v];
+    const glm::dvec3& x = mesh.positions[v];
     if (!cold[v] || x.z < 0.9) continue;  // the back of the finger faces the back view (+z)
     const auto s = view::project(cam, vp, x);
     ++checked;
@@ -182,13 +183,13 @@ TEST_F(RigSemantic, TheHandsHeatMapOfAnIndexPointIsColdOnTheOtherFingers) {
   const Rig& r = rig.loaded.rig;
   const Mesh& mesh = rig.loaded.mesh;
   const Wrinkle& dip = r.wrinkles[*r.wrinkle_index("index_dip")];
-  const Vec3 mid = (r.skeleton.joint(*r.skeleton.find("index_pip")).center + r.skeleton.joint(*r.skeleton.find("index_dip")).center) / 2;
+  const glm::dvec3 mid = (r.skeleton.joint(*r.skeleton.find("index_pip")).center + r.skeleton.joint(*r.skeleton.find("index_dip")).center) * 0.5;
   // The standard point nearest the back (+z) of the middle phalanx that no wrinkle of the DIP moves.
   int point = -1;
   double best = 1e9;
   for (const RigPoint& p : r.points) {
     if (p.kind != PointKind::Standard || std::count(dip.influenced_points.begin(), dip.influenced_points.end(), p.id)) continue;
-    const double d = distance(p.position, mid + Vec3{0, 0, 1});
+    const double d = glm::distance(p.position, mid + glm::dvec3{0, 0, 1});
     if (d < best) best = d, point = p.id;
   }
   ASSERT_GE(point, 0);
@@ -203,7 +204,7 @@ TEST_F(RigSemantic, TheHandsHeatMapOfAnIndexPointIsColdOnTheOtherFingers) {
   std::vector<bool> cold(mesh.positions.size(), true);
   for (const auto& t : mesh.triangles)
     if (heat[t[0]] > 0 || heat[t[1]] > 0 || heat[t[2]] > 0) cold[t[0]] = cold[t[1]] = cold[t[2]] = false;
-  const std::vector<Vec3> normals = vertex_normals(mesh.positions, mesh.triangles);
+  const std::vector<glm::dvec3> normals = vertex_normals(mesh.positions, mesh.triangles);
   int others = 0, warm = 0, checked = 0, on_ramp = 0, on_index = 0;
   for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
     if (digit[v] == index && heat[v] > 0) ++on_index;
@@ -227,7 +228,7 @@ TEST_F(RigSemantic, BendingTheFingerMovesItsPixelsAndLeavesItsBaseWhereItWas) {
   RigShot rest = shoot(rig, {}, {}), bent = shoot(rig, finger_bent_pose(), {});
   rest.scene.display.grid = bent.scene.display.grid = false;
   Box3 box = view::bounds_of(rest.posed.skin);
-  for (const Vec3& p : bent.posed.skin) box.extend(p);
+  for (const glm::dvec3& p : bent.posed.skin) box.extend(p);
   const view::Camera cam = view::frame_box(box, view::NamedView::side, vp.aspect());
   const Image a = render(rest.scene, cam, "rig_semantic_finger_rest"), b = render(bent.scene, cam, "rig_semantic_finger_bent");
 
@@ -235,7 +236,7 @@ TEST_F(RigSemantic, BendingTheFingerMovesItsPixelsAndLeavesItsBaseWhereItWas) {
   // where they are, and their normals) keeps its pixels: nothing changes in the box around its
   // projection, below its top. The curled tip may come down beside it, but not into it.
   double left = vp.width, right = 0;
-  for (const Vec3& p : rest.posed.skin)
+  for (const glm::dvec3& p : rest.posed.skin)
     if (p.y < 0) {
       const double x = view::project(cam, vp, p)->pixel.x;
       left = std::min(left, x - 2), right = std::max(right, x + 2);

@@ -11,7 +11,7 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 /// Rotates `p` about the x axis through (0, y0, 0) by `deg`; positive bends +y towards -z.
-Vec3 rotate_about_x(const Vec3& p, double y0, double deg) {
+glm::dvec3 rotate_about_x(const glm::dvec3& p, double y0, double deg) {
   const double a = -deg * kPi / 180, c = std::cos(a), s = std::sin(a);
   const double y = p.y - y0, z = p.z;
   return {p.x, y0 + c * y - s * z, s * y + c * z};
@@ -19,9 +19,9 @@ Vec3 rotate_about_x(const Vec3& p, double y0, double deg) {
 
 /// The bend of the point at rest height y: each knuckle turns what is above it, blended over
 /// 0.8 cm so that the skin creases smoothly.
-Vec3 bend(const Vec3& p, double rest_y, double bend_deg) {
+glm::dvec3 bend(const glm::dvec3& p, double rest_y, double bend_deg) {
   auto weight = [&](double knuckle) { return std::clamp((rest_y - knuckle + 0.4) / 0.8, 0.0, 1.0); };
-  Vec3 q = p;
+  glm::dvec3 q = p;
   q = rotate_about_x(q, 5.0, bend_deg * weight(5.0));
   q = rotate_about_x(q, 2.5, bend_deg * weight(2.5));
   return q;
@@ -35,7 +35,7 @@ Mesh bent_finger(double bend_deg) {
   return m;
 }
 
-Vec3 bent_axis_point(double y, double bend_deg) { return bend({0, y, 0}, y, bend_deg); }
+glm::dvec3 bent_axis_point(double y, double bend_deg) { return bend({0, y, 0}, y, bend_deg); }
 
 Skin skin_of(const Mesh& mesh) {
   Skin s;
@@ -78,14 +78,14 @@ Scene finger_scene(double bend_deg) {
   return scene;
 }
 
-std::vector<float> heat_around(const Mesh& mesh, const Vec3& peak, double radius) {
+std::vector<float> heat_around(const Mesh& mesh, const glm::dvec3& peak, double radius) {
   std::size_t nearest = 0;
   for (std::size_t i = 1; i < mesh.positions.size(); ++i)
-    if (distance(mesh.positions[i], peak) < distance(mesh.positions[nearest], peak)) nearest = i;
-  const Vec3 centre = mesh.positions[nearest];
+    if (glm::distance(mesh.positions[i], peak) < glm::distance(mesh.positions[nearest], peak)) nearest = i;
+  const glm::dvec3 centre = mesh.positions[nearest];
   std::vector<float> heat(mesh.positions.size());
   for (std::size_t i = 0; i < heat.size(); ++i) {
-    const double t = std::clamp(1 - distance(mesh.positions[i], centre) / radius, 0.0, 1.0);
+    const double t = std::clamp(1 - glm::distance(mesh.positions[i], centre) / radius, 0.0, 1.0);
     heat[i] = static_cast<float>(t * t * (3 - 2 * t));
   }
   return heat;

@@ -12,7 +12,7 @@ namespace handrig::render::testing {
 Mesh bent_finger(double bend_deg);
 
 /// Where a point on the straight finger's axis at height y goes when the finger is bent.
-Vec3 bent_axis_point(double y, double bend_deg);
+glm::dvec3 bent_axis_point(double y, double bend_deg);
 
 /// The finger as a Scene skin (versions 1).
 Skin skin_of(const Mesh& mesh);
@@ -23,6 +23,6 @@ Skin skin_of(const Mesh& mesh);
 Scene finger_scene(double bend_deg);
 
 /// A heat value per vertex: 1 at the vertex nearest `peak`, falling smoothly to 0 at `radius` cm.
-std::vector<float> heat_around(const Mesh& mesh, const Vec3& peak, double radius);
+std::vector<float> heat_around(const Mesh& mesh, const glm::dvec3& peak, double radius);
 
 }  // namespace handrig::render::testing

@@ -56,7 +56,7 @@ TEST_F(Semantic, ASphereIsCentredWhereItsCentreProjectsAndWearsItsKindsColour) {
   cam.yaw_deg = -30;
   cam.pitch_deg = 15;
   const Image base = render(empty, cam, "semantic_empty");
-  const Vec3 centres[] = {{0, 0, 0}, {2.5, 1.5, -1}, {-3, -2, 2}};
+  const glm::dvec3 centres[] = {{0, 0, 0}, {2.5, 1.5, -1}, {-3, -2, 2}};
   const SphereKind kinds[] = {SphereKind::standard, SphereKind::constraint, SphereKind::inflation};
   for (int i = 0; i < 3; ++i) {
     Scene scene = empty;
@@ -83,8 +83,8 @@ TEST_F(Semantic, ASelectedSphereGetsAGoldRim) {
   cam.distance = 20;
   const Image image = render(scene, cam, "semantic_selection");
   // Just inside each sphere's silhouette, on the side away from the other.
-  auto rim_pixel = [&](const Vec3& c, double side) {
-    const auto s = view::project(cam, vp, c + Vec3{side * 0.93, 0, 0});
+  auto rim_pixel = [&](const glm::dvec3& c, double side) {
+    const auto s = view::project(cam, vp, c + glm::dvec3{side * 0.93, 0, 0});
     return color_at(image, static_cast<int>(s->pixel.x), static_cast<int>(s->pixel.y));
   };
   const Rgb plain = rim_pixel({-1.5, 0, 0}, -1), selected = rim_pixel({1.5, 0, 0}, 1);
@@ -96,7 +96,7 @@ TEST_F(Semantic, TheHeatMapIsHottestAtItsPeakAndNeutralFarFromIt) {
   const Mesh finger = bent_finger(bend);
   Scene scene;
   scene.skin = skin_of(finger);
-  const Vec3 peak_guess = bent_axis_point(4.0, bend) + Vec3{0, 0, 0.9};
+  const glm::dvec3 peak_guess = bent_axis_point(4.0, bend) + glm::dvec3{0, 0, 0.9};
   scene.skin.heat = heat_around(finger, peak_guess, 2.5);
   scene.display.heat = true;
   scene.display.grid = false;
@@ -120,7 +120,7 @@ TEST_F(Semantic, TheHeatMapIsHottestAtItsPeakAndNeutralFarFromIt) {
   EXPECT_NEAR(sy / top, peak->pixel.y, 6);
 
   // Far from the peak (the finger's base, heat 0) the skin is the neutral grey-blue, not the ramp.
-  const auto cold = view::project(cam, vp, Vec3{0, -0.2, 0.9});
+  const auto cold = view::project(cam, vp, glm::dvec3{0, -0.2, 0.9});
   ASSERT_TRUE(cold);
   EXPECT_TRUE(std::isnan(ramp_hue(color_at(image, int(cold->pixel.x), int(cold->pixel.y)))));
 }

@@ -34,7 +34,7 @@ struct CgalSibson::Impl {
   DT::Cell_handle hint;
 };
 
-CgalSibson::CgalSibson(std::span<const Vec3> points) : impl_(std::make_unique<Impl>()) {
+CgalSibson::CgalSibson(std::span<const glm::dvec3> points) : impl_(std::make_unique<Impl>()) {
   std::vector<std::pair<K::Point_3, int>> input;
   for (std::size_t i = 0; i < points.size(); ++i)
     input.emplace_back(K::Point_3(points[i].x, points[i].y, points[i].z), static_cast<int>(i));
@@ -43,7 +43,7 @@ CgalSibson::CgalSibson(std::span<const Vec3> points) : impl_(std::make_unique<Im
 
 CgalSibson::~CgalSibson() = default;
 
-bool CgalSibson::coordinates(const Vec3& x, std::vector<NeighborWeight>& out) {
+bool CgalSibson::coordinates(const glm::dvec3& x, std::vector<NeighborWeight>& out) {
   out.clear();
   std::vector<std::pair<DT::Vertex_handle, double>> coords;
   double norm = 0;
@@ -57,27 +57,27 @@ bool CgalSibson::coordinates(const Vec3& x, std::vector<NeighborWeight>& out) {
   return true;
 }
 
-double cgal_farin(std::span<const NeighborWeight> coords, std::span<const Vec3> points, std::span<const double> f,
-                  std::span<const Vec3> g) {
+double cgal_farin(std::span<const NeighborWeight> coords, std::span<const glm::dvec3> points, std::span<const double> f,
+                  std::span<const glm::dvec3> g) {
   std::vector<std::pair<K::Point_3, double>> c;
   for (const auto& e : coords) c.emplace_back(K::Point_3(points[e.id].x, points[e.id].y, points[e.id].z), e.u);
   auto index_of = [&](const K::Point_3& p) {
     for (const auto& e : coords)
-      if (points[e.id] == Vec3{p.x(), p.y(), p.z()}) return e.id;
+      if (points[e.id] == glm::dvec3{p.x(), p.y(), p.z()}) return e.id;
     return -1;
   };
   auto value = [&](const K::Point_3& p) { return std::make_pair(f[index_of(p)], true); };
   auto gradient = [&](const K::Point_3& p) {
-    const Vec3& d = g[index_of(p)];
+    const glm::dvec3& d = g[index_of(p)];
     return std::make_pair(K::Vector_3(d.x, d.y, d.z), true);
   };
   return CGAL::farin_c1_interpolation(c.begin(), c.end(), 1.0, K::Point_3(0, 0, 0), value, gradient, FarinTraits())
       .first;
 }
 
-Vec3 exact_circumcenter(const Vec3& p, const Vec3& q, const Vec3& r, const Vec3& s) {
+glm::dvec3 exact_circumcenter(const glm::dvec3& p, const glm::dvec3& q, const glm::dvec3& r, const glm::dvec3& s) {
   using E = CGAL::Exact_predicates_exact_constructions_kernel;
-  auto P = [](const Vec3& v) { return E::Point_3(v.x, v.y, v.z); };
+  auto P = [](const glm::dvec3& v) { return E::Point_3(v.x, v.y, v.z); };
   const E::Point_3 c = CGAL::circumcenter(P(p), P(q), P(r), P(s));
   return {CGAL::to_double(c.x()), CGAL::to_double(c.y()), CGAL::to_double(c.z())};
 }

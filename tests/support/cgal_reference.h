@@ -12,12 +12,12 @@ namespace handrig::testing {
 /// CGAL::sibson_natural_neighbor_coordinates_3 over a CGAL Delaunay triangulation of `points`.
 class CgalSibson {
  public:
-  explicit CgalSibson(std::span<const Vec3> points);
+  explicit CgalSibson(std::span<const glm::dvec3> points);
   ~CgalSibson();
 
   /// Normalised coordinates of x sorted by point index; false where CGAL fails (outside the hull
   /// or on it). Uses the previous query's cell as the start of point location.
-  bool coordinates(const Vec3& x, std::vector<NeighborWeight>& out);
+  bool coordinates(const glm::dvec3& x, std::vector<NeighborWeight>& out);
 
  private:
   struct Impl;
@@ -26,10 +26,10 @@ class CgalSibson {
 
 /// CGAL::farin_c1_interpolation of one scalar function with values f and gradients g at the
 /// points, at normalised coordinates `coords` (ids index points, f and g).
-double cgal_farin(std::span<const NeighborWeight> coords, std::span<const Vec3> points, std::span<const double> f,
-                  std::span<const Vec3> g);
+double cgal_farin(std::span<const NeighborWeight> coords, std::span<const glm::dvec3> points, std::span<const double> f,
+                  std::span<const glm::dvec3> g);
 
 /// The circumcentre of (p, q, r, s) computed exactly (CGAL's exact kernel), rounded to doubles.
-Vec3 exact_circumcenter(const Vec3& p, const Vec3& q, const Vec3& r, const Vec3& s);
+glm::dvec3 exact_circumcenter(const glm::dvec3& p, const glm::dvec3& q, const glm::dvec3& r, const glm::dvec3& s);
 
 }  // namespace handrig::testing

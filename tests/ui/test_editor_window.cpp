@@ -11,6 +11,7 @@
 #include <fstream>
 #include <thread>
 
+#include "dffd/box3.h"
 #include "editor_process.h"
 #include "render/image.h"
 #include "rig/rig_file.h"
@@ -125,7 +126,7 @@ TEST_F(EditorWindowTest, PlaceClickOnTheBundledHandAddsOneControlPoint) {
   ASSERT_TRUE(wait_until([&] { return fs::last_write_time(rig) != saved_before; }, std::chrono::seconds(60)));
   const LoadedRig after = load_rig(rig);  // validates too
   ASSERT_EQ(after.rig.points.size(), before.rig.points.size() + 1);
-  EXPECT_LT(distance(after.rig.points.back().position, skin[best]), 0.05 * box.diagonal()) << "not where the click was";
+  EXPECT_LT(glm::distance(after.rig.points.back().position, skin[best]), 0.05 * box.diagonal()) << "not where the click was";
   editor.key("ctrl+q");
   EXPECT_EQ(editor.wait_exit(std::chrono::seconds(60)), 0);
 }

@@ -15,7 +15,7 @@ WindowGeometry::WindowGeometry(const std::string& rig, int width, int height, vi
   workspace_.set_view(view);
 }
 
-WindowGeometry::Point WindowGeometry::of(const Vec3& world) const {
+WindowGeometry::Point WindowGeometry::of(const glm::dvec3& world) const {
   const auto& state = workspace_.state();
   const auto s = view::project(state.view.camera, state.view.viewport, world);
   if (!s) throw std::runtime_error("the point is behind the camera");
@@ -26,7 +26,7 @@ WindowGeometry::Point WindowGeometry::joint(const std::string& name) const {
   const auto& state = workspace_.state();
   const auto j = state.rig().skeleton.find(name);
   if (!j) throw std::runtime_error("no joint " + name);
-  std::vector<Vec3> centres;
+  std::vector<glm::dvec3> centres;
   ui::shown_joint_centres(state, false, centres);
   return of(centres[*j]);
 }

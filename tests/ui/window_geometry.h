@@ -17,7 +17,7 @@ class WindowGeometry {
   struct Point {
     int x, y;
   };
-  Point of(const Vec3& world) const;
+  Point of(const glm::dvec3& world) const;
   /// The posed centre of joint `name`.
   Point joint(const std::string& name) const;
   const ui::Workspace& workspace() const { return workspace_; }

@@ -12,7 +12,7 @@ std::vector<bool> moved_points(const RigDeformer& deformer, const JointAngles& a
   const ControlPose pose = deformer.control_pose(angles);
   const auto& controls = deformer.deformer().controls();
   std::vector<bool> moved(controls.size());
-  for (std::size_t k = 0; k < controls.size(); ++k) moved[k] = distance(pose.positions[k], controls[k].rest) > 1e-9;
+  for (std::size_t k = 0; k < controls.size(); ++k) moved[k] = glm::distance(pose.positions[k], controls[k].rest) > 1e-9;
   return moved;
 }
 
@@ -25,7 +25,7 @@ std::string joint_names(const Skeleton& s, const std::vector<int>& joints) {
 }  // namespace
 
 std::vector<std::string> crosstalk_report(const RigDeformer& deformer, const BoneLayout& bones, const JointAngles& angles,
-                                          int v, const std::vector<Vec3>& rest, int lines) {
+                                          int v, const std::vector<glm::dvec3>& rest, int lines) {
   std::vector<std::string> out;
   if (v < 0) return out;
   const Skeleton& s = deformer.rig().skeleton;
@@ -50,7 +50,7 @@ std::vector<std::string> crosstalk_report(const RigDeformer& deformer, const Bon
     std::snprintf(line, sizeof line, "  point %d (%s, %s %s) u %.4f at (%.3f, %.3f, %.3f), %.3f cm away", p.id,
                   p.kind == PointKind::Constraint ? "constraint" : p.kind == PointKind::Inflation ? "inflation" : "standard",
                   m.role == PointMotion::Role::Line ? "line of" : "full", joint_names(s, m.joints).c_str(), reached[i].u,
-                  p.position.x, p.position.y, p.position.z, distance(p.position, rest[v]));
+                  p.position.x, p.position.y, p.position.z, glm::distance(p.position, rest[v]));
     out.push_back(line);
   }
   return out;

@@ -4,38 +4,40 @@
 #include <cmath>
 #include <map>
 
+#include "dffd/finite.h"
+
 namespace handrig::quality {
 
-int non_finite_vertices(std::span<const Vec3> posed) {
-  return static_cast<int>(std::count_if(posed.begin(), posed.end(), [](const Vec3& p) { return !is_finite(p); }));
+int non_finite_vertices(std::span<const glm::dvec3> posed) {
+  return static_cast<int>(std::count_if(posed.begin(), posed.end(), [](const glm::dvec3& p) { return !is_finite(p); }));
 }
 
-Flips turned_over_faces(const Mesh& rest, std::span<const Vec3> posed, const BoneLayout& bones,
-                        const std::vector<Rigid>& world, const std::vector<Vec3>& crease_centres, double crease_radius) {
+Flips turned_over_faces(const Mesh& rest, std::span<const glm::dvec3> posed, const BoneLayout& bones,
+                        const std::vector<Rigid>& world, const std::vector<glm::dvec3>& crease_centres, double crease_radius) {
   Flips flips;
   for (const auto& t : rest.triangles) {
-    const Vec3 n0 = cross(rest.positions[t[1]] - rest.positions[t[0]], rest.positions[t[2]] - rest.positions[t[0]]);
-    const Vec3 n1 = cross(posed[t[1]] - posed[t[0]], posed[t[2]] - posed[t[0]]);
+    const glm::dvec3 n0 = glm::cross(rest.positions[t[1]] - rest.positions[t[0]], rest.positions[t[2]] - rest.positions[t[0]]);
+    const glm::dvec3 n1 = glm::cross(posed[t[1]] - posed[t[0]], posed[t[2]] - posed[t[0]]);
     const int owner = bones.owner[t[0]];
-    const Vec3 expected = owner < 0 ? n0 : world[owner].rotation * n0;
-    if (dot(n1, expected) >= 0) continue;
+    const glm::dvec3 expected = owner < 0 ? n0 : world[owner].rotation * n0;
+    if (glm::dot(n1, expected) >= 0) continue;
     ++flips.count;
-    const Vec3 centre = (rest.positions[t[0]] + rest.positions[t[1]] + rest.positions[t[2]]) / 3.0;
+    const glm::dvec3 centre = (rest.positions[t[0]] + rest.positions[t[1]] + rest.positions[t[2]]) * (1.0 / 3.0);
     double nearest = INFINITY;
-    for (const Vec3& c : crease_centres) nearest = std::min(nearest, distance(centre, c));
+    for (const glm::dvec3& c : crease_centres) nearest = std::min(nearest, glm::distance(centre, c));
     if (nearest > crease_radius) ++flips.away_from_creases;
   }
   return flips;
 }
 
-double region_volume(const Mesh& mesh, std::span<const Vec3> positions, const BoneLayout& bones,
+double region_volume(const Mesh& mesh, std::span<const glm::dvec3> positions, const BoneLayout& bones,
                      const std::vector<int>& joints) {
   const auto in = [&](int v) { return std::find(joints.begin(), joints.end(), bones.owner[v]) != joints.end(); };
   std::map<std::pair<int, int>, int> edges;  // directed edge -> count in the region
   double volume = 0;
   for (const auto& t : mesh.triangles) {
     if (!in(t[0]) || !in(t[1]) || !in(t[2])) continue;
-    volume += dot(positions[t[0]], cross(positions[t[1]], positions[t[2]])) / 6;
+    volume += glm::dot(positions[t[0]], glm::cross(positions[t[1]], positions[t[2]])) / 6;
     for (int k = 0; k < 3; ++k) ++edges[{t[k], t[(k + 1) % 3]}];
   }
   // Boundary edges have no twin in the region; their loops are closed by fans from their centroids.
@@ -49,7 +51,7 @@ double region_volume(const Mesh& mesh, std::span<const Vec3> positions, const Bo
     return v;
   };
   for (const auto& [a, b] : boundary) parent[find(a)] = find(b);
-  std::map<int, std::pair<Vec3, int>> centroid;
+  std::map<int, std::pair<glm::dvec3, int>> centroid;
   for (const auto& [a, b] : boundary) {
     auto& c = centroid[find(a)];
     c.first += positions[a];
@@ -57,23 +59,23 @@ double region_volume(const Mesh& mesh, std::span<const Vec3> positions, const Bo
   }
   for (const auto& [a, b] : boundary) {
     const auto& c = centroid[find(a)];
-    const Vec3 q = c.first / c.second;
-    volume += dot(positions[b], cross(positions[a], q)) / 6;  // the cap triangle (b, a, q)
+    const glm::dvec3 q = c.first * (1.0 / c.second);
+    volume += glm::dot(positions[b], glm::cross(positions[a], q)) / 6;  // the cap triangle (b, a, q)
   }
   return volume;
 }
 
-Displacement largest_displacement(std::span<const Vec3> rest, std::span<const Vec3> posed, const std::vector<int>& vertices) {
+Displacement largest_displacement(std::span<const glm::dvec3> rest, std::span<const glm::dvec3> posed, const std::vector<int>& vertices) {
   Displacement largest;
   for (const int v : vertices)
-    if (const double d = distance(rest[v], posed[v]); d > largest.distance) largest = {d, v};
+    if (const double d = glm::distance(rest[v], posed[v]); d > largest.distance) largest = {d, v};
   return largest;
 }
 
-double along_bone(const BoneLayout& bones, int j, const Vec3& p) {
+double along_bone(const BoneLayout& bones, int j, const glm::dvec3& p) {
   double t = -INFINITY;
   for (const BoneSegment& s : bones.segments)
-    if (s.joint == j) t = std::max(t, dot(p - s.a, s.b - s.a) / dot(s.b - s.a, s.b - s.a));
+    if (s.joint == j) t = std::max(t, glm::dot(p - s.a, s.b - s.a) / glm::dot(s.b - s.a, s.b - s.a));
   return t;
 }
 
@@ -108,9 +110,9 @@ std::vector<Crotch> web_crotches(const Mesh& rest, const BoneLayout& bones, cons
   return out;
 }
 
-std::vector<Vec3> crease_centres(const Mesh& rest, const Skeleton& skeleton, const std::vector<Crotch>& crotches,
+std::vector<glm::dvec3> crease_centres(const Mesh& rest, const Skeleton& skeleton, const std::vector<Crotch>& crotches,
                                  const std::vector<int>& joints) {
-  std::vector<Vec3> out;
+  std::vector<glm::dvec3> out;
   for (const int j : joints) {
     out.push_back(skeleton.joint(j).center);
     if (skeleton.depth(j) != 2) continue;
@@ -133,7 +135,7 @@ DigitSkin digit_skin(const Mesh& rest, const BoneLayout& bones, const Skeleton& 
         if (c.digit_a == d) web = std::max(web, c.level_a);
         if (c.digit_b == d) web = std::max(web, c.level_b);
       }
-    const double length = distance(bones.tips[j], skeleton.joint(j).center);
+    const double length = glm::distance(bones.tips[j], skeleton.joint(j).center);
     const bool beyond = along_bone(bones, j, rest.positions[v]) > web + margin / length;
     (beyond ? out.beyond_webs : out.webs).push_back(static_cast<int>(v));
   }

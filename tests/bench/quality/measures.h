@@ -18,10 +18,10 @@ struct Flips {
   int away_from_creases = 0;  ///< of them, farther than `crease_radius` from every crease centre
 };
 
-int non_finite_vertices(std::span<const Vec3> posed);
+int non_finite_vertices(std::span<const glm::dvec3> posed);
 
-Flips turned_over_faces(const Mesh& rest, std::span<const Vec3> posed, const BoneLayout& bones,
-                        const std::vector<Rigid>& world, const std::vector<Vec3>& crease_centres, double crease_radius);
+Flips turned_over_faces(const Mesh& rest, std::span<const glm::dvec3> posed, const BoneLayout& bones,
+                        const std::vector<Rigid>& world, const std::vector<glm::dvec3>& crease_centres, double crease_radius);
 
 /// The crotch of the web between two neighbouring fingers: the highest point (along the proximal
 /// bone) of the skin where one finger's skin runs on into the other's. The finger's first line, the
@@ -37,12 +37,12 @@ std::vector<Crotch> web_crotches(const Mesh& rest, const BoneLayout& bones, cons
 
 /// Where a bend of `joints` creases the skin: the joints' centres and, for a finger's proximal
 /// joint, the crotches of the webs beside that finger.
-std::vector<Vec3> crease_centres(const Mesh& rest, const Skeleton& skeleton, const std::vector<Crotch>& crotches,
+std::vector<glm::dvec3> crease_centres(const Mesh& rest, const Skeleton& skeleton, const std::vector<Crotch>& crotches,
                                  const std::vector<int>& joints);
 
 /// Volume enclosed by the faces all of whose vertices belong to `joints`, with each of the
 /// region's boundary loops closed by a fan from its centroid, cm^3.
-double region_volume(const Mesh& mesh, std::span<const Vec3> positions, const BoneLayout& bones,
+double region_volume(const Mesh& mesh, std::span<const glm::dvec3> positions, const BoneLayout& bones,
                      const std::vector<int>& joints);
 
 /// The largest displacement from rest of one of `vertices`, and the vertex (-1: none).
@@ -50,7 +50,7 @@ struct Displacement {
   double distance = 0;  ///< mesh units
   int vertex = -1;
 };
-Displacement largest_displacement(std::span<const Vec3> rest, std::span<const Vec3> posed, const std::vector<int>& vertices);
+Displacement largest_displacement(std::span<const glm::dvec3> rest, std::span<const glm::dvec3> posed, const std::vector<int>& vertices);
 
 /// The skin of the digits `digits` but `except`, split at the webs: the vertices of their phalanges
 /// beyond the crotches of their webs (by more than `margin`, mesh units: about an edge, the
@@ -62,6 +62,6 @@ DigitSkin digit_skin(const Mesh& rest, const BoneLayout& bones, const Skeleton& 
                      const std::vector<Crotch>& crotches, const std::vector<int>& digits, int except, double margin);
 
 /// Fraction along joint j's bone of the point `p` (0 at the joint, 1 at the bone's end).
-double along_bone(const BoneLayout& bones, int j, const Vec3& p);
+double along_bone(const BoneLayout& bones, int j, const glm::dvec3& p);
 
 }  // namespace handrig::quality

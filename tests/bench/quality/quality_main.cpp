@@ -25,12 +25,12 @@
 #include "mesh/mesh_queries.h"
 #include "render/image.h"
 #include "render/offscreen.h"
-#include "view/camera.h"
 #include "rig/digit_gap_layers.h"
 #include "rig/linear_blend_skinning.h"
 #include "rig/posing.h"
 #include "rig/rig_deformer.h"
 #include "rig/rig_file.h"
+#include "view/camera.h"
 
 namespace handrig::quality {
 namespace {
@@ -73,7 +73,7 @@ std::vector<int> joints_named(const Skeleton& s, const std::vector<std::string>&
 double mean_edge_length(const Mesh& mesh) {
   double sum = 0;
   for (const auto& t : mesh.triangles)
-    for (int k = 0; k < 3; ++k) sum += distance(mesh.positions[t[k]], mesh.positions[t[(k + 1) % 3]]);
+    for (int k = 0; k < 3; ++k) sum += glm::distance(mesh.positions[t[k]], mesh.positions[t[(k + 1) % 3]]);
   return sum / (3.0 * static_cast<double>(mesh.face_count()));
 }
 
@@ -110,7 +110,7 @@ int run(int argc, char** argv) {
   const Mesh& rest = loaded.mesh;
   const Skeleton& skeleton = loaded.rig.skeleton;
   const BoneLayout bones = bone_layout(rest.positions, skeleton);
-  const double hand_length = distance(skeleton.joint(*skeleton.find("wrist")).center, bones.tips[*skeleton.find("middle_dip")]);
+  const double hand_length = glm::distance(skeleton.joint(*skeleton.find("wrist")).center, bones.tips[*skeleton.find("middle_dip")]);
   const SkinWeights lbs = distance_skin_weights(rest.positions, skeleton, bones);
   const std::vector<int> digit = vertex_digits(skeleton, bones);
   // The digits (vertex_digits numbers them by their first joint) and the palm (by the root).
@@ -138,14 +138,14 @@ int run(int argc, char** argv) {
 
   struct Method {
     std::string name;
-    std::function<std::vector<Vec3>(const JointAngles&)> pose;
+    std::function<std::vector<glm::dvec3>(const JointAngles&)> pose;
   };
   const std::vector<Method> methods{
       {"DFFD degree 1", [&](const JointAngles& a) { return d1.pose(a); }},
       {"DFFD degree 3", [&](const JointAngles& a) { return d3.pose(a); }},
       {"DFFD degree 3 + inflation", [&](const JointAngles& a) { return d3i.pose(a); }},
       {"LBS, distance weights", [&](const JointAngles& a) {
-         std::vector<Vec3> out(rest.vertex_count());
+         std::vector<glm::dvec3> out(rest.vertex_count());
          linear_blend_skin(rest.positions, lbs, forward_kinematics(skeleton, a), out);
          return out;
        }},
@@ -155,7 +155,7 @@ int run(int argc, char** argv) {
               rest.vertex_count(), rest.face_count(), loaded.rig.points.size(), hand_length, freeze_s);
   std::printf("Webs' crotches (crease centres for their digits' proximal joints, with the joints' centres):");
   for (const Crotch& c : crotches) {
-    const Vec3& x = rest.positions[c.vertex];
+    const glm::dvec3& x = rest.positions[c.vertex];
     std::printf(" %s-%s (%.2f, %.2f, %.2f);", digit_name(c.digit_a).c_str(), digit_name(c.digit_b).c_str(), x.x, x.y, x.z);
   }
   std::printf("\n\n");

@@ -50,7 +50,7 @@ TEST_F(Measures, EachWebsCrotchLiesBetweenItsFingersBeyondTheirKnuckles) {
   for (const Crotch& c : crotches) {
     const Joint& a = skeleton_->joint(mcp_of(c.digit_a));
     const Joint& b = skeleton_->joint(mcp_of(c.digit_b));
-    const Vec3& x = mesh_->positions[c.vertex];
+    const glm::dvec3& x = mesh_->positions[c.vertex];
     EXPECT_GT(x.x, std::min(a.center.x, b.center.x));
     EXPECT_LT(x.x, std::max(a.center.x, b.center.x));
     EXPECT_GT(x.y, std::max(a.center.y, b.center.y) + 1.0);  // cm: the web reaches past the knuckles

@@ -4,6 +4,8 @@
 
 #include <random>
 
+#include <glm/gtc/matrix_access.hpp>
+
 #include "dffd/deformer.h"
 #include "dffd/error.h"
 #include "support/cgal_reference.h"
@@ -14,22 +16,22 @@ namespace {
 
 // Control points: a jittered 5x5x5 lattice over [-0.1, 1.1]^3; mesh vertices: random in [0, 1]^3.
 struct Scene {
-  std::vector<Vec3> vertices = testing::uniform_points(3000, 11);
+  std::vector<glm::dvec3> vertices = testing::uniform_points(3000, 11);
   std::vector<ControlPoint> controls = [] {
     auto p = testing::jittered_grid(125, 0.2, 12);
-    for (auto& x : p) x = x * 1.2 - Vec3{0.1, 0.1, 0.1};
+    for (auto& x : p) x = x * 1.2 - glm::dvec3{0.1, 0.1, 0.1};
     return testing::as_controls(p);
   }();
 };
 
-Mat3 random_matrix(std::mt19937_64& rng, double spread) {
+glm::dmat3 random_matrix(std::mt19937_64& rng, double spread) {
   std::uniform_real_distribution<double> u(-spread, spread);
-  Mat3 m;
-  for (int i = 0; i < 9; ++i) m.m[i] += u(rng);
+  glm::dmat3 m;
+  for (int i = 0; i < 9; ++i) m[i % 3][i / 3] += u(rng);  // row by row
   return m;
 }
 
-ControlPose affine_pose(const std::vector<ControlPoint>& controls, const Mat3& A, const Vec3& t) {
+ControlPose affine_pose(const std::vector<ControlPoint>& controls, const glm::dmat3& A, const glm::dvec3& t) {
   ControlPose pose;
   for (const auto& c : controls) {
     pose.positions.push_back(A * c.rest + t);
@@ -38,9 +40,9 @@ ControlPose affine_pose(const std::vector<ControlPoint>& controls, const Mat3& A
   return pose;
 }
 
-double max_error(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+double max_error(const std::vector<glm::dvec3>& a, const std::vector<glm::dvec3>& b) {
   double worst = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) worst = std::max(worst, distance(a[i], b[i]));
+  for (std::size_t i = 0; i < a.size(); ++i) worst = std::max(worst, glm::distance(a[i], b[i]));
   return worst;
 }
 
@@ -49,12 +51,12 @@ TEST(Deform, IdentityAndAffineAreReproducedByBothDegrees) {
   std::mt19937_64 rng(1);
   for (int degree : {1, 3}) {
     Deformer d(s.vertices, s.controls, {.degree = degree, .cage = {.enabled = false}});
-    const auto identity = d.deform(affine_pose(s.controls, Mat3::identity(), {}));
+    const auto identity = d.deform(affine_pose(s.controls, glm::dmat3(1.0), {}));
     EXPECT_LE(max_error(identity, s.vertices), 1e-12) << "degree " << degree;
-    const Mat3 A = random_matrix(rng, 0.5);
-    const Vec3 t{0.3, -1.2, 2.0};
+    const glm::dmat3 A = random_matrix(rng, 0.5);
+    const glm::dvec3 t{0.3, -1.2, 2.0};
     const auto moved = d.deform(affine_pose(s.controls, A, t));
-    std::vector<Vec3> expected;
+    std::vector<glm::dvec3> expected;
     for (const auto& x : s.vertices) expected.push_back(A * x + t);
     EXPECT_LE(max_error(moved, expected), 1e-11) << "degree " << degree;
   }
@@ -67,20 +69,20 @@ TEST(Deform, CubicMatchesCgalFarinPerCoordinate) {
   std::normal_distribution<double> g(0.0, 0.05);
   ControlPose pose;
   for (const auto& c : s.controls) {
-    pose.positions.push_back(c.rest + Vec3{g(rng), g(rng), g(rng)});
+    pose.positions.push_back(c.rest + glm::dvec3{g(rng), g(rng), g(rng)});
     pose.jacobians.push_back(random_matrix(rng, 0.4));
   }
   const auto ours = d.deform(pose);
   const auto nodes = d.nodes();
   std::vector<double> f(nodes.size());
-  std::vector<Vec3> grad(nodes.size());
+  std::vector<glm::dvec3> grad(nodes.size());
   for (int v = 0; v < static_cast<int>(s.vertices.size()); v += 7) {
     if (d.binding(v) != VertexBinding::Free) continue;
     for (int axis = 0; axis < 3; ++axis) {
       for (std::size_t k = 0; k < s.controls.size(); ++k) {
         f[d.node_of_control(k)] = pose.positions[k][axis];
-        const Mat3& J = *pose.jacobians[k];
-        grad[d.node_of_control(k)] = {J(axis, 0), J(axis, 1), J(axis, 2)};
+        const glm::dmat3& J = *pose.jacobians[k];
+        grad[d.node_of_control(k)] = glm::row(J, axis);
       }
       const double ref = testing::cgal_farin(d.row(v), nodes, f, grad);
       EXPECT_NEAR(ours[v][axis], ref, 1e-10) << "vertex " << v << " axis " << axis;
@@ -100,7 +102,7 @@ TEST(Deform, FastPathEqualsTheBernsteinSumWithWeightsAndJacobians) {
       Deformer d(s.vertices, s.controls, {.degree = degree, .cage = {.enabled = cage}});
       ControlPose pose;
       for (const auto& c : s.controls) {
-        pose.positions.push_back(c.rest + Vec3{g(rng), g(rng), g(rng)});
+        pose.positions.push_back(c.rest + glm::dvec3{g(rng), g(rng), g(rng)});
         pose.jacobians.push_back(random_matrix(rng, 0.3));
       }
       for (double w : {1.0, 0.5, 3.0, 7.5}) {
@@ -126,7 +128,7 @@ TEST(Deform, ConstraintVerticesFollowTheirPointExactly) {
     std::mt19937_64 rng(4);
     std::normal_distribution<double> g(0.0, 0.1);
     ControlPose pose;
-    for (const auto& c : s.controls) pose.positions.push_back(c.rest + Vec3{g(rng), g(rng), g(rng)});
+    for (const auto& c : s.controls) pose.positions.push_back(c.rest + glm::dvec3{g(rng), g(rng), g(rng)});
     const auto out = d.deform(pose);
     const std::size_t n = s.controls.size();
     EXPECT_EQ(out[5], pose.positions[n - 3]);
@@ -140,11 +142,11 @@ TEST(Deform, MovingOnePointChangesExactlyItsRegion) {
   Scene s;
   for (int degree : {1, 3}) {
     Deformer d(s.vertices, s.controls, {.degree = degree});
-    const ControlPose rest = affine_pose(s.controls, Mat3::identity(), {});
+    const ControlPose rest = affine_pose(s.controls, glm::dmat3(1.0), {});
     const auto before = d.deform(rest);
     const int k = 62;  // an interior lattice point
     ControlPose moved = rest;
-    moved.positions[k] += Vec3{0.05, -0.02, 0.03};
+    moved.positions[k] += glm::dvec3{0.05, -0.02, 0.03};
     const auto after = d.deform(moved);
     std::vector<double> u(s.vertices.size(), 0.0);
     const auto region = d.region_of_influence(k);
@@ -167,18 +169,18 @@ TEST(Deform, ARaisedWeightPullsItsRegionTowardsThePointAndNothingElse) {
   s.controls[k].kind = PointKind::Inflation;
   for (int degree : {1, 3}) {
     Deformer d(s.vertices, s.controls, {.degree = degree});
-    ControlPose pose = affine_pose(s.controls, Mat3::identity(), {});
+    ControlPose pose = affine_pose(s.controls, glm::dmat3(1.0), {});
     pose.weights.assign(s.controls.size(), 1.0);
     pose.weights[k] = 4.0;
     const auto out = d.deform(pose);
     std::vector<double> u(s.vertices.size(), 0.0);
     for (const auto& r : d.region_of_influence(k)) u[r.vertex] = r.u;
-    const Vec3 p = s.controls[k].rest;
+    const glm::dvec3 p = s.controls[k].rest;
     for (std::size_t v = 0; v < s.vertices.size(); ++v) {
       if (u[v] > 1e-12) {
-        EXPECT_LT(distance(out[v], p), distance(s.vertices[v], p)) << v;
+        EXPECT_LT(glm::distance(out[v], p), glm::distance(s.vertices[v], p)) << v;
       } else if (u[v] == 0) {
-        EXPECT_LE(distance(out[v], s.vertices[v]), 1e-12) << v;
+        EXPECT_LE(glm::distance(out[v], s.vertices[v]), 1e-12) << v;
       }
     }
   }
@@ -187,15 +189,16 @@ TEST(Deform, ARaisedWeightPullsItsRegionTowardsThePointAndNothingElse) {
 TEST(Deform, EstimatedJacobiansRecoverAnAffineMotion) {
   Scene s;
   std::mt19937_64 rng(5);
-  const Mat3 A = random_matrix(rng, 0.3);
+  const glm::dmat3 A = random_matrix(rng, 0.3);
   Deformer d(s.vertices, s.controls, {.degree = 3, .cage = {.enabled = false}});
   ControlPose pose = affine_pose(s.controls, A, {1, 2, 3});
   const auto J = d.estimate_jacobians(pose.positions);
   for (const auto& j : J)
-    for (int i = 0; i < 9; ++i) EXPECT_NEAR(j.m[i], A.m[i], 1e-9);
+    for (int c = 0; c < 3; ++c)
+      for (int r = 0; r < 3; ++r) EXPECT_NEAR(j[c][r], A[c][r], 1e-9);
   pose.jacobians.clear();  // estimated inside deform: still reproduces the affine map
-  std::vector<Vec3> expected;
-  for (const auto& x : s.vertices) expected.push_back(A * x + Vec3{1, 2, 3});
+  std::vector<glm::dvec3> expected;
+  for (const auto& x : s.vertices) expected.push_back(A * x + glm::dvec3{1, 2, 3});
   EXPECT_LE(max_error(d.deform(pose), expected), 1e-9);
 }
 
@@ -206,7 +209,7 @@ TEST(Deform, OutsideVerticesStayWhenTheCageIsOff) {
   const int v = static_cast<int>(s.vertices.size()) - 1;
   EXPECT_EQ(d.binding(v), VertexBinding::Outside);
   EXPECT_TRUE(d.row(v).empty());
-  const auto out = d.deform(affine_pose(s.controls, Mat3::identity(), {1, 0, 0}));
+  const auto out = d.deform(affine_pose(s.controls, glm::dmat3(1.0), {1, 0, 0}));
   EXPECT_EQ(out[v], s.vertices[v]);
 }
 
@@ -217,8 +220,8 @@ TEST(Deform, TheCageMakesEveryVertexInteriorAndStaysPut) {
   EXPECT_EQ(d.cage_count(), 8);
   for (std::size_t v = 0; v < s.vertices.size(); ++v) EXPECT_EQ(d.binding(v), VertexBinding::Free);
   // Moving every control point far: vertices near the cage barely move, the cage holds.
-  const auto out = d.deform(affine_pose(s.controls, Mat3::identity(), {0.5, 0, 0}));
-  EXPECT_LT(distance(out.back(), s.vertices.back()), 0.5);
+  const auto out = d.deform(affine_pose(s.controls, glm::dmat3(1.0), {0.5, 0, 0}));
+  EXPECT_LT(glm::distance(out.back(), s.vertices.back()), 0.5);
 }
 
 }  // namespace

@@ -11,7 +11,7 @@ namespace {
 
 using ::testing::HasSubstr;
 
-std::string error_of(std::span<const Vec3> vertices, const std::vector<ControlPoint>& controls, DffdOptions o = {}) {
+std::string error_of(std::span<const glm::dvec3> vertices, const std::vector<ControlPoint>& controls, DffdOptions o = {}) {
   try {
     Deformer d(vertices, controls, o);
   } catch (const InputError& e) {
@@ -20,7 +20,7 @@ std::string error_of(std::span<const Vec3> vertices, const std::vector<ControlPo
   return "no error";
 }
 
-const std::vector<Vec3> kVertices = testing::uniform_points(50, 1);
+const std::vector<glm::dvec3> kVertices = testing::uniform_points(50, 1);
 const std::vector<ControlPoint> kGood = testing::as_controls(testing::jittered_grid(27, 0.1, 2));
 
 TEST(Degenerate, FewerThanFourControlPoints) {
@@ -67,7 +67,7 @@ TEST(Degenerate, BadDegreeAndCage) {
 TEST(Degenerate, ConstraintVertices) {
   auto bad = kGood;
   bad.push_back({kVertices[3], PointKind::Constraint, 1.0, 3});
-  bad.push_back({kVertices[3] + Vec3{1e-3, 0, 0}, PointKind::Constraint, 1.0, 3});
+  bad.push_back({kVertices[3] + glm::dvec3{1e-3, 0, 0}, PointKind::Constraint, 1.0, 3});
   EXPECT_THAT(error_of(kVertices, bad), HasSubstr("are both bound to vertex 3"));
   bad = kGood;
   bad.push_back({kVertices[3], PointKind::Constraint, 1.0, 50});

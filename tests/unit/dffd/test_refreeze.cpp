@@ -31,9 +31,9 @@ ControlPose jiggle(const Deformer& d, std::uint64_t seed) {
   std::normal_distribution<double> g(0.0, 0.03);
   ControlPose pose;
   for (const auto& c : d.controls()) {
-    pose.positions.push_back(c.rest + Vec3{g(rng), g(rng), g(rng)});
-    Mat3 J;
-    for (double& m : J.m) m += g(rng);
+    pose.positions.push_back(c.rest + glm::dvec3{g(rng), g(rng), g(rng)});
+    glm::dmat3 J;
+    for (int i = 0; i < 9; ++i) J[i % 3][i / 3] += g(rng);  // row by row
     pose.jacobians.push_back(J);
   }
   return pose;
@@ -45,7 +45,7 @@ TEST_P(Refreeze, HundredRandomEditsEqualAFullFreeze) {
   const bool cage = GetParam();
   const auto vertices = testing::uniform_points(2000, 21);
   auto lattice = testing::jittered_grid(64, 0.2, 22);
-  for (auto& x : lattice) x = x * 1.2 - Vec3{0.1, 0.1, 0.1};
+  for (auto& x : lattice) x = x * 1.2 - glm::dvec3{0.1, 0.1, 0.1};
   std::vector<ControlPoint> controls = testing::as_controls(lattice);
   controls[10].kind = PointKind::Inflation;
   controls[10].weight = 1.4;
@@ -59,7 +59,7 @@ TEST_P(Refreeze, HundredRandomEditsEqualAFullFreeze) {
     // Edit only points strictly inside the mesh's box, so the cage stays and the edit is local.
     std::vector<int> movable;
     for (std::size_t k = 0; k < local.control_count(); ++k) {
-      const Vec3& p = local.controls()[k].rest;
+      const glm::dvec3& p = local.controls()[k].rest;
       if (p.x > 0 && p.x < 1 && p.y > 0 && p.y < 1 && p.z > 0 && p.z < 1) movable.push_back(static_cast<int>(k));
     }
     const int op = movable.size() < 10 ? 0 : static_cast<int>(rng() % 3);
@@ -92,7 +92,7 @@ TEST_P(Refreeze, HundredRandomEditsEqualAFullFreeze) {
     if (edit % 10 == 0) {
       const ControlPose pose = jiggle(local, edit);
       const auto a = local.deform(pose), b = full.deform(pose);
-      for (std::size_t v = 0; v < a.size(); ++v) ASSERT_LE(distance(a[v], b[v]), 1e-11) << "edit " << edit;
+      for (std::size_t v = 0; v < a.size(); ++v) ASSERT_LE(glm::distance(a[v], b[v]), 1e-11) << "edit " << edit;
     }
   }
   EXPECT_GT(edits, 90);
@@ -105,7 +105,7 @@ INSTANTIATE_TEST_SUITE_P(CageOnAndOff, Refreeze, ::testing::Bool());
 TEST(RefreezeEdits, AFailedEditChangesNothing) {
   const auto vertices = testing::uniform_points(500, 31);
   auto lattice = testing::jittered_grid(27, 0.2, 32);
-  for (auto& x : lattice) x = x * 1.2 - Vec3{0.1, 0.1, 0.1};
+  for (auto& x : lattice) x = x * 1.2 - glm::dvec3{0.1, 0.1, 0.1};
   Deformer d(vertices, testing::as_controls(lattice));
   const auto before = d.controls().size();
   EXPECT_THROW(d.insert_control_point({lattice[3], PointKind::Standard, 1.0, std::nullopt}), InputError);
@@ -119,12 +119,12 @@ TEST(RefreezeEdits, AFailedEditChangesNothing) {
 TEST(RefreezeEdits, ChangingAWeightKeepsTheFastPathExact) {
   const auto vertices = testing::uniform_points(1000, 41);
   auto lattice = testing::jittered_grid(64, 0.2, 42);
-  for (auto& x : lattice) x = x * 1.2 - Vec3{0.1, 0.1, 0.1};
+  for (auto& x : lattice) x = x * 1.2 - glm::dvec3{0.1, 0.1, 0.1};
   Deformer d(vertices, testing::as_controls(lattice));
   d.set_control_point_weight(21, PointKind::Inflation, 2.5);
   ControlPose pose = jiggle(d, 7);
   const auto a = d.deform(pose), b = d.deform_reference(pose);
-  for (std::size_t v = 0; v < a.size(); ++v) ASSERT_LE(distance(a[v], b[v]), 1e-9);
+  for (std::size_t v = 0; v < a.size(); ++v) ASSERT_LE(glm::distance(a[v], b[v]), 1e-9);
 }
 
 }  // namespace
@@ -136,7 +136,7 @@ namespace {
 TEST(RefreezeEdits, AConstraintPointTurnedInflationKeepsTheFastPathExact) {
   const auto vertices = testing::uniform_points(1000, 51);
   auto lattice = testing::jittered_grid(64, 0.2, 52);
-  for (auto& x : lattice) x = x * 1.2 - Vec3{0.1, 0.1, 0.1};
+  for (auto& x : lattice) x = x * 1.2 - glm::dvec3{0.1, 0.1, 0.1};
   auto controls = testing::as_controls(lattice);
   controls.push_back({vertices[17], PointKind::Constraint, 1.0, 17});
   Deformer d(vertices, controls);
@@ -145,7 +145,7 @@ TEST(RefreezeEdits, AConstraintPointTurnedInflationKeepsTheFastPathExact) {
   EXPECT_EQ(d.binding(17), VertexBinding::Free);
   const ControlPose pose = jiggle(d, 8);
   const auto a = d.deform(pose), b = d.deform_reference(pose);
-  for (std::size_t v = 0; v < a.size(); ++v) ASSERT_LE(distance(a[v], b[v]), 1e-9) << v;
+  for (std::size_t v = 0; v < a.size(); ++v) ASSERT_LE(glm::distance(a[v], b[v]), 1e-9) << v;
 }
 
 /// Undoing an insertion by removing the point again recomputes its region, which sums the same
@@ -154,7 +154,7 @@ TEST(RefreezeEdits, AConstraintPointTurnedInflationKeepsTheFastPathExact) {
 TEST(RefreezeEdits, RestoringTheRowsTheEditsReplacedGivesTheFreezeBackBitForBit) {
   const auto vertices = testing::uniform_points(2000, 31);
   auto lattice = testing::jittered_grid(64, 0.2, 32);
-  for (auto& x : lattice) x = x * 1.2 - Vec3{0.1, 0.1, 0.1};
+  for (auto& x : lattice) x = x * 1.2 - glm::dvec3{0.1, 0.1, 0.1};
   Deformer d(vertices, testing::as_controls(lattice), {.degree = 3, .cage = {.enabled = false}});
   const SavedRows all = d.saved_rows([&] {
     std::vector<int> v(d.vertex_count());
@@ -162,7 +162,7 @@ TEST(RefreezeEdits, RestoringTheRowsTheEditsReplacedGivesTheFreezeBackBitForBit)
     return v;
   }());
   const ControlPose pose = jiggle(d, 33);
-  const std::vector<Vec3> deformed = d.deform(pose);
+  const std::vector<glm::dvec3> deformed = d.deform(pose);
 
   const EditStats inserted = d.insert_control_point({{0.52, 0.47, 0.55}, PointKind::Standard, 1.0, std::nullopt});
   ASSERT_FALSE(inserted.full);

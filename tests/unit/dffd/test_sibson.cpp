@@ -4,6 +4,7 @@
 #include <map>
 #include <random>
 
+#include "dffd/box3.h"
 #include "dffd/delaunay.h"
 #include "dffd/sibson.h"
 #include "support/cgal_reference.h"
@@ -14,31 +15,31 @@ namespace {
 
 using testing::CgalSibson;
 
-double hull_size(const std::vector<Vec3>& points) {
+double hull_size(const std::vector<glm::dvec3>& points) {
   Box3 box;
   for (const auto& p : points) box.extend(p);
   return box.diagonal();
 }
 
 // Properties every coordinate vector must have: u >= 0, sum 1, sum u p = x.
-void expect_properties(const std::vector<Vec3>& points, const Vec3& x, const std::vector<NeighborWeight>& u,
+void expect_properties(const std::vector<glm::dvec3>& points, const glm::dvec3& x, const std::vector<NeighborWeight>& u,
                        double tol) {
   double sum = 0;
-  Vec3 centroid;
+  glm::dvec3 centroid;
   for (const auto& e : u) {
     EXPECT_GE(e.u, 0.0);
     sum += e.u;
     centroid += e.u * points[e.id];
   }
   EXPECT_NEAR(sum, 1.0, 1e-12);
-  EXPECT_LE(distance(centroid, x), tol * hull_size(points)) << "linear precision";
+  EXPECT_LE(glm::distance(centroid, x), tol * hull_size(points)) << "linear precision";
   for (std::size_t i = 1; i < u.size(); ++i) EXPECT_LT(u[i - 1].id, u[i].id) << "rows sorted by id";
 }
 
 struct Case {
   const char* name;
-  std::vector<Vec3> points;
-  std::vector<Vec3> queries;
+  std::vector<glm::dvec3> points;
+  std::vector<glm::dvec3> queries;
   double tol;
 };
 
@@ -49,7 +50,7 @@ std::size_t compare_with_cgal(const Case& c) {
   CgalSibson cgal(c.points);
   std::vector<NeighborWeight> a, b;
   std::size_t compared = 0;
-  for (const Vec3& x : c.queries) {
+  for (const glm::dvec3& x : c.queries) {
     const SibsonStatus status = ours.compute(x, a);
     const bool inside = cgal.coordinates(x, b);
     if (!inside) {
@@ -131,9 +132,9 @@ TEST(Sibson, DeltaPropertyAtThePoints) {
 
 TEST(Sibson, OutsideAndOnTheHullHaveNoCoordinates) {
   // The unit cube's corners plus interior points: the hull is the cube.
-  std::vector<Vec3> points;
+  std::vector<glm::dvec3> points;
   for (int i = 0; i < 8; ++i) points.push_back({double(i & 1), double((i >> 1) & 1), double((i >> 2) & 1)});
-  for (const auto& p : testing::uniform_points(50, 4)) points.push_back(p * 0.8 + Vec3{0.1, 0.1, 0.1});
+  for (const auto& p : testing::uniform_points(50, 4)) points.push_back(p * 0.8 + glm::dvec3{0.1, 0.1, 0.1});
   Delaunay dt(points, {});
   SibsonQuery q(dt.tets());
   std::vector<NeighborWeight> u;
@@ -148,7 +149,7 @@ TEST(Sibson, OutsideAndOnTheHullHaveNoCoordinates) {
 
 TEST(Sibson, OneOffFunctionMatchesTheQueryObject) {
   const auto points = testing::uniform_points(60, 5);
-  const Vec3 x{0.4, 0.5, 0.6};
+  const glm::dvec3 x{0.4, 0.5, 0.6};
   const auto once = sibson_coordinates(points, x);
   Delaunay dt(points, {});
   SibsonQuery q(dt.tets());
@@ -174,23 +175,23 @@ TEST(Sibson, CenterErrorBoundsTheRoundedCircumcenter) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   int slivers = 0;
   for (int i = 0; i < 3000; ++i) {
-    const Vec3 p0{u(rng), u(rng), u(rng)}, p1{u(rng), u(rng), u(rng)}, p2{u(rng), u(rng), u(rng)};
-    Vec3 p3{u(rng), u(rng), u(rng)};
+    const glm::dvec3 p0{u(rng), u(rng), u(rng)}, p1{u(rng), u(rng), u(rng)}, p2{u(rng), u(rng), u(rng)};
+    glm::dvec3 p3{u(rng), u(rng), u(rng)};
     if (i % 2) {  // flatten towards the plane of the first three: slivers down to 1e-12 thick
-      const Vec3 n = cross(p1 - p0, p2 - p0);
+      const glm::dvec3 n = glm::cross(p1 - p0, p2 - p0);
       const double t = std::pow(10.0, -1 - (i % 12));
-      p3 = p3 - (dot(p3 - p0, n) / dot(n, n)) * n + (t / norm(n)) * n;
+      p3 = p3 - (glm::dot(p3 - p0, n) / glm::dot(n, n)) * n + (t / glm::length(n)) * n;
       ++slivers;
     }
-    const Delaunay dt(std::vector<Vec3>{p0, p1, p2, p3}, {});
+    const Delaunay dt(std::vector<glm::dvec3>{p0, p1, p2, p3}, {});
     const TetMesh& t = dt.tets();
     ASSERT_EQ(t.cell_count(), 1u);
     const auto& v = t.cells[0];
-    const Vec3 exact = testing::exact_circumcenter(t.points[v[0]], t.points[v[1]], t.points[v[2]], t.points[v[3]]);
-    const Vec3& center = t.spheres[0].center;
-    const double actual = distance(center, exact);
+    const glm::dvec3 exact = testing::exact_circumcenter(t.points[v[0]], t.points[v[1]], t.points[v[2]], t.points[v[3]]);
+    const glm::dvec3& center = t.spheres[0].center;
+    const double actual = glm::distance(center, exact);
     const double bound = center_error(t.points[v[0]], t.points[v[1]], t.points[v[2]], t.points[v[3]], center);
-    EXPECT_LE(actual, bound + 1e-16 * norm(exact)) << "tetrahedron " << i;
+    EXPECT_LE(actual, bound + 1e-16 * glm::length(exact)) << "tetrahedron " << i;
   }
   EXPECT_GT(slivers, 1000);
 }

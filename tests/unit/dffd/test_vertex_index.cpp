@@ -11,22 +11,22 @@ namespace handrig {
 namespace {
 
 TEST(VertexIndex, BallQueriesAgreeWithAScanOfEveryVertex) {
-  const std::vector<Vec3> points = testing::uniform_points(3000, 41);
+  const std::vector<glm::dvec3> points = testing::uniform_points(3000, 41);
   const VertexIndex index(points);
-  for (const Vec3& center : testing::uniform_points(20, 42)) {
+  for (const glm::dvec3& center : testing::uniform_points(20, 42)) {
     const double r2 = 0.02;
     std::vector<int> found;
     index.in_ball(center, r2, found);
     std::sort(found.begin(), found.end());
     std::vector<int> expected;
     for (std::size_t v = 0; v < points.size(); ++v)
-      if (dot(points[v] - center, points[v] - center) <= r2) expected.push_back(static_cast<int>(v));
+      if (glm::dot(points[v] - center, points[v] - center) <= r2) expected.push_back(static_cast<int>(v));
     EXPECT_EQ(found, expected);
   }
 }
 
 TEST(VertexIndex, AnIndexOfNoVerticesFindsNone) {
-  const VertexIndex index(std::vector<Vec3>{});
+  const VertexIndex index(std::vector<glm::dvec3>{});
   std::vector<int> found;
   index.in_ball({0, 0, 0}, 1e6, found);
   EXPECT_TRUE(found.empty());

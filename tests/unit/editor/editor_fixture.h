@@ -28,7 +28,7 @@ inline Editor finger_editor(EditorOptions options = {}) {
 /// What undo must restore: the rig (exactly), the posed skin, the selection.
 struct Snapshot {
   Rig rig;
-  std::vector<Vec3> skin;
+  std::vector<glm::dvec3> skin;
   Selection selection;
 };
 
@@ -37,10 +37,10 @@ inline Snapshot snapshot(const Editor& editor) {
 }
 
 /// Largest distance between corresponding vertices, over the finger's size (~11).
-inline double skin_difference(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+inline double skin_difference(const std::vector<glm::dvec3>& a, const std::vector<glm::dvec3>& b) {
   if (a.size() != b.size()) return INFINITY;
   double d = 0;
-  for (std::size_t v = 0; v < a.size(); ++v) d = std::max(d, distance(a[v], b[v]));
+  for (std::size_t v = 0; v < a.size(); ++v) d = std::max(d, glm::distance(a[v], b[v]));
   return d / 11.0;
 }
 

@@ -16,7 +16,7 @@ using testing::finger_editor;
 using testing::same_state;
 using testing::snapshot;
 
-Vec3 position(const Editor& e, int id) { return e.state().rig().points[*e.state().rig().point_index(id)].position; }
+glm::dvec3 position(const Editor& e, int id) { return e.state().rig().points[*e.state().rig().point_index(id)].position; }
 
 TEST(Drag, AnglesOfOneJointMergeIntoOneStepUntilTheDragEnds) {
   Editor editor = finger_editor();
@@ -41,8 +41,8 @@ TEST(Drag, AnglesOfOneJointMergeIntoOneStepUntilTheDragEnds) {
 TEST(Drag, MovesOfOneSetOfPointsMerge) {
   Editor editor = finger_editor();
   const testing::Snapshot start = snapshot(editor);
-  const Vec3 p = position(editor, 170), q = position(editor, 171);
-  for (int k = 1; k <= 4; ++k) editor.drag(move_points({{170, p + Vec3{0.02 * k, 0, 0}}, {171, q + Vec3{0.02 * k, 0, 0}}}));
+  const glm::dvec3 p = position(editor, 170), q = position(editor, 171);
+  for (int k = 1; k <= 4; ++k) editor.drag(move_points({{170, p + glm::dvec3{0.02 * k, 0, 0}}, {171, q + glm::dvec3{0.02 * k, 0, 0}}}));
   EXPECT_EQ(editor.undo_depth(), 1u);
   editor.drag(move_points({{170, p}}));  // another set
   EXPECT_EQ(editor.undo_depth(), 2u);
@@ -62,10 +62,10 @@ TEST(Drag, AnEditBetweenTwoDragsSeparatesThem) {
 TEST(Drag, InTheViewPlaneAtRest) {
   Editor editor = finger_editor();
   editor.set_view(view::NamedView::back);  // right = +x, up = +y
-  const Vec3 p = position(editor, 170);
+  const glm::dvec3 p = position(editor, 170);
   const auto targets = dragged_points(editor.state(), {170}, 10, -20);
   ASSERT_EQ(targets.size(), 1u);
-  const Vec3 d = targets[0].second - p;
+  const glm::dvec3 d = targets[0].second - p;
   EXPECT_GT(d.x, 0);
   EXPECT_GT(d.y, 0);
   EXPECT_NEAR(d.z, 0, 1e-12);
@@ -79,9 +79,9 @@ TEST(Drag, APosedPointMovesWithTheCursorOnThePosedSkin) {
   editor.execute(set_joint_angle("pip", "flex", 90));
   editor.set_view(view::NamedView::back);
   const int k = *editor.state().rig().point_index(170);
-  const Vec3 before = editor.state().control_pose().positions[k];
+  const glm::dvec3 before = editor.state().control_pose().positions[k];
   editor.execute(move_points(dragged_points(editor.state(), {170}, 0, -10)));
-  const Vec3 after = editor.state().control_pose().positions[k];
+  const glm::dvec3 after = editor.state().control_pose().positions[k];
   EXPECT_GT(after.y - before.y, 0.05);
   EXPECT_NEAR(after.x - before.x, 0, 1e-9);
   EXPECT_NEAR(after.z - before.z, 0, 1e-9);
@@ -94,11 +94,11 @@ TEST(Drag, AJointCentreUnderABentParentFollowsTheCursor) {
   Editor editor = finger_editor();
   editor.execute(set_joint_angle("mcp", "flex", 90));
   editor.set_view(view::NamedView::back);
-  const Vec3 right = dragged_joint_center(editor.state(), 1, 10, 0) - Vec3{0, 5, 0};
+  const glm::dvec3 right = dragged_joint_center(editor.state(), 1, 10, 0) - glm::dvec3{0, 5, 0};
   EXPECT_GT(right.x, 0.05);
   EXPECT_NEAR(right.y, 0, 1e-9);
   EXPECT_NEAR(right.z, 0, 1e-9);
-  const Vec3 up = dragged_joint_center(editor.state(), 1, 0, -10) - Vec3{0, 5, 0};
+  const glm::dvec3 up = dragged_joint_center(editor.state(), 1, 0, -10) - glm::dvec3{0, 5, 0};
   EXPECT_GT(up.z, 0.05);
   EXPECT_NEAR(up.x, 0, 1e-9);
   EXPECT_NEAR(up.y, 0, 1e-9);
@@ -122,7 +122,7 @@ TEST(Drag, AConstraintPointRebindsToTheNearestVertex) {
     }
   }
   ASSERT_GE(target, 0);
-  editor.execute(move_points({{131, mesh.positions[target] + Vec3{0.01, 0.01, 0}}}));
+  editor.execute(move_points({{131, mesh.positions[target] + glm::dvec3{0.01, 0.01, 0}}}));
   const RigPoint& after = editor.state().rig().points[*editor.state().rig().point_index(131)];
   EXPECT_EQ(after.vertex, target);
   EXPECT_EQ(after.position, mesh.positions[target]);

@@ -55,9 +55,9 @@ TEST(LocalRefreeze, AfterSpawnsMovesKindChangesAndDeletesEqualsFullFreeze) {
   editor.undo();
   editor.undo();
   EXPECT_LE(largest_row_difference(editor.state()), 1e-12);
-  const std::vector<Vec3> posed = editor.state().skin();
+  const std::vector<glm::dvec3> posed = editor.state().skin();
   LiveDeformer fresh(editor.state().rig(), editor.state().mesh().positions, 1);
-  std::vector<Vec3> expected(posed.size());
+  std::vector<glm::dvec3> expected(posed.size());
   fresh.deform(editor.state().rig(), editor.state().control_pose(), expected);
   EXPECT_LE(testing::skin_difference(posed, expected), 1e-12);
 }
@@ -80,7 +80,7 @@ TEST(LocalRefreeze, PosingOnlyDeformsAndAnEditAtRestRecomputesOnlyNearbyVertices
   EXPECT_FALSE(editor.state().deformer().last_update().full);
   EXPECT_EQ(editor.state().deformer().last_update().recomputed, 0u);
   const RigPoint& p = editor.state().rig().points[*editor.state().rig().point_index(200)];
-  editor.execute(move_points({{200, p.position + Vec3{0, 0.05, 0}}}));
+  editor.execute(move_points({{200, p.position + glm::dvec3{0, 0.05, 0}}}));
   EXPECT_FALSE(editor.state().deformer().last_update().full);
   EXPECT_GT(editor.state().deformer().last_update().recomputed, 0u);
   EXPECT_LT(editor.state().deformer().last_update().recomputed, v / 2);

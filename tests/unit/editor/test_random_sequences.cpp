@@ -40,9 +40,9 @@ class RandomCommands {
       case 3: return delete_points(some_points(rig, 1, 2));
       case 4:
       case 5: {
-        std::vector<std::pair<int, Vec3>> targets;
+        std::vector<std::pair<int, glm::dvec3>> targets;
         for (const int id : some_points(rig, 1, 3))
-          targets.emplace_back(id, rig.points[*rig.point_index(id)].position + Vec3{real(-0.05, 0.05), real(-0.05, 0.05), real(-0.05, 0.05)});
+          targets.emplace_back(id, rig.points[*rig.point_index(id)].position + glm::dvec3{real(-0.05, 0.05), real(-0.05, 0.05), real(-0.05, 0.05)});
         return move_points(targets);
       }
       case 6: return move_points(dragged_points(s, some_points(rig, 1, 2), real(-5, 5), real(-5, 5)));

@@ -4,6 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "dffd/box3.h"
 #include "editor/joint_commands.h"
 #include "editor/joint_segments.h"
 #include "editor/point_commands.h"
@@ -18,23 +19,23 @@ namespace {
 using ::testing::HasSubstr;
 using testing::finger_editor;
 
-Vec3 centroid(const Mesh& mesh, int t) {
+glm::dvec3 centroid(const Mesh& mesh, int t) {
   const auto& tri = mesh.triangles[t];
-  return (mesh.positions[tri[0]] + mesh.positions[tri[1]] + mesh.positions[tri[2]]) / 3.0;
+  return (mesh.positions[tri[0]] + mesh.positions[tri[1]] + mesh.positions[tri[2]]) * (1.0 / 3.0);
 }
 
-Vec3 unit_normal(const Mesh& mesh, int t) {
+glm::dvec3 unit_normal(const Mesh& mesh, int t) {
   const auto& tri = mesh.triangles[t];
-  const Vec3 n = cross(mesh.positions[tri[1]] - mesh.positions[tri[0]], mesh.positions[tri[2]] - mesh.positions[tri[0]]);
-  return n / norm(n);
+  const glm::dvec3 n = glm::cross(mesh.positions[tri[1]] - mesh.positions[tri[0]], mesh.positions[tri[2]] - mesh.positions[tri[0]]);
+  return glm::normalize(n);
 }
 
 /// A triangle of the finger whose rest centroid has y in (lo, hi) and lies on the side facing
 /// `side` (the back, +z, by default).
-int triangle_between(const Mesh& mesh, double lo, double hi, const Vec3& side = {0, 0, 1}) {
+int triangle_between(const Mesh& mesh, double lo, double hi, const glm::dvec3& side = {0, 0, 1}) {
   for (std::size_t t = 0; t < mesh.face_count(); ++t) {
-    const Vec3 c = centroid(mesh, static_cast<int>(t));
-    if (c.y > lo && c.y < hi && dot(c, side) > 0.7) return static_cast<int>(t);
+    const glm::dvec3 c = centroid(mesh, static_cast<int>(t));
+    if (c.y > lo && c.y < hi && glm::dot(c, side) > 0.7) return static_cast<int>(t);
   }
   return -1;
 }
@@ -51,13 +52,13 @@ TEST(Spawn, StandardPointOverTheTriangleBarycentreAtAnOffsetRelativeToTheMesh) {
   const std::string note = editor.execute(spawn_point(PointKind::Standard, {t, {0.7, 0.2, 0.1}}));
   const RigPoint p = newest(editor);  // a copy: the next edit replaces the rig
   Box3 box;
-  for (const Vec3& v : mesh.positions) box.extend(v);
+  for (const glm::dvec3& v : mesh.positions) box.extend(v);
   const double offset = 0.015 * box.diagonal();
   EXPECT_EQ(p.id, 219);
   EXPECT_EQ(p.kind, PointKind::Standard);
   EXPECT_EQ(p.triangle, t);
   EXPECT_DOUBLE_EQ(*p.offset, offset);
-  EXPECT_LT(distance(p.position, centroid(mesh, t) + unit_normal(mesh, t) * offset), 1e-12);
+  EXPECT_LT(glm::distance(p.position, centroid(mesh, t) + unit_normal(mesh, t) * offset), 1e-12);
   EXPECT_EQ(editor.state().selection.points.back(), 219);
   EXPECT_THAT(note, HasSubstr("spawned standard point 219, influenced by wrinkle pip"));
   EXPECT_EQ(wrinkle(editor, "pip").influenced_points.back(), 219);
@@ -86,7 +87,7 @@ TEST(Spawn, InflationPointFurtherOut) {
   const RigPoint p = newest(editor);  // a copy: the next edit replaces the rig
   EXPECT_EQ(p.kind, PointKind::Inflation);
   EXPECT_GT(*p.offset, 0.05 * 10);
-  EXPECT_LT(distance(p.position, centroid(mesh, t) + unit_normal(mesh, t) * *p.offset), 1e-12);
+  EXPECT_LT(glm::distance(p.position, centroid(mesh, t) + unit_normal(mesh, t) * *p.offset), 1e-12);
 }
 
 TEST(Spawn, APickOnThePosedSkinMapsBackToRestAndPosingMovesThePointAtOnce) {
@@ -97,20 +98,20 @@ TEST(Spawn, APickOnThePosedSkinMapsBackToRestAndPosingMovesThePointAtOnce) {
   const int t = triangle_between(mesh, 7, 8.5, {-1, 0, 0});  // facing the side view's camera (-x)
   // Where triangle t's centroid is on the posed skin, and its pixel from the side.
   const auto& tri = mesh.triangles[t];
-  const Vec3 posed = (editor.state().skin()[tri[0]] + editor.state().skin()[tri[1]] + editor.state().skin()[tri[2]]) / 3.0;
+  const glm::dvec3 posed = (editor.state().skin()[tri[0]] + editor.state().skin()[tri[1]] + editor.state().skin()[tri[2]]) * (1.0 / 3.0);
   const auto pixel = view::project(editor.state().view.camera, editor.state().view.viewport, posed);
   ASSERT_TRUE(pixel);
   const SkinPick pick = editor.pick(pixel->pixel);
-  const Vec3 rest = rest_point(mesh, pick);
-  EXPECT_LT(distance(rest, centroid(mesh, t)), 0.3);  // the same place at rest, not where the posed skin is
-  EXPECT_GT(distance(rest, posed), 2.0);
+  const glm::dvec3 rest = rest_point(mesh, pick);
+  EXPECT_LT(glm::distance(rest, centroid(mesh, t)), 0.3);  // the same place at rest, not where the posed skin is
+  EXPECT_GT(glm::distance(rest, posed), 2.0);
   editor.execute(spawn_point(PointKind::Standard, pick));
   const RigPoint p = newest(editor);  // a copy: the next edit replaces the rig
   EXPECT_GT(p.position.y, 6.5);  // at rest, on the distal segment
   // It rides with pip: turned 90 degrees about -x through (0, 5, 0): (x, y, z) - c -> (x, z, -y).
-  const Vec3 r = p.position - Vec3{0, 5, 0};
-  const Vec3 expected = Vec3{0, 5, 0} + Vec3{r.x, r.z, -r.y};
-  EXPECT_LT(distance(editor.state().control_pose().positions.back(), expected), 1e-9);
+  const glm::dvec3 r = p.position - glm::dvec3{0, 5, 0};
+  const glm::dvec3 expected = glm::dvec3{0, 5, 0} + glm::dvec3{r.x, r.z, -r.y};
+  EXPECT_LT(glm::distance(editor.state().control_pose().positions.back(), expected), 1e-9);
 }
 
 TEST(Spawn, ABasePointJoinsNoWrinkle) {

@@ -36,7 +36,7 @@ void bent(Editor& e) { e.execute(set_joint_angle("pip", "flex", 60)); }
 /// for what morphology will produce.
 RigDocument scaled_finger() {
   RigDocument d = finger_document();
-  for (Vec3& p : d.mesh.positions) p = p * 1.1;
+  for (glm::dvec3& p : d.mesh.positions) p = p * 1.1;
   for (RigPoint& p : d.rig.points) p.position = p.position * 1.1;
   d.mesh_file.clear();
   return d;

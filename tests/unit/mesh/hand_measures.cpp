@@ -8,11 +8,11 @@
 
 namespace handrig::testing {
 
-std::vector<std::vector<Vec3>> cross_section_loops(const Mesh& mesh, int axis, double value) {
+std::vector<std::vector<glm::dvec3>> cross_section_loops(const Mesh& mesh, int axis, double value) {
   // Each cut triangle gives a segment between two cut edges; segments sharing an edge are on
   // the same loop (union-find over the cut edges).
   std::map<std::pair<int, int>, int> edge_id;
-  std::vector<Vec3> crossing;
+  std::vector<glm::dvec3> crossing;
   std::vector<int> parent;
   const auto find = [&](int i) {
     while (parent[i] != i) i = parent[i] = parent[parent[i]];
@@ -35,28 +35,28 @@ std::vector<std::vector<Vec3>> cross_section_loops(const Mesh& mesh, int axis, d
     }
     if (n == 2) parent[find(ids[0])] = find(ids[1]);
   }
-  std::map<int, std::vector<Vec3>> loops;
+  std::map<int, std::vector<glm::dvec3>> loops;
   for (std::size_t i = 0; i < crossing.size(); ++i) loops[find(static_cast<int>(i))].push_back(crossing[i]);
-  std::vector<std::vector<Vec3>> out;
+  std::vector<std::vector<glm::dvec3>> out;
   for (auto& [root, points] : loops) out.push_back(std::move(points));
   return out;
 }
 
-std::optional<double> ray_hit(const Mesh& mesh, const Vec3& origin, const Vec3& direction) {
+std::optional<double> ray_hit(const Mesh& mesh, const glm::dvec3& origin, const glm::dvec3& direction) {
   std::optional<double> best;
   for (const auto& t : mesh.triangles) {
     // Moller-Trumbore.
-    const Vec3 a = mesh.positions[t[0]], e1 = mesh.positions[t[1]] - a, e2 = mesh.positions[t[2]] - a;
-    const Vec3 p = cross(direction, e2);
-    const double det = dot(e1, p);
+    const glm::dvec3 a = mesh.positions[t[0]], e1 = mesh.positions[t[1]] - a, e2 = mesh.positions[t[2]] - a;
+    const glm::dvec3 p = glm::cross(direction, e2);
+    const double det = glm::dot(e1, p);
     if (std::abs(det) < 1e-14) continue;
-    const Vec3 s = origin - a;
-    const double u = dot(s, p) / det;
+    const glm::dvec3 s = origin - a;
+    const double u = glm::dot(s, p) / det;
     if (u < 0 || u > 1) continue;
-    const Vec3 q = cross(s, e1);
-    const double v = dot(direction, q) / det;
+    const glm::dvec3 q = glm::cross(s, e1);
+    const double v = glm::dot(direction, q) / det;
     if (v < 0 || u + v > 1) continue;
-    const double d = dot(e2, q) / det;
+    const double d = glm::dot(e2, q) / det;
     if (d > 0 && (!best || d < *best)) best = d;
   }
   return best;
@@ -65,10 +65,10 @@ std::optional<double> ray_hit(const Mesh& mesh, const Vec3& origin, const Vec3& 
 double smallest_angle_deg(const Mesh& mesh, std::size_t t) {
   double smallest = 180;
   for (int k = 0; k < 3; ++k) {
-    const Vec3& o = mesh.positions[mesh.triangles[t][k]];
-    const Vec3 u = mesh.positions[mesh.triangles[t][(k + 1) % 3]] - o;
-    const Vec3 v = mesh.positions[mesh.triangles[t][(k + 2) % 3]] - o;
-    const double c = std::clamp(dot(u, v) / (norm(u) * norm(v)), -1.0, 1.0);
+    const glm::dvec3& o = mesh.positions[mesh.triangles[t][k]];
+    const glm::dvec3 u = mesh.positions[mesh.triangles[t][(k + 1) % 3]] - o;
+    const glm::dvec3 v = mesh.positions[mesh.triangles[t][(k + 2) % 3]] - o;
+    const double c = std::clamp(glm::dot(u, v) / (glm::length(u) * glm::length(v)), -1.0, 1.0);
     smallest = std::min(smallest, std::acos(c) * 180 / 3.14159265358979323846);
   }
   return smallest;
@@ -114,11 +114,11 @@ int euler_characteristic(const Mesh& mesh) {
   return static_cast<int>(mesh.vertex_count()) - static_cast<int>(edges.size()) + static_cast<int>(mesh.face_count());
 }
 
-Vec3 rotate_about(const Vec3& p, const Vec3& center, const Vec3& axis, double degrees) {
+glm::dvec3 rotate_about(const glm::dvec3& p, const glm::dvec3& center, const glm::dvec3& axis, double degrees) {
   const double a = degrees * 3.14159265358979323846 / 180;
-  const Vec3 r = p - center;
+  const glm::dvec3 r = p - center;
   // Rodrigues' formula.
-  return center + r * std::cos(a) + cross(axis, r) * std::sin(a) + axis * (dot(axis, r) * (1 - std::cos(a)));
+  return center + r * std::cos(a) + glm::cross(axis, r) * std::sin(a) + axis * (glm::dot(axis, r) * (1 - std::cos(a)));
 }
 
 }  // namespace handrig::testing

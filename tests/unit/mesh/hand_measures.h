@@ -13,10 +13,10 @@ namespace handrig::testing {
 /// The closed curves where the plane {p : p[axis] = value} (axis 0, 1, 2 for x, y, z) cuts the
 /// mesh, each as the points where it crosses the mesh's edges (unordered). Vertices exactly on
 /// the plane count as above it.
-std::vector<std::vector<Vec3>> cross_section_loops(const Mesh& mesh, int axis, double value);
+std::vector<std::vector<glm::dvec3>> cross_section_loops(const Mesh& mesh, int axis, double value);
 
 /// Distance along the unit `direction` from `origin` to the nearest triangle the ray hits.
-std::optional<double> ray_hit(const Mesh& mesh, const Vec3& origin, const Vec3& direction);
+std::optional<double> ray_hit(const Mesh& mesh, const glm::dvec3& origin, const glm::dvec3& direction);
 
 /// The smallest interior angle of triangle t, degrees.
 double smallest_angle_deg(const Mesh& mesh, std::size_t t);
@@ -30,6 +30,6 @@ std::string closed_manifold_problem(const Mesh& mesh);
 int euler_characteristic(const Mesh& mesh);
 
 /// p turned by `degrees` about the line through `center` along the unit `axis` (right-hand rule).
-Vec3 rotate_about(const Vec3& p, const Vec3& center, const Vec3& axis, double degrees);
+glm::dvec3 rotate_about(const glm::dvec3& p, const glm::dvec3& center, const glm::dvec3& axis, double degrees);
 
 }  // namespace handrig::testing

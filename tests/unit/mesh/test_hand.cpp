@@ -42,19 +42,19 @@ TEST(Hand, IsAClosedCleanWellShapedSurfaceCutFlatAtTheWrist) {
   EXPECT_LT(enclosed_volume(mesh), 500);
 
   // The wrist is cut flat at y = 0 and closed:
-  for (const Vec3& p : mesh.positions) ASSERT_GE(p.y, 0);
+  for (const glm::dvec3& p : mesh.positions) ASSERT_GE(p.y, 0);
   // The cap: triangles with all corners on y = 0, facing -y; its centroid is the origin.
   double area = 0;
-  Vec3 centroid;
+  glm::dvec3 centroid;
   for (const auto& t : mesh.triangles) {
-    const Vec3 a = mesh.positions[t[0]], b = mesh.positions[t[1]], c = mesh.positions[t[2]];
+    const glm::dvec3 a = mesh.positions[t[0]], b = mesh.positions[t[1]], c = mesh.positions[t[2]];
     if (a.y != 0 || b.y != 0 || c.y != 0) continue;
-    const Vec3 n = cross(b - a, c - a) * 0.5;
+    const glm::dvec3 n = glm::cross(b - a, c - a) * 0.5;
     EXPECT_LT(n.y, 0);
-    area += norm(n);
-    centroid += (a + b + c) * (norm(n) / 3);
+    area += glm::length(n);
+    centroid += (a + b + c) * (glm::length(n) / 3);
   }
-  centroid = centroid / area;
+  centroid = centroid * (1.0 / area);
   // A wrist about 6 cm wide and 4 cm thick: an ellipse of ~17 cm^2.
   EXPECT_GT(area, 12);
   EXPECT_LT(area, 24);
@@ -78,7 +78,7 @@ TEST(Hand, HasTheProportionsOfAnAdultHand) {
   const Mesh& mesh = default_hand().mesh;
   // Hand length: wrist cut (y = 0) to the tip of the middle finger, the highest point.
   double length = 0;
-  for (const Vec3& p : mesh.positions) length = std::max(length, p.y);
+  for (const glm::dvec3& p : mesh.positions) length = std::max(length, p.y);
   EXPECT_NEAR(length, 19, 1.9);
 
   // Breadth across the metacarpal heads: the widest cross-section of the palm (the loop around
@@ -88,7 +88,7 @@ TEST(Hand, HasTheProportionsOfAnAdultHand) {
   for (double y = 8.3; y <= 9.6; y += 0.1)
     for (const auto& loop : testing::cross_section_loops(mesh, 1, y)) {
       double lo = INFINITY, hi = -INFINITY;
-      for (const Vec3& p : loop) lo = std::min(lo, p.x), hi = std::max(hi, p.x);
+      for (const glm::dvec3& p : loop) lo = std::min(lo, p.x), hi = std::max(hi, p.x);
       if (lo < 0 && hi > 0) breadth = std::max(breadth, hi - lo);
     }
   EXPECT_NEAR(breadth, 8.5, 0.85);
@@ -99,7 +99,7 @@ TEST(Hand, HasTheProportionsOfAnAdultHand) {
   std::vector<std::pair<double, double>> spans;
   for (const auto& loop : loops) {
     double lo = INFINITY, hi = -INFINITY;
-    for (const Vec3& p : loop) lo = std::min(lo, p.x), hi = std::max(hi, p.x);
+    for (const glm::dvec3& p : loop) lo = std::min(lo, p.x), hi = std::max(hi, p.x);
     spans.push_back({lo, hi});
   }
   std::sort(spans.begin(), spans.end());
@@ -119,11 +119,11 @@ TEST(Hand, HasTheProportionsOfAnAdultHand) {
   // Each fingertip: the highest vertex among those nearest the finger's dip.
   const std::vector<std::string> fingers{"index", "middle", "ring", "pinky"};
   std::map<std::string, double> tip_y;
-  for (const Vec3& p : hand.mesh.positions) {
+  for (const glm::dvec3& p : hand.mesh.positions) {
     std::string nearest;
     double best = INFINITY;
     for (const auto& f : fingers)
-      if (double d = distance(p, joints.at(f + "_dip").center); d < best) best = d, nearest = f;
+      if (double d = glm::distance(p, joints.at(f + "_dip").center); d < best) best = d, nearest = f;
     if (best < 3) tip_y[nearest] = std::max(tip_y[nearest], p.y);
   }
   EXPECT_GT(tip_y["middle"], tip_y["index"] + 0.5);
@@ -145,7 +145,7 @@ TEST(Hand, IsDeterministicAndEqualsTheCommittedAsset) {
   const Mesh asset = read_mesh(kAsset);
   ASSERT_EQ(asset.vertex_count(), mesh.vertex_count());
   double worst = 0;
-  for (std::size_t v = 0; v < mesh.vertex_count(); ++v) worst = std::max(worst, distance(asset.positions[v], mesh.positions[v]));
+  for (std::size_t v = 0; v < mesh.vertex_count(); ++v) worst = std::max(worst, glm::distance(asset.positions[v], mesh.positions[v]));
   EXPECT_LE(worst, 1e-6);
   EXPECT_TRUE(asset.triangles == mesh.triangles);
   // It comes with the default skeleton.

@@ -29,14 +29,14 @@ std::string last_joint(const std::string& digit) { return digit == "thumb" ? "th
 
 /// A point at the tip of each digit: 2 cm beyond its last joint along its last bone (the
 /// fingertips' pads are 1.5-2.5 cm beyond the dip joints).
-std::map<std::string, Vec3> fingertips(const std::vector<HandJoint>& skeleton) {
+std::map<std::string, glm::dvec3> fingertips(const std::vector<HandJoint>& skeleton) {
   std::map<std::string, HandJoint> joints;
   for (const HandJoint& j : skeleton) joints[j.name] = j;
-  std::map<std::string, Vec3> tips;
+  std::map<std::string, glm::dvec3> tips;
   for (const std::string digit : {"thumb", "index", "middle", "ring", "pinky"}) {
     const HandJoint& last = joints.at(last_joint(digit));
-    const Vec3 bone = last.center - joints.at(last.parent).center;
-    tips[digit] = last.center + bone * (2 / norm(bone));
+    const glm::dvec3 bone = last.center - joints.at(last.parent).center;
+    tips[digit] = last.center + bone * (2 / glm::length(bone));
   }
   return tips;
 }
@@ -66,7 +66,7 @@ TEST(HandSkeleton, HasTheDefaultJointsParentsFirst) {
     std::vector<std::string> dofs;
     for (const HandDof& d : j.dofs) {
       dofs.push_back(d.name);
-      EXPECT_NEAR(norm(d.axis), 1, 1e-12) << j.name << "." << d.name;
+      EXPECT_NEAR(glm::length(d.axis), 1, 1e-12) << j.name << "." << d.name;
       EXPECT_LT(d.min_deg, d.max_deg) << j.name << "." << d.name;
     }
     EXPECT_EQ(dofs, expected[j.name].second) << j.name;
@@ -117,9 +117,9 @@ TEST(HandSkeleton, JointsSitInsideTheSkinDigitJointsAt45PercentDepth) {
   for (const auto& name : names) {
     const HandJoint& j = joints.at(name);
     const HandJoint& parent = joints.at(j.parent);
-    const Vec3 bone = (j.center - parent.center) / distance(j.center, parent.center);
-    Vec3 palm_side = cross(j.dofs[0].axis, bone);
-    palm_side = palm_side / norm(palm_side);
+    const glm::dvec3 bone = glm::normalize(j.center - parent.center);
+    glm::dvec3 palm_side = glm::cross(j.dofs[0].axis, bone);
+    palm_side = glm::normalize(palm_side);
     const auto palmar = testing::ray_hit(mesh, j.center, palm_side);
     const auto dorsal = testing::ray_hit(mesh, j.center, -palm_side);
     ASSERT_TRUE(palmar && dorsal) << name;
@@ -136,13 +136,13 @@ TEST(HandSkeleton, FlexAxesRunAcrossTheirBones) {
     const std::string digit = digit_of(j.name);
     if (digit.empty()) continue;
     // The bone the joint moves: to the next joint of the chain, or to the tip.
-    Vec3 distal = tips.at(digit);
+    glm::dvec3 distal = tips.at(digit);
     for (const HandJoint& child : skeleton)
       if (child.parent == j.name) distal = child.center;
-    const Vec3 bone = (distal - j.center) / distance(distal, j.center);
-    EXPECT_LT(std::abs(dot(j.dofs[0].axis, bone)), std::sin(20 * 3.14159265358979323846 / 180)) << j.name;
+    const glm::dvec3 bone = glm::normalize(distal - j.center);
+    EXPECT_LT(std::abs(glm::dot(j.dofs[0].axis, bone)), std::sin(20 * 3.14159265358979323846 / 180)) << j.name;
     if (j.dofs.size() > 1) {
-      EXPECT_LT(std::abs(dot(j.dofs[0].axis, j.dofs[1].axis)), 0.2) << j.name;
+      EXPECT_LT(std::abs(glm::dot(j.dofs[0].axis, j.dofs[1].axis)), 0.2) << j.name;
     }
   }
 }
@@ -152,8 +152,8 @@ TEST(HandSkeleton, PositiveFlexCurlsTheTipTowardsThePalm) {
   const auto tips = fingertips(skeleton);
   for (const HandJoint& j : skeleton) {
     const std::string digit = digit_of(j.name);
-    const Vec3 tip = tips.at(digit.empty() ? "middle" : digit);
-    const Vec3 turned = testing::rotate_about(tip, j.center, j.dofs[0].axis, 30);
+    const glm::dvec3 tip = tips.at(digit.empty() ? "middle" : digit);
+    const glm::dvec3 turned = testing::rotate_about(tip, j.center, j.dofs[0].axis, 30);
     EXPECT_LT(turned.z, tip.z - 0.1) << j.name;
   }
 }
@@ -172,7 +172,7 @@ TEST(HandSkeleton, PositiveAbductionSpreadsAwayFromTheMiddleFinger) {
   EXPECT_GT(moved("ring_mcp", "ring").x, 0.3);
   EXPECT_GT(moved("pinky_mcp", "pinky").x, 0.3);
   // The thumb leaves the palm and the index: forwards (-z) and outwards (-x).
-  const Vec3 thumb = moved("thumb_cmc", "thumb");
+  const glm::dvec3 thumb = moved("thumb_cmc", "thumb");
   EXPECT_LT(thumb.z, -0.3);
   EXPECT_LT(thumb.x, -0.3);
   // Wrist deviation: positive is ulnar, the hand turning towards the little finger.

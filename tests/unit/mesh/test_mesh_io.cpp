@@ -41,7 +41,7 @@ std::string slurp(const std::string& path) {
 /// A mesh whose coordinates need all 17 digits, so a lossy writer shows.
 Mesh awkward_capsule() {
   Mesh m = make_capsule(0.1, 1.0 / 3.0, 3, 4, 7);
-  for (Vec3& p : m.positions) p = p * (1 + 1e-9) + Vec3{1e-7 / 3, -2.0 / 7, 1e5 / 3};
+  for (glm::dvec3& p : m.positions) p = p * (1 + 1e-9) + glm::dvec3{1e-7 / 3, -2.0 / 7, 1e5 / 3};
   return m;
 }
 
@@ -51,7 +51,7 @@ std::multiset<std::array<std::array<float, 3>, 3>> geometric_triangles(const Mes
   for (const auto& t : m.triangles) {
     std::array<std::array<float, 3>, 3> corners;
     for (int k = 0; k < 3; ++k) {
-      const Vec3& p = m.positions[t[k]];
+      const glm::dvec3& p = m.positions[t[k]];
       corners[k] = {static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)};
     }
     std::rotate(corners.begin(), std::min_element(corners.begin(), corners.end()), corners.end());
@@ -87,7 +87,7 @@ TEST_F(MeshIo, OffCoordinatesAreReadAsDoubles) {
   const std::string off =
       write_text("exact.off", "OFF\n3 1 0\n0.1 0.2 0.30000000000000004\n1e-300 1e-400 0\n0 1 0\n3 0 1 2\n");
   const Mesh m = read_mesh(off);
-  EXPECT_EQ(m.positions[0], (Vec3{0.1, 0.2, 0.30000000000000004}));
+  EXPECT_EQ(m.positions[0], (glm::dvec3{0.1, 0.2, 0.30000000000000004}));
   EXPECT_EQ(m.positions[1].x, 1e-300);
   EXPECT_EQ(m.positions[1].y, 0.0);  // underflow reads as zero
 }
@@ -115,14 +115,14 @@ TEST_F(MeshIo, PolygonsAreFanTriangulatedInFileOrder) {
 }
 
 TEST_F(MeshIo, VertexOrderOfTheFileIsKept) {
-  const std::vector<Vec3> expected{{1, 1, 1}, {0, 0, 0}, {1, 0, 0}, {0, 1, 0},
+  const std::vector<glm::dvec3> expected{{1, 1, 1}, {0, 0, 0}, {1, 0, 0}, {0, 1, 0},
                                    {1, 1, 0}, {0, 0, 1}, {1, 0, 1}, {0, 1, 1}};
   for (const std::string name : {"cube_quads.obj", "cube_quads.off", "cube_quads_binary.ply"}) {
     SCOPED_TRACE(name);
     const Mesh m = read_mesh(kFixtures + name);
     EXPECT_EQ(m.positions, expected);
     double six_volume = 0;
-    for (const auto& t : m.triangles) six_volume += dot(m.positions[t[0]], cross(m.positions[t[1]], m.positions[t[2]]));
+    for (const auto& t : m.triangles) six_volume += glm::dot(m.positions[t[0]], glm::cross(m.positions[t[1]], m.positions[t[2]]));
     EXPECT_DOUBLE_EQ(six_volume / 6, 1.0);  // outward, as in the file
   }
 }
@@ -131,7 +131,7 @@ TEST_F(MeshIo, UnusedVerticesKeepTheirPlace) {
   const std::string obj = write_text("t.obj", "v 9 9 9\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 8 8 8\nf 2 3 4\n");
   const Mesh m = read_mesh(obj);
   EXPECT_EQ(m.vertex_count(), 5u);
-  EXPECT_EQ(m.positions[0], (Vec3{9, 9, 9}));
+  EXPECT_EQ(m.positions[0], (glm::dvec3{9, 9, 9}));
   EXPECT_EQ(m.triangles, (std::vector<std::array<int, 3>>{{1, 2, 3}}));
   for (const std::string name : {"t.off", "t.ply"}) {
     write_mesh(path(name), m);
@@ -212,7 +212,7 @@ TEST_F(MeshIo, OffDialectsAreRead) {
                                      "1 0 0 0 255 0 255\r\n# a comment between vertices\r\n0 1 0 0 0 255 255\r\n"
                                      "0 0 1 9 9 9 255\r\n3 0 2 1 1.0 0.0 0.0\r\n3 0 1 3\r\n3 0 3 2\r\n3\t1 2 3\r\n");
   const Mesh m = read_mesh(off);
-  EXPECT_EQ(m.positions, (std::vector<Vec3>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}));
+  EXPECT_EQ(m.positions, (std::vector<glm::dvec3>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}));
   EXPECT_EQ(m.triangles, (std::vector<std::array<int, 3>>{{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}}));
 }
 

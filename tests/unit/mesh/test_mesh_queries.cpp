@@ -12,10 +12,10 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 /// Two meshes as one, the second moved by `offset`.
-Mesh merged(const Mesh& a, const Mesh& b, const Vec3& offset) {
+Mesh merged(const Mesh& a, const Mesh& b, const glm::dvec3& offset) {
   Mesh m = a;
   const int base = static_cast<int>(a.vertex_count());
-  for (const Vec3& p : b.positions) m.positions.push_back(p + offset);
+  for (const glm::dvec3& p : b.positions) m.positions.push_back(p + offset);
   for (const auto& t : b.triangles) m.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
   return m;
 }

@@ -33,9 +33,9 @@ TEST(MeshSubdivision, NewVerticesAreEdgeMidpointsInOrderOfFirstUse) {
   m.triangles = {{0, 1, 2}, {2, 1, 3}};
   const Mesh fine = subdivide_midpoint(m);
   ASSERT_EQ(fine.vertex_count(), 9u);
-  EXPECT_TRUE(fine.positions[4] == (Vec3{1, 0, 0}));  // 0-1
-  EXPECT_TRUE(fine.positions[5] == (Vec3{1, 1, 0}));  // 1-2, shared with the second triangle
-  EXPECT_TRUE(fine.positions[6] == (Vec3{0, 1, 0}));  // 2-0
+  EXPECT_TRUE(fine.positions[4] == (glm::dvec3{1, 0, 0}));  // 0-1
+  EXPECT_TRUE(fine.positions[5] == (glm::dvec3{1, 1, 0}));  // 1-2, shared with the second triangle
+  EXPECT_TRUE(fine.positions[6] == (glm::dvec3{0, 1, 0}));  // 2-0
   EXPECT_EQ(fine.triangles[0], (std::array<int, 3>{0, 4, 6}));
   EXPECT_EQ(fine.triangles[3], (std::array<int, 3>{4, 5, 6}));
   EXPECT_EQ(fine.triangles[4], (std::array<int, 3>{2, 5, 8}));  // 1-3 is 7, 3-2 is 8

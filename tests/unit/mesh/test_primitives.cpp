@@ -43,13 +43,13 @@ int euler_characteristic(const Mesh& mesh) {
 double signed_volume(const Mesh& mesh) {
   double six_v = 0;
   for (const auto& t : mesh.triangles)
-    six_v += dot(mesh.positions[t[0]], cross(mesh.positions[t[1]], mesh.positions[t[2]]));
+    six_v += glm::dot(mesh.positions[t[0]], glm::cross(mesh.positions[t[1]], mesh.positions[t[2]]));
   return six_v / 6;
 }
 
 bool all_vertices_distinct(const Mesh& mesh) {
   std::vector<std::array<double, 3>> p;
-  for (const Vec3& v : mesh.positions) p.push_back({v.x, v.y, v.z});
+  for (const glm::dvec3& v : mesh.positions) p.push_back({v.x, v.y, v.z});
   std::sort(p.begin(), p.end());
   return std::adjacent_find(p.begin(), p.end()) == p.end();
 }
@@ -66,9 +66,9 @@ double min_angle_degrees(const Mesh& mesh) {
   double smallest = 180;
   for (const auto& t : mesh.triangles)
     for (int k = 0; k < 3; ++k) {
-      const Vec3 a = mesh.positions[t[(k + 1) % 3]] - mesh.positions[t[k]];
-      const Vec3 b = mesh.positions[t[(k + 2) % 3]] - mesh.positions[t[k]];
-      smallest = std::min(smallest, std::acos(dot(a, b) / (norm(a) * norm(b))) * 180 / kPi);
+      const glm::dvec3 a = mesh.positions[t[(k + 1) % 3]] - mesh.positions[t[k]];
+      const glm::dvec3 b = mesh.positions[t[(k + 2) % 3]] - mesh.positions[t[k]];
+      smallest = std::min(smallest, std::acos(glm::dot(a, b) / (glm::length(a) * glm::length(b))) * 180 / kPi);
     }
   return smallest;
 }
@@ -77,9 +77,9 @@ double min_angle_degrees(const Mesh& mesh) {
 template <class AxisPoint>
 bool faces_point_outward(const Mesh& mesh, AxisPoint axis_point) {
   for (const auto& t : mesh.triangles) {
-    const Vec3 a = mesh.positions[t[0]], b = mesh.positions[t[1]], c = mesh.positions[t[2]];
-    const Vec3 centroid = (a + b + c) / 3;
-    if (dot(cross(b - a, c - a), centroid - axis_point(centroid)) <= 0) return false;
+    const glm::dvec3 a = mesh.positions[t[0]], b = mesh.positions[t[1]], c = mesh.positions[t[2]];
+    const glm::dvec3 centroid = (a + b + c) * (1.0 / 3);
+    if (glm::dot(glm::cross(b - a, c - a), centroid - axis_point(centroid)) <= 0) return false;
   }
   return true;
 }
@@ -99,14 +99,14 @@ TEST(UvSphere, IsAClosedManifoldOfTheDocumentedSize) {
   EXPECT_TRUE(all_vertices_distinct(m));
   EXPECT_TRUE(all_vertices_used(m));
   EXPECT_TRUE(m.uvs.empty() && m.normals.empty());
-  EXPECT_EQ(m.positions.front(), (Vec3{0, -2, 0}));
-  EXPECT_EQ(m.positions.back(), (Vec3{0, 2, 0}));
-  for (const Vec3& p : m.positions) EXPECT_NEAR(norm(p), 2.0, 1e-12);
+  EXPECT_EQ(m.positions.front(), (glm::dvec3{0, -2, 0}));
+  EXPECT_EQ(m.positions.back(), (glm::dvec3{0, 2, 0}));
+  for (const glm::dvec3& p : m.positions) EXPECT_NEAR(glm::length(p), 2.0, 1e-12);
 }
 
 TEST(UvSphere, IsOrientedOutwardWithTheAnalyticVolume) {
   const Mesh m = make_uv_sphere(1.5, 48, 96);
-  EXPECT_TRUE(faces_point_outward(m, [](const Vec3&) { return Vec3{}; }));
+  EXPECT_TRUE(faces_point_outward(m, [](const glm::dvec3&) { return glm::dvec3{}; }));
   const double exact = 4.0 / 3.0 * kPi * std::pow(1.5, 3);
   EXPECT_GT(signed_volume(m), 0);
   EXPECT_NEAR(signed_volume(m) / exact, 1.0, 3e-3);
@@ -131,12 +131,12 @@ TEST(Capsule, IsAClosedManifoldOfTheDocumentedSize) {
   EXPECT_EQ(euler_characteristic(m), 2);
   EXPECT_TRUE(all_vertices_distinct(m));
   EXPECT_TRUE(all_vertices_used(m));
-  EXPECT_EQ(m.positions.front(), (Vec3{0, -radius, 0}));
-  EXPECT_EQ(m.positions.back(), (Vec3{0, length + radius, 0}));
+  EXPECT_EQ(m.positions.front(), (glm::dvec3{0, -radius, 0}));
+  EXPECT_EQ(m.positions.back(), (glm::dvec3{0, length + radius, 0}));
   // Every vertex lies at `radius` from the axis segment.
-  for (const Vec3& p : m.positions) {
-    const Vec3 nearest{0, std::clamp(p.y, 0.0, length), 0};
-    EXPECT_NEAR(distance(p, nearest), radius, 1e-12);
+  for (const glm::dvec3& p : m.positions) {
+    const glm::dvec3 nearest{0, std::clamp(p.y, 0.0, length), 0};
+    EXPECT_NEAR(glm::distance(p, nearest), radius, 1e-12);
   }
 }
 
@@ -144,7 +144,7 @@ TEST(Capsule, IsOrientedOutwardWithTheAnalyticVolume) {
   const double radius = 0.8, length = 5.0;
   const Mesh m = make_capsule(radius, length, 16, 20, 96);
   EXPECT_TRUE(closed_manifold(m));
-  EXPECT_TRUE(faces_point_outward(m, [&](const Vec3& c) { return Vec3{0, std::clamp(c.y, 0.0, length), 0}; }));
+  EXPECT_TRUE(faces_point_outward(m, [&](const glm::dvec3& c) { return glm::dvec3{0, std::clamp(c.y, 0.0, length), 0}; }));
   const double exact = kPi * radius * radius * length + 4.0 / 3.0 * kPi * std::pow(radius, 3);
   EXPECT_GT(signed_volume(m), 0);
   EXPECT_NEAR(signed_volume(m) / exact, 1.0, 3e-3);
@@ -176,9 +176,9 @@ TEST(Torus, IsAClosedManifoldOfGenusOne) {
 TEST(Torus, IsOrientedOutwardWithTheAnalyticVolume) {
   const double major = 2.0, minor = 0.6;
   const Mesh m = make_torus(major, minor, 128, 64);
-  const auto tube_centre = [&](const Vec3& c) {
+  const auto tube_centre = [&](const glm::dvec3& c) {
     const double r = std::hypot(c.x, c.z);
-    return Vec3{c.x / r * major, 0, c.z / r * major};
+    return glm::dvec3{c.x / r * major, 0, c.z / r * major};
   };
   EXPECT_TRUE(faces_point_outward(m, tube_centre));
   const double exact = 2 * kPi * kPi * major * minor * minor;

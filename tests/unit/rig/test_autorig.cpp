@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "dffd/error.h"
+#include "dffd/finite.h"
 #include "mesh/hand_generator.h"
 #include "mesh/mesh_io.h"
 #include "mesh/normals.h"
@@ -87,14 +88,14 @@ TEST_F(BundledHand, APipBendMovesItsFingerAndLeavesTheForearm) {
   const RigDeformer deformer(*rig_, mesh_->positions);
   JointAngles a = skeleton_->rest_angles();
   a[*skeleton_->find("index_pip")][0] = 90;
-  const std::vector<Vec3> posed = deformer.pose(a);
+  const std::vector<glm::dvec3> posed = deformer.pose(a);
   double tip = 0;
   for (std::size_t v = 0; v < posed.size(); ++v) {
     ASSERT_TRUE(is_finite(posed[v]));
     if (mesh_->positions[v].y < 0.5) {
-      EXPECT_NEAR(distance(posed[v], mesh_->positions[v]), 0, 1e-9);
+      EXPECT_NEAR(glm::distance(posed[v], mesh_->positions[v]), 0, 1e-9);
     }
-    tip = std::max(tip, distance(posed[v], mesh_->positions[v]));
+    tip = std::max(tip, glm::distance(posed[v], mesh_->positions[v]));
   }
   EXPECT_GT(tip, 3.0);  // the index's middle and distal phalanges (about 4.5 cm) swing through 90 degrees
 }
@@ -107,11 +108,11 @@ TEST_F(BundledHand, APipBendsInflationBulgesTheFlexorSkinOut) {
   const RigDeformer inflated(*rig_, mesh_->positions), flat(plain, mesh_->positions);
   JointAngles a = skeleton_->rest_angles();
   a[*skeleton_->find("middle_pip")][0] = 90;
-  const std::vector<Vec3> with = inflated.pose(a), without = flat.pose(a);
-  const std::vector<Vec3> normals = vertex_normals(without, mesh_->triangles);
+  const std::vector<glm::dvec3> with = inflated.pose(a), without = flat.pose(a);
+  const std::vector<glm::dvec3> normals = vertex_normals(without, mesh_->triangles);
   double out = 0, in = 0;
   for (std::size_t v = 0; v < with.size(); ++v) {
-    const double along = dot(with[v] - without[v], normals[v]);
+    const double along = glm::dot(with[v] - without[v], normals[v]);
     out = std::max(out, along);
     in = std::min(in, along);
   }
@@ -135,24 +136,24 @@ TEST_F(BundledHand, IsDeterministicAndEqualsTheCommittedAssets) {
 TEST(DefaultSkeletonFit, FindsTheSkeletonOfAMovedTurnedScaledHand) {
   Mesh mesh = read_mesh(kAssets + "hand.obj");
   const Skeleton reference = hand_skeleton(default_hand_joints());
-  const Mat3 turn = axis_rotation(normalized(Vec3{0.3, 1, -0.5}), 70);
-  const Vec3 shift{5, -3, 12};
+  const glm::dmat3 turn = axis_rotation(glm::normalize(glm::dvec3{0.3, 1, -0.5}), 70);
+  const glm::dvec3 shift{5, -3, 12};
   const double scale = 1.3;
-  for (Vec3& p : mesh.positions) p = turn * p * scale + shift;
+  for (glm::dvec3& p : mesh.positions) p = turn * p * scale + shift;
   const Skeleton fitted = fit_default_skeleton(mesh, "moved.obj");
   ASSERT_EQ(fitted.size(), reference.size());
   for (std::size_t j = 0; j < fitted.size(); ++j) {
     SCOPED_TRACE(fitted.joint(j).name);
-    const Vec3 expected = turn * reference.joint(j).center * scale + shift;
-    EXPECT_LT(distance(fitted.joint(j).center, expected), 0.08 * 19 * scale);
-    EXPECT_GT(dot(fitted.joint(j).dofs[0].axis, turn * reference.joint(j).dofs[0].axis), 0.95);
+    const glm::dvec3 expected = turn * reference.joint(j).center * scale + shift;
+    EXPECT_LT(glm::distance(fitted.joint(j).center, expected), 0.08 * 19 * scale);
+    EXPECT_GT(glm::dot(fitted.joint(j).dofs[0].axis, turn * reference.joint(j).dofs[0].axis), 0.95);
   }
 }
 
 TEST(DefaultSkeletonFit, TheBundledFrameIsTheAssetsFrame) {
   const HandFrame f = hand_frame(read_mesh(kAssets + "hand.obj"), "hand.obj");
   const HandFrame& k = kBundledHandFrame;
-  const auto same = [](const Vec3& a, const Vec3& b) { return distance(a, b) < 1e-6; };
+  const auto same = [](const glm::dvec3& a, const glm::dvec3& b) { return glm::distance(a, b) < 1e-6; };
   EXPECT_TRUE(same(f.centre, k.centre) && same(f.x, k.x) && same(f.y, k.y) && same(f.z, k.z) && std::abs(f.length - k.length) < 1e-6)
       << std::setprecision(17) << "update kBundledHandFrame in default_skeleton_fit.cpp to\n{{" << f.centre.x << ", " << f.centre.y << ", "
       << f.centre.z << "}, {" << f.x.x << ", " << f.x.y << ", " << f.x.z << "}, {" << f.y.x << ", " << f.y.y << ", " << f.y.z

@@ -53,7 +53,7 @@ TEST_F(GapLayers, SitBetweenTheDigitsAtTheIntendedFractionOfTheGapOutsideTheSkin
     for (std::size_t v = 0; v < mesh_->vertex_count(); ++v) {
       if (digit[v] < 0) continue;
       double& d = digit[v] == mine ? own : other;
-      d = std::min(d, distance(g.position, mesh_->positions[v]));
+      d = std::min(d, glm::distance(g.position, mesh_->positions[v]));
     }
     EXPECT_FALSE(inside.contains(g.position));
     EXPECT_LT(g.gap, reach);
@@ -67,7 +67,7 @@ TEST_F(GapLayers, SitBetweenTheDigitsAtTheIntendedFractionOfTheGapOutsideTheSkin
   for (std::size_t a = 0; a < layers.size(); ++a)
     for (std::size_t b = a + 1; b < layers.size(); ++b)
       if (layers[a].joint == layers[b].joint) {
-        EXPECT_GE(distance(layers[a].position, layers[b].position), options.spacing * std::min(layers[a].gap, layers[b].gap) - 1e-9);
+        EXPECT_GE(glm::distance(layers[a].position, layers[b].position), options.spacing * std::min(layers[a].gap, layers[b].gap) - 1e-9);
       }
 }
 
@@ -79,14 +79,14 @@ TEST_F(GapLayers, BendingTheMiddleFingerLeavesTheOtherFingersStill) {
     SCOPED_TRACE(bent);
     JointAngles a = skeleton_->rest_angles();
     a[*skeleton_->find(bent)][0] = 90;
-    const std::vector<Vec3> posed = deformer.pose(a);
+    const std::vector<glm::dvec3> posed = deformer.pose(a);
     double largest = 0;
     for (std::size_t v = 0; v < posed.size(); ++v) {
       const int j = bones.owner[v];
       if (j < 0) continue;
       const std::string& name = skeleton_->joint(j).name;
       if (!name.starts_with("middle") && (name.ends_with("_pip") || name.ends_with("_dip") || name == "thumb_ip"))
-        largest = std::max(largest, distance(posed[v], mesh_->positions[v]));
+        largest = std::max(largest, glm::distance(posed[v], mesh_->positions[v]));
     }
     EXPECT_LT(largest, 0.001 * length);  // the target is 0.1% of the hand's length; the layers reach 0.01%
   }

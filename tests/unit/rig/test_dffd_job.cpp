@@ -8,9 +8,11 @@
 #include <fstream>
 #include <string>
 
+#include <glm/gtc/matrix_access.hpp>
 #include <unistd.h>
 
 #include "dffd/error.h"
+#include "dffd/finite.h"
 #include "mesh/mesh_io.h"
 #include "rig/dffd_job.h"
 #include "rig/json_reader.h"
@@ -131,8 +133,8 @@ TEST(JsonReader, Integers) {
 
 TEST(JsonReader, FixedSizeNumberArrays) {
   const JsonFile file = JsonFile::parse(R"({"p": [1, 2, 3], "q": [1, 2], "r": 5})", "t.json");
-  const Vec3 p = file.root().at("p").vec3();
-  EXPECT_EQ(p, (Vec3{1, 2, 3}));
+  const glm::dvec3 p = file.root().at("p").vec3();
+  EXPECT_EQ(p, (glm::dvec3{1, 2, 3}));
   EXPECT_EQ(input_error([&] { file.root().at("q").vec3(); }),
             "t.json: /q: expected an array of 3 numbers, got 2 elements");
   EXPECT_EQ(input_error([&] { file.root().at("r").vec3(); }),
@@ -181,12 +183,12 @@ TEST(DffdJob, GoodJobReadsToItsValues) {
   ASSERT_EQ(job.pose.jacobians.size(), 11u);
   EXPECT_TRUE(job.pose.weights.empty());
 
-  EXPECT_EQ(job.controls[0].rest, (Vec3{-0.5, -0.5, -0.5}));
-  EXPECT_EQ(job.pose.positions[1], (Vec3{-0.5, -0.25, 1.5}));
+  EXPECT_EQ(job.controls[0].rest, (glm::dvec3{-0.5, -0.5, -0.5}));
+  EXPECT_EQ(job.pose.positions[1], (glm::dvec3{-0.5, -0.25, 1.5}));
   EXPECT_EQ(job.controls[2].weight, 2.5);
   EXPECT_EQ(job.controls[0].weight, 1.0);
   ASSERT_TRUE(job.pose.jacobians[3].has_value());
-  EXPECT_EQ(job.pose.jacobians[3]->m, (std::array<double, 9>{0.5, 0, 0, 0, 1, 0, 0, 0, 2}));
+  EXPECT_EQ(*job.pose.jacobians[3], glm::dmat3(glm::dvec3{0.5, 0, 0}, glm::dvec3{0, 1, 0}, glm::dvec3{0, 0, 2}));
   EXPECT_FALSE(job.pose.jacobians[0].has_value());
   EXPECT_EQ(job.controls[8].kind, PointKind::Inflation);
   EXPECT_EQ(job.controls[8].weight, 1.5);
@@ -208,6 +210,20 @@ TEST(DffdJob, DefaultsAndRelativeMeshPath) {
   EXPECT_EQ(job.controls.size(), 4u);
 }
 
+TEST(DffdJob, JacobianIsReadRowByRow) {
+  const TempJob file(job_text(R"("control_points": [
+  {"rest": [-1, -1, -1], "deformed": [-1, -1, -1], "jacobian": [1, 2, 3, 4, 5, 6, 7, 8, 9]},
+  {"rest": [3, -1, -1], "deformed": [3, -1, -1]},
+  {"rest": [-1, 3, -1], "deformed": [-1, 3, -1]},
+  {"rest": [-1, -1, 3], "deformed": [-1, -1, 3]}])"));
+  const DffdJob job = read_dffd_job(file.path());
+  ASSERT_TRUE(job.pose.jacobians[0].has_value());
+  const glm::dmat3& J = *job.pose.jacobians[0];
+  EXPECT_EQ(glm::row(J, 0), (glm::dvec3{1, 2, 3}));  // the file's first three numbers: row 0
+  EXPECT_EQ(glm::column(J, 0), (glm::dvec3{1, 4, 7}));
+  EXPECT_EQ((J * glm::dvec3{1, 0, 0}), (glm::dvec3{1, 4, 7}));
+}
+
 TEST(DffdJob, CageNoneAndDegreeOne) {
   const TempJob file(job_text(R"("degree": 1, "cage": {"kind": "none"}, )" + kFourPoints));
   const DffdJob job = read_dffd_job(file.path());
@@ -221,11 +237,11 @@ TEST(DffdJob, GoodJobRunsAndFollowsItsConstraintPoint) {
   const Mesh out = run_dffd_job(job);
   ASSERT_EQ(out.vertex_count(), rest.vertex_count());
   EXPECT_EQ(out.triangles, rest.triangles);
-  const Vec3 bound = out.positions[25];
+  const glm::dvec3 bound = out.positions[25];
   EXPECT_NEAR(bound.x, 1.1, 1e-12);
   EXPECT_NEAR(bound.y, 1.0, 1e-12);
   EXPECT_NEAR(bound.z, 1.0, 1e-12);
-  for (const Vec3& p : out.positions) EXPECT_TRUE(is_finite(p));
+  for (const glm::dvec3& p : out.positions) EXPECT_TRUE(is_finite(p));
 }
 
 TEST(DffdJob, IdentityJobKeepsTheMesh) {
@@ -233,7 +249,7 @@ TEST(DffdJob, IdentityJobKeepsTheMesh) {
   const Mesh rest = read_mesh(job.mesh_path);
   const Mesh out = apply_dffd_job(job, rest);
   for (std::size_t v = 0; v < rest.vertex_count(); ++v)
-    EXPECT_LT(distance(out.positions[v], rest.positions[v]), 1e-12) << v;
+    EXPECT_LT(glm::distance(out.positions[v], rest.positions[v]), 1e-12) << v;
 }
 
 TEST(DffdJob, ResultKeepsUvsAndDropsStaleNormals) {

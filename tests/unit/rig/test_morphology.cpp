@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "dffd/error.h"
+#include "dffd/finite.h"
 #include "mesh/hand_generator.h"
 #include "mesh/mesh_io.h"
 #include "rig/autorig.h"
@@ -32,15 +33,15 @@ class Morph : public ::testing::Test {
     double largest = 0;
     for (std::size_t v = 0; v < after.vertex_count(); ++v)
       if (bones.owner[v] >= 0 && rig_->skeleton.joint(bones.owner[v]).name.starts_with(prefix))
-        largest = std::max(largest, distance(after.positions[v], mesh_->positions[v]));
+        largest = std::max(largest, glm::distance(after.positions[v], mesh_->positions[v]));
     return largest;
   }
   static double tip_reach(const Mesh& m, const Skeleton& s, const std::string& digit) {
-    const Vec3 base = s.joint(*s.find(digit + "_mcp")).center;
-    const Vec3 along = normalized(s.joint(*s.find(digit + "_dip")).center - base);
+    const glm::dvec3 base = s.joint(*s.find(digit + "_mcp")).center;
+    const glm::dvec3 along = glm::normalize(s.joint(*s.find(digit + "_dip")).center - base);
     double reach = 0;
-    for (const Vec3& p : m.positions)
-      if (norm(p - base - along * dot(p - base, along)) < 0.9) reach = std::max(reach, dot(p - base, along));
+    for (const glm::dvec3& p : m.positions)
+      if (glm::length(p - base - along * glm::dot(p - base, along)) < 0.9) reach = std::max(reach, glm::dot(p - base, along));
     return reach;
   }
   static Mesh* mesh_;
@@ -60,14 +61,14 @@ TEST_F(Morph, FingerLengthStretchesThatFingerOnly) {
   const RigDeformer posed(r.rig, r.mesh.positions);
   JointAngles a = r.rig.skeleton.rest_angles();
   a[*r.rig.skeleton.find("middle_pip")][0] = 60;
-  for (const Vec3& p : posed.pose(a)) ASSERT_TRUE(is_finite(p));
+  for (const glm::dvec3& p : posed.pose(a)) ASSERT_TRUE(is_finite(p));
 }
 
 TEST_F(Morph, ThicknessScalesPalmToBack) {
   const MorphResult r = morph(*rig_, *mesh_, {{"hand_thickness", 1.25}});
   const auto thickness = [](const Mesh& m) {
     double lo = INFINITY, hi = -INFINITY;
-    for (const Vec3& p : m.positions)
+    for (const glm::dvec3& p : m.positions)
       if (p.y > 4 && p.y < 7 && std::abs(p.x) < 1) lo = std::min(lo, p.z), hi = std::max(hi, p.z);
     return hi - lo;
   };
@@ -78,10 +79,10 @@ TEST_F(Morph, ThicknessScalesPalmToBack) {
 TEST_F(Morph, ThumbSpreadTurnsTheThumb) {
   const MorphResult r = morph(*rig_, *mesh_, {{"thumb_spread", 20}});
   const Skeleton& s = rig_->skeleton;
-  const Vec3 c = s.joint(*s.find("thumb_cmc")).center;
-  const Vec3 before = s.joint(*s.find("thumb_ip")).center - c;
-  const Vec3 after = r.rig.skeleton.joint(*s.find("thumb_ip")).center - c;
-  EXPECT_NEAR(std::acos(dot(before, after) / (norm(before) * norm(after))) * 180 / 3.14159265358979, 20, 0.5);
+  const glm::dvec3 c = s.joint(*s.find("thumb_cmc")).center;
+  const glm::dvec3 before = s.joint(*s.find("thumb_ip")).center - c;
+  const glm::dvec3 after = r.rig.skeleton.joint(*s.find("thumb_ip")).center - c;
+  EXPECT_NEAR(std::acos(glm::dot(before, after) / (glm::length(before) * glm::length(after))) * 180 / 3.14159265358979, 20, 0.5);
   EXPECT_GT(moved(r.mesh, "thumb"), 1.0);
   EXPECT_LT(moved(r.mesh, "pinky"), 0.05);
   check_rig_mesh(r.rig, r.mesh, "new.rig.json");

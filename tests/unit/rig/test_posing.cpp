@@ -18,7 +18,7 @@ namespace {
 using testing::expect_near;
 
 /// p turned by `degrees` about the line through `center` along `axis`.
-Vec3 turned(const Vec3& p, const Vec3& center, const Vec3& axis, double degrees) {
+glm::dvec3 turned(const glm::dvec3& p, const glm::dvec3& center, const glm::dvec3& axis, double degrees) {
   return center + axis_rotation(axis, degrees) * (p - center);
 }
 
@@ -43,22 +43,22 @@ class FingerPose : public ::testing::Test {
 };
 LoadedRig* FingerPose::loaded_ = nullptr;
 
-const Vec3 kFlex{-1, 0, 0};
-const Vec3 kMcp{0, 2, 0};
-const Vec3 kPip{0, 5, 0};
+const glm::dvec3 kFlex{-1, 0, 0};
+const glm::dvec3 kMcp{0, 2, 0};
+const glm::dvec3 kPip{0, 5, 0};
 
 TEST_F(FingerPose, InfluencedConstraintPointAndItsVertexTurnByTheFullAngle) {
   const RigDeformer deformer(rig(), mesh().positions);
   const JointAngles a = angles(0, 90);
   const ControlPose pose = deformer.control_pose(a);
-  const std::vector<Vec3> skin = deformer.pose(a);
+  const std::vector<glm::dvec3> skin = deformer.pose(a);
   int checked = 0;
   for (const int id : wrinkle("pip").influenced_points) {
     const RigPoint& p = point(id);
     if (p.kind != PointKind::Constraint) continue;
     // 90 degrees about -x: (x, y, z) - c -> (x, z, -y).
-    const Vec3 r = p.position - kPip;
-    const Vec3 expected = kPip + Vec3{r.x, r.z, -r.y};
+    const glm::dvec3 r = p.position - kPip;
+    const glm::dvec3 expected = kPip + glm::dvec3{r.x, r.z, -r.y};
     expect_near(pose.positions[index(id)], expected);
     EXPECT_EQ(skin[*p.vertex], pose.positions[index(id)]);  // the bound vertex follows exactly
     ++checked;
@@ -69,15 +69,16 @@ TEST_F(FingerPose, InfluencedConstraintPointAndItsVertexTurnByTheFullAngle) {
 TEST_F(FingerPose, WrinklePointsTurnByHalfTheAngle) {
   const RigDeformer deformer(rig(), mesh().positions);
   const ControlPose pose = deformer.control_pose(angles(0, 90));
-  const std::vector<Vec3> skin = deformer.pose(angles(0, 90));
+  const std::vector<glm::dvec3> skin = deformer.pose(angles(0, 90));
   for (const int id : wrinkle("pip").wrinkle_points) {
-    const Vec3 expected = turned(point(id).position, kPip, kFlex, 45);
+    const glm::dvec3 expected = turned(point(id).position, kPip, kFlex, 45);
     expect_near(pose.positions[index(id)], expected);
     EXPECT_EQ(skin[*point(id).vertex], pose.positions[index(id)]);
     // The Jacobian is the rotation the point received.
-    const Mat3 j = *pose.jacobians[index(id)];
-    const Mat3 r = axis_rotation(kFlex, 45);
-    for (int k = 0; k < 9; ++k) EXPECT_NEAR(j.m[k], r.m[k], 1e-15);
+    const glm::dmat3 j = *pose.jacobians[index(id)];
+    const glm::dmat3 r = axis_rotation(kFlex, 45);
+    for (int c = 0; c < 3; ++c)
+      for (int k = 0; k < 3; ++k) EXPECT_NEAR(j[c][k], r[c][k], 1e-15);
   }
 }
 
@@ -85,11 +86,11 @@ TEST_F(FingerPose, ChainedJointsCompose) {
   const JointAngles a = angles(30, 60);
   const ControlPose pose = pose_control_points(rig(), assign_point_motions(rig()), a);
   for (const int id : wrinkle("pip").influenced_points) {
-    const Vec3 local = turned(point(id).position, kPip, kFlex, 60);
+    const glm::dvec3 local = turned(point(id).position, kPip, kFlex, 60);
     expect_near(pose.positions[index(id)], turned(local, kMcp, kFlex, 30));
   }
   for (const int id : wrinkle("pip").wrinkle_points) {
-    const Vec3 local = turned(point(id).position, kPip, kFlex, 30);  // half of pip's 60
+    const glm::dvec3 local = turned(point(id).position, kPip, kFlex, 30);  // half of pip's 60
     expect_near(pose.positions[index(id)], turned(local, kMcp, kFlex, 30));
   }
   for (const int id : wrinkle("mcp").wrinkle_points)
@@ -108,7 +109,7 @@ TEST_F(FingerPose, PointsInNoWrinkleStayAndTheRestPoseIsTheIdentity) {
     }
   EXPECT_GT(still, 0);
   EXPECT_TRUE(motions.warnings.empty()) << motions.warnings.front();
-  const std::vector<Vec3> rest = deformer.pose(rig().skeleton.rest_angles());
+  const std::vector<glm::dvec3> rest = deformer.pose(rig().skeleton.rest_angles());
   for (std::size_t v = 0; v < rest.size(); ++v) expect_near(rest[v], mesh().positions[v], 1e-9);
 }
 
@@ -148,25 +149,25 @@ TEST_F(FingerPose, ARaisedInflationWeightBulgesTheSkinNearItsPointAndNowhereElse
   const int k = index(*wrinkle("pip").inflation_point);
   ASSERT_DOUBLE_EQ(inflated.weights[k], 3);
   flat.weights[k] = 1;
-  const std::vector<Vec3> with = deformer.deformer().deform(inflated);
-  const std::vector<Vec3> without = deformer.deformer().deform(flat);
+  const std::vector<glm::dvec3> with = deformer.deformer().deform(inflated);
+  const std::vector<glm::dvec3> without = deformer.deformer().deform(flat);
 
   std::vector<bool> influenced(mesh().vertex_count(), false);
   for (const Influence& i : deformer.deformer().region_of_influence(k)) influenced[i.vertex] = true;
-  const Vec3 target = inflated.positions[k];
+  const glm::dvec3 target = inflated.positions[k];
   double largest = 0;
   int moved = 0;
   for (std::size_t v = 0; v < with.size(); ++v) {
-    const Vec3 d = with[v] - without[v];
+    const glm::dvec3 d = with[v] - without[v];
     if (!influenced[v]) {
-      EXPECT_EQ(d, Vec3{}) << "vertex " << v << " is outside the inflation point's region but moved";
+      EXPECT_EQ(d, glm::dvec3{}) << "vertex " << v << " is outside the inflation point's region but moved";
       continue;
     }
-    if (norm(d) == 0) continue;
+    if (glm::length(d) == 0) continue;
     ++moved;
-    largest = std::max(largest, norm(d));
+    largest = std::max(largest, glm::length(d));
     // Attraction: towards the inflation point, i.e. outward on the flexor side.
-    EXPECT_GT(dot(d, target - without[v]), 0) << "vertex " << v;
+    EXPECT_GT(glm::dot(d, target - without[v]), 0) << "vertex " << v;
   }
   EXPECT_GT(moved, 10);
   EXPECT_GT(largest, 0.05);  // a visible bulge on a finger of radius 1
@@ -205,7 +206,7 @@ TEST(MetacarpalPose, ASharedPointTurnsByTheMeanOfTheSiblingsAngles) {
   a[1][0] = 10;
   a[2][0] = 30;
   const ControlPose pose = pose_control_points(r, motions, a);
-  const Vec3 axis{-1, 0, 0};
+  const glm::dvec3 axis{-1, 0, 0};
   expect_near(pose.positions[3], turned(r.points[3].position, {0, 1, 0}, axis, 20));  // the mean
   expect_near(pose.positions[2], turned(r.points[2].position, {-1, 1, 0}, axis, 10));
   expect_near(pose.positions[4], turned(r.points[4].position, {1, 1, 0}, axis, 30));

@@ -13,26 +13,25 @@ namespace {
 
 using testing::expect_near;
 
-Joint joint(const std::string& name, int parent, Vec3 center, std::vector<Dof> dofs) {
+Joint joint(const std::string& name, int parent, glm::dvec3 center, std::vector<Dof> dofs) {
   return {name, parent, center, std::move(dofs)};
 }
 
 TEST(Rigid, RightHandRule) {
   // Counter-clockwise seen from the axis's tip: about +z, +x turns to +y; about +x, +y to +z.
-  expect_near(axis_rotation({0, 0, 1}, 90) * Vec3{1, 0, 0}, {0, 1, 0});
-  expect_near(axis_rotation({1, 0, 0}, 90) * Vec3{0, 1, 0}, {0, 0, 1});
-  expect_near(axis_rotation({0, 1, 0}, 90) * Vec3{0, 0, 1}, {1, 0, 0});
+  expect_near(axis_rotation({0, 0, 1}, 90) * glm::dvec3{1, 0, 0}, {0, 1, 0});
+  expect_near(axis_rotation({1, 0, 0}, 90) * glm::dvec3{0, 1, 0}, {0, 0, 1});
+  expect_near(axis_rotation({0, 1, 0}, 90) * glm::dvec3{0, 0, 1}, {1, 0, 0});
   // About -x (a finger's flex axis), +y (along the finger) turns to -z (the palm).
-  expect_near(axis_rotation({-1, 0, 0}, 90) * Vec3{0, 1, 0}, {0, 0, -1});
+  expect_near(axis_rotation({-1, 0, 0}, 90) * glm::dvec3{0, 1, 0}, {0, 0, -1});
 }
 
 TEST(Rigid, RotationIsOrthonormalForAnyAxis) {
-  const Vec3 axis = normalized(Vec3{0.3, -0.5, 0.8});
-  const Mat3 r = axis_rotation(axis, 37.5);
-  const Mat3 rt{{r(0, 0), r(1, 0), r(2, 0), r(0, 1), r(1, 1), r(2, 1), r(0, 2), r(1, 2), r(2, 2)}};
-  const Mat3 product = r * rt;
+  const glm::dvec3 axis = glm::normalize(glm::dvec3{0.3, -0.5, 0.8});
+  const glm::dmat3 r = axis_rotation(axis, 37.5);
+  const glm::dmat3 product = r * glm::transpose(r);
   for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) EXPECT_NEAR(product(i, j), i == j ? 1.0 : 0.0, 1e-15);
+    for (int j = 0; j < 3; ++j) EXPECT_NEAR(product[j][i], i == j ? 1.0 : 0.0, 1e-15);
   expect_near(r * axis, axis, 1e-15);
 }
 
@@ -53,7 +52,7 @@ TEST(ForwardKinematics, SecondDofIsAppliedFirst) {
   // R(z, 90) R(x, 90) y: x first turns y to z, which z leaves alone.
   expect_near(t({0, 1, 0}), {0, 0, 1});
   // The other order would give R(x, 90) R(z, 90) y = R(x, 90) (-x) = -x.
-  expect_near(axis_rotation({1, 0, 0}, 90) * (axis_rotation({0, 0, 1}, 90) * Vec3{0, 1, 0}), {-1, 0, 0});
+  expect_near(axis_rotation({1, 0, 0}, 90) * (axis_rotation({0, 0, 1}, 90) * glm::dvec3{0, 1, 0}), {-1, 0, 0});
 }
 
 TEST(ForwardKinematics, ChainsCompose) {
@@ -69,7 +68,7 @@ TEST(ForwardKinematics, ChainsCompose) {
   expect_near(t[1]({0, 5, 0}), {0, -2, -3});
   expect_near(t[0]({0, 5, 0}), {0, 0, -5});  // the parent alone moves it rigidly
   // T_mid = T_base o Rot(c_mid; R_mid), checked against an independent composition.
-  const Vec3 local = Vec3{0, 3, 0} + axis_rotation({-1, 0, 0}, 90) * (Vec3{0.5, 4, 0.25} - Vec3{0, 3, 0});
+  const glm::dvec3 local = glm::dvec3{0, 3, 0} + axis_rotation({-1, 0, 0}, 90) * (glm::dvec3{0.5, 4, 0.25} - glm::dvec3{0, 3, 0});
   expect_near(t[1]({0.5, 4, 0.25}), axis_rotation({-1, 0, 0}, 90) * local);
 }
 

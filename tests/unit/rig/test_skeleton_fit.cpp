@@ -16,10 +16,10 @@ using testing::expect_near;
 Rig misplaced_finger() {
   Rig rig = read_rig(testing::kFingerRig);
   rig.skeleton.set_center(0, {0.3, 1.5, -0.2});
-  rig.skeleton.set_axis(0, 0, normalized(Vec3{-1, 0.2, 0.1}));
-  rig.skeleton.set_axis(0, 1, normalized(Vec3{0.1, 0.1, 1}));
+  rig.skeleton.set_axis(0, 0, glm::normalize(glm::dvec3{-1, 0.2, 0.1}));
+  rig.skeleton.set_axis(0, 1, glm::normalize(glm::dvec3{0.1, 0.1, 1}));
   rig.skeleton.set_center(1, {0, 5.4, 0.3});
-  rig.skeleton.set_axis(1, 0, normalized(Vec3{1, -0.1, 0}));  // the opposite sign of its wrinkle's axis
+  rig.skeleton.set_axis(1, 0, glm::normalize(glm::dvec3{1, -0.1, 0}));  // the opposite sign of its wrinkle's axis
   return rig;
 }
 
@@ -27,13 +27,13 @@ TEST(SkeletonFit, CentresAndAxesComeFromTheAxisPoints) {
   const Rig rig = misplaced_finger();
   const Skeleton fitted = fit_skeleton_to_wrinkles(rig);
   for (const Wrinkle& w : rig.wrinkles) {
-    const Vec3 a = rig.points[*rig.point_index(w.axis_points->first)].position;
-    const Vec3 b = rig.points[*rig.point_index(w.axis_points->second)].position;
+    const glm::dvec3 a = rig.points[*rig.point_index(w.axis_points->first)].position;
+    const glm::dvec3 b = rig.points[*rig.point_index(w.axis_points->second)].position;
     const Joint& joint = fitted.joint(*fitted.find(w.joint));
     expect_near(joint.center, (a + b) * 0.5);
-    const Vec3 along = normalized(b - a);
-    const Vec3 before = rig.skeleton.joint(*fitted.find(w.joint)).dofs[0].axis;
-    const double sign = dot(along, before) < 0 ? -1 : 1;
+    const glm::dvec3 along = glm::normalize(b - a);
+    const glm::dvec3 before = rig.skeleton.joint(*fitted.find(w.joint)).dofs[0].axis;
+    const double sign = glm::dot(along, before) < 0 ? -1 : 1;
     expect_near(joint.dofs[0].axis, along * sign);
   }
   // The finger's wrinkles put both joints on the y axis with flex axes along -x...
@@ -43,8 +43,8 @@ TEST(SkeletonFit, CentresAndAxesComeFromTheAxisPoints) {
   expect_near(fitted.joint(1).center, {0, 5, 0});
   expect_near(fitted.joint(1).dofs[0].axis, {1, 0, 0});
   // mcp's second DOF is made perpendicular to the new first axis, near where it was.
-  EXPECT_NEAR(dot(fitted.joint(0).dofs[1].axis, fitted.joint(0).dofs[0].axis), 0, 1e-15);
-  EXPECT_NEAR(norm(fitted.joint(0).dofs[1].axis), 1, 1e-15);
+  EXPECT_NEAR(glm::dot(fitted.joint(0).dofs[1].axis, fitted.joint(0).dofs[0].axis), 0, 1e-15);
+  EXPECT_NEAR(glm::length(fitted.joint(0).dofs[1].axis), 1, 1e-15);
   EXPECT_GT(fitted.joint(0).dofs[1].axis.z, 0.99);
   // Names, parents and limits are untouched.
   for (std::size_t j = 0; j < fitted.size(); ++j) {
@@ -71,7 +71,7 @@ TEST(SkeletonFit, AxisFromTakesTheOtherWrinklesAxisLine) {
   pip.axis_points.reset();
   pip.axis_from = "mcp";
   rig.skeleton.set_center(1, {0.4, 5, 0.5});
-  rig.skeleton.set_axis(1, 0, normalized(Vec3{-1, 0.3, 0}));
+  rig.skeleton.set_axis(1, 0, glm::normalize(glm::dvec3{-1, 0.3, 0}));
   const Skeleton fitted = fit_skeleton_to_wrinkles(rig);
   // mcp's axis is the x axis through (0, 2, 0): pip takes it, its centre projected onto that line.
   expect_near(fitted.joint(1).dofs[0].axis, {-1, 0, 0});

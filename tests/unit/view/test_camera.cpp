@@ -5,13 +5,14 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "dffd/box3.h"
 #include "view/camera.h"
 #include "view/projection.h"
 
 namespace handrig::view {
 namespace {
 
-void expect_near(const Vec3& a, const Vec3& b, double tol) {
+void expect_near(const glm::dvec3& a, const glm::dvec3& b, double tol) {
   EXPECT_NEAR(a.x, b.x, tol);
   EXPECT_NEAR(a.y, b.y, tol);
   EXPECT_NEAR(a.z, b.z, tol);
@@ -23,13 +24,16 @@ TEST(Camera, BasisIsOrthonormalAndRightHandedInEveryOrientation) {
       Camera c;
       c.yaw_deg = yaw;
       c.pitch_deg = pitch;
-      const Vec3 f = c.forward(), r = c.right(), u = c.up();
-      EXPECT_NEAR(norm(f), 1, 1e-12);
-      EXPECT_NEAR(norm(r), 1, 1e-12);
-      EXPECT_NEAR(norm(u), 1, 1e-12);
-      EXPECT_NEAR(dot(f, r), 0, 1e-12);
-      EXPECT_NEAR(dot(f, u), 0, 1e-12);
-      expect_near(cross(r, u), -f, 1e-12);  // view space +z points back at the eye
+      const glm::dvec3 f = c.forward(), r = c.right(), u = c.up();
+      EXPECT_NEAR(glm::length(f), 1, 1e-12);
+      EXPECT_NEAR(glm::length(r), 1, 1e-12);
+      EXPECT_NEAR(glm::length(u), 1, 1e-12);
+      EXPECT_NEAR(glm::dot(f, r), 0, 1e-12);
+      EXPECT_NEAR(glm::dot(f, u), 0, 1e-12);
+      expect_near(glm::cross(r, u), -f, 1e-12);  // view space +z points back at the eye
+      const double y = yaw * M_PI / 180, p = pitch * M_PI / 180;
+      expect_near(r, {std::cos(y), 0, -std::sin(y)}, 1e-15);  // whatever the pitch
+      expect_near(-f, {std::cos(p) * std::sin(y), std::sin(p), std::cos(p) * std::cos(y)}, 1e-15);
     }
 }
 
@@ -48,8 +52,8 @@ TEST(Camera, ViewMatrixSendsEyeToOriginAndTargetDownMinusZ) {
   c.distance = 7;
   c.yaw_deg = 40;
   c.pitch_deg = -20;
-  const auto e = c.view_matrix().apply(c.eye());
-  const auto t = c.view_matrix().apply(c.target);
+  const glm::dvec4 e = c.view_matrix() * glm::dvec4(c.eye(), 1);
+  const glm::dvec4 t = c.view_matrix() * glm::dvec4(c.target, 1);
   EXPECT_NEAR(e[0], 0, 1e-12);
   EXPECT_NEAR(e[1], 0, 1e-12);
   EXPECT_NEAR(e[2], 0, 1e-12);
@@ -67,28 +71,19 @@ TEST(Camera, MatricesAgreeWithProjectAndMapNearFarToDepthRange) {
   c.near_plane = 2;
   c.far_plane = 100;
   const Viewport vp{640, 360};
-  const Mat4 pv = c.projection_matrix(vp.aspect()) * c.view_matrix();
-  for (const Vec3 p : {Vec3{0, 5, 0}, Vec3{3, 1, -2}, Vec3{-4, 9, 5}, Vec3{1.5, 0, 8}}) {
-    const auto clip = pv.apply(p);
+  const glm::dmat4 pv = c.projection_matrix(vp.aspect()) * c.view_matrix();
+  for (const glm::dvec3 p : {glm::dvec3{0, 5, 0}, glm::dvec3{3, 1, -2}, glm::dvec3{-4, 9, 5}, glm::dvec3{1.5, 0, 8}}) {
+    const glm::dvec4 clip = pv * glm::dvec4(p, 1);
     const auto s = project(c, vp, p);
     ASSERT_TRUE(s);
     EXPECT_NEAR((clip[0] / clip[3] + 1) * 0.5 * vp.width, s->pixel.x, 1e-9);
     EXPECT_NEAR((1 - clip[1] / clip[3]) * 0.5 * vp.height, s->pixel.y, 1e-9);
     EXPECT_NEAR(clip[3], s->depth, 1e-9);
   }
-  const Vec3 on_near = c.eye() + c.forward() * c.near_plane, on_far = c.eye() + c.forward() * c.far_plane;
-  const auto n = pv.apply(on_near), f = pv.apply(on_far);
+  const glm::dvec3 on_near = c.eye() + c.forward() * c.near_plane, on_far = c.eye() + c.forward() * c.far_plane;
+  const glm::dvec4 n = pv * glm::dvec4(on_near, 1), f = pv * glm::dvec4(on_far, 1);
   EXPECT_NEAR(n[2] / n[3], -1, 1e-9);
   EXPECT_NEAR(f[2] / f[3], 1, 1e-9);
-}
-
-TEST(Camera, ColumnMajorFloatsTransposeTheRows) {
-  Mat4 m;
-  for (int i = 0; i < 16; ++i) m.m[i] = i;
-  const auto f = m.column_major_floats();
-  EXPECT_EQ(f[1], 4.0f);  // column 0, row 1
-  EXPECT_EQ(f[4], 1.0f);  // column 1, row 0
-  EXPECT_EQ(f[15], 15.0f);
 }
 
 TEST(Camera, OrbitClampsPitchAndWrapsYawDollyScalesPanMovesTarget) {
@@ -123,7 +118,7 @@ TEST(NamedViews, NamesRoundTrip) {
 const Box3 kHandBox{{-4, 0, -1.5}, {5, 19, 1.5}};
 
 /// The image position of `p` relative to the image centre, in pixels (x right, y down).
-Pixel from_center(const Camera& c, const Viewport& vp, const Vec3& p) {
+Pixel from_center(const Camera& c, const Viewport& vp, const glm::dvec3& p) {
   const auto s = project(c, vp, p);
   EXPECT_TRUE(s);
   return {s->pixel.x - vp.width / 2.0, s->pixel.y - vp.height / 2.0};
@@ -131,8 +126,8 @@ Pixel from_center(const Camera& c, const Viewport& vp, const Vec3& p) {
 
 TEST(NamedViews, LookFromTheDocumentedSidesWithTheDocumentedOrientation) {
   const Viewport vp{800, 600};
-  const Vec3 c = kHandBox.center();
-  const Vec3 thumb = c + Vec3{-3, 0, 0}, tips = c + Vec3{0, 5, 0}, back = c + Vec3{0, 0, 1};
+  const glm::dvec3 c = kHandBox.center();
+  const glm::dvec3 thumb = c + glm::dvec3{-3, 0, 0}, tips = c + glm::dvec3{0, 5, 0}, back = c + glm::dvec3{0, 0, 1};
 
   const Camera b = frame_box(kHandBox, NamedView::back, vp.aspect());
   EXPECT_GT(b.eye().z, c.z + 1);
@@ -169,7 +164,7 @@ TEST(NamedViews, FrameEveryCornerInsideTheImageTightly) {
       const Camera cam = frame_box(kHandBox, *parse_named_view(name), vp.aspect(), 30, margin);
       double widest = 0;  // largest |ndc| of a corner, in x or y
       for (int k = 0; k < 8; ++k) {
-        const Vec3 corner{(k & 1) ? kHandBox.hi.x : kHandBox.lo.x, (k & 2) ? kHandBox.hi.y : kHandBox.lo.y,
+        const glm::dvec3 corner{(k & 1) ? kHandBox.hi.x : kHandBox.lo.x, (k & 2) ? kHandBox.hi.y : kHandBox.lo.y,
                           (k & 4) ? kHandBox.hi.z : kHandBox.lo.z};
         const auto s = project(cam, vp, corner);
         ASSERT_TRUE(s) << name;
@@ -186,10 +181,10 @@ TEST(NamedViews, FrameEveryCornerInsideTheImageTightly) {
 }
 
 TEST(NamedViews, BoundsOfPointsIsTheirBox) {
-  const std::vector<Vec3> points{{1, -2, 3}, {-4, 5, 0}, {2, 0, -1}};
+  const std::vector<glm::dvec3> points{{1, -2, 3}, {-4, 5, 0}, {2, 0, -1}};
   const Box3 box = bounds_of(points);
-  EXPECT_EQ(box.lo, (Vec3{-4, -2, -1}));
-  EXPECT_EQ(box.hi, (Vec3{2, 5, 3}));
+  EXPECT_EQ(box.lo, (glm::dvec3{-4, -2, -1}));
+  EXPECT_EQ(box.hi, (glm::dvec3{2, 5, 3}));
   EXPECT_TRUE(bounds_of({}).empty());
 }
 

@@ -17,14 +17,14 @@ class PointPicking : public ::testing::Test {
     cam.target = {0, 0, 0};
     cam.distance = 20;
   }
-  Pixel at(const Vec3& p) const { return project(cam, vp, p)->pixel; }
+  Pixel at(const glm::dvec3& p) const { return project(cam, vp, p)->pixel; }
 
   Camera cam;
   Viewport vp{400, 300};
 };
 
 TEST_F(PointPicking, NearestProjectionWithinTheRadiusWins) {
-  const std::vector<Vec3> points{{0, 0, 0}, {1, 0, 0}, {3, 0, 0}};
+  const std::vector<glm::dvec3> points{{0, 0, 0}, {1, 0, 0}, {3, 0, 0}};
   const Pixel click{at({1, 0, 0}).x + 2, at({1, 0, 0}).y - 1};
   const auto hit = pick_nearest_point(cam, vp, points, click, 10);
   ASSERT_TRUE(hit);
@@ -34,7 +34,7 @@ TEST_F(PointPicking, NearestProjectionWithinTheRadiusWins) {
 }
 
 TEST_F(PointPicking, TheRadiusIsInclusiveAndAClickOnNothingGivesNothing) {
-  const std::vector<Vec3> points{{0, 0, 0}};
+  const std::vector<glm::dvec3> points{{0, 0, 0}};
   const Pixel c = at(points[0]);
   EXPECT_TRUE(pick_nearest_point(cam, vp, points, {c.x + 6, c.y}, 6));
   EXPECT_FALSE(pick_nearest_point(cam, vp, points, {c.x + 6.01, c.y}, 6));
@@ -42,17 +42,17 @@ TEST_F(PointPicking, TheRadiusIsInclusiveAndAClickOnNothingGivesNothing) {
 }
 
 TEST_F(PointPicking, PointsOnTheSameLineOfSightGoToTheOneNearerTheEye) {
-  const Vec3 eye = cam.eye(), far{0.3, 0.2, -5};
-  const Vec3 near = eye + (far - eye) * 0.5;
-  const std::vector<Vec3> points{far, near};
+  const glm::dvec3 eye = cam.eye(), far{0.3, 0.2, -5};
+  const glm::dvec3 near = eye + (far - eye) * 0.5;
+  const std::vector<glm::dvec3> points{far, near};
   const auto hit = pick_nearest_point(cam, vp, points, at(far), 4);
   ASSERT_TRUE(hit);
   EXPECT_EQ(hit->index, 1);
 }
 
 TEST_F(PointPicking, PointsBehindTheEyeAreIgnored) {
-  const Vec3 behind = cam.eye() - cam.forward() * 5;
-  const std::vector<Vec3> points{behind};
+  const glm::dvec3 behind = cam.eye() - cam.forward() * 5.0;
+  const std::vector<glm::dvec3> points{behind};
   EXPECT_FALSE(pick_nearest_point(cam, vp, points, {200, 150}, 1000));
 }
 

@@ -28,13 +28,13 @@ TEST(Projection, PixelToRayToPixelRoundTrips) {
     for (int i = 0; i < vp.width; i += 41) {
       const Pixel px = pixel_center(i, j);
       const Ray ray = pixel_ray(cam, vp, px);
-      EXPECT_NEAR(norm(ray.direction), 1, 1e-12);
+      EXPECT_NEAR(glm::length(ray.direction), 1, 1e-12);
       for (double t : {0.5, 20.0, 300.0}) {
         const auto s = project(cam, vp, ray.at(t));
         ASSERT_TRUE(s);
         EXPECT_NEAR(s->pixel.x, px.x, 1e-8);
         EXPECT_NEAR(s->pixel.y, px.y, 1e-8);
-        EXPECT_NEAR(s->depth, t * dot(ray.direction, cam.forward()), 1e-8);
+        EXPECT_NEAR(s->depth, t * glm::dot(ray.direction, cam.forward()), 1e-8);
       }
     }
 }
@@ -42,13 +42,13 @@ TEST(Projection, PixelToRayToPixelRoundTrips) {
 TEST(Projection, PointToPixelToRayPassesThroughThePoint) {
   const Camera cam = test_camera();
   const Viewport vp{300, 500};
-  for (const Vec3 p : {Vec3{0, 0, 0}, Vec3{4, 12, -3}, Vec3{-2, 5, 6}}) {
+  for (const glm::dvec3 p : {glm::dvec3{0, 0, 0}, glm::dvec3{4, 12, -3}, glm::dvec3{-2, 5, 6}}) {
     const auto s = project(cam, vp, p);
     ASSERT_TRUE(s);
     const Ray ray = pixel_ray(cam, vp, s->pixel);
-    const Vec3 to_p = p - ray.origin;
-    EXPECT_NEAR(norm(cross(to_p, ray.direction)), 0, 1e-9 * norm(to_p));
-    EXPECT_GT(dot(to_p, ray.direction), 0);
+    const glm::dvec3 to_p = p - ray.origin;
+    EXPECT_NEAR(glm::length(glm::cross(to_p, ray.direction)), 0, 1e-9 * glm::length(to_p));
+    EXPECT_GT(glm::dot(to_p, ray.direction), 0);
   }
 }
 
@@ -56,7 +56,7 @@ TEST(Projection, ImageCentreIsTheViewDirectionAndTheTargetProjectsThere) {
   const Camera cam = test_camera();
   const Viewport vp{640, 480};
   const Ray ray = pixel_ray(cam, vp, {320, 240});
-  EXPECT_NEAR(dot(ray.direction, cam.forward()), 1, 1e-12);
+  EXPECT_NEAR(glm::dot(ray.direction, cam.forward()), 1, 1e-12);
   const auto s = project(cam, vp, cam.target);
   ASSERT_TRUE(s);
   EXPECT_NEAR(s->pixel.x, 320, 1e-9);
@@ -69,8 +69,8 @@ TEST(Projection, CornersOfTheImageAreTheFrustumEdgesAndYGrowsDown) {
   const Viewport vp{640, 480};
   const double ty = std::tan(cam.fov_y_deg * kPi / 360), tx = ty * vp.aspect();
   const Ray top_left = pixel_ray(cam, vp, {0, 0});
-  const Vec3 expected = cam.forward() + cam.right() * -tx + cam.up() * ty;
-  EXPECT_NEAR(norm(top_left.direction - expected / norm(expected)), 0, 1e-12);
+  const glm::dvec3 expected = cam.forward() + cam.right() * -tx + cam.up() * ty;
+  EXPECT_NEAR(glm::length(top_left.direction - glm::normalize(expected)), 0, 1e-12);
   EXPECT_DOUBLE_EQ(pixel_center(0, 0).x, 0.5);
   EXPECT_DOUBLE_EQ(pixel_center(3, 7).y, 7.5);
   const auto above = project(cam, vp, cam.target + cam.up());

@@ -9,6 +9,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "dffd/box3.h"
 #include "mesh/primitives.h"
 #include "view/camera.h"
 #include "view/projection.h"
@@ -24,12 +25,12 @@ std::optional<std::pair<int, double>> brute_force(const Mesh& mesh, const Ray& r
   std::optional<std::pair<int, double>> best;
   for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
     const auto& t = mesh.triangles[f];
-    const Vec3 a = mesh.positions[t[0]], e1 = mesh.positions[t[1]] - a, e2 = mesh.positions[t[2]] - a;
-    const Vec3 p = cross(ray.direction, e2);
-    const double det = dot(e1, p);
+    const glm::dvec3 a = mesh.positions[t[0]], e1 = mesh.positions[t[1]] - a, e2 = mesh.positions[t[2]] - a;
+    const glm::dvec3 p = glm::cross(ray.direction, e2);
+    const double det = glm::dot(e1, p);
     if (std::abs(det) < 1e-14) continue;
-    const Vec3 s = ray.origin - a, q = cross(s, e1);
-    const double u = dot(s, p) / det, v = dot(ray.direction, q) / det, d = dot(e2, q) / det;
+    const glm::dvec3 s = ray.origin - a, q = glm::cross(s, e1);
+    const double u = glm::dot(s, p) / det, v = glm::dot(ray.direction, q) / det, d = glm::dot(e2, q) / det;
     if (u < 0 || v < 0 || u + v > 1 || d <= 0) continue;
     if (!best || d < best->second) best = {{static_cast<int>(f), d}};
   }
@@ -38,31 +39,31 @@ std::optional<std::pair<int, double>> brute_force(const Mesh& mesh, const Ray& r
 
 /// Distance along a ray (unit direction) to the sphere of radius r at the origin, from outside.
 std::optional<double> analytic_sphere(const Ray& ray, double r) {
-  const double b = dot(ray.origin, ray.direction), c = dot(ray.origin, ray.origin) - r * r;
+  const double b = glm::dot(ray.origin, ray.direction), c = glm::dot(ray.origin, ray.origin) - r * r;
   const double disc = b * b - c;
   if (disc < 0) return std::nullopt;
   const double t = -b - std::sqrt(disc);
   return t > 0 ? std::optional(t) : std::nullopt;
 }
 
-Vec3 random_unit(std::mt19937& rng) {
+glm::dvec3 random_unit(std::mt19937& rng) {
   std::normal_distribution<double> g;
-  const Vec3 v{g(rng), g(rng), g(rng)};
-  return v / norm(v);
+  const glm::dvec3 v{g(rng), g(rng), g(rng)};
+  return glm::normalize(v);
 }
 
 void expect_consistent(const Mesh& mesh, const Ray& ray, const SurfaceHit& hit) {
   const auto& t = mesh.triangles[hit.triangle];
   double sum = 0;
-  Vec3 p;
+  glm::dvec3 p;
   for (int k = 0; k < 3; ++k) {
     EXPECT_GE(hit.barycentric[k], 0);
     sum += hit.barycentric[k];
     p += mesh.positions[t[k]] * hit.barycentric[k];
   }
   EXPECT_NEAR(sum, 1, 1e-12);
-  EXPECT_NEAR(distance(p, hit.point), 0, 1e-9);
-  EXPECT_NEAR(distance(ray.at(hit.distance), hit.point), 0, 1e-9);
+  EXPECT_NEAR(glm::distance(p, hit.point), 0, 1e-9);
+  EXPECT_NEAR(glm::distance(ray.at(hit.distance), hit.point), 0, 1e-9);
 }
 
 TEST(SurfacePicker, HitsOnASphereAgreeWithTheAnalyticSphereAndWithBruteForce) {
@@ -76,9 +77,9 @@ TEST(SurfacePicker, HitsOnASphereAgreeWithTheAnalyticSphereAndWithBruteForce) {
   std::mt19937 rng(7);
   int hits = 0;
   for (int i = 0; i < 400; ++i) {
-    const Vec3 origin = random_unit(rng) * 10;
-    const Vec3 aim = random_unit(rng) * 2.5;  // some rays miss
-    Ray ray{origin, (aim - origin) / norm(aim - origin)};
+    const glm::dvec3 origin = random_unit(rng) * 10.0;
+    const glm::dvec3 aim = random_unit(rng) * 2.5;  // some rays miss
+    Ray ray{origin, glm::normalize(aim - origin)};
     const auto hit = picker.first_hit(ray);
     const auto ref = brute_force(sphere, ray);
     const auto exact = analytic_sphere(ray, r);
@@ -91,7 +92,7 @@ TEST(SurfacePicker, HitsOnASphereAgreeWithTheAnalyticSphereAndWithBruteForce) {
     EXPECT_NEAR(hit->distance, ref->second, 1e-9) << "ray " << i;
     ASSERT_TRUE(exact) << "hit the polyhedron but not the circumscribed sphere, ray " << i;
     EXPECT_GE(hit->distance, *exact - 1e-9);
-    EXPECT_NEAR(norm(hit->point), r, sagitta + 1e-9);
+    EXPECT_NEAR(glm::length(hit->point), r, sagitta + 1e-9);
     expect_consistent(sphere, ray, *hit);
   }
   EXPECT_GT(hits, 100);
@@ -113,15 +114,15 @@ TEST(SurfacePicker, FollowsUpdatedPositions) {
   const Ray ray{{5, 0.05, 0.05}, {-1, 0, 0}};
   const auto before = picker.first_hit(ray);
   ASSERT_TRUE(before);
-  for (auto& p : sphere.positions) p = p * 2 + Vec3{-1, 0, 0};  // now spans x in [-3, 1]
+  for (auto& p : sphere.positions) p = p * 2.0 + glm::dvec3{-1, 0, 0};  // now spans x in [-3, 1]
   picker.update_positions(sphere.positions);
   const Ray scaled{{5, 0.1, 0.1}, {-1, 0, 0}};  // the same line, through the scaled sphere
   const auto after = picker.first_hit(scaled);
   ASSERT_TRUE(after);
   EXPECT_EQ(after->triangle, before->triangle);
-  EXPECT_NEAR(distance(after->point, before->point * 2 + Vec3{-1, 0, 0}), 0, 1e-9);
+  EXPECT_NEAR(glm::distance(after->point, before->point * 2.0 + glm::dvec3{-1, 0, 0}), 0, 1e-9);
   expect_consistent(sphere, scaled, *after);
-  EXPECT_THROW(picker.update_positions(std::vector<Vec3>(3)), std::invalid_argument);
+  EXPECT_THROW(picker.update_positions(std::vector<glm::dvec3>(3)), std::invalid_argument);
 }
 
 TEST(SurfacePicker, FreeFunctionAgreesWithThePicker) {
@@ -137,7 +138,7 @@ TEST(SurfacePicker, FreeFunctionAgreesWithThePicker) {
 }
 
 TEST(SurfacePicker, DegenerateTrianglesAreNeverHitAndBadIndicesThrow) {
-  const std::vector<Vec3> positions{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {2, 0, 0}};
+  const std::vector<glm::dvec3> positions{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {2, 0, 0}};
   const std::vector<std::array<int, 3>> flat{{0, 1, 3}};  // collinear
   EXPECT_FALSE(pick_surface({{0.5, 0, 1}, {0, 0, -1}}, positions, flat));
   const std::vector<std::array<int, 3>> bad{{0, 1, 4}};
@@ -156,19 +157,19 @@ TEST(SurfacePicker, DegenerateTrianglesAreNeverHitAndBadIndicesThrow) {
 TEST(SurfacePicker, RaysThroughVerticesAndEdgesOfAClosedMeshHit) {
   const Mesh sphere = make_uv_sphere(1.0, 24, 48);
   const SurfacePicker picker(sphere);
-  std::vector<Vec3> targets(sphere.positions);
+  std::vector<glm::dvec3> targets(sphere.positions);
   for (const auto& t : sphere.triangles)
-    for (int k = 0; k < 3; ++k) targets.push_back((sphere.positions[t[k]] + sphere.positions[t[(k + 1) % 3]]) / 2);
+    for (int k = 0; k < 3; ++k) targets.push_back((sphere.positions[t[k]] + sphere.positions[t[(k + 1) % 3]]) * 0.5);
   int missed = 0;
-  for (const Vec3& target : targets) {
+  for (const glm::dvec3& target : targets) {
     for (const double far : {3.0, 7.3}) {
-      const Ray ray{target * far, -target / norm(target)};
+      const Ray ray{target * far, -glm::normalize(target)};
       const auto hit = picker.first_hit(ray);
       if (!hit) {
         ++missed;
         continue;
       }
-      EXPECT_NEAR(distance(hit->point, target), 0, 1e-9) << "ray from " << far << " x the point (" << target.x << ", " << target.y << ", " << target.z << ")";
+      EXPECT_NEAR(glm::distance(hit->point, target), 0, 1e-9) << "ray from " << far << " x the point (" << target.x << ", " << target.y << ", " << target.z << ")";
       expect_consistent(sphere, ray, *hit);
     }
   }
@@ -197,14 +198,14 @@ TEST(SurfacePicker, TheProjectedCentroidOfAFacingTrianglePicksIt) {
       int checked = 0;
       for (std::size_t f = 0; f < mesh->triangles.size(); f += 37) {
         const auto& t = mesh->triangles[f];
-        const Vec3 a = mesh->positions[t[0]], b = mesh->positions[t[1]], c = mesh->positions[t[2]];
-        const Vec3 centroid = (a + b + c) / 3, n = cross(b - a, c - a);
-        if (dot(n / norm(n), (cam.eye() - centroid) / norm(cam.eye() - centroid)) < 0.3) continue;  // not facing
+        const glm::dvec3 a = mesh->positions[t[0]], b = mesh->positions[t[1]], c = mesh->positions[t[2]];
+        const glm::dvec3 centroid = (a + b + c) * (1.0 / 3), n = glm::cross(b - a, c - a);
+        if (glm::dot(glm::normalize(n), glm::normalize(cam.eye() - centroid)) < 0.3) continue;  // not facing
         const auto s = project(cam, vp, centroid);
         ASSERT_TRUE(s);
         const auto hit = picker.first_hit(pixel_ray(cam, vp, s->pixel));
         ASSERT_TRUE(hit) << name << " triangle " << f;
-        if (distance(hit->point, centroid) > 1e-6) continue;  // hidden behind another part (bent finger)
+        if (glm::distance(hit->point, centroid) > 1e-6) continue;  // hidden behind another part (bent finger)
         EXPECT_EQ(hit->triangle, static_cast<int>(f)) << name;
         EXPECT_NEAR(hit->barycentric[0], 1.0 / 3, 1e-6);
         ++checked;
