@@ -17,7 +17,7 @@ struct Rigid {
 };
 
 /// Rotation by `degrees` about the unit vector `axis`, counter-clockwise seen from the axis's tip
-/// (right-hand rule), by Rodrigues' formula.
+/// (right-hand rule): glm::rotate.
 glm::dmat3 axis_rotation(const glm::dvec3& axis, double degrees);
 
 /// The rotation `rotation` about the point `center`: x -> center + rotation (x - center).

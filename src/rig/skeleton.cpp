@@ -4,6 +4,8 @@
 #include <cmath>
 #include <unordered_map>
 
+#include <glm/gtc/quaternion.hpp>
+
 #include "dffd/error.h"
 
 namespace handrig {
@@ -67,9 +69,9 @@ bool Skeleton::is_ancestor(int ancestor, int j) const {
 }
 
 glm::dmat3 joint_rotation(const Joint& joint, const std::array<double, 2>& angles, double fraction) {
-  glm::dmat3 r = axis_rotation(joint.dofs[0].axis, fraction * angles[0]);
-  if (joint.dofs.size() > 1) r = r * axis_rotation(joint.dofs[1].axis, fraction * angles[1]);
-  return r;
+  glm::dquat q = glm::angleAxis(glm::radians(fraction * angles[0]), joint.dofs[0].axis);
+  if (joint.dofs.size() > 1) q = q * glm::angleAxis(glm::radians(fraction * angles[1]), joint.dofs[1].axis);
+  return glm::mat3_cast(q);
 }
 
 std::vector<Rigid> forward_kinematics(const Skeleton& skeleton, const JointAngles& angles) {

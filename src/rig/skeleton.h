@@ -71,7 +71,8 @@ class Skeleton {
 };
 
 /// Joint j's local rotation for `angles` scaled by `fraction`:
-/// R(ax_0, f a_0) R(ax_1, f a_1) — the second DOF is applied first.
+/// R(ax_0, f a_0) R(ax_1, f a_1) — the second DOF is applied first; composed as glm::dquat
+/// (glm::angleAxis about the unit DOF axes), returned as a matrix.
 glm::dmat3 joint_rotation(const Joint& joint, const std::array<double, 2>& angles, double fraction = 1.0);
 
 /// World transforms T_j = T_parent(j) o Rot(c_j; R_j), one per joint.
