@@ -33,6 +33,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 # the identity (GLM_FORCE_CTOR_INIT), in every translation unit alike.
 find_package(glm REQUIRED CONFIG)
 add_compile_definitions(GLM_FORCE_CTOR_INIT)
+find_package(TinyGLTF REQUIRED)  # glTF 2.0 in src/exchange (its .cpp files only)
 find_package(Threads REQUIRED)
 # Rendering: libEGL only (GL itself comes through a glad loader per context, never libGL), GLFW for
 # the window, stb for PNG (pkg-config), and glad 2's generator to write the loader at build time.

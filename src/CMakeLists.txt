@@ -19,6 +19,14 @@ handrig_use_cgal(handrig_mesh)
 handrig_library(handrig_rig rig)
 target_link_libraries(handrig_rig PUBLIC handrig_dffd handrig_mesh PRIVATE nlohmann_json::nlohmann_json Eigen3::Eigen)
 
+# What engines run, fitted to the DFFD: LBS weights and pose correctives.
+handrig_library(handrig_bake bake)
+target_link_libraries(handrig_bake PUBLIC handrig_rig PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json)
+
+# glTF 2.0 (tinygltf, only inside .cpp files) and FBX/Collada (Assimp) import and export.
+handrig_library(handrig_exchange exchange)
+target_link_libraries(handrig_exchange PUBLIC handrig_rig handrig_mesh PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
+
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
 add_executable(handrig ${app_sources})
 target_link_libraries(handrig PRIVATE handrig_rig handrig_mesh handrig_dffd)
@@ -32,7 +40,7 @@ handrig_use_cgal(handrig_view)
 
 # The editor's model (state, commands, undo, scripting): no GL, no window.
 handrig_library(handrig_editor editor)
-target_link_libraries(handrig_editor PUBLIC handrig_rig handrig_view)
+target_link_libraries(handrig_editor PUBLIC handrig_rig handrig_view handrig_bake handrig_exchange)
 target_link_libraries(handrig PRIVATE handrig_editor)
 
 # The renderer. GL functions come from a glad 2 loader generated here (GL 3.3 core, one function

@@ -9,7 +9,7 @@ target_link_libraries(handrig_test_support PUBLIC handrig_dffd)
 handrig_use_cgal(handrig_test_support)
 
 # One GoogleTest binary per folder of tests/unit, mirroring src/, linked with that folder's library.
-foreach(folder dffd mesh rig view editor)
+foreach(folder dffd mesh rig view editor bake exchange)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/${folder}/*.cpp)
   if(sources)
     add_executable(test_${folder} ${sources})
@@ -19,6 +19,17 @@ foreach(folder dffd mesh rig view editor)
     gtest_discover_tests(test_${folder} NO_PRETTY_VALUES DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
   endif()
 endforeach()
+# The glTF export is read back with tinygltf and checked against the DFFD through the export glue.
+if(TARGET test_exchange)
+  target_link_libraries(test_exchange PRIVATE handrig_editor TinyGLTF::TinyGLTF Eigen3::Eigen)
+endif()
+if(TARGET test_bake)
+  target_link_libraries(test_bake PRIVATE Eigen3::Eigen)
+endif()
+
+# Khronos' glTF validator (npm gltf-validator), installed by tools/bootstrap into the build folder;
+# tools/validate_gltf.js runs it. The CLI tests use it on exported files.
+set(HANDRIG_NPM_DIR ${PROJECT_BINARY_DIR}/npm)
 
 # The command line, run as a user runs it.
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
@@ -26,7 +37,8 @@ if(cli_sources)
   add_executable(test_cli ${cli_sources})
   target_link_libraries(test_cli PRIVATE handrig_test_support handrig_mesh GTest::gtest_main)
   target_compile_definitions(test_cli PRIVATE HANDRIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                             HANDRIG_EXE="$<TARGET_FILE:handrig>")
+                             HANDRIG_EXE="$<TARGET_FILE:handrig>" HANDRIG_NPM_DIR="${HANDRIG_NPM_DIR}")
+  target_link_libraries(test_cli PRIVATE TinyGLTF::TinyGLTF Eigen3::Eigen)
   add_dependencies(test_cli handrig)
   gtest_discover_tests(test_cli NO_PRETTY_VALUES DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endif()

@@ -6,6 +6,7 @@
 #include "app/command_line.h"
 #include "app/commands.h"
 #include "app/pose_args.h"
+#include "editor/rig_export.h"
 #include "dffd/error.h"
 #include "mesh/mesh_io.h"
 #include "mesh/normals.h"
@@ -28,12 +29,15 @@ constexpr const char* kHelp =
     "options:\n"
     "  --pose POSE.json        the pose to start from\n"
     "  --set JOINT.DOF=DEG     one angle, e.g. --set index_pip.flex=90 (repeatable)\n"
-    "  --out OUT.obj           where to write the posed mesh (.obj, .off, .ply, .stl; required)\n"
+    "  --out OUT.obj           where to write the posed mesh (.obj, .off, .ply, .stl, or glTF 2.0:\n"
+    "                          .glb, .gltf; required)\n"
+    "  --units m|cm            units of a glTF file (default m, glTF's; the rig is in cm)\n"
     "  --help                  show this help\n";
 
 int run_pose(std::span<const std::string> args) {
   std::vector<OptionSpec> options = pose_options();
   options.push_back({"out", true});
+  options.push_back({"units", true});
   options.push_back({"help", false});
   const ParsedArgs parsed = parse_args(args, options, kUsage);
   if (parsed.has("help")) {
@@ -44,6 +48,11 @@ int run_pose(std::span<const std::string> args) {
     throw UsageError(parsed.positionals.empty() ? "pose: missing RIG.json" : "pose: unexpected argument " + parsed.positionals[1], kUsage);
   const std::optional<std::string> out = parsed.value("out");
   if (!out) throw UsageError("pose: missing --out OUT.obj", kUsage);
+
+  const bool gltf = out->ends_with(".glb") || out->ends_with(".gltf");
+  const std::string units = parsed.value("units").value_or("m");
+  if (units != "m" && units != "cm") throw UsageError("pose: --units must be m or cm", kUsage);
+  if (parsed.has("units") && !gltf) throw UsageError("pose: --units is for glTF output (.glb, .gltf)", kUsage);
 
   const auto start = std::chrono::steady_clock::now();
   LoadedRig loaded = load_rig(parsed.positionals[0]);
@@ -60,7 +69,10 @@ int run_pose(std::span<const std::string> args) {
   mesh.positions = rig->pose(pose.angles);
   refresh_normals(mesh);
   const auto done = std::chrono::steady_clock::now();
-  write_mesh(*out, mesh);
+  if (gltf)
+    export_posed_gltf(mesh, *out, units == "m" ? 0.01 : 1.0);
+  else
+    write_mesh(*out, mesh);
 
   const auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
   char summary[512];

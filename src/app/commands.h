@@ -30,4 +30,7 @@ extern const Command kValidateCommand;
 extern const Command kScriptCommand;  ///< `handrig script SCRIPT.txt [RIG.json]` (command_script.cpp).
 extern const Command kRenderCommand;  ///< `handrig render RIG.json ... --out SHOT.png` (command_render.cpp).
 
+/// `handrig export RIG.json --out HAND.glb ...` (command_export.cpp).
+extern const Command kExportCommand;
+
 }  // namespace handrig::app

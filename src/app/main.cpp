@@ -16,7 +16,8 @@ namespace handrig::app {
 namespace {
 
 const Command* const kCommands[] = {&kDeformCommand,  &kPoseCommand,  &kRenderCommand,   &kValidateCommand,
-                                    &kAutorigCommand, &kMorphCommand, &kMakeHandCommand, &kScriptCommand};
+                                    &kAutorigCommand, &kMorphCommand, &kMakeHandCommand, &kScriptCommand,
+                                    &kExportCommand};
 
 std::string help_text() {
   std::string text =

@@ -1,0 +1,133 @@
+#include "bake/bake.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+
+#include "bake/correctives.h"
+#include "bake/sample_poses.h"
+#include "bake/skin_fit.h"
+#include "dffd/error.h"
+#include "rig/bone_layout.h"
+#include "rig/linear_blend_skinning.h"
+
+namespace handrig {
+namespace {
+
+void report(const BakeOptions& o, double fraction, const std::string& what) {
+  if (o.progress) o.progress(fraction, what);
+}
+
+BakedSkin distance_skin(std::span<const Vec3> rest, const Skeleton& skeleton) {
+  const SkinWeights w = distance_skin_weights(rest, skeleton, bone_layout(rest, skeleton));
+  BakedSkin out;
+  out.weights.influences = 4;
+  for (std::size_t v = 0; v < rest.size(); ++v)
+    for (int k = 0; k < 4; ++k) {
+      out.weights.joints.push_back(w.joints[v][k]);
+      out.weights.weights.push_back(w.weights[v][k]);
+    }
+  return out;
+}
+
+/// Rest-space residual: (sum_k w_k R_k)^-1 (target - lbs).
+Vec3 to_rest(const BakedWeights& w, std::size_t v, const std::vector<Rigid>& world, const Vec3& r) {
+  Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
+  for (int k = 0; k < w.influences; ++k) {
+    const double wk = w.weights[v * w.influences + k];
+    const int j = w.joints[v * w.influences + k];
+    if (wk == 0) continue;
+    Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+    if (j >= 0)
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) R(a, b) = world[j].rotation(a, b);
+    M += wk * R;
+  }
+  const Eigen::Vector3d x = M.partialPivLu().solve(Eigen::Vector3d(r.x, r.y, r.z));
+  return {x(0), x(1), x(2)};
+}
+
+}  // namespace
+
+SkinError measure_skin_error(const RigDeformer& rig, std::span<const Vec3> rest, const BakedSkin& skin,
+                             bool with_correctives, const std::vector<JointAngles>& poses) {
+  SkinError e;
+  std::vector<Vec3> lbs(rest.size());
+  double sum = 0;
+  std::size_t count = 0;
+  for (const JointAngles& pose : poses) {
+    const std::vector<Vec3> target = rig.pose(pose);
+    evaluate_baked_skin(skin, rest, rig.rig().skeleton, pose, with_correctives, lbs);
+    for (std::size_t v = 0; v < rest.size(); ++v) {
+      const double d = distance(lbs[v], target[v]);
+      sum += d;
+      e.worst = std::max(e.worst, d);
+      ++count;
+    }
+  }
+  e.mean = count ? sum / static_cast<double>(count) : 0;
+  return e;
+}
+
+BakeResult bake_rig(const RigDeformer& rig, std::span<const Vec3> rest, const BakeOptions& options) {
+  if (options.influences < 1) throw InputError("influences must be at least 1");
+  if (options.correctives < 0) throw InputError("the number of correctives must not be negative");
+  const Skeleton& skeleton = rig.rig().skeleton;
+  Box3 box;
+  for (const Vec3& x : rest) box.extend(x);
+  BakeResult out;
+  out.report.hand_size = box.diagonal();
+
+  const std::vector<JointAngles> poses = sample_poses(skeleton, options.random_samples, options.seed);
+  const std::size_t S = poses.size(), V = rest.size();
+  out.report.sample_poses = static_cast<int>(S);
+  std::vector<float> stored(S * V * 3);
+  SkinFit fit(rest, candidate_joints(rig), out.report.hand_size);
+  std::vector<Vec3> target(V);
+  for (std::size_t s = 0; s < S; ++s) {
+    if (s % 16 == 0) report(options, 0.5 * s / S, "fitting skin weights");
+    rig.pose(poses[s], target);
+    fit.add_pose(forward_kinematics(skeleton, poses[s]), target);
+    for (std::size_t v = 0; v < V; ++v)
+      for (int a = 0; a < 3; ++a) stored[(s * V + v) * 3 + a] = static_cast<float>(target[v][a]);
+  }
+  out.skin.weights = fit.solve(options.influences);
+
+  report(options, 0.5, "fitting correctives");
+  if (options.correctives > 0) {
+    std::vector<Vec3> lbs(V);
+    for (std::size_t s = 0; s < S; ++s) {
+      const std::vector<Rigid> world = forward_kinematics(skeleton, poses[s]);
+      evaluate_baked_skin(out.skin, rest, skeleton, poses[s], false, lbs);
+      for (std::size_t v = 0; v < V; ++v) {
+        float* r = &stored[(s * V + v) * 3];
+        const Vec3 y{r[0], r[1], r[2]};
+        const Vec3 d = to_rest(out.skin.weights, v, world, y - lbs[v]);
+        for (int a = 0; a < 3; ++a) r[a] = static_cast<float>(d[a]);
+      }
+    }
+    CorrectiveFitInput in;
+    in.skeleton = &skeleton;
+    in.weights = &out.skin.weights;
+    in.poses = &poses;
+    in.residuals = &stored;
+    in.vertex_count = V;
+    in.count = options.correctives;
+    out.skin.correctives = fit_correctives(in);
+  }
+  stored = {};
+
+  report(options, 0.7, "measuring the error on held-out poses");
+  const std::vector<JointAngles> held = random_poses(skeleton, options.held_out, options.seed + 1);
+  out.report.held_out_poses = static_cast<int>(held.size());
+  out.report.fitted = measure_skin_error(rig, rest, out.skin, false, held);
+  out.report.corrected = measure_skin_error(rig, rest, out.skin, true, held);
+  try {
+    out.report.distance = measure_skin_error(rig, rest, distance_skin(rest, skeleton), false, held);
+  } catch (const InputError&) {
+    out.report.distance.reset();  // the skeleton's bones do not fit this skin: no baseline
+  }
+  report(options, 1.0, "baked");
+  return out;
+}
+
+}  // namespace handrig

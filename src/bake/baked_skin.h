@@ -1,0 +1,57 @@
+#pragma once
+// What an engine runs in place of the DFFD (issue 18): linear blend skinning with at most 4 or 8
+// joints a vertex, plus pose-corrective morph targets whose weights are piecewise-linear functions
+// of joint angles. Lengths in mesh units, angles in degrees.
+//
+// A corrective's weight for a pose is the sum over its drivers of the driver's table evaluated at
+// that driver's angle: linear between knots (`angles`, increasing), constant beyond the ends. Its
+// deltas are added to the rest positions of its vertices before skinning (glTF morph targets).
+#include <span>
+#include <vector>
+
+#include "rig/skeleton.h"
+
+namespace handrig {
+
+/// LBS weights: `influences` slots per vertex. A slot's joint is a Skeleton index or -1 for the
+/// forearm (nothing moves it). Weights are >= 0 and sum to 1; unused slots have weight 0.
+struct BakedWeights {
+  int influences = 4;
+  std::vector<int> joints;      ///< V * influences
+  std::vector<double> weights;  ///< V * influences
+  std::size_t vertex_count() const { return influences ? weights.size() / influences : 0; }
+};
+
+/// One DOF's contribution to a corrective's weight: a piecewise-linear table.
+struct CorrectiveDriver {
+  int joint = 0;
+  int dof = 0;
+  std::vector<double> angles;  ///< knots, degrees, increasing
+  std::vector<double> values;  ///< the table's value at each knot
+};
+
+/// One morph target: rest-space deltas of some vertices and the map from a pose to its weight.
+struct Corrective {
+  int joint = 0;  ///< the joint whose region of skin it corrects (for names and reports)
+  std::vector<int> vertices;  ///< sorted
+  std::vector<Vec3> deltas;   ///< one per vertex of `vertices`, mesh units
+  std::vector<CorrectiveDriver> drivers;
+};
+
+struct BakedSkin {
+  BakedWeights weights;
+  std::vector<Corrective> correctives;
+};
+
+/// The piecewise-linear table at `angle`, constant beyond its ends.
+double evaluate_driver(const CorrectiveDriver& driver, double angle);
+/// A corrective's weight for `angles`: the sum of its drivers' tables.
+double corrective_weight(const Corrective& corrective, const JointAngles& angles);
+
+/// x' = sum_k w_k T_{j_k}(x + sum_t m_t d_t(x)), T from forward_kinematics of `angles` (identity
+/// for the forearm), m_t the correctives' weights (none when `with_correctives` is false). `rest`
+/// and `out` have V entries.
+void evaluate_baked_skin(const BakedSkin& skin, std::span<const Vec3> rest, const Skeleton& skeleton,
+                         const JointAngles& angles, bool with_correctives, std::span<Vec3> out);
+
+}  // namespace handrig

@@ -1,0 +1,149 @@
+// The glTF export (src/exchange/gltf_export.h through src/editor/rig_export.h) on the one-finger
+// rig, read back with tinygltf and evaluated independently (tests/support/gltf_skin.h): vertex
+// order, the skeleton, valid weights, the rest pose, the reported errors reproduced against the
+// DFFD, and an animation's frames.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <set>
+
+#include "bake/sample_poses.h"
+#include "dffd/error.h"
+#include "editor/rig_export.h"
+#include "exchange/gltf_export.h"
+#include "rig/rig_deformer.h"
+#include "rig/rig_file.h"
+#include "support/gltf_skin.h"
+#include "support/rig_fixtures.h"
+#include "support/temp_dir.h"
+
+namespace handrig {
+namespace {
+
+constexpr double kScale = 0.01;  // centimetres to metres
+
+class FingerExport : public testing::TempDirTest {
+ protected:
+  void SetUp() override {
+    TempDirTest::SetUp();
+    loaded_ = load_rig(testing::kFingerRig);
+    const std::string anim = write_text("bend.json", R"({"format": "handrig-animation", "version": "1.0", "fps": 10,
+      "tracks": {"pip.flex": [{"time": 0, "angle": 0}, {"time": 1, "angle": 100, "interpolation": "smooth"}, {"time": 2, "angle": 40}],
+                 "mcp.abduct": [{"time": 0, "angle": -15, "interpolation": "step"}, {"time": 1.5, "angle": 10}]}})");
+    RigExportOptions options;
+    options.correctives = 6;
+    options.scale = kScale;
+    options.animation_files = {anim};
+    result_ = export_rig_gltf(loaded_.rig, loaded_.mesh, path("finger.glb"), options);
+    skin_ = testing::read_gltf_skin(path("finger.glb"));
+    for (const Vec3& x : loaded_.mesh.positions) box_.extend(x);
+  }
+  const Skeleton& skeleton() const { return loaded_.rig.skeleton; }
+  std::vector<std::array<double, 2>> skin_angles(const JointAngles& a) const {
+    std::vector<std::array<double, 2>> out{{0, 0}};
+    out.insert(out.end(), a.begin(), a.end());
+    return out;
+  }
+
+  LoadedRig loaded_;
+  RigExportResult result_;
+  testing::GltfSkin skin_;
+  Box3 box_;
+};
+
+TEST_F(FingerExport, KeepsTheVertexOrderAndTheSkeleton) {
+  const std::size_t V = loaded_.mesh.vertex_count();
+  ASSERT_GE(skin_.positions.size(), V);
+  for (std::size_t v = 0; v < V; ++v)
+    EXPECT_LT((skin_.positions[v] / kScale - Eigen::Vector3d(loaded_.mesh.positions[v].x, loaded_.mesh.positions[v].y,
+                                                             loaded_.mesh.positions[v].z)).norm(), 1e-6 * box_.diagonal());
+  ASSERT_EQ(skin_.joint_names.size(), skeleton().size() + 1);
+  EXPECT_EQ(skin_.joint_names[0], "forearm");
+  for (std::size_t j = 0; j < skeleton().size(); ++j) EXPECT_EQ(skin_.joint_names[j + 1], skeleton().joint(j).name);
+  EXPECT_EQ(skin_.targets.size(), 6u);
+  EXPECT_EQ(skin_.model.animations.size(), 1u);
+  EXPECT_EQ(skin_.model.animations[0].name, "bend");
+}
+
+TEST_F(FingerExport, WeightsAreNonNegativeAtMostFourAndSumToOne) {
+  EXPECT_EQ(skin_.influences, 4);
+  for (const auto& w : skin_.weights) {
+    EXPECT_LE(w.size(), 4u);
+    double total = 0;
+    std::set<int> joints;
+    for (const auto& [j, x] : w) {
+      EXPECT_GT(x, 0);
+      EXPECT_LT(j, static_cast<int>(skin_.joint_names.size()));
+      joints.insert(j);
+      total += x;
+    }
+    EXPECT_EQ(joints.size(), w.size());
+    EXPECT_NEAR(total, 1, 1e-6);
+  }
+}
+
+TEST_F(FingerExport, RestPoseIsReproduced) {
+  const std::vector<Eigen::Vector3d> rest = testing::pose_gltf_skin(skin_, skin_angles(skeleton().rest_angles()));
+  for (std::size_t v = 0; v < loaded_.mesh.vertex_count(); ++v) {
+    const Vec3& x = loaded_.mesh.positions[v];
+    EXPECT_LT((rest[v] / kScale - Eigen::Vector3d(x.x, x.y, x.z)).norm(), 1e-6 * box_.diagonal());
+  }
+}
+
+TEST_F(FingerExport, IndependentEvaluationReproducesTheReportedErrors) {
+  const RigDeformer dffd(loaded_.rig, loaded_.mesh.positions, 1);
+  const BakeOptions defaults;
+  const std::vector<JointAngles> held = random_poses(skeleton(), defaults.held_out, defaults.seed + 1);
+  double sum = 0, worst = 0;
+  std::size_t n = 0;
+  for (const JointAngles& pose : held) {
+    const std::vector<Vec3> target = dffd.pose(pose);
+    const std::vector<Eigen::Vector3d> got = testing::pose_gltf_skin(skin_, skin_angles(pose));
+    for (std::size_t v = 0; v < target.size(); ++v) {
+      const double d = (got[v] / kScale - Eigen::Vector3d(target[v].x, target[v].y, target[v].z)).norm();
+      sum += d;
+      worst = std::max(worst, d);
+      ++n;
+    }
+  }
+  const BakeReport& r = result_.bake.report;
+  const double slack = 1e-5 * box_.diagonal();  // the file's floats
+  EXPECT_NEAR(sum / n, r.corrected.mean, slack);
+  EXPECT_NEAR(worst, r.corrected.worst, slack);
+  EXPECT_LT(r.corrected.mean, r.fitted.mean);
+}
+
+TEST_F(FingerExport, AnimationFramesAreTheSampledPoses) {
+  const Animation a = read_animation(path("bend.json"), &skeleton());
+  const SampledAnimation frames = sample_animation_frames(a, skeleton(), "bend.json");
+  ASSERT_EQ(frames.times.size(), 21u);  // 2 s at 10 fps, both ends
+  for (const int k : {0, 7, 10, 15, 20}) {
+    const std::vector<Eigen::Vector3d> animated = testing::animated_gltf_skin(skin_, 0, k);
+    const std::vector<Eigen::Vector3d> posed = testing::pose_gltf_skin(skin_, skin_angles(frames.poses[k]));
+    for (std::size_t v = 0; v < posed.size(); ++v)
+      ASSERT_LT((animated[v] - posed[v]).norm() / kScale, 1e-5 * box_.diagonal()) << "frame " << k << " vertex " << v;
+  }
+  EXPECT_DOUBLE_EQ(frames.poses[10][*skeleton().find("pip")][0], 100);
+  EXPECT_DOUBLE_EQ(frames.poses[14][*skeleton().find("mcp")][1], -15);  // step holds until 1.5 s
+}
+
+TEST_F(FingerExport, SplitsOnlyWhereAPositionHasSeveralUvOrNormalPairs) {
+  Mesh m;
+  m.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}};
+  m.triangles = {{0, 1, 2}, {2, 1, 3}};
+  m.uvs = {{0, 0}, {1, 0}, {0, 1}, {1, 1}, {0.5, 0.5}};
+  m.uv_triangles = {{0, 1, 2}, {4, 1, 3}};  // vertex 2 has two uvs
+  const GltfVertexSplit split = split_gltf_vertices(m);
+  ASSERT_EQ(split.source.size(), 5u);
+  EXPECT_EQ(split.source[4], 2);
+  EXPECT_EQ(split.corner_vertex, (std::vector<int>{0, 1, 2, 4, 1, 3}));
+}
+
+TEST_F(FingerExport, RefusesAnotherExtension) {
+  GltfExport scene;
+  scene.mesh = &loaded_.mesh;
+  EXPECT_THROW(write_gltf(path("finger.obj"), scene), InputError);
+}
+
+}  // namespace
+}  // namespace handrig
