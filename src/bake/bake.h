@@ -17,7 +17,7 @@ namespace handrig {
 struct BakeOptions {
   int influences = 4;    ///< joints a vertex, >= 1 (glTF engines take 4 or 8)
   int correctives = 32;  ///< morph targets in all, >= 0
-  int random_samples = 100;  ///< random poses added to the structured sample
+  int random_samples = 300;  ///< random poses added to the structured sample
   int held_out = 40;         ///< random poses the error is measured on
   std::uint32_t seed = 18;   ///< of the fitted random poses; the held-out ones use seed + 1
   /// Called now and then with the fraction done (0..1) and what is being done; may be empty.

@@ -35,11 +35,16 @@ std::string corrective_extras_json(const BakedSkin& skin, const Skeleton& skelet
   for (std::size_t t = 0; t < skin.correctives.size(); ++t) {
     const Corrective& c = skin.correctives[t];
     nlohmann::ordered_json drivers = nlohmann::ordered_json::array();
-    for (const CorrectiveDriver& d : c.drivers)
-      drivers.push_back({{"joint", skeleton.joint(d.joint).name},
-                         {"dof", skeleton.joint(d.joint).dofs[d.dof].name},
-                         {"angles", d.angles},
-                         {"values", d.values}});
+    for (const CorrectiveDriver& d : c.drivers) {
+      nlohmann::ordered_json driver{{"joint", skeleton.joint(d.joint).name}, {"dof", skeleton.joint(d.joint).dofs[d.dof].name},
+                                    {"angles", d.angles}};
+      if (d.dof2 >= 0) {
+        driver["dof2"] = skeleton.joint(d.joint).dofs[d.dof2].name;
+        driver["angles2"] = d.angles2;
+      }
+      driver["values"] = d.values;
+      drivers.push_back(driver);
+    }
     targets.push_back({{"name", names[t]}, {"region", skeleton.joint(c.joint).name}, {"drivers", drivers}});
   }
   const nlohmann::ordered_json root{{"handrig_correctives", {{"version", 1}, {"joints", joints}, {"targets", targets}}}};

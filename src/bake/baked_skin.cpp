@@ -4,18 +4,42 @@
 
 namespace handrig {
 
-double evaluate_driver(const CorrectiveDriver& driver, double angle) {
-  const std::vector<double>& a = driver.angles;
-  if (angle <= a.front()) return driver.values.front();
-  if (angle >= a.back()) return driver.values.back();
-  const std::size_t k = std::upper_bound(a.begin(), a.end(), angle) - a.begin();
-  const double s = (angle - a[k - 1]) / (a[k] - a[k - 1]);
-  return driver.values[k - 1] + (driver.values[k] - driver.values[k - 1]) * s;
+void knot_hats(const std::vector<double>& knots, double a, std::span<double> out) {
+  const std::size_t n = knots.size();
+  std::fill(out.begin(), out.end(), 0.0);
+  if (a <= knots.front()) {
+    out[0] = 1;
+    return;
+  }
+  if (a >= knots.back()) {
+    out[n - 1] = 1;
+    return;
+  }
+  const std::size_t k = std::upper_bound(knots.begin(), knots.end(), a) - knots.begin();
+  const double s = (a - knots[k - 1]) / (knots[k] - knots[k - 1]);
+  out[k - 1] = 1 - s;
+  out[k] = s;
+}
+
+double evaluate_driver(const CorrectiveDriver& d, const std::array<double, 2>& angles) {
+  std::vector<double> h(d.angles.size());
+  knot_hats(d.angles, angles[d.dof], h);
+  if (d.dof2 < 0) {
+    double w = 0;
+    for (std::size_t i = 0; i < h.size(); ++i) w += h[i] * d.values[i];
+    return w;
+  }
+  std::vector<double> g(d.angles2.size());
+  knot_hats(d.angles2, angles[d.dof2], g);
+  double w = 0;
+  for (std::size_t i = 0; i < h.size(); ++i)
+    for (std::size_t k = 0; k < g.size(); ++k) w += h[i] * g[k] * d.values[i * g.size() + k];
+  return w;
 }
 
 double corrective_weight(const Corrective& corrective, const JointAngles& angles) {
   double w = 0;
-  for (const CorrectiveDriver& d : corrective.drivers) w += evaluate_driver(d, angles[d.joint][d.dof]);
+  for (const CorrectiveDriver& d : corrective.drivers) w += evaluate_driver(d, angles[d.joint]);
   return w;
 }
 

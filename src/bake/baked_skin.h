@@ -6,6 +6,7 @@
 // A corrective's weight for a pose is the sum over its drivers of the driver's table evaluated at
 // that driver's angle: linear between knots (`angles`, increasing), constant beyond the ends. Its
 // deltas are added to the rest positions of its vertices before skinning (glTF morph targets).
+#include <array>
 #include <span>
 #include <vector>
 
@@ -22,12 +23,15 @@ struct BakedWeights {
   std::size_t vertex_count() const { return influences ? weights.size() / influences : 0; }
 };
 
-/// One DOF's contribution to a corrective's weight: a piecewise-linear table.
+/// One DOF's contribution to a corrective's weight: a piecewise-linear table; or, with `dof2`,
+/// two DOFs' of one joint together: a bilinear table over the grid angles x angles2.
 struct CorrectiveDriver {
   int joint = 0;
   int dof = 0;
   std::vector<double> angles;  ///< knots, degrees, increasing
-  std::vector<double> values;  ///< the table's value at each knot
+  std::vector<double> values;  ///< the table's value at each knot; 2D: [i * angles2.size() + k]
+  int dof2 = -1;               ///< the second DOF of a 2D table, or -1
+  std::vector<double> angles2;  ///< its knots
 };
 
 /// One morph target: rest-space deltas of some vertices and the map from a pose to its weight.
@@ -43,8 +47,12 @@ struct BakedSkin {
   std::vector<Corrective> correctives;
 };
 
-/// The piecewise-linear table at `angle`, constant beyond its ends.
-double evaluate_driver(const CorrectiveDriver& driver, double angle);
+/// The table at the joint's angles (the 1D table at `angles[driver.dof]`), linear (bilinear) between
+/// knots, constant beyond the ends.
+double evaluate_driver(const CorrectiveDriver& driver, const std::array<double, 2>& angles);
+/// Hat functions of `knots` at `angle` (the piecewise-linear basis: out[k] is 1 at knot k, 0 at
+/// the others; constant beyond the ends). `out` has knots.size() entries.
+void knot_hats(const std::vector<double>& knots, double angle, std::span<double> out);
 /// A corrective's weight for `angles`: the sum of its drivers' tables.
 double corrective_weight(const Corrective& corrective, const JointAngles& angles);
 

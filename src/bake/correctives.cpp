@@ -7,44 +7,60 @@
 namespace handrig {
 namespace {
 
-struct DriverDof {
-  int joint, dof;
-  std::vector<double> knots;
+/// A driver being fitted: one DOF, or two of one joint (a grid).
+struct DriverSpec {
+  int joint;
+  std::vector<int> dofs;                   // 1 or 2
+  std::vector<std::vector<double>> knots;  // per DOF
+  std::size_t features() const { return dofs.size() == 1 ? knots[0].size() : knots[0].size() * knots[1].size(); }
+  /// The hats (products of two on a grid) at `angles`.
+  std::vector<double> raw(const std::array<double, 2>& a) const {
+    std::vector<double> h(knots[0].size());
+    knot_hats(knots[0], a[dofs[0]], h);
+    if (dofs.size() == 1) return h;
+    std::vector<double> g(knots[1].size()), f(h.size() * g.size());
+    knot_hats(knots[1], a[dofs[1]], g);
+    for (std::size_t i = 0; i < h.size(); ++i)
+      for (std::size_t k = 0; k < g.size(); ++k) f[i * g.size() + k] = h[i] * g[k];
+    return f;
+  }
+  /// The basis at `angles` minus the basis at rest, into out[0 .. features()).
+  void basis(const std::array<double, 2>& angles, double* out) const {
+    const std::vector<double> f = raw(angles), f0 = raw({0.0, 0.0});
+    for (std::size_t i = 0; i < f.size(); ++i) out[i] = f[i] - f0[i];
+  }
 };
 
-/// The piecewise-linear hat functions of `knots` at `a` (constant beyond the ends).
-void hats(const std::vector<double>& knots, double a, double* out) {
-  const std::size_t n = knots.size();
-  std::fill(out, out + n, 0.0);
-  if (a <= knots.front()) { out[0] = 1; return; }
-  if (a >= knots.back()) { out[n - 1] = 1; return; }
-  const std::size_t k = std::upper_bound(knots.begin(), knots.end(), a) - knots.begin();
-  const double s = (a - knots[k - 1]) / (knots[k] - knots[k - 1]);
-  out[k - 1] = 1 - s;
-  out[k] = s;
+std::vector<double> dof_knots(const Dof& dof, int count) {
+  std::vector<double> knots;
+  for (int k = 0; k < count; ++k) knots.push_back(dof.min + (dof.max - dof.min) * k / (count - 1));
+  if (dof.min < 0 && dof.max > 0) knots.push_back(0);
+  std::sort(knots.begin(), knots.end());
+  knots.erase(std::unique(knots.begin(), knots.end(), [&](double a, double b) { return b - a < 1e-9 * (dof.max - dof.min); }),
+              knots.end());
+  return knots;
 }
 
-std::vector<DriverDof> region_drivers(const Skeleton& s, int joint, int knot_count) {
-  std::vector<int> joints{joint};
+/// The region's joint and its parent drive through a grid of their two DOFs (where they have
+/// two), its children and siblings through one table per DOF.
+std::vector<DriverSpec> region_drivers(const Skeleton& s, int joint, int knot_count) {
   const int parent = s.joint(joint).parent;
-  if (parent >= 0) joints.push_back(parent);
+  std::vector<std::pair<int, bool>> joints{{joint, true}};  // (joint, as a grid)
+  if (parent >= 0) joints.push_back({parent, true});
   for (std::size_t j = 0; j < s.size(); ++j)
     if (static_cast<int>(j) != joint && (s.joint(j).parent == joint || (parent >= 0 && s.joint(j).parent == parent)))
-      joints.push_back(static_cast<int>(j));
-  std::vector<DriverDof> out;
-  for (const int j : joints)
-    for (std::size_t d = 0; d < s.joint(j).dofs.size(); ++d) {
-      const Dof& dof = s.joint(j).dofs[d];
-      if (!(dof.max > dof.min)) continue;
-      DriverDof driver{j, static_cast<int>(d), {}};
-      for (int k = 0; k < knot_count; ++k) driver.knots.push_back(dof.min + (dof.max - dof.min) * k / (knot_count - 1));
-      if (dof.min < 0 && dof.max > 0) driver.knots.push_back(0);
-      std::sort(driver.knots.begin(), driver.knots.end());
-      driver.knots.erase(std::unique(driver.knots.begin(), driver.knots.end(),
-                                     [&](double a, double b) { return b - a < 1e-9 * (dof.max - dof.min); }),
-                         driver.knots.end());
-      out.push_back(driver);
+      joints.push_back({static_cast<int>(j), false});
+  std::vector<DriverSpec> out;
+  for (const auto& [j, grid] : joints) {
+    std::vector<int> moving;
+    for (std::size_t d = 0; d < s.joint(j).dofs.size(); ++d)
+      if (s.joint(j).dofs[d].max > s.joint(j).dofs[d].min) moving.push_back(static_cast<int>(d));
+    if (grid && moving.size() == 2) {
+      out.push_back({j, moving, {dof_knots(s.joint(j).dofs[moving[0]], knot_count), dof_knots(s.joint(j).dofs[moving[1]], knot_count)}});
+      continue;
     }
+    for (const int d : moving) out.push_back({j, {d}, {dof_knots(s.joint(j).dofs[d], knot_count)}});
+  }
   return out;
 }
 
@@ -112,22 +128,22 @@ std::vector<Corrective> fit_correctives(const CorrectiveFitInput& in) {
     for (const Component& c : components)
       if (c.region == static_cast<int>(j)) mine.push_back(c);
     if (mine.empty()) continue;
-    // Features: the drivers' hats, each minus its value at angle 0.
-    const std::vector<DriverDof> drivers = region_drivers(s, static_cast<int>(j), in.knots);
+    // Features: the drivers' hats (products of two on a grid), each minus its value at rest.
+    const std::vector<DriverSpec> drivers = region_drivers(s, static_cast<int>(j), in.knots);
     std::size_t p = 0;
-    for (const DriverDof& d : drivers) p += d.knots.size();
+    for (const DriverSpec& d : drivers) p += d.features();
     Eigen::MatrixXd F(S, p);
-    std::vector<double> at(in.knots + 1), at0(in.knots + 1);
+    std::vector<double> row(p);
     for (std::size_t q = 0; q < S; ++q) {
       std::size_t col = 0;
-      for (const DriverDof& d : drivers) {
-        hats(d.knots, poses[q][d.joint][d.dof], at.data());
-        hats(d.knots, 0.0, at0.data());
-        for (std::size_t k = 0; k < d.knots.size(); ++k) F(q, col++) = at[k] - at0[k];
+      for (const DriverSpec& d : drivers) {
+        d.basis(poses[q][d.joint], row.data() + col);
+        col += d.features();
       }
+      for (std::size_t c = 0; c < p; ++c) F(q, c) = row[c];
     }
     Eigen::MatrixXd A = F.transpose() * F;
-    const double lambda = 1e-4 * std::max(A.trace() / static_cast<double>(p), 1e-12);
+    const double lambda = 1e-2 * std::max(A.trace() / static_cast<double>(p), 1e-12);
     A.diagonal().array() += lambda;
     const Eigen::LDLT<Eigen::MatrixXd> solver(A);
     for (const Component& c : mine) {
@@ -143,14 +159,20 @@ std::vector<Corrective> fit_correctives(const CorrectiveFitInput& in) {
       corrective.vertices = members[j];
       for (std::size_t i = 0; i < members[j].size(); ++i)
         corrective.deltas.push_back({direction(3 * i), direction(3 * i + 1), direction(3 * i + 2)});
+      // theta . (basis - basis at rest) is the table interpolating theta - theta . basis(rest).
       std::size_t col = 0;
-      for (const DriverDof& d : drivers) {
-        hats(d.knots, 0.0, at0.data());
+      for (const DriverSpec& d : drivers) {
+        const std::size_t n = d.features();
+        const std::vector<double> f0 = d.raw({0.0, 0.0});
         double shift = 0;
-        for (std::size_t k = 0; k < d.knots.size(); ++k) shift += theta(col + k) * at0[k];
-        CorrectiveDriver driver{d.joint, d.dof, d.knots, {}};
-        for (std::size_t k = 0; k < d.knots.size(); ++k) driver.values.push_back(theta(col + k) - shift);
-        col += d.knots.size();
+        for (std::size_t k = 0; k < n; ++k) shift += theta(col + k) * f0[k];
+        CorrectiveDriver driver{d.joint, d.dofs[0], d.knots[0], {}};
+        if (d.dofs.size() == 2) {
+          driver.dof2 = d.dofs[1];
+          driver.angles2 = d.knots[1];
+        }
+        for (std::size_t k = 0; k < n; ++k) driver.values.push_back(theta(col + k) - shift);
+        col += n;
         corrective.drivers.push_back(std::move(driver));
       }
       out.push_back(std::move(corrective));

@@ -43,6 +43,8 @@ inline std::vector<double> accessor_values(const tinygltf::Model& m, int index) 
 struct GltfDriver {
   int joint, dof;  // joint: index in the skin's joints (1.. for the skeleton's joints)
   std::vector<double> angles, values;
+  int dof2 = -1;  // a bilinear table over (dof, dof2): values[i * angles2.size() + k]
+  std::vector<double> angles2;
 };
 
 struct GltfSkin {
@@ -60,13 +62,23 @@ struct GltfSkin {
   std::vector<int> indices;
 };
 
-inline double table(const GltfDriver& d, double a) {
-  if (a <= d.angles.front()) return d.values.front();
-  if (a >= d.angles.back()) return d.values.back();
+/// Where `a` falls among `knots`: the knot below and the fraction towards the next (clamped).
+inline std::pair<std::size_t, double> bracket(const std::vector<double>& knots, double a) {
+  if (a <= knots.front()) return {0, 0.0};
+  if (a >= knots.back()) return {knots.size() - 2, 1.0};
   std::size_t k = 1;
-  while (d.angles[k] < a) ++k;
-  const double s = (a - d.angles[k - 1]) / (d.angles[k] - d.angles[k - 1]);
-  return d.values[k - 1] * (1 - s) + d.values[k] * s;
+  while (knots[k] < a) ++k;
+  return {k - 1, (a - knots[k - 1]) / (knots[k] - knots[k - 1])};
+}
+
+inline double table(const GltfDriver& d, const std::array<double, 2>& angles) {
+  if (d.angles.size() == 1) return d.values[0];
+  const auto [i, s] = bracket(d.angles, angles[d.dof]);
+  if (d.dof2 < 0) return d.values[i] * (1 - s) + d.values[i + 1] * s;
+  const auto [k, t] = bracket(d.angles2, angles[d.dof2]);
+  const std::size_t n = d.angles2.size();
+  const auto v = [&](std::size_t a, std::size_t b) { return d.values[a * n + b]; };
+  return (1 - s) * ((1 - t) * v(i, k) + t * v(i, k + 1)) + s * ((1 - t) * v(i + 1, k) + t * v(i + 1, k + 1));
 }
 
 inline GltfSkin read_gltf_skin(const std::string& path) {
@@ -130,12 +142,19 @@ inline GltfSkin read_gltf_skin(const std::string& path) {
       for (std::size_t k = 0; k < s.joint_names.size(); ++k)
         if (s.joint_names[k] == d.Get("joint").Get<std::string>()) g.joint = static_cast<int>(k);
       const tinygltf::Value& dofs = extras.Get("joints").Get(d.Get("joint").Get<std::string>());
-      for (std::size_t k = 0; k < dofs.ArrayLen(); ++k)
-        if (dofs.Get(static_cast<int>(k)).Get("dof").Get<std::string>() == d.Get("dof").Get<std::string>()) g.dof = static_cast<int>(k);
-      for (std::size_t k = 0; k < d.Get("angles").ArrayLen(); ++k) {
-        g.angles.push_back(d.Get("angles").Get(static_cast<int>(k)).GetNumberAsDouble());
-        g.values.push_back(d.Get("values").Get(static_cast<int>(k)).GetNumberAsDouble());
+      for (std::size_t k = 0; k < dofs.ArrayLen(); ++k) {
+        const std::string name = dofs.Get(static_cast<int>(k)).Get("dof").Get<std::string>();
+        if (name == d.Get("dof").Get<std::string>()) g.dof = static_cast<int>(k);
+        if (d.Has("dof2") && name == d.Get("dof2").Get<std::string>()) g.dof2 = static_cast<int>(k);
       }
+      const auto numbers = [&](const char* key) {
+        std::vector<double> out;
+        for (std::size_t k = 0; k < d.Get(key).ArrayLen(); ++k) out.push_back(d.Get(key).Get(static_cast<int>(k)).GetNumberAsDouble());
+        return out;
+      };
+      g.angles = numbers("angles");
+      g.values = numbers("values");
+      if (d.Has("dof2")) g.angles2 = numbers("angles2");
       list.push_back(g);
     }
     s.drivers.push_back(list);
@@ -176,7 +195,7 @@ inline std::vector<Eigen::Vector3d> pose_gltf_skin(const GltfSkin& s, const std:
   std::vector<double> morph;
   for (const std::vector<GltfDriver>& list : s.drivers) {
     double w = 0;
-    for (const GltfDriver& d : list) w += table(d, angles[d.joint][d.dof]);
+    for (const GltfDriver& d : list) w += table(d, angles[d.joint]);
     morph.push_back(w);
   }
   return pose_gltf_skin(s, local, morph);
