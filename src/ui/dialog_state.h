@@ -10,7 +10,15 @@ namespace handrig::ui {
 class Workspace;
 
 /// What a chosen file is for.
-enum class FilePurpose { open_rig, import_mesh, save_rig_as, export_posed_obj, screenshot, load_pose, save_pose };
+enum class FilePurpose { open_rig, import_mesh, save_rig_as, export_posed_obj, export_gltf, screenshot, load_pose, save_pose };
+
+/// The glTF export's options (handrig export's): joints a vertex, morph targets, metres or the
+/// rig's centimetres.
+struct GltfExportSettings {
+  int influences = 4;    ///< 4 or 8
+  int correctives = 32;  ///< 0 .. 1000
+  bool metres = true;
+};
 
 /// The file dialog: the folder it lists and the name typed or clicked.
 struct FileDialog {
@@ -39,6 +47,7 @@ struct Dialogs {
   std::optional<RecoveryOffer> recovery;
   bool help = false;  ///< the keys
   bool working = false;  ///< long work runs (Workspace::work): its progress shows, edits wait
+  GltfExportSettings gltf_export;  ///< File > Export glTF's options, kept between exports
 
   /// A modal is open: viewport input and hotkeys (but the dialog's own keys) are off.
   bool modal() const { return error || file || unsaved || recovery || working; }

@@ -86,7 +86,7 @@ void dialogs_panel(const Workspace& workspace, PanelScratch& scratch, Actions& a
     ImGui::SameLine();
     if (ImGui::Button("Keep the file (K)")) actions.add([](Workspace& w) { w.decline_recovery(); });
   });
-  modal("Choose a file", d.file.has_value(), [&] { file_dialog(*d.file, scratch, actions); });
+  modal("Choose a file", d.file.has_value(), [&] { file_dialog(*d.file, d.gltf_export, scratch, actions); });
   if (d.help) help_window(actions);
 }
 

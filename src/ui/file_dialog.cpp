@@ -21,6 +21,7 @@ const char* purpose_title(FilePurpose purpose) {
     case FilePurpose::import_mesh: return "Import a hand mesh into a new rig (.obj, .ply, .off, .stl)";
     case FilePurpose::save_rig_as: return "Save the rig as (.json)";
     case FilePurpose::export_posed_obj: return "Export the posed skin (.obj)";
+    case FilePurpose::export_gltf: return "Export the rig for engines: glTF 2.0 with LBS weights and correctives (.glb, .gltf)";
     case FilePurpose::screenshot: return "Save a screenshot of the window (.png)";
     case FilePurpose::load_pose: return "Load a pose (.json)";
     case FilePurpose::save_pose: return "Save the pose (.json)";
@@ -38,6 +39,7 @@ bool listed(FilePurpose purpose, const fs::path& file) {
     case FilePurpose::save_pose: return ext == ".json" && file.string().find(".autosave.") == std::string::npos;
     case FilePurpose::import_mesh: return ext == ".obj" || ext == ".ply" || ext == ".off" || ext == ".stl";
     case FilePurpose::export_posed_obj: return ext == ".obj";
+    case FilePurpose::export_gltf: return ext == ".glb" || ext == ".gltf";
     case FilePurpose::screenshot: return ext == ".png";
   }
   return false;
@@ -72,9 +74,27 @@ Action choose(const std::string& folder, const std::string& name) {
   return [path](Workspace& w) { w.choose_file(path.string()); };
 }
 
+/// The glTF export's options, as handrig export's.
+void gltf_options(const GltfExportSettings& settings, Actions& actions) {
+  ImGui::TextUnformatted("joints a vertex");
+  for (const int n : {4, 8}) {
+    ImGui::SameLine();
+    if (ImGui::RadioButton(n == 4 ? "4" : "8", settings.influences == n))
+      actions.add([n](Workspace& w) { w.dialogs.gltf_export.influences = n; });
+  }
+  int correctives = settings.correctives;
+  if (ImGui::InputInt("corrective morph targets", &correctives))
+    actions.add([n = std::clamp(correctives, 0, 1000)](Workspace& w) { w.dialogs.gltf_export.correctives = n; });
+  ImGui::TextUnformatted("units");
+  ImGui::SameLine();
+  if (ImGui::RadioButton("m (glTF)", settings.metres)) actions.add([](Workspace& w) { w.dialogs.gltf_export.metres = true; });
+  ImGui::SameLine();
+  if (ImGui::RadioButton("cm (the rig's)", !settings.metres)) actions.add([](Workspace& w) { w.dialogs.gltf_export.metres = false; });
+}
+
 }  // namespace
 
-void file_dialog(const FileDialog& dialog, PanelScratch& scratch, Actions& actions) {
+void file_dialog(const FileDialog& dialog, const GltfExportSettings& settings, PanelScratch& scratch, Actions& actions) {
   if (ImGui::IsWindowAppearing()) scratch.file_name = dialog.name;
   ImGui::TextUnformatted(purpose_title(dialog.purpose));
   ImGui::TextDisabled("%s", dialog.folder.c_str());
@@ -97,6 +117,7 @@ void file_dialog(const FileDialog& dialog, PanelScratch& scratch, Actions& actio
   ImGui::PushID(static_cast<int>(dialog.purpose));
   const bool entered = ImGui::InputText("name", &scratch.file_name, ImGuiInputTextFlags_EnterReturnsTrue);
   ImGui::PopID();
+  if (dialog.purpose == FilePurpose::export_gltf) gltf_options(settings, actions);
   const bool opens = dialog.purpose == FilePurpose::open_rig || dialog.purpose == FilePurpose::import_mesh ||
                      dialog.purpose == FilePurpose::load_pose;
   if (ImGui::Button(opens ? "Open" : "Save", {120, 0}) || entered || dialog.confirmed)

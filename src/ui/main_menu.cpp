@@ -19,6 +19,8 @@ void file_menu(Actions& actions) {
   if (ImGui::MenuItem("Save pose...")) actions.add([](Workspace& w) { w.show_file_dialog(FilePurpose::save_pose); });
   if (ImGui::MenuItem("Export posed mesh (OBJ)..."))
     actions.add([](Workspace& w) { w.show_file_dialog(FilePurpose::export_posed_obj); });
+  if (ImGui::MenuItem("Export for engines (glTF: LBS + correctives)..."))
+    actions.add([](Workspace& w) { w.show_file_dialog(FilePurpose::export_gltf); });
   if (ImGui::MenuItem("Screenshot...", nullptr)) actions.add([](Workspace& w) { w.show_file_dialog(FilePurpose::screenshot); });
   if (ImGui::MenuItem("Quick screenshot", "F12")) actions.add([](Workspace& w) { w.request_screenshot(w.next_screenshot_path()); });
   ImGui::Separator();

@@ -33,6 +33,6 @@ void status_bar(const Workspace& workspace, const FrameStats& stats, const Panel
 void dialogs_panel(const Workspace& workspace, PanelScratch& scratch, Actions& actions);
 /// The file dialog's contents (open, save as, export, screenshot): the folder's entries and a
 /// name field.
-void file_dialog(const FileDialog& dialog, PanelScratch& scratch, Actions& actions);
+void file_dialog(const FileDialog& dialog, const GltfExportSettings& settings, PanelScratch& scratch, Actions& actions);
 
 }  // namespace handrig::ui

@@ -7,6 +7,7 @@
 
 #include "dffd/error.h"
 #include "editor/document_files.h"
+#include "editor/rig_export.h"
 #include "editor/pose_commands.h"
 #include "editor/rig_commands.h"
 #include "mesh/mesh_io.h"
@@ -204,6 +205,23 @@ void Workspace::export_posed_obj(const std::string& path) {
   status_ = "exported the posed skin to " + path;
 }
 
+void Workspace::export_gltf(const std::string& path) {
+  RigExportOptions options;
+  options.influences = dialogs.gltf_export.influences;
+  options.correctives = dialogs.gltf_export.correctives;
+  options.scale = dialogs.gltf_export.metres ? 0.01 : 1.0;
+  start_work("export " + file_name(path), [rig = state().rig(), mesh = state().mesh(), path, options](WorkProgress& progress) mutable -> Action {
+    options.progress = [&progress](double fraction, const std::string& stage) { progress.set(stage, fraction); };
+    const RigExportResult result = export_rig_gltf(rig, mesh, path, options);
+    const BakeReport& r = result.bake.report;
+    char text[256];
+    std::snprintf(text, sizeof text, "exported %s: error against the DFFD (mean / worst, mm) LBS %.3f / %.3f, with %zu correctives %.3f / %.3f",
+                  path.c_str(), r.fitted.mean * 10, r.fitted.worst * 10, result.bake.skin.correctives.size(), r.corrected.mean * 10,
+                  r.corrected.worst * 10);
+    return [status = std::string(text)](Workspace& w) { w.note(status); };
+  });
+}
+
 void Workspace::save_pose(const std::string& path) {
   handrig::save_pose(path, state().rig().pose.value_or(PoseAngles{}));
   status_ = "saved the pose to " + path;
@@ -241,6 +259,7 @@ void Workspace::show_file_dialog(FilePurpose purpose) {
     case FilePurpose::import_mesh: break;
     case FilePurpose::save_rig_as: dialog.name = rig.empty() ? "untitled.rig.json" : file_name(rig); break;
     case FilePurpose::export_posed_obj: dialog.name = stem_of(rig) + "-posed.obj"; break;
+    case FilePurpose::export_gltf: dialog.name = stem_of(rig) + ".glb"; break;
     case FilePurpose::screenshot: dialog.name = fs::path(next_screenshot_path()).filename().string(); break;
     case FilePurpose::load_pose: break;
     case FilePurpose::save_pose: dialog.name = stem_of(rig) + ".pose.json"; break;
@@ -259,6 +278,7 @@ void Workspace::choose_file(const std::string& path) {
     case FilePurpose::import_mesh: return import_mesh(path);
     case FilePurpose::save_rig_as: return save_as(path);
     case FilePurpose::export_posed_obj: return export_posed_obj(path);
+    case FilePurpose::export_gltf: return export_gltf(path);
     case FilePurpose::screenshot: return request_screenshot(path);
     case FilePurpose::load_pose: return load_pose(path);
     case FilePurpose::save_pose: return save_pose(path);

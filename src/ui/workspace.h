@@ -78,6 +78,10 @@ class Workspace {
   void recover();
   void decline_recovery();
   void export_posed_obj(const std::string& path);
+  /// The rig for engines (glTF 2.0 with fitted LBS weights and correctives, editor/rig_export.h)
+  /// with the options in dialogs.gltf_export, baked on the worker; the status line then gives the
+  /// error against the DFFD.
+  void export_gltf(const std::string& path);
   /// Pose files (handrig-pose): the current pose written out, or one read in as one undo step.
   void save_pose(const std::string& path);
   void load_pose(const std::string& path);
