@@ -78,10 +78,13 @@ std::vector<int> corrective_regions(const Skeleton& skeleton, const BakedWeights
   std::vector<int> out(V, root);
   for (std::size_t v = 0; v < V; ++v) {
     int best = -1;
+    double best_weight = 0;
     for (std::size_t k = 0; k < n; ++k) {
       const int j = weights.joints[v * n + k];
-      if (j < 0 || weights.weights[v * n + k] < 0.02) continue;
-      if (best < 0 || skeleton.depth(j) > skeleton.depth(best)) best = j;
+      const double w = weights.weights[v * n + k];
+      if (j < 0 || w < 0.02) continue;
+      if (best < 0 || skeleton.depth(j) > skeleton.depth(best) || (skeleton.depth(j) == skeleton.depth(best) && w > best_weight))
+        best = j, best_weight = w;
     }
     if (best >= 0) out[v] = best;
   }

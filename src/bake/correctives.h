@@ -2,8 +2,8 @@
 // Pose correctives (issue 18): morph targets that remove what the fitted LBS cannot reproduce.
 //
 // Each vertex belongs to one joint's region: the deepest joint it has an LBS weight of at least 2%
-// on (the root joint for vertices on the forearm alone), i.e. the joint whose crease it is nearest
-// to. The residual over the sample poses, taken back to rest space (the inverse of the vertex's
+// on, of two as deep the one it has more weight on (the root joint for vertices on the forearm
+// alone), i.e. the joint whose crease it is nearest to. The residual over the sample poses, taken back to rest space (the inverse of the vertex's
 // blended rotation), is compressed per region by PCA; of all regions' principal components the
 // `count` with the most residual energy become the morph targets. A target's weight is a ridge
 // regression of its PCA coefficient on piecewise-linear (hat) functions of the angles of the
