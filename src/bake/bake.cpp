@@ -48,24 +48,31 @@ Vec3 to_rest(const BakedWeights& w, std::size_t v, const std::vector<Rigid>& wor
 
 }  // namespace
 
-SkinError measure_skin_error(const RigDeformer& rig, std::span<const Vec3> rest, const BakedSkin& skin,
-                             bool with_correctives, const std::vector<JointAngles>& poses) {
-  SkinError e;
-  std::vector<Vec3> lbs(rest.size());
-  double sum = 0;
-  std::size_t count = 0;
+std::vector<SkinError> measure_skin_errors(const RigDeformer& rig, std::span<const Vec3> rest,
+                                           const std::vector<std::pair<const BakedSkin*, bool>>& skins,
+                                           const std::vector<JointAngles>& poses) {
+  std::vector<SkinError> e(skins.size());
+  std::vector<double> sum(skins.size(), 0.0);
+  std::vector<Vec3> lbs(rest.size()), target(rest.size());
   for (const JointAngles& pose : poses) {
-    const std::vector<Vec3> target = rig.pose(pose);
-    evaluate_baked_skin(skin, rest, rig.rig().skeleton, pose, with_correctives, lbs);
-    for (std::size_t v = 0; v < rest.size(); ++v) {
-      const double d = distance(lbs[v], target[v]);
-      sum += d;
-      e.worst = std::max(e.worst, d);
-      ++count;
+    rig.pose(pose, target);
+    for (std::size_t k = 0; k < skins.size(); ++k) {
+      evaluate_baked_skin(*skins[k].first, rest, rig.rig().skeleton, pose, skins[k].second, lbs);
+      for (std::size_t v = 0; v < rest.size(); ++v) {
+        const double d = distance(lbs[v], target[v]);
+        sum[k] += d;
+        e[k].worst = std::max(e[k].worst, d);
+      }
     }
   }
-  e.mean = count ? sum / static_cast<double>(count) : 0;
+  const double count = static_cast<double>(poses.size() * rest.size());
+  for (std::size_t k = 0; k < skins.size(); ++k) e[k].mean = count > 0 ? sum[k] / count : 0;
   return e;
+}
+
+SkinError measure_skin_error(const RigDeformer& rig, std::span<const Vec3> rest, const BakedSkin& skin,
+                             bool with_correctives, const std::vector<JointAngles>& poses) {
+  return measure_skin_errors(rig, rest, {{&skin, with_correctives}}, poses).front();
 }
 
 BakeResult bake_rig(const RigDeformer& rig, std::span<const Vec3> rest, const BakeOptions& options) {
@@ -119,13 +126,18 @@ BakeResult bake_rig(const RigDeformer& rig, std::span<const Vec3> rest, const Ba
   report(options, 0.7, "measuring the error on held-out poses");
   const std::vector<JointAngles> held = random_poses(skeleton, options.held_out, options.seed + 1);
   out.report.held_out_poses = static_cast<int>(held.size());
-  out.report.fitted = measure_skin_error(rig, rest, out.skin, false, held);
-  out.report.corrected = measure_skin_error(rig, rest, out.skin, true, held);
+  std::optional<BakedSkin> distance;
   try {
-    out.report.distance = measure_skin_error(rig, rest, distance_skin(rest, skeleton), false, held);
+    distance = distance_skin(rest, skeleton);
   } catch (const InputError&) {
-    out.report.distance.reset();  // the skeleton's bones do not fit this skin: no baseline
+    // the skeleton's bones do not fit this skin: no baseline
   }
+  std::vector<std::pair<const BakedSkin*, bool>> skins{{&out.skin, false}, {&out.skin, true}};
+  if (distance) skins.push_back({&*distance, false});
+  const std::vector<SkinError> errors = measure_skin_errors(rig, rest, skins, held);
+  out.report.fitted = errors[0];
+  out.report.corrected = errors[1];
+  if (distance) out.report.distance = errors[2];
   report(options, 1.0, "baked");
   return out;
 }
