@@ -101,17 +101,19 @@ std::vector<Corrective> fit_correctives(const CorrectiveFitInput& in) {
   std::vector<std::vector<int>> members(s.size());
   for (std::size_t v = 0; v < V; ++v) members[region[v]].push_back(static_cast<int>(v));
 
-  // PCA per region through the S x S Gram matrix of its residuals.
-  std::vector<Eigen::MatrixXd> data(s.size());
+  // PCA per region through the S x S Gram matrix of its residuals (S x 3n, rebuilt when needed).
+  const auto residuals_of = [&](std::size_t j) {
+    Eigen::MatrixXd X(S, 3 * members[j].size());
+    for (std::size_t p = 0; p < S; ++p)
+      for (std::size_t i = 0; i < members[j].size(); ++i)
+        for (int a = 0; a < 3; ++a) X(p, 3 * i + a) = R[(p * V + members[j][i]) * 3 + a];
+    return X;
+  };
   std::vector<Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>> eigen(s.size());
   std::vector<Component> components;
   for (std::size_t j = 0; j < s.size(); ++j) {
     if (members[j].empty()) continue;
-    Eigen::MatrixXd& X = data[j];
-    X.resize(S, 3 * members[j].size());
-    for (std::size_t p = 0; p < S; ++p)
-      for (std::size_t i = 0; i < members[j].size(); ++i)
-        for (int a = 0; a < 3; ++a) X(p, 3 * i + a) = R[(p * V + members[j][i]) * 3 + a];
+    const Eigen::MatrixXd X = residuals_of(j);
     eigen[j].compute(X * X.transpose());
     const Eigen::VectorXd& values = eigen[j].eigenvalues();  // increasing
     for (int c = 0; c < std::min<int>(in.count, static_cast<int>(S)); ++c) {
@@ -149,10 +151,11 @@ std::vector<Corrective> fit_correctives(const CorrectiveFitInput& in) {
     const double lambda = 1e-2 * std::max(A.trace() / static_cast<double>(p), 1e-12);
     A.diagonal().array() += lambda;
     const Eigen::LDLT<Eigen::MatrixXd> solver(A);
+    const Eigen::MatrixXd X = residuals_of(j);
     for (const Component& c : mine) {
       const Eigen::VectorXd u = eigen[j].eigenvectors().col(c.index);
       Eigen::VectorXd coefficient = u * std::sqrt(c.energy);  // X v for the unit direction v = X^T u / sigma
-      Eigen::VectorXd direction = data[j].transpose() * u / std::sqrt(c.energy);
+      Eigen::VectorXd direction = X.transpose() * u / std::sqrt(c.energy);
       const double peak = coefficient.cwiseAbs().maxCoeff();
       coefficient /= peak;
       direction *= peak;
