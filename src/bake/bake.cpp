@@ -6,6 +6,7 @@
 #include "bake/correctives.h"
 #include "bake/sample_poses.h"
 #include "bake/skin_fit.h"
+#include "dffd/box3.h"
 #include "dffd/error.h"
 #include "rig/bone_layout.h"
 #include "rig/linear_blend_skinning.h"
@@ -17,7 +18,7 @@ void report(const BakeOptions& o, double fraction, const std::string& what) {
   if (o.progress) o.progress(fraction, what);
 }
 
-BakedSkin distance_skin(std::span<const Vec3> rest, const Skeleton& skeleton) {
+BakedSkin distance_skin(std::span<const glm::dvec3> rest, const Skeleton& skeleton) {
   const SkinWeights w = distance_skin_weights(rest, skeleton, bone_layout(rest, skeleton));
   BakedSkin out;
   out.weights.influences = 4;
@@ -30,7 +31,7 @@ BakedSkin distance_skin(std::span<const Vec3> rest, const Skeleton& skeleton) {
 }
 
 /// Rest-space residual: (sum_k w_k R_k)^-1 (target - lbs).
-Vec3 to_rest(const BakedWeights& w, std::size_t v, const std::vector<Rigid>& world, const Vec3& r) {
+glm::dvec3 to_rest(const BakedWeights& w, std::size_t v, const std::vector<Rigid>& world, const glm::dvec3& r) {
   Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
   for (int k = 0; k < w.influences; ++k) {
     const double wk = w.weights[v * w.influences + k];
@@ -39,7 +40,7 @@ Vec3 to_rest(const BakedWeights& w, std::size_t v, const std::vector<Rigid>& wor
     Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
     if (j >= 0)
       for (int a = 0; a < 3; ++a)
-        for (int b = 0; b < 3; ++b) R(a, b) = world[j].rotation(a, b);
+        for (int b = 0; b < 3; ++b) R(a, b) = world[j].rotation[b][a];
     M += wk * R;
   }
   const Eigen::Vector3d x = M.partialPivLu().solve(Eigen::Vector3d(r.x, r.y, r.z));
@@ -48,12 +49,12 @@ Vec3 to_rest(const BakedWeights& w, std::size_t v, const std::vector<Rigid>& wor
 
 }  // namespace
 
-std::vector<SkinError> measure_skin_errors(const RigDeformer& rig, std::span<const Vec3> rest,
+std::vector<SkinError> measure_skin_errors(const RigDeformer& rig, std::span<const glm::dvec3> rest,
                                            const std::vector<std::pair<const BakedSkin*, bool>>& skins,
                                            const std::vector<JointAngles>& poses) {
   std::vector<SkinError> e(skins.size());
   std::vector<double> sum(skins.size(), 0.0);
-  std::vector<Vec3> lbs(rest.size()), target(rest.size());
+  std::vector<glm::dvec3> lbs(rest.size()), target(rest.size());
   for (const JointAngles& pose : poses) {
     rig.pose(pose, target);
     for (std::size_t k = 0; k < skins.size(); ++k) {
@@ -70,17 +71,17 @@ std::vector<SkinError> measure_skin_errors(const RigDeformer& rig, std::span<con
   return e;
 }
 
-SkinError measure_skin_error(const RigDeformer& rig, std::span<const Vec3> rest, const BakedSkin& skin,
+SkinError measure_skin_error(const RigDeformer& rig, std::span<const glm::dvec3> rest, const BakedSkin& skin,
                              bool with_correctives, const std::vector<JointAngles>& poses) {
   return measure_skin_errors(rig, rest, {{&skin, with_correctives}}, poses).front();
 }
 
-BakeResult bake_rig(const RigDeformer& rig, std::span<const Vec3> rest, const BakeOptions& options) {
+BakeResult bake_rig(const RigDeformer& rig, std::span<const glm::dvec3> rest, const BakeOptions& options) {
   if (options.influences < 1) throw InputError("influences must be at least 1");
   if (options.correctives < 0) throw InputError("the number of correctives must not be negative");
   const Skeleton& skeleton = rig.rig().skeleton;
   Box3 box;
-  for (const Vec3& x : rest) box.extend(x);
+  for (const glm::dvec3& x : rest) box.extend(x);
   BakeResult out;
   out.report.hand_size = box.diagonal();
 
@@ -89,7 +90,7 @@ BakeResult bake_rig(const RigDeformer& rig, std::span<const Vec3> rest, const Ba
   out.report.sample_poses = static_cast<int>(S);
   std::vector<float> stored(S * V * 3);
   SkinFit fit(rest, candidate_joints(rig), out.report.hand_size);
-  std::vector<Vec3> target(V);
+  std::vector<glm::dvec3> target(V);
   for (std::size_t s = 0; s < S; ++s) {
     if (s % 16 == 0) report(options, 0.5 * s / S, "fitting skin weights");
     rig.pose(poses[s], target);
@@ -101,14 +102,14 @@ BakeResult bake_rig(const RigDeformer& rig, std::span<const Vec3> rest, const Ba
 
   report(options, 0.5, "fitting correctives");
   if (options.correctives > 0) {
-    std::vector<Vec3> lbs(V);
+    std::vector<glm::dvec3> lbs(V);
     for (std::size_t s = 0; s < S; ++s) {
       const std::vector<Rigid> world = forward_kinematics(skeleton, poses[s]);
       evaluate_baked_skin(out.skin, rest, skeleton, poses[s], false, lbs);
       for (std::size_t v = 0; v < V; ++v) {
         float* r = &stored[(s * V + v) * 3];
-        const Vec3 y{r[0], r[1], r[2]};
-        const Vec3 d = to_rest(out.skin.weights, v, world, y - lbs[v]);
+        const glm::dvec3 y{r[0], r[1], r[2]};
+        const glm::dvec3 d = to_rest(out.skin.weights, v, world, y - lbs[v]);
         for (int a = 0; a < 3; ++a) r[a] = static_cast<float>(d[a]);
       }
     }

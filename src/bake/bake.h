@@ -45,15 +45,15 @@ struct BakeResult {
 };
 
 /// Bakes `rig` (frozen over `rest`, V vertices). Throws InputError for options out of range.
-BakeResult bake_rig(const RigDeformer& rig, std::span<const Vec3> rest, const BakeOptions& options);
+BakeResult bake_rig(const RigDeformer& rig, std::span<const glm::dvec3> rest, const BakeOptions& options);
 
 /// The errors of several skins (each with its correctives or without) against the DFFD on
 /// `poses`, deforming the DFFD once per pose.
-std::vector<SkinError> measure_skin_errors(const RigDeformer& rig, std::span<const Vec3> rest,
+std::vector<SkinError> measure_skin_errors(const RigDeformer& rig, std::span<const glm::dvec3> rest,
                                            const std::vector<std::pair<const BakedSkin*, bool>>& skins,
                                            const std::vector<JointAngles>& poses);
 /// The error of `skin` against the DFFD on `poses`.
-SkinError measure_skin_error(const RigDeformer& rig, std::span<const Vec3> rest, const BakedSkin& skin,
+SkinError measure_skin_error(const RigDeformer& rig, std::span<const glm::dvec3> rest, const BakedSkin& skin,
                              bool with_correctives, const std::vector<JointAngles>& poses);
 
 }  // namespace handrig

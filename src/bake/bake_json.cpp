@@ -5,7 +5,7 @@
 namespace handrig {
 namespace {
 
-nlohmann::ordered_json vec(const Vec3& v) { return {v.x, v.y, v.z}; }
+nlohmann::ordered_json vec(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
 
 nlohmann::ordered_json errors(const BakeReport& r, double factor) {
   const auto one = [&](const SkinError& e) { return nlohmann::ordered_json{{"mean", e.mean * factor}, {"worst", e.worst * factor}}; };

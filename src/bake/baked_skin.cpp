@@ -43,9 +43,9 @@ double corrective_weight(const Corrective& corrective, const JointAngles& angles
   return w;
 }
 
-void evaluate_baked_skin(const BakedSkin& skin, std::span<const Vec3> rest, const Skeleton& skeleton,
-                         const JointAngles& angles, bool with_correctives, std::span<Vec3> out) {
-  std::vector<Vec3> morphed(rest.begin(), rest.end());
+void evaluate_baked_skin(const BakedSkin& skin, std::span<const glm::dvec3> rest, const Skeleton& skeleton,
+                         const JointAngles& angles, bool with_correctives, std::span<glm::dvec3> out) {
+  std::vector<glm::dvec3> morphed(rest.begin(), rest.end());
   if (with_correctives)
     for (const Corrective& c : skin.correctives) {
       const double m = corrective_weight(c, angles);
@@ -56,7 +56,7 @@ void evaluate_baked_skin(const BakedSkin& skin, std::span<const Vec3> rest, cons
   const BakedWeights& w = skin.weights;
   const int n = w.influences;
   for (std::size_t v = 0; v < rest.size(); ++v) {
-    Vec3 x;
+    glm::dvec3 x;
     for (int k = 0; k < n; ++k) {
       const double wk = w.weights[v * n + k];
       if (wk == 0) continue;

@@ -38,7 +38,7 @@ struct CorrectiveDriver {
 struct Corrective {
   int joint = 0;  ///< the joint whose region of skin it corrects (for names and reports)
   std::vector<int> vertices;  ///< sorted
-  std::vector<Vec3> deltas;   ///< one per vertex of `vertices`, mesh units
+  std::vector<glm::dvec3> deltas;   ///< one per vertex of `vertices`, mesh units
   std::vector<CorrectiveDriver> drivers;
 };
 
@@ -59,7 +59,7 @@ double corrective_weight(const Corrective& corrective, const JointAngles& angles
 /// x' = sum_k w_k T_{j_k}(x + sum_t m_t d_t(x)), T from forward_kinematics of `angles` (identity
 /// for the forearm), m_t the correctives' weights (none when `with_correctives` is false). `rest`
 /// and `out` have V entries.
-void evaluate_baked_skin(const BakedSkin& skin, std::span<const Vec3> rest, const Skeleton& skeleton,
-                         const JointAngles& angles, bool with_correctives, std::span<Vec3> out);
+void evaluate_baked_skin(const BakedSkin& skin, std::span<const glm::dvec3> rest, const Skeleton& skeleton,
+                         const JointAngles& angles, bool with_correctives, std::span<glm::dvec3> out);
 
 }  // namespace handrig

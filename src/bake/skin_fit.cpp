@@ -69,7 +69,7 @@ std::vector<VertexCandidates> candidate_joints(const RigDeformer& rig) {
   return out;
 }
 
-SkinFit::SkinFit(std::span<const Vec3> rest, std::vector<VertexCandidates> candidates, double size)
+SkinFit::SkinFit(std::span<const glm::dvec3> rest, std::vector<VertexCandidates> candidates, double size)
     : rest_(rest.begin(), rest.end()), candidates_(std::move(candidates)), size_(size) {
   offsets_.resize(candidates_.size() + 1, 0);
   for (std::size_t v = 0; v < candidates_.size(); ++v)
@@ -77,8 +77,8 @@ SkinFit::SkinFit(std::span<const Vec3> rest, std::vector<VertexCandidates> candi
   gram_.assign(offsets_.back(), 0.0);
 }
 
-void SkinFit::add_pose(const std::vector<Rigid>& world, std::span<const Vec3> target) {
-  std::vector<Vec3> d;
+void SkinFit::add_pose(const std::vector<Rigid>& world, std::span<const glm::dvec3> target) {
+  std::vector<glm::dvec3> d;
   for (std::size_t v = 0; v < rest_.size(); ++v) {
     const std::vector<int>& joints = candidates_[v].joints;
     const std::size_t m = joints.size();
@@ -86,7 +86,7 @@ void SkinFit::add_pose(const std::vector<Rigid>& world, std::span<const Vec3> ta
     for (std::size_t k = 0; k < m; ++k) d[k] = (joints[k] < 0 ? rest_[v] : world[joints[k]](rest_[v])) - target[v];
     double* g = gram_.data() + offsets_[v];
     for (std::size_t a = 0; a < m; ++a)
-      for (std::size_t b = 0; b < m; ++b) g[a * m + b] += dot(d[a], d[b]);
+      for (std::size_t b = 0; b < m; ++b) g[a * m + b] += glm::dot(d[a], d[b]);
   }
   ++poses_;
 }

@@ -28,15 +28,15 @@ class SkinFit {
  public:
   /// `rest` and `candidates` have V entries; `size` is the hand's size (mesh units), which sets
   /// the scale of the regularisation.
-  SkinFit(std::span<const Vec3> rest, std::vector<VertexCandidates> candidates, double size);
+  SkinFit(std::span<const glm::dvec3> rest, std::vector<VertexCandidates> candidates, double size);
 
   /// One pose: the joints' world transforms (forward_kinematics) and the DFFD skin (V entries).
-  void add_pose(const std::vector<Rigid>& world, std::span<const Vec3> target);
+  void add_pose(const std::vector<Rigid>& world, std::span<const glm::dvec3> target);
   /// The weights, at most `influences` per vertex (>= 1).
   BakedWeights solve(int influences) const;
 
  private:
-  std::vector<Vec3> rest_;
+  std::vector<glm::dvec3> rest_;
   std::vector<VertexCandidates> candidates_;
   std::vector<std::size_t> offsets_;  // per vertex: start of its m x m block in gram_
   std::vector<double> gram_;

@@ -89,11 +89,7 @@ tinygltf::Value to_value(const nlohmann::json& j) {
 
 /// The local rotation of joint j as a glTF quaternion [x, y, z, w].
 std::vector<double> joint_quaternion(const Joint& joint, const std::array<double, 2>& angles) {
-  const Mat3 r = joint_rotation(joint, angles);
-  glm::dmat3 g;
-  for (int row = 0; row < 3; ++row)
-    for (int col = 0; col < 3; ++col) g[col][row] = r(row, col);
-  const glm::dquat q = glm::normalize(glm::quat_cast(g));
+  const glm::dquat q = glm::normalize(glm::quat_cast(joint_rotation(joint, angles)));
   return {q.x, q.y, q.z, q.w};
 }
 
@@ -105,11 +101,11 @@ void check(bool ok, const std::string& path, const std::string& what) {
 void add_skeleton(Builder& b, const GltfExport& scene) {
   const Skeleton& s = *scene.skeleton;
   const double k = scene.scale;
-  const Vec3 origin = s.joint(s.order().front()).center;
+  const glm::dvec3 origin = s.joint(s.order().front()).center;
   tinygltf::Skin skin;
   skin.name = scene.name + "_skin";
   std::vector<float> ibm;
-  const auto add_ibm = [&](const Vec3& c) {
+  const auto add_ibm = [&](const glm::dvec3& c) {
     const float m[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, float(-k * c.x), float(-k * c.y), float(-k * c.z), 1};
     ibm.insert(ibm.end(), m, m + 16);
   };
@@ -121,10 +117,10 @@ void add_skeleton(Builder& b, const GltfExport& scene) {
   add_ibm(origin);
   for (std::size_t j = 0; j < s.size(); ++j) {
     const Joint& joint = s.joint(j);
-    const Vec3 from = joint.parent >= 0 ? s.joint(joint.parent).center : origin;
+    const glm::dvec3 from = joint.parent >= 0 ? s.joint(joint.parent).center : origin;
     tinygltf::Node node;
     node.name = joint.name;
-    const Vec3 t = (joint.center - from) * k;
+    const glm::dvec3 t = (joint.center - from) * k;
     node.translation = {t.x, t.y, t.z};
     b.model.nodes.push_back(node);
     skin.joints.push_back(static_cast<int>(2 + j));
@@ -276,8 +272,8 @@ void write_gltf(const std::string& path, const GltfExport& scene) {
       if (!mesh.uv_triangles.empty() && uv_of[g] < 0) uv_of[g] = mesh.uv_triangles[f][c];
       if (!mesh.normal_triangles.empty() && normal_of[g] < 0) normal_of[g] = mesh.normal_triangles[f][c];
     }
-  const std::vector<Vec3> own_normals =
-      mesh.normal_triangles.empty() ? vertex_normals(mesh.positions, mesh.triangles) : std::vector<Vec3>{};
+  const std::vector<glm::dvec3> own_normals =
+      mesh.normal_triangles.empty() ? vertex_normals(mesh.positions, mesh.triangles) : std::vector<glm::dvec3>{};
 
   Builder b;
   tinygltf::Node mesh_node;
@@ -289,10 +285,10 @@ void write_gltf(const std::string& path, const GltfExport& scene) {
   prim.mode = TINYGLTF_MODE_TRIANGLES;
   std::vector<float> positions, normals, uvs;
   for (std::size_t g = 0; g < G; ++g) {
-    const Vec3 p = mesh.positions[split.source[g]] * k;
+    const glm::dvec3 p = mesh.positions[split.source[g]] * k;
     positions.insert(positions.end(), {float(p.x), float(p.y), float(p.z)});
-    Vec3 n = normal_of[g] >= 0 ? mesh.normals[normal_of[g]] : (own_normals.empty() ? Vec3{} : own_normals[split.source[g]]);
-    n = norm(n) > 0 ? n / norm(n) : Vec3{0, 0, 1};
+    glm::dvec3 n = normal_of[g] >= 0 ? mesh.normals[normal_of[g]] : (own_normals.empty() ? glm::dvec3{} : own_normals[split.source[g]]);
+    n = glm::length(n) > 0 ? n * (1.0 / glm::length(n)) : glm::dvec3{0, 0, 1};
     normals.insert(normals.end(), {float(n.x), float(n.y), float(n.z)});
     if (!mesh.uv_triangles.empty()) {
       const std::array<double, 2> uv = uv_of[g] >= 0 ? mesh.uvs[uv_of[g]] : std::array<double, 2>{0, 0};
@@ -324,7 +320,7 @@ void write_gltf(const std::string& path, const GltfExport& scene) {
     tinygltf::Value::Array names;
     for (const GltfMorphTarget& t : scene.targets) {
       check(t.vertices.size() == t.deltas.size(), path, "morph target " + t.name + ": one delta per vertex");
-      std::vector<Vec3> delta(mesh.vertex_count());
+      std::vector<glm::dvec3> delta(mesh.vertex_count());
       for (std::size_t i = 0; i < t.vertices.size(); ++i) {
         check(t.vertices[i] >= 0 && t.vertices[i] < static_cast<int>(mesh.vertex_count()), path,
               "morph target " + t.name + ": a vertex out of range");
@@ -332,7 +328,7 @@ void write_gltf(const std::string& path, const GltfExport& scene) {
       }
       std::vector<float> xyz;
       for (std::size_t g = 0; g < G; ++g) {
-        const Vec3 d = delta[split.source[g]] * k;
+        const glm::dvec3 d = delta[split.source[g]] * k;
         xyz.insert(xyz.end(), {float(d.x), float(d.y), float(d.z)});
       }
       prim.targets.push_back({{"POSITION", b.vec3s(xyz, TINYGLTF_TARGET_ARRAY_BUFFER)}});

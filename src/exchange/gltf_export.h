@@ -30,7 +30,7 @@ struct GltfSkinWeights {
 struct GltfMorphTarget {
   std::string name;
   std::vector<int> vertices;
-  std::vector<Vec3> deltas;
+  std::vector<glm::dvec3> deltas;
 };
 
 /// An animation sampled at frames: joint angles (and morph weights, one per target) per frame;

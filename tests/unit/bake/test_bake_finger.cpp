@@ -31,7 +31,7 @@ class FingerBake : public ::testing::Test {
     delete loaded_;
   }
   static const Skeleton& skeleton() { return loaded_->rig.skeleton; }
-  static std::span<const Vec3> rest() { return loaded_->mesh.positions; }
+  static std::span<const glm::dvec3> rest() { return loaded_->mesh.positions; }
 
   static LoadedRig* loaded_;
   static RigDeformer* deformer_;
@@ -65,7 +65,7 @@ TEST_F(FingerBake, CandidatesAreTheJointsOfTheNaturalNeighbours) {
   const std::vector<VertexCandidates> c = candidate_joints(*deformer_);
   ASSERT_EQ(c.size(), rest().size());
   // A vertex at the tip, far beyond the pip joint (y = 5), is moved by pip's points.
-  const auto tip = std::max_element(rest().begin(), rest().end(), [](const Vec3& a, const Vec3& b) { return a.y < b.y; });
+  const auto tip = std::max_element(rest().begin(), rest().end(), [](const glm::dvec3& a, const glm::dvec3& b) { return a.y < b.y; });
   const VertexCandidates& t = c[tip - rest().begin()];
   EXPECT_NE(std::find(t.joints.begin(), t.joints.end(), *skeleton().find("pip")), t.joints.end());
   for (const VertexCandidates& v : c) {
@@ -93,7 +93,7 @@ TEST_F(FingerBake, WeightsAreAValidSkin) {
 }
 
 TEST_F(FingerBake, RestPoseIsReproduced) {
-  std::vector<Vec3> out(rest().size());
+  std::vector<glm::dvec3> out(rest().size());
   evaluate_baked_skin(result_->skin, rest(), skeleton(), skeleton().rest_angles(), true, out);
   for (std::size_t v = 0; v < out.size(); ++v) EXPECT_LT(distance(out[v], rest()[v]), 1e-9 * result_->report.hand_size);
   for (const Corrective& c : result_->skin.correctives) EXPECT_NEAR(corrective_weight(c, skeleton().rest_angles()), 0, 1e-12);

@@ -8,6 +8,7 @@
 #include <set>
 
 #include "bake/sample_poses.h"
+#include "dffd/box3.h"
 #include "dffd/error.h"
 #include "editor/rig_export.h"
 #include "exchange/gltf_export.h"
@@ -36,7 +37,7 @@ class FingerExport : public testing::TempDirTest {
     options.animation_files = {anim};
     result_ = export_rig_gltf(loaded_.rig, loaded_.mesh, path("finger.glb"), options);
     skin_ = testing::read_gltf_skin(path("finger.glb"));
-    for (const Vec3& x : loaded_.mesh.positions) box_.extend(x);
+    for (const glm::dvec3& x : loaded_.mesh.positions) box_.extend(x);
   }
   const Skeleton& skeleton() const { return loaded_.rig.skeleton; }
   std::vector<std::array<double, 2>> skin_angles(const JointAngles& a) const {
@@ -85,7 +86,7 @@ TEST_F(FingerExport, WeightsAreNonNegativeAtMostFourAndSumToOne) {
 TEST_F(FingerExport, RestPoseIsReproduced) {
   const std::vector<Eigen::Vector3d> rest = testing::pose_gltf_skin(skin_, skin_angles(skeleton().rest_angles()));
   for (std::size_t v = 0; v < loaded_.mesh.vertex_count(); ++v) {
-    const Vec3& x = loaded_.mesh.positions[v];
+    const glm::dvec3& x = loaded_.mesh.positions[v];
     EXPECT_LT((rest[v] / kScale - Eigen::Vector3d(x.x, x.y, x.z)).norm(), 1e-6 * box_.diagonal());
   }
 }
@@ -97,7 +98,7 @@ TEST_F(FingerExport, IndependentEvaluationReproducesTheReportedErrors) {
   double sum = 0, worst = 0;
   std::size_t n = 0;
   for (const JointAngles& pose : held) {
-    const std::vector<Vec3> target = dffd.pose(pose);
+    const std::vector<glm::dvec3> target = dffd.pose(pose);
     const std::vector<Eigen::Vector3d> got = testing::pose_gltf_skin(skin_, skin_angles(pose));
     for (std::size_t v = 0; v < target.size(); ++v) {
       const double d = (got[v] / kScale - Eigen::Vector3d(target[v].x, target[v].y, target[v].z)).norm();
