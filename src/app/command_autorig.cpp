@@ -55,7 +55,14 @@ int run_autorig(std::span<const std::string> args) {
   namespace fs = std::filesystem;
   const fs::path out_folder = fs::absolute(*out).parent_path();
   const std::string relative = fs::absolute(mesh_file).lexically_relative(out_folder).string();
-  Rig rig = autorig(mesh, skeleton, relative.empty() ? fs::absolute(mesh_file).string() : relative);
+  Rig rig;
+  try {
+    rig = autorig(mesh, skeleton, relative.empty() ? fs::absolute(mesh_file).string() : relative);
+  } catch (const InputError& e) {
+    // What autorig refuses is where the skeleton sits in the mesh, or which joints it has.
+    const std::string source = skeleton_file ? *skeleton_file : "the skeleton fitted to " + mesh_file;
+    throw InputError(source + ": cannot rig " + mesh_file + ": " + e.what());
+  }
   check_rig_mesh(rig, mesh, *out);
   save_rig(*out, rig);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

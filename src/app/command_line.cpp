@@ -4,12 +4,14 @@
 #include <charconv>
 #include <cmath>
 
+#include "dffd/number_limits.h"
+
 namespace handrig::app {
 
 std::optional<double> parse_number(std::string_view text) {
   double value = 0;
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (text.empty() || error != std::errc() || end != text.data() + text.size() || !std::isfinite(value)) return std::nullopt;
+  if (text.empty() || error != std::errc() || end != text.data() + text.size() || magnitude_problem(value)) return std::nullopt;
   return value;
 }
 

@@ -47,7 +47,8 @@ class ParsedArgs {
   std::vector<std::pair<std::string, std::string>> options_;
 };
 
-/// `text`, all of it, as a finite number / an integer; nullopt otherwise.
+/// `text`, all of it, as a number keeping dffd/number_limits.h (finite, at most 1e12 in
+/// magnitude) / an integer; nullopt otherwise.
 std::optional<double> parse_number(std::string_view text);
 std::optional<int> parse_int(std::string_view text);
 /// `text` as "WIDTHxHEIGHT" with both in [min, max]; nullopt otherwise.

@@ -63,7 +63,7 @@ WrittenMesh write_document(const RigDocument& document, const std::string& path,
   if (backup)
     save_rig(path, rig, io);
   else
-    write_atomically(path, rig_text(rig), io);
+    write_atomically(path, text_to_save(path, [&] { return rig_text(rig); }), io);
   return written;
 }
 

@@ -163,6 +163,7 @@ void Editor::save() {
 }
 
 void Editor::save_as(const std::string& path) {
+  if (path.empty()) throw InputError("save as: no file name given");
   const WrittenMesh written = write_document(state_.document(), path, true);
   // What the autosaves held is on disk now.
   std::error_code ignored;

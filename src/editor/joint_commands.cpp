@@ -1,7 +1,7 @@
 #include "editor/joint_commands.h"
 
 #include "dffd/error.h"
-#include "dffd/finite.h"
+#include "dffd/number_limits.h"
 #include "editor/rig_edit_command.h"
 #include "editor/rig_lookup.h"
 #include "rig/skeleton_fit.h"
@@ -25,7 +25,7 @@ std::unique_ptr<Command> add_joint(std::string name, std::optional<std::string> 
   return rig_edit("add joint", [=](const EditorState& state) {
     const Skeleton& skeleton = state.rig().skeleton;
     check_new_name(skeleton, name);
-    if (!is_finite(center)) throw InputError("joint " + name + ": the centre is not finite");
+    require_magnitude_xyz(center, "joint " + name + ": the centre");
     Joint joint;
     joint.name = name;
     joint.center = center;
@@ -110,7 +110,7 @@ std::unique_ptr<Command> set_joint_parent(std::string name, std::optional<std::s
 std::unique_ptr<Command> move_joint_center(std::string name, glm::dvec3 center) {
   return rig_edit("move joint", [=](const EditorState& state) {
     const int j = joint_index_of(state.rig().skeleton, name);
-    if (!is_finite(center)) throw InputError("joint " + name + ": the centre is not finite");
+    require_magnitude_xyz(center, "joint " + name + ": the centre");
     RigEdit edit{state.rig(), state.selection, {}};
     edit.rig.skeleton.set_center(j, center);
     return edit;

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "dffd/error.h"
-#include "dffd/finite.h"
+#include "dffd/number_limits.h"
 #include "editor/joint_segments.h"
 #include "editor/rig_edit_command.h"
 #include "editor/rig_lookup.h"
@@ -133,7 +133,7 @@ std::unique_ptr<Command> move_points(std::vector<std::pair<int, glm::dvec3>> tar
     std::vector<bool> taken = taken_vertices(rig, state.mesh().vertex_count(), ids);
     RigEdit edit{rig, state.selection, {}};
     for (const auto& [id, target] : targets) {
-      if (!is_finite(target)) throw InputError("control point " + std::to_string(id) + ": the new position is not finite");
+      require_magnitude_xyz(target, "control point " + std::to_string(id) + ": the new position");
       RigPoint& p = edit.rig.points[point_index_of(rig, id)];
       if (p.kind == PointKind::Constraint)
         bind_nearest(p, target, state.mesh(), taken);
@@ -173,7 +173,7 @@ std::unique_ptr<Command> set_point_weight(std::vector<int> ids, double weight) {
   return rig_edit("set weight", [ids, weight](const EditorState& state) {
     const Rig& rig = state.rig();
     check_point_ids(rig, ids, "setting the weight");
-    if (!(std::isfinite(weight) && weight > 0)) throw InputError("a weight must be a finite number greater than 0, got " + format_value(weight));
+    require_weight(weight, "setting the weight");
     RigEdit edit{rig, state.selection, {}};
     for (const int id : ids) {
       edit.rig.points[point_index_of(rig, id)].weight = weight;

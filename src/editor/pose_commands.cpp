@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "dffd/error.h"
+#include "dffd/number_limits.h"
 #include "editor/rig_edit_command.h"
 #include "editor/rig_lookup.h"
 #include "rig/posing.h"
@@ -16,7 +17,7 @@ std::unique_ptr<Command> set_joint_angle(std::string joint, std::string dof, dou
     const int j = joint_index_of(rig.skeleton, joint);
     const std::optional<int> d = rig.skeleton.find_dof(j, dof);
     if (!d) throw InputError("joint " + joint + " has no DOF \"" + dof + "\"");
-    if (!std::isfinite(degrees)) throw InputError(joint + "." + dof + ": the angle must be a finite number");
+    require_magnitude(degrees, joint + "." + dof + ": the angle");
     const Dof& limits = rig.skeleton.joint(j).dofs[*d];
     const double clamped = std::clamp(degrees, limits.min, limits.max);
     RigEdit edit{rig, state.selection, {}};

@@ -13,6 +13,7 @@
 #include "editor/summary.h"
 #include "editor/view_drag.h"
 #include "editor/wrinkle_commands.h"
+#include "mesh/input_file.h"
 #include "rig/pose_file.h"
 
 namespace handrig::editor {
@@ -335,6 +336,7 @@ void ScriptRunner::save(const ScriptArgs& args) {
   if (args.size() == 0) {
     editor_.save();
   } else {
+    if (args.word(0).empty()) args.fail("save needs a file name, got \"\"");
     editor_.save_as(resolve(args.word(0)));
   }
   note("saved " + editor_.state().document().path);
@@ -359,12 +361,9 @@ void ScriptRunner::print(const ScriptArgs& args) {
 }
 
 void run_script_file(Editor& editor, const std::string& path, std::ostream& out, ScreenshotRenderer* renderer) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot read the script");
-  std::ostringstream text;
-  text << in.rdbuf();
+  const std::string text = read_input_file(path, kMaxScriptBytes);
   ScriptRunner runner(editor, out, std::filesystem::path(path).parent_path().string(), renderer);
-  runner.run(text.str(), path);
+  runner.run(text, path);
 }
 
 }  // namespace handrig::editor

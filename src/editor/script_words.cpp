@@ -7,6 +7,7 @@
 #include <cstdlib>
 
 #include "dffd/error.h"
+#include "dffd/number_limits.h"
 
 namespace handrig::editor {
 
@@ -47,7 +48,12 @@ double ScriptArgs::number(std::size_t i) const {
   char* end = nullptr;
   errno = 0;
   const double value = std::strtod(w.c_str(), &end);
-  if (w.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(value)) fail("\"" + w + "\" is not a number");
+  const bool underflow = errno == ERANGE && std::fabs(value) <= 1;  // a denormal or zero: a number all the same
+  if (w.empty() || *end != '\0' || (errno == ERANGE && !underflow) || std::isnan(value) || std::isinf(value)) {
+    if (!w.empty() && *end == '\0') fail("\"" + w + "\" is out of range: numbers must be finite, at most 1e12 in magnitude");
+    fail("\"" + w + "\" is not a number");
+  }
+  if (magnitude_problem(value)) fail("\"" + w + "\" is out of range: numbers must be finite, at most 1e12 in magnitude");
   return value;
 }
 

@@ -20,7 +20,8 @@ class ScriptArgs {
   /// Throws the usage unless there are `min`..`max` words.
   void expect(std::size_t min, std::size_t max) const;
   void expect(std::size_t count) const { expect(count, count); }
-  /// Word i as a finite number / an integer (a control point id, a degree).
+  /// Word i as a number (finite, at most 1e12 in magnitude: dffd/number_limits.h) / an integer
+  /// (a control point id, a degree).
   double number(std::size_t i) const;
   int integer(std::size_t i) const;
   /// Words from i on as integers.

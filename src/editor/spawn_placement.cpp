@@ -5,6 +5,7 @@
 
 #include "dffd/box3.h"
 #include "dffd/error.h"
+#include "dffd/number_limits.h"
 
 namespace handrig::editor {
 namespace {
@@ -52,7 +53,7 @@ RigPoint spawned_point(const Mesh& rest, const SkinPick& pick, PointKind kind, i
   if (!(glm::length(n) > 0)) throw InputError("triangle " + std::to_string(pick.triangle) + " has no area: it has no normal to spawn along");
   const double fraction = kind == PointKind::Inflation ? defaults.inflation : defaults.standard;
   const double out = offset ? *offset : fraction * mesh_box(rest).diagonal();
-  if (!std::isfinite(out)) throw InputError("the offset must be a finite number, got " + std::to_string(out));
+  require_magnitude(out, "the offset");
   point.offset = out;
   point.position = (a + b + c) * (1.0 / 3.0) + glm::normalize(n) * out;
   return point;

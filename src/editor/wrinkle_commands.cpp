@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "dffd/error.h"
+#include "dffd/number_limits.h"
 #include "editor/rig_edit_command.h"
 #include "editor/rig_lookup.h"
 
@@ -182,8 +183,9 @@ std::unique_ptr<Command> set_inflation_curve(std::string wrinkle, InflationCurve
       if (curve.empty()) throw InputError("an inflation curve needs at least one [angle, weight] knot");
       for (std::size_t k = 0; k < curve.size(); ++k) {
         const auto [angle, weight] = curve[k];
-        if (!std::isfinite(angle) || !std::isfinite(weight)) throw InputError("the curve's angles and weights must be finite numbers");
+        require_magnitude(angle, "the curve's angle " + std::to_string(k));
         if (!(weight > 0)) throw InputError("an inflation weight must be greater than 0, got " + format_value(weight));
+        require_weight(weight, "the curve's weight " + std::to_string(k));
         if (k > 0 && !(angle > curve[k - 1].first))
           throw InputError("the curve's angles must increase: " + format_value(angle) + " follows " + format_value(curve[k - 1].first));
       }

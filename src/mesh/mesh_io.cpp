@@ -1,5 +1,6 @@
 // Mesh files: the format is chosen by the extension. OBJ is read and written in obj_format.cpp,
-// ASCII OFF is read in off_format.cpp, and the rest goes through OpenMesh in openmesh_format.cpp.
+// ASCII OFF is read in off_format.cpp, PLY in ply_format.cpp, STL in stl_format.cpp; OFF, PLY and
+// STL are written by OpenMesh in openmesh_format.cpp.
 // Every mesh read, whatever its format, is then rebuilt in OpenMesh's halfedge structure, which
 // rejects non-manifold and inconsistently oriented triangles, so no renumbered mesh gets through.
 #include "mesh/mesh_io.h"
@@ -41,21 +42,26 @@ std::string unknown_format(const std::string& ext) {
 Mesh read_mesh(const std::string& path) {
   std::error_code ec;
   const fs::file_status status = fs::status(path, ec);
-  if (status.type() == fs::file_type::not_found) fail(path, "no such file");
-  if (ec) fail(path, "cannot be accessed: " + ec.message());
   if (fs::is_directory(status)) fail(path, "is a folder, not a mesh file");
   const std::string ext = lower_extension(path);
-  if (!is_mesh_extension(ext)) fail(path, unknown_format(ext));
+  if (status.type() != fs::file_type::not_found && !is_mesh_extension(ext)) fail(path, unknown_format(ext));
+  return parse_mesh(read_input_file(path, kMaxMeshBytes), ext, path);
+}
 
+Mesh parse_mesh(const std::string& bytes, const std::string& extension, const std::string& path) {
+  std::string ext = extension;
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (!is_mesh_extension(ext)) fail(path, unknown_format(ext));
   Origins origins;
-  const std::string bytes = read_bytes(path);
   Mesh mesh;
   if (ext == ".obj")
     mesh = read_obj(path, bytes, origins);
   else if (ext == ".off")
     mesh = read_ascii_off(path, bytes, origins);
+  else if (ext == ".ply")
+    mesh = read_ply(path, bytes, origins);
   else
-    mesh = read_with_openmesh(path, ext, bytes, origins);
+    mesh = read_stl(path, bytes, origins);
   check_read_mesh(path, mesh, origins);
   return mesh;
 }

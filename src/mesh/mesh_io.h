@@ -14,8 +14,11 @@ namespace handrig {
 ///   triangles (p0, pk, pk+1) for k = 1 .. n-2, in that order, keeping the polygon's orientation.
 /// - OBJ: positions are exact doubles; `vt` and `vn` are carried per corner into Mesh::uvs /
 ///   uv_triangles and Mesh::normals / normal_triangles (each present on every face or absent).
-///   OFF (ASCII; binary OFF is refused): exact doubles. PLY and STL are read by OpenMesh, with
-///   float precision. Formats other than OBJ give no uvs or normals.
+///   OFF (ASCII; binary OFF is refused): exact doubles. PLY (ASCII or binary): each property at
+///   its declared precision. STL (ASCII or binary): float precision. Formats other than OBJ give
+///   no uvs or normals. Every number keeps the rule of dffd/number_limits.h (finite, at most 1e12
+///   in magnitude), every count is checked against the bytes there, and only regular files of at
+///   most kMaxMeshBytes are read (mesh/input_file.h).
 /// - The mesh may be open (have boundary edges) but must be manifold and consistently oriented:
 ///   OpenMesh would otherwise silently duplicate vertices, which would renumber the mesh.
 ///
@@ -23,6 +26,10 @@ namespace handrig {
 /// has an unknown extension, is malformed, has no vertices or no faces, a non-finite number, a
 /// face with a repeated or missing vertex, or is non-manifold.
 Mesh read_mesh(const std::string& path);
+
+/// The mesh in `bytes`, a file in the format of `extension` (".obj", ".off", ".ply", ".stl",
+/// case-insensitive) that messages call `path`; read_mesh without the file system.
+Mesh parse_mesh(const std::string& bytes, const std::string& extension, const std::string& path);
 
 /// Writes `mesh` to `path` in the format of its extension (.obj, .off, .ply, .stl), keeping the
 /// vertex order and the triangles. OBJ gets exact (shortest round-trip) decimal coordinates and

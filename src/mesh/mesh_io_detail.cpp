@@ -1,20 +1,21 @@
-#include <cerrno>
-#include <cstring>
-#include <fstream>
+#include <algorithm>
 
 #include "mesh/mesh_io_detail.h"
 
 namespace handrig::mesh_io_detail {
 
-std::string read_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary | std::ios::ate);
-  if (!in) fail(path, std::string("cannot be opened: ") + std::strerror(errno));
-  const std::streamoff size = in.tellg();
-  if (size < 0) fail(path, "cannot be read: not a regular file");
-  std::string bytes(static_cast<std::size_t>(size), '\0');
-  in.seekg(0);
-  if (!in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()))) fail(path, "cannot be read");
-  return bytes;
+std::optional<int> repeated_corner(const std::vector<int>& corners) {
+  if (corners.size() <= 8) {
+    for (std::size_t i = 0; i < corners.size(); ++i)
+      for (std::size_t j = i + 1; j < corners.size(); ++j)
+        if (corners[i] == corners[j]) return corners[i];
+    return std::nullopt;
+  }
+  std::vector<int> sorted = corners;
+  std::sort(sorted.begin(), sorted.end());
+  const auto twice = std::adjacent_find(sorted.begin(), sorted.end());
+  if (twice != sorted.end()) return *twice;
+  return std::nullopt;
 }
 
 void fan_triangulate(const std::vector<int>& corners, std::vector<std::array<int, 3>>& out) {

@@ -3,16 +3,19 @@
 // openmesh_format.cpp) and the checks (mesh_checks.cpp) share with the dispatch in mesh_io.cpp.
 #include <array>
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "dffd/error.h"
+#include "mesh/input_file.h"
 #include "mesh/mesh.h"
 
 namespace handrig::mesh_io_detail {
 
+/// Throws InputError `PATH: what`; bytes of the file quoted in `what` are shown printable (\xNN).
 [[noreturn]] inline void fail(const std::string& path, const std::string& what) {
-  throw InputError(path + ": " + what);
+  throw InputError(path + ": " + printable(what));
 }
 
 /// Where each triangle came from, for messages: its polygon's number in the file (0-based) and,
@@ -28,16 +31,22 @@ struct Origins {
   }
 };
 
-/// The whole file at `path`; fails naming it when it cannot be opened or read.
-std::string read_bytes(const std::string& path);
-
 /// Appends the fan (p0, pk, pk+1), k = 1 .. n-2, of one polygon.
 void fan_triangulate(const std::vector<int>& corners, std::vector<std::array<int, 3>>& out);
+
+/// A vertex that `corners` lists twice, if any (O(n log n): a face may have millions of corners).
+std::optional<int> repeated_corner(const std::vector<int>& corners);
 
 /// Appends one polygon's fan to `mesh.triangles` and records where it came from.
 void add_polygon(const std::vector<int>& corners, int line, Mesh& mesh, Origins& origins);
 
 // ---- Formats ------------------------------------------------------------------------------------
+
+/// PLY, ASCII or binary (ply_format.cpp): vertex x, y, z and face vertex_indices; other elements
+/// and properties are read past.
+Mesh read_ply(const std::string& path, const std::string& bytes, Origins& origins);
+/// STL, ASCII or binary (stl_format.cpp): equal corners merged in order of first appearance.
+Mesh read_stl(const std::string& path, const std::string& bytes, Origins& origins);
 
 /// OBJ (obj_format.cpp): `v`, `vt`, `vn` and `f`; everything else is ignored.
 Mesh read_obj(const std::string& path, const std::string& text, Origins& origins);
@@ -47,8 +56,6 @@ std::string obj_text(const Mesh& mesh);
 /// ASCII OFF (off_format.cpp); binary OFF is refused.
 Mesh read_ascii_off(const std::string& path, const std::string& text, Origins& origins);
 
-/// PLY or STL (`ext` is ".ply" or ".stl"), read by OpenMesh (openmesh_format.cpp).
-Mesh read_with_openmesh(const std::string& path, const std::string& ext, const std::string& bytes, Origins& origins);
 /// `mesh` as OFF, PLY or STL bytes (`ext` is ".off", ".ply" or ".stl"), written by OpenMesh.
 std::string openmesh_bytes(const std::string& path, const Mesh& mesh, const std::string& ext);
 /// Fails unless OpenMesh's halfedge structure takes every triangle: none degenerate, no

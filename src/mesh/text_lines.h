@@ -3,6 +3,7 @@
 #include <charconv>
 #include <climits>
 #include <cmath>
+#include <cstdlib>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -11,6 +12,7 @@
 
 #include <glm/glm.hpp>
 
+#include "dffd/number_limits.h"
 #include "mesh/mesh_io_detail.h"
 
 namespace handrig::mesh_io_detail {
@@ -52,19 +54,29 @@ class TextLines {
     fail(path_, "line " + std::to_string(line_) + ": " + what);
   }
 
-  double number(std::string_view token) const {
+  /// A decimal number (no hex floats) that keeps the rule of dffd/number_limits.h: finite, at most
+  /// 1e12 in magnitude. Denormals and numbers that underflow read as the nearest double.
+  double number(std::string_view token) const { return parse_number(token, [&](const std::string& m) { fail_here(m); }); }
+
+  /// The number in `token`, or `fail` called with what is wrong (it must not return).
+  template <class Fail>
+  static double parse_number(std::string_view token, Fail fail) {
     std::string_view digits = token;
     if (!digits.empty() && digits[0] == '+') digits.remove_prefix(1);
     double value = 0;
-    const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
-    if (ec == std::errc::result_out_of_range) {
-      const bool underflow = digits.find("e-") != std::string_view::npos || digits.find("E-") != std::string_view::npos;
-      if (!underflow) fail_here("number '" + std::string(token) + "' is out of range");
-      return digits[0] == '-' ? -0.0 : 0.0;
+    const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value, std::chars_format::general);
+    const bool whole = end == digits.data() + digits.size();
+    if (ec == std::errc::result_out_of_range && whole) {
+      const bool underflow = digits.find_first_of("eE") != std::string_view::npos &&
+                             digits.find("-", digits.find_first_of("eE")) != std::string_view::npos;
+      if (!underflow) fail("number '" + std::string(token) + "' is out of range");
+      value = std::strtod(std::string(digits).c_str(), nullptr);  // the denormal, or a signed zero
+    } else if (ec != std::errc() || !whole) {
+      fail("'" + std::string(token) + "' is not a number");
     }
-    if (ec != std::errc() || end != digits.data() + digits.size())
-      fail_here("'" + std::string(token) + "' is not a number");
-    if (!std::isfinite(value)) fail_here("non-finite number '" + std::string(token) + "'");
+    if (!std::isfinite(value)) fail("non-finite number '" + std::string(token) + "'");
+    if (magnitude_problem(value))
+      fail("number '" + std::string(token) + "' is out of range: coordinates must be at most 1e12 in magnitude");
     return value;
   }
 
@@ -83,10 +95,7 @@ class TextLines {
 
   /// Fails when `corners` (0-based, as stored) repeats a vertex; `shown` is added for messages.
   void check_distinct(const std::vector<int>& corners, int shown) const {
-    for (std::size_t i = 0; i < corners.size(); ++i)
-      for (std::size_t j = i + 1; j < corners.size(); ++j)
-        if (corners[i] == corners[j])
-          fail_here("the face uses vertex " + std::to_string(corners[i] + shown) + " twice");
+    if (const auto twice = repeated_corner(corners)) fail_here("the face uses vertex " + std::to_string(*twice + shown) + " twice");
   }
 
  private:

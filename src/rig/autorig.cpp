@@ -5,6 +5,7 @@
 #include <numbers>
 #include <unordered_set>
 
+#include "dffd/box3.h"
 #include "dffd/error.h"
 #include "mesh/mesh_queries.h"
 #include "mesh/normals.h"
@@ -118,6 +119,7 @@ std::vector<int> Builder::wrinkle_line(int j, bool closed, bool standard_on_back
     const double h = std::abs(glm::dot(r, n));
     if (h > band || bound_vertices_.count(static_cast<int>(v))) continue;
     double angle = std::atan2(glm::dot(r, e2), glm::dot(r, e1));
+    if (!std::isfinite(angle)) continue;
     if (angle < 0) angle += 2 * std::numbers::pi;
     const int s = std::min(sectors - 1, static_cast<int>(angle / (2 * std::numbers::pi) * sectors));
     if (h < best_distance[s]) best_distance[s] = h, best[s] = static_cast<int>(v);
@@ -291,9 +293,38 @@ Rig Builder::build(const std::string& mesh_path) {
   return rig;
 }
 
+const std::vector<std::string>& needed_joints() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out{"wrist", "thumb_cmc", "thumb_mcp", "thumb_ip"};
+    for (const char* f : {"index", "middle", "ring", "pinky"})
+      for (const char* j : {"_cmc", "_mcp", "_pip", "_dip"}) out.push_back(std::string(f) + j);
+    return out;
+  }();
+  return names;
+}
+
 }  // namespace
 
+void check_skeleton_for_autorig(const Mesh& mesh, const Skeleton& skeleton) {
+  std::string missing;
+  for (const std::string& name : needed_joints())
+    if (!skeleton.find(name)) missing += (missing.empty() ? "" : ", ") + name;
+  if (!missing.empty()) throw InputError("the skeleton has no joint " + missing + " (the auto-rig needs the default hand's joints)");
+  if (mesh.positions.empty()) throw InputError("the mesh has no vertices");
+  Box3 box;
+  for (const glm::dvec3& p : mesh.positions) box.extend(p);
+  const double reach = box.diagonal();
+  for (const Joint& j : skeleton.joints()) {
+    const glm::dvec3 nearest{std::clamp(j.center.x, box.lo.x, box.hi.x), std::clamp(j.center.y, box.lo.y, box.hi.y),
+                       std::clamp(j.center.z, box.lo.z, box.hi.z)};
+    if (!(glm::distance(nearest, j.center) <= reach))
+      throw InputError("joint " + j.name + " is centred far outside the mesh, " + std::to_string(glm::distance(nearest, j.center)) +
+                       " from its box (whose diagonal is " + std::to_string(reach) + "): the skeleton does not sit in the mesh");
+  }
+}
+
 Rig autorig(const Mesh& mesh, const Skeleton& skeleton, const std::string& mesh_path, const AutorigOptions& options) {
+  check_skeleton_for_autorig(mesh, skeleton);
   return Builder(mesh, skeleton, options).build(mesh_path);
 }
 

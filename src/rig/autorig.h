@@ -43,6 +43,10 @@ struct AutorigOptions {
 /// joints use the default hand names of DESIGN.md §3 (`wrist`, `*_cmc`, `*_mcp`, `*_pip`, `*_dip`,
 /// `thumb_mcp`, `thumb_ip`). Deterministic. Throws InputError when a joint the rig needs is
 /// missing or a joint's skin cannot be found (a skeleton that does not sit in the mesh).
+/// Throws InputError unless `skeleton` has the joints autorig needs and every joint centre lies
+/// within the mesh's box grown by its diagonal (a skeleton that does not sit in the mesh).
+void check_skeleton_for_autorig(const Mesh& mesh, const Skeleton& skeleton);
+
 Rig autorig(const Mesh& mesh, const Skeleton& skeleton, const std::string& mesh_path, const AutorigOptions& options = {});
 
 }  // namespace handrig

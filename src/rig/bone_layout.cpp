@@ -36,7 +36,9 @@ BoneLayout bone_layout(std::span<const glm::dvec3> rest, const Skeleton& skeleto
       layout.tips[j] = skeleton.joint(children[j].front()).center;
       continue;
     }
-    if (joint.parent < 0) throw InputError("the skeleton is a single joint: it has no bones");
+    if (joint.parent < 0 && n == 1) throw InputError("the skeleton is a single joint: it has no bones");
+    if (joint.parent < 0)
+      throw InputError("joint " + joint.name + " has neither a parent nor children: the skeleton must be one tree");
     const glm::dvec3 from = skeleton.joint(joint.parent).center;
     const glm::dvec3 d = glm::normalize(joint.center - from);
     const double radius = 0.45 * glm::distance(joint.center, from);

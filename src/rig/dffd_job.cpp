@@ -26,8 +26,7 @@ void read_control_point(const JsonValue& value, ControlPoint& point, glm::dvec3&
   point.rest = value.at("rest").vec3();
   deformed = value.at("deformed").vec3();
   if (const auto weight = value.find("weight")) {
-    point.weight = weight->number();
-    if (!(point.weight > 0)) weight->fail("weight must be greater than 0, got " + format_number(point.weight));
+    point.weight = weight->weight();
   }
   if (const auto matrix = value.find("jacobian")) {
     const std::vector<double> m = matrix->numbers(9);

@@ -10,6 +10,8 @@
 #include <nlohmann/json.hpp>
 
 #include "dffd/error.h"
+#include "dffd/number_limits.h"
+#include "mesh/input_file.h"
 
 namespace handrig {
 
@@ -55,10 +57,8 @@ std::string bare_message(const std::string& what) {
     const std::size_t colon = m.find(": ");
     if (colon != std::string::npos) m = m.substr(colon + 2);
   }
-  // Bytes that are not ASCII may be a broken UTF-8 sequence nlohmann quotes: keep messages printable.
-  for (char& c : m)
-    if (static_cast<unsigned char>(c) >= 0x80) c = '?';
-  return m;
+  // nlohmann quotes the bytes it stopped at, which may be control bytes or broken UTF-8.
+  return printable(m);
 }
 
 /// A SAX pass before building the document: finds syntax errors, numbers out of range and
@@ -136,20 +136,6 @@ class Checker : public nlohmann::json_sax<Json> {
     return p;
   }
 };
-
-std::string read_text(const std::string& path) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) throw InputError(path + ": cannot open: " + std::strerror(errno));
-  std::string text;
-  char buffer[65536];
-  std::size_t n;
-  while ((n = std::fread(buffer, 1, sizeof buffer, f)) > 0) text.append(buffer, n);
-  const bool failed = std::ferror(f);
-  const int error = errno;
-  std::fclose(f);
-  if (failed) throw InputError(path + ": cannot read: " + std::strerror(error));
-  return text;
-}
 
 /// Parses "MAJOR.MINOR" (decimal digits only).
 std::optional<FormatVersion> parse_version(const std::string& s) {
@@ -263,8 +249,14 @@ std::vector<JsonValue> JsonValue::elements(std::size_t count) const {
 double JsonValue::number() const {
   if (!value_->is_number()) fail_type("a number");
   const double v = value_->get<double>();
-  if (!std::isfinite(v)) fail("number is not finite");
+  if (const auto problem = magnitude_problem(v)) fail("number " + value_->dump() + " is " + *problem);
   return v;
+}
+
+double JsonValue::weight() const {
+  const double w = number();
+  if (const auto problem = weight_problem(w)) fail(*problem + ", got " + value_->dump());
+  return w;
 }
 
 std::int64_t JsonValue::integer(std::int64_t min, std::int64_t max) const {
@@ -325,7 +317,7 @@ JsonFile::JsonFile(JsonFile&&) noexcept = default;
 JsonFile& JsonFile::operator=(JsonFile&&) noexcept = default;
 JsonFile::~JsonFile() = default;
 
-JsonFile JsonFile::read(const std::string& path) { return parse(read_text(path), path); }
+JsonFile JsonFile::read(const std::string& path) { return parse(read_input_file(path, kMaxJsonBytes), path); }
 
 JsonFile JsonFile::parse(std::string_view text, const std::string& name) {
   Checker checker(text);

@@ -72,8 +72,10 @@ class JsonValue {
   /// Array elements, checking there are exactly `count`.
   std::vector<JsonValue> elements(std::size_t count) const;
 
-  /// A finite number.
+  /// A finite number of magnitude at most kMaxMagnitude (dffd/number_limits.h).
   double number() const;
+  /// A number in [kMinWeight, kMaxMagnitude] (dffd/number_limits.h).
+  double weight() const;
   /// An integer in [min, max] (a number with a fractional part fails).
   std::int64_t integer(std::int64_t min = std::numeric_limits<std::int64_t>::min(),
                        std::int64_t max = std::numeric_limits<std::int64_t>::max()) const;
@@ -94,7 +96,8 @@ class JsonValue {
   std::string pointer_;
 };
 
-/// A parsed JSON file and the name its messages use (the path as the user gave it).
+/// A parsed JSON file and the name its messages use (the path as the user gave it). Files are
+/// read with read_input_file (mesh/input_file.h): regular files only, at most kMaxJsonBytes.
 /// Parsing rejects syntax errors (with line and column), numbers out of double range (e.g.
 /// `1e999`, which would otherwise be infinite) and duplicate keys (which would silently drop a
 /// value), each with the file name and, where there is one, the pointer.

@@ -6,6 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "dffd/error.h"
+
 namespace handrig {
 namespace {
 
@@ -18,6 +20,19 @@ bool is_flat(const Json& value) {
     if (e.is_object() || (e.is_array() && !std::all_of(e.begin(), e.end(), [](const Json& x) { return x.is_primitive(); })))
       return false;
   return true;
+}
+
+/// `value.dump()`; a string that is not UTF-8 (nlohmann's type_error 316) is bad input, not a bug:
+/// it comes from a path or a name the user typed in another encoding.
+std::string dump(const Json& value) {
+  try {
+    return value.dump();
+  } catch (const nlohmann::json::type_error&) {
+    std::string shown = value.is_string() ? value.get<std::string>() : "";
+    for (char& c : shown)
+      if (static_cast<unsigned char>(c) >= 0x80 || static_cast<unsigned char>(c) < 0x20) c = '?';
+    throw InputError("the text \"" + shown + "\" is not valid UTF-8, which a JSON file must be: rename the file, folder or item");
+  }
 }
 
 void write(const Json& value, int indent, std::string& out) {
@@ -34,7 +49,7 @@ void write(const Json& value, int indent, std::string& out) {
       if (!first) out += ",\n";
       first = false;
       out.append(indent + 2, ' ');
-      out += Json(it.key()).dump();
+      out += dump(Json(it.key()));
       out += ": ";
       write(it.value(), indent + 2, out);
     }
@@ -59,7 +74,7 @@ void write(const Json& value, int indent, std::string& out) {
     }
     out += "]";
   } else {
-    out += value.dump();
+    out += dump(value);
   }
 }
 

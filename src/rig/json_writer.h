@@ -9,7 +9,8 @@
 namespace handrig {
 
 /// `value` as text ending in a newline. Throws std::invalid_argument for a non-finite number
-/// (writers never emit NaN or infinity: it is a bug upstream, not bad input).
+/// (writers never emit NaN or infinity: it is a bug upstream, not bad input), and InputError for
+/// a string that is not valid UTF-8 (a path or name typed in another encoding).
 std::string json_text(const nlohmann::ordered_json& value);
 
 }  // namespace handrig

@@ -31,6 +31,8 @@ std::string pose_text(const PoseAngles& pose) {
   return json_text(nlohmann::ordered_json{{"format", kFormat}, {"version", "1.0"}, {"pose", pose_json(pose)}});
 }
 
-void save_pose(const std::string& path, const PoseAngles& pose) { save_with_backup(path, pose_text(pose)); }
+void save_pose(const std::string& path, const PoseAngles& pose) {
+  save_with_backup(path, text_to_save(path, [&] { return pose_text(pose); }));
+}
 
 }  // namespace handrig

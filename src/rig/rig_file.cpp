@@ -34,8 +34,7 @@ RigPoint read_point(const JsonValue& value) {
   p.kind = *parsed;
   p.position = value.at("position").vec3();
   if (const auto weight = value.find("weight")) {
-    p.weight = weight->number();
-    if (!(p.weight > 0)) weight->fail("weight must be greater than 0, got " + format_number(p.weight));
+    p.weight = weight->weight();
   }
   const auto vertex = value.find("vertex");
   if (p.kind == PointKind::Constraint && !vertex)
@@ -91,6 +90,7 @@ InflationCurve read_curve(const JsonValue& value) {
     if (!curve.empty() && !(pair[0] > curve.back().first))
       knot.fail("the curve's angles must increase: " + format_number(pair[0]) + " follows " + format_number(curve.back().first));
     if (!(pair[1] > 0)) knot.fail("an inflation weight must be greater than 0, got " + format_number(pair[1]));
+    knot.elements(2)[1].weight();
     curve.emplace_back(pair[0], pair[1]);
   }
   return curve;
@@ -285,6 +285,6 @@ std::string rig_text(const Rig& rig) {
   return json_text(root);
 }
 
-void save_rig(const std::string& path, const Rig& rig, SaveIo& io) { save_with_backup(path, rig_text(rig), io); }
+void save_rig(const std::string& path, const Rig& rig, SaveIo& io) { save_with_backup(path, text_to_save(path, [&] { return rig_text(rig); }), io); }
 
 }  // namespace handrig

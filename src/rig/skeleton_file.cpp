@@ -30,7 +30,7 @@ std::string skeleton_text(const Skeleton& skeleton) {
 }
 
 void save_skeleton(const std::string& path, const Skeleton& skeleton) {
-  save_with_backup(path, skeleton_text(skeleton));
+  save_with_backup(path, text_to_save(path, [&] { return skeleton_text(skeleton); }));
 }
 
 }  // namespace handrig

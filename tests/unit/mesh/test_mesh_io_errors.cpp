@@ -121,11 +121,11 @@ TEST_F(MeshIoErrors, NonFiniteCoordinates) {
                     "line 4: number '1e999' is out of range");
   EXPECT_READ_ERROR("nan.off", "OFF\n4 4 0\n0 0 0\nnan 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n",
                     "line 4: non-finite number 'nan'");
-  // Checked before OpenMesh's PLY reader sees it (it misreads, and has hung on, "nan").
+  // OpenMesh's PLY reader misread, and hung on, "nan": handrig reads PLY itself.
   EXPECT_READ_ERROR("nan.ply", kPlyHeader + "0 0 0\nnan 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n",
-                    "line 11: non-finite number 'nan'");
+                    "line 11 (vertex 1): non-finite number 'nan'");
   EXPECT_READ_ERROR("huge.ply", kPlyHeader + "0 0 0\n1e999 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n",
-                    "line 11: number '1e999' is out of range");
+                    "line 11 (vertex 1): number '1e999' is out of range");
 }
 
 TEST_F(MeshIoErrors, RepeatedOrMissingVertexInAFace) {
@@ -136,7 +136,7 @@ TEST_F(MeshIoErrors, RepeatedOrMissingVertexInAFace) {
                     "line 7: vertex 7 does not exist (there are 3)");
   EXPECT_READ_ERROR("short.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n4 0 1 2\n", "the face lists fewer than 4 vertices");
   EXPECT_READ_ERROR("repeat.ply", kPlyHeader + "0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 2\n",
-                    "declares 4 faces but only 3");
+                    "line 17 (face 3): the face uses vertex 2 twice");
 }
 
 TEST_F(MeshIoErrors, MalformedFiles) {
@@ -148,12 +148,12 @@ TEST_F(MeshIoErrors, MalformedFiles) {
   EXPECT_READ_ERROR("garbage.off", "not an off file\n", "is not an OFF file");
   EXPECT_READ_ERROR("binary.off", "OFF BINARY\n", "binary OFF is not supported");
   EXPECT_READ_ERROR("4d.off", "4OFF\n1 0 0\n0 0 0 0\n", "4D and n-dimensional OFF files are not supported");
-  EXPECT_READ_ERROR("garbage.ply", "this is not a ply file\n", "cannot be read as PLY");
-  EXPECT_READ_ERROR("truncated.ply", kPlyHeader + "0 0 0\n1 0 0\n", "cannot be read as PLY");
+  EXPECT_READ_ERROR("garbage.ply", "this is not a ply file\n", "is not a PLY file");
+  EXPECT_READ_ERROR("truncated.ply", kPlyHeader + "0 0 0\n1 0 0\n", "need at least 32 bytes, but only 12 follow");
   EXPECT_READ_ERROR("beyond_float.ply",
                     kPlyHeader + "0 0 0\n1e39 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n",
-                    "beyond float range");
-  EXPECT_READ_ERROR("garbage.stl", "xyz", "has no vertices");
+                    "line 11 (vertex 1): number '1e39' is out of range");
+  EXPECT_READ_ERROR("garbage.stl", "xyz", "is not an STL file");
 }
 
 TEST_F(MeshIoErrors, NonManifoldEdge) {

@@ -165,7 +165,7 @@ TEST(JsonReader, HeaderChecksFormatAndMajorVersion) {
 
 TEST(JsonReader, UnreadableFileIsNamed) {
   EXPECT_THAT(input_error([] { JsonFile::read("/nonexistent/handrig/x.json"); }),
-              StartsWith("/nonexistent/handrig/x.json: cannot open: "));
+              StartsWith("/nonexistent/handrig/x.json: no such file"));
 }
 
 // ---- the good job ----
