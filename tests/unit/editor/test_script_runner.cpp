@@ -52,6 +52,19 @@ TEST(ScriptRunner, RunsLinesSkipsCommentsAndStopsAtTheFirstFailure) {
   EXPECT_FALSE(editor.state().rig().pose->count("mcp"));  // line 6 never ran
 }
 
+TEST(ScriptRunner, NumbersFollowTheOneRuleAndSaveNeedsAName) {
+  const auto script_error = [](const std::string& script) {
+    Editor editor = finger_editor();
+    std::ostringstream out;
+    return error_of(editor, script, out);
+  };
+  EXPECT_THAT(script_error("joint center pip 0 -1e308 0\n"), HasSubstr("s.txt:1: \"-1e308\" is out of range"));
+  EXPECT_THAT(script_error("joint center pip 0 1e13 0\n"), HasSubstr("s.txt:1: \"1e13\" is out of range"));
+  EXPECT_THAT(script_error("save \"\"\n"), HasSubstr("s.txt:1: save needs a file name"));
+  // A denormal is a number: the script stops at the next line, not at it.
+  EXPECT_THAT(script_error("joint center pip 4.9e-324 5 0\nnonsense\n"), HasSubstr("s.txt:2: unknown command"));
+}
+
 TEST(ScriptRunner, UsageAndUnknownCommands) {
   std::ostringstream out;
   Editor editor = finger_editor();
