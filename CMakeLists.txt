@@ -16,6 +16,16 @@ if(CCACHE_PROGRAM)
 endif()
 
 option(HANDRIG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# The fuzz targets (tests/fuzz) as libFuzzer binaries, everything built with ASan and UBSan; needs
+# clang (CXX=clang++-14 or clang++). Build only the targets: cmake --build build-fuzz --target fuzz_obj ...
+option(HANDRIG_FUZZ "Build the fuzz targets with libFuzzer, AddressSanitizer and UndefinedBehaviorSanitizer (clang)" OFF)
+if(HANDRIG_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "HANDRIG_FUZZ needs clang: configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 if(HANDRIG_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
@@ -54,6 +64,10 @@ add_subdirectory(src)
 # `cmake --install`: the executable, and the bundled hand where bundled_rig.cpp looks for it.
 install(TARGETS handrig RUNTIME DESTINATION bin)
 install(FILES assets/hand.rig.json assets/hand.obj assets/hand.skeleton.json DESTINATION share/handrig/assets)
+
+if(BUILD_TESTING OR HANDRIG_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)
