@@ -309,8 +309,8 @@ void check_skeleton_for_autorig(const Mesh& mesh, const Skeleton& skeleton) {
   std::string missing;
   for (const std::string& name : needed_joints())
     if (!skeleton.find(name)) missing += (missing.empty() ? "" : ", ") + name;
-  if (!missing.empty()) throw InputError("the skeleton has no joint " + missing + " (the auto-rig needs the default hand's joints)");
-  if (mesh.positions.empty()) throw InputError("the mesh has no vertices");
+  if (!missing.empty()) throw InputError("autorig: the skeleton has no joint " + missing + " (the auto-rig needs the default hand's joints)");
+  if (mesh.positions.empty()) throw InputError("autorig: the mesh has no vertices");
   Box3 box;
   for (const glm::dvec3& p : mesh.positions) box.extend(p);
   const double reach = box.diagonal();
@@ -318,7 +318,7 @@ void check_skeleton_for_autorig(const Mesh& mesh, const Skeleton& skeleton) {
     const glm::dvec3 nearest{std::clamp(j.center.x, box.lo.x, box.hi.x), std::clamp(j.center.y, box.lo.y, box.hi.y),
                        std::clamp(j.center.z, box.lo.z, box.hi.z)};
     if (!(glm::distance(nearest, j.center) <= reach))
-      throw InputError("joint " + j.name + " is centred far outside the mesh, " + std::to_string(glm::distance(nearest, j.center)) +
+      throw InputError("autorig: joint " + j.name + " is centred far outside the mesh, " + std::to_string(glm::distance(nearest, j.center)) +
                        " from its box (whose diagonal is " + std::to_string(reach) + "): the skeleton does not sit in the mesh");
   }
 }
