@@ -159,7 +159,7 @@ TEST(CliScript, Usage) {
   EXPECT_THAT(help.out, HasSubstr("usage: handrig script SCRIPT.txt [RIG.json]"));
   const RunResult missing = run_handrig({"script", "/nonexistent/s.txt", kRig});
   EXPECT_EQ(missing.status, 1);
-  EXPECT_EQ(missing.err, "/nonexistent/s.txt: cannot read the script\n");
+  EXPECT_EQ(missing.err, "/nonexistent/s.txt: no such file\n");
 }
 
 TEST(CliScript, WithoutARigUsesTheBundledOneOrSaysItNeedsOne) {
