@@ -9,6 +9,7 @@
 #include <limits>
 #include <string>
 #include <string_view>
+#include <unordered_set>
 #include <vector>
 
 #include "mesh/mesh_io_detail.h"
@@ -64,6 +65,7 @@ Header read_header(const std::string& path, const std::string& bytes) {
   Header h;
   std::size_t pos = 0;
   bool format_seen = false;
+  std::unordered_set<std::string> names;
   for (int line = 1;; ++line) {
     if (pos >= bytes.size()) fail(path, "the PLY header has no end_header line: the file is truncated or not PLY");
     std::size_t end = bytes.find('\n', pos);
@@ -115,8 +117,7 @@ Header read_header(const std::string& path, const std::string& bytes) {
                        std::to_string(kMaxRows) + ")");
       if (ec != std::errc() || p != words[2].data() + words[2].size())
         fail(path, at + "bad element count '" + std::string(words[2]) + "'");
-      for (const Element& other : h.elements)
-        if (other.name == e.name) fail(path, at + "a second element " + e.name);
+      if (!names.insert(e.name).second) fail(path, at + "a second element " + e.name);
       h.elements.push_back(e);
     } else if (key == "property") {
       if (h.elements.empty()) fail(path, at + "a property before any element");
@@ -141,6 +142,13 @@ Header read_header(const std::string& path, const std::string& bytes) {
   }
 }
 
+/// Which row a value belongs to, for messages ("vertex 3"): built only when one is needed.
+struct Row {
+  const std::string& element;
+  std::uint64_t index;
+  std::string text() const { return element + " " + std::to_string(index); }
+};
+
 /// Reads the rows of the body, one value at a time, in either encoding.
 class Body {
  public:
@@ -148,26 +156,26 @@ class Body {
       : path_(path), bytes_(bytes), encoding_(header.encoding), pos_(header.body), line_(header.lines + 1) {}
 
   /// The next value, of type `type`; `what` names it in messages ("vertex 3", "face 7").
-  double value(ScalarType type, const std::string& what) {
+  double value(ScalarType type, const Row& what) {
     if (encoding_ == Encoding::ascii) return ascii_value(type, what);
     return binary_value(type, what);
   }
 
   /// "line L (vertex 3)" in ASCII, "vertex 3" in binary.
-  std::string where(const std::string& what) const {
-    return encoding_ == Encoding::ascii ? "line " + std::to_string(line_) + " (" + what + ")" : what;
+  std::string where(const Row& what) const {
+    return encoding_ == Encoding::ascii ? "line " + std::to_string(line_) + " (" + what.text() + ")" : what.text();
   }
-  [[noreturn]] void fail_at(const std::string& what, const std::string& problem) const {
+  [[noreturn]] void fail_at(const Row& what, const std::string& problem) const {
     fail(path_, where(what) + ": " + problem);
   }
 
  private:
-  double ascii_value(ScalarType type, const std::string& what) {
+  double ascii_value(ScalarType type, const Row& what) {
     while (pos_ < bytes_.size() && is_blank(bytes_[pos_])) {
       if (bytes_[pos_] == '\n') ++line_;
       ++pos_;
     }
-    if (pos_ >= bytes_.size()) fail(path_, "ends in " + what + ": the file is truncated");
+    if (pos_ >= bytes_.size()) fail(path_, "ends in " + what.text() + ": the file is truncated");
     std::size_t end = pos_;
     while (end < bytes_.size() && !is_blank(bytes_[end])) ++end;
     const std::string_view token = std::string_view(bytes_).substr(pos_, end - pos_);
@@ -180,8 +188,8 @@ class Body {
     return static_cast<double>(v);
   }
 
-  double binary_value(ScalarType type, const std::string& what) {
-    if (bytes_.size() - pos_ < static_cast<std::size_t>(type.size)) fail(path_, "ends in " + what + ": the file is truncated");
+  double binary_value(ScalarType type, const Row& what) {
+    if (bytes_.size() - pos_ < static_cast<std::size_t>(type.size)) fail(path_, "ends in " + what.text() + ": the file is truncated");
     std::uint64_t raw = 0;
     for (int i = 0; i < type.size; ++i) {
       const auto byte = static_cast<unsigned char>(bytes_[pos_ + (encoding_ == Encoding::little_endian ? i : type.size - 1 - i)]);
@@ -262,9 +270,10 @@ Mesh read_ply(const std::string& path, const std::string& bytes, Origins& origin
   std::vector<int> corners;
   for (const Element& e : h.elements) {
     const bool is_vertex = &e == vertex, is_face = &e == face;
+    if (e.properties.empty()) continue;  // rows of nothing take no bytes
     if (is_vertex) mesh.positions.reserve(e.count);
     for (std::uint64_t row = 0; row < e.count; ++row) {
-      const std::string what = e.name + " " + std::to_string(row);
+      const Row what{e.name, row};
       double p[3] = {0, 0, 0};
       corners.clear();
       for (int k = 0; k < static_cast<int>(e.properties.size()); ++k) {

@@ -63,6 +63,10 @@ TEST_F(HostileMeshes, PlyHeadersThatCrashedOrHungOpenMesh) {
                  "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n",
                  "need at least 24000000001 bytes, but only 0 follow");
   EXPECT_REFUSED("garbage.ply", "this is not a ply file\n", "is not a PLY file");
+  // Rows of no properties take no bytes: 2^31 - 1 of them are passed over, not looped through
+  // (libFuzzer's first finding: a timeout).
+  const std::string empty_rows = "ply\nformat ascii 1.0\nelement nothing 2147483647\n" + kPlyHeader.substr(kPlyHeader.find("element vertex"));
+  EXPECT_EQ(read_mesh(write_text("empty_rows.ply", empty_rows + kPlyBody)).face_count(), 4u);
   EXPECT_REFUSED("truncated.ply", kPlyHeader + "0 0 0\n1 0 0\n", "the file is truncated or its counts are wrong");
 }
 
