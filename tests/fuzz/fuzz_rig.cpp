@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "dffd/error.h"
+#include "dffd/finite.h"
 #include "fuzz_support.h"
 #include "rig/posing.h"
 #include "rig/rig_deformer.h"
@@ -24,7 +25,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const RigDeformer deformer(loaded.rig, loaded.mesh.positions, 1);
     const ResolvedPose pose = resolve_pose(loaded.rig.skeleton, loaded.rig.pose.value_or(PoseAngles{}), "pose");
-    for (const Vec3& x : deformer.pose(pose.angles))
+    for (const glm::dvec3& x : deformer.pose(pose.angles))
       if (!is_finite(x)) std::abort();
   } catch (const InputError& e) {
     std::fprintf(stderr, "a rig that validates fails in pose: %s\n", e.what());
