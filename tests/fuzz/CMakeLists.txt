@@ -16,6 +16,7 @@ set(handrig_fuzz_targets
   "pose      handrig_rig     poses/*.pose.json"
   "skeleton  handrig_rig     rigs/*.skeleton.json ../../assets/*.skeleton.json"
   "job       handrig_rig     jobs/*.job.json"
+  "animation handrig_rig     animations/*.anim.json"
   "script    handrig_editor  scripts/*.txt"
 )
 set(HANDRIG_FUZZ_SECONDS 3 CACHE STRING "Seconds each fuzz.NAME ctest test mutates inputs for")
