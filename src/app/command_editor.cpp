@@ -71,6 +71,8 @@ int run_editor(std::span<const std::string> args) {
   if (!rig) throw UsageError("the bundled rig assets/hand.rig.json is not there: give RIG.json", kUsage);
 
   ui::Workspace workspace = ui::Workspace::open(*rig, {.viewport = {size.width, size.height}});
+  if (const std::optional<std::string> bundled = bundled_rig())
+    workspace.pose_library = (std::filesystem::path(*bundled).parent_path() / "poses").string();
   if (!have_display()) return render_instead(workspace, size, "no display (DISPLAY is not set)");
   std::optional<ui::EditorWindow> window;
   try {

@@ -1,6 +1,7 @@
 #include "editor/editor.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "dffd/error.h"
@@ -103,18 +104,45 @@ void Editor::add_to_selection(const std::vector<int>& ids) {
   select_points(all);
 }
 
-void Editor::select_in_box(view::Pixel a, view::Pixel b) { state_.selection.points = points_in_box(a, b); }
+void Editor::select_in_box(view::Pixel a, view::Pixel b, bool xray) { state_.selection.points = points_in_box(a, b, xray); }
 
-std::vector<int> Editor::points_in_box(view::Pixel a, view::Pixel b) const {
+std::vector<int> Editor::points_in_box(view::Pixel a, view::Pixel b, bool xray) const {
   const double x0 = std::min(a.x, b.x), x1 = std::max(a.x, b.x), y0 = std::min(a.y, b.y), y1 = std::max(a.y, b.y);
   std::vector<int> ids;
   const Rig& rig = state_.rig();
+  const double tolerance = visibility_tolerance();
   for (std::size_t k = 0; k < rig.points.size(); ++k) {
     const auto s = view::project(state_.view.camera, state_.view.viewport, state_.control_pose().positions[k]);
-    if (s && s->pixel.x >= x0 && s->pixel.x <= x1 && s->pixel.y >= y0 && s->pixel.y <= y1) ids.push_back(rig.points[k].id);
+    if (s && s->pixel.x >= x0 && s->pixel.x <= x1 && s->pixel.y >= y0 && s->pixel.y <= y1 && (xray || visible_at(k, tolerance)))
+      ids.push_back(rig.points[k].id);
   }
   return ids;
 }
+
+const view::SurfacePicker& Editor::picker() const {
+  if (!picker_ || picker_topology_version_ != state_.topology_version()) {
+    picker_ = std::make_unique<view::SurfacePicker>(state_.skin(), state_.mesh().triangles);
+    picker_topology_version_ = state_.topology_version();
+    picker_skin_version_ = state_.skin_version();
+  } else if (picker_skin_version_ != state_.skin_version()) {
+    picker_->update_positions(state_.skin());
+    picker_skin_version_ = state_.skin_version();
+  }
+  return *picker_;
+}
+
+bool Editor::visible_at(std::size_t index, double tolerance) const {
+  const Vec3& p = state_.control_pose().positions[index];
+  const Vec3 eye = state_.view.camera.eye();
+  const double reach = norm(p - eye);
+  if (!(reach > 0)) return true;
+  const std::optional<view::SurfaceHit> hit = picker().first_hit(view::Ray{eye, (p - eye) / reach});
+  return !hit || hit->distance >= reach - tolerance;
+}
+
+bool Editor::point_visible(int id) const { return visible_at(static_cast<std::size_t>(point_index_of(state_.rig(), id)), visibility_tolerance()); }
+
+double Editor::visibility_tolerance() const { return 0.005 * box_of(state_.skin()).diagonal(); }
 
 void Editor::select_wrinkle(const std::string& name) {
   wrinkle_index_of(state_.rig(), name);
@@ -129,15 +157,7 @@ void Editor::select_joint(const std::string& name) {
 void Editor::clear_selection() { state_.selection = {}; }
 
 std::optional<SkinPick> Editor::pick_skin(view::Pixel pixel) const {
-  if (!picker_ || picker_topology_version_ != state_.topology_version()) {
-    picker_ = std::make_unique<view::SurfacePicker>(state_.skin(), state_.mesh().triangles);
-    picker_topology_version_ = state_.topology_version();
-    picker_skin_version_ = state_.skin_version();
-  } else if (picker_skin_version_ != state_.skin_version()) {
-    picker_->update_positions(state_.skin());
-    picker_skin_version_ = state_.skin_version();
-  }
-  const std::optional<view::SurfaceHit> hit = picker_->first_hit(view::pixel_ray(state_.view.camera, state_.view.viewport, pixel));
+  const std::optional<view::SurfaceHit> hit = picker().first_hit(view::pixel_ray(state_.view.camera, state_.view.viewport, pixel));
   if (!hit) return std::nullopt;
   return SkinPick{hit->triangle, hit->barycentric};
 }
@@ -150,11 +170,21 @@ SkinPick Editor::pick(view::Pixel pixel) {
   return *hit;
 }
 
-std::optional<int> Editor::point_at(view::Pixel pixel) const {
-  const auto hit = view::pick_nearest_point(state_.view.camera, state_.view.viewport, state_.control_pose().positions, pixel,
-                                            options_.point_pick_radius_px);
+std::optional<int> Editor::point_at(view::Pixel pixel, bool xray) const {
+  const std::vector<Vec3>& all = state_.control_pose().positions;
+  std::vector<Vec3> candidates;
+  std::vector<std::size_t> index;
+  const double tolerance = visibility_tolerance();
+  for (std::size_t k = 0; k < all.size(); ++k) {
+    const auto s = view::project(state_.view.camera, state_.view.viewport, all[k]);
+    if (!s || std::hypot(s->pixel.x - pixel.x, s->pixel.y - pixel.y) > options_.point_pick_radius_px) continue;
+    if (!xray && !visible_at(k, tolerance)) continue;
+    candidates.push_back(all[k]);
+    index.push_back(k);
+  }
+  const auto hit = view::pick_nearest_point(state_.view.camera, state_.view.viewport, candidates, pixel, options_.point_pick_radius_px);
   if (!hit) return std::nullopt;
-  return state_.rig().points[hit->index].id;
+  return state_.rig().points[index[hit->index]].id;
 }
 
 void Editor::save() {

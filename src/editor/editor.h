@@ -82,10 +82,15 @@ class Editor {
   void select_points(const std::vector<int>& ids);
   /// Adds points to the selection (at its end; ids already selected stay where they are).
   void add_to_selection(const std::vector<int>& ids);
-  /// The ids of the points whose posed positions project inside the pixel rectangle (any corners).
-  std::vector<int> points_in_box(view::Pixel a, view::Pixel b) const;
-  /// Selects exactly points_in_box(a, b).
-  void select_in_box(view::Pixel a, view::Pixel b);
+  /// The ids of the points whose posed positions project inside the pixel rectangle (any corners)
+  /// and, unless `xray`, are visible from the camera (point_visible).
+  std::vector<int> points_in_box(view::Pixel a, view::Pixel b, bool xray = false) const;
+  /// Selects exactly points_in_box(a, b, xray).
+  void select_in_box(view::Pixel a, view::Pixel b, bool xray = false);
+  /// The rig's point `id` is not hidden by the posed skin: the ray from the eye to it meets the
+  /// skin no nearer than it, less a tolerance of 0.5% of the skin's size (points on the skin count
+  /// as visible from their own side). Throws InputError for an unknown id.
+  bool point_visible(int id) const;
   /// Selects one wrinkle / one joint (throws InputError for an unknown name).
   void select_wrinkle(const std::string& name);
   void select_joint(const std::string& name);
@@ -98,8 +103,8 @@ class Editor {
   /// pick_skin() kept as the state's pick (which spawning uses); throws InputError for a miss.
   SkinPick pick(view::Pixel pixel);
   /// The control point (id) whose posed position projects nearest to `pixel`, within the pick
-  /// radius; nullopt for none.
-  std::optional<int> point_at(view::Pixel pixel) const;
+  /// radius, among the points visible from the camera unless `xray`; nullopt for none.
+  std::optional<int> point_at(view::Pixel pixel, bool xray = false) const;
 
   // --- files ---------------------------------------------------------------------------------
   /// Saves to the document's path (keeping NAME.bak) and removes the autosave. Throws
@@ -115,6 +120,10 @@ class Editor {
   std::string run(std::unique_ptr<Command> command, bool drag);
   void after_change();
   const Clock& clock() const;
+  /// The picker on the current posed skin (built or updated on demand).
+  const view::SurfacePicker& picker() const;
+  bool visible_at(std::size_t index, double tolerance) const;
+  double visibility_tolerance() const;
 
   EditorOptions options_;
   SteadyClock steady_clock_;

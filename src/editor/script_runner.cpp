@@ -58,6 +58,12 @@ const ScriptRunner::Entry ScriptRunner::kCommands[] = {
 
 namespace {
 
+/// The optional last word of `select box` / `select at`: "xray" takes hidden points too.
+bool xray_word(const ScriptArgs& args, std::size_t i) {
+  if (args.word(i) != "xray") args.fail("expected \"xray\" or nothing after the pixels, not \"" + args.word(i) + "\"");
+  return true;
+}
+
 PointKind kind_word(const ScriptArgs& args, std::size_t i) {
   const std::optional<PointKind> kind = point_kind_from_string(args.word(i));
   if (!kind) args.fail("unknown point kind \"" + args.word(i) + "\"");
@@ -171,11 +177,13 @@ void ScriptRunner::select(const ScriptArgs& args) {
     args.expect(2, SIZE_MAX);
     editor_.add_to_selection(args.integers(1));
   } else if (how == "box") {
-    args.expect(5);
-    editor_.select_in_box({args.number(1), args.number(2)}, {args.number(3), args.number(4)});
+    args.expect(5, 6);
+    const bool xray = args.size() == 6 && xray_word(args, 5);
+    editor_.select_in_box({args.number(1), args.number(2)}, {args.number(3), args.number(4)}, xray);
   } else if (how == "at") {
-    args.expect(3);
-    const std::optional<int> id = editor_.point_at({args.number(1), args.number(2)});
+    args.expect(3, 4);
+    const bool xray = args.size() == 4 && xray_word(args, 3);
+    const std::optional<int> id = editor_.point_at({args.number(1), args.number(2)}, xray);
     if (!id) throw InputError("no control point is near pixel (" + args.word(1) + ", " + args.word(2) + ")");
     editor_.select_points({*id});
   } else if (how == "wrinkle") {

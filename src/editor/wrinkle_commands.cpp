@@ -1,5 +1,6 @@
 #include "editor/wrinkle_commands.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "dffd/error.h"
@@ -198,6 +199,20 @@ std::unique_ptr<Command> set_wrinkle_closed(std::string wrinkle, bool closed) {
       if (closed && w.wrinkle_points.size() < 3)
         throw InputError("a closed wrinkle line needs at least 3 points; wrinkle " + w.name + " has " + std::to_string(w.wrinkle_points.size()));
       w.closed = closed;
+    });
+  });
+}
+
+std::unique_ptr<Command> move_in_wrinkle_line(std::string wrinkle, int id, int position) {
+  return rig_edit("reorder wrinkle line", [=](const EditorState& state) {
+    return edit_wrinkle(state, wrinkle, [&](Rig&, Wrinkle& w) {
+      std::vector<int>& line = w.wrinkle_points;
+      const auto at = std::find(line.begin(), line.end(), id);
+      if (at == line.end()) throw InputError("point " + std::to_string(id) + " is not on the line of wrinkle " + w.name);
+      if (position < 0 || position >= static_cast<int>(line.size()))
+        throw InputError("wrinkle " + w.name + "'s line has places 0 to " + std::to_string(line.size() - 1) + ", not " + std::to_string(position));
+      line.erase(at);
+      line.insert(line.begin() + position, id);
     });
   });
 }

@@ -46,6 +46,11 @@ std::unique_ptr<Command> set_inflation_curve(std::string wrinkle, InflationCurve
 /// Closes (at least 3 line points) or opens the wrinkle's line.
 std::unique_ptr<Command> set_wrinkle_closed(std::string wrinkle, bool closed);
 
+/// Moves line point `id` of the wrinkle to place `position` (0: first) of its line, the others
+/// keeping their order: the line's order is the curve's. Refused for a point not on the line or a
+/// place outside [0, line size).
+std::unique_ptr<Command> move_in_wrinkle_line(std::string wrinkle, int id, int position);
+
 /// Deletes the wrinkle (its points stay); refused while another wrinkle takes its axis from it.
 std::unique_ptr<Command> delete_wrinkle(std::string wrinkle);
 

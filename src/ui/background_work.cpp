@@ -36,11 +36,21 @@ void BackgroundWork::start(std::string title, Job job) {
     } catch (...) {
       error = std::current_exception();
     }
-    const std::lock_guard lock(mutex_);
-    result_ = std::move(result);
-    error_ = error;
-    done_ = true;
+    std::function<void()> wake;
+    {
+      const std::lock_guard lock(mutex_);
+      result_ = std::move(result);
+      error_ = error;
+      done_ = true;
+      wake = wake_;
+    }
+    if (wake) wake();
   });
+}
+
+void BackgroundWork::set_wake(std::function<void()> wake) {
+  const std::lock_guard lock(mutex_);
+  wake_ = std::move(wake);
 }
 
 double BackgroundWork::seconds() const {

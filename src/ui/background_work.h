@@ -50,6 +50,9 @@ class BackgroundWork {
   const std::string& title() const { return title_; }
   WorkProgress::Snapshot progress() const { return progress_.get(); }
   double seconds() const;
+  /// Called on the worker thread when a job has finished (the window posts an empty event so
+  /// that it wakes from waiting and applies the result at once). Must be thread-safe.
+  void set_wake(std::function<void()> wake);
 
   /// When the job has finished: its Action (which rethrows the job's exception when run), and the
   /// work is no longer busy. nullopt while it runs or when there is none.
@@ -64,6 +67,7 @@ class BackgroundWork {
   bool done_ = false;
   Action result_;
   std::exception_ptr error_;
+  std::function<void()> wake_;  // guarded by mutex_ too
 };
 
 }  // namespace handrig::ui

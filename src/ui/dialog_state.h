@@ -34,6 +34,14 @@ struct UnsavedChangesQuestion {
   std::function<void(Workspace&)> then;  ///< runs after Save (when it succeeded) or Don't save
 };
 
+/// "Replace ...?" before an edit that throws away work (auto-rig over existing wrinkles): it can
+/// be undone, but not noticed after the fact.
+struct Confirmation {
+  std::string question;                  ///< the whole question, e.g. "Auto-rig replaces ..."
+  std::string yes;                       ///< the button that goes ahead, e.g. "Replace"
+  std::function<void(Workspace&)> then;  ///< runs on yes
+};
+
 /// An autosave newer than the rig just opened.
 struct RecoveryOffer {
   std::string rig_path;
@@ -45,12 +53,13 @@ struct Dialogs {
   std::optional<FileDialog> file;
   std::optional<UnsavedChangesQuestion> unsaved;
   std::optional<RecoveryOffer> recovery;
+  std::optional<Confirmation> confirm;
   bool help = false;  ///< the keys
   bool working = false;  ///< long work runs (Workspace::work): its progress shows, edits wait
   GltfExportSettings gltf_export;  ///< File > Export glTF's options, kept between exports
 
   /// A modal is open: viewport input and hotkeys (but the dialog's own keys) are off.
-  bool modal() const { return error || file || unsaved || recovery || working; }
+  bool modal() const { return error || file || unsaved || recovery || confirm || working; }
 };
 
 }  // namespace handrig::ui

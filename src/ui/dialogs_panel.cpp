@@ -86,6 +86,12 @@ void dialogs_panel(const Workspace& workspace, PanelScratch& scratch, Actions& a
     ImGui::SameLine();
     if (ImGui::Button("Keep the file (K)")) actions.add([](Workspace& w) { w.decline_recovery(); });
   });
+  modal("Are you sure?", d.confirm.has_value(), [&] {
+    ImGui::TextUnformatted(d.confirm->question.c_str());
+    if (ImGui::Button((d.confirm->yes + " (Enter)").c_str())) actions.add([](Workspace& w) { w.answer_confirmation(true); });
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel (Esc)")) actions.add([](Workspace& w) { w.answer_confirmation(false); });
+  });
   modal("Choose a file", d.file.has_value(), [&] { file_dialog(*d.file, d.gltf_export, scratch, actions); });
   if (d.help) help_window(actions);
 }

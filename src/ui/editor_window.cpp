@@ -18,6 +18,7 @@
 #include "ui/hotkeys.h"
 #include "ui/imgui_session.h"
 #include "ui/panels.h"
+#include "ui/redraw_stamp.h"
 #include "ui/viewport_controller.h"
 #include "ui/window_capture.h"
 
@@ -42,6 +43,16 @@ bool guarded(Workspace& workspace, Step&& step) {
     workspace.fail("internal error: unknown exception");
   }
   return false;
+}
+
+/// Runs `step`; an exception becomes a warning in the status line (keys and clicks: nothing to answer).
+template <typename Step>
+void noted(Workspace& workspace, Step&& step) {
+  try {
+    step();
+  } catch (const std::exception& e) {
+    workspace.warn(e.what());
+  }
 }
 
 void draw_selection_box(const ViewportController& viewport) {
@@ -85,7 +96,9 @@ EditorWindow::~EditorWindow() {
 int EditorWindow::run(Workspace& workspace) {
   Parts& p = *parts_;
   int frames_left = kFramesAfterEvent;
+  workspace.set_wake([] { glfwPostEmptyEvent(); });
   while (!workspace.quitting()) {
+    const RedrawStamp before = redraw_stamp(workspace);
     if (frames_left > 0) glfwPollEvents();
     else glfwWaitEventsTimeout(kIdleWaitSeconds);
     if (p.window.should_close()) {
@@ -94,14 +107,15 @@ int EditorWindow::run(Workspace& workspace) {
       frames_left = kFramesAfterEvent;
     }
     if (p.input.had_events()) frames_left = kFramesAfterEvent;
-    const std::string status = workspace.status();
     guarded(workspace, [&] { workspace.tick(); });
-    if (workspace.status() != status) frames_left = std::max(frames_left, 1);
+    if (redraw_stamp(workspace) != before) frames_left = kFramesAfterEvent;
     if (frames_left > 0) {
       frame(workspace);
       --frames_left;
+      if (redraw_stamp(workspace) != before) frames_left = std::max(frames_left, kFramesAfterEvent - 1);
     }
   }
+  workspace.set_wake(nullptr);
   return 0;
 }
 
@@ -119,6 +133,7 @@ void EditorWindow::frame(Workspace& workspace) {
   const PanelLayout layout = layout_panels(io.DisplaySize.x, io.DisplaySize.y, menu_height, ImGui::GetFontSize() / 13);
   workspace.free_fraction = layout.free_fraction;
   const editor::EditorState& state = workspace.state();
+  p.scratch.pose_folder = workspace.pose_library;
   const bool drawn = guarded(workspace, [&] {
     tools_panel(state, layout.tools, actions);
     outliner_panel(state, layout.outliner, actions);
@@ -133,7 +148,7 @@ void EditorWindow::frame(Workspace& workspace) {
   const InputFrame input = p.input.take();
   guarded(workspace, [&] { workspace.set_viewport({width, height}); });
   guarded(workspace, [&] { actions.run(workspace); });
-  guarded(workspace, [&] { apply_keys(input, io.WantTextInput, workspace); });
+  noted(workspace, [&] { apply_keys(input, io.WantTextInput, workspace); });
   if (workspace.dialogs.modal()) p.viewport.cancel(workspace);
   else if (!guarded(workspace, [&] { p.viewport.handle(input, io.WantCaptureMouse, workspace); })) p.viewport.cancel(workspace);
 

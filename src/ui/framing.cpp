@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "dffd/box3.h"
+#include "ui/editor_scene.h"
 
 namespace handrig::ui {
 namespace {
@@ -23,7 +24,39 @@ view::Camera framed_view(const editor::EditorState& state, view::NamedView named
 }
 
 view::Camera framed_all(const editor::EditorState& state, double free_fraction) {
-  const Box3 box = editor::box_of(state.skin());
+  return framed_box(state, editor::box_of(state.skin()), free_fraction);
+}
+
+view::Camera framed_selection(const editor::EditorState& state, double free_fraction) {
+  std::vector<Vec3> points;
+  const auto& rig = state.rig();
+  const auto add_point = [&](int id) {
+    for (std::size_t k = 0; k < rig.points.size(); ++k)
+      if (rig.points[k].id == id) points.push_back(state.control_pose().positions[k]);
+  };
+  for (const int id : state.selection.points) add_point(id);
+  if (state.selection.wrinkle)
+    for (const Wrinkle& w : rig.wrinkles)
+      if (w.name == *state.selection.wrinkle) {
+        for (const int id : w.wrinkle_points) add_point(id);
+        for (const int id : w.influenced_points) add_point(id);
+      }
+  if (state.selection.joint) {
+    std::vector<Vec3> centres;
+    shown_joint_centres(state, false, centres);
+    for (std::size_t j = 0; j < rig.skeleton.size(); ++j)
+      if (rig.skeleton.joint(static_cast<int>(j)).name == *state.selection.joint && j < centres.size()) points.push_back(centres[j]);
+  }
+  if (points.empty()) return framed_all(state, free_fraction);
+  Box3 box = editor::box_of(points);
+  // A margin of 5% of the skin's size, so that one point is framed with the skin around it.
+  const double pad = 0.05 * editor::box_of(state.skin()).diagonal();
+  box.lo = box.lo - Vec3{pad, pad, pad};
+  box.hi = box.hi + Vec3{pad, pad, pad};
+  return framed_box(state, box, free_fraction);
+}
+
+view::Camera framed_box(const editor::EditorState& state, const Box3& box, double free_fraction) {
   const view::Camera& current = state.view.camera;
   const double aspect = free_aspect(state.view.viewport, free_fraction);
   view::Camera camera = view::frame_box(box, state.view.named_view, aspect, current.fov_y_deg);

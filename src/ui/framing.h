@@ -14,6 +14,12 @@ view::Camera framed_view(const editor::EditorState& state, view::NamedView view,
 /// distance at which its bounding box fits the free middle of the viewport (Home / F).
 view::Camera framed_all(const editor::EditorState& state, double free_fraction);
 
+/// The same for the selection (its points, the selected wrinkle's points, the selected joint's
+/// posed centre) with a margin of 5% of the skin's size; the whole skin when nothing is selected.
+view::Camera framed_selection(const editor::EditorState& state, double free_fraction);
+/// The same for any box.
+view::Camera framed_box(const editor::EditorState& state, const Box3& box, double free_fraction);
+
 /// World units per pixel at the camera's target, for panning.
 double units_per_pixel(const view::Camera& camera, const view::Viewport& viewport);
 

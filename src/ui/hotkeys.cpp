@@ -57,7 +57,8 @@ constexpr Hotkey kHotkeys[] = {
     {GLFW_KEY_BACKSPACE, kNone, "Backspace", "delete the selected points", delete_selection},
     {GLFW_KEY_ESCAPE, kNone, "Esc", "clear the selection", [](Workspace& w) { w.editor().clear_selection(); }},
     {GLFW_KEY_HOME, kNone, "Home", "frame all", [](Workspace& w) { w.frame_all(); }},
-    {GLFW_KEY_F, kNone, "F", "frame all", [](Workspace& w) { w.frame_all(); }},
+    {GLFW_KEY_F, kNone, "F", "frame the selection (all when none)", [](Workspace& w) { w.frame_selected(); }},
+    {GLFW_KEY_PERIOD, kNone, ". (keypad too)", "frame the selection", [](Workspace& w) { w.frame_selected(); }},
     {GLFW_KEY_1, kNone, "1", "front view (down the fingers)", [](Workspace& w) { w.set_view(view::NamedView::front); }},
     {GLFW_KEY_2, kNone, "2", "back view", [](Workspace& w) { w.set_view(view::NamedView::back); }},
     {GLFW_KEY_3, kNone, "3", "palm view", [](Workspace& w) { w.set_view(view::NamedView::palm); }},
@@ -69,7 +70,10 @@ constexpr Hotkey kHotkeys[] = {
 };
 
 /// The keypad's digits choose views too.
-int without_keypad(int key) { return key >= GLFW_KEY_KP_0 && key <= GLFW_KEY_KP_9 ? key - GLFW_KEY_KP_0 + GLFW_KEY_0 : key; }
+int without_keypad(int key) {
+  if (key == GLFW_KEY_KP_DECIMAL) return GLFW_KEY_PERIOD;
+  return key >= GLFW_KEY_KP_0 && key <= GLFW_KEY_KP_9 ? key - GLFW_KEY_KP_0 + GLFW_KEY_0 : key;
+}
 
 bool is_enter(int key) { return key == GLFW_KEY_ENTER || key == GLFW_KEY_KP_ENTER; }
 
@@ -87,6 +91,9 @@ void dialog_key(int key, Workspace& w) {
   } else if (d.recovery) {
     if (key == GLFW_KEY_R || is_enter(key)) w.recover();
     else if (key == GLFW_KEY_K || key == GLFW_KEY_ESCAPE) w.decline_recovery();
+  } else if (d.confirm) {
+    if (is_enter(key)) w.answer_confirmation(true);
+    else if (key == GLFW_KEY_ESCAPE) w.answer_confirmation(false);
   } else if (d.file) {
     if (key == GLFW_KEY_ESCAPE) d.file.reset();
     else if (is_enter(key)) d.file->confirmed = true;

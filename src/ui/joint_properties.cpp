@@ -4,6 +4,7 @@
 
 #include "editor/joint_commands.h"
 #include "editor/pose_commands.h"
+#include "editor/shown_angle.h"
 #include "ui/panel_widgets.h"
 #include "ui/panels.h"
 
@@ -24,7 +25,7 @@ void joint_properties(const editor::EditorState& state, Actions& actions) {
       float angle = static_cast<float>(state.angles()[*j][d]);
       if (ImGui::SliderFloat(dof.name.c_str(), &angle, static_cast<float>(dof.min), static_cast<float>(dof.max), "%.1f deg"))
         actions.add([name = joint.name, dof = dof.name, angle](Workspace& w) {
-          w.drag(editor::set_joint_angle(name, dof, angle), EditKind::pose);
+          w.drag(editor::set_joint_angle(name, dof, editor::shown_angle(angle)), EditKind::pose);
         });
       if (ImGui::IsItemDeactivated()) actions.add([](Workspace& w) { w.end_drag(); });
       if (ImGui::IsItemHovered())

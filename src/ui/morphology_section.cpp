@@ -19,7 +19,11 @@ void morphology_section(PanelScratch& scratch, Actions& actions) {
   for (const std::string& name : morph_parameter_names()) {
     if (!scratch.morph.count(name)) scratch.morph[name] = neutral(name);
     const bool degrees = name == "thumb_spread";
-    ImGui::SliderFloat(name.c_str(), &scratch.morph[name], degrees ? -30.0f : 0.5f, degrees ? 30.0f : 1.5f,
+    // The name on its own line: beside a slider the panel's width cut "finger_length.index" to
+    // "finger_length" for all five fingers.
+    ImGui::TextUnformatted(name.c_str());
+    ImGui::SetNextItemWidth(-1.0f);
+    ImGui::SliderFloat(("##" + name).c_str(), &scratch.morph[name], degrees ? -30.0f : 0.5f, degrees ? 30.0f : 1.5f,
                        degrees ? "%.1f deg" : "x %.2f");
   }
   if (ImGui::Button("Apply")) {

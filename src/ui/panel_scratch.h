@@ -4,6 +4,9 @@
 #include <array>
 #include <map>
 #include <string>
+#include <vector>
+
+#include "editor/pose_library.h"
 
 namespace handrig::ui {
 
@@ -19,6 +22,13 @@ struct PanelScratch {
   std::string file_name;
   /// The morphology sliders' values, by parameter name, until applied.
   std::map<std::string, float> morph;
+  /// The Pose section: the library's folder (the window copies Workspace::pose_library here),
+  /// its poses as last listed, the blend weight, the digits of "copy digit".
+  std::string pose_folder;
+  std::string listed_folder;
+  std::vector<editor::LibraryPose> library;
+  float pose_blend = 1.0f;
+  int copy_from = 0, copy_to = 1;
 };
 
 /// Frame timing for the status bar.

@@ -24,6 +24,9 @@ void wrinkle_properties(const editor::EditorState& state, PanelScratch& scratch,
 /// The wrinkle's inflation curve as a plot whose knots drag (one undo step per drag), the joint's
 /// current angle marked.
 void inflation_curve_editor(const editor::EditorState& state, const Wrinkle& wrinkle, PanelScratch& scratch, Actions& actions);
+/// Pose: a slider per DOF of every joint grouped by digit, with resets; the pose library applied
+/// with one click, blended by a slider; one digit's angles copied to another.
+void pose_section(const editor::EditorState& state, PanelScratch& scratch, Actions& actions);
 /// Morphology: a slider per parameter, applied as one command (a new rest hand).
 void morphology_section(PanelScratch& scratch, Actions& actions);
 /// Layers, DFFD degree, rest or posed.

@@ -13,6 +13,7 @@ void properties_panel(const editor::EditorState& state, const PanelRect& rect, P
   if (ImGui::CollapsingHeader("Control points", ImGuiTreeNodeFlags_DefaultOpen)) point_properties(state, scratch, actions);
   if (ImGui::CollapsingHeader("Joint", ImGuiTreeNodeFlags_DefaultOpen)) joint_properties(state, actions);
   if (ImGui::CollapsingHeader("Wrinkle", ImGuiTreeNodeFlags_DefaultOpen)) wrinkle_properties(state, scratch, actions);
+  if (ImGui::CollapsingHeader("Pose")) pose_section(state, scratch, actions);
   if (ImGui::CollapsingHeader("Morphology")) morphology_section(scratch, actions);
   ImGui::PopItemWidth();
   ImGui::End();

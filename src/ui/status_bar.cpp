@@ -26,9 +26,12 @@ void status_bar(const Workspace& workspace, const FrameStats& stats, const Panel
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, {8, 4});
   ImGui::Begin("##status", nullptr, flags);
   const editor::EditorState& state = workspace.state();
-  ImGui::Text("%zu vertices | %zu control points | freeze %s | deform %s | frame %.1f ms, %.0f fps | %s",
-              state.mesh().vertex_count(), state.rig().points.size(), milliseconds(workspace.timings.freeze_ms).c_str(),
-              milliseconds(workspace.timings.deform_ms).c_str(), stats.frame_ms, stats.fps, workspace.status().c_str());
+  ImGui::Text("%zu vertices | %zu control points | freeze %s | deform %s | frame %.1f ms, %.0f fps |", state.mesh().vertex_count(),
+              state.rig().points.size(), milliseconds(workspace.timings.freeze_ms).c_str(),
+              milliseconds(workspace.timings.deform_ms).c_str(), stats.frame_ms, stats.fps);
+  ImGui::SameLine();
+  if (workspace.status_is_error()) ImGui::TextColored({1.0f, 0.45f, 0.4f, 1.0f}, "%s", workspace.status().c_str());
+  else ImGui::TextUnformatted(workspace.status().c_str());
   ImGui::End();
   ImGui::PopStyleVar();
 }

@@ -1,9 +1,12 @@
 #include "ui/viewport_controller.h"
 
 #include <cmath>
+#include <cstdio>
+#include <exception>
 
 #include "editor/joint_commands.h"
 #include "editor/point_commands.h"
+#include "editor/point_digits.h"
 #include "editor/pose_commands.h"
 #include "editor/rig_lookup.h"
 #include "editor/view_drag.h"
@@ -35,10 +38,42 @@ PointKind spawn_kind(editor::Tool tool, Modifiers modifiers) {
   return PointKind::Standard;
 }
 
+/// "N points selected", naming the digits when the selection spans more than one.
+std::string selection_note(const editor::EditorState& state) {
+  const std::vector<int>& ids = state.selection.points;
+  std::string note = std::to_string(ids.size()) + " points selected";
+  const std::vector<std::string> digits = editor::digits_of_points(state.rig(), ids);
+  if (digits.size() > 1) {
+    note += ", on " + std::to_string(digits.size()) + " digits:";
+    for (const std::string& d : digits) note += " " + d;
+  }
+  return note;
+}
+
+/// The camera after the user moved it: no named view any more.
+std::string view_note(const view::Camera& camera) {
+  char text[96];
+  std::snprintf(text, sizeof text, "view: yaw %.0f, pitch %.0f degrees, %.1f from the target", camera.yaw_deg, camera.pitch_deg,
+                camera.distance);
+  return text;
+}
+
 }  // namespace
 
 void ViewportController::handle(const InputFrame& frame, bool panels_have_mouse, Workspace& workspace) {
   for (const InputEvent& event : frame.events) {
+    // A click or drag that cannot do what it meant says why in the status line: nothing to answer.
+    try {
+      handle_event(event, panels_have_mouse, workspace);
+    } catch (const std::exception& e) {
+      cancel(workspace);
+      workspace.warn(e.what());
+    }
+  }
+}
+
+void ViewportController::handle_event(const InputEvent& event, bool panels_have_mouse, Workspace& workspace) {
+  {
     switch (event.type) {
       case InputEvent::Type::press:
         if (!panels_have_mouse) press(event, workspace);
@@ -46,15 +81,30 @@ void ViewportController::handle(const InputFrame& frame, bool panels_have_mouse,
       case InputEvent::Type::move: move(event, workspace); break;
       case InputEvent::Type::release: release(event, workspace); break;
       case InputEvent::Type::scroll:
-        if (!panels_have_mouse) {
-          view::Camera camera = workspace.state().view.camera;
-          camera.dolly(std::pow(0.88, event.scroll));
-          workspace.editor().set_camera(camera);
-        }
+        if (!panels_have_mouse) zoom_at(event.position, std::pow(0.88, event.scroll), workspace);
         break;
       case InputEvent::Type::key: break;
     }
   }
+}
+
+void ViewportController::zoom_at(view::Pixel pixel, double factor, Workspace& workspace) {
+  const editor::EditorState& state = workspace.state();
+  view::Camera camera = state.view.camera;
+  // The point under the cursor stays there: the skin where the cursor is on it, else the point of
+  // the cursor's ray at the target's depth. Target and eye move towards it by the same fraction.
+  const view::Ray ray = view::pixel_ray(camera, state.view.viewport, pixel);
+  Vec3 anchor = ray.at(dot(camera.target - ray.origin, camera.forward()) / dot(ray.direction, camera.forward()));
+  if (const auto pick = workspace.editor().pick_skin(pixel)) {
+    const auto& tri = state.mesh().triangles[pick->triangle];
+    anchor = Vec3{};
+    for (int k = 0; k < 3; ++k) anchor = anchor + state.skin()[tri[k]] * pick->barycentric[k];
+  }
+  const Vec3 eye = camera.eye();
+  const Vec3 new_eye = anchor + (eye - anchor) * factor;
+  camera.target = anchor + (camera.target - anchor) * factor;
+  camera.distance = norm(new_eye - camera.target);
+  workspace.editor().set_camera(camera);
 }
 
 void ViewportController::cancel(Workspace& workspace) {
@@ -97,7 +147,7 @@ void ViewportController::start_tool_drag(Workspace& workspace) {
   const editor::EditorState& state = workspace.state();
   switch (state.tool) {
     case editor::Tool::move_points: {
-      if (const auto id = editor.point_at(start_); id && !editor::contains(state.selection.points, *id)) {
+      if (const auto id = editor.point_at(start_, workspace.display.xray); id && !editor::contains(state.selection.points, *id)) {
         if (start_modifiers_.shift) editor.add_to_selection({*id});
         else editor.select_points({*id});
       }
@@ -217,13 +267,16 @@ void ViewportController::release(const InputEvent& event, Workspace& workspace) 
         break;
       }
       editor.select_points(box_base_);
-      editor.add_to_selection(editor.points_in_box(start_, event.position));
-      workspace.note(std::to_string(workspace.state().selection.points.size()) + " points selected");
+      editor.add_to_selection(editor.points_in_box(start_, event.position, workspace.display.xray));
+      workspace.note(selection_note(workspace.state()));
       break;
     }
     case Gesture::move_points:
     case Gesture::pose_joint:
     case Gesture::move_joint: workspace.end_drag(); break;
+    case Gesture::orbit:
+    case Gesture::pan:
+    case Gesture::dolly: workspace.note(view_note(workspace.state().view.camera)); break;
     default: break;
   }
 }
@@ -232,7 +285,7 @@ void ViewportController::click(const InputEvent& event, Workspace& workspace) {
   editor::Editor& editor = workspace.editor();
   const editor::Tool tool = workspace.state().tool;
   if (tool == editor::Tool::select) {
-    if (const auto id = editor.point_at(event.position)) {
+    if (const auto id = editor.point_at(event.position, workspace.display.xray)) {
       if (start_modifiers_.shift) editor.add_to_selection({*id});
       else editor.select_points({*id});
       workspace.note("control point " + std::to_string(*id));
@@ -258,7 +311,7 @@ void ViewportController::click(const InputEvent& event, Workspace& workspace) {
 void ViewportController::wrinkle_click(const InputEvent& event, Workspace& workspace) {
   editor::Editor& editor = workspace.editor();
   const editor::EditorState& state = workspace.state();
-  const std::optional<int> id = editor.point_at(event.position);
+  const std::optional<int> id = editor.point_at(event.position, workspace.display.xray);
   if (start_modifiers_.ctrl) {
     const Wrinkle* w = id ? editor::wrinkle_of_point(state.rig(), *id) : nullptr;
     if (!w) return workspace.note(id ? "point " + std::to_string(*id) + " is in no wrinkle" : "Ctrl+click a point of a wrinkle to edit that wrinkle");
@@ -305,12 +358,22 @@ void ViewportController::wrinkle_box(view::Pixel corner, Workspace& workspace) {
   const std::string name = *state.selection.wrinkle;
   if (workspace.state().wrinkle_step != editor::WrinkleStep::line && workspace.state().wrinkle_step != editor::WrinkleStep::influenced)
     return workspace.note("a box adds to the line or the influenced set: pick one of those steps");
-  std::vector<int> boxed = editor.points_in_box(start_, corner);
+  std::vector<int> boxed = editor.points_in_box(start_, corner, workspace.display.xray);
   const bool line = workspace.state().wrinkle_step == editor::WrinkleStep::line;
   const Wrinkle& w = state.rig().wrinkles[editor::wrinkle_index_of(state.rig(), name)];
   boxed = editor::without(boxed, line ? w.wrinkle_points : w.influenced_points);
-  if (boxed.empty()) return workspace.note("no new points in the box");
+  // Only the wrinkle's own digit, unless Alt was held: a box over a gap must not pull another
+  // finger's points in.
+  const std::vector<int> own = editor::points_of_digit(state.rig(), boxed, editor::joint_digit(state.rig().skeleton,
+      editor::joint_index_of(state.rig().skeleton, w.joint)));
+  const std::size_t others = boxed.size() - own.size();
+  if (!start_modifiers_.alt) boxed = own;
+  if (boxed.empty()) return workspace.note(others ? "the box holds only other digits' points (Alt+drag takes them)" : "no new points in the box");
   workspace.edit(editor::add_to_wrinkle(name, line ? editor::WrinkleRole::line : editor::WrinkleRole::influenced, boxed), EditKind::rest);
+  if (others)
+    workspace.note(start_modifiers_.alt ? "added " + std::to_string(boxed.size()) + " points, " + std::to_string(others) + " of them on other digits than " + w.joint
+                                        : "added " + std::to_string(boxed.size()) + " points; left out " + std::to_string(others) +
+                                              " on other digits (Alt+drag takes them)");
 }
 
 }  // namespace handrig::ui

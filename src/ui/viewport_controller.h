@@ -41,6 +41,9 @@ class ViewportController {
   void cancel(Workspace& workspace);
 
  private:
+  void handle_event(const InputEvent& event, bool panels_have_mouse, Workspace& workspace);
+  /// Dollies by `factor` (< 1: nearer) towards what is under `pixel`.
+  void zoom_at(view::Pixel pixel, double factor, Workspace& workspace);
   enum class Gesture { none, orbit, pan, dolly, click, box, move_points, pose_joint, move_joint };
 
   void press(const InputEvent& event, Workspace& workspace);

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <memory>
 
@@ -48,7 +49,7 @@ Workspace Workspace::open(const std::string& path, editor::EditorOptions options
 
 Workspace::Workspace(editor::Editor editor, editor::EditorOptions options)
     : options_(options), editor_(std::make_unique<editor::Editor>(std::move(editor))) {
-  status_ = "opened " + file_name(state().document().path);
+  note("opened " + file_name(state().document().path));
 }
 
 void Workspace::timed(std::unique_ptr<editor::Command> command, EditKind kind, bool drag) {
@@ -56,23 +57,23 @@ void Workspace::timed(std::unique_ptr<editor::Command> command, EditKind kind, b
   const std::string note = drag ? editor_->drag(std::move(command)) : editor_->execute(std::move(command));
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   (kind == EditKind::rest ? timings.freeze_ms : timings.deform_ms) = ms;
-  if (!note.empty()) status_ = note;
+  if (!note.empty()) this->note(note);
 }
 
 void Workspace::edit(std::unique_ptr<editor::Command> command, EditKind kind) {
   const std::string name = command->name();
-  status_ = name;
+  note(name);
   timed(std::move(command), kind, false);
 }
 
 void Workspace::drag(std::unique_ptr<editor::Command> command, EditKind kind) {
-  status_ = command->name();
+  note(command->name());
   timed(std::move(command), kind, true);
 }
 
 void Workspace::end_drag() { editor_->end_drag(); }
-void Workspace::undo() { status_ = "undid " + editor_->undo(); }
-void Workspace::redo() { status_ = "redid " + editor_->redo(); }
+void Workspace::undo() { note("undid " + editor_->undo()); }
+void Workspace::redo() { note("redid " + editor_->redo()); }
 
 void Workspace::set_viewport(view::Viewport viewport) {
   const view::Viewport& now = state().view.viewport;
@@ -87,20 +88,25 @@ void Workspace::set_viewport(view::Viewport viewport) {
 void Workspace::set_view(view::NamedView view) {
   editor_->set_view(view);
   editor_->set_camera(framed_view(state(), view, free_fraction));
-  status_ = view::to_string(view) + " view";
+  note(view::to_string(view) + " view");
 }
 
 void Workspace::frame_all() { editor_->set_camera(framed_all(state(), free_fraction)); }
 
+void Workspace::frame_selected() {
+  editor_->set_camera(framed_selection(state(), free_fraction));
+  note("framed the selection");
+}
+
 void Workspace::save() {
   if (state().document().path.empty()) return show_file_dialog(FilePurpose::save_rig_as);
   editor_->save();
-  status_ = "saved " + state().document().path;
+  note("saved " + state().document().path);
 }
 
 void Workspace::save_as(const std::string& path) {
   editor_->save_as(path);
-  status_ = "saved " + path;
+  note("saved " + path);
 }
 
 void Workspace::replace_editor(editor::PreparedDocument document, bool recovered) {
@@ -121,9 +127,9 @@ void Workspace::open_now(const std::string& path, bool recover) {
     return [prepared, path, recover](Workspace& w) {
       w.replace_editor(std::move(*prepared), recover);
       if (recover) {
-        w.status_ = "recovered " + editor::autosave_path(path) + " (not saved yet)";
+        w.note("recovered " + editor::autosave_path(path) + " (not saved yet)");
       } else {
-        w.status_ = "opened " + path;
+        w.note("opened " + path);
         if (const auto autosave = editor::newer_autosave(path)) w.dialogs.recovery = RecoveryOffer{path, *autosave};
       }
     };
@@ -145,7 +151,7 @@ void Workspace::import_now(const std::string& path) {
     return [prepared, path](Workspace& w) {
       const std::size_t points = prepared->document.rig.points.size();
       w.replace_editor(std::move(*prepared), true);
-      w.status_ = "imported " + path + " as a new rig with " + std::to_string(points) + " control points (not saved yet)";
+      w.note("imported " + path + " as a new rig with " + std::to_string(points) + " control points (not saved yet)");
     };
   });
 }
@@ -155,6 +161,29 @@ void Workspace::import_mesh(const std::string& path) {
 }
 
 void Workspace::autorig() {
+  const Rig& rig = state().rig();
+  bool posed = false;
+  for (const auto& joint : state().angles())
+    for (const double a : joint) posed = posed || a != 0;
+  if ((!rig.wrinkles.empty() || posed) && !dialogs.confirm) {
+    std::string what = std::to_string(rig.wrinkles.size()) + " wrinkles and " + std::to_string(rig.points.size()) + " control points";
+    if (posed) what += ", and the pose goes back to rest";
+    dialogs.confirm = Confirmation{"Auto-rig replaces the rig's " + what + ".\nReplace them? (Edit > Undo brings them back.)",
+                                   "Replace", [](Workspace& w) { w.autorig_now(); }};
+    return;
+  }
+  autorig_now();
+}
+
+void Workspace::answer_confirmation(bool yes) {
+  if (!dialogs.confirm) return;
+  const Confirmation asked = std::move(*dialogs.confirm);
+  dialogs.confirm.reset();
+  if (yes) asked.then(*this);
+  else note("cancelled");
+}
+
+void Workspace::autorig_now() {
   replace_in_background("auto-rig", "placing control points", [](editor::RigDocument d) { return editor::autorigged(std::move(d)); });
 }
 
@@ -177,7 +206,7 @@ void Workspace::replace_in_background(std::string name, std::string stage,
 void Workspace::start_work(std::string title, BackgroundWork::Job job) {
   work_->start(std::move(title), std::move(job));
   dialogs.working = true;
-  status_ = work_->title() + "...";
+  note(work_->title() + "...");
 }
 
 void Workspace::open_rig(const std::string& path) {
@@ -192,7 +221,7 @@ void Workspace::recover() {
 }
 
 void Workspace::decline_recovery() {
-  if (dialogs.recovery) status_ = "kept " + dialogs.recovery->rig_path + "; the autosave stays until the next save";
+  if (dialogs.recovery) note("kept " + dialogs.recovery->rig_path + "; the autosave stays until the next save");
   dialogs.recovery.reset();
 }
 
@@ -202,7 +231,7 @@ void Workspace::export_posed_obj(const std::string& path) {
   posed.normals.clear();  // the rest normals do not fit the posed skin
   posed.normal_triangles.clear();
   write_mesh(path, posed);
-  status_ = "exported the posed skin to " + path;
+  note("exported the posed skin to " + path);
 }
 
 void Workspace::export_gltf(const std::string& path) {
@@ -224,12 +253,12 @@ void Workspace::export_gltf(const std::string& path) {
 
 void Workspace::save_pose(const std::string& path) {
   handrig::save_pose(path, state().rig().pose.value_or(PoseAngles{}));
-  status_ = "saved the pose to " + path;
+  note("saved the pose to " + path);
 }
 
 void Workspace::load_pose(const std::string& path) {
   edit(editor::set_pose(read_pose(path, state().rig().skeleton)), EditKind::pose);  // read_pose names the file in its errors
-  status_ = "loaded the pose " + path;
+  note("loaded the pose " + path);
 }
 
 void Workspace::request_screenshot(const std::string& path) { screenshot_request_ = path; }
@@ -299,7 +328,7 @@ void Workspace::answer_unsaved(UnsavedAnswer answer) {
   const UnsavedChangesQuestion question = std::move(*dialogs.unsaved);
   dialogs.unsaved.reset();
   if (answer == UnsavedAnswer::cancel) {
-    status_ = "cancelled " + question.what;
+    note("cancelled " + question.what);
     return;
   }
   if (answer == UnsavedAnswer::save) {
@@ -318,14 +347,20 @@ std::string Workspace::title() const {
 void Workspace::tick() {
   if (std::optional<Action> finished = work_->take_finished()) {
     dialogs.working = false;
-    status_ = work_->title() + ": done";
-    (*finished)(*this);
+    const std::string title = work_->title();
+    note(title + ": done");
+    try {
+      (*finished)(*this);
+    } catch (const std::exception& e) {
+      warn(title + " failed: " + e.what());
+      throw;
+    }
   } else if (work_->busy()) {
     char seconds[32];
     std::snprintf(seconds, sizeof seconds, " (%.1f s)", work_->seconds());
-    status_ = work_->title() + ": " + work_->progress().stage + seconds;
+    note(work_->title() + ": " + work_->progress().stage + seconds);
   }
-  if (const auto note = editor_->tick()) status_ = *note;
+  if (const auto saved = editor_->tick()) note(*saved);
 }
 
 }  // namespace handrig::ui

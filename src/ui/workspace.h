@@ -53,12 +53,17 @@ class Workspace {
   void set_viewport(view::Viewport viewport);
   void set_view(view::NamedView view);
   void frame_all();
+  /// Frames the selection (framed_selection); everything when nothing is selected.
+  void frame_selected();
   /// The fraction of the viewport's width the side panels leave free (for framing).
   double free_fraction = 1.0;
 
   // --- long work: on a worker thread, its progress in a modal; the result applies when done -----
-  /// Auto-rig of the rest mesh with the rig's skeleton, as one undo step.
+  /// Auto-rig of the rest mesh with the rig's skeleton, as one undo step. When the rig has
+  /// wrinkles or a pose other than rest (work auto-rig replaces), asks first (dialogs.confirm).
   void autorig();
+  /// The answer to dialogs.confirm: yes runs what it asked about; either closes it.
+  void answer_confirmation(bool yes);
   /// Morphology (a new rest hand) with `parameters`, as one undo step.
   void morph(MorphParameters parameters);
   /// A new, unsaved rig from a mesh file (OBJ, PLY, OFF, STL): the default hand skeleton fitted
@@ -66,6 +71,8 @@ class Workspace {
   /// first when there are unsaved changes; a mesh the skeleton cannot be fitted to is an error.
   void import_mesh(const std::string& path);
   const BackgroundWork& work() const { return *work_; }
+  /// Called on the worker thread whenever long work finishes (BackgroundWork::set_wake).
+  void set_wake(std::function<void()> wake) { work_->set_wake(std::move(wake)); }
 
   // --- files --------------------------------------------------------------------------------
   /// Saves to the rig's path (the Save As dialog when it has none).
@@ -101,8 +108,18 @@ class Workspace {
   void answer_unsaved(UnsavedAnswer answer);
 
   // --- messages -----------------------------------------------------------------------------
-  void note(std::string text) { status_ = std::move(text); }
+  void note(std::string text) {
+    status_ = std::move(text);
+    status_is_error_ = false;
+  }
+  /// A problem that needs no answer (a click that could not do what it meant): the status line,
+  /// marked as an error, instead of a modal.
+  void warn(std::string text) {
+    status_ = std::move(text);
+    status_is_error_ = true;
+  }
   const std::string& status() const { return status_; }
+  bool status_is_error() const { return status_is_error_; }
   /// Shows `message` in the error modal.
   void fail(std::string message);
   /// "handrig — NAME", with " *" when there are unsaved changes.
@@ -110,6 +127,9 @@ class Workspace {
   /// Applies finished long work (its error, if any, propagates), shows the progress of running
   /// work in the status line, and autosaves when due (Editor::tick); notes what it did.
   void tick();
+
+  /// The pose library's folder (assets/poses beside the bundled rig; "" for none).
+  std::string pose_library;
 
   DisplaySettings display;
   Dialogs dialogs;
@@ -120,6 +140,7 @@ class Workspace {
   void replace_editor(editor::PreparedDocument document, bool recovered);
   void open_now(const std::string& path, bool recover);
   void import_now(const std::string& path);
+  void autorig_now();
   /// Replaces the document by `make` of a copy of it, computed and frozen on the worker, as the
   /// undo step `name`; `stage` is the progress shown while `make` runs.
   void replace_in_background(std::string name, std::string stage, std::function<editor::RigDocument(editor::RigDocument)> make);
@@ -132,6 +153,7 @@ class Workspace {
   editor::EditorOptions options_;
   std::unique_ptr<editor::Editor> editor_;
   std::string status_;
+  bool status_is_error_ = false;
   std::optional<std::string> screenshot_request_;
   bool framed_ = false;
   bool quitting_ = false;

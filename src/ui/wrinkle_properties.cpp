@@ -78,6 +78,29 @@ void membership_buttons(const Wrinkle& w, const std::vector<int>& selected, Acti
   ImGui::EndDisabled();
 }
 
+/// The line in its order, each point with up and down buttons (the curve follows this order).
+void line_order(const Wrinkle& w, Actions& actions) {
+  if (!ImGui::TreeNode("line order")) return;
+  const int n = static_cast<int>(w.wrinkle_points.size());
+  for (int k = 0; k < n; ++k) {
+    const int id = w.wrinkle_points[k];
+    ImGui::PushID(k);
+    ImGui::Text("%2d: point %d", k + 1, id);
+    ImGui::SameLine();
+    ImGui::BeginDisabled(k == 0);
+    if (ImGui::ArrowButton("up", ImGuiDir_Up))
+      actions.add([name = w.name, id, k](Workspace& ws) { ws.edit(editor::move_in_wrinkle_line(name, id, k - 1), EditKind::rest); });
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    ImGui::BeginDisabled(k == n - 1);
+    if (ImGui::ArrowButton("down", ImGuiDir_Down))
+      actions.add([name = w.name, id, k](Workspace& ws) { ws.edit(editor::move_in_wrinkle_line(name, id, k + 1), EditKind::rest); });
+    ImGui::EndDisabled();
+    ImGui::PopID();
+  }
+  ImGui::TreePop();
+}
+
 void selected_wrinkle(const editor::EditorState& state, const Wrinkle& w, PanelScratch& scratch, Actions& actions) {
   ImGui::Separator();
   ImGui::Text("%s", w.name.c_str());
@@ -93,6 +116,7 @@ void selected_wrinkle(const editor::EditorState& state, const Wrinkle& w, PanelS
   if (ImGui::Button("Select its line"))
     actions.add([ids = w.wrinkle_points](Workspace& ws) { ws.editor().select_points(ids); });
   membership_buttons(w, state.selection.points, actions);
+  line_order(w, actions);
   if (w.inflation_point) {
     ImGui::Text("inflation point %d", *w.inflation_point);
     ImGui::SameLine();

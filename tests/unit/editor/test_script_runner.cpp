@@ -121,7 +121,7 @@ TEST(ScriptRunner, SelectInABoxOnTheScreen) {
   Editor editor = finger_editor();
   std::ostringstream out;
   ScriptRunner runner(editor, out, "", nullptr);
-  runner.run("size 400x400\nview back\nselect box 0 0 400 400\n", "s.txt");
+  runner.run("size 400x400\nview back\nselect box 0 0 400 400 xray\n", "s.txt");
   EXPECT_EQ(editor.state().selection.points.size(), editor.state().rig().points.size());
   runner.run("select box 0 0 1 1\n", "s.txt");
   EXPECT_TRUE(editor.state().selection.points.empty());

@@ -1,0 +1,115 @@
+// The Pose section: every joint's DOF sliders grouped by digit, each digit and the whole hand
+// with a reset; the pose library (one click applies a pose, the slider blends towards it); one
+// digit's angles copied to another. Each change is one undo step (a slider drag merges).
+#include <imgui.h>
+
+#include <algorithm>
+#include <map>
+
+#include "editor/pose_commands.h"
+#include "editor/pose_library.h"
+#include "editor/shown_angle.h"
+#include "rig/pose_file.h"
+#include "ui/panel_widgets.h"
+#include "ui/panels.h"
+
+namespace handrig::ui {
+namespace {
+
+/// The digits in skeleton order, by name prefix ("" collects joints without one, e.g. "wrist").
+std::vector<std::string> digits_of(const Skeleton& skeleton) {
+  std::vector<std::string> digits;
+  for (std::size_t j = 0; j < skeleton.size(); ++j) {
+    const std::string d = editor::digit_prefix(skeleton.joint(static_cast<int>(j)).name);
+    if (std::find(digits.begin(), digits.end(), d) == digits.end()) digits.push_back(d);
+  }
+  return digits;
+}
+
+void digit_sliders(const editor::EditorState& state, const std::string& digit, Actions& actions) {
+  const Skeleton& skeleton = state.rig().skeleton;
+  PoseAngles reset = editor::pose_of(skeleton, state.angles());
+  for (std::size_t j = 0; j < skeleton.size(); ++j) {
+    const Joint& joint = skeleton.joint(static_cast<int>(j));
+    if (editor::digit_prefix(joint.name) != digit) continue;
+    for (std::size_t d = 0; d < joint.dofs.size(); ++d) {
+      const Dof& dof = joint.dofs[d];
+      reset[joint.name][dof.name] = 0;
+      const std::string label = joint.name + "." + dof.name;
+      ImGui::TextUnformatted(label.c_str());
+      ImGui::SetNextItemWidth(-1.0f);
+      float angle = static_cast<float>(state.angles()[j][d]);
+      if (ImGui::SliderFloat(("##" + label).c_str(), &angle, static_cast<float>(dof.min), static_cast<float>(dof.max), "%.1f deg"))
+        actions.add([name = joint.name, dof = dof.name, angle](Workspace& w) {
+          w.drag(editor::set_joint_angle(name, dof, editor::shown_angle(angle)), EditKind::pose);
+        });
+      if (ImGui::IsItemDeactivated()) actions.add([](Workspace& w) { w.end_drag(); });
+    }
+  }
+  if (ImGui::SmallButton(("reset " + (digit.empty() ? std::string("others") : digit)).c_str()))
+    actions.add([reset, digit](Workspace& w) { w.edit(editor::set_pose(reset, "reset " + digit), EditKind::pose); });
+}
+
+void library(const editor::EditorState& state, PanelScratch& scratch, Actions& actions) {
+  if (scratch.listed_folder != scratch.pose_folder || scratch.library.empty()) {
+    scratch.library = editor::library_poses(scratch.pose_folder);
+    scratch.listed_folder = scratch.pose_folder;
+  }
+  if (scratch.library.empty()) return hint("no pose library (assets/poses)");
+  hint("Library: a click poses the hand, the slider blends from the current pose");
+  ImGui::SetNextItemWidth(-1.0f);
+  ImGui::SliderFloat("##blend", &scratch.pose_blend, 0.0f, 1.0f, "blend %.2f");
+  const float width = (ImGui::GetContentRegionAvail().x - 2 * ImGui::GetStyle().ItemSpacing.x) / 3;
+  int column = 0;
+  for (const editor::LibraryPose& pose : scratch.library) {
+    if (column++ % 3) ImGui::SameLine();
+    if (ImGui::Button(pose.name.c_str(), {width, 0}))
+      actions.add([pose, weight = static_cast<double>(scratch.pose_blend)](Workspace& w) {
+        const Skeleton& skeleton = w.state().rig().skeleton;
+        const PoseAngles target = read_pose(pose.path, skeleton);
+        w.edit(editor::set_pose(editor::blended_pose(skeleton, w.state().angles(), target, weight), "pose " + pose.name), EditKind::pose);
+      });
+  }
+  (void)state;
+}
+
+void copy_digit(const editor::EditorState& state, const std::vector<std::string>& digits, PanelScratch& scratch, Actions& actions) {
+  if (digits.size() < 2) return;
+  const int n = static_cast<int>(digits.size());
+  scratch.copy_from = std::clamp(scratch.copy_from, 0, n - 1);
+  scratch.copy_to = std::clamp(scratch.copy_to, 0, n - 1);
+  const auto combo = [&](const char* label, int& chosen) {
+    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x / 3);
+    if (ImGui::BeginCombo(label, digits[chosen].c_str())) {
+      for (int k = 0; k < n; ++k)
+        if (ImGui::Selectable(digits[k].c_str(), k == chosen)) chosen = k;
+      ImGui::EndCombo();
+    }
+  };
+  combo("to##copy_from", scratch.copy_from);
+  ImGui::SameLine();
+  combo("##copy_to", scratch.copy_to);
+  ImGui::SameLine();
+  if (ImGui::Button("Copy digit"))
+    actions.add([from = digits[scratch.copy_from], to = digits[scratch.copy_to]](Workspace& w) {
+      const editor::EditorState& s = w.state();
+      w.edit(editor::set_pose(editor::copied_digit_pose(s.rig().skeleton, s.angles(), from, to), "copy " + from + " to " + to), EditKind::pose);
+    });
+  (void)state;
+}
+
+}  // namespace
+
+void pose_section(const editor::EditorState& state, PanelScratch& scratch, Actions& actions) {
+  library(state, scratch, actions);
+  const std::vector<std::string> digits = digits_of(state.rig().skeleton);
+  copy_digit(state, digits, scratch, actions);
+  if (ImGui::Button("Reset all (rest pose)")) actions.add([](Workspace& w) { w.edit(editor::rest_pose(), EditKind::pose); });
+  for (const std::string& digit : digits)
+    if (ImGui::TreeNode(digit.empty() ? "other joints" : digit.c_str())) {
+      digit_sliders(state, digit, actions);
+      ImGui::TreePop();
+    }
+}
+
+}  // namespace handrig::ui
