@@ -1,13 +1,17 @@
 // `handrig render RIG.json [--pose P.json] [--set JOINT.DOF=DEG ...] [--size WxH] [--view NAME]
-// [--show ITEMS] --out SHOT.png`: a picture of the posed rig, without a display.
+// [--show ITEMS] --out SHOT.png`: a picture of the posed rig, without a display; with
+// `--animation A.json` and/or `--turntable`, frames (numbered PNGs or a movie through ffmpeg).
 #include <iostream>
 
 #include "app/command_line.h"
 #include "app/commands.h"
+#include "app/frame_sink.h"
+#include "app/render_frames.h"
 #include "app/pose_args.h"
 #include "dffd/error.h"
 #include "render/offscreen.h"
 #include "rig/rig_deformer.h"
+#include "rig/animation.h"
 #include "rig/rig_file.h"
 #include "ui/posed_rig.h"
 #include "view/camera.h"
@@ -18,7 +22,9 @@ namespace {
 constexpr const char* kUsage =
     "usage: handrig render RIG.json [--pose POSE.json] [--set JOINT.DOF=DEG ...] [--size WxH] [--view NAME]\n"
     "                      [--show skin,wireframe,controls,wrinkles,skeleton,cage,unassigned,xray,heat:ID]\n"
-    "                      --out SHOT.png\n";
+    "                      [--frame posed|rest] --out SHOT.png\n"
+    "       handrig render RIG.json [pose options] [--animation A.json] [--turntable] [--frames N] [--fps F]\n"
+    "                      --out FRAMES/%04d.png|CLIP.mp4\n";
 
 constexpr const char* kHelp =
     "usage: handrig render RIG.json [--pose POSE.json] [--set JOINT.DOF=DEG ...] [--size WxH] [--view NAME]\n"
@@ -28,6 +34,13 @@ constexpr const char* kHelp =
     "Poses the rig (as `handrig pose` does) and renders it to a PNG without a display: EGL\n"
     "surfaceless, or OSMesa when EGL is unavailable (HANDRIG_GL_BACKEND=egl|osmesa chooses).\n"
     "The camera frames the posed skin from the named view.\n"
+    "\n"
+    "With --animation or --turntable it renders frames instead: the animation (handrig-animation)\n"
+    "sampled at each frame time k / fps, k = 0 .. duration * fps, its tracks laid over the pose the\n"
+    "pose options ask for; a turntable turns the camera once about the vertical over the frames. The\n"
+    "camera then frames the rest skin (it holds still; --frame posed frames each frame). --out is a\n"
+    "PNG pattern with one %d (frames numbered from 0, folders made) or a movie (.mp4, .mov, .webm,\n"
+    ".mkv) encoded by ffmpeg through a pipe. A progress bar goes to stderr.\n"
     "\n"
     "options:\n"
     "  --pose POSE.json        the pose to start from (default: the rig's stored pose)\n"
@@ -45,7 +58,13 @@ constexpr const char* kHelp =
     "                                       (with controls: every point, those flagged)\n"
     "                            xray       translucent skin: what is inside shows\n"
     "                            heat:ID    the skin coloured by control point ID's influence\n"
-    "  --out SHOT.png          where to write the picture (required)\n"
+    "  --frame posed|rest      what the camera frames: the posed skin (default for a picture) or\n"
+    "                          the rest skin (default for frames)\n"
+    "  --animation A.json      render the animation's frames\n"
+    "  --turntable             the camera turns once about the hand over the frames\n"
+    "  --frames N              the turntable's frames without an animation (default 72)\n"
+    "  --fps F                 frames a second (default: the animation's, else 30)\n"
+    "  --out SHOT.png          where to write the picture (required); for frames a pattern or movie\n"
     "  --help                  show this help\n";
 
 constexpr const char* kShowNames = "skin, wireframe, controls, wrinkles, skeleton, xray, heat:ID, cage, unassigned";
@@ -109,9 +128,36 @@ view::NamedView parse_view(const std::string& name) {
   throw UsageError("--view: unknown view \"" + name + "\"; valid views: " + names, kUsage);
 }
 
+/// What --animation, --turntable, --frames and --fps ask for.
+FramesRequest frames_request(const ParsedArgs& parsed, const LoadedRig& loaded, const ui::RigLayers& layers, int width, int height,
+                             view::NamedView named_view, bool frame_rest, const std::string& out) {
+  FramesRequest request;
+  if (const auto path = parsed.value("animation")) request.animation = read_animation(*path, &loaded.rig.skeleton);
+  request.base_pose = requested_pose(parsed, loaded.rig, kUsage);
+  request.turntable = parsed.has("turntable");
+  if (const auto n = parsed.value("frames")) {
+    const std::optional<int> count = parse_int(*n);
+    if (!count || *count < 1 || *count > 100000) throw UsageError("--frames " + *n + ": expected a whole number from 1 to 100000", kUsage);
+    if (request.animation) throw UsageError("--frames goes with --turntable alone: an animation has its own frames", kUsage);
+    request.turntable_frames = *count;
+  }
+  if (const auto f = parsed.value("fps")) {
+    const std::optional<double> fps = parse_number(*f);
+    if (!fps || !(*fps > 0) || *fps > 1000) throw UsageError("--fps " + *f + ": expected frames a second, more than 0 and at most 1000", kUsage);
+    request.fps = *fps;
+  }
+  request.frame_rest = frame_rest;
+  request.width = width, request.height = height;
+  request.view = named_view;
+  request.layers = layers;
+  request.out = out;
+  return request;
+}
+
 int run_render(std::span<const std::string> args) {
   std::vector<OptionSpec> options = pose_options();
-  options.insert(options.end(), {{"size", true}, {"view", true}, {"show", true, true}, {"out", true}, {"help", false}});
+  options.insert(options.end(), {{"size", true}, {"view", true}, {"show", true, true}, {"out", true}, {"help", false},
+                                 {"frame", true}, {"animation", true}, {"turntable", false}, {"frames", true}, {"fps", true}});
   const ParsedArgs parsed = parse_args(args, options, kUsage);
   if (parsed.has("help")) {
     std::cout << kHelp;
@@ -121,7 +167,14 @@ int run_render(std::span<const std::string> args) {
     throw UsageError(parsed.positionals.empty() ? "render: missing RIG.json" : "render: unexpected argument " + parsed.positionals[1], kUsage);
   const std::optional<std::string> out = parsed.value("out");
   if (!out) throw UsageError("render: missing --out SHOT.png", kUsage);
-  if (!out->ends_with(".png")) throw UsageError("render: --out " + *out + ": the picture is written as PNG, name it .png", kUsage);
+  const bool frames = parsed.value("animation") || parsed.has("turntable");
+  if (!frames && !out->ends_with(".png")) throw UsageError("render: --out " + *out + ": the picture is written as PNG, name it .png", kUsage);
+  if (frames && !FrameSink::is_movie(*out) && out->find('%') == std::string::npos)
+    throw UsageError("render: --out " + *out + ": frames need a pattern with %d (e.g. frames/%04d.png) or a movie (.mp4)", kUsage);
+  if (!frames && (parsed.value("frames") || parsed.value("fps")))
+    throw UsageError("render: --frames and --fps go with --animation or --turntable", kUsage);
+  const std::string frame = parsed.value("frame").value_or(frames ? "rest" : "posed");
+  if (frame != "rest" && frame != "posed") throw UsageError("render: --frame " + frame + ": expected posed or rest", kUsage);
   const ImageSize size = parsed.value("size") ? image_size(*parsed.value("size")) : ImageSize{};
   const view::NamedView named_view = parse_view(parsed.value("view").value_or("three-quarter"));
   const ui::RigLayers layers = parse_layers(parsed.values("show"));
@@ -130,6 +183,8 @@ int run_render(std::span<const std::string> args) {
   if (layers.heat_point && !loaded.rig.point_index(*layers.heat_point))
     throw InputError(loaded.path + ": --show heat:" + std::to_string(*layers.heat_point) + ": the rig has no control point " +
                      std::to_string(*layers.heat_point));
+  std::optional<FramesRequest> request;
+  if (frames) request = frames_request(parsed, loaded, layers, size.width, size.height, named_view, frame == "rest", *out);
   const ResolvedPose pose = pose_from_args(parsed, loaded.rig, kUsage);
   std::optional<RigDeformer> rig;
   try {
@@ -137,9 +192,20 @@ int run_render(std::span<const std::string> args) {
   } catch (const InputError& e) {
     throw InputError(loaded.path + ": " + e.what());
   }
+  if (request) {
+    try {
+      render::OffscreenRenderer renderer;
+      const int count = render_frames(loaded, *rig, *request, renderer);
+      std::cout << "rendered " << count << " frames " << size.width << "x" << size.height << " " << view::to_string(named_view)
+                << " view at " << frame_rate(*request) << " fps (" << renderer.description() << "): wrote " << *out << "\n";
+    } catch (const render::GlError& e) {
+      throw InputError("render: " + std::string(e.what()));
+    }
+    return 0;
+  }
   const ui::PosedRig posed = ui::pose_rig(*rig, pose.angles, layers.heat_point);
   const render::Scene scene = ui::rig_scene(*rig, loaded.mesh, posed, layers);
-  const view::Camera camera = view::frame_box(view::bounds_of(posed.skin), named_view,
+  const view::Camera camera = view::frame_box(view::bounds_of(frame == "rest" ? loaded.mesh.positions : posed.skin), named_view,
                                               static_cast<double>(size.width) / size.height);
 
   std::string backend;
@@ -159,7 +225,7 @@ int run_render(std::span<const std::string> args) {
 
 }  // namespace
 
-const Command kRenderCommand{"render", "handrig render RIG.json [--pose P.json] [--set ...] [--size WxH] [--view NAME] [--show ITEMS] --out SHOT.png",
+const Command kRenderCommand{"render", "handrig render RIG.json [--pose P.json] [--set ...] [--size WxH] [--view NAME] [--show ITEMS] [--animation A.json] [--turntable] --out SHOT.png|FRAMES/%04d.png|CLIP.mp4",
                              "render the posed rig to a PNG, no display needed", run_render};
 
 }  // namespace handrig::app

@@ -9,6 +9,12 @@ namespace handrig::app {
 std::vector<OptionSpec> pose_options() { return {{"pose", true}, {"set", true, true}}; }
 
 ResolvedPose pose_from_args(const ParsedArgs& args, const Rig& rig, const std::string& usage) {
+  ResolvedPose resolved = resolve_pose(rig.skeleton, requested_pose(args, rig, usage), "--set");
+  for (const std::string& line : resolved.clamped) std::cerr << "handrig: warning: " << line << " (its limit)\n";
+  return resolved;
+}
+
+PoseAngles requested_pose(const ParsedArgs& args, const Rig& rig, const std::string& usage) {
   PoseAngles pose = rig.pose.value_or(PoseAngles{});
   if (const auto file = args.value("pose")) pose = read_pose(*file, rig.skeleton);
   for (const std::string& set : args.values("set")) {
@@ -21,9 +27,7 @@ ResolvedPose pose_from_args(const ParsedArgs& args, const Rig& rig, const std::s
     if (!degrees) throw UsageError("--set " + set + ": \"" + value + "\" is not a number of degrees", usage);
     pose[set.substr(0, dot)][set.substr(dot + 1, equals - dot - 1)] = *degrees;
   }
-  ResolvedPose resolved = resolve_pose(rig.skeleton, pose, "--set");
-  for (const std::string& line : resolved.clamped) std::cerr << "handrig: warning: " << line << " (its limit)\n";
-  return resolved;
+  return pose;
 }
 
 }  // namespace handrig::app

@@ -15,5 +15,7 @@ std::vector<OptionSpec> pose_options();
 /// `--set` on top. Angles are clamped to their limits; each clamped one is printed to stderr as a
 /// warning. Throws UsageError for a malformed `--set`, InputError for an unknown joint or DOF.
 ResolvedPose pose_from_args(const ParsedArgs& args, const Rig& rig, const std::string& usage);
+/// The same before the lookup and clamping: the angles as asked for.
+PoseAngles requested_pose(const ParsedArgs& args, const Rig& rig, const std::string& usage);
 
 }  // namespace handrig::app

@@ -73,7 +73,8 @@ void library(const editor::EditorState& state, PanelScratch& scratch, Actions& a
   (void)state;
 }
 
-void copy_digit(const editor::EditorState& state, const std::vector<std::string>& digits, PanelScratch& scratch, Actions& actions) {
+void copy_digit(const editor::EditorState& state, std::vector<std::string> digits, PanelScratch& scratch, Actions& actions) {
+  digits.erase(std::remove(digits.begin(), digits.end(), std::string()), digits.end());  // joints of no digit
   if (digits.size() < 2) return;
   const int n = static_cast<int>(digits.size());
   scratch.copy_from = std::clamp(scratch.copy_from, 0, n - 1);
