@@ -78,6 +78,17 @@ std::unique_ptr<Command> spawn_point(PointKind kind, SkinPick pick, std::optiona
     edit.selection.points.push_back(point.id);
     edit.note = std::string("spawned ") + to_string(kind) + " point " + std::to_string(point.id);
     const std::optional<int> joint = segment_joint(rig.skeleton, rest_point(state.mesh(), pick));
+    // The selected wrinkle is the one being built: the point joins it, not whichever wrinkle the
+    // segment's joint has first (a DIP point must not slip into the PIP's wrinkle unnoticed).
+    if (state.selection.wrinkle)
+      if (const std::optional<int> k = rig.wrinkle_index(*state.selection.wrinkle)) {
+        Wrinkle& w = edit.rig.wrinkles[*k];
+        w.influenced_points.push_back(point.id);
+        edit.note += ", influenced by the selected wrinkle " + w.name;
+        if (joint && rig.skeleton.joint(*joint).name != w.joint)
+          edit.note += " (the skin there is on the segment of " + rig.skeleton.joint(*joint).name + ")";
+        return edit;
+      }
     if (!joint) {
       edit.note += ", in no wrinkle (no joint moves that part)";
       return edit;
@@ -86,7 +97,7 @@ std::unique_ptr<Command> spawn_point(PointKind kind, SkinPick pick, std::optiona
     for (Wrinkle& w : edit.rig.wrinkles)
       if (w.joint == name) {
         w.influenced_points.push_back(point.id);
-        edit.note += ", influenced by wrinkle " + w.name;
+        edit.note += ", influenced by wrinkle " + w.name + " of the joint whose segment holds it (select a wrinkle to choose)";
         return edit;
       }
     edit.note += ", in no wrinkle (joint " + name + " has none yet)";

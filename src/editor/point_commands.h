@@ -14,8 +14,9 @@ namespace handrig::editor {
 /// Spawns a point of `kind` from `pick` (spawned_point(): standard and inflation points over the
 /// triangle at `offset` mesh units, default from `defaults`; constraint points on its nearest
 /// vertex, refused when a constraint point holds it). The point gets the next free id, joins the
-/// influenced set of the (first) wrinkle of the joint whose segment holds the picked place, so
-/// posing moves it at once, and is added to the selection.
+/// influenced set of the selected wrinkle, or without one of the (first) wrinkle of the joint
+/// whose segment holds the picked place, so posing moves it at once (the note names the wrinkle),
+/// and is added to the selection.
 std::unique_ptr<Command> spawn_point(PointKind kind, SkinPick pick, std::optional<double> offset = std::nullopt,
                                      SpawnOffsets defaults = {});
 

@@ -9,6 +9,7 @@
 #include "editor/joint_segments.h"
 #include "editor/point_commands.h"
 #include "editor/pose_commands.h"
+#include "editor/rig_lookup.h"
 #include "editor_fixture.h"
 #include "rig/rigid.h"
 #include "view/projection.h"
@@ -112,6 +113,17 @@ TEST(Spawn, APickOnThePosedSkinMapsBackToRestAndPosingMovesThePointAtOnce) {
   const glm::dvec3 r = p.position - glm::dvec3{0, 5, 0};
   const glm::dvec3 expected = glm::dvec3{0, 5, 0} + glm::dvec3{r.x, r.z, -r.y};
   EXPECT_LT(glm::distance(editor.state().control_pose().positions.back(), expected), 1e-9);
+}
+
+TEST(Spawn, APointJoinsTheSelectedWrinkleNotTheSegmentsAndSaysSo) {
+  Editor editor = finger_editor();
+  const int t = triangle_between(editor.state().mesh(), 6, 8);  // on pip's segment
+  editor.select_wrinkle("mcp");
+  const std::string note = editor.execute(spawn_point(PointKind::Standard, {t, {0.7, 0.2, 0.1}}));
+  const int id = newest(editor).id;
+  EXPECT_TRUE(contains(wrinkle(editor, "mcp").influenced_points, id));
+  EXPECT_FALSE(contains(wrinkle(editor, "pip").influenced_points, id)) << "it slipped into the neighbour's wrinkle";
+  EXPECT_THAT(note, HasSubstr("influenced by the selected wrinkle mcp (the skin there is on the segment of pip)"));
 }
 
 TEST(Spawn, ABasePointJoinsNoWrinkle) {
