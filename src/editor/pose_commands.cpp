@@ -30,14 +30,14 @@ std::unique_ptr<Command> set_joint_angle(std::string joint, std::string dof, dou
   }, "pose joint " + joint);
 }
 
-std::unique_ptr<Command> set_pose(PoseAngles pose, std::string name) {
+std::unique_ptr<Command> set_pose(PoseAngles pose, std::string name, std::string merge_key) {
   return rig_edit(std::move(name), [pose = std::move(pose)](const EditorState& state) {
     const ResolvedPose resolved = resolve_pose(state.rig().skeleton, pose, "pose");  // checks joints and DOFs
     RigEdit edit{state.rig(), state.selection, {}};
     edit.rig.pose = pose;
     if (!resolved.clamped.empty()) edit.note = std::to_string(resolved.clamped.size()) + " angles clamped to their limits";
     return edit;
-  });
+  }, std::move(merge_key));
 }
 
 std::unique_ptr<Command> rest_pose() {

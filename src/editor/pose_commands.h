@@ -14,8 +14,9 @@ namespace handrig::editor {
 std::unique_ptr<Command> set_joint_angle(std::string joint, std::string dof, double degrees);
 /// Replaces the whole pose by `pose` (a pose file's angles, joint -> DOF -> degrees), as the step
 /// `name`. Refused for a joint or DOF the skeleton does not have or an angle that is not finite;
-/// angles beyond a limit are clamped when posing (the note says how many).
-std::unique_ptr<Command> set_pose(PoseAngles pose, std::string name = "load pose");
+/// angles beyond a limit are clamped when posing (the note says how many). A non-empty
+/// `merge_key` lets consecutive ones in a drag (scrubbing, playback) merge into one step.
+std::unique_ptr<Command> set_pose(PoseAngles pose, std::string name = "load pose", std::string merge_key = {});
 /// Back to the rest pose: every angle 0 (the rig stores no pose).
 std::unique_ptr<Command> rest_pose();
 

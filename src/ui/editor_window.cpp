@@ -84,6 +84,7 @@ struct EditorWindow::Parts {
   PanelScratch scratch;
   FrameStats stats;
   std::deque<Clock::time_point> recent_frames;
+  Clock::time_point last_pass = Clock::now();
   std::string title;
 };
 
@@ -108,6 +109,14 @@ int EditorWindow::run(Workspace& workspace) {
     }
     if (p.input.had_events()) frames_left = kFramesAfterEvent;
     guarded(workspace, [&] { workspace.tick(); });
+    // Playback in real time: the clock's seconds since the last pass move the cursor on.
+    const Clock::time_point now = Clock::now();
+    if (workspace.playing) {
+      const double seconds = std::chrono::duration<double>(now - p.last_pass).count();
+      if (!guarded(workspace, [&] { workspace.advance(seconds); })) workspace.playing = false;
+      frames_left = kFramesAfterEvent;
+    }
+    p.last_pass = now;
     if (redraw_stamp(workspace) != before) frames_left = kFramesAfterEvent;
     if (frames_left > 0) {
       frame(workspace);
@@ -139,6 +148,10 @@ void EditorWindow::frame(Workspace& workspace) {
     outliner_panel(state, layout.outliner, actions);
     properties_panel(state, layout.properties, p.scratch, actions);
     display_panel(workspace.display, state, layout.display, actions);
+    const float timeline_height = ImGui::GetFrameHeightWithSpacing() * 4 + ImGui::GetStyle().WindowPadding.y * 2;
+    timeline_panel(workspace, {layout.outliner.x + layout.outliner.width, layout.status.y - timeline_height,
+                               layout.properties.x - layout.outliner.x - layout.outliner.width, timeline_height},
+                   p.scratch, actions);
     status_bar(workspace, p.stats, layout.status);
     dialogs_panel(workspace, p.scratch, actions);
     draw_selection_box(p.viewport);

@@ -3,6 +3,7 @@
 // being dragged or typed before it becomes one command, the fields of the new-wrinkle form.
 #include <array>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,8 @@ struct PanelScratch {
   std::vector<editor::LibraryPose> library;
   float pose_blend = 1.0f;
   int copy_from = 0, copy_to = 1;
+  /// The timeline: the key time whose diamond is being dragged.
+  std::optional<double> dragged_key;
 };
 
 /// Frame timing for the status bar.

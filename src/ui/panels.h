@@ -31,6 +31,8 @@ void pose_section(const editor::EditorState& state, PanelScratch& scratch, Actio
 void morphology_section(PanelScratch& scratch, Actions& actions);
 /// Layers, DFFD degree, rest or posed.
 void display_panel(const DisplaySettings& display, const editor::EditorState& state, const PanelRect& rect, Actions& actions);
+/// The animation's keys and playback (timeline_panel.cpp), initially at `rect`.
+void timeline_panel(const Workspace& workspace, const PanelRect& rect, PanelScratch& scratch, Actions& actions);
 void status_bar(const Workspace& workspace, const FrameStats& stats, const PanelRect& rect);
 /// The error, unsaved-changes and recovery modals, and the keys window.
 void dialogs_panel(const Workspace& workspace, PanelScratch& scratch, Actions& actions);

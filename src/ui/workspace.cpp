@@ -1,14 +1,18 @@
 #include "ui/workspace.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
 #include <memory>
 
 #include "dffd/error.h"
+#include "editor/animation_edit.h"
 #include "editor/document_files.h"
 #include "editor/rig_export.h"
+#include "editor/pose_library.h"
 #include "editor/pose_commands.h"
 #include "editor/rig_commands.h"
 #include "mesh/mesh_io.h"
@@ -43,6 +47,7 @@ std::string stem_of(const std::string& path) {
 
 Workspace Workspace::open(const std::string& path, editor::EditorOptions options) {
   Workspace workspace(editor::Editor(editor::open_document(path), options), options);
+  workspace.load_animation_or_warn();
   if (const auto autosave = editor::newer_autosave(path)) workspace.dialogs.recovery = RecoveryOffer{path, *autosave};
   return workspace;
 }
@@ -130,6 +135,7 @@ void Workspace::open_now(const std::string& path, bool recover) {
         w.note("recovered " + editor::autosave_path(path) + " (not saved yet)");
       } else {
         w.note("opened " + path);
+        w.load_animation_or_warn();
         if (const auto autosave = editor::newer_autosave(path)) w.dialogs.recovery = RecoveryOffer{path, *autosave};
       }
     };
@@ -361,6 +367,83 @@ void Workspace::tick() {
     note(work_->title() + ": " + work_->progress().stage + seconds);
   }
   if (const auto saved = editor_->tick()) note(*saved);
+}
+
+void Workspace::key_here(bool all) {
+  const Skeleton& skeleton = state().rig().skeleton;
+  std::vector<int> joints;
+  if (!all && state().selection.joint)
+    if (const auto j = skeleton.find(*state().selection.joint)) joints.push_back(*j);
+  const int keyed = editor::key_pose(animation, skeleton, state().angles(), joints, animation_time, key_interpolation);
+  char at[32];
+  std::snprintf(at, sizeof at, "%.2f s", animation_time);
+  note("keyed " + std::to_string(keyed) + " DOFs at " + at + (joints.empty() ? " (all joints)" : " (" + *state().selection.joint + ")"));
+}
+
+void Workspace::delete_keys_here() {
+  const int deleted = editor::delete_keys_at(animation, animation_time);
+  note(deleted ? "deleted " + std::to_string(deleted) + " keys" : "no keys at the cursor");
+}
+
+void Workspace::move_keys(double from, double to) {
+  const int moved = editor::move_keys_at(animation, from, to);
+  animation_time = to;
+  note("moved " + std::to_string(moved) + " keys");
+}
+
+void Workspace::scrub(double time) {
+  animation_time = std::max(0.0, time);
+  if (animation.tracks.empty()) return;
+  PoseAngles pose = editor::pose_of(state().rig().skeleton, state().angles());
+  for (const auto& [joint, dofs] : sample_animation(animation, animation_time))
+    for (const auto& [dof, angle] : dofs) pose[joint][dof] = angle;
+  drag(editor::set_pose(std::move(pose), "play animation", "animation"), EditKind::pose);
+}
+
+void Workspace::toggle_play() {
+  if (animation.tracks.empty()) return note("no keys to play: pose the hand and Key it first");
+  playing = !playing;
+  if (playing && animation_time >= animation_duration(animation)) animation_time = 0;
+  if (!playing) end_drag();
+  note(playing ? "playing" : "paused");
+}
+
+void Workspace::advance(double seconds) {
+  if (!playing) return;
+  const double duration = animation_duration(animation);
+  double t = animation_time + seconds;
+  if (t > duration) {
+    if (looping && duration > 0) t = std::fmod(t, duration);
+    else {
+      t = duration;
+      playing = false;
+    }
+  }
+  scrub(t);
+  if (!playing) end_drag();
+}
+
+void Workspace::save_animation() {
+  const std::string path = editor::animation_path_for(state().document().path);
+  if (path.empty()) throw InputError("save the rig first: its animation is kept beside it");
+  handrig::save_animation(path, animation);
+  note("saved the animation to " + path);
+}
+
+void Workspace::load_animation_or_warn() {
+  try {
+    load_animation_beside();
+  } catch (const std::exception& e) {
+    warn(std::string("the animation was not loaded: ") + e.what());
+  }
+}
+
+void Workspace::load_animation_beside() {
+  animation = {};
+  animation_time = 0;
+  playing = false;
+  const std::string path = editor::animation_path_for(state().document().path);
+  if (!path.empty() && fs::exists(path)) animation = read_animation(path, &state().rig().skeleton);
 }
 
 }  // namespace handrig::ui

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "editor/editor.h"
+#include "rig/animation.h"
 #include "rig/morphology.h"
 #include "ui/background_work.h"
 #include "ui/dialog_state.h"
@@ -127,6 +128,30 @@ class Workspace {
   /// Applies finished long work (its error, if any, propagates), shows the progress of running
   /// work in the status line, and autosaves when due (Editor::tick); notes what it did.
   void tick();
+
+  // --- animation: the timeline's keys, kept beside the rig as NAME.anim.json ---------------
+  // Keys are no undo steps; the poses they give are (scrubbing and playback merge into one).
+  Animation animation;
+  double animation_time = 0;  ///< seconds, where the timeline's cursor is
+  bool playing = false;
+  bool looping = true;
+  Interpolation key_interpolation = Interpolation::Smooth;
+  /// Keys the selected joint's DOFs (every joint's when `all` or none is selected) at the cursor.
+  void key_here(bool all);
+  void delete_keys_here();
+  /// Moves the keys at `from` to `to` (editor::move_keys_at) and the cursor with them.
+  void move_keys(double from, double to);
+  /// The cursor to `time` (>= 0), the hand posed as the animation is there (a drag step: call
+  /// end_drag() when the scrub ends).
+  void scrub(double time);
+  void toggle_play();
+  /// Playback: the cursor `seconds` on (looping to 0 past the last key, or stopping there).
+  void advance(double seconds);
+  void save_animation();
+  /// Reads NAME.anim.json beside the rig when there is one (else an empty animation).
+  void load_animation_beside();
+  /// The same, a bad file a warning in the status line (the rig opens anyway).
+  void load_animation_or_warn();
 
   /// The pose library's folder (assets/poses beside the bundled rig; "" for none).
   std::string pose_library;

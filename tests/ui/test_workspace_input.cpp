@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "dffd/error.h"
+#include "editor/pose_commands.h"
 #include "support/rig_fixtures.h"
 #include "ui/framing.h"
 #include "ui/redraw_stamp.h"
@@ -177,6 +178,49 @@ TEST(WorkspaceInput, FrameSelectedAimsAtTheSelectionFromNearer) {
   ASSERT_TRUE(s);
   EXPECT_GT(s->pixel.x, 0);
   EXPECT_LT(s->pixel.x, 400);
+}
+
+}  // namespace
+}  // namespace handrig::ui
+
+namespace handrig::ui {
+namespace {
+
+TEST(WorkspaceInput, KeysScrubbingAndPlaybackPoseTheHandAndSaveBesideTheRig) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "handrig-timeline-test";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  Workspace w = finger_workspace();
+  w.save_as((dir / "f.rig.json").string());
+  const int pip = *w.state().rig().skeleton.find("pip");
+  w.editor().select_joint("pip");
+  w.edit(editor::set_joint_angle("pip", "flex", 0), EditKind::pose);
+  w.key_interpolation = Interpolation::Linear;
+  w.key_here(false);
+  w.animation_time = 1;
+  w.edit(editor::set_joint_angle("pip", "flex", 80), EditKind::pose);
+  w.key_here(false);
+  ASSERT_EQ(w.animation.tracks.size(), 1u);
+  w.scrub(0.25);
+  w.end_drag();
+  EXPECT_DOUBLE_EQ(w.state().angles()[pip][0], 20);
+  const std::size_t depth = w.editor().undo_depth();
+  w.toggle_play();
+  EXPECT_TRUE(w.playing);
+  w.advance(0.25);
+  EXPECT_DOUBLE_EQ(w.state().angles()[pip][0], 40);
+  w.advance(0.6);  // past the end: loops to 0.1 s
+  EXPECT_NEAR(w.animation_time, 0.1, 1e-12);
+  EXPECT_NEAR(w.state().angles()[pip][0], 8, 1e-9);
+  w.looping = false;
+  w.advance(5);
+  EXPECT_FALSE(w.playing);
+  EXPECT_DOUBLE_EQ(w.state().angles()[pip][0], 80);
+  EXPECT_EQ(w.editor().undo_depth(), depth + 1) << "the whole playback is one undo step";
+  w.save_animation();
+  Workspace reopened = Workspace::open((dir / "f.rig.json").string());
+  EXPECT_EQ(reopened.animation, w.animation);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
