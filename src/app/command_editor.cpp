@@ -80,6 +80,8 @@ int run_editor(std::span<const std::string> args) {
   } catch (const render::GlError& e) {
     return render_instead(workspace, size, std::string("no window: ") + e.what());
   }
+  workspace.load_user_settings(ui::user_settings_path());
+  workspace.keep_user_settings(*rig);
   return window->run(workspace);
 }
 

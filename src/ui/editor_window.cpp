@@ -125,6 +125,7 @@ int EditorWindow::run(Workspace& workspace) {
     }
   }
   workspace.set_wake(nullptr);
+  workspace.keep_user_settings();
   return 0;
 }
 

@@ -6,9 +6,14 @@
 namespace handrig::ui {
 namespace {
 
-void file_menu(Actions& actions) {
+void file_menu(const Workspace& workspace, Actions& actions) {
   if (!ImGui::BeginMenu("File")) return;
   if (ImGui::MenuItem("Open rig...", "Ctrl+O")) actions.add([](Workspace& w) { w.show_file_dialog(FilePurpose::open_rig); });
+  if (ImGui::BeginMenu("Open recent", !workspace.settings.recent.empty())) {
+    for (const std::string& path : workspace.settings.recent)
+      if (ImGui::MenuItem(path.c_str())) actions.add([path](Workspace& w) { w.open_rig(path); });
+    ImGui::EndMenu();
+  }
   if (ImGui::MenuItem("Import mesh into a new rig...", "Ctrl+I"))
     actions.add([](Workspace& w) { w.show_file_dialog(FilePurpose::import_mesh); });
   ImGui::Separator();
@@ -70,7 +75,7 @@ void help_menu(Actions& actions) {
 
 float main_menu(const Workspace& workspace, Actions& actions) {
   if (!ImGui::BeginMainMenuBar()) return 0;
-  file_menu(actions);
+  file_menu(workspace, actions);
   edit_menu(workspace, actions);
   view_menu(actions);
   help_menu(actions);

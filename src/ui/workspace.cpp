@@ -112,6 +112,7 @@ void Workspace::save() {
 void Workspace::save_as(const std::string& path) {
   editor_->save_as(path);
   note("saved " + path);
+  keep_user_settings(path);
 }
 
 void Workspace::replace_editor(editor::PreparedDocument document, bool recovered) {
@@ -136,6 +137,7 @@ void Workspace::open_now(const std::string& path, bool recover) {
       } else {
         w.note("opened " + path);
         w.load_animation_or_warn();
+        w.keep_user_settings(path);
         if (const auto autosave = editor::newer_autosave(path)) w.dialogs.recovery = RecoveryOffer{path, *autosave};
       }
     };
@@ -428,6 +430,26 @@ void Workspace::save_animation() {
   if (path.empty()) throw InputError("save the rig first: its animation is kept beside it");
   handrig::save_animation(path, animation);
   note("saved the animation to " + path);
+}
+
+void Workspace::load_user_settings(const std::string& path) {
+  settings_path = path;
+  settings = read_user_settings(path);
+  display = settings.display;
+  display.show_rest = false;
+  if (settings.view) set_view(*settings.view);
+}
+
+void Workspace::keep_user_settings(const std::string& recent) {
+  if (settings_path.empty()) return;
+  settings.display = display;
+  settings.view = state().view.named_view;
+  if (!recent.empty()) add_recent(settings, recent);
+  try {
+    save_user_settings(settings_path, settings);
+  } catch (const std::exception& e) {
+    warn(std::string("the settings were not kept: ") + e.what());
+  }
 }
 
 void Workspace::load_animation_or_warn() {

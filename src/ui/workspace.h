@@ -14,6 +14,7 @@
 #include "ui/background_work.h"
 #include "ui/dialog_state.h"
 #include "ui/display_settings.h"
+#include "ui/user_settings.h"
 
 namespace handrig::ui {
 
@@ -152,6 +153,15 @@ class Workspace {
   void load_animation_beside();
   /// The same, a bad file a warning in the status line (the rig opens anyway).
   void load_animation_or_warn();
+
+  // --- per user (user_settings.h): display, view, recent rigs; "" path: nothing kept ---------
+  std::string settings_path;
+  UserSettings settings;
+  /// Reads the settings at `path` and applies the display toggles and the view.
+  void load_user_settings(const std::string& path);
+  /// Records the display, the view and (when given) `recent` as the newest rig, and writes the
+  /// file; a failure is a warning in the status line.
+  void keep_user_settings(const std::string& recent = {});
 
   /// The pose library's folder (assets/poses beside the bundled rig; "" for none).
   std::string pose_library;

@@ -58,6 +58,12 @@ EditorProcess::EditorProcess(const std::string& rig, int width, int height, cons
   std::vector<char*> argv;
   for (std::string& w : words) argv.push_back(w.data());
   argv.push_back(nullptr);
+  // Every editor starts from the default user settings (its own empty config folder), so that
+  // one test's view or display toggles never reach the next.
+  static int launches = 0;
+  const fs::path config = fs::temp_directory_path() / ("handrig-ui-config-" + std::to_string(::getpid()) + "-" + std::to_string(++launches));
+  fs::remove_all(config);
+  ::setenv("XDG_CONFIG_HOME", config.c_str(), 1);
   const int error = posix_spawn(&pid_, HANDRIG_EXE, &files, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&files);
   if (error != 0) throw std::runtime_error("cannot start " + std::string(HANDRIG_EXE));
