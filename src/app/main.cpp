@@ -17,7 +17,7 @@ namespace {
 
 const Command* const kCommands[] = {&kDeformCommand,  &kPoseCommand,  &kRenderCommand,   &kValidateCommand,
                                     &kAutorigCommand, &kMorphCommand, &kMakeHandCommand, &kScriptCommand,
-                                    &kExportCommand};
+                                    &kExportCommand,  &kRomCommand};
 
 std::string help_text() {
   std::string text =

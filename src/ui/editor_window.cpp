@@ -144,6 +144,7 @@ void EditorWindow::frame(Workspace& workspace) {
   workspace.free_fraction = layout.free_fraction;
   const editor::EditorState& state = workspace.state();
   p.scratch.pose_folder = workspace.pose_library;
+  p.scratch.worst_motion = workspace.worst_motion;
   const bool drawn = guarded(workspace, [&] {
     tools_panel(state, layout.tools, actions);
     outliner_panel(state, layout.outliner, actions);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "editor/pose_library.h"
+#include "editor/range_of_motion.h"
 
 namespace handrig::ui {
 
@@ -32,6 +33,8 @@ struct PanelScratch {
   int copy_from = 0, copy_to = 1;
   /// The timeline: the key time whose diamond is being dragged.
   std::optional<double> dragged_key;
+  /// The range-of-motion check's worst steps (the window copies Workspace::worst_motion here).
+  std::vector<editor::MotionStep> worst_motion;
 };
 
 /// Frame timing for the status bar.

@@ -4,6 +4,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <map>
 
 #include "editor/pose_commands.h"
@@ -99,6 +100,22 @@ void copy_digit(const editor::EditorState& state, std::vector<std::string> digit
   (void)state;
 }
 
+/// The range-of-motion check's button and its worst steps; a click on one poses the hand there.
+void range_of_motion(const std::vector<editor::MotionStep>& worst, Actions& actions) {
+  if (ImGui::Button("Range of motion check")) actions.add([](Workspace& w) { w.check_range_of_motion(); });
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("turns each DOF alone through its limits and lists the poses with the most skin faces turned over");
+  for (std::size_t k = 0; k < worst.size(); ++k) {
+    const editor::MotionStep& s = worst[k];
+    char label[160];
+    std::snprintf(label, sizeof label, "%zu. %s.%s %.1f deg: %d faces##rom%zu", k + 1, s.joint.c_str(), s.dof.c_str(), s.angle, s.turned_over, k);
+    if (ImGui::Selectable(label))
+      actions.add([pose = PoseAngles{{s.joint, {{s.dof, s.angle}}}}, name = s.joint + "." + s.dof](Workspace& w) {
+        w.edit(editor::set_pose(pose, "range of motion " + name), EditKind::pose);
+      });
+  }
+}
+
 }  // namespace
 
 void pose_section(const editor::EditorState& state, PanelScratch& scratch, Actions& actions) {
@@ -106,6 +123,7 @@ void pose_section(const editor::EditorState& state, PanelScratch& scratch, Actio
   const std::vector<std::string> digits = digits_of(state.rig().skeleton);
   copy_digit(state, digits, scratch, actions);
   if (ImGui::Button("Reset all (rest pose)")) actions.add([](Workspace& w) { w.edit(editor::rest_pose(), EditKind::pose); });
+  range_of_motion(scratch.worst_motion, actions);
   for (const std::string& digit : digits)
     if (ImGui::TreeNode(digit.empty() ? "other joints" : digit.c_str())) {
       digit_sliders(state, digit, actions);

@@ -432,6 +432,28 @@ void Workspace::save_animation() {
   note("saved the animation to " + path);
 }
 
+void Workspace::check_range_of_motion(int steps) {
+  const int threads = options_.threads;
+  start_work("range of motion", [document = state().document(), steps, threads](WorkProgress& progress) -> Action {
+    progress.set("freezing a copy of the rig", 0.05);
+    const RigDeformer rig(document.rig, document.mesh.positions, threads);
+    progress.set("turning each DOF through its limits", 0.3);
+    std::vector<editor::MotionStep> all =
+        editor::range_of_motion(document.mesh, rig, steps, [&](double f) { progress.set("turning each DOF through its limits", 0.3 + 0.7 * f); });
+    std::stable_sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.turned_over > b.turned_over; });
+    if (all.size() > kWorstMotionKept) all.resize(kWorstMotionKept);
+    const std::size_t faces = document.mesh.triangles.size();
+    return [all, faces](Workspace& w) {
+      w.worst_motion = all;
+      if (all.empty()) return w.note("range of motion: no DOFs");
+      char text[160];
+      std::snprintf(text, sizeof text, "range of motion: worst %s.%s at %.1f deg, %d of %zu faces turned over (Pose > Range of motion)",
+                    all[0].joint.c_str(), all[0].dof.c_str(), all[0].angle, all[0].turned_over, faces);
+      w.note(text);
+    };
+  });
+}
+
 void Workspace::load_user_settings(const std::string& path) {
   settings_path = path;
   settings = read_user_settings(path);

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "editor/editor.h"
+#include "editor/range_of_motion.h"
 #include "rig/animation.h"
 #include "rig/morphology.h"
 #include "ui/background_work.h"
@@ -162,6 +163,12 @@ class Workspace {
   /// Records the display, the view and (when given) `recent` as the newest rig, and writes the
   /// file; a failure is a warning in the status line.
   void keep_user_settings(const std::string& recent = {});
+
+  // --- range of motion (editor/range_of_motion.h), on the worker ------------------------------
+  /// Turns each DOF through its limits (`steps` steps) and keeps the worst steps, worst first.
+  void check_range_of_motion(int steps = 8);
+  std::vector<editor::MotionStep> worst_motion;
+  static constexpr std::size_t kWorstMotionKept = 8;
 
   /// The pose library's folder (assets/poses beside the bundled rig; "" for none).
   std::string pose_library;

@@ -225,3 +225,20 @@ TEST(WorkspaceInput, KeysScrubbingAndPlaybackPoseTheHandAndSaveBesideTheRig) {
 
 }  // namespace
 }  // namespace handrig::ui
+
+namespace handrig::ui {
+namespace {
+
+TEST(WorkspaceInput, TheRangeOfMotionCheckRunsOnTheWorkerAndKeepsTheWorstSteps) {
+  Workspace w = finger_workspace();
+  w.check_range_of_motion(4);
+  EXPECT_TRUE(w.work().busy());
+  finish_work(w);
+  ASSERT_FALSE(w.worst_motion.empty());
+  EXPECT_LE(w.worst_motion.size(), Workspace::kWorstMotionKept);
+  for (std::size_t k = 1; k < w.worst_motion.size(); ++k) EXPECT_GE(w.worst_motion[k - 1].turned_over, w.worst_motion[k].turned_over);
+  EXPECT_THAT(w.status(), HasSubstr("range of motion: worst"));
+}
+
+}  // namespace
+}  // namespace handrig::ui
