@@ -151,7 +151,8 @@ void EditorWindow::frame(Workspace& workspace) {
     properties_panel(state, layout.properties, p.scratch, actions);
     display_panel(workspace.display, state, layout.display, actions);
     const float timeline_height = ImGui::GetFrameHeightWithSpacing() * 4 + ImGui::GetStyle().WindowPadding.y * 2;
-    timeline_panel(workspace, {layout.outliner.x + layout.outliner.width, layout.status.y - timeline_height,
+    if (workspace.timeline_shown)
+      timeline_panel(workspace, {layout.outliner.x + layout.outliner.width, layout.status.y - timeline_height,
                                layout.properties.x - layout.outliner.x - layout.outliner.width, timeline_height},
                    p.scratch, actions);
     status_bar(workspace, p.stats, layout.status);

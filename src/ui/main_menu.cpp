@@ -61,7 +61,9 @@ void view_menu(Actions& actions) {
   for (const auto& v : views)
     if (ImGui::MenuItem(v.label, v.key)) actions.add([named = v.view](Workspace& w) { w.set_view(named); });
   ImGui::Separator();
-  if (ImGui::MenuItem("Frame all", "Home / F")) actions.add([](Workspace& w) { w.frame_all(); });
+  if (ImGui::MenuItem("Frame all", "Home")) actions.add([](Workspace& w) { w.frame_all(); });
+  if (ImGui::MenuItem("Frame selection", "F")) actions.add([](Workspace& w) { w.frame_selected(); });
+  if (ImGui::MenuItem("Timeline", "T")) actions.add([](Workspace& w) { w.timeline_shown = !w.timeline_shown; });
   ImGui::EndMenu();
 }
 

@@ -488,6 +488,7 @@ void Workspace::load_animation_beside() {
   playing = false;
   const std::string path = editor::animation_path_for(state().document().path);
   if (!path.empty() && fs::exists(path)) animation = read_animation(path, &state().rig().skeleton);
+  if (!animation.tracks.empty()) timeline_shown = true;
 }
 
 }  // namespace handrig::ui

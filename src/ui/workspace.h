@@ -135,6 +135,7 @@ class Workspace {
   // Keys are no undo steps; the poses they give are (scrubbing and playback merge into one).
   Animation animation;
   double animation_time = 0;  ///< seconds, where the timeline's cursor is
+  bool timeline_shown = false;  ///< the Timeline window (T, View > Timeline; shown when a rig opens with keys)
   bool playing = false;
   bool looping = true;
   Interpolation key_interpolation = Interpolation::Smooth;

@@ -38,7 +38,7 @@ TEST(CliScript, BuildsAWrinkleFromPicksAndSavesARigThatValidates) {
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_EQ(run.err, "");
   EXPECT_THAT(run.out, HasSubstr("wrinkle dip at dip.flex: 8 line points"));
-  EXPECT_THAT(run.out, HasSubstr("spawned standard point 227, influenced by wrinkle dip"));
+  EXPECT_THAT(run.out, HasSubstr("spawned standard point 227, influenced by the selected wrinkle dip"));
   EXPECT_THAT(run.out, HasSubstr("saved " + (dir / "dip.rig.json")));
 
   const RunResult valid = run_handrig({"validate", dir / "dip.rig.json"});
