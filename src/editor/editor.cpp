@@ -132,9 +132,9 @@ const view::SurfacePicker& Editor::picker() const {
 }
 
 bool Editor::visible_at(std::size_t index, double tolerance) const {
-  const Vec3& p = state_.control_pose().positions[index];
-  const Vec3 eye = state_.view.camera.eye();
-  const double reach = norm(p - eye);
+  const glm::dvec3& p = state_.control_pose().positions[index];
+  const glm::dvec3 eye = state_.view.camera.eye();
+  const double reach = glm::length(p - eye);
   if (!(reach > 0)) return true;
   const std::optional<view::SurfaceHit> hit = picker().first_hit(view::Ray{eye, (p - eye) / reach});
   return !hit || hit->distance >= reach - tolerance;
@@ -171,8 +171,8 @@ SkinPick Editor::pick(view::Pixel pixel) {
 }
 
 std::optional<int> Editor::point_at(view::Pixel pixel, bool xray) const {
-  const std::vector<Vec3>& all = state_.control_pose().positions;
-  std::vector<Vec3> candidates;
+  const std::vector<glm::dvec3>& all = state_.control_pose().positions;
+  std::vector<glm::dvec3> candidates;
   std::vector<std::size_t> index;
   const double tolerance = visibility_tolerance();
   for (std::size_t k = 0; k < all.size(); ++k) {

@@ -5,28 +5,28 @@
 namespace handrig::editor {
 namespace {
 
-Vec3 face_normal(const std::vector<Vec3>& p, const std::array<int, 3>& t) { return cross(p[t[1]] - p[t[0]], p[t[2]] - p[t[0]]); }
+glm::dvec3 face_normal(const std::vector<glm::dvec3>& p, const std::array<int, 3>& t) { return glm::cross(p[t[1]] - p[t[0]], p[t[2]] - p[t[0]]); }
 
 }  // namespace
 
 std::vector<int> face_joints(const Mesh& mesh, const Skeleton& skeleton) {
   std::vector<int> joints;
   for (const auto& t : mesh.triangles) {
-    const Vec3 c = (mesh.positions[t[0]] + mesh.positions[t[1]] + mesh.positions[t[2]]) / 3.0;
+    const glm::dvec3 c = (mesh.positions[t[0]] + mesh.positions[t[1]] + mesh.positions[t[2]]) / 3.0;
     joints.push_back(segment_joint(skeleton, c).value_or(-1));
   }
   return joints;
 }
 
 int turned_over_faces(const Mesh& mesh, const Skeleton& skeleton, const std::vector<int>& face_joint, const JointAngles& angles,
-                      const std::vector<Vec3>& posed) {
+                      const std::vector<glm::dvec3>& posed) {
   const std::vector<Rigid> world = forward_kinematics(skeleton, angles);
   int count = 0;
   for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
     const auto& t = mesh.triangles[f];
-    Vec3 expected = face_normal(mesh.positions, t);
+    glm::dvec3 expected = face_normal(mesh.positions, t);
     if (face_joint[f] >= 0) expected = world[face_joint[f]].rotation * expected;
-    count += dot(face_normal(posed, t), expected) < 0;
+    count += glm::dot(face_normal(posed, t), expected) < 0;
   }
   return count;
 }

@@ -27,7 +27,7 @@ std::vector<MotionStep> range_of_motion(const Mesh& mesh, const RigDeformer& rig
 
 /// Faces of `posed` turned over against the rest normals turned by their joints' rotations.
 int turned_over_faces(const Mesh& mesh, const Skeleton& skeleton, const std::vector<int>& face_joint, const JointAngles& angles,
-                      const std::vector<Vec3>& posed);
+                      const std::vector<glm::dvec3>& posed);
 /// Per face of the mesh, the joint whose segment holds its centroid (-1: none).
 std::vector<int> face_joints(const Mesh& mesh, const Skeleton& skeleton);
 

@@ -28,7 +28,7 @@ view::Camera framed_all(const editor::EditorState& state, double free_fraction) 
 }
 
 view::Camera framed_selection(const editor::EditorState& state, double free_fraction) {
-  std::vector<Vec3> points;
+  std::vector<glm::dvec3> points;
   const auto& rig = state.rig();
   const auto add_point = [&](int id) {
     for (std::size_t k = 0; k < rig.points.size(); ++k)
@@ -42,7 +42,7 @@ view::Camera framed_selection(const editor::EditorState& state, double free_frac
         for (const int id : w.influenced_points) add_point(id);
       }
   if (state.selection.joint) {
-    std::vector<Vec3> centres;
+    std::vector<glm::dvec3> centres;
     shown_joint_centres(state, false, centres);
     for (std::size_t j = 0; j < rig.skeleton.size(); ++j)
       if (rig.skeleton.joint(static_cast<int>(j)).name == *state.selection.joint && j < centres.size()) points.push_back(centres[j]);
@@ -51,8 +51,8 @@ view::Camera framed_selection(const editor::EditorState& state, double free_frac
   Box3 box = editor::box_of(points);
   // A margin of 5% of the skin's size, so that one point is framed with the skin around it.
   const double pad = 0.05 * editor::box_of(state.skin()).diagonal();
-  box.lo = box.lo - Vec3{pad, pad, pad};
-  box.hi = box.hi + Vec3{pad, pad, pad};
+  box.lo = box.lo - glm::dvec3{pad, pad, pad};
+  box.hi = box.hi + glm::dvec3{pad, pad, pad};
   return framed_box(state, box, free_fraction);
 }
 

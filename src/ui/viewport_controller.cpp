@@ -94,16 +94,16 @@ void ViewportController::zoom_at(view::Pixel pixel, double factor, Workspace& wo
   // The point under the cursor stays there: the skin where the cursor is on it, else the point of
   // the cursor's ray at the target's depth. Target and eye move towards it by the same fraction.
   const view::Ray ray = view::pixel_ray(camera, state.view.viewport, pixel);
-  Vec3 anchor = ray.at(dot(camera.target - ray.origin, camera.forward()) / dot(ray.direction, camera.forward()));
+  glm::dvec3 anchor = ray.at(glm::dot(camera.target - ray.origin, camera.forward()) / glm::dot(ray.direction, camera.forward()));
   if (const auto pick = workspace.editor().pick_skin(pixel)) {
     const auto& tri = state.mesh().triangles[pick->triangle];
-    anchor = Vec3{};
+    anchor = glm::dvec3{};
     for (int k = 0; k < 3; ++k) anchor = anchor + state.skin()[tri[k]] * pick->barycentric[k];
   }
-  const Vec3 eye = camera.eye();
-  const Vec3 new_eye = anchor + (eye - anchor) * factor;
+  const glm::dvec3 eye = camera.eye();
+  const glm::dvec3 new_eye = anchor + (eye - anchor) * factor;
   camera.target = anchor + (camera.target - anchor) * factor;
-  camera.distance = norm(new_eye - camera.target);
+  camera.distance = glm::length(new_eye - camera.target);
   workspace.editor().set_camera(camera);
 }
 

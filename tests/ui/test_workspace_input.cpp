@@ -114,7 +114,7 @@ TEST(WorkspaceInput, TheWheelZoomsTowardsWhatIsUnderTheCursor) {
       if (std::hypot(x - 200, y - 200) > 60 && w.editor().pick_skin({x, y})) at = view::Pixel{x, y};
   ASSERT_TRUE(at);
   const editor::SkinPick pick = *w.editor().pick_skin(*at);
-  Vec3 point{};
+  glm::dvec3 point{};
   for (int k = 0; k < 3; ++k) point = point + state.skin()[state.mesh().triangles[pick.triangle][k]] * pick.barycentric[k];
   const double distance = state.view.camera.distance;
   InputFrame frame;
@@ -173,7 +173,7 @@ TEST(WorkspaceInput, FrameSelectedAimsAtTheSelectionFromNearer) {
   w.frame_selected();
   const view::Camera& camera = w.state().view.camera;
   EXPECT_LT(camera.distance, all * 0.6);
-  EXPECT_LT(norm(camera.target - w.state().control_pose().positions.front()), 1e-9 + 0.2 * all);
+  EXPECT_LT(glm::length(camera.target - w.state().control_pose().positions.front()), 1e-9 + 0.2 * all);
   const auto s = view::project(camera, w.state().view.viewport, w.state().control_pose().positions.front());
   ASSERT_TRUE(s);
   EXPECT_GT(s->pixel.x, 0);
