@@ -18,6 +18,7 @@
 #include "ui/hotkeys.h"
 #include "ui/imgui_session.h"
 #include "ui/panels.h"
+#include "ui/redraw_stamp.h"
 #include "ui/viewport_controller.h"
 #include "ui/window_capture.h"
 
@@ -42,6 +43,16 @@ bool guarded(Workspace& workspace, Step&& step) {
     workspace.fail("internal error: unknown exception");
   }
   return false;
+}
+
+/// Runs `step`; an exception becomes a warning in the status line (keys and clicks: nothing to answer).
+template <typename Step>
+void noted(Workspace& workspace, Step&& step) {
+  try {
+    step();
+  } catch (const std::exception& e) {
+    workspace.warn(e.what());
+  }
 }
 
 void draw_selection_box(const ViewportController& viewport) {
@@ -73,6 +84,7 @@ struct EditorWindow::Parts {
   PanelScratch scratch;
   FrameStats stats;
   std::deque<Clock::time_point> recent_frames;
+  Clock::time_point last_pass = Clock::now();
   std::string title;
 };
 
@@ -85,7 +97,9 @@ EditorWindow::~EditorWindow() {
 int EditorWindow::run(Workspace& workspace) {
   Parts& p = *parts_;
   int frames_left = kFramesAfterEvent;
+  workspace.set_wake([] { glfwPostEmptyEvent(); });
   while (!workspace.quitting()) {
+    const RedrawStamp before = redraw_stamp(workspace);
     if (frames_left > 0) glfwPollEvents();
     else glfwWaitEventsTimeout(kIdleWaitSeconds);
     if (p.window.should_close()) {
@@ -94,14 +108,24 @@ int EditorWindow::run(Workspace& workspace) {
       frames_left = kFramesAfterEvent;
     }
     if (p.input.had_events()) frames_left = kFramesAfterEvent;
-    const std::string status = workspace.status();
     guarded(workspace, [&] { workspace.tick(); });
-    if (workspace.status() != status) frames_left = std::max(frames_left, 1);
+    // Playback in real time: the clock's seconds since the last pass move the cursor on.
+    const Clock::time_point now = Clock::now();
+    if (workspace.playing) {
+      const double seconds = std::chrono::duration<double>(now - p.last_pass).count();
+      if (!guarded(workspace, [&] { workspace.advance(seconds); })) workspace.playing = false;
+      frames_left = kFramesAfterEvent;
+    }
+    p.last_pass = now;
+    if (redraw_stamp(workspace) != before) frames_left = kFramesAfterEvent;
     if (frames_left > 0) {
       frame(workspace);
       --frames_left;
+      if (redraw_stamp(workspace) != before) frames_left = std::max(frames_left, kFramesAfterEvent - 1);
     }
   }
+  workspace.set_wake(nullptr);
+  workspace.keep_user_settings();
   return 0;
 }
 
@@ -119,11 +143,18 @@ void EditorWindow::frame(Workspace& workspace) {
   const PanelLayout layout = layout_panels(io.DisplaySize.x, io.DisplaySize.y, menu_height, ImGui::GetFontSize() / 13);
   workspace.free_fraction = layout.free_fraction;
   const editor::EditorState& state = workspace.state();
+  p.scratch.pose_folder = workspace.pose_library;
+  p.scratch.worst_motion = workspace.worst_motion;
   const bool drawn = guarded(workspace, [&] {
     tools_panel(state, layout.tools, actions);
     outliner_panel(state, layout.outliner, actions);
     properties_panel(state, layout.properties, p.scratch, actions);
     display_panel(workspace.display, state, layout.display, actions);
+    const float timeline_height = ImGui::GetFrameHeightWithSpacing() * 4 + ImGui::GetStyle().WindowPadding.y * 2;
+    if (workspace.timeline_shown)
+      timeline_panel(workspace, {layout.outliner.x + layout.outliner.width, layout.status.y - timeline_height,
+                               layout.properties.x - layout.outliner.x - layout.outliner.width, timeline_height},
+                   p.scratch, actions);
     status_bar(workspace, p.stats, layout.status);
     dialogs_panel(workspace, p.scratch, actions);
     draw_selection_box(p.viewport);
@@ -133,7 +164,7 @@ void EditorWindow::frame(Workspace& workspace) {
   const InputFrame input = p.input.take();
   guarded(workspace, [&] { workspace.set_viewport({width, height}); });
   guarded(workspace, [&] { actions.run(workspace); });
-  guarded(workspace, [&] { apply_keys(input, io.WantTextInput, workspace); });
+  noted(workspace, [&] { apply_keys(input, io.WantTextInput, workspace); });
   if (workspace.dialogs.modal()) p.viewport.cancel(workspace);
   else if (!guarded(workspace, [&] { p.viewport.handle(input, io.WantCaptureMouse, workspace); })) p.viewport.cancel(workspace);
 

@@ -57,19 +57,27 @@ constexpr Hotkey kHotkeys[] = {
     {GLFW_KEY_BACKSPACE, kNone, "Backspace", "delete the selected points", delete_selection},
     {GLFW_KEY_ESCAPE, kNone, "Esc", "clear the selection", [](Workspace& w) { w.editor().clear_selection(); }},
     {GLFW_KEY_HOME, kNone, "Home", "frame all", [](Workspace& w) { w.frame_all(); }},
-    {GLFW_KEY_F, kNone, "F", "frame all", [](Workspace& w) { w.frame_all(); }},
+    {GLFW_KEY_F, kNone, "F", "frame the selection (all when none)", [](Workspace& w) { w.frame_selected(); }},
+    {GLFW_KEY_PERIOD, kNone, ". (keypad too)", "frame the selection", [](Workspace& w) { w.frame_selected(); }},
     {GLFW_KEY_1, kNone, "1", "front view (down the fingers)", [](Workspace& w) { w.set_view(view::NamedView::front); }},
     {GLFW_KEY_2, kNone, "2", "back view", [](Workspace& w) { w.set_view(view::NamedView::back); }},
     {GLFW_KEY_3, kNone, "3", "palm view", [](Workspace& w) { w.set_view(view::NamedView::palm); }},
     {GLFW_KEY_4, kNone, "4", "side view (thumb side)", [](Workspace& w) { w.set_view(view::NamedView::side); }},
     {GLFW_KEY_5, kNone, "5", "three-quarter view", [](Workspace& w) { w.set_view(view::NamedView::three_quarter); }},
+    {GLFW_KEY_T, kNone, "T", "the Timeline on/off", [](Workspace& w) { w.timeline_shown = !w.timeline_shown; }},
+    {GLFW_KEY_SPACE, kNone, "Space", "play / pause the animation", [](Workspace& w) { w.toggle_play(); }},
+    {GLFW_KEY_K, kCtrl, "Ctrl+K", "key the selected joint (all joints when none) at the timeline's cursor",
+     [](Workspace& w) { w.key_here(false); }},
     {GLFW_KEY_W, kNone, "W", "wireframe on/off", [](Workspace& w) { w.display.wireframe = !w.display.wireframe; }},
     {GLFW_KEY_X, kNone, "X", "x-ray on/off", [](Workspace& w) { w.display.xray = !w.display.xray; }},
     {GLFW_KEY_H, kNone, "H", "heat map of the selected point on/off", [](Workspace& w) { w.display.heat = !w.display.heat; }},
 };
 
 /// The keypad's digits choose views too.
-int without_keypad(int key) { return key >= GLFW_KEY_KP_0 && key <= GLFW_KEY_KP_9 ? key - GLFW_KEY_KP_0 + GLFW_KEY_0 : key; }
+int without_keypad(int key) {
+  if (key == GLFW_KEY_KP_DECIMAL) return GLFW_KEY_PERIOD;
+  return key >= GLFW_KEY_KP_0 && key <= GLFW_KEY_KP_9 ? key - GLFW_KEY_KP_0 + GLFW_KEY_0 : key;
+}
 
 bool is_enter(int key) { return key == GLFW_KEY_ENTER || key == GLFW_KEY_KP_ENTER; }
 
@@ -87,6 +95,9 @@ void dialog_key(int key, Workspace& w) {
   } else if (d.recovery) {
     if (key == GLFW_KEY_R || is_enter(key)) w.recover();
     else if (key == GLFW_KEY_K || key == GLFW_KEY_ESCAPE) w.decline_recovery();
+  } else if (d.confirm) {
+    if (is_enter(key)) w.answer_confirmation(true);
+    else if (key == GLFW_KEY_ESCAPE) w.answer_confirmation(false);
   } else if (d.file) {
     if (key == GLFW_KEY_ESCAPE) d.file.reset();
     else if (is_enter(key)) d.file->confirmed = true;

@@ -3,7 +3,12 @@
 // being dragged or typed before it becomes one command, the fields of the new-wrinkle form.
 #include <array>
 #include <map>
+#include <optional>
 #include <string>
+#include <vector>
+
+#include "editor/pose_library.h"
+#include "editor/range_of_motion.h"
 
 namespace handrig::ui {
 
@@ -19,6 +24,17 @@ struct PanelScratch {
   std::string file_name;
   /// The morphology sliders' values, by parameter name, until applied.
   std::map<std::string, float> morph;
+  /// The Pose section: the library's folder (the window copies Workspace::pose_library here),
+  /// its poses as last listed, the blend weight, the digits of "copy digit".
+  std::string pose_folder;
+  std::string listed_folder;
+  std::vector<editor::LibraryPose> library;
+  float pose_blend = 1.0f;
+  int copy_from = 0, copy_to = 1;
+  /// The timeline: the key time whose diamond is being dragged.
+  std::optional<double> dragged_key;
+  /// The range-of-motion check's worst steps (the window copies Workspace::worst_motion here).
+  std::vector<editor::MotionStep> worst_motion;
 };
 
 /// Frame timing for the status bar.

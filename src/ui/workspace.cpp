@@ -1,13 +1,18 @@
 #include "ui/workspace.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <memory>
 
 #include "dffd/error.h"
+#include "editor/animation_edit.h"
 #include "editor/document_files.h"
 #include "editor/rig_export.h"
+#include "editor/pose_library.h"
 #include "editor/pose_commands.h"
 #include "editor/rig_commands.h"
 #include "mesh/mesh_io.h"
@@ -42,13 +47,14 @@ std::string stem_of(const std::string& path) {
 
 Workspace Workspace::open(const std::string& path, editor::EditorOptions options) {
   Workspace workspace(editor::Editor(editor::open_document(path), options), options);
+  workspace.load_animation_or_warn();
   if (const auto autosave = editor::newer_autosave(path)) workspace.dialogs.recovery = RecoveryOffer{path, *autosave};
   return workspace;
 }
 
 Workspace::Workspace(editor::Editor editor, editor::EditorOptions options)
     : options_(options), editor_(std::make_unique<editor::Editor>(std::move(editor))) {
-  status_ = "opened " + file_name(state().document().path);
+  note("opened " + file_name(state().document().path));
 }
 
 void Workspace::timed(std::unique_ptr<editor::Command> command, EditKind kind, bool drag) {
@@ -56,23 +62,23 @@ void Workspace::timed(std::unique_ptr<editor::Command> command, EditKind kind, b
   const std::string note = drag ? editor_->drag(std::move(command)) : editor_->execute(std::move(command));
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   (kind == EditKind::rest ? timings.freeze_ms : timings.deform_ms) = ms;
-  if (!note.empty()) status_ = note;
+  if (!note.empty()) this->note(note);
 }
 
 void Workspace::edit(std::unique_ptr<editor::Command> command, EditKind kind) {
   const std::string name = command->name();
-  status_ = name;
+  note(name);
   timed(std::move(command), kind, false);
 }
 
 void Workspace::drag(std::unique_ptr<editor::Command> command, EditKind kind) {
-  status_ = command->name();
+  note(command->name());
   timed(std::move(command), kind, true);
 }
 
 void Workspace::end_drag() { editor_->end_drag(); }
-void Workspace::undo() { status_ = "undid " + editor_->undo(); }
-void Workspace::redo() { status_ = "redid " + editor_->redo(); }
+void Workspace::undo() { note("undid " + editor_->undo()); }
+void Workspace::redo() { note("redid " + editor_->redo()); }
 
 void Workspace::set_viewport(view::Viewport viewport) {
   const view::Viewport& now = state().view.viewport;
@@ -87,20 +93,26 @@ void Workspace::set_viewport(view::Viewport viewport) {
 void Workspace::set_view(view::NamedView view) {
   editor_->set_view(view);
   editor_->set_camera(framed_view(state(), view, free_fraction));
-  status_ = view::to_string(view) + " view";
+  note(view::to_string(view) + " view");
 }
 
 void Workspace::frame_all() { editor_->set_camera(framed_all(state(), free_fraction)); }
 
+void Workspace::frame_selected() {
+  editor_->set_camera(framed_selection(state(), free_fraction));
+  note("framed the selection");
+}
+
 void Workspace::save() {
   if (state().document().path.empty()) return show_file_dialog(FilePurpose::save_rig_as);
   editor_->save();
-  status_ = "saved " + state().document().path;
+  note("saved " + state().document().path);
 }
 
 void Workspace::save_as(const std::string& path) {
   editor_->save_as(path);
-  status_ = "saved " + path;
+  note("saved " + path);
+  keep_user_settings(path);
 }
 
 void Workspace::replace_editor(editor::PreparedDocument document, bool recovered) {
@@ -121,9 +133,11 @@ void Workspace::open_now(const std::string& path, bool recover) {
     return [prepared, path, recover](Workspace& w) {
       w.replace_editor(std::move(*prepared), recover);
       if (recover) {
-        w.status_ = "recovered " + editor::autosave_path(path) + " (not saved yet)";
+        w.note("recovered " + editor::autosave_path(path) + " (not saved yet)");
       } else {
-        w.status_ = "opened " + path;
+        w.note("opened " + path);
+        w.load_animation_or_warn();
+        w.keep_user_settings(path);
         if (const auto autosave = editor::newer_autosave(path)) w.dialogs.recovery = RecoveryOffer{path, *autosave};
       }
     };
@@ -145,7 +159,7 @@ void Workspace::import_now(const std::string& path) {
     return [prepared, path](Workspace& w) {
       const std::size_t points = prepared->document.rig.points.size();
       w.replace_editor(std::move(*prepared), true);
-      w.status_ = "imported " + path + " as a new rig with " + std::to_string(points) + " control points (not saved yet)";
+      w.note("imported " + path + " as a new rig with " + std::to_string(points) + " control points (not saved yet)");
     };
   });
 }
@@ -155,6 +169,29 @@ void Workspace::import_mesh(const std::string& path) {
 }
 
 void Workspace::autorig() {
+  const Rig& rig = state().rig();
+  bool posed = false;
+  for (const auto& joint : state().angles())
+    for (const double a : joint) posed = posed || a != 0;
+  if ((!rig.wrinkles.empty() || posed) && !dialogs.confirm) {
+    std::string what = std::to_string(rig.wrinkles.size()) + " wrinkles and " + std::to_string(rig.points.size()) + " control points";
+    if (posed) what += ", and the pose goes back to rest";
+    dialogs.confirm = Confirmation{"Auto-rig replaces the rig's " + what + ".\nReplace them? (Edit > Undo brings them back.)",
+                                   "Replace", [](Workspace& w) { w.autorig_now(); }};
+    return;
+  }
+  autorig_now();
+}
+
+void Workspace::answer_confirmation(bool yes) {
+  if (!dialogs.confirm) return;
+  const Confirmation asked = std::move(*dialogs.confirm);
+  dialogs.confirm.reset();
+  if (yes) asked.then(*this);
+  else note("cancelled");
+}
+
+void Workspace::autorig_now() {
   replace_in_background("auto-rig", "placing control points", [](editor::RigDocument d) { return editor::autorigged(std::move(d)); });
 }
 
@@ -177,7 +214,7 @@ void Workspace::replace_in_background(std::string name, std::string stage,
 void Workspace::start_work(std::string title, BackgroundWork::Job job) {
   work_->start(std::move(title), std::move(job));
   dialogs.working = true;
-  status_ = work_->title() + "...";
+  note(work_->title() + "...");
 }
 
 void Workspace::open_rig(const std::string& path) {
@@ -192,7 +229,7 @@ void Workspace::recover() {
 }
 
 void Workspace::decline_recovery() {
-  if (dialogs.recovery) status_ = "kept " + dialogs.recovery->rig_path + "; the autosave stays until the next save";
+  if (dialogs.recovery) note("kept " + dialogs.recovery->rig_path + "; the autosave stays until the next save");
   dialogs.recovery.reset();
 }
 
@@ -202,7 +239,7 @@ void Workspace::export_posed_obj(const std::string& path) {
   posed.normals.clear();  // the rest normals do not fit the posed skin
   posed.normal_triangles.clear();
   write_mesh(path, posed);
-  status_ = "exported the posed skin to " + path;
+  note("exported the posed skin to " + path);
 }
 
 void Workspace::export_gltf(const std::string& path) {
@@ -224,12 +261,12 @@ void Workspace::export_gltf(const std::string& path) {
 
 void Workspace::save_pose(const std::string& path) {
   handrig::save_pose(path, state().rig().pose.value_or(PoseAngles{}));
-  status_ = "saved the pose to " + path;
+  note("saved the pose to " + path);
 }
 
 void Workspace::load_pose(const std::string& path) {
   edit(editor::set_pose(read_pose(path, state().rig().skeleton)), EditKind::pose);  // read_pose names the file in its errors
-  status_ = "loaded the pose " + path;
+  note("loaded the pose " + path);
 }
 
 void Workspace::request_screenshot(const std::string& path) { screenshot_request_ = path; }
@@ -299,7 +336,7 @@ void Workspace::answer_unsaved(UnsavedAnswer answer) {
   const UnsavedChangesQuestion question = std::move(*dialogs.unsaved);
   dialogs.unsaved.reset();
   if (answer == UnsavedAnswer::cancel) {
-    status_ = "cancelled " + question.what;
+    note("cancelled " + question.what);
     return;
   }
   if (answer == UnsavedAnswer::save) {
@@ -318,14 +355,140 @@ std::string Workspace::title() const {
 void Workspace::tick() {
   if (std::optional<Action> finished = work_->take_finished()) {
     dialogs.working = false;
-    status_ = work_->title() + ": done";
-    (*finished)(*this);
+    const std::string title = work_->title();
+    note(title + ": done");
+    try {
+      (*finished)(*this);
+    } catch (const std::exception& e) {
+      warn(title + " failed: " + e.what());
+      throw;
+    }
   } else if (work_->busy()) {
     char seconds[32];
     std::snprintf(seconds, sizeof seconds, " (%.1f s)", work_->seconds());
-    status_ = work_->title() + ": " + work_->progress().stage + seconds;
+    note(work_->title() + ": " + work_->progress().stage + seconds);
   }
-  if (const auto note = editor_->tick()) status_ = *note;
+  if (const auto saved = editor_->tick()) note(*saved);
+}
+
+void Workspace::key_here(bool all) {
+  const Skeleton& skeleton = state().rig().skeleton;
+  std::vector<int> joints;
+  if (!all && state().selection.joint)
+    if (const auto j = skeleton.find(*state().selection.joint)) joints.push_back(*j);
+  const int keyed = editor::key_pose(animation, skeleton, state().angles(), joints, animation_time, key_interpolation);
+  char at[32];
+  std::snprintf(at, sizeof at, "%.2f s", animation_time);
+  note("keyed " + std::to_string(keyed) + " DOFs at " + at + (joints.empty() ? " (all joints)" : " (" + *state().selection.joint + ")"));
+}
+
+void Workspace::delete_keys_here() {
+  const int deleted = editor::delete_keys_at(animation, animation_time);
+  note(deleted ? "deleted " + std::to_string(deleted) + " keys" : "no keys at the cursor");
+}
+
+void Workspace::move_keys(double from, double to) {
+  const int moved = editor::move_keys_at(animation, from, to);
+  animation_time = to;
+  note("moved " + std::to_string(moved) + " keys");
+}
+
+void Workspace::scrub(double time) {
+  animation_time = std::max(0.0, time);
+  if (animation.tracks.empty()) return;
+  PoseAngles pose = editor::pose_of(state().rig().skeleton, state().angles());
+  for (const auto& [joint, dofs] : sample_animation(animation, animation_time))
+    for (const auto& [dof, angle] : dofs) pose[joint][dof] = angle;
+  drag(editor::set_pose(std::move(pose), "play animation", "animation"), EditKind::pose);
+}
+
+void Workspace::toggle_play() {
+  if (animation.tracks.empty()) return note("no keys to play: pose the hand and Key it first");
+  playing = !playing;
+  if (playing && animation_time >= animation_duration(animation)) animation_time = 0;
+  if (!playing) end_drag();
+  note(playing ? "playing" : "paused");
+}
+
+void Workspace::advance(double seconds) {
+  if (!playing) return;
+  const double duration = animation_duration(animation);
+  double t = animation_time + seconds;
+  if (t > duration) {
+    if (looping && duration > 0) t = std::fmod(t, duration);
+    else {
+      t = duration;
+      playing = false;
+    }
+  }
+  scrub(t);
+  if (!playing) end_drag();
+}
+
+void Workspace::save_animation() {
+  const std::string path = editor::animation_path_for(state().document().path);
+  if (path.empty()) throw InputError("save the rig first: its animation is kept beside it");
+  handrig::save_animation(path, animation);
+  note("saved the animation to " + path);
+}
+
+void Workspace::check_range_of_motion(int steps) {
+  const int threads = options_.threads;
+  start_work("range of motion", [document = state().document(), steps, threads](WorkProgress& progress) -> Action {
+    progress.set("freezing a copy of the rig", 0.05);
+    const RigDeformer rig(document.rig, document.mesh.positions, threads);
+    progress.set("turning each DOF through its limits", 0.3);
+    std::vector<editor::MotionStep> all =
+        editor::range_of_motion(document.mesh, rig, steps, [&](double f) { progress.set("turning each DOF through its limits", 0.3 + 0.7 * f); });
+    std::stable_sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.turned_over > b.turned_over; });
+    if (all.size() > kWorstMotionKept) all.resize(kWorstMotionKept);
+    const std::size_t faces = document.mesh.triangles.size();
+    return [all, faces](Workspace& w) {
+      w.worst_motion = all;
+      if (all.empty()) return w.note("range of motion: no DOFs");
+      char text[160];
+      std::snprintf(text, sizeof text, "range of motion: worst %s.%s at %.1f deg, %d of %zu faces turned over (Pose > Range of motion)",
+                    all[0].joint.c_str(), all[0].dof.c_str(), all[0].angle, all[0].turned_over, faces);
+      w.note(text);
+    };
+  });
+}
+
+void Workspace::load_user_settings(const std::string& path) {
+  settings_path = path;
+  settings = read_user_settings(path);
+  display = settings.display;
+  display.show_rest = false;
+  if (settings.view) set_view(*settings.view);
+}
+
+void Workspace::keep_user_settings(const std::string& recent) {
+  if (settings_path.empty()) return;
+  settings.display = display;
+  settings.view = state().view.named_view;
+  if (!recent.empty()) add_recent(settings, recent);
+  try {
+    save_user_settings(settings_path, settings);
+  } catch (const std::exception& e) {
+    warn(std::string("the settings were not kept: ") + e.what());
+  }
+}
+
+void Workspace::load_animation_or_warn() {
+  try {
+    load_animation_beside();
+  } catch (const std::exception& e) {
+    warn(std::string("the animation was not loaded: ") + e.what());
+  }
+}
+
+void Workspace::load_animation_beside() {
+  animation = {};
+  animation_time = 0;
+  playing = false;
+  const std::string path = editor::animation_path_for(state().document().path);
+  if (!path.empty() && fs::exists(path)) animation = read_animation(path, &state().rig().skeleton);
+  if (!animation.tracks.empty()) timeline_shown = true;
 }
 
 }  // namespace handrig::ui

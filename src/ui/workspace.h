@@ -9,10 +9,13 @@
 #include <string>
 
 #include "editor/editor.h"
+#include "editor/range_of_motion.h"
+#include "rig/animation.h"
 #include "rig/morphology.h"
 #include "ui/background_work.h"
 #include "ui/dialog_state.h"
 #include "ui/display_settings.h"
+#include "ui/user_settings.h"
 
 namespace handrig::ui {
 
@@ -53,12 +56,17 @@ class Workspace {
   void set_viewport(view::Viewport viewport);
   void set_view(view::NamedView view);
   void frame_all();
+  /// Frames the selection (framed_selection); everything when nothing is selected.
+  void frame_selected();
   /// The fraction of the viewport's width the side panels leave free (for framing).
   double free_fraction = 1.0;
 
   // --- long work: on a worker thread, its progress in a modal; the result applies when done -----
-  /// Auto-rig of the rest mesh with the rig's skeleton, as one undo step.
+  /// Auto-rig of the rest mesh with the rig's skeleton, as one undo step. When the rig has
+  /// wrinkles or a pose other than rest (work auto-rig replaces), asks first (dialogs.confirm).
   void autorig();
+  /// The answer to dialogs.confirm: yes runs what it asked about; either closes it.
+  void answer_confirmation(bool yes);
   /// Morphology (a new rest hand) with `parameters`, as one undo step.
   void morph(MorphParameters parameters);
   /// A new, unsaved rig from a mesh file (OBJ, PLY, OFF, STL): the default hand skeleton fitted
@@ -66,6 +74,8 @@ class Workspace {
   /// first when there are unsaved changes; a mesh the skeleton cannot be fitted to is an error.
   void import_mesh(const std::string& path);
   const BackgroundWork& work() const { return *work_; }
+  /// Called on the worker thread whenever long work finishes (BackgroundWork::set_wake).
+  void set_wake(std::function<void()> wake) { work_->set_wake(std::move(wake)); }
 
   // --- files --------------------------------------------------------------------------------
   /// Saves to the rig's path (the Save As dialog when it has none).
@@ -101,8 +111,18 @@ class Workspace {
   void answer_unsaved(UnsavedAnswer answer);
 
   // --- messages -----------------------------------------------------------------------------
-  void note(std::string text) { status_ = std::move(text); }
+  void note(std::string text) {
+    status_ = std::move(text);
+    status_is_error_ = false;
+  }
+  /// A problem that needs no answer (a click that could not do what it meant): the status line,
+  /// marked as an error, instead of a modal.
+  void warn(std::string text) {
+    status_ = std::move(text);
+    status_is_error_ = true;
+  }
   const std::string& status() const { return status_; }
+  bool status_is_error() const { return status_is_error_; }
   /// Shows `message` in the error modal.
   void fail(std::string message);
   /// "handrig — NAME", with " *" when there are unsaved changes.
@@ -110,6 +130,49 @@ class Workspace {
   /// Applies finished long work (its error, if any, propagates), shows the progress of running
   /// work in the status line, and autosaves when due (Editor::tick); notes what it did.
   void tick();
+
+  // --- animation: the timeline's keys, kept beside the rig as NAME.anim.json ---------------
+  // Keys are no undo steps; the poses they give are (scrubbing and playback merge into one).
+  Animation animation;
+  double animation_time = 0;  ///< seconds, where the timeline's cursor is
+  bool timeline_shown = false;  ///< the Timeline window (T, View > Timeline; shown when a rig opens with keys)
+  bool playing = false;
+  bool looping = true;
+  Interpolation key_interpolation = Interpolation::Smooth;
+  /// Keys the selected joint's DOFs (every joint's when `all` or none is selected) at the cursor.
+  void key_here(bool all);
+  void delete_keys_here();
+  /// Moves the keys at `from` to `to` (editor::move_keys_at) and the cursor with them.
+  void move_keys(double from, double to);
+  /// The cursor to `time` (>= 0), the hand posed as the animation is there (a drag step: call
+  /// end_drag() when the scrub ends).
+  void scrub(double time);
+  void toggle_play();
+  /// Playback: the cursor `seconds` on (looping to 0 past the last key, or stopping there).
+  void advance(double seconds);
+  void save_animation();
+  /// Reads NAME.anim.json beside the rig when there is one (else an empty animation).
+  void load_animation_beside();
+  /// The same, a bad file a warning in the status line (the rig opens anyway).
+  void load_animation_or_warn();
+
+  // --- per user (user_settings.h): display, view, recent rigs; "" path: nothing kept ---------
+  std::string settings_path;
+  UserSettings settings;
+  /// Reads the settings at `path` and applies the display toggles and the view.
+  void load_user_settings(const std::string& path);
+  /// Records the display, the view and (when given) `recent` as the newest rig, and writes the
+  /// file; a failure is a warning in the status line.
+  void keep_user_settings(const std::string& recent = {});
+
+  // --- range of motion (editor/range_of_motion.h), on the worker ------------------------------
+  /// Turns each DOF through its limits (`steps` steps) and keeps the worst steps, worst first.
+  void check_range_of_motion(int steps = 8);
+  std::vector<editor::MotionStep> worst_motion;
+  static constexpr std::size_t kWorstMotionKept = 8;
+
+  /// The pose library's folder (assets/poses beside the bundled rig; "" for none).
+  std::string pose_library;
 
   DisplaySettings display;
   Dialogs dialogs;
@@ -120,6 +183,7 @@ class Workspace {
   void replace_editor(editor::PreparedDocument document, bool recovered);
   void open_now(const std::string& path, bool recover);
   void import_now(const std::string& path);
+  void autorig_now();
   /// Replaces the document by `make` of a copy of it, computed and frozen on the worker, as the
   /// undo step `name`; `stage` is the progress shown while `make` runs.
   void replace_in_background(std::string name, std::string stage, std::function<editor::RigDocument(editor::RigDocument)> make);
@@ -132,6 +196,7 @@ class Workspace {
   editor::EditorOptions options_;
   std::unique_ptr<editor::Editor> editor_;
   std::string status_;
+  bool status_is_error_ = false;
   std::optional<std::string> screenshot_request_;
   bool framed_ = false;
   bool quitting_ = false;
