@@ -34,6 +34,9 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(glm REQUIRED CONFIG)
 add_compile_definitions(GLM_FORCE_CTOR_INIT)
 find_package(Threads REQUIRED)
+# glTF (tinygltf, Debian's shared library) and FBX/Collada (Assimp): only src/exchange and the tests' support.
+find_package(TinyGLTF REQUIRED)
+find_package(assimp REQUIRED)
 # Rendering: libEGL only (GL itself comes through a glad loader per context, never libGL), GLFW for
 # the window, stb for PNG (pkg-config), and glad 2's generator to write the loader at build time.
 find_package(OpenGL REQUIRED COMPONENTS EGL)

@@ -19,9 +19,13 @@ handrig_use_cgal(handrig_mesh)
 handrig_library(handrig_rig rig)
 target_link_libraries(handrig_rig PUBLIC handrig_dffd handrig_mesh PRIVATE nlohmann_json::nlohmann_json Eigen3::Eigen)
 
+# glTF and FBX/Collada import and export; tinygltf and Assimp only inside its .cpp files.
+handrig_library(handrig_exchange exchange)
+target_link_libraries(handrig_exchange PUBLIC handrig_rig handrig_mesh PRIVATE TinyGLTF::TinyGLTF assimp::assimp nlohmann_json::nlohmann_json)
+
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
 add_executable(handrig ${app_sources})
-target_link_libraries(handrig PRIVATE handrig_rig handrig_mesh handrig_dffd)
+target_link_libraries(handrig PRIVATE handrig_exchange handrig_rig handrig_mesh handrig_dffd)
 set_target_properties(handrig PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 # The last place bundled_rig.cpp looks: the source tree, for a build folder outside it.
 target_compile_definitions(handrig PRIVATE HANDRIG_SOURCE_ASSETS="${PROJECT_SOURCE_DIR}/assets")
@@ -32,7 +36,7 @@ handrig_use_cgal(handrig_view)
 
 # The editor's model (state, commands, undo, scripting): no GL, no window.
 handrig_library(handrig_editor editor)
-target_link_libraries(handrig_editor PUBLIC handrig_rig handrig_view)
+target_link_libraries(handrig_editor PUBLIC handrig_rig handrig_view handrig_exchange)
 target_link_libraries(handrig PRIVATE handrig_editor)
 
 # The renderer. GL functions come from a glad 2 loader generated here (GL 3.3 core, one function

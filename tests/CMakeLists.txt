@@ -5,11 +5,11 @@ include(GoogleTest)
 file(GLOB support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_library(handrig_test_support STATIC ${support_sources})
 target_include_directories(handrig_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(handrig_test_support PUBLIC handrig_dffd)
+target_link_libraries(handrig_test_support PUBLIC handrig_dffd handrig_rig PRIVATE TinyGLTF::TinyGLTF assimp::assimp)
 handrig_use_cgal(handrig_test_support)
 
 # One GoogleTest binary per folder of tests/unit, mirroring src/, linked with that folder's library.
-foreach(folder dffd mesh rig view editor)
+foreach(folder dffd mesh rig view editor exchange)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/${folder}/*.cpp)
   if(sources)
     add_executable(test_${folder} ${sources})

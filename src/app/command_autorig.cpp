@@ -1,5 +1,5 @@
-// `handrig autorig MESH [--skeleton SKELETON.json] --out RIG.json`: the paper's rig, built from a
-// hand mesh and its skeleton.
+// `handrig autorig MESH [--mesh NAME] [--skeleton S.json | --fit] [--joint-map M.json] --out RIG.json`:
+// the paper's rig, built from a hand mesh and its skeleton (exchange/hand_import.h).
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -8,33 +8,36 @@
 #include "app/command_line.h"
 #include "app/commands.h"
 #include "dffd/error.h"
-#include "mesh/mesh_io.h"
+#include "exchange/hand_import.h"
 #include "rig/autorig.h"
-#include "rig/default_skeleton_fit.h"
 #include "rig/rig_file.h"
-#include "rig/skeleton_file.h"
 
 namespace handrig::app {
 namespace {
 
-constexpr const char* kUsage = "usage: handrig autorig MESH [--skeleton SKELETON.json] --out RIG.json\n";
+constexpr const char* kUsage =
+    "usage: handrig autorig MESH [--mesh NAME] [--skeleton SKELETON.json | --fit] [--joint-map MAP.json] --out RIG.json\n";
 
 constexpr const char* kHelp =
-    "usage: handrig autorig MESH [--skeleton SKELETON.json] --out RIG.json\n"
+    "usage: handrig autorig MESH [--mesh NAME] [--skeleton SKELETON.json | --fit] [--joint-map MAP.json] --out RIG.json\n"
     "\n"
-    "Rigs a right-hand mesh (OBJ, OFF, PLY, STL) as the paper does: for every bending joint a\n"
-    "wrinkle line of constraint points around the joint with its axis points, standard points\n"
-    "spawned over the segment it moves, an inflation point on the flexor side; the metacarpal\n"
-    "wrinkles take the wrist's axis and share points. The skeleton file names the default hand's\n"
-    "joints; without one, the default skeleton is fitted to the mesh (scale and orientation from its\n"
-    "principal axes and fingertips), or the command says it cannot.\n"
+    "Rigs a hand mesh (glTF .glb/.gltf, FBX, Collada, OBJ, OFF, PLY, STL), right or left, as the paper\n"
+    "does: for every bending joint a wrinkle line of constraint points around the joint with its axis\n"
+    "points, standard points spawned over the segment it moves, an inflation point on the flexor side;\n"
+    "the metacarpal wrinkles take the wrist's axis and share points. The skeleton: a skeleton file's;\n"
+    "else the file's own (glTF/FBX joints, named as OpenXR/WebXR, Mixamo, Unreal or Rigify name them,\n"
+    "or mapped with --joint-map); else the default skeleton fitted to the mesh. Seams split by uvs or\n"
+    "normals are welded (equal positions) and always move together; an open mesh is rigged as it is.\n"
     "\n"
     "options:\n"
-    "  --skeleton FILE  the hand's skeleton (\"handrig-skeleton\")\n"
-    "  --out RIG.json   where to write the rig (required); its mesh path is relative to it\n"
-    "  --help           show this help\n";
+    "  --mesh NAME        the mesh to take from a file that holds several (default: the skinned one)\n"
+    "  --skeleton FILE    the hand's skeleton (\"handrig-skeleton\")\n"
+    "  --fit              ignore the file's skeleton and fit the default one\n"
+    "  --joint-map FILE   the file's joint names -> the hand's (\"handrig-joint-map\")\n"
+    "  --out RIG.json     where to write the rig (required); its mesh path is relative to it\n"
+    "  --help             show this help\n";
 
-const OptionSpec kOptions[] = {{"skeleton", true}, {"out", true}, {"help", false}};
+const OptionSpec kOptions[] = {{"skeleton", true}, {"mesh", true}, {"fit", false}, {"joint-map", true}, {"out", true}, {"help", false}};
 
 int run_autorig(std::span<const std::string> args) {
   const ParsedArgs parsed = parse_args(args, kOptions, kUsage);
@@ -46,31 +49,41 @@ int run_autorig(std::span<const std::string> args) {
     throw UsageError(parsed.positionals.empty() ? "autorig: missing MESH" : "autorig: unexpected argument " + parsed.positionals[1], kUsage);
   const std::optional<std::string> out = parsed.value("out");
   if (!out) throw UsageError("autorig: missing --out RIG.json", kUsage);
+  if (parsed.has("fit") && parsed.has("skeleton")) throw UsageError("autorig: --fit and --skeleton exclude each other", kUsage);
   const std::string mesh_file = parsed.positionals[0];
 
   const auto start = std::chrono::steady_clock::now();
-  const Mesh mesh = read_mesh(mesh_file);
-  const std::optional<std::string> skeleton_file = parsed.value("skeleton");
-  const Skeleton skeleton = skeleton_file ? read_skeleton(*skeleton_file) : fit_default_skeleton(mesh, mesh_file);
+  exchange::HandImportOptions options;
+  options.mesh_name = parsed.value("mesh").value_or("");
+  options.skeleton = parsed.value("skeleton");
+  options.fit = parsed.has("fit");
+  options.joint_map = parsed.value("joint-map");
+  const exchange::ImportedHand hand = exchange::import_hand(mesh_file, options);
+  for (const std::string& note : hand.notes) std::printf("note: %s\n", note.c_str());
+  std::printf("skeleton: %s\n", hand.skeleton_from.c_str());
   namespace fs = std::filesystem;
   const fs::path out_folder = fs::absolute(*out).parent_path();
   const std::string relative = fs::absolute(mesh_file).lexically_relative(out_folder).string();
-  Rig rig = autorig(mesh, skeleton, relative.empty() ? fs::absolute(mesh_file).string() : relative);
-  check_rig_mesh(rig, mesh, *out);
+  Rig rig = autorig(hand.mesh, hand.skeleton, relative.empty() ? fs::absolute(mesh_file).string() : relative);
+  rig.mesh_name = options.mesh_name;
+  rig.units = hand.info.units;
+  rig.up_axis = hand.info.up_axis;
+  rig.left = hand.left;
+  check_rig_mesh(rig, hand.mesh, *out);
   save_rig(*out, rig);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   std::size_t counts[3] = {0, 0, 0};
   for (const RigPoint& p : rig.points) ++counts[static_cast<int>(p.kind)];
   std::printf("rigged %zu vertices with %zu joints, %zu wrinkles, %zu control points (%zu standard, %zu constraint, %zu inflation) in %.1f s: wrote %s\n",
-              mesh.vertex_count(), rig.skeleton.size(), rig.wrinkles.size(), rig.points.size(), counts[0], counts[1],
+              hand.mesh.vertex_count(), rig.skeleton.size(), rig.wrinkles.size(), rig.points.size(), counts[0], counts[1],
               counts[2], seconds, out->c_str());
   return 0;
 }
 
 }  // namespace
 
-const Command kAutorigCommand{"autorig", "handrig autorig MESH [--skeleton SKELETON.json] --out RIG.json",
+const Command kAutorigCommand{"autorig", "handrig autorig MESH [--mesh NAME] [--skeleton S.json | --fit] [--joint-map M.json] --out RIG.json",
                               "rig a hand mesh automatically (wrinkles, control points)", run_autorig};
 
 }  // namespace handrig::app

@@ -28,6 +28,7 @@ extern const Command kMakeHandCommand;
 /// `handrig validate RIG.json` (command_validate.cpp).
 extern const Command kValidateCommand;
 extern const Command kScriptCommand;  ///< `handrig script SCRIPT.txt [RIG.json]` (command_script.cpp).
+extern const Command kSkeletonCommand;  ///< `handrig skeleton MESH ... --out S.json` (command_skeleton.cpp).
 extern const Command kRenderCommand;  ///< `handrig render RIG.json ... --out SHOT.png` (command_render.cpp).
 
 }  // namespace handrig::app

@@ -10,13 +10,14 @@
 #include "app/command_line.h"
 #include "app/commands.h"
 #include "dffd/error.h"
+#include "exchange/mesh_formats.h"
 #include "handrig/version.h"
 
 namespace handrig::app {
 namespace {
 
 const Command* const kCommands[] = {&kDeformCommand,  &kPoseCommand,  &kRenderCommand,   &kValidateCommand,
-                                    &kAutorigCommand, &kMorphCommand, &kMakeHandCommand, &kScriptCommand};
+                                    &kAutorigCommand, &kSkeletonCommand, &kMorphCommand, &kMakeHandCommand, &kScriptCommand};
 
 std::string help_text() {
   std::string text =
@@ -65,6 +66,7 @@ int dispatch(const std::vector<std::string>& args) {
 int main(int argc, char** argv) {
   using namespace handrig;
   try {
+    exchange::register_exchange_formats();  // glTF, FBX, ... wherever a mesh is read
     return app::dispatch(std::vector<std::string>(argv + 1, argv + argc));
   } catch (const app::UsageError& e) {
     std::cerr << "handrig: " << app::one_line(e.what()) << "\n" << e.usage();

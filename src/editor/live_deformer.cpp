@@ -44,7 +44,7 @@ SavedRows merge_first(const SavedRows& into, const SavedRows& more) {
 }  // namespace
 
 LiveDeformer::LiveDeformer(const Rig& rig, std::span<const glm::dvec3> rest_vertices, int threads)
-    : rest_(rest_vertices.begin(), rest_vertices.end()), threads_(threads), now_(frozen(rig)) {}
+    : rest_(rest_vertices.begin(), rest_vertices.end()), weld_(weld_equal_positions(rest_)), threads_(threads), now_(frozen(rig)) {}
 
 FrozenRig LiveDeformer::frozen(const Rig& rig) const {
   FrozenRig f{Deformer(rest_, rig.control_points(), options_of(rig, threads_)), {}, {}};
@@ -212,6 +212,7 @@ void LiveDeformer::deform(const Rig& rig, const ControlPose& pose, std::span<glm
     ordered.weights[k] = pose.weights.empty() ? rig.points[i].weight : pose.weights[i];
   }
   now_.deformer.deform(ordered, out);
+  close_seams(weld_, out);
 }
 
 }  // namespace handrig::editor

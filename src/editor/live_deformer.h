@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "dffd/deformer.h"
+#include "mesh/vertex_weld.h"
 #include "rig/rig.h"
 
 namespace handrig::editor {
@@ -100,6 +101,7 @@ class LiveDeformer {
   bool restore(const SavedRows& rows);
 
   std::vector<glm::dvec3> rest_;
+  VertexWeld weld_;  ///< copies of one rest position (seams), closed after every deform
   int threads_;
   FrozenRig now_;
   UpdateStats last_update_;

@@ -7,11 +7,13 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <system_error>
 
 #include "mesh/atomic_file.h"
 #include "mesh/mesh_io_detail.h"
+#include "mesh/vertex_weld.h"
 
 namespace handrig {
 
@@ -31,21 +33,58 @@ bool is_mesh_extension(const std::string& ext) {
   return ext == ".obj" || ext == ".off" || ext == ".ply" || ext == ".stl";
 }
 
-std::string unknown_format(const std::string& ext) {
-  const std::string use = "use .obj, .off, .ply or .stl";
+std::map<std::string, MeshFormatReader>& registered_formats() {
+  static std::map<std::string, MeshFormatReader> formats;
+  return formats;
+}
+
+std::string unknown_format(const std::string& ext, const std::vector<std::string>& all) {
+  std::string use = "use ";
+  for (std::size_t i = 0; i < all.size(); ++i) use += (i == 0 ? "" : i + 1 == all.size() ? " or " : ", ") + all[i];
   return ext.empty() ? "has no extension to tell its format: " + use : "unknown mesh format '" + ext + "': " + use;
+}
+
+/// A registered format's mesh: the checks of check_read_mesh, the manifold one on the welded mesh
+/// (split seams make a welded mesh's patches, each of which OpenMesh would take alone).
+void check_registered_mesh(const std::string& path, const Mesh& mesh) {
+  if (mesh.positions.empty()) fail(path, "has no vertices");
+  if (mesh.triangles.empty()) fail(path, "has no faces");
+  check_finite(path, mesh, "");
+  const Mesh welded = welded_mesh(mesh, weld_equal_positions(mesh.positions));
+  Origins origins;
+  origins.face_of_triangle.resize(welded.triangles.size());
+  for (std::size_t t = 0; t < welded.triangles.size(); ++t) origins.face_of_triangle[t] = static_cast<int>(t);
+  check_manifold(path, welded, origins);
 }
 
 }  // namespace
 
-Mesh read_mesh(const std::string& path) {
+void register_mesh_format(const std::vector<std::string>& extensions, MeshFormatReader reader) {
+  for (const std::string& ext : extensions) registered_formats()[ext] = reader;
+}
+
+std::vector<std::string> mesh_extensions() {
+  std::vector<std::string> all{".obj", ".off", ".ply", ".stl"};
+  for (const auto& [ext, reader] : registered_formats()) all.push_back(ext);
+  return all;
+}
+
+Mesh read_mesh(const std::string& path, const MeshReadOptions& options) { return read_mesh_file(path, options).mesh; }
+
+MeshFile read_mesh_file(const std::string& path, const MeshReadOptions& options) {
   std::error_code ec;
   const fs::file_status status = fs::status(path, ec);
   if (status.type() == fs::file_type::not_found) fail(path, "no such file");
   if (ec) fail(path, "cannot be accessed: " + ec.message());
   if (fs::is_directory(status)) fail(path, "is a folder, not a mesh file");
   const std::string ext = lower_extension(path);
-  if (!is_mesh_extension(ext)) fail(path, unknown_format(ext));
+  if (const auto format = registered_formats().find(ext); format != registered_formats().end()) {
+    MeshFile file = format->second(path, options);
+    check_registered_mesh(path, file.mesh);
+    return file;
+  }
+  if (!is_mesh_extension(ext)) fail(path, unknown_format(ext, mesh_extensions()));
+  if (!options.mesh_name.empty()) fail(path, "holds one mesh: there is no mesh to choose by name ('" + options.mesh_name + "')");
 
   Origins origins;
   const std::string bytes = read_bytes(path);
@@ -57,12 +96,12 @@ Mesh read_mesh(const std::string& path) {
   else
     mesh = read_with_openmesh(path, ext, bytes, origins);
   check_read_mesh(path, mesh, origins);
-  return mesh;
+  return {std::move(mesh), {}};
 }
 
 void write_mesh(const std::string& path, const Mesh& mesh) {
   const std::string ext = lower_extension(path);
-  if (!is_mesh_extension(ext)) fail(path, unknown_format(ext));
+  if (!is_mesh_extension(ext)) fail(path, unknown_format(ext, {".obj", ".off", ".ply", ".stl"}));
   check_writable(path, mesh);
   write_atomically(path, ext == ".obj" ? obj_text(mesh) : openmesh_bytes(path, mesh, ext));
 }

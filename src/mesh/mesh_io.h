@@ -1,10 +1,32 @@
 #pragma once
-// Mesh files: OBJ, OFF, PLY and STL, chosen by the file's extension (case-insensitive).
+// Mesh files: OBJ, OFF, PLY and STL, chosen by the file's extension (case-insensitive), and the
+// formats other layers register readers for (src/exchange: glTF, FBX, Collada, ...).
+#include <functional>
 #include <string>
+#include <vector>
 
 #include "mesh/mesh.h"
+#include "mesh/mesh_file.h"
 
 namespace handrig {
+
+/// What a reader is asked for: the mesh called `mesh_name` in a file that holds several (empty:
+/// the file's skinned mesh, or its only one).
+struct MeshReadOptions {
+  std::string mesh_name;
+};
+
+/// A reader for one more format: returns the mesh of the file at `path` (already found to exist)
+/// and what the file says about it,
+/// throwing InputError naming the file and the element on bad input. read_mesh then runs the
+/// checks every mesh read gets (not empty, finite, manifold once seams are welded).
+using MeshFormatReader = std::function<MeshFile(const std::string& path, const MeshReadOptions& options)>;
+
+/// Registers `reader` for the extensions `extensions` (lower case, with the dot: ".glb"), which
+/// read_mesh and mesh_extensions() then know. Not thread-safe: register at start-up, before any read.
+void register_mesh_format(const std::vector<std::string>& extensions, MeshFormatReader reader);
+/// Every extension read_mesh takes, built-in first.
+std::vector<std::string> mesh_extensions();
 
 /// Reads the triangle mesh in the file at `path`.
 ///
@@ -22,7 +44,11 @@ namespace handrig {
 /// Throws InputError, with a message naming the file, when the file is missing or unreadable,
 /// has an unknown extension, is malformed, has no vertices or no faces, a non-finite number, a
 /// face with a repeated or missing vertex, or is non-manifold.
-Mesh read_mesh(const std::string& path);
+/// Registered formats (register_mesh_format) get `options`; the built-in ones hold one mesh and
+/// refuse a `mesh_name`.
+Mesh read_mesh(const std::string& path, const MeshReadOptions& options = {});
+/// read_mesh with what the file says about the mesh (empty info for the built-in formats).
+MeshFile read_mesh_file(const std::string& path, const MeshReadOptions& options = {});
 
 /// Writes `mesh` to `path` in the format of its extension (.obj, .off, .ply, .stl), keeping the
 /// vertex order and the triangles. OBJ gets exact (shortest round-trip) decimal coordinates and

@@ -8,6 +8,7 @@
 #include "dffd/error.h"
 #include "mesh/mesh_queries.h"
 #include "mesh/normals.h"
+#include "mesh/vertex_weld.h"
 #include "rig/bone_layout.h"
 #include "rig/digit_gap_layers.h"
 #include "rig/spacing_grid.h"
@@ -291,10 +292,46 @@ Rig Builder::build(const std::string& mesh_path) {
   return rig;
 }
 
+/// `skeleton` with its joints in one order whatever the file's: the default hand's names first, in
+/// the default skeleton's order, then any others by name; parents renumbered.
+Skeleton canonical_order(const Skeleton& skeleton) {
+  static const std::vector<std::string> kOrder{
+      "wrist",      "index_cmc",  "index_mcp", "index_pip", "index_dip",  "middle_cmc", "middle_mcp",
+      "middle_pip", "middle_dip", "ring_cmc",  "ring_mcp",  "ring_pip",   "ring_dip",   "pinky_cmc",
+      "pinky_mcp",  "pinky_pip",  "pinky_dip", "thumb_cmc", "thumb_mcp",  "thumb_ip"};
+  const auto rank = [&](const std::string& name) {
+    const auto it = std::find(kOrder.begin(), kOrder.end(), name);
+    return static_cast<int>(it - kOrder.begin());
+  };
+  std::vector<int> order(skeleton.size());
+  for (std::size_t j = 0; j < order.size(); ++j) order[j] = static_cast<int>(j);
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    const std::string &na = skeleton.joint(a).name, &nb = skeleton.joint(b).name;
+    return std::pair(rank(na), na) < std::pair(rank(nb), nb);
+  });
+  std::vector<int> new_index(order.size());
+  for (std::size_t i = 0; i < order.size(); ++i) new_index[order[i]] = static_cast<int>(i);
+  std::vector<Joint> joints;
+  for (const int j : order) {
+    Joint joint = skeleton.joint(j);
+    if (joint.parent >= 0) joint.parent = new_index[joint.parent];
+    joints.push_back(std::move(joint));
+  }
+  return Skeleton(std::move(joints));
+}
+
 }  // namespace
 
 Rig autorig(const Mesh& mesh, const Skeleton& skeleton, const std::string& mesh_path, const AutorigOptions& options) {
-  return Builder(mesh, skeleton, options).build(mesh_path);
+  const Skeleton ordered = canonical_order(skeleton);
+  const VertexWeld weld = weld_equal_positions(mesh.positions);
+  if (weld.identity()) return Builder(mesh, ordered, options).build(mesh_path);
+  // Seams split by the file's uvs or normals: rigged on the welded skin, constraint points bound to
+  // each place's first copy in the file.
+  Rig rig = Builder(welded_mesh(mesh, weld), ordered, options).build(mesh_path);
+  for (RigPoint& p : rig.points)
+    if (p.vertex) p.vertex = weld.first[*p.vertex];
+  return rig;
 }
 
 }  // namespace handrig

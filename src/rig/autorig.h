@@ -41,7 +41,10 @@ struct AutorigOptions {
 
 /// Rigs `mesh` (rest pose; `mesh_path` is stored in the rig as written) with `skeleton`, whose
 /// joints use the default hand names of DESIGN.md §3 (`wrist`, `*_cmc`, `*_mcp`, `*_pip`, `*_dip`,
-/// `thumb_mcp`, `thumb_ip`). Deterministic. Throws InputError when a joint the rig needs is
+/// `thumb_mcp`, `thumb_ip`). Deterministic, and independent of the order of the skeleton's joints
+/// (the rig's skeleton lists them in the default hand's order). Copies of one position (seams split
+/// by a file's uvs or normals, vertex_weld.h) are welded first: the rig is built on the closed skin
+/// and its constraint points name each place's first copy. Throws InputError when a joint the rig needs is
 /// missing or a joint's skin cannot be found (a skeleton that does not sit in the mesh).
 Rig autorig(const Mesh& mesh, const Skeleton& skeleton, const std::string& mesh_path, const AutorigOptions& options = {});
 

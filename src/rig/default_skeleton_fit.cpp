@@ -8,6 +8,7 @@
 #include "mesh/hand_generator.h"
 #include "mesh/mesh_queries.h"
 #include "rig/hand_skeleton.h"
+#include "rig/rigid.h"
 
 namespace handrig {
 namespace {
@@ -112,6 +113,44 @@ Skeleton fit_default_skeleton(const Mesh& mesh, const std::string& name) {
       throw InputError(name + ": cannot fit the default hand skeleton: joint " + j.name +
                        " would fall outside the skin; give one with --skeleton");
   return hand_skeleton(joints);
+}
+
+bool is_left_hand(const Mesh& mesh, const HandFrame& frame) {
+  const std::size_t n = mesh.vertex_count();
+  std::vector<double> along(n), thumbward(n);
+  double lo = INFINITY, far = 0;
+  for (std::size_t v = 0; v < n; ++v) {
+    along[v] = dot(mesh.positions[v] - frame.centre, frame.y);
+    thumbward[v] = -dot(mesh.positions[v] - frame.centre, frame.x);
+    lo = std::min(lo, along[v]);
+  }
+  for (std::size_t v = 0; v < n; ++v)
+    if (along[v] <= lo + 0.55 * frame.length) far = std::max(far, thumbward[v]);
+  double z = 0;
+  int count = 0;
+  for (std::size_t v = 0; v < n; ++v)
+    if (along[v] <= lo + 0.55 * frame.length && thumbward[v] >= 0.7 * far) {
+      z += dot(mesh.positions[v] - frame.centre, frame.z);
+      ++count;
+    }
+  return count > 0 && z > 0;
+}
+
+FittedSkeleton fit_hand_skeleton(const Mesh& mesh, const std::string& name) {
+  const HandFrame frame = hand_frame(mesh, name);
+  if (!is_left_hand(mesh, frame)) return {fit_default_skeleton(mesh, name), false};
+  const auto mirror = [&](const Vec3& p) { return p - frame.x * (2 * dot(p - frame.centre, frame.x)); };
+  const auto mirror_axis = [&](const Vec3& a) { return -(a - frame.x * (2 * dot(a, frame.x))); };
+  Mesh mirrored = mesh;
+  for (Vec3& p : mirrored.positions) p = mirror(p);
+  for (auto& t : mirrored.triangles) std::swap(t[1], t[2]);
+  const Skeleton right = fit_default_skeleton(mirrored, name);
+  std::vector<Joint> joints = right.joints();
+  for (Joint& j : joints) {
+    j.center = mirror(j.center);
+    for (Dof& d : j.dofs) d.axis = normalized(mirror_axis(d.axis));
+  }
+  return {Skeleton(std::move(joints)), true};
 }
 
 }  // namespace handrig

@@ -25,10 +25,24 @@ HandFrame hand_frame(const Mesh& mesh, const std::string& name);
 /// is given.
 extern const HandFrame kBundledHandFrame;
 
+/// Whether `mesh`, whose frame is `frame` (hand_frame: z out of the back of a right hand), is a left
+/// hand: the thumb lies on the palm's side of the hand, so a thumb whose farthest-out skin lies,
+/// on average, on +z of the hand's centre belongs to a left hand.
+bool is_left_hand(const Mesh& mesh, const HandFrame& frame);
+
 /// The default skeleton (the bundled hand's, default_hand_joints()) moved, turned and scaled into
 /// `mesh`, a right hand in any position, mapping the bundled hand's frame onto the mesh's
 /// (hand_frame) and scaling by their lengths. Throws InputError naming `name` when it cannot tell
 /// the frame or when a joint would fall outside the skin.
 Skeleton fit_default_skeleton(const Mesh& mesh, const std::string& name);
+
+/// fit_default_skeleton for a right or left hand (is_left_hand): a left hand is mirrored across its
+/// frame's x, fitted, and the skeleton mirrored back, each axis `a` turned into `-M a` so that the
+/// mirrored motion keeps its sense (positive flex still curls towards the palm).
+struct FittedSkeleton {
+  Skeleton skeleton;
+  bool left = false;
+};
+FittedSkeleton fit_hand_skeleton(const Mesh& mesh, const std::string& name);
 
 }  // namespace handrig

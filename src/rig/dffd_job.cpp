@@ -1,5 +1,7 @@
 #include "rig/dffd_job.h"
 
+#include "mesh/vertex_weld.h"
+
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -85,6 +87,7 @@ Mesh apply_dffd_job(const DffdJob& job, const Mesh& rest) {
   try {
     const Deformer deformer(rest.positions, job.controls, job.options);
     out.positions = deformer.deform(job.pose);
+    close_seams(weld_equal_positions(rest.positions), out.positions);
   } catch (const InputError& e) {
     throw InputError(job.path + ": " + e.what());
   }

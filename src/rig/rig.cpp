@@ -32,7 +32,8 @@ std::vector<ControlPoint> Rig::control_points() const {
 }
 
 bool operator==(const Rig& a, const Rig& b) {
-  return a.mesh_path == b.mesh_path && a.dffd.degree == b.dffd.degree && a.dffd.cage.enabled == b.dffd.cage.enabled &&
+  return a.mesh_path == b.mesh_path && a.mesh_name == b.mesh_name && a.up_axis == b.up_axis && a.units == b.units &&
+         a.left == b.left && a.dffd.degree == b.dffd.degree && a.dffd.cage.enabled == b.dffd.cage.enabled &&
          a.dffd.cage.scale == b.dffd.cage.scale && a.points == b.points && a.skeleton == b.skeleton &&
          a.wrinkles == b.wrinkles && a.pose == b.pose;
 }

@@ -56,6 +56,10 @@ using PoseAngles = std::map<std::string, std::map<std::string, double>>;
 
 struct Rig {
   std::string mesh_path;  ///< as written in the file: relative to the rig file's folder, or absolute
+  std::string mesh_name;  ///< the mesh within a file that holds several (glTF, FBX); empty: its skinned or only one
+  std::string up_axis;    ///< the mesh file's up axis as it says ("+Y"), empty when it does not
+  std::string units;      ///< "m", "cm", "mm" or "in"; empty: not stated (DESIGN.md §4: cm)
+  bool left = false;      ///< a left hand (its skeleton mirrored: flex still curls towards the palm)
   DffdOptions dffd;       ///< degree and cage (threads is not stored)
   std::vector<RigPoint> points;
   Skeleton skeleton;

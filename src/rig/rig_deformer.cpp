@@ -13,7 +13,8 @@ DffdOptions with_threads(DffdOptions options, int threads) {
 RigDeformer::RigDeformer(Rig rig, std::span<const glm::dvec3> rest_vertices, int threads)
     : rig_(std::move(rig)),
       motions_(assign_point_motions(rig_)),
-      deformer_(rest_vertices, rig_.control_points(), with_threads(rig_.dffd, threads)) {}
+      deformer_(rest_vertices, rig_.control_points(), with_threads(rig_.dffd, threads)),
+      weld_(weld_equal_positions(rest_vertices)) {}
 
 ControlPose RigDeformer::control_pose(const JointAngles& angles) const {
   return pose_control_points(rig_, motions_, angles);
@@ -21,6 +22,7 @@ ControlPose RigDeformer::control_pose(const JointAngles& angles) const {
 
 void RigDeformer::pose(const JointAngles& angles, std::span<glm::dvec3> out) const {
   deformer_.deform(control_pose(angles), out);
+  close_seams(weld_, out);
 }
 
 std::vector<glm::dvec3> RigDeformer::pose(const JointAngles& angles) const {

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "dffd/deformer.h"
+#include "mesh/vertex_weld.h"
 #include "rig/posing.h"
 #include "rig/rig.h"
 
@@ -22,7 +23,8 @@ class RigDeformer {
 
   /// Deformed positions, Jacobians and weights of the control points for `angles`.
   ControlPose control_pose(const JointAngles& angles) const;
-  /// The posed skin: `out` has V entries.
+  /// The posed skin: `out` has V entries. Copies of one rest position (a seam split by a file's
+  /// uvs or normals, vertex_weld.h) come out equal to the bit.
   void pose(const JointAngles& angles, std::span<glm::dvec3> out) const;
   std::vector<glm::dvec3> pose(const JointAngles& angles) const;
 
@@ -30,6 +32,7 @@ class RigDeformer {
   Rig rig_;
   PointMotions motions_;
   Deformer deformer_;
+  VertexWeld weld_;
 };
 
 }  // namespace handrig

@@ -191,6 +191,18 @@ Rig rig_from_file(const JsonFile& file) {
   mesh.expect_object();
   rig.mesh_path = mesh.at("path").string();
   resolve_mesh_path(mesh.at("path"), name);
+  if (const auto n = mesh.find("name")) rig.mesh_name = n->string();
+  if (const auto up = mesh.find("up_axis")) rig.up_axis = up->string();
+  if (const auto units = root.find("units")) {
+    rig.units = units->string();
+    if (rig.units != "m" && rig.units != "cm" && rig.units != "mm" && rig.units != "in")
+      throw_json_error(name, "/units", "\"" + rig.units + "\" is not a unit: use \"m\", \"cm\", \"mm\" or \"in\"");
+  }
+  if (const auto hand = root.find("hand")) {
+    const std::string side = hand->string();
+    if (side != "right" && side != "left") throw_json_error(name, "/hand", "\"" + side + "\" is neither \"right\" nor \"left\"");
+    rig.left = side == "left";
+  }
   if (const auto dffd = root.find("dffd")) rig.dffd = read_dffd_settings(*dffd);
 
   const JsonValue list = root.at("control_points");
@@ -237,7 +249,7 @@ LoadedRig load_rig(const std::string& path) {
   if (mesh.is_relative()) mesh = fs::path(path).parent_path() / mesh;
   loaded.mesh_file = mesh.lexically_normal().string();
   try {
-    loaded.mesh = read_mesh(loaded.mesh_file);
+    loaded.mesh = read_mesh(loaded.mesh_file, {loaded.rig.mesh_name});
   } catch (const InputError& e) {
     throw_json_error(path, "/mesh/path", e.what());
   }
@@ -274,13 +286,16 @@ std::string rig_text(const Rig& rig) {
     }
     wrinkles.push_back(item);
   }
-  Ordered root{{"format", kFormat},
-               {"version", kVersion},
-               {"mesh", Ordered{{"path", rig.mesh_path}}},
-               {"dffd", dffd_settings_json(rig.dffd)},
-               {"control_points", points},
-               {"skeleton", Ordered{{"joints", joints_json(rig.skeleton)}}},
-               {"wrinkles", wrinkles}};
+  Ordered mesh{{"path", rig.mesh_path}};
+  if (!rig.mesh_name.empty()) mesh["name"] = rig.mesh_name;
+  if (!rig.up_axis.empty()) mesh["up_axis"] = rig.up_axis;
+  Ordered root{{"format", kFormat}, {"version", kVersion}, {"mesh", mesh}};
+  if (!rig.units.empty()) root["units"] = rig.units;
+  if (rig.left) root["hand"] = "left";
+  root["dffd"] = dffd_settings_json(rig.dffd);
+  root["control_points"] = points;
+  root["skeleton"] = Ordered{{"joints", joints_json(rig.skeleton)}};
+  root["wrinkles"] = wrinkles;
   if (rig.pose) root["pose"] = pose_json(*rig.pose);
   return json_text(root);
 }

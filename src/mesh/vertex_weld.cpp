@@ -1,0 +1,62 @@
+// Exact welding through a hash of the three coordinates' bits (zero's sign ignored).
+#include "mesh/vertex_weld.h"
+
+#include <cstdint>
+#include <cstring>
+#include <unordered_map>
+
+namespace handrig {
+namespace {
+
+struct Key {
+  std::uint64_t bits[3];
+  friend bool operator==(const Key&, const Key&) = default;
+};
+
+struct KeyHash {
+  std::size_t operator()(const Key& k) const {
+    std::uint64_t h = 1469598103934665603ull;
+    for (std::uint64_t b : k.bits) h = (h ^ b) * 1099511628211ull + (h >> 29);
+    return static_cast<std::size_t>(h);
+  }
+};
+
+Key key_of(const Vec3& p) {
+  Key k;
+  for (int i = 0; i < 3; ++i) {
+    const double c = p[i] == 0.0 ? 0.0 : p[i];  // -0.0 and 0.0 are one place
+    std::memcpy(&k.bits[i], &c, sizeof c);
+  }
+  return k;
+}
+
+}  // namespace
+
+VertexWeld weld_equal_positions(std::span<const Vec3> positions) {
+  VertexWeld weld;
+  weld.welded.resize(positions.size());
+  std::unordered_map<Key, int, KeyHash> seen;
+  seen.reserve(positions.size());
+  for (std::size_t v = 0; v < positions.size(); ++v) {
+    const auto [it, inserted] = seen.try_emplace(key_of(positions[v]), static_cast<int>(weld.first.size()));
+    if (inserted) weld.first.push_back(static_cast<int>(v));
+    weld.welded[v] = it->second;
+  }
+  return weld;
+}
+
+Mesh welded_mesh(const Mesh& mesh, const VertexWeld& weld) {
+  Mesh out = mesh;
+  out.positions.resize(weld.first.size());
+  for (std::size_t u = 0; u < weld.first.size(); ++u) out.positions[u] = mesh.positions[weld.first[u]];
+  for (auto& t : out.triangles)
+    for (int& i : t) i = weld.welded[i];
+  return out;
+}
+
+void close_seams(const VertexWeld& weld, std::span<Vec3> positions) {
+  if (weld.identity()) return;
+  for (std::size_t v = 0; v < positions.size(); ++v) positions[v] = positions[weld.first[weld.welded[v]]];
+}
+
+}  // namespace handrig

@@ -1,0 +1,383 @@
+// The test family of hands (hand_family.h): CGAL's edge collapse, seams, tinygltf's writer and
+// Assimp's exporter, all behind the header.
+#include "support/hand_family.h"
+
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Count_stop_predicate.h>
+#include <CGAL/Surface_mesh_simplification/edge_collapse.h>
+#include <assimp/Exporter.hpp>
+#include <assimp/Importer.hpp>
+#include <assimp/scene.h>
+#include <tiny_gltf.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+#include "mesh/mesh_io.h"
+#include "mesh/normals.h"
+#include "rig/bone_layout.h"
+#include "rig/rig_file.h"
+#include "rig/rigid.h"
+
+namespace handrig::testing {
+namespace {
+
+using Kernel = CGAL::Simple_cartesian<double>;
+using SurfaceMesh = CGAL::Surface_mesh<Kernel::Point_3>;
+namespace SMS = CGAL::Surface_mesh_simplification;
+
+const char* const kDigits[] = {"thumb", "index", "middle", "ring", "pinky"};
+
+Vec3 times(const std::array<double, 9>& m, const Vec3& v) {
+  return {m[0] * v.x + m[1] * v.y + m[2] * v.z, m[3] * v.x + m[4] * v.y + m[5] * v.z, m[6] * v.x + m[7] * v.y + m[8] * v.z};
+}
+
+double determinant(const std::array<double, 9>& m) {
+  return m[0] * (m[4] * m[8] - m[5] * m[7]) - m[1] * (m[3] * m[8] - m[5] * m[6]) + m[2] * (m[3] * m[7] - m[4] * m[6]);
+}
+
+template <class T>
+int add_data(tinygltf::Model& model, const std::vector<T>& values, int target) {
+  tinygltf::Buffer& buffer = model.buffers[0];
+  while (buffer.data.size() % 4) buffer.data.push_back(0);
+  tinygltf::BufferView view;
+  view.buffer = 0;
+  view.byteOffset = buffer.data.size();
+  view.byteLength = values.size() * sizeof(T);
+  view.target = target;
+  const auto* bytes = reinterpret_cast<const unsigned char*>(values.data());
+  buffer.data.insert(buffer.data.end(), bytes, bytes + view.byteLength);
+  model.bufferViews.push_back(view);
+  return static_cast<int>(model.bufferViews.size()) - 1;
+}
+
+int add_accessor(tinygltf::Model& model, int view, int component, int type, std::size_t count) {
+  tinygltf::Accessor a;
+  a.bufferView = view;
+  a.byteOffset = 0;
+  a.componentType = component;
+  a.type = type;
+  a.count = count;
+  model.accessors.push_back(a);
+  return static_cast<int>(model.accessors.size()) - 1;
+}
+
+}  // namespace
+
+Mesh decimated(const Mesh& mesh, int vertices) {
+  SurfaceMesh sm;
+  std::vector<SurfaceMesh::Vertex_index> v;
+  for (const Vec3& p : mesh.positions) v.push_back(sm.add_vertex(Kernel::Point_3(p.x, p.y, p.z)));
+  for (const auto& t : mesh.triangles)
+    if (sm.add_face(v[t[0]], v[t[1]], v[t[2]]) == SurfaceMesh::null_face()) throw std::runtime_error("decimated: not a manifold mesh");
+  SMS::Count_stop_predicate<SurfaceMesh> stop(static_cast<std::size_t>(3 * vertices));  // edges of a closed mesh: about 3 V
+  SMS::edge_collapse(sm, stop);
+  sm.collect_garbage();
+  Mesh out;
+  for (const auto vi : sm.vertices()) {
+    const auto& p = sm.point(vi);
+    out.positions.push_back({p.x(), p.y(), p.z()});
+  }
+  for (const auto f : sm.faces()) {
+    std::array<int, 3> t;
+    int k = 0;
+    for (const auto vi : sm.vertices_around_face(sm.halfedge(f))) t[k++] = static_cast<int>(vi.idx());
+    out.triangles.push_back(t);
+  }
+  return out;
+}
+
+Mesh with_uv_seams(const Mesh& mesh, const Vec3& back) {
+  Mesh out;
+  out.positions = mesh.positions;
+  std::vector<int> chart(mesh.triangles.size());
+  for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
+    const auto& t = mesh.triangles[f];
+    const Vec3 n = cross(mesh.positions[t[1]] - mesh.positions[t[0]], mesh.positions[t[2]] - mesh.positions[t[0]]);
+    chart[f] = dot(n, back) >= 0 ? 1 : 0;
+  }
+  // A vertex's copy per chart: the original for the first chart it meets, a new vertex for the other.
+  std::vector<std::array<int, 2>> copy(mesh.positions.size(), {-1, -1});
+  for (std::size_t f = 0; f < mesh.triangles.size(); ++f)
+    for (int v : mesh.triangles[f])
+      if (copy[v][0] < 0 && copy[v][1] < 0) copy[v][chart[f]] = v;
+  for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
+    std::array<int, 3> t;
+    for (int k = 0; k < 3; ++k) {
+      const int v = mesh.triangles[f][k];
+      if (copy[v][chart[f]] < 0) {
+        copy[v][chart[f]] = static_cast<int>(out.positions.size());
+        out.positions.push_back(mesh.positions[v]);
+      }
+      t[k] = copy[v][chart[f]];
+    }
+    out.triangles.push_back(t);
+  }
+  // Planar uvs per chart: the two axes square to `back`, the back chart on the right half.
+  Vec3 u = normalized(cross(back, std::abs(back.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0}));
+  const Vec3 w = cross(back, u);
+  Box3 box;
+  for (const Vec3& p : mesh.positions) box.extend({dot(p, u), dot(p, w), 0});
+  std::vector<int> chart_of_vertex(out.positions.size(), 0);
+  for (std::size_t f = 0; f < out.triangles.size(); ++f)
+    for (int v : out.triangles[f]) chart_of_vertex[v] = chart[f];
+  for (std::size_t v = 0; v < out.positions.size(); ++v) {
+    const Vec3& p = out.positions[v];
+    const double s = (dot(p, u) - box.lo.x) / (box.hi.x - box.lo.x), r = (dot(p, w) - box.lo.y) / (box.hi.y - box.lo.y);
+    out.uvs.push_back({0.5 * s + 0.5 * chart_of_vertex[v], r});
+  }
+  out.uv_triangles = out.triangles;
+  out.normals = vertex_normals(out.positions, out.triangles);
+  out.normal_triangles = out.triangles;
+  return out;
+}
+
+FamilyHand bundled_family_hand(const std::string& source_dir, int vertices) {
+  const Mesh full = read_mesh(source_dir + "/assets/hand.obj");
+  const Rig rig = read_rig(source_dir + "/assets/hand.rig.json");
+  FamilyHand hand;
+  hand.name = "bundled";
+  hand.truth = rig.skeleton;
+  const BoneLayout layout = bone_layout(full.positions, rig.skeleton);
+  for (const char* d : kDigits) {
+    const std::string last = std::string(d) == "thumb" ? "thumb_ip" : std::string(d) + "_dip";
+    hand.tips[std::string(d) + "_tip"] = layout.tips[*rig.skeleton.find(last)];
+  }
+  const Mesh simple = decimated(full, vertices);
+  // Seams between palm and back: the back is +z in the bundled hand.
+  hand.mesh = with_uv_seams(simple, {0, 0, 1});
+  hand.length = distance(hand.tips.at("middle_tip"), rig.skeleton.joint(*rig.skeleton.find("wrist")).center);
+  return hand;
+}
+
+FamilyHand transformed(const FamilyHand& hand, const std::array<double, 9>& m, const Vec3& t, const std::string& name) {
+  FamilyHand out = hand;
+  out.name = name;
+  const bool mirror = determinant(m) < 0;
+  const double scale = std::cbrt(std::abs(determinant(m)));
+  for (Vec3& p : out.mesh.positions) p = times(m, p) + t;
+  for (Vec3& n : out.mesh.normals) n = normalized(times(m, n));
+  if (mirror) {
+    for (auto& tri : out.mesh.triangles) std::swap(tri[1], tri[2]);
+    for (auto& tri : out.mesh.uv_triangles) std::swap(tri[1], tri[2]);
+    for (auto& tri : out.mesh.normal_triangles) std::swap(tri[1], tri[2]);
+    out.left = !hand.left;
+  }
+  std::vector<Joint> joints = hand.truth.joints();
+  for (Joint& j : joints) {
+    j.center = times(m, j.center) + t;
+    for (Dof& d : j.dofs) d.axis = normalized(times(m, d.axis) * (mirror ? -1.0 : 1.0));
+  }
+  out.truth = Skeleton(std::move(joints));
+  for (auto& [k, p] : out.tips) p = times(m, p) + t;
+  out.length = hand.length * scale;
+  return out;
+}
+
+FamilyHand without_wrist_cap(const FamilyHand& hand, double fraction) {
+  FamilyHand out = hand;
+  out.name = hand.name + "_open";
+  const Vec3 wrist = hand.truth.joint(*hand.truth.find("wrist")).center;
+  const Vec3 along = normalized(hand.tips.at("middle_tip") - wrist);
+  double lowest = INFINITY;
+  for (const Vec3& p : hand.mesh.positions) lowest = std::min(lowest, dot(p - wrist, along));
+  const double cut = lowest + fraction * hand.length;
+  Mesh& m = out.mesh;
+  std::vector<std::array<int, 3>> tris, uvt, nt;
+  for (std::size_t f = 0; f < m.triangles.size(); ++f) {
+    bool below = true;
+    for (int v : m.triangles[f]) below = below && dot(m.positions[v] - wrist, along) < cut;
+    if (below) continue;
+    tris.push_back(m.triangles[f]);
+    if (!m.uv_triangles.empty()) uvt.push_back(m.uv_triangles[f]);
+    if (!m.normal_triangles.empty()) nt.push_back(m.normal_triangles[f]);
+  }
+  m.triangles = tris;
+  m.uv_triangles = uvt;
+  m.normal_triangles = nt;
+  // Vertices no triangle uses any more go, keeping the order of the rest.
+  std::vector<int> renumber(m.positions.size(), -1);
+  for (const auto& t : m.triangles)
+    for (int v : t) renumber[v] = 0;
+  Mesh kept = m;
+  kept.positions.clear();
+  kept.uvs.clear();
+  kept.normals.clear();
+  for (std::size_t v = 0; v < m.positions.size(); ++v)
+    if (renumber[v] == 0) {
+      renumber[v] = static_cast<int>(kept.positions.size());
+      kept.positions.push_back(m.positions[v]);
+      if (!m.uvs.empty()) kept.uvs.push_back(m.uvs[v]);
+      if (!m.normals.empty()) kept.normals.push_back(m.normals[v]);
+    }
+  for (auto* list : {&kept.triangles, &kept.uv_triangles, &kept.normal_triangles})
+    for (auto& t : *list)
+      for (int& i : t) i = renumber[i];
+  out.mesh = kept;
+  return out;
+}
+
+std::string webxr_name(const std::string& joint) {
+  if (joint == "wrist") return "wrist";
+  const std::string digit = joint.substr(0, joint.find('_')), seg = joint.substr(joint.find('_') + 1);
+  if (digit == "thumb") {
+    const std::map<std::string, std::string> t{{"cmc", "thumb-metacarpal"}, {"mcp", "thumb-phalanx-proximal"},
+                                               {"ip", "thumb-phalanx-distal"}, {"tip", "thumb-tip"}};
+    return t.at(seg);
+  }
+  const std::map<std::string, std::string> f{{"cmc", "metacarpal"}, {"mcp", "phalanx-proximal"}, {"pip", "phalanx-intermediate"},
+                                             {"dip", "phalanx-distal"}, {"tip", "tip"}};
+  return digit + "-finger-" + f.at(seg);
+}
+
+std::string mixamo_name(const std::string& joint, bool left) {
+  const std::string hand = std::string("mixamorig:") + (left ? "LeftHand" : "RightHand");
+  if (joint == "wrist") return hand;
+  std::string digit = joint.substr(0, joint.find('_'));
+  const std::string seg = joint.substr(joint.find('_') + 1);
+  digit[0] = static_cast<char>(std::toupper(digit[0]));
+  const std::map<std::string, int> finger{{"cmc", 0}, {"mcp", 1}, {"pip", 2}, {"dip", 3}, {"tip", 4}};
+  const std::map<std::string, int> thumb{{"cmc", 1}, {"mcp", 2}, {"ip", 3}, {"tip", 4}};
+  const int n = digit == "Thumb" ? thumb.at(seg) : finger.at(seg);
+  if (n == 0) return "";  // Mixamo has no finger metacarpals
+  return hand + digit + std::to_string(n);
+}
+
+void write_skinned_gltf(const std::string& path, const FamilyHand& hand, std::string (*name_of)(const std::string&),
+                        const std::vector<std::string>& order) {
+  std::vector<std::string> names = order;
+  if (names.empty()) {
+    for (const Joint& j : hand.truth.joints()) names.push_back(j.name);
+    for (const auto& [k, p] : hand.tips) names.push_back(k);
+  }
+  std::map<std::string, Vec3> place;
+  for (const Joint& j : hand.truth.joints()) place[j.name] = j.center;
+  for (const auto& [k, p] : hand.tips) place[k] = p;
+  std::vector<std::string> written;
+  for (const std::string& n : names)
+    if (!name_of(n).empty()) written.push_back(n);
+
+  const Mesh& mesh = hand.mesh;
+  const BoneLayout layout = bone_layout(mesh.positions, hand.truth);
+  std::vector<float> positions, normals, uvs, weights, ibm;
+  std::vector<std::uint16_t> joints;
+  std::vector<std::uint32_t> indices;
+  const std::vector<Vec3> vn = vertex_normals(mesh.positions, mesh.triangles);
+  for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
+    for (int c = 0; c < 3; ++c) positions.push_back(static_cast<float>(mesh.positions[v][c]));
+    for (int c = 0; c < 3; ++c) normals.push_back(static_cast<float>(vn[v][c]));
+    uvs.push_back(static_cast<float>(mesh.uvs.empty() ? 0.0 : mesh.uvs[v][0]));
+    uvs.push_back(static_cast<float>(mesh.uvs.empty() ? 0.0 : 1.0 - mesh.uvs[v][1]));
+    const int owner = layout.owner[v] >= 0 ? layout.owner[v] : *hand.truth.find("wrist");
+    const auto it = std::find(written.begin(), written.end(), hand.truth.joint(owner).name);
+    const int index = it == written.end() ? 0 : static_cast<int>(it - written.begin());
+    joints.insert(joints.end(), {static_cast<std::uint16_t>(index), 0, 0, 0});
+    weights.insert(weights.end(), {1.0f, 0.0f, 0.0f, 0.0f});
+  }
+  for (const auto& t : mesh.triangles)
+    for (int v : t) indices.push_back(static_cast<std::uint32_t>(v));
+
+  tinygltf::Model model;
+  model.asset.version = "2.0";
+  model.asset.generator = "handrig tests";
+  model.buffers.resize(1);
+  const int pos = add_accessor(model, add_data(model, positions, TINYGLTF_TARGET_ARRAY_BUFFER), TINYGLTF_COMPONENT_TYPE_FLOAT,
+                               TINYGLTF_TYPE_VEC3, mesh.positions.size());
+  Box3 box;
+  for (std::size_t v = 0; v < mesh.positions.size(); ++v) box.extend({positions[3 * v], positions[3 * v + 1], positions[3 * v + 2]});
+  model.accessors[pos].minValues = {box.lo.x, box.lo.y, box.lo.z};
+  model.accessors[pos].maxValues = {box.hi.x, box.hi.y, box.hi.z};
+  const int nor = add_accessor(model, add_data(model, normals, TINYGLTF_TARGET_ARRAY_BUFFER), TINYGLTF_COMPONENT_TYPE_FLOAT,
+                               TINYGLTF_TYPE_VEC3, mesh.positions.size());
+  const int tex = add_accessor(model, add_data(model, uvs, TINYGLTF_TARGET_ARRAY_BUFFER), TINYGLTF_COMPONENT_TYPE_FLOAT,
+                               TINYGLTF_TYPE_VEC2, mesh.positions.size());
+  const int jnt = add_accessor(model, add_data(model, joints, TINYGLTF_TARGET_ARRAY_BUFFER), TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
+                               TINYGLTF_TYPE_VEC4, mesh.positions.size());
+  const int wgt = add_accessor(model, add_data(model, weights, TINYGLTF_TARGET_ARRAY_BUFFER), TINYGLTF_COMPONENT_TYPE_FLOAT,
+                               TINYGLTF_TYPE_VEC4, mesh.positions.size());
+  const int idx = add_accessor(model, add_data(model, indices, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER),
+                               TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR, indices.size());
+
+  tinygltf::Primitive prim;
+  prim.attributes = {{"POSITION", pos}, {"NORMAL", nor}, {"TEXCOORD_0", tex}, {"JOINTS_0", jnt}, {"WEIGHTS_0", wgt}};
+  prim.indices = idx;
+  prim.mode = TINYGLTF_MODE_TRIANGLES;
+  tinygltf::Mesh gmesh;
+  gmesh.name = "Hand";
+  gmesh.primitives.push_back(prim);
+  model.meshes.push_back(gmesh);
+
+  // Node 0: the root, holding the mesh node and the joints side by side (a flat list).
+  tinygltf::Node root;
+  root.name = "HandRoot";
+  model.nodes.push_back(root);
+  tinygltf::Node mesh_node;
+  mesh_node.name = "HandMesh";
+  mesh_node.mesh = 0;
+  mesh_node.skin = 0;
+  model.nodes.push_back(mesh_node);
+  model.nodes[0].children.push_back(1);
+  tinygltf::Skin skin;
+  for (const std::string& n : written) {
+    tinygltf::Node joint;
+    joint.name = name_of(n);
+    const Vec3 p = place.at(n);
+    joint.translation = {static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)};
+    model.nodes.push_back(joint);
+    const int node = static_cast<int>(model.nodes.size()) - 1;
+    model.nodes[0].children.push_back(node);
+    skin.joints.push_back(node);
+    const float m[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, -static_cast<float>(joint.translation[0]),
+                         -static_cast<float>(joint.translation[1]), -static_cast<float>(joint.translation[2]), 1};
+    ibm.insert(ibm.end(), m, m + 16);
+  }
+  skin.inverseBindMatrices =
+      add_accessor(model, add_data(model, ibm, 0), TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_MAT4, written.size());
+  model.skins.push_back(skin);
+  tinygltf::Scene scene;
+  scene.nodes = {0};
+  model.scenes.push_back(scene);
+  model.defaultScene = 0;
+
+  const bool binary = path.ends_with(".glb");
+  tinygltf::TinyGLTF writer;
+  if (!writer.WriteGltfSceneToFile(&model, path, true, true, !binary, binary)) throw std::runtime_error("cannot write " + path);
+}
+
+bool convert_with_assimp(const std::string& from, const std::string& to, const std::string& format_id,
+                         const std::map<std::string, std::string>& rename) {
+  Assimp::Importer importer;
+  const aiScene* scene = importer.ReadFile(from, 0);
+  if (!scene) throw std::runtime_error("Assimp cannot read " + from + ": " + importer.GetErrorString());
+  aiScene* editable = const_cast<aiScene*>(scene);
+  const auto renamed = [&](aiString& s) {
+    if (const auto it = rename.find(s.C_Str()); it != rename.end()) s.Set(it->second);
+  };
+  std::vector<aiNode*> stack{editable->mRootNode};
+  while (!stack.empty()) {
+    aiNode* n = stack.back();
+    stack.pop_back();
+    renamed(n->mName);
+    for (unsigned c = 0; c < n->mNumChildren; ++c) stack.push_back(n->mChildren[c]);
+  }
+  for (unsigned m = 0; m < editable->mNumMeshes; ++m)
+    for (unsigned b = 0; b < editable->mMeshes[m]->mNumBones; ++b) renamed(editable->mMeshes[m]->mBones[b]->mName);
+  Assimp::Exporter exporter;
+  bool known = false;
+  for (std::size_t k = 0; k < exporter.GetExportFormatCount(); ++k) known = known || format_id == exporter.GetExportFormatDescription(k)->id;
+  if (!known) return false;
+  if (exporter.Export(editable, format_id, to) != AI_SUCCESS) throw std::runtime_error("Assimp cannot write " + to + ": " + exporter.GetErrorString());
+  return true;
+}
+
+std::string assimp_export_formats() {
+  Assimp::Exporter exporter;
+  std::string s;
+  for (std::size_t k = 0; k < exporter.GetExportFormatCount(); ++k) s += std::string(k ? " " : "") + exporter.GetExportFormatDescription(k)->id;
+  return s;
+}
+
+}  // namespace handrig::testing

@@ -1,0 +1,71 @@
+#pragma once
+// Hands nobody tuned the rig for, made by the tests from the bundled hand (assets/hand.obj and its
+// rig's skeleton): decimated by CGAL's edge collapse, UV seams split, turned, scaled to metres,
+// mirrored, posed, lengthened, opened at the wrist; written as skinned glTF (tinygltf) with a flat
+// list of WebXR-named joints and tip joints, or through Assimp's exporter with Mixamo names. The
+// true joints travel with each hand so that a test can compare what import and fitting find.
+#include <array>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "mesh/mesh.h"
+#include "rig/skeleton.h"
+
+namespace handrig::testing {
+
+/// `mesh` simplified by CGAL's edge collapse (Lindstrom-Turk) to about `vertices` vertices; a closed
+/// mesh stays closed. Texture coordinates and normals are dropped.
+Mesh decimated(const Mesh& mesh, int vertices);
+
+/// `mesh` with UV seams: each triangle goes to the palm chart or the back chart by the sign of its
+/// normal along `back`, gets planar texture coordinates in its chart, and every vertex shared by
+/// both charts is split into one copy per chart (the copies' positions equal to the bit). Vertex
+/// order: the originals in order, then the copies.
+Mesh with_uv_seams(const Mesh& mesh, const Vec3& back);
+
+/// A hand of the family: its skin, and its true skeleton in the default names (centres and axes,
+/// moved with the skin) with the fingertips.
+struct FamilyHand {
+  std::string name;
+  Mesh mesh;
+  Skeleton truth;
+  std::map<std::string, Vec3> tips;  ///< `{digit}_tip`
+  bool left = false;
+  double length = 0;  ///< wrist to the middle fingertip, mesh units
+};
+
+/// The bundled hand decimated to about `vertices` vertices with seams, its skeleton and tips, in
+/// centimetres as bundled. `source_dir` is the source tree (HANDRIG_SOURCE_DIR).
+FamilyHand bundled_family_hand(const std::string& source_dir, int vertices);
+
+/// A rigid motion or mirror x -> m x + t applied to the hand (mesh, centres, tips, axes: a mirror
+/// turns each axis `a` into `-m a` and reverses the triangles).
+FamilyHand transformed(const FamilyHand& hand, const std::array<double, 9>& m, const Vec3& t, const std::string& name);
+
+/// The skin's triangles whose three vertices lie within `fraction` of the hand's length from the
+/// wrist end (below the wrist joint) removed: a wrist without a cap.
+FamilyHand without_wrist_cap(const FamilyHand& hand, double fraction);
+
+/// The WebXR name of a default joint or tip (`index_mcp` -> `index-finger-phalanx-proximal`).
+std::string webxr_name(const std::string& joint);
+/// The Mixamo name (`index_mcp` -> `mixamorig:RightHandIndex1`, left: `LeftHand...`).
+std::string mixamo_name(const std::string& joint, bool left);
+
+/// Writes the hand as a skinned glTF 2.0 file (.glb or .gltf by extension) with tinygltf: one mesh
+/// with positions, normals and uvs; a flat list of joints (all children of one root node, no parent
+/// chain) named by `name_of`, tips included, each vertex weighted fully to its nearest bone; the
+/// joints listed in `order` (default: the skeleton's order, then the tips).
+void write_skinned_gltf(const std::string& path, const FamilyHand& hand, std::string (*name_of)(const std::string&),
+                        const std::vector<std::string>& order = {});
+
+/// Converts a glTF file to another format through Assimp's importer and exporter (`format_id`:
+/// "fbx", "collada"), renaming the nodes and bones by `rename`. Returns false when Assimp cannot
+/// export that format.
+bool convert_with_assimp(const std::string& from, const std::string& to, const std::string& format_id,
+                         const std::map<std::string, std::string>& rename);
+
+/// The ids of the formats Assimp can export, space-separated.
+std::string assimp_export_formats();
+
+}  // namespace handrig::testing

@@ -1,0 +1,213 @@
+// Hands nobody tuned the rig for (tests/support/hand_family.h), made from the bundled hand,
+// written as skinned glTF (and FBX through Assimp), read back, rigged from the file's skeleton and
+// by the default fit, and posed.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <numbers>
+
+#include "exchange/hand_import.h"
+#include "exchange/mesh_formats.h"
+#include "mesh/mesh_io.h"
+#include "mesh/vertex_weld.h"
+#include "rig/autorig.h"
+#include "rig/knuckle_frame.h"
+#include "rig/morphology.h"
+#include "rig/rig_deformer.h"
+#include "rig/rig_file.h"
+#include "support/hand_family.h"
+#include "support/temp_dir.h"
+
+namespace handrig {
+namespace {
+
+using testing::FamilyHand;
+
+constexpr int kVertices = 1200;
+
+std::array<double, 9> scaled(const std::array<double, 9>& m, double s) {
+  std::array<double, 9> r = m;
+  for (double& x : r) x *= s;
+  return r;
+}
+std::array<double, 9> product(const std::array<double, 9>& a, const std::array<double, 9>& b) {
+  std::array<double, 9> r{};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      for (int k = 0; k < 3; ++k) r[3 * i + j] += a[3 * i + k] * b[3 * k + j];
+  return r;
+}
+// Fingers along -Y in metres (turned 180 degrees about z), as the third-party hand.
+const std::array<double, 9> kDownY = {-0.01, 0, 0, 0, -0.01, 0, 0, 0, 0.01};
+const std::array<double, 9> kMirrorX = {-1, 0, 0, 0, 1, 0, 0, 0, 1};
+const std::array<double, 9> kRotX90 = {1, 0, 0, 0, 0, -1, 0, 1, 0};
+const std::array<double, 9> kRotZ90 = {0, -1, 0, 1, 0, 0, 0, 0, 1};
+
+double angle_deg(const Vec3& a, const Vec3& b) {
+  return std::acos(std::clamp(dot(normalized(a), normalized(b)), -1.0, 1.0)) * 180 / std::numbers::pi;
+}
+
+/// The bundled hand posed (thumb spread) or morphed (long fingers) before decimation.
+FamilyHand base_hand(const std::string& variant) {
+  static const FamilyHand plain = testing::bundled_family_hand(HANDRIG_SOURCE_DIR, kVertices);
+  if (variant == "plain") return plain;
+  const Rig rig = read_rig(std::string(HANDRIG_SOURCE_DIR) + "/assets/hand.rig.json");
+  const Mesh full = read_mesh(std::string(HANDRIG_SOURCE_DIR) + "/assets/hand.obj");
+  FamilyHand hand;
+  hand.name = variant;
+  Mesh rest = full;
+  Skeleton skeleton = rig.skeleton;
+  std::map<std::string, Vec3> tips = plain.tips;
+  if (variant == "thumb_spread") {
+    JointAngles angles = rig.skeleton.rest_angles();
+    const int cmc = *rig.skeleton.find("thumb_cmc");
+    angles[cmc][*rig.skeleton.find_dof(cmc, "abduct")] = 35;
+    const RigDeformer deformer(rig, full.positions);
+    rest.positions = deformer.pose(angles);
+    const std::vector<Rigid> fk = forward_kinematics(rig.skeleton, angles);
+    std::vector<Joint> joints = rig.skeleton.joints();
+    for (std::size_t j = 0; j < joints.size(); ++j) {
+      const int p = joints[j].parent;
+      if (p < 0) continue;
+      joints[j].center = fk[p](joints[j].center);
+      for (Dof& d : joints[j].dofs) d.axis = fk[p].rotation * d.axis;
+    }
+    skeleton = Skeleton(joints);
+    tips["thumb_tip"] = fk[*rig.skeleton.find("thumb_ip")](tips["thumb_tip"]);
+  } else if (variant == "long_fingers") {
+    MorphParameters parameters;
+    for (const char* f : {"index", "middle", "ring", "pinky"}) parameters[std::string("finger_length.") + f] = 1.2;
+    const MorphResult morphed = morph(rig, full, parameters);
+    rest = morphed.mesh;
+    skeleton = morphed.rig.skeleton;
+    for (const char* f : {"index", "middle", "ring", "pinky"}) {
+      const std::string dip = std::string(f) + "_dip", tip = std::string(f) + "_tip", mcp = std::string(f) + "_mcp";
+      const Vec3 old_mcp = rig.skeleton.joint(*rig.skeleton.find(mcp)).center;
+      const Vec3 new_mcp = skeleton.joint(*skeleton.find(mcp)).center;
+      tips[tip] = new_mcp + (plain.tips.at(tip) - old_mcp) * 1.2;
+    }
+  }
+  hand.truth = skeleton;
+  hand.tips = tips;
+  hand.mesh = testing::with_uv_seams(testing::decimated(rest, kVertices), {0, 0, 1});
+  hand.length = distance(tips.at("middle_tip"), skeleton.joint(*skeleton.find("wrist")).center);
+  return hand;
+}
+
+struct Case {
+  std::string name;
+  std::string base;
+  std::array<double, 9> m;
+  bool open = false;
+};
+
+class HandFamily : public testing::TempDirTest, public ::testing::WithParamInterface<Case> {
+ protected:
+  static void SetUpTestSuite() { exchange::register_exchange_formats(); }
+
+  FamilyHand hand() const {
+    const Case& c = GetParam();
+    FamilyHand h = testing::transformed(base_hand(c.base), c.m, {0.01, -0.02, 0.03}, c.name);
+    if (c.open) h = testing::without_wrist_cap(h, 0.03);
+    return h;
+  }
+};
+
+/// The joints and flex axes of `got` against the truth: within 4% of the hand's length and 15 degrees.
+void expect_close_skeleton(const Skeleton& got, const FamilyHand& hand, const std::string& what) {
+  for (const Joint& truth : hand.truth.joints()) {
+    const std::optional<int> j = got.find(truth.name);
+    ASSERT_TRUE(j) << what << ": no " << truth.name;
+    const Joint& joint = got.joint(*j);
+    EXPECT_LE(distance(joint.center, truth.center), 0.04 * hand.length) << what << ": " << truth.name << " is "
+                                                                         << distance(joint.center, truth.center) / hand.length * 100
+                                                                         << "% of the hand's length away";
+    ASSERT_EQ(joint.dofs.size(), truth.dofs.size()) << truth.name;
+    EXPECT_LE(angle_deg(joint.dofs[0].axis, truth.dofs[0].axis), 15.0) << what << ": " << truth.name << "'s flex axis";
+  }
+}
+
+/// Poses `rig` over the file's vertices: every vertex finite, every seam copy equal to its first
+/// copy bit for bit, and a bent index curling towards the palm.
+void expect_poses(const Rig& rig, const Mesh& mesh, bool left, const std::string& what) {
+  const RigDeformer deformer(rig, mesh.positions);
+  const VertexWeld weld = weld_equal_positions(mesh.positions);
+  ASSERT_GT(weld.copies(), 0u);
+  const Skeleton& s = rig.skeleton;
+  const auto set = [&](JointAngles& a, const std::string& joint, double deg) { a[*s.find(joint)][0] = deg; };
+  JointAngles pip = s.rest_angles(), mcp = s.rest_angles(), fist = s.rest_angles();
+  set(pip, "index_pip", 90);
+  set(mcp, "middle_mcp", 90);
+  for (const char* f : {"index", "middle", "ring", "pinky"}) {
+    set(fist, std::string(f) + "_mcp", 85);
+    set(fist, std::string(f) + "_pip", 100);
+    set(fist, std::string(f) + "_dip", 60);
+  }
+  set(fist, "thumb_mcp", 40);
+  set(fist, "thumb_ip", 50);
+  for (const auto& [name, angles] : {std::pair{"index PIP 90", pip}, std::pair{"middle MCP 90", mcp}, std::pair{"fist", fist}}) {
+    const std::vector<Vec3> posed = deformer.pose(angles);
+    std::size_t bad = 0, open = 0;
+    for (std::size_t v = 0; v < posed.size(); ++v) {
+      bad += !is_finite(posed[v]);
+      const Vec3& first = posed[weld.first[weld.welded[v]]];
+      open += std::memcmp(&posed[v], &first, sizeof(Vec3)) != 0;
+    }
+    EXPECT_EQ(bad, 0u) << what << ", " << name << ": non-finite vertices";
+    EXPECT_EQ(open, 0u) << what << ", " << name << ": seam copies apart";
+  }
+  // The bent index's tip moves towards the palm.
+  std::map<std::string, Vec3> centres;
+  for (const Joint& j : s.joints()) centres[j.name] = j.center;
+  const Vec3 palmar = -knuckle_frame(centres, left).back;
+  const std::vector<Vec3> posed = deformer.pose(pip);
+  const Vec3 dip = centres.at("index_dip"), pipc = centres.at("index_pip");
+  double moved = 0;
+  for (std::size_t v = 0; v < mesh.positions.size(); ++v)
+    if (dot(mesh.positions[v] - dip, normalized(dip - pipc)) > 0) moved += dot(posed[v] - mesh.positions[v], palmar);
+  EXPECT_GT(moved, 0) << what << ": index PIP 90 does not curl towards the palm";
+}
+
+TEST_P(HandFamily, RiggedFromTheFilesSkeleton) {
+  const FamilyHand h = hand();
+  const std::string file = path(h.name + ".glb");
+  testing::write_skinned_gltf(file, h, testing::webxr_name);
+
+  const MeshFile read = read_mesh_file(file);
+  EXPECT_EQ(read.mesh.vertex_count(), h.mesh.vertex_count());
+  EXPECT_EQ(read.info.units, "m");
+  EXPECT_EQ(read.info.joints.size(), h.truth.size() + h.tips.size());
+
+  const exchange::ImportedHand from_file = exchange::import_hand(file, {});
+  EXPECT_EQ(from_file.left, h.left) << h.name;
+  expect_close_skeleton(from_file.skeleton, h, h.name + " (file's skeleton)");
+  const Rig rig = autorig(from_file.mesh, from_file.skeleton, file);
+  check_rig_mesh(rig, from_file.mesh, "rig");
+  expect_poses(rig, from_file.mesh, from_file.left, h.name + " (file's skeleton)");
+}
+
+TEST_P(HandFamily, RiggedByTheDefaultFit) {
+  const FamilyHand h = hand();
+  const std::string file = path(h.name + ".glb");
+  testing::write_skinned_gltf(file, h, testing::webxr_name);
+  exchange::HandImportOptions fit;
+  fit.fit = true;
+  const exchange::ImportedHand fitted = exchange::import_hand(file, fit);
+  EXPECT_EQ(fitted.left, h.left) << h.name << " (fitted)";
+  expect_close_skeleton(fitted.skeleton, h, h.name + " (default fit)");
+  const Rig rig = autorig(fitted.mesh, fitted.skeleton, file);
+  expect_poses(rig, fitted.mesh, fitted.left, h.name + " (default fit)");
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Hands, HandFamily,
+    ::testing::Values(Case{"right_m_down_y", "plain", kDownY}, Case{"left", "plain", product(kMirrorX, kDownY)},
+                      Case{"thumb_spread", "thumb_spread", kDownY}, Case{"long_fingers", "long_fingers", kDownY},
+                      Case{"rotated", "plain", product(kRotZ90, scaled(kRotX90, 0.01))},
+                      Case{"open_wrist", "plain", kDownY, true}),
+    [](const auto& info) { return info.param.name; });
+
+}  // namespace
+}  // namespace handrig
