@@ -121,23 +121,24 @@ std::optional<FileSkeleton> file_hand_skeleton(const MeshFileInfo& info, const s
                      (u.empty() ? std::string() : "; names not understood: " + u) +
                      "; map them with --joint-map FILE, or fit the default skeleton with --fit");
   }
-  // A finger without a metacarpal joint (Mixamo, Unreal 4): placed between the wrist and its MCP as
-  // in the bundled hand.
-  const std::map<std::string, Vec3> ref = template_centres();
-  for (const char* f : kFingers) {
-    const std::string cmc = std::string(f) + "_cmc", mcp = std::string(f) + "_mcp";
-    if (centres.count(cmc)) continue;
-    const Vec3 r = ref.at(mcp) - ref.at("wrist");
-    const double t = dot(ref.at(cmc) - ref.at("wrist"), r) / dot(r, r);
-    centres[cmc] = centres.at("wrist") + (centres.at(mcp) - centres.at("wrist")) * t;
-    out.notes.push_back(cmc + ": not in the file; placed between the wrist and " + mcp);
-  }
   if (named_side != Side::Unknown) {
     out.side = named_side;
     out.side_from = "names";
   } else {
     out.side = left_from_geometry(centres) ? Side::Left : Side::Right;
     out.side_from = "geometry";
+  }
+  // A finger without a metacarpal joint (Mixamo, Unreal 4): placed where the bundled hand has it in
+  // the knuckles' frame, scaled by the wrist-to-middle-MCP distance.
+  const std::map<std::string, Vec3> ref = template_centres();
+  const KnuckleFrame rf = knuckle_frame(ref, false), tf = knuckle_frame(centres, out.side == Side::Left);
+  const double scale = distance(centres.at("middle_mcp"), centres.at("wrist")) / distance(ref.at("middle_mcp"), ref.at("wrist"));
+  for (const char* f : kFingers) {
+    const std::string cmc = std::string(f) + "_cmc";
+    if (centres.count(cmc)) continue;
+    const Vec3 r = ref.at(cmc) - ref.at("wrist");
+    centres[cmc] = centres.at("wrist") + (tf.along * dot(r, rf.along) + tf.across * dot(r, rf.across) + tf.back * dot(r, rf.back)) * scale;
+    out.notes.push_back(cmc + ": not in the file; placed as in the bundled hand, between the wrist and " + f + "_mcp");
   }
   out.skeleton = hand_skeleton_at(centres, out.tips, out.side == Side::Left);
   return out;

@@ -31,6 +31,9 @@ class Builder {
     for (const glm::dvec3& t : bones_.tips) length_ = std::max(length_, glm::distance(t, skeleton.joint(root()).center));
     spacing_ = options.spacing * length_;
     offset_ = options.offset * length_;
+    for (const auto& t : mesh.triangles)
+      for (int k = 0; k < 3; ++k) mean_edge_ += distance(mesh.positions[t[k]], mesh.positions[t[(k + 1) % 3]]);
+    if (!mesh.triangles.empty()) mean_edge_ /= 3.0 * static_cast<double>(mesh.triangles.size());
     // Palm vertices nearly as near to a neighbouring metacarpal turn with both.
     shared_with_.assign(mesh.vertex_count(), -1);
     for (std::size_t v = 0; v < mesh.vertex_count(); ++v) {
@@ -83,6 +86,7 @@ class Builder {
   DigitGaps gaps_;                ///< per vertex: distance to the skin of another digit (capped), and its vertex
   std::vector<double> air_gaps_;  ///< per vertex: that distance where the skin faces the other digit, else 2 spacings
   double length_ = 0, spacing_ = 0, offset_ = 0;
+  double mean_edge_ = 0;  ///< mean length of the mesh's edges (each counted once per triangle side)
   std::vector<RigPoint> points_;
   std::unordered_set<int> bound_vertices_;
   std::vector<bool> no_spawn_;
@@ -111,7 +115,9 @@ std::vector<int> Builder::wrinkle_line(int j, bool closed, bool standard_on_back
   const int sectors = options_.line_points;
   std::vector<int> best(sectors, -1);
   std::vector<double> best_distance(sectors, INFINITY);
-  const double band = 0.25 * spacing_;
+  // A quarter spacing either side of the joint's plane, or, on a coarse mesh whose edges are longer,
+  // most of an edge, so that the band always holds a ring of vertices.
+  const double band = std::max(0.25 * spacing_, 0.75 * mean_edge_);
   for (std::size_t v = 0; v < mesh_.vertex_count(); ++v) {
     const int o = bones_.owner[v];
     if (o != j && (o != parent || parent < 0) && !(parent < 0 && o == -1)) continue;

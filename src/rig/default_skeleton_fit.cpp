@@ -2,59 +2,96 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <map>
 #include <numeric>
 
 #include "dffd/error.h"
 #include "mesh/hand_generator.h"
 #include "mesh/mesh_queries.h"
+#include "mesh/vertex_weld.h"
 #include "rig/hand_skeleton.h"
 #include "rig/rigid.h"
 
 namespace handrig {
 namespace {
 
-/// Connected pieces of the mesh's vertices whose coordinate `along` lies in [lo, hi].
+/// Connected pieces of the skin's cross-section where the coordinate `along` lies in [lo, hi]: the
+/// components of the edges that reach into the slab (an edge crossing it counts, so that a coarse
+/// mesh whose edges are longer than the slab still has its pieces).
 int slab_pieces(const Mesh& mesh, const std::vector<double>& along, double lo, double hi) {
   const std::size_t n = mesh.vertex_count();
   std::vector<int> parent(n);
   std::iota(parent.begin(), parent.end(), 0);
+  std::vector<bool> touched(n, false);
   const auto find = [&](int v) {
     while (parent[v] != v) v = parent[v] = parent[parent[v]];
     return v;
   };
-  const auto in = [&](int v) { return along[v] >= lo && along[v] <= hi; };
   for (const auto& t : mesh.triangles)
     for (int k = 0; k < 3; ++k) {
       const int a = t[k], b = t[(k + 1) % 3];
-      if (in(a) && in(b)) parent[find(a)] = find(b);
+      if (std::max(along[a], along[b]) < lo || std::min(along[a], along[b]) > hi) continue;
+      touched[a] = touched[b] = true;
+      parent[find(a)] = find(b);
     }
   int pieces = 0;
   for (std::size_t v = 0; v < n; ++v)
-    if (in(static_cast<int>(v)) && find(static_cast<int>(v)) == static_cast<int>(v)) ++pieces;
+    if (touched[v] && find(static_cast<int>(v)) == static_cast<int>(v)) ++pieces;
   return pieces;
+}
+
+/// Each vertex's share of the skin's area (a third of its triangles'), so that the frame does not
+/// depend on how finely each part is meshed.
+std::vector<double> vertex_areas(const Mesh& mesh) {
+  std::vector<double> area(mesh.vertex_count(), 0.0);
+  for (const auto& t : mesh.triangles) {
+    const double a = norm(cross(mesh.positions[t[1]] - mesh.positions[t[0]], mesh.positions[t[2]] - mesh.positions[t[0]])) / 6;
+    for (int v : t) area[v] += a;
+  }
+  return area;
+}
+
+bool is_closed(const Mesh& mesh) {
+  std::map<std::pair<int, int>, int> edges;
+  for (const auto& t : mesh.triangles)
+    for (int k = 0; k < 3; ++k) ++edges[std::minmax(t[k], t[(k + 1) % 3])];
+  for (const auto& [edge, count] : edges)
+    if (count != 2) return false;
+  return true;
 }
 
 }  // namespace
 
 /// hand_frame() of the bundled hand, assets/hand.obj (a test keeps it in step with the file).
-const HandFrame kBundledHandFrame{{-0.4486564495204996, 8.7868466037151887, -0.47902900702257928},
-                                   {0.99233571769982654, 0.013009424737989665, 0.12288441009809382},
-                                   {-0.0099250980332097095, 0.9996209864335116, -0.025678315963567525},
-                                   {-0.12317189535848308, 0.024261870284052967, 0.99208872881618759},
-                                   19.022601231045897};
+const HandFrame kBundledHandFrame{{-0.45146570949045456, 8.4663919375859447, -0.46604267273197997},
+                                   {0.9919882492034906, 0.022247239267745154, 0.12435583535627673},
+                                   {-0.019353999108916161, 0.99951428296641431, -0.024425823724640961},
+                                   {-0.12483884075353226, 0.021823347385285765, 0.99193699666269941},
+                                   19.045371270500603};
 
-HandFrame hand_frame(const Mesh& mesh, const std::string& name) {
+HandFrame hand_frame(const Mesh& file_mesh, const std::string& name) {
+  // Seam copies welded: the finger slabs are counted as connected pieces of the closed skin.
+  const Mesh mesh = welded_mesh(file_mesh, weld_equal_positions(file_mesh.positions));
   const auto cannot = [&](const std::string& why) {
     throw InputError(name + ": cannot fit the default hand skeleton: " + why + "; give one with --skeleton");
   };
   if (mesh.vertex_count() < 100) cannot("the mesh has too few vertices for a hand");
+  // Principal axes of the skin's area (not of its vertices, whose density varies).
+  const std::vector<double> area = vertex_areas(mesh);
+  double total = 0;
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (const glm::dvec3& p : mesh.positions) mean += Eigen::Vector3d(p.x, p.y, p.z);
-  mean /= static_cast<double>(mesh.vertex_count());
+  for (std::size_t v = 0; v < mesh.vertex_count(); ++v) {
+    const Vec3& p = mesh.positions[v];
+    mean += area[v] * Eigen::Vector3d(p.x, p.y, p.z);
+    total += area[v];
+  }
+  if (!(total > 0)) cannot("the mesh has no area");
+  mean /= total;
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-  for (const glm::dvec3& p : mesh.positions) {
+  for (std::size_t v = 0; v < mesh.vertex_count(); ++v) {
+    const Vec3& p = mesh.positions[v];
     const Eigen::Vector3d d = Eigen::Vector3d(p.x, p.y, p.z) - mean;
-    covariance += d * d.transpose();
+    covariance += area[v] * d * d.transpose();
   }
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
   const auto column = [&](int k) { return glm::dvec3{solver.eigenvectors()(0, k), solver.eigenvectors()(1, k), solver.eigenvectors()(2, k)}; };
@@ -75,11 +112,18 @@ HandFrame hand_frame(const Mesh& mesh, const std::string& name) {
     for (double& a : along) a = -a;
   }
   const double wrist_end = *std::min_element(along.begin(), along.end());
-  // The thumb side reaches furthest out from the hand's axis over the lower half of the hand.
+  // The thumb side reaches furthest out from the wrist's middle over the lower half of the hand.
+  double wrist_middle = 0, wrist_area = 0;
+  for (std::size_t v = 0; v < along.size(); ++v)
+    if (along[v] <= wrist_end + 0.1 * extent) {
+      wrist_middle += area[v] * dot(mesh.positions[v] - centre, breadth_axis);
+      wrist_area += area[v];
+    }
+  if (wrist_area > 0) wrist_middle /= wrist_area;
   double plus = 0, minus = 0;
   for (std::size_t v = 0; v < along.size(); ++v) {
     if (along[v] > wrist_end + 0.55 * extent) continue;
-    const double side = glm::dot(mesh.positions[v] - centre, breadth_axis);
+    const double side = dot(mesh.positions[v] - centre, breadth_axis) - wrist_middle;
     plus = std::max(plus, side);
     minus = std::max(minus, -side);
   }
@@ -93,7 +137,8 @@ HandFrame hand_frame(const Mesh& mesh, const std::string& name) {
   return frame;
 }
 
-Skeleton fit_default_skeleton(const Mesh& mesh, const std::string& name) {
+Skeleton fit_default_skeleton(const Mesh& file_mesh, const std::string& name) {
+  const Mesh mesh = welded_mesh(file_mesh, weld_equal_positions(file_mesh.positions));
   const HandFrame in = hand_frame(mesh, name);
   const HandFrame& ref = kBundledHandFrame;
   const double scale = in.length / ref.length;
@@ -107,6 +152,7 @@ Skeleton fit_default_skeleton(const Mesh& mesh, const std::string& name) {
     j.center = place(j.center);
     for (HandDof& d : j.dofs) d.axis = glm::normalize(turn(d.axis));
   }
+  if (!is_closed(mesh)) return hand_skeleton(joints);  // inside an open skin is not defined
   const MeshInsideTest inside(mesh);
   for (const HandJoint& j : joints)
     if (!inside.contains(j.center))

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "mesh/mesh_io.h"
 #include "ui/panels.h"
 
 namespace handrig::ui {
@@ -18,7 +19,7 @@ namespace fs = std::filesystem;
 const char* purpose_title(FilePurpose purpose) {
   switch (purpose) {
     case FilePurpose::open_rig: return "Open a rig (.json)";
-    case FilePurpose::import_mesh: return "Import a hand mesh into a new rig (.obj, .ply, .off, .stl)";
+    case FilePurpose::import_mesh: return "Import a hand mesh into a new rig (.glb, .gltf, .fbx, .dae, .obj, .ply, .off, .stl)";
     case FilePurpose::save_rig_as: return "Save the rig as (.json)";
     case FilePurpose::export_posed_obj: return "Export the posed skin (.obj)";
     case FilePurpose::screenshot: return "Save a screenshot of the window (.png)";
@@ -36,7 +37,10 @@ bool listed(FilePurpose purpose, const fs::path& file) {
     case FilePurpose::save_rig_as:
     case FilePurpose::load_pose:
     case FilePurpose::save_pose: return ext == ".json" && file.string().find(".autosave.") == std::string::npos;
-    case FilePurpose::import_mesh: return ext == ".obj" || ext == ".ply" || ext == ".off" || ext == ".stl";
+    case FilePurpose::import_mesh: {
+      const std::vector<std::string> known = mesh_extensions();
+      return std::find(known.begin(), known.end(), ext) != known.end();
+    }
     case FilePurpose::export_posed_obj: return ext == ".obj";
     case FilePurpose::screenshot: return ext == ".png";
   }

@@ -7,6 +7,7 @@
 
 #include "dffd/error.h"
 #include "editor/document_files.h"
+#include "editor/import_document.h"
 #include "editor/pose_commands.h"
 #include "editor/rig_commands.h"
 #include "mesh/mesh_io.h"
@@ -132,19 +133,15 @@ void Workspace::open_now(const std::string& path, bool recover) {
 void Workspace::import_now(const std::string& path) {
   const int threads = options_.threads;
   start_work("import " + file_name(path), [path, threads](WorkProgress& progress) -> Action {
-    progress.set("reading " + path, 0.02);
-    editor::RigDocument document;
-    document.mesh = read_mesh(path);
-    document.mesh_file = fs::absolute(path).string();
-    progress.set("fitting the hand skeleton", 0.1);
-    const Skeleton skeleton = fit_default_skeleton(document.mesh, path);
-    progress.set("placing control points", 0.2);
-    document.rig = handrig::autorig(document.mesh, skeleton, document.mesh_file);
-    auto prepared = frozen(std::move(document), threads, progress, 0.5);
-    return [prepared, path](Workspace& w) {
+    progress.set("reading " + path + ", its skeleton or the default one fitted, placing control points", 0.02);
+    editor::ImportedDocument imported = editor::imported_document(path);
+    const std::string from = imported.skeleton_from;
+    auto prepared = frozen(std::move(imported.document), threads, progress, 0.5);
+    return [prepared, path, from](Workspace& w) {
       const std::size_t points = prepared->document.rig.points.size();
       w.replace_editor(std::move(*prepared), true);
-      w.status_ = "imported " + path + " as a new rig with " + std::to_string(points) + " control points (not saved yet)";
+      w.status_ = "imported " + path + " with " + from + " as a new rig with " + std::to_string(points) +
+                  " control points (not saved yet)";
     };
   });
 }

@@ -1,6 +1,7 @@
 // Hands nobody tuned the rig for (tests/support/hand_family.h), made from the bundled hand,
 // written as skinned glTF (and FBX through Assimp), read back, rigged from the file's skeleton and
 // by the default fit, and posed.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -208,6 +209,73 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"rotated", "plain", product(kRotZ90, scaled(kRotX90, 0.01))},
                       Case{"open_wrist", "plain", kDownY, true}),
     [](const auto& info) { return info.param.name; });
+
+}  // namespace
+}  // namespace handrig
+
+namespace handrig {
+namespace {
+
+class HandFamilyFiles : public testing::TempDirTest {
+ protected:
+  static void SetUpTestSuite() { exchange::register_exchange_formats(); }
+  static FamilyHand down_y() { return testing::transformed(base_hand("plain"), kDownY, {0, 0, 0}, "down_y"); }
+};
+
+std::string mixamo_right(const std::string& joint) { return testing::mixamo_name(joint, false); }
+
+TEST_F(HandFamilyFiles, FbxWithMixamoNamesThroughAssimp) {
+  const FamilyHand h = down_y();
+  const std::string glb = path("mixamo.glb");
+  testing::write_skinned_gltf(glb, h, mixamo_right);
+  // Assimp 5.2 exports binary FBX ("fbx") that its own importer refuses ("FBX-Tokenize ... block
+  // offset is out of range"); its ASCII FBX ("fbxa") reads back.
+  ASSERT_THAT(testing::assimp_export_formats(), ::testing::HasSubstr("fbxa"));
+  const std::string fbx = path("mixamo.fbx");
+  ASSERT_TRUE(testing::convert_with_assimp(glb, fbx, "fbxa", {}));
+  const MeshFile file = read_mesh_file(fbx);
+  EXPECT_EQ(file.mesh.face_count(), h.mesh.face_count());
+  const exchange::ImportedHand hand = exchange::import_hand(fbx, {});
+  EXPECT_FALSE(hand.left);
+  expect_close_skeleton(hand.skeleton, h, "FBX, Mixamo names");
+  const Rig rig = autorig(hand.mesh, hand.skeleton, fbx);
+  expect_poses(rig, hand.mesh, false, "FBX, Mixamo names");
+}
+
+TEST_F(HandFamilyFiles, TheOrderOfTheFilesJointsDoesNotChangeTheRig) {
+  const FamilyHand h = down_y();
+  std::vector<std::string> order;
+  for (const Joint& j : h.truth.joints()) order.push_back(j.name);
+  for (const auto& [k, p] : h.tips) order.push_back(k);
+  testing::write_skinned_gltf(path("a.glb"), h, testing::webxr_name, order);
+  std::reverse(order.begin(), order.end());
+  std::rotate(order.begin(), order.begin() + 7, order.end());
+  testing::write_skinned_gltf(path("b.glb"), h, testing::webxr_name, order);
+  const exchange::ImportedHand a = exchange::import_hand(path("a.glb"), {}), b = exchange::import_hand(path("b.glb"), {});
+  EXPECT_NE(a.info.joints.front().name, b.info.joints.front().name);
+  EXPECT_EQ(rig_text(autorig(a.mesh, a.skeleton, "hand.glb")), rig_text(autorig(b.mesh, b.skeleton, "hand.glb")));
+}
+
+/// Nothing in the auto-rig is an absolute length: the same hand at 1/128 of the size (a power of two,
+/// so that every coordinate scales without rounding) gives the same rig at 1/128.
+TEST_F(HandFamilyFiles, TheSameHandAtAnotherScaleGivesTheSameRigUpToScale) {
+  const double k = 1.0 / 128;
+  const FamilyHand cm = testing::transformed(base_hand("plain"), {1, 0, 0, 0, 1, 0, 0, 0, 1}, {0, 0, 0}, "cm");
+  const FamilyHand m = testing::transformed(base_hand("plain"), {k, 0, 0, 0, k, 0, 0, 0, k}, {0, 0, 0}, "m");
+  const Rig a = autorig(cm.mesh, cm.truth, "cm.obj");
+  const Rig b = autorig(m.mesh, m.truth, "m.obj");
+  ASSERT_EQ(a.points.size(), b.points.size());
+  std::size_t kinds_differ = 0;
+  double worst = 0;
+  for (std::size_t i = 0; i < a.points.size(); ++i) {
+    kinds_differ += a.points[i].kind != b.points[i].kind || a.points[i].vertex != b.points[i].vertex;
+    worst = std::max(worst, distance(a.points[i].position * k, b.points[i].position));
+  }
+  EXPECT_EQ(kinds_differ, 0u);
+  EXPECT_LE(worst, 1e-12 * m.length);
+  ASSERT_EQ(a.wrinkles.size(), b.wrinkles.size());
+  for (std::size_t w = 0; w < a.wrinkles.size(); ++w) EXPECT_EQ(a.wrinkles[w].influenced_points, b.wrinkles[w].influenced_points);
+}
 
 }  // namespace
 }  // namespace handrig
