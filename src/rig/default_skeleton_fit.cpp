@@ -1,14 +1,17 @@
 #include "rig/default_skeleton_fit.h"
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
 #include <algorithm>
 #include <map>
+#include <numbers>
 #include <numeric>
 
 #include "dffd/error.h"
 #include "mesh/hand_generator.h"
 #include "mesh/mesh_queries.h"
 #include "mesh/vertex_weld.h"
+#include "rig/bone_layout.h"
 #include "rig/hand_skeleton.h"
 #include "rig/rigid.h"
 
@@ -51,6 +54,86 @@ std::vector<double> vertex_areas(const Mesh& mesh) {
   return area;
 }
 
+/// Per vertex, the joint whose bone (to each child; a last joint's to its digit's tip) is nearest;
+/// -1 when there are none. Unlike bone_layout it needs no skin beyond the last joints.
+std::vector<int> nearest_bones(const Mesh& mesh, const Skeleton& skeleton, const std::array<Vec3, 5>& tips) {
+  std::vector<BoneSegment> segments;
+  const char* last[] = {"thumb_ip", "index_dip", "middle_dip", "ring_dip", "pinky_dip"};
+  for (std::size_t j = 0; j < skeleton.size(); ++j)
+    if (const int p = skeleton.joint(j).parent; p >= 0) segments.push_back({p, skeleton.joint(p).center, skeleton.joint(j).center});
+  for (int d = 0; d < 5; ++d)
+    if (const auto j = skeleton.find(last[d])) segments.push_back({*j, skeleton.joint(*j).center, tips[d]});
+  std::vector<int> owner(mesh.vertex_count(), -1);
+  for (std::size_t v = 0; v < mesh.vertex_count(); ++v) {
+    double best = INFINITY;
+    for (const BoneSegment& s : segments)
+      if (const double d = segment_distance(s, mesh.positions[v]); d < best) best = d, owner[v] = s.joint;
+  }
+  return owner;
+}
+
+double width_of(const Mesh& mesh, const Skeleton& skeleton, const std::vector<int>& owner, const Vec3& across) {
+  double lo = INFINITY, hi = -INFINITY;
+  for (std::size_t v = 0; v < mesh.vertex_count(); ++v) {
+    if (owner[v] < 0 || !skeleton.joint(owner[v]).name.ends_with("_cmc") || skeleton.joint(owner[v]).name.starts_with("thumb")) continue;
+    lo = std::min(lo, dot(mesh.positions[v], across));
+    hi = std::max(hi, dot(mesh.positions[v], across));
+  }
+  return hi > lo ? hi - lo : 0;
+}
+
+/// The rotation taking unit `a` onto unit `b` (about their common normal).
+Mat3 rotation_onto(const Vec3& a, const Vec3& b) {
+  const Vec3 axis = cross(a, b);
+  const double s = norm(axis), c = dot(a, b);
+  if (s < 1e-12) return Mat3::identity();
+  return axis_rotation(axis / s, std::atan2(s, c) * 180 / std::numbers::pi);
+}
+
+/// Each digit's chain turned about its base joint and scaled so that its tip (`tips`, placed with
+/// the skeleton) lands on the skin's furthest point that way among the vertices its bones own.
+void aim_digits(const Mesh& mesh, std::vector<HandJoint>& joints, const std::array<Vec3, 5>& tips) {
+  const Skeleton skeleton = hand_skeleton(joints);
+  const std::vector<int> owner = nearest_bones(mesh, skeleton, tips);
+  const auto index = [&](const std::string& n) {
+    for (std::size_t j = 0; j < joints.size(); ++j)
+      if (joints[j].name == n) return static_cast<int>(j);
+    return -1;
+  };
+  const std::array<std::array<const char*, 3>, 5> chains{{{"thumb_cmc", "thumb_mcp", "thumb_ip"},
+                                                          {"index_mcp", "index_pip", "index_dip"},
+                                                          {"middle_mcp", "middle_pip", "middle_dip"},
+                                                          {"ring_mcp", "ring_pip", "ring_dip"},
+                                                          {"pinky_mcp", "pinky_pip", "pinky_dip"}}};
+  for (int d = 0; d < 5; ++d) {
+    std::array<int, 3> chain;
+    for (int k = 0; k < 3; ++k) chain[k] = index(chains[d][k]);
+    const Vec3 base = joints[chain[0]].center;
+    const Vec3 to_tip = tips[d] - base;
+    if (!(norm(to_tip) > 0)) continue;
+    const Vec3 way = normalized(to_tip);
+    // The digit's skin: the vertices the bones beyond its base own.
+    double reach = -INFINITY;
+    Vec3 far;
+    for (std::size_t v = 0; v < mesh.vertex_count(); ++v) {
+      const int o = owner[v];
+      if (o != chain[1] && o != chain[2]) continue;
+      const double a = dot(mesh.positions[v] - base, way);
+      if (a > reach) reach = a, far = mesh.positions[v];
+    }
+    if (!(reach > 0)) continue;
+    const Mat3 r = rotation_onto(way, normalized(far - base));
+    const double k = norm(far - base) / norm(to_tip);
+    for (int m = 0; m < 3; ++m) {
+      HandJoint& j = joints[chain[m]];
+      if (m > 0) j.center = base + r * (j.center - base) * k;
+      // The thumb's saddle joint keeps the palm's axes; the others turn with their digit.
+      if (m > 0 || d > 0)
+        for (HandDof& dof : j.dofs) dof.axis = normalized(r * dof.axis);
+    }
+  }
+}
+
 bool is_closed(const Mesh& mesh) {
   std::map<std::pair<int, int>, int> edges;
   for (const auto& t : mesh.triangles)
@@ -62,12 +145,20 @@ bool is_closed(const Mesh& mesh) {
 
 }  // namespace
 
+/// (A test keeps them and kBundledPalmWidth in step with assets/hand.obj.)
+const double kBundledPalmWidth = 8.4151456952440054;
+const std::array<Vec3, 5> kBundledTips{{{-5.6349882392601582, 11.072036191822907, -2.5915732100393858},
+                                        {-3.5908590724291605, 17.518057946840564, -0.91715326761834293},
+                                        {-0.91661050420207646, 18.945109393018438, -0.91668122664246976},
+                                        {1.8242618205521692, 18.027359952523963, -0.96438832574485889},
+                                        {4.2898693192984965, 15.410378676596183, -0.9595822226371078}}};
+
 /// hand_frame() of the bundled hand, assets/hand.obj (a test keeps it in step with the file).
 const HandFrame kBundledHandFrame{{-0.45146570949045456, 8.4663919375859447, -0.46604267273197997},
                                    {0.9919882492034906, 0.022247239267745154, 0.12435583535627673},
                                    {-0.019353999108916161, 0.99951428296641431, -0.024425823724640961},
                                    {-0.12483884075353226, 0.021823347385285765, 0.99193699666269941},
-                                   19.045371270500603};
+                                   19.045371270500603, -8.5566145412324914};
 
 HandFrame hand_frame(const Mesh& file_mesh, const std::string& name) {
   // Seam copies welded: the finger slabs are counted as connected pieces of the closed skin.
@@ -134,6 +225,7 @@ HandFrame hand_frame(const Mesh& file_mesh, const std::string& name) {
   frame.y = length_axis;
   frame.z = glm::cross(frame.x, frame.y);  // the back of a right hand
   frame.length = extent;
+  frame.wrist_end = wrist_end;
   return frame;
 }
 
@@ -141,17 +233,61 @@ Skeleton fit_default_skeleton(const Mesh& file_mesh, const std::string& name) {
   const Mesh mesh = welded_mesh(file_mesh, weld_equal_positions(file_mesh.positions));
   const HandFrame in = hand_frame(mesh, name);
   const HandFrame& ref = kBundledHandFrame;
-  const double scale = in.length / ref.length;
-  // Reference coordinates -> the input's: through both hands' principal frames.
-  const auto turn = [&](const glm::dvec3& a) {
-    return in.x * glm::dot(a, ref.x) + in.y * glm::dot(a, ref.y) + in.z * glm::dot(a, ref.z);
+  // Reference coordinates -> the input's: through both hands' principal frames, from the wrist's end.
+  Mat3 correction = Mat3::identity();
+  const auto turn = [&](const Vec3& a) {
+    return correction * (in.x * dot(a, ref.x) + in.y * dot(a, ref.y) + in.z * dot(a, ref.z));
   };
-  const auto place = [&](const glm::dvec3& p) { return in.centre + turn(p - ref.centre) * scale; };
-  std::vector<HandJoint> joints = default_hand_joints();
-  for (HandJoint& j : joints) {
-    j.center = place(j.center);
-    for (HandDof& d : j.dofs) d.axis = glm::normalize(turn(d.axis));
+  const Vec3 in_end = in.centre + in.y * in.wrist_end, ref_end = ref.centre + ref.y * ref.wrist_end;
+  std::vector<HandJoint> joints;
+  std::array<Vec3, 5> tips;
+  const auto place_all = [&](double scale) {
+    const auto place = [&](const Vec3& p) { return in_end + turn(p - ref_end) * scale; };
+    joints = default_hand_joints();
+    for (HandJoint& j : joints) {
+      j.center = place(j.center);
+      for (HandDof& d : j.dofs) d.axis = normalized(turn(d.axis));
+    }
+    for (int d = 0; d < 5; ++d) tips[d] = place(kBundledTips[d]);
+  };
+  place_all(in.length / ref.length);
+  // The principal axes tilt with a spread thumb: turn the skeleton so that the wrist's end and the
+  // four fingertips match the skin's best (Kabsch, about the wrist's end).
+  {
+    const Skeleton placed = hand_skeleton(joints);
+    const std::vector<int> owner = nearest_bones(mesh, placed, tips);
+    const char* fingers[] = {"index", "middle", "ring", "pinky"};
+    Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
+    int found = 0;
+    for (int f = 0; f < 4; ++f) {
+      const int mcp = *placed.find(std::string(fingers[f]) + "_mcp"), pip = *placed.find(std::string(fingers[f]) + "_pip"),
+                dip = *placed.find(std::string(fingers[f]) + "_dip");
+      const Vec3 base = placed.joint(mcp).center, way = normalized(tips[f + 1] - base);
+      double reach = -INFINITY;
+      Vec3 far;
+      for (std::size_t v = 0; v < mesh.vertex_count(); ++v)
+        if ((owner[v] == pip || owner[v] == dip) && dot(mesh.positions[v] - base, way) > reach)
+          reach = dot(mesh.positions[v] - base, way), far = mesh.positions[v];
+      if (!(reach > 0)) continue;
+      const Vec3 a = normalized(tips[f + 1] - in_end), b = normalized(far - in_end);
+      h += Eigen::Vector3d(a.x, a.y, a.z) * Eigen::Vector3d(b.x, b.y, b.z).transpose();
+      ++found;
+    }
+    if (found >= 3) {
+      const Eigen::JacobiSVD<Eigen::Matrix3d> svd(h, Eigen::ComputeFullU | Eigen::ComputeFullV);
+      Eigen::Matrix3d d = Eigen::Matrix3d::Identity();
+      d(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0 ? -1 : 1;
+      const Eigen::Matrix3d r = svd.matrixV() * d * svd.matrixU().transpose();
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) correction(i, j) = r(i, j);
+      place_all(in.length / ref.length);
+    }
   }
+  // The palm's width sets the scale: a hand with long fingers is longer, not bigger.
+  const Skeleton first = hand_skeleton(joints);
+  const double width = width_of(mesh, first, nearest_bones(mesh, first, tips), in.x);
+  if (width > 0) place_all(width / kBundledPalmWidth);
+  aim_digits(mesh, joints, tips);
   if (!is_closed(mesh)) return hand_skeleton(joints);  // inside an open skin is not defined
   const MeshInsideTest inside(mesh);
   for (const HandJoint& j : joints)
@@ -197,6 +333,16 @@ FittedSkeleton fit_hand_skeleton(const Mesh& mesh, const std::string& name) {
     for (Dof& d : j.dofs) d.axis = normalized(mirror_axis(d.axis));
   }
   return {Skeleton(std::move(joints)), true};
+}
+
+double palm_width(const Mesh& mesh, const Skeleton& skeleton, const Vec3& across) {
+  std::array<Vec3, 5> tips;
+  const char* last[] = {"thumb_ip", "index_dip", "middle_dip", "ring_dip", "pinky_dip"};
+  for (int d = 0; d < 5; ++d) {
+    const Joint& j = skeleton.joint(*skeleton.find(last[d]));
+    tips[d] = j.center + (j.center - skeleton.joint(j.parent).center) * 0.5;
+  }
+  return width_of(mesh, skeleton, nearest_bones(mesh, skeleton, tips), across);
 }
 
 }  // namespace handrig

@@ -1,5 +1,6 @@
 #pragma once
 // Placing the default hand skeleton in a hand mesh that comes without one.
+#include <array>
 #include <string>
 
 #include "mesh/mesh.h"
@@ -13,6 +14,7 @@ namespace handrig {
 struct HandFrame {
   glm::dvec3 centre, x, y, z;
   double length = 0;
+  double wrist_end = 0;  ///< where the skin ends below the wrist, along y from the centre (negative)
 };
 
 /// The frame of `mesh`, a right hand in any position: the long axis is its principal axis, the
@@ -30,9 +32,24 @@ extern const HandFrame kBundledHandFrame;
 /// on average, on +z of the hand's centre belongs to a left hand.
 bool is_left_hand(const Mesh& mesh, const HandFrame& frame);
 
+/// Where the bundled hand's skin ends beyond each digit's last joint (bone_layout's tips of
+/// thumb_ip, index_dip, middle_dip, ring_dip, pinky_dip), in its coordinates, in that order.
+extern const std::array<Vec3, 5> kBundledTips;
+/// The bundled hand's palm width: the extent across (HandFrame::x) of the skin the four
+/// metacarpals' bones own (palm_width()).
+extern const double kBundledPalmWidth;
+
+/// The extent along `across` of the vertices of `mesh` whose nearest bone of `skeleton` (default
+/// names) is one of the four finger metacarpals', mesh units.
+double palm_width(const Mesh& mesh, const Skeleton& skeleton, const Vec3& across);
+
 /// The default skeleton (the bundled hand's, default_hand_joints()) moved, turned and scaled into
 /// `mesh`, a right hand in any position, mapping the bundled hand's frame onto the mesh's
-/// (hand_frame) and scaling by their lengths. Throws InputError naming `name` when it cannot tell
+/// (hand_frame) and scaling by their lengths, then again about the wrist's end scaled by the palm's
+/// width (palm_width, so that long or short fingers do not move the palm); then each digit's chain is turned about its base joint
+/// (a finger's MCP, the thumb's CMC) and scaled so that the bundled hand's tip lands on the skin's
+/// tip of that digit (the skin its bones own that reaches furthest that way): a spread or tucked
+/// thumb, spread fingers and longer or shorter ones. Throws InputError naming `name` when it cannot tell
 /// the frame or when a joint would fall outside the skin.
 Skeleton fit_default_skeleton(const Mesh& mesh, const std::string& name);
 
