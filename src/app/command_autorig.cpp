@@ -64,7 +64,9 @@ int run_autorig(std::span<const std::string> args) {
   namespace fs = std::filesystem;
   const fs::path out_folder = fs::absolute(*out).parent_path();
   const std::string relative = fs::absolute(mesh_file).lexically_relative(out_folder).string();
-  Rig rig = autorig(hand.mesh, hand.skeleton, relative.empty() ? fs::absolute(mesh_file).string() : relative);
+  AutorigOptions rig_options;
+  rig_options.tips = hand.tips;
+  Rig rig = autorig(hand.mesh, hand.skeleton, relative.empty() ? fs::absolute(mesh_file).string() : relative, rig_options);
   rig.mesh_name = options.mesh_name;
   rig.units = hand.info.units;
   rig.up_axis = hand.info.up_axis;

@@ -11,7 +11,9 @@ ImportedDocument imported_document(const std::string& path) {
   exchange::ImportedHand hand = exchange::import_hand(path, {});
   ImportedDocument out;
   out.document.mesh_file = std::filesystem::absolute(path).string();
-  out.document.rig = autorig(hand.mesh, hand.skeleton, out.document.mesh_file);
+  AutorigOptions options;
+  options.tips = hand.tips;
+  out.document.rig = autorig(hand.mesh, hand.skeleton, out.document.mesh_file, options);
   out.document.rig.units = hand.info.units;
   out.document.rig.up_axis = hand.info.up_axis;
   out.document.rig.left = hand.left;

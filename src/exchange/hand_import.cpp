@@ -49,6 +49,7 @@ ImportedHand import_hand(const std::string& path, const HandImportOptions& optio
   } else if (from_file) {
     hand.skeleton = from_file->skeleton;
     hand.left = from_file->side == Side::Left;
+    hand.tips = from_file->tips;
     hand.skeleton_from = "the file's skeleton (" + std::to_string(hand.info.joints.size()) + " joints, " +
                          (hand.left ? "left" : "right") + " hand from its " + from_file->side_from + ")";
     hand.notes.insert(hand.notes.end(), from_file->notes.begin(), from_file->notes.end());

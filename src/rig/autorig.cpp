@@ -24,7 +24,7 @@ class Builder {
         skeleton_(skeleton),
         options_(options),
         normals_(vertex_normals(mesh.positions, mesh.triangles)),
-        bones_(bone_layout(mesh.positions, skeleton)) {
+        bones_(bone_layout(mesh.positions, skeleton, options.tips)) {
     children_.resize(skeleton.size());
     for (int j = 0; j < static_cast<int>(skeleton.size()); ++j)
       if (skeleton.joint(j).parent >= 0) children_[skeleton.joint(j).parent].push_back(j);

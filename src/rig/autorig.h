@@ -5,6 +5,7 @@
 // an inflation point on the flexor side — and the metacarpal wrinkles, which take the wrist's
 // axis and share the points between neighbouring metacarpals; dense layers of points in the gaps
 // between the digits keep one finger's bend from moving the others.
+#include <map>
 #include <string>
 
 #include "mesh/mesh.h"
@@ -37,6 +38,9 @@ struct AutorigOptions {
   /// No standard points are spawned over the skin within this many `spacing`s of an inflation
   /// point's foot, so that the skin there has it for a natural neighbour and bulges as it weighs more.
   double inflation_clearance = 0.8;
+  /// The digits' tips where a file has tip joints (`index_tip`, ..., `thumb_tip`, mesh units): each
+  /// shapes its last segment (bone_layout) instead of the skin found along the segment before.
+  std::map<std::string, Vec3> tips;
 };
 
 /// Rigs `mesh` (rest pose; `mesh_path` is stored in the rig as written) with `skeleton`, whose

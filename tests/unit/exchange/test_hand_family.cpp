@@ -16,6 +16,7 @@
 #include "mesh/mesh_io.h"
 #include "mesh/vertex_weld.h"
 #include "rig/autorig.h"
+#include "rig/bone_layout.h"
 #include "rig/default_skeleton_fit.h"
 #include "rig/knuckle_frame.h"
 #include "rig/morphology.h"
@@ -187,7 +188,10 @@ TEST_P(HandFamily, RiggedFromTheFilesSkeleton) {
   const exchange::ImportedHand from_file = exchange::import_hand(file, {});
   EXPECT_EQ(from_file.left, h.left) << h.name;
   expect_close_skeleton(from_file.skeleton, h, h.name + " (file's skeleton)");
-  const Rig rig = autorig(from_file.mesh, from_file.skeleton, file);
+  AutorigOptions options;
+  options.tips = from_file.tips;
+  EXPECT_EQ(options.tips.size(), 5u);
+  const Rig rig = autorig(from_file.mesh, from_file.skeleton, file, options);
   check_rig_mesh(rig, from_file.mesh, "rig");
   expect_poses(rig, from_file.mesh, from_file.left, h.name + " (file's skeleton)");
 }
@@ -315,6 +319,25 @@ TEST(DefaultSkeletonFitTips, TheBundledTipsAreTheAssetsTips) {
   const Mesh full = read_mesh(std::string(HANDRIG_SOURCE_DIR) + "/assets/hand.obj");
   const double width = palm_width(full, read_rig(std::string(HANDRIG_SOURCE_DIR) + "/assets/hand.rig.json").skeleton, kBundledHandFrame.x);
   EXPECT_NEAR(width, kBundledPalmWidth, 1e-9) << std::setprecision(17) << "update kBundledPalmWidth to " << width;
+}
+
+}  // namespace
+}  // namespace handrig
+
+namespace handrig {
+namespace {
+
+TEST(FileTips, AFilesTipJointEndsItsDigitsLastBone) {
+  const FamilyHand h = base_hand("plain");
+  // A tip short of the skin's end: the bone ends at it, not where the skin search would end it.
+  std::map<std::string, Vec3> tips = h.tips;
+  const Vec3 dip = h.truth.joint(*h.truth.find("index_dip")).center;
+  tips["index_tip"] = dip + (tips["index_tip"] - dip) * 0.9;
+  const BoneLayout with = bone_layout(h.mesh.positions, h.truth, tips);
+  const BoneLayout without = bone_layout(h.mesh.positions, h.truth);
+  const int j = *h.truth.find("index_dip");
+  EXPECT_EQ(with.tips[j], tips["index_tip"]);
+  EXPECT_GT(distance(without.tips[j], tips["index_tip"]), 0.05 * distance(dip, tips["index_tip"]));
 }
 
 }  // namespace
