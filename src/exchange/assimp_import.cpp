@@ -12,6 +12,7 @@
 #include <set>
 
 #include "dffd/error.h"
+#include "dffd/finite.h"
 #include "exchange/mesh_formats.h"
 
 namespace handrig::exchange {
@@ -25,7 +26,7 @@ struct Candidate {
 
 std::string node_name(const aiNode* node) { return node->mName.length ? node->mName.C_Str() : "(unnamed node)"; }
 
-Vec3 point(const aiMatrix4x4& m, const aiVector3D& v) {
+glm::dvec3 point(const aiMatrix4x4& m, const aiVector3D& v) {
   const aiVector3D p = m * v;
   return {p.x, p.y, p.z};
 }
@@ -138,7 +139,7 @@ MeshFile read_with_assimp(const std::string& path, const MeshReadOptions& option
     const std::string where = "mesh '" + std::string(m->mName.C_Str()) + "' (node '" + node_name(chosen->node) + "')";
     const int base = static_cast<int>(mesh.positions.size());
     for (unsigned v = 0; v < m->mNumVertices; ++v) {
-      const Vec3 p = point(world, m->mVertices[v]);
+      const glm::dvec3 p = point(world, m->mVertices[v]);
       if (!is_finite(p)) fail(where, "vertex " + std::to_string(v) + " is not finite");
       mesh.positions.push_back(p);
     }

@@ -13,8 +13,8 @@ namespace {
 
 const char* const kFingers[] = {"index", "middle", "ring", "pinky"};
 
-std::map<std::string, Vec3> template_centres() {
-  std::map<std::string, Vec3> c;
+std::map<std::string, glm::dvec3> template_centres() {
+  std::map<std::string, glm::dvec3> c;
   for (const HandJoint& j : default_hand_joints()) c[j.name] = j.center;
   return c;
 }
@@ -22,8 +22,8 @@ std::map<std::string, Vec3> template_centres() {
 /// The direction the joint `name`'s frame is built on: its bone's (to the next joint along its
 /// digit, or for last joints to the tip when there is one, else along the segment before), or the
 /// hand's long axis.
-Vec3 bone_of(const std::string& name, const std::map<std::string, Vec3>& c, const std::map<std::string, Vec3>& tips) {
-  const auto dir = [&](const std::string& from, const std::string& to) { return normalized(c.at(to) - c.at(from)); };
+glm::dvec3 bone_of(const std::string& name, const std::map<std::string, glm::dvec3>& c, const std::map<std::string, glm::dvec3>& tips) {
+  const auto dir = [&](const std::string& from, const std::string& to) { return glm::normalize(c.at(to) - c.at(from)); };
   // The wrist and the thumb's saddle joint turn against the palm: their frame is the hand's, so a
   // thumb spread at rest keeps the axes that abducting it would keep.
   if (name == "wrist" || name == "thumb_cmc") return dir("wrist", "middle_mcp");
@@ -33,29 +33,29 @@ Vec3 bone_of(const std::string& name, const std::map<std::string, Vec3>& c, cons
       digit == "thumb" ? std::vector<std::string>{"cmc", "mcp", "ip"} : std::vector<std::string>{"cmc", "mcp", "pip", "dip"};
   for (std::size_t k = 0; k + 1 < chain.size(); ++k)
     if (chain[k] == seg) return dir(name, digit + "_" + chain[k + 1]);
-  if (const auto tip = tips.find(digit + "_tip"); tip != tips.end() && norm(tip->second - c.at(name)) > 0)
-    return normalized(tip->second - c.at(name));
+  if (const auto tip = tips.find(digit + "_tip"); tip != tips.end() && glm::length(tip->second - c.at(name)) > 0)
+    return glm::normalize(tip->second - c.at(name));
   return dir(digit + "_" + chain[chain.size() - 2], name);
 }
 
 struct Frame {
-  Vec3 e1, e2, e3;
+  glm::dvec3 e1, e2, e3;
 };
 
 /// Along the bone, towards the palm (square to the bone), and e1 x e2.
-Frame local_frame(const Vec3& bone, const Vec3& back) {
-  const Vec3 palmar = -back;
-  Vec3 e2 = palmar - bone * dot(palmar, bone);
-  if (norm(e2) < 1e-9) e2 = cross(bone, Vec3{1, 0, 0});
-  if (norm(e2) < 1e-9) e2 = cross(bone, Vec3{0, 1, 0});
-  e2 = normalized(e2);
-  return {bone, e2, cross(bone, e2)};
+Frame local_frame(const glm::dvec3& bone, const glm::dvec3& back) {
+  const glm::dvec3 palmar = -back;
+  glm::dvec3 e2 = palmar - bone * glm::dot(palmar, bone);
+  if (glm::length(e2) < 1e-9) e2 = glm::cross(bone, glm::dvec3{1, 0, 0});
+  if (glm::length(e2) < 1e-9) e2 = glm::cross(bone, glm::dvec3{0, 1, 0});
+  e2 = glm::normalize(e2);
+  return {bone, e2, glm::cross(bone, e2)};
 }
 
 }  // namespace
 
-Skeleton hand_skeleton_at(const std::map<std::string, Vec3>& centres, const std::map<std::string, Vec3>& tips, bool left) {
-  const std::map<std::string, Vec3> ref = template_centres();
+Skeleton hand_skeleton_at(const std::map<std::string, glm::dvec3>& centres, const std::map<std::string, glm::dvec3>& tips, bool left) {
+  const std::map<std::string, glm::dvec3> ref = template_centres();
   const KnuckleFrame ref_frame = knuckle_frame(ref, false);
   const KnuckleFrame frame = knuckle_frame(centres, left);
   std::vector<HandJoint> joints = default_hand_joints();
@@ -67,7 +67,7 @@ Skeleton hand_skeleton_at(const std::map<std::string, Vec3>& centres, const std:
       // A mirror turns a rotation about `a` into one about -M a: in the local frames, whose third
       // vector e1 x e2 does not mirror, that negates the first two coordinates.
       const double s = left ? -1.0 : 1.0;
-      d.axis = normalized(to.e1 * (s * dot(d.axis, from.e1)) + to.e2 * (s * dot(d.axis, from.e2)) + to.e3 * dot(d.axis, from.e3));
+      d.axis = glm::normalize(to.e1 * (s * glm::dot(d.axis, from.e1)) + to.e2 * (s * glm::dot(d.axis, from.e2)) + to.e3 * glm::dot(d.axis, from.e3));
     }
   }
   return hand_skeleton(joints);
@@ -79,7 +79,7 @@ std::optional<FileSkeleton> file_hand_skeleton(const MeshFileInfo& info, const s
   struct Found {
     std::string file_name;
     MappedName mapped;
-    Vec3 position;
+    glm::dvec3 position;
   };
   std::vector<Found> found;
   std::vector<std::string> unknown;
@@ -97,7 +97,7 @@ std::optional<FileSkeleton> file_hand_skeleton(const MeshFileInfo& info, const s
   }
   FileSkeleton out;
   const Side named_side = sides[1] == 0 && sides[2] == 0 ? Side::Unknown : sides[2] > sides[1] ? Side::Left : Side::Right;
-  std::map<std::string, Vec3> centres;
+  std::map<std::string, glm::dvec3> centres;
   std::map<std::string, std::string> source;
   for (const Found& f : found) {
     if (f.mapped.side != Side::Unknown && f.mapped.side != named_side) continue;  // the other hand
@@ -130,14 +130,14 @@ std::optional<FileSkeleton> file_hand_skeleton(const MeshFileInfo& info, const s
   }
   // A finger without a metacarpal joint (Mixamo, Unreal 4): placed where the bundled hand has it in
   // the knuckles' frame, scaled by the wrist-to-middle-MCP distance.
-  const std::map<std::string, Vec3> ref = template_centres();
+  const std::map<std::string, glm::dvec3> ref = template_centres();
   const KnuckleFrame rf = knuckle_frame(ref, false), tf = knuckle_frame(centres, out.side == Side::Left);
-  const double scale = distance(centres.at("middle_mcp"), centres.at("wrist")) / distance(ref.at("middle_mcp"), ref.at("wrist"));
+  const double scale = glm::distance(centres.at("middle_mcp"), centres.at("wrist")) / glm::distance(ref.at("middle_mcp"), ref.at("wrist"));
   for (const char* f : kFingers) {
     const std::string cmc = std::string(f) + "_cmc";
     if (centres.count(cmc)) continue;
-    const Vec3 r = ref.at(cmc) - ref.at("wrist");
-    centres[cmc] = centres.at("wrist") + (tf.along * dot(r, rf.along) + tf.across * dot(r, rf.across) + tf.back * dot(r, rf.back)) * scale;
+    const glm::dvec3 r = ref.at(cmc) - ref.at("wrist");
+    centres[cmc] = centres.at("wrist") + (tf.along * glm::dot(r, rf.along) + tf.across * glm::dot(r, rf.across) + tf.back * glm::dot(r, rf.back)) * scale;
     out.notes.push_back(cmc + ": not in the file; placed as in the bundled hand, between the wrist and " + f + "_mcp");
   }
   out.skeleton = hand_skeleton_at(centres, out.tips, out.side == Side::Left);

@@ -22,7 +22,7 @@ struct FileSkeleton {
   Skeleton skeleton;              ///< the default hand's joints and tree
   Side side = Side::Right;        ///< right or left hand
   std::string side_from;          ///< "names" or "geometry"
-  std::map<std::string, Vec3> tips;  ///< `{digit}_tip` -> the file's tip joint, where it has one
+  std::map<std::string, glm::dvec3> tips;  ///< `{digit}_tip` -> the file's tip joint, where it has one
   std::vector<std::string> notes;  ///< what was inferred or left out, one line each, naming the joint
 };
 
@@ -38,6 +38,6 @@ std::optional<FileSkeleton> file_hand_skeleton(const MeshFileInfo& info, const s
 
 /// The default skeleton's DOF axes re-derived for joint centres `centres` (default names; tips
 /// optional): every default joint must be in `centres`. `left`: a mirrored hand.
-Skeleton hand_skeleton_at(const std::map<std::string, Vec3>& centres, const std::map<std::string, Vec3>& tips, bool left);
+Skeleton hand_skeleton_at(const std::map<std::string, glm::dvec3>& centres, const std::map<std::string, glm::dvec3>& tips, bool left);
 
 }  // namespace handrig::exchange

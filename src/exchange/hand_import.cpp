@@ -38,7 +38,7 @@ ImportedHand import_hand(const std::string& path, const HandImportOptions& optio
   }
   if (options.skeleton) {
     hand.skeleton = read_skeleton(*options.skeleton);
-    std::map<std::string, Vec3> centres;
+    std::map<std::string, glm::dvec3> centres;
     for (const Joint& j : hand.skeleton.joints()) centres[j.name] = j.center;
     try {
       hand.left = left_from_geometry(centres);

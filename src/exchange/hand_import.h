@@ -25,7 +25,7 @@ struct ImportedHand {
   MeshFileInfo info;
   Skeleton skeleton;
   bool left = false;
-  std::map<std::string, Vec3> tips;  ///< the file's tip joints (`index_tip`, ...), for AutorigOptions::tips
+  std::map<std::string, glm::dvec3> tips;  ///< the file's tip joints (`index_tip`, ...), for AutorigOptions::tips
   std::string skeleton_from;       ///< "the skeleton file S", "the file's skeleton (N joints)", "the default skeleton, fitted"
   std::vector<std::string> notes;  ///< one line each: which mesh, units, welded seams, open skin, inferred joints
 };

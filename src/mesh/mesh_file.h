@@ -27,7 +27,7 @@ struct MeshFileInfo {
   struct Joint {
     std::string name;
     int parent = -1;
-    Vec3 position;
+    glm::dvec3 position;
   };
   std::vector<Joint> joints;
 };

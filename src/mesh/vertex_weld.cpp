@@ -21,7 +21,7 @@ struct KeyHash {
   }
 };
 
-Key key_of(const Vec3& p) {
+Key key_of(const glm::dvec3& p) {
   Key k;
   for (int i = 0; i < 3; ++i) {
     const double c = p[i] == 0.0 ? 0.0 : p[i];  // -0.0 and 0.0 are one place
@@ -32,7 +32,7 @@ Key key_of(const Vec3& p) {
 
 }  // namespace
 
-VertexWeld weld_equal_positions(std::span<const Vec3> positions) {
+VertexWeld weld_equal_positions(std::span<const glm::dvec3> positions) {
   VertexWeld weld;
   weld.welded.resize(positions.size());
   std::unordered_map<Key, int, KeyHash> seen;
@@ -54,7 +54,7 @@ Mesh welded_mesh(const Mesh& mesh, const VertexWeld& weld) {
   return out;
 }
 
-void close_seams(const VertexWeld& weld, std::span<Vec3> positions) {
+void close_seams(const VertexWeld& weld, std::span<glm::dvec3> positions) {
   if (weld.identity()) return;
   for (std::size_t v = 0; v < positions.size(); ++v) positions[v] = positions[weld.first[weld.welded[v]]];
 }

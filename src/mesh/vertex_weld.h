@@ -26,13 +26,13 @@ struct VertexWeld {
 };
 
 /// The copies among `positions` (exactly equal positions; -0.0 equals 0.0).
-VertexWeld weld_equal_positions(std::span<const Vec3> positions);
+VertexWeld weld_equal_positions(std::span<const glm::dvec3> positions);
 
 /// `mesh` with its copies welded: positions of the first copies, triangles renumbered (same count
 /// and order), the uvs and normals kept per corner.
 Mesh welded_mesh(const Mesh& mesh, const VertexWeld& weld);
 
 /// Makes every copy equal to its first copy (bit for bit): `positions[v] = positions[first[welded[v]]]`.
-void close_seams(const VertexWeld& weld, std::span<Vec3> positions);
+void close_seams(const VertexWeld& weld, std::span<glm::dvec3> positions);
 
 }  // namespace handrig

@@ -32,7 +32,7 @@ class Builder {
     spacing_ = options.spacing * length_;
     offset_ = options.offset * length_;
     for (const auto& t : mesh.triangles)
-      for (int k = 0; k < 3; ++k) mean_edge_ += distance(mesh.positions[t[k]], mesh.positions[t[(k + 1) % 3]]);
+      for (int k = 0; k < 3; ++k) mean_edge_ += glm::distance(mesh.positions[t[k]], mesh.positions[t[(k + 1) % 3]]);
     if (!mesh.triangles.empty()) mean_edge_ /= 3.0 * static_cast<double>(mesh.triangles.size());
     // Palm vertices nearly as near to a neighbouring metacarpal turn with both.
     shared_with_.assign(mesh.vertex_count(), -1);

@@ -40,7 +40,7 @@ struct AutorigOptions {
   double inflation_clearance = 0.8;
   /// The digits' tips where a file has tip joints (`index_tip`, ..., `thumb_tip`, mesh units): each
   /// shapes its last segment (bone_layout) instead of the skin found along the segment before.
-  std::map<std::string, Vec3> tips;
+  std::map<std::string, glm::dvec3> tips;
 };
 
 /// Rigs `mesh` (rest pose; `mesh_path` is stored in the rig as written) with `skeleton`, whose

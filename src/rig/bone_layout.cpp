@@ -22,7 +22,7 @@ glm::dvec3 bone_direction(const Skeleton& skeleton, const BoneLayout& layout, in
   return glm::normalize(children ? mean * (1.0 / children) - c : layout.tips[j] - c);
 }
 
-BoneLayout bone_layout(std::span<const Vec3> rest, const Skeleton& skeleton, const std::map<std::string, Vec3>& tips) {
+BoneLayout bone_layout(std::span<const glm::dvec3> rest, const Skeleton& skeleton, const std::map<std::string, glm::dvec3>& tips) {
   BoneLayout layout;
   const int n = static_cast<int>(skeleton.size());
   std::vector<std::vector<int>> children(n);
@@ -38,14 +38,14 @@ BoneLayout bone_layout(std::span<const Vec3> rest, const Skeleton& skeleton, con
     }
     if (joint.parent < 0) throw InputError("the skeleton is a single joint: it has no bones");
     if (const auto tip = tips.find(joint.name.substr(0, joint.name.find('_')) + "_tip");
-        tip != tips.end() && distance(tip->second, joint.center) > 0) {
+        tip != tips.end() && glm::distance(tip->second, joint.center) > 0) {
       layout.tips[j] = tip->second;
       layout.segments.push_back({j, joint.center, layout.tips[j]});
       continue;
     }
-    const Vec3 from = skeleton.joint(joint.parent).center;
-    const Vec3 d = normalized(joint.center - from);
-    const double radius = 0.45 * distance(joint.center, from);
+    const glm::dvec3 from = skeleton.joint(joint.parent).center;
+    const glm::dvec3 d = glm::normalize(joint.center - from);
+    const double radius = 0.45 * glm::distance(joint.center, from);
     double reach = -1;
     for (const glm::dvec3& x : rest) {
       const double t = glm::dot(x - joint.center, d);

@@ -36,7 +36,7 @@ struct BoneLayout {
 /// else along its parent's direction to the farthest skin within 0.45 parent-bone lengths of that
 /// line. Throws InputError when a last joint has no skin beyond it (the skeleton does not sit in
 /// the mesh).
-BoneLayout bone_layout(std::span<const Vec3> rest, const Skeleton& skeleton, const std::map<std::string, Vec3>& tips = {});
+BoneLayout bone_layout(std::span<const glm::dvec3> rest, const Skeleton& skeleton, const std::map<std::string, glm::dvec3>& tips = {});
 
 /// Unit direction of joint j's bone: towards the mean of its children's centres, or its tip.
 glm::dvec3 bone_direction(const Skeleton& skeleton, const BoneLayout& layout, int j);

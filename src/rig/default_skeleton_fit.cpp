@@ -48,7 +48,7 @@ int slab_pieces(const Mesh& mesh, const std::vector<double>& along, double lo, d
 std::vector<double> vertex_areas(const Mesh& mesh) {
   std::vector<double> area(mesh.vertex_count(), 0.0);
   for (const auto& t : mesh.triangles) {
-    const double a = norm(cross(mesh.positions[t[1]] - mesh.positions[t[0]], mesh.positions[t[2]] - mesh.positions[t[0]])) / 6;
+    const double a = glm::length(glm::cross(mesh.positions[t[1]] - mesh.positions[t[0]], mesh.positions[t[2]] - mesh.positions[t[0]])) / 6;
     for (int v : t) area[v] += a;
   }
   return area;
@@ -56,7 +56,7 @@ std::vector<double> vertex_areas(const Mesh& mesh) {
 
 /// Per vertex, the joint whose bone (to each child; a last joint's to its digit's tip) is nearest;
 /// -1 when there are none. Unlike bone_layout it needs no skin beyond the last joints.
-std::vector<int> nearest_bones(const Mesh& mesh, const Skeleton& skeleton, const std::array<Vec3, 5>& tips) {
+std::vector<int> nearest_bones(const Mesh& mesh, const Skeleton& skeleton, const std::array<glm::dvec3, 5>& tips) {
   std::vector<BoneSegment> segments;
   const char* last[] = {"thumb_ip", "index_dip", "middle_dip", "ring_dip", "pinky_dip"};
   for (std::size_t j = 0; j < skeleton.size(); ++j)
@@ -72,27 +72,27 @@ std::vector<int> nearest_bones(const Mesh& mesh, const Skeleton& skeleton, const
   return owner;
 }
 
-double width_of(const Mesh& mesh, const Skeleton& skeleton, const std::vector<int>& owner, const Vec3& across) {
+double width_of(const Mesh& mesh, const Skeleton& skeleton, const std::vector<int>& owner, const glm::dvec3& across) {
   double lo = INFINITY, hi = -INFINITY;
   for (std::size_t v = 0; v < mesh.vertex_count(); ++v) {
     if (owner[v] < 0 || !skeleton.joint(owner[v]).name.ends_with("_cmc") || skeleton.joint(owner[v]).name.starts_with("thumb")) continue;
-    lo = std::min(lo, dot(mesh.positions[v], across));
-    hi = std::max(hi, dot(mesh.positions[v], across));
+    lo = std::min(lo, glm::dot(mesh.positions[v], across));
+    hi = std::max(hi, glm::dot(mesh.positions[v], across));
   }
   return hi > lo ? hi - lo : 0;
 }
 
 /// The rotation taking unit `a` onto unit `b` (about their common normal).
-Mat3 rotation_onto(const Vec3& a, const Vec3& b) {
-  const Vec3 axis = cross(a, b);
-  const double s = norm(axis), c = dot(a, b);
-  if (s < 1e-12) return Mat3::identity();
-  return axis_rotation(axis / s, std::atan2(s, c) * 180 / std::numbers::pi);
+glm::dmat3 rotation_onto(const glm::dvec3& a, const glm::dvec3& b) {
+  const glm::dvec3 axis = glm::cross(a, b);
+  const double s = glm::length(axis), c = glm::dot(a, b);
+  if (s < 1e-12) return glm::dmat3(1.0);
+  return axis_rotation(axis * (1.0 / s), std::atan2(s, c) * 180 / std::numbers::pi);
 }
 
 /// Each digit's chain turned about its base joint and scaled so that its tip (`tips`, placed with
 /// the skeleton) lands on the skin's furthest point that way among the vertices its bones own.
-void aim_digits(const Mesh& mesh, std::vector<HandJoint>& joints, const std::array<Vec3, 5>& tips) {
+void aim_digits(const Mesh& mesh, std::vector<HandJoint>& joints, const std::array<glm::dvec3, 5>& tips) {
   const Skeleton skeleton = hand_skeleton(joints);
   const std::vector<int> owner = nearest_bones(mesh, skeleton, tips);
   const auto index = [&](const std::string& n) {
@@ -108,28 +108,28 @@ void aim_digits(const Mesh& mesh, std::vector<HandJoint>& joints, const std::arr
   for (int d = 0; d < 5; ++d) {
     std::array<int, 3> chain;
     for (int k = 0; k < 3; ++k) chain[k] = index(chains[d][k]);
-    const Vec3 base = joints[chain[0]].center;
-    const Vec3 to_tip = tips[d] - base;
-    if (!(norm(to_tip) > 0)) continue;
-    const Vec3 way = normalized(to_tip);
+    const glm::dvec3 base = joints[chain[0]].center;
+    const glm::dvec3 to_tip = tips[d] - base;
+    if (!(glm::length(to_tip) > 0)) continue;
+    const glm::dvec3 way = glm::normalize(to_tip);
     // The digit's skin: the vertices the bones beyond its base own.
     double reach = -INFINITY;
-    Vec3 far;
+    glm::dvec3 far;
     for (std::size_t v = 0; v < mesh.vertex_count(); ++v) {
       const int o = owner[v];
       if (o != chain[1] && o != chain[2]) continue;
-      const double a = dot(mesh.positions[v] - base, way);
+      const double a = glm::dot(mesh.positions[v] - base, way);
       if (a > reach) reach = a, far = mesh.positions[v];
     }
     if (!(reach > 0)) continue;
-    const Mat3 r = rotation_onto(way, normalized(far - base));
-    const double k = norm(far - base) / norm(to_tip);
+    const glm::dmat3 r = rotation_onto(way, glm::normalize(far - base));
+    const double k = glm::length(far - base) / glm::length(to_tip);
     for (int m = 0; m < 3; ++m) {
       HandJoint& j = joints[chain[m]];
       if (m > 0) j.center = base + r * (j.center - base) * k;
       // The thumb's saddle joint keeps the palm's axes; the others turn with their digit.
       if (m > 0 || d > 0)
-        for (HandDof& dof : j.dofs) dof.axis = normalized(r * dof.axis);
+        for (HandDof& dof : j.dofs) dof.axis = glm::normalize(r * dof.axis);
     }
   }
 }
@@ -147,7 +147,7 @@ bool is_closed(const Mesh& mesh) {
 
 /// (A test keeps them and kBundledPalmWidth in step with assets/hand.obj.)
 const double kBundledPalmWidth = 8.4151456952440054;
-const std::array<Vec3, 5> kBundledTips{{{-5.6349882392601582, 11.072036191822907, -2.5915732100393858},
+const std::array<glm::dvec3, 5> kBundledTips{{{-5.6349882392601582, 11.072036191822907, -2.5915732100393858},
                                         {-3.5908590724291605, 17.518057946840564, -0.91715326761834293},
                                         {-0.91661050420207646, 18.945109393018438, -0.91668122664246976},
                                         {1.8242618205521692, 18.027359952523963, -0.96438832574485889},
@@ -172,7 +172,7 @@ HandFrame hand_frame(const Mesh& file_mesh, const std::string& name) {
   double total = 0;
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   for (std::size_t v = 0; v < mesh.vertex_count(); ++v) {
-    const Vec3& p = mesh.positions[v];
+    const glm::dvec3& p = mesh.positions[v];
     mean += area[v] * Eigen::Vector3d(p.x, p.y, p.z);
     total += area[v];
   }
@@ -180,7 +180,7 @@ HandFrame hand_frame(const Mesh& file_mesh, const std::string& name) {
   mean /= total;
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
   for (std::size_t v = 0; v < mesh.vertex_count(); ++v) {
-    const Vec3& p = mesh.positions[v];
+    const glm::dvec3& p = mesh.positions[v];
     const Eigen::Vector3d d = Eigen::Vector3d(p.x, p.y, p.z) - mean;
     covariance += area[v] * d * d.transpose();
   }
@@ -207,14 +207,14 @@ HandFrame hand_frame(const Mesh& file_mesh, const std::string& name) {
   double wrist_middle = 0, wrist_area = 0;
   for (std::size_t v = 0; v < along.size(); ++v)
     if (along[v] <= wrist_end + 0.1 * extent) {
-      wrist_middle += area[v] * dot(mesh.positions[v] - centre, breadth_axis);
+      wrist_middle += area[v] * glm::dot(mesh.positions[v] - centre, breadth_axis);
       wrist_area += area[v];
     }
   if (wrist_area > 0) wrist_middle /= wrist_area;
   double plus = 0, minus = 0;
   for (std::size_t v = 0; v < along.size(); ++v) {
     if (along[v] > wrist_end + 0.55 * extent) continue;
-    const double side = dot(mesh.positions[v] - centre, breadth_axis) - wrist_middle;
+    const double side = glm::dot(mesh.positions[v] - centre, breadth_axis) - wrist_middle;
     plus = std::max(plus, side);
     minus = std::max(minus, -side);
   }
@@ -234,19 +234,19 @@ Skeleton fit_default_skeleton(const Mesh& file_mesh, const std::string& name) {
   const HandFrame in = hand_frame(mesh, name);
   const HandFrame& ref = kBundledHandFrame;
   // Reference coordinates -> the input's: through both hands' principal frames, from the wrist's end.
-  Mat3 correction = Mat3::identity();
-  const auto turn = [&](const Vec3& a) {
-    return correction * (in.x * dot(a, ref.x) + in.y * dot(a, ref.y) + in.z * dot(a, ref.z));
+  glm::dmat3 correction = glm::dmat3(1.0);
+  const auto turn = [&](const glm::dvec3& a) {
+    return correction * (in.x * glm::dot(a, ref.x) + in.y * glm::dot(a, ref.y) + in.z * glm::dot(a, ref.z));
   };
-  const Vec3 in_end = in.centre + in.y * in.wrist_end, ref_end = ref.centre + ref.y * ref.wrist_end;
+  const glm::dvec3 in_end = in.centre + in.y * in.wrist_end, ref_end = ref.centre + ref.y * ref.wrist_end;
   std::vector<HandJoint> joints;
-  std::array<Vec3, 5> tips;
+  std::array<glm::dvec3, 5> tips;
   const auto place_all = [&](double scale) {
-    const auto place = [&](const Vec3& p) { return in_end + turn(p - ref_end) * scale; };
+    const auto place = [&](const glm::dvec3& p) { return in_end + turn(p - ref_end) * scale; };
     joints = default_hand_joints();
     for (HandJoint& j : joints) {
       j.center = place(j.center);
-      for (HandDof& d : j.dofs) d.axis = normalized(turn(d.axis));
+      for (HandDof& d : j.dofs) d.axis = glm::normalize(turn(d.axis));
     }
     for (int d = 0; d < 5; ++d) tips[d] = place(kBundledTips[d]);
   };
@@ -262,14 +262,14 @@ Skeleton fit_default_skeleton(const Mesh& file_mesh, const std::string& name) {
     for (int f = 0; f < 4; ++f) {
       const int mcp = *placed.find(std::string(fingers[f]) + "_mcp"), pip = *placed.find(std::string(fingers[f]) + "_pip"),
                 dip = *placed.find(std::string(fingers[f]) + "_dip");
-      const Vec3 base = placed.joint(mcp).center, way = normalized(tips[f + 1] - base);
+      const glm::dvec3 base = placed.joint(mcp).center, way = glm::normalize(tips[f + 1] - base);
       double reach = -INFINITY;
-      Vec3 far;
+      glm::dvec3 far;
       for (std::size_t v = 0; v < mesh.vertex_count(); ++v)
-        if ((owner[v] == pip || owner[v] == dip) && dot(mesh.positions[v] - base, way) > reach)
-          reach = dot(mesh.positions[v] - base, way), far = mesh.positions[v];
+        if ((owner[v] == pip || owner[v] == dip) && glm::dot(mesh.positions[v] - base, way) > reach)
+          reach = glm::dot(mesh.positions[v] - base, way), far = mesh.positions[v];
       if (!(reach > 0)) continue;
-      const Vec3 a = normalized(tips[f + 1] - in_end), b = normalized(far - in_end);
+      const glm::dvec3 a = glm::normalize(tips[f + 1] - in_end), b = glm::normalize(far - in_end);
       h += Eigen::Vector3d(a.x, a.y, a.z) * Eigen::Vector3d(b.x, b.y, b.z).transpose();
       ++found;
     }
@@ -279,7 +279,7 @@ Skeleton fit_default_skeleton(const Mesh& file_mesh, const std::string& name) {
       d(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0 ? -1 : 1;
       const Eigen::Matrix3d r = svd.matrixV() * d * svd.matrixU().transpose();
       for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) correction(i, j) = r(i, j);
+        for (int j = 0; j < 3; ++j) correction[j][i] = r(i, j);  // glm is column-major
       place_all(in.length / ref.length);
     }
   }
@@ -302,8 +302,8 @@ bool is_left_hand(const Mesh& mesh, const HandFrame& frame) {
   std::vector<double> along(n), thumbward(n);
   double lo = INFINITY, far = 0;
   for (std::size_t v = 0; v < n; ++v) {
-    along[v] = dot(mesh.positions[v] - frame.centre, frame.y);
-    thumbward[v] = -dot(mesh.positions[v] - frame.centre, frame.x);
+    along[v] = glm::dot(mesh.positions[v] - frame.centre, frame.y);
+    thumbward[v] = -glm::dot(mesh.positions[v] - frame.centre, frame.x);
     lo = std::min(lo, along[v]);
   }
   for (std::size_t v = 0; v < n; ++v)
@@ -312,7 +312,7 @@ bool is_left_hand(const Mesh& mesh, const HandFrame& frame) {
   int count = 0;
   for (std::size_t v = 0; v < n; ++v)
     if (along[v] <= lo + 0.55 * frame.length && thumbward[v] >= 0.7 * far) {
-      z += dot(mesh.positions[v] - frame.centre, frame.z);
+      z += glm::dot(mesh.positions[v] - frame.centre, frame.z);
       ++count;
     }
   return count > 0 && z > 0;
@@ -321,22 +321,22 @@ bool is_left_hand(const Mesh& mesh, const HandFrame& frame) {
 FittedSkeleton fit_hand_skeleton(const Mesh& mesh, const std::string& name) {
   const HandFrame frame = hand_frame(mesh, name);
   if (!is_left_hand(mesh, frame)) return {fit_default_skeleton(mesh, name), false};
-  const auto mirror = [&](const Vec3& p) { return p - frame.x * (2 * dot(p - frame.centre, frame.x)); };
-  const auto mirror_axis = [&](const Vec3& a) { return -(a - frame.x * (2 * dot(a, frame.x))); };
+  const auto mirror = [&](const glm::dvec3& p) { return p - frame.x * (2 * glm::dot(p - frame.centre, frame.x)); };
+  const auto mirror_axis = [&](const glm::dvec3& a) { return -(a - frame.x * (2 * glm::dot(a, frame.x))); };
   Mesh mirrored = mesh;
-  for (Vec3& p : mirrored.positions) p = mirror(p);
+  for (glm::dvec3& p : mirrored.positions) p = mirror(p);
   for (auto& t : mirrored.triangles) std::swap(t[1], t[2]);
   const Skeleton right = fit_default_skeleton(mirrored, name);
   std::vector<Joint> joints = right.joints();
   for (Joint& j : joints) {
     j.center = mirror(j.center);
-    for (Dof& d : j.dofs) d.axis = normalized(mirror_axis(d.axis));
+    for (Dof& d : j.dofs) d.axis = glm::normalize(mirror_axis(d.axis));
   }
   return {Skeleton(std::move(joints)), true};
 }
 
-double palm_width(const Mesh& mesh, const Skeleton& skeleton, const Vec3& across) {
-  std::array<Vec3, 5> tips;
+double palm_width(const Mesh& mesh, const Skeleton& skeleton, const glm::dvec3& across) {
+  std::array<glm::dvec3, 5> tips;
   const char* last[] = {"thumb_ip", "index_dip", "middle_dip", "ring_dip", "pinky_dip"};
   for (int d = 0; d < 5; ++d) {
     const Joint& j = skeleton.joint(*skeleton.find(last[d]));

@@ -34,14 +34,14 @@ bool is_left_hand(const Mesh& mesh, const HandFrame& frame);
 
 /// Where the bundled hand's skin ends beyond each digit's last joint (bone_layout's tips of
 /// thumb_ip, index_dip, middle_dip, ring_dip, pinky_dip), in its coordinates, in that order.
-extern const std::array<Vec3, 5> kBundledTips;
+extern const std::array<glm::dvec3, 5> kBundledTips;
 /// The bundled hand's palm width: the extent across (HandFrame::x) of the skin the four
 /// metacarpals' bones own (palm_width()).
 extern const double kBundledPalmWidth;
 
 /// The extent along `across` of the vertices of `mesh` whose nearest bone of `skeleton` (default
 /// names) is one of the four finger metacarpals', mesh units.
-double palm_width(const Mesh& mesh, const Skeleton& skeleton, const Vec3& across);
+double palm_width(const Mesh& mesh, const Skeleton& skeleton, const glm::dvec3& across);
 
 /// The default skeleton (the bundled hand's, default_hand_joints()) moved, turned and scaled into
 /// `mesh`, a right hand in any position, mapping the bundled hand's frame onto the mesh's

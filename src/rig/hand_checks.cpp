@@ -34,7 +34,7 @@ HandFindings check_hand_skeleton(const Skeleton& skeleton, bool left) {
     defaults.insert(j.name);
     if (!skeleton.find(j.name)) out.errors.push_back("joint " + j.name + ": missing (the rig needs the default hand's joints)");
   }
-  std::map<std::string, Vec3> centres;
+  std::map<std::string, glm::dvec3> centres;
   for (const Joint& j : skeleton.joints()) {
     centres[j.name] = j.center;
     if (!defaults.count(j.name)) out.notes.push_back("joint " + j.name + ": not a joint of the default hand; nothing is rigged for it");
@@ -45,12 +45,12 @@ HandFindings check_hand_skeleton(const Skeleton& skeleton, bool left) {
   if (!out.errors.empty()) return out;
 
   const KnuckleFrame frame = knuckle_frame(centres, left);
-  const Vec3 palmar = -frame.back;
+  const glm::dvec3 palmar = -frame.back;
   for (const Joint& j : skeleton.joints()) {
     const std::optional<int> flex = skeleton.find_dof(*skeleton.find(j.name), "flex");
     if (!flex || j.name.ends_with("_cmc") && !j.name.starts_with("thumb")) continue;  // metacarpals: the palm's arch
     const std::string next = next_along(j.name);
-    Vec3 bone;
+    glm::dvec3 bone;
     if (!next.empty()) {
       bone = centres.at(next) - j.center;
     } else if (j.parent >= 0) {
@@ -58,11 +58,11 @@ HandFindings check_hand_skeleton(const Skeleton& skeleton, bool left) {
     } else {
       continue;
     }
-    if (norm(bone) == 0) continue;
-    const Vec3 motion = cross(j.dofs[*flex].axis, normalized(bone));
+    if (glm::length(bone) == 0) continue;
+    const glm::dvec3 motion = glm::cross(j.dofs[*flex].axis, glm::normalize(bone));
     // The thumb flexes across the palm, towards the little finger, as much as into it.
-    const Vec3 towards = j.name.starts_with("thumb") ? palmar + frame.across : palmar;
-    if (dot(motion, towards) < 0)
+    const glm::dvec3 towards = j.name.starts_with("thumb") ? palmar + frame.across : palmar;
+    if (glm::dot(motion, towards) < 0)
       out.errors.push_back("joint " + j.name + ": its flex axis would bend the " + (j.name == "wrist" ? "hand" : "digit") +
                            " backwards (a positive flex must curl towards the palm; reverse the axis)");
   }

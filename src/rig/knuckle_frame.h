@@ -3,7 +3,7 @@
 #include <map>
 #include <string>
 
-#include "dffd/vec3.h"
+#include <glm/glm.hpp>
 
 namespace handrig {
 
@@ -11,13 +11,13 @@ namespace handrig {
 /// from the thumb, square to along), `back` (out of the back of the hand: across x along for a
 /// right hand, along x across for a left one). Needs wrist, index_mcp, middle_mcp, pinky_mcp.
 struct KnuckleFrame {
-  Vec3 along, across, back;
+  glm::dvec3 along, across, back;
 };
-KnuckleFrame knuckle_frame(const std::map<std::string, Vec3>& centres, bool left);
+KnuckleFrame knuckle_frame(const std::map<std::string, glm::dvec3>& centres, bool left);
 
 /// Left or right from the joints alone: the thumb and the finger ends lie on the palm's side of
 /// the knuckles, so a hand whose thumb MCP and IP and finger DIPs lie, summed, behind a right
 /// hand's back is a left hand. Needs those joints too.
-bool left_from_geometry(const std::map<std::string, Vec3>& centres);
+bool left_from_geometry(const std::map<std::string, glm::dvec3>& centres);
 
 }  // namespace handrig

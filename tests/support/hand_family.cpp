@@ -31,7 +31,7 @@ namespace SMS = CGAL::Surface_mesh_simplification;
 
 const char* const kDigits[] = {"thumb", "index", "middle", "ring", "pinky"};
 
-Vec3 times(const std::array<double, 9>& m, const Vec3& v) {
+glm::dvec3 times(const std::array<double, 9>& m, const glm::dvec3& v) {
   return {m[0] * v.x + m[1] * v.y + m[2] * v.z, m[3] * v.x + m[4] * v.y + m[5] * v.z, m[6] * v.x + m[7] * v.y + m[8] * v.z};
 }
 
@@ -70,7 +70,7 @@ int add_accessor(tinygltf::Model& model, int view, int component, int type, std:
 Mesh decimated(const Mesh& mesh, int vertices) {
   SurfaceMesh sm;
   std::vector<SurfaceMesh::Vertex_index> v;
-  for (const Vec3& p : mesh.positions) v.push_back(sm.add_vertex(Kernel::Point_3(p.x, p.y, p.z)));
+  for (const glm::dvec3& p : mesh.positions) v.push_back(sm.add_vertex(Kernel::Point_3(p.x, p.y, p.z)));
   for (const auto& t : mesh.triangles)
     if (sm.add_face(v[t[0]], v[t[1]], v[t[2]]) == SurfaceMesh::null_face()) throw std::runtime_error("decimated: not a manifold mesh");
   SMS::Count_stop_predicate<SurfaceMesh> stop(static_cast<std::size_t>(3 * vertices));  // edges of a closed mesh: about 3 V
@@ -90,14 +90,14 @@ Mesh decimated(const Mesh& mesh, int vertices) {
   return out;
 }
 
-Mesh with_uv_seams(const Mesh& mesh, const Vec3& back) {
+Mesh with_uv_seams(const Mesh& mesh, const glm::dvec3& back) {
   Mesh out;
   out.positions = mesh.positions;
   std::vector<int> chart(mesh.triangles.size());
   for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
     const auto& t = mesh.triangles[f];
-    const Vec3 n = cross(mesh.positions[t[1]] - mesh.positions[t[0]], mesh.positions[t[2]] - mesh.positions[t[0]]);
-    chart[f] = dot(n, back) >= 0 ? 1 : 0;
+    const glm::dvec3 n = glm::cross(mesh.positions[t[1]] - mesh.positions[t[0]], mesh.positions[t[2]] - mesh.positions[t[0]]);
+    chart[f] = glm::dot(n, back) >= 0 ? 1 : 0;
   }
   // A vertex's copy per chart: the original for the first chart it meets, a new vertex for the other.
   std::vector<std::array<int, 2>> copy(mesh.positions.size(), {-1, -1});
@@ -117,16 +117,16 @@ Mesh with_uv_seams(const Mesh& mesh, const Vec3& back) {
     out.triangles.push_back(t);
   }
   // Planar uvs per chart: the two axes square to `back`, the back chart on the right half.
-  Vec3 u = normalized(cross(back, std::abs(back.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0}));
-  const Vec3 w = cross(back, u);
+  glm::dvec3 u = glm::normalize(glm::cross(back, std::abs(back.x) < 0.9 ? glm::dvec3{1, 0, 0} : glm::dvec3{0, 1, 0}));
+  const glm::dvec3 w = glm::cross(back, u);
   Box3 box;
-  for (const Vec3& p : mesh.positions) box.extend({dot(p, u), dot(p, w), 0});
+  for (const glm::dvec3& p : mesh.positions) box.extend({glm::dot(p, u), glm::dot(p, w), 0});
   std::vector<int> chart_of_vertex(out.positions.size(), 0);
   for (std::size_t f = 0; f < out.triangles.size(); ++f)
     for (int v : out.triangles[f]) chart_of_vertex[v] = chart[f];
   for (std::size_t v = 0; v < out.positions.size(); ++v) {
-    const Vec3& p = out.positions[v];
-    const double s = (dot(p, u) - box.lo.x) / (box.hi.x - box.lo.x), r = (dot(p, w) - box.lo.y) / (box.hi.y - box.lo.y);
+    const glm::dvec3& p = out.positions[v];
+    const double s = (glm::dot(p, u) - box.lo.x) / (box.hi.x - box.lo.x), r = (glm::dot(p, w) - box.lo.y) / (box.hi.y - box.lo.y);
     out.uvs.push_back({0.5 * s + 0.5 * chart_of_vertex[v], r});
   }
   out.uv_triangles = out.triangles;
@@ -149,17 +149,17 @@ FamilyHand bundled_family_hand(const std::string& source_dir, int vertices) {
   const Mesh simple = decimated(full, vertices);
   // Seams between palm and back: the back is +z in the bundled hand.
   hand.mesh = with_uv_seams(simple, {0, 0, 1});
-  hand.length = distance(hand.tips.at("middle_tip"), rig.skeleton.joint(*rig.skeleton.find("wrist")).center);
+  hand.length = glm::distance(hand.tips.at("middle_tip"), rig.skeleton.joint(*rig.skeleton.find("wrist")).center);
   return hand;
 }
 
-FamilyHand transformed(const FamilyHand& hand, const std::array<double, 9>& m, const Vec3& t, const std::string& name) {
+FamilyHand transformed(const FamilyHand& hand, const std::array<double, 9>& m, const glm::dvec3& t, const std::string& name) {
   FamilyHand out = hand;
   out.name = name;
   const bool mirror = determinant(m) < 0;
   const double scale = std::cbrt(std::abs(determinant(m)));
-  for (Vec3& p : out.mesh.positions) p = times(m, p) + t;
-  for (Vec3& n : out.mesh.normals) n = normalized(times(m, n));
+  for (glm::dvec3& p : out.mesh.positions) p = times(m, p) + t;
+  for (glm::dvec3& n : out.mesh.normals) n = glm::normalize(times(m, n));
   if (mirror) {
     for (auto& tri : out.mesh.triangles) std::swap(tri[1], tri[2]);
     for (auto& tri : out.mesh.uv_triangles) std::swap(tri[1], tri[2]);
@@ -169,7 +169,7 @@ FamilyHand transformed(const FamilyHand& hand, const std::array<double, 9>& m, c
   std::vector<Joint> joints = hand.truth.joints();
   for (Joint& j : joints) {
     j.center = times(m, j.center) + t;
-    for (Dof& d : j.dofs) d.axis = normalized(times(m, d.axis) * (mirror ? -1.0 : 1.0));
+    for (Dof& d : j.dofs) d.axis = glm::normalize(times(m, d.axis) * (mirror ? -1.0 : 1.0));
   }
   out.truth = Skeleton(std::move(joints));
   for (auto& [k, p] : out.tips) p = times(m, p) + t;
@@ -180,16 +180,16 @@ FamilyHand transformed(const FamilyHand& hand, const std::array<double, 9>& m, c
 FamilyHand without_wrist_cap(const FamilyHand& hand, double fraction) {
   FamilyHand out = hand;
   out.name = hand.name + "_open";
-  const Vec3 wrist = hand.truth.joint(*hand.truth.find("wrist")).center;
-  const Vec3 along = normalized(hand.tips.at("middle_tip") - wrist);
+  const glm::dvec3 wrist = hand.truth.joint(*hand.truth.find("wrist")).center;
+  const glm::dvec3 along = glm::normalize(hand.tips.at("middle_tip") - wrist);
   double lowest = INFINITY;
-  for (const Vec3& p : hand.mesh.positions) lowest = std::min(lowest, dot(p - wrist, along));
+  for (const glm::dvec3& p : hand.mesh.positions) lowest = std::min(lowest, glm::dot(p - wrist, along));
   const double cut = lowest + fraction * hand.length;
   Mesh& m = out.mesh;
   std::vector<std::array<int, 3>> tris, uvt, nt;
   for (std::size_t f = 0; f < m.triangles.size(); ++f) {
     bool below = true;
-    for (int v : m.triangles[f]) below = below && dot(m.positions[v] - wrist, along) < cut;
+    for (int v : m.triangles[f]) below = below && glm::dot(m.positions[v] - wrist, along) < cut;
     if (below) continue;
     tris.push_back(m.triangles[f]);
     if (!m.uv_triangles.empty()) uvt.push_back(m.uv_triangles[f]);
@@ -253,7 +253,7 @@ void write_skinned_gltf(const std::string& path, const FamilyHand& hand, std::st
     for (const Joint& j : hand.truth.joints()) names.push_back(j.name);
     for (const auto& [k, p] : hand.tips) names.push_back(k);
   }
-  std::map<std::string, Vec3> place;
+  std::map<std::string, glm::dvec3> place;
   for (const Joint& j : hand.truth.joints()) place[j.name] = j.center;
   for (const auto& [k, p] : hand.tips) place[k] = p;
   std::vector<std::string> written;
@@ -265,7 +265,7 @@ void write_skinned_gltf(const std::string& path, const FamilyHand& hand, std::st
   std::vector<float> positions, normals, uvs, weights, ibm;
   std::vector<std::uint16_t> joints;
   std::vector<std::uint32_t> indices;
-  const std::vector<Vec3> vn = vertex_normals(mesh.positions, mesh.triangles);
+  const std::vector<glm::dvec3> vn = vertex_normals(mesh.positions, mesh.triangles);
   for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
     for (int c = 0; c < 3; ++c) positions.push_back(static_cast<float>(mesh.positions[v][c]));
     for (int c = 0; c < 3; ++c) normals.push_back(static_cast<float>(vn[v][c]));
@@ -324,7 +324,7 @@ void write_skinned_gltf(const std::string& path, const FamilyHand& hand, std::st
   for (const std::string& n : written) {
     tinygltf::Node joint;
     joint.name = name_of(n);
-    const Vec3 p = place.at(n);
+    const glm::dvec3 p = place.at(n);
     joint.translation = {static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)};
     model.nodes.push_back(joint);
     const int node = static_cast<int>(model.nodes.size()) - 1;

@@ -22,7 +22,7 @@ Mesh decimated(const Mesh& mesh, int vertices);
 /// normal along `back`, gets planar texture coordinates in its chart, and every vertex shared by
 /// both charts is split into one copy per chart (the copies' positions equal to the bit). Vertex
 /// order: the originals in order, then the copies.
-Mesh with_uv_seams(const Mesh& mesh, const Vec3& back);
+Mesh with_uv_seams(const Mesh& mesh, const glm::dvec3& back);
 
 /// A hand of the family: its skin, and its true skeleton in the default names (centres and axes,
 /// moved with the skin) with the fingertips.
@@ -30,7 +30,7 @@ struct FamilyHand {
   std::string name;
   Mesh mesh;
   Skeleton truth;
-  std::map<std::string, Vec3> tips;  ///< `{digit}_tip`
+  std::map<std::string, glm::dvec3> tips;  ///< `{digit}_tip`
   bool left = false;
   double length = 0;  ///< wrist to the middle fingertip, mesh units
 };
@@ -41,7 +41,7 @@ FamilyHand bundled_family_hand(const std::string& source_dir, int vertices);
 
 /// A rigid motion or mirror x -> m x + t applied to the hand (mesh, centres, tips, axes: a mirror
 /// turns each axis `a` into `-m a` and reverses the triangles).
-FamilyHand transformed(const FamilyHand& hand, const std::array<double, 9>& m, const Vec3& t, const std::string& name);
+FamilyHand transformed(const FamilyHand& hand, const std::array<double, 9>& m, const glm::dvec3& t, const std::string& name);
 
 /// The skin's triangles whose three vertices lie within `fraction` of the hand's length from the
 /// wrist end (below the wrist joint) removed: a wrist without a cap.

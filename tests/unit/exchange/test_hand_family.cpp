@@ -11,6 +11,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "dffd/finite.h"
 #include "exchange/hand_import.h"
 #include "exchange/mesh_formats.h"
 #include "mesh/mesh_io.h"
@@ -50,8 +51,8 @@ const std::array<double, 9> kMirrorX = {-1, 0, 0, 0, 1, 0, 0, 0, 1};
 const std::array<double, 9> kRotX90 = {1, 0, 0, 0, 0, -1, 0, 1, 0};
 const std::array<double, 9> kRotZ90 = {0, -1, 0, 1, 0, 0, 0, 0, 1};
 
-double angle_deg(const Vec3& a, const Vec3& b) {
-  return std::acos(std::clamp(dot(normalized(a), normalized(b)), -1.0, 1.0)) * 180 / std::numbers::pi;
+double angle_deg(const glm::dvec3& a, const glm::dvec3& b) {
+  return std::acos(std::clamp(glm::dot(glm::normalize(a), glm::normalize(b)), -1.0, 1.0)) * 180 / std::numbers::pi;
 }
 
 /// The bundled hand posed (thumb spread) or morphed (long fingers) before decimation.
@@ -64,7 +65,7 @@ FamilyHand base_hand(const std::string& variant) {
   hand.name = variant;
   Mesh rest = full;
   Skeleton skeleton = rig.skeleton;
-  std::map<std::string, Vec3> tips = plain.tips;
+  std::map<std::string, glm::dvec3> tips = plain.tips;
   if (variant == "thumb_spread") {
     JointAngles angles = rig.skeleton.rest_angles();
     const int cmc = *rig.skeleton.find("thumb_cmc");
@@ -89,15 +90,15 @@ FamilyHand base_hand(const std::string& variant) {
     skeleton = morphed.rig.skeleton;
     for (const char* f : {"index", "middle", "ring", "pinky"}) {
       const std::string dip = std::string(f) + "_dip", tip = std::string(f) + "_tip", mcp = std::string(f) + "_mcp";
-      const Vec3 old_mcp = rig.skeleton.joint(*rig.skeleton.find(mcp)).center;
-      const Vec3 new_mcp = skeleton.joint(*skeleton.find(mcp)).center;
+      const glm::dvec3 old_mcp = rig.skeleton.joint(*rig.skeleton.find(mcp)).center;
+      const glm::dvec3 new_mcp = skeleton.joint(*skeleton.find(mcp)).center;
       tips[tip] = new_mcp + (plain.tips.at(tip) - old_mcp) * 1.2;
     }
   }
   hand.truth = skeleton;
   hand.tips = tips;
   hand.mesh = testing::with_uv_seams(testing::decimated(rest, kVertices), {0, 0, 1});
-  hand.length = distance(tips.at("middle_tip"), skeleton.joint(*skeleton.find("wrist")).center);
+  hand.length = glm::distance(tips.at("middle_tip"), skeleton.joint(*skeleton.find("wrist")).center);
   return hand;
 }
 
@@ -126,8 +127,8 @@ void expect_close_skeleton(const Skeleton& got, const FamilyHand& hand, const st
     const std::optional<int> j = got.find(truth.name);
     ASSERT_TRUE(j) << what << ": no " << truth.name;
     const Joint& joint = got.joint(*j);
-    EXPECT_LE(distance(joint.center, truth.center), 0.04 * hand.length) << what << ": " << truth.name << " is "
-                                                                         << distance(joint.center, truth.center) / hand.length * 100
+    EXPECT_LE(glm::distance(joint.center, truth.center), 0.04 * hand.length) << what << ": " << truth.name << " is "
+                                                                         << glm::distance(joint.center, truth.center) / hand.length * 100
                                                                          << "% of the hand's length away";
     ASSERT_EQ(joint.dofs.size(), truth.dofs.size()) << truth.name;
     EXPECT_LE(angle_deg(joint.dofs[0].axis, truth.dofs[0].axis), 15.0) << what << ": " << truth.name << "'s flex axis";
@@ -153,25 +154,25 @@ void expect_poses(const Rig& rig, const Mesh& mesh, bool left, const std::string
   set(fist, "thumb_mcp", 40);
   set(fist, "thumb_ip", 50);
   for (const auto& [name, angles] : {std::pair{"index PIP 90", pip}, std::pair{"middle MCP 90", mcp}, std::pair{"fist", fist}}) {
-    const std::vector<Vec3> posed = deformer.pose(angles);
+    const std::vector<glm::dvec3> posed = deformer.pose(angles);
     std::size_t bad = 0, open = 0;
     for (std::size_t v = 0; v < posed.size(); ++v) {
       bad += !is_finite(posed[v]);
-      const Vec3& first = posed[weld.first[weld.welded[v]]];
-      open += std::memcmp(&posed[v], &first, sizeof(Vec3)) != 0;
+      const glm::dvec3& first = posed[weld.first[weld.welded[v]]];
+      open += std::memcmp(&posed[v], &first, sizeof(glm::dvec3)) != 0;
     }
     EXPECT_EQ(bad, 0u) << what << ", " << name << ": non-finite vertices";
     EXPECT_EQ(open, 0u) << what << ", " << name << ": seam copies apart";
   }
   // The bent index's tip moves towards the palm.
-  std::map<std::string, Vec3> centres;
+  std::map<std::string, glm::dvec3> centres;
   for (const Joint& j : s.joints()) centres[j.name] = j.center;
-  const Vec3 palmar = -knuckle_frame(centres, left).back;
-  const std::vector<Vec3> posed = deformer.pose(pip);
-  const Vec3 dip = centres.at("index_dip"), pipc = centres.at("index_pip");
+  const glm::dvec3 palmar = -knuckle_frame(centres, left).back;
+  const std::vector<glm::dvec3> posed = deformer.pose(pip);
+  const glm::dvec3 dip = centres.at("index_dip"), pipc = centres.at("index_pip");
   double moved = 0;
   for (std::size_t v = 0; v < mesh.positions.size(); ++v)
-    if (dot(mesh.positions[v] - dip, normalized(dip - pipc)) > 0) moved += dot(posed[v] - mesh.positions[v], palmar);
+    if (glm::dot(mesh.positions[v] - dip, glm::normalize(dip - pipc)) > 0) moved += glm::dot(posed[v] - mesh.positions[v], palmar);
   EXPECT_GT(moved, 0) << what << ": index PIP 90 does not curl towards the palm";
 }
 
@@ -289,7 +290,7 @@ TEST_F(HandFamilyFiles, TheSameHandAtAnotherScaleGivesTheSameRigUpToScale) {
   double worst = 0;
   for (std::size_t i = 0; i < a.points.size(); ++i) {
     kinds_differ += a.points[i].kind != b.points[i].kind || a.points[i].vertex != b.points[i].vertex;
-    worst = std::max(worst, distance(a.points[i].position * k, b.points[i].position));
+    worst = std::max(worst, glm::distance(a.points[i].position * k, b.points[i].position));
   }
   EXPECT_EQ(kinds_differ, 0u);
   EXPECT_LE(worst, 1e-12 * m.length);
@@ -310,8 +311,8 @@ TEST(DefaultSkeletonFitTips, TheBundledTipsAreTheAssetsTips) {
   expected << std::setprecision(17) << "update kBundledTips in default_skeleton_fit.cpp to\n{{";
   bool same = true;
   for (int d = 0; d < 5; ++d) {
-    const Vec3 t = h.tips.at(names[d]);
-    same = same && distance(t, kBundledTips[d]) < 1e-9;
+    const glm::dvec3 t = h.tips.at(names[d]);
+    same = same && glm::distance(t, kBundledTips[d]) < 1e-9;
     expected << (d ? ", " : "") << "{" << t.x << ", " << t.y << ", " << t.z << "}";
   }
   expected << "}}";
@@ -330,14 +331,14 @@ namespace {
 TEST(FileTips, AFilesTipJointEndsItsDigitsLastBone) {
   const FamilyHand h = base_hand("plain");
   // A tip short of the skin's end: the bone ends at it, not where the skin search would end it.
-  std::map<std::string, Vec3> tips = h.tips;
-  const Vec3 dip = h.truth.joint(*h.truth.find("index_dip")).center;
+  std::map<std::string, glm::dvec3> tips = h.tips;
+  const glm::dvec3 dip = h.truth.joint(*h.truth.find("index_dip")).center;
   tips["index_tip"] = dip + (tips["index_tip"] - dip) * 0.9;
   const BoneLayout with = bone_layout(h.mesh.positions, h.truth, tips);
   const BoneLayout without = bone_layout(h.mesh.positions, h.truth);
   const int j = *h.truth.find("index_dip");
   EXPECT_EQ(with.tips[j], tips["index_tip"]);
-  EXPECT_GT(distance(without.tips[j], tips["index_tip"]), 0.05 * distance(dip, tips["index_tip"]));
+  EXPECT_GT(glm::distance(without.tips[j], tips["index_tip"]), 0.05 * glm::distance(dip, tips["index_tip"]));
 }
 
 }  // namespace

@@ -153,7 +153,7 @@ TEST(DefaultSkeletonFit, FindsTheSkeletonOfAMovedTurnedScaledHand) {
 TEST(DefaultSkeletonFit, TheBundledFrameIsTheAssetsFrame) {
   const HandFrame f = hand_frame(read_mesh(kAssets + "hand.obj"), "hand.obj");
   const HandFrame& k = kBundledHandFrame;
-  const auto same = [](const Vec3& a, const Vec3& b) { return distance(a, b) < 1e-6; };
+  const auto same = [](const glm::dvec3& a, const glm::dvec3& b) { return glm::distance(a, b) < 1e-6; };
   EXPECT_TRUE(same(f.centre, k.centre) && same(f.x, k.x) && same(f.y, k.y) && same(f.z, k.z) && std::abs(f.length - k.length) < 1e-6 &&
               std::abs(f.wrist_end - k.wrist_end) < 1e-6)
       << std::setprecision(17) << "update kBundledHandFrame in default_skeleton_fit.cpp to\n{{" << f.centre.x << ", " << f.centre.y << ", "

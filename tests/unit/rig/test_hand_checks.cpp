@@ -28,7 +28,7 @@ TEST(HandChecks, TheBundledHandPasses) {
 }
 
 TEST(HandChecks, TheBundledHandIsARightHand) {
-  std::map<std::string, Vec3> centres;
+  std::map<std::string, glm::dvec3> centres;
   const Skeleton s = bundled();
   for (const Joint& j : s.joints()) centres[j.name] = j.center;
   EXPECT_FALSE(left_from_geometry(centres));
