@@ -29,7 +29,7 @@ const char* kind_of(mode_t mode) {
 
 }  // namespace
 
-std::string read_input_file(const std::string& path, std::size_t max_bytes) {
+void check_input_file(const std::string& path, std::size_t max_bytes) {
   if (path.empty()) throw InputError("an empty file name was given");
   struct stat info {};
   if (::stat(path.c_str(), &info) != 0) {
@@ -37,6 +37,14 @@ std::string read_input_file(const std::string& path, std::size_t max_bytes) {
     fail(path, std::string("cannot be accessed: ") + std::strerror(errno));
   }
   if (!S_ISREG(info.st_mode)) fail(path, kind_of(info.st_mode));
+  const auto size = static_cast<std::size_t>(info.st_size);
+  if (size > max_bytes)
+    fail(path, "is " + size_text(size) + ", more than the " + size_text(max_bytes) + " handrig reads from such a file");
+}
+
+std::string read_input_file(const std::string& path, std::size_t max_bytes) {
+  check_input_file(path, max_bytes);
+  struct stat info {};
   // O_NONBLOCK: should the path be swapped for a FIFO after the check, open does not wait for a writer.
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK | O_NOCTTY);
   if (fd < 0) fail(path, std::string("cannot be opened: ") + std::strerror(errno));

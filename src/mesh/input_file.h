@@ -20,6 +20,9 @@ inline constexpr std::size_t kMaxScriptBytes = std::size_t{64} << 20;
 /// `PATH: what` when it does not exist, is a folder, a FIFO, a device or a socket, is larger than
 /// `max_bytes` (the message gives both sizes), or cannot be opened or read.
 std::string read_input_file(const std::string& path, std::size_t max_bytes);
+/// read_input_file's checks without reading: for the readers that hand the path to a library
+/// (tinygltf, Assimp), which would otherwise open a FIFO or a device. Throws as read_input_file.
+void check_input_file(const std::string& path, std::size_t max_bytes);
 
 /// `text` with bytes that are not printable ASCII (controls, DEL, bytes >= 0x80) shown as \xNN, so
 /// that a message quoting a file's content prints safely on any terminal.

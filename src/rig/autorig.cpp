@@ -9,6 +9,7 @@
 #include "dffd/error.h"
 #include "mesh/mesh_queries.h"
 #include "mesh/normals.h"
+#include "mesh/vertex_weld.h"
 #include "rig/bone_layout.h"
 #include "rig/digit_gap_layers.h"
 #include "rig/spacing_grid.h"
@@ -24,13 +25,16 @@ class Builder {
         skeleton_(skeleton),
         options_(options),
         normals_(vertex_normals(mesh.positions, mesh.triangles)),
-        bones_(bone_layout(mesh.positions, skeleton)) {
+        bones_(bone_layout(mesh.positions, skeleton, options.tips)) {
     children_.resize(skeleton.size());
     for (int j = 0; j < static_cast<int>(skeleton.size()); ++j)
       if (skeleton.joint(j).parent >= 0) children_[skeleton.joint(j).parent].push_back(j);
     for (const glm::dvec3& t : bones_.tips) length_ = std::max(length_, glm::distance(t, skeleton.joint(root()).center));
     spacing_ = options.spacing * length_;
     offset_ = options.offset * length_;
+    for (const auto& t : mesh.triangles)
+      for (int k = 0; k < 3; ++k) mean_edge_ += glm::distance(mesh.positions[t[k]], mesh.positions[t[(k + 1) % 3]]);
+    if (!mesh.triangles.empty()) mean_edge_ /= 3.0 * static_cast<double>(mesh.triangles.size());
     // Palm vertices nearly as near to a neighbouring metacarpal turn with both.
     shared_with_.assign(mesh.vertex_count(), -1);
     for (std::size_t v = 0; v < mesh.vertex_count(); ++v) {
@@ -83,6 +87,7 @@ class Builder {
   DigitGaps gaps_;                ///< per vertex: distance to the skin of another digit (capped), and its vertex
   std::vector<double> air_gaps_;  ///< per vertex: that distance where the skin faces the other digit, else 2 spacings
   double length_ = 0, spacing_ = 0, offset_ = 0;
+  double mean_edge_ = 0;  ///< mean length of the mesh's edges (each counted once per triangle side)
   std::vector<RigPoint> points_;
   std::unordered_set<int> bound_vertices_;
   std::vector<bool> no_spawn_;
@@ -111,7 +116,9 @@ std::vector<int> Builder::wrinkle_line(int j, bool closed, bool standard_on_back
   const int sectors = options_.line_points;
   std::vector<int> best(sectors, -1);
   std::vector<double> best_distance(sectors, INFINITY);
-  const double band = 0.25 * spacing_;
+  // A quarter spacing either side of the joint's plane, or, on a coarse mesh whose edges are longer,
+  // most of an edge, so that the band always holds a ring of vertices.
+  const double band = std::max(0.25 * spacing_, 0.75 * mean_edge_);
   for (std::size_t v = 0; v < mesh_.vertex_count(); ++v) {
     const int o = bones_.owner[v];
     if (o != j && (o != parent || parent < 0) && !(parent < 0 && o == -1)) continue;
@@ -303,6 +310,34 @@ const std::vector<std::string>& needed_joints() {
   return names;
 }
 
+/// `skeleton` with its joints in one order whatever the file's: the default hand's names first, in
+/// the default skeleton's order, then any others by name; parents renumbered.
+Skeleton canonical_order(const Skeleton& skeleton) {
+  static const std::vector<std::string> kOrder{
+      "wrist",      "index_cmc",  "index_mcp", "index_pip", "index_dip",  "middle_cmc", "middle_mcp",
+      "middle_pip", "middle_dip", "ring_cmc",  "ring_mcp",  "ring_pip",   "ring_dip",   "pinky_cmc",
+      "pinky_mcp",  "pinky_pip",  "pinky_dip", "thumb_cmc", "thumb_mcp",  "thumb_ip"};
+  const auto rank = [&](const std::string& name) {
+    const auto it = std::find(kOrder.begin(), kOrder.end(), name);
+    return static_cast<int>(it - kOrder.begin());
+  };
+  std::vector<int> order(skeleton.size());
+  for (std::size_t j = 0; j < order.size(); ++j) order[j] = static_cast<int>(j);
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    const std::string &na = skeleton.joint(a).name, &nb = skeleton.joint(b).name;
+    return std::pair(rank(na), na) < std::pair(rank(nb), nb);
+  });
+  std::vector<int> new_index(order.size());
+  for (std::size_t i = 0; i < order.size(); ++i) new_index[order[i]] = static_cast<int>(i);
+  std::vector<Joint> joints;
+  for (const int j : order) {
+    Joint joint = skeleton.joint(j);
+    if (joint.parent >= 0) joint.parent = new_index[joint.parent];
+    joints.push_back(std::move(joint));
+  }
+  return Skeleton(std::move(joints));
+}
+
 }  // namespace
 
 void check_skeleton_for_autorig(const Mesh& mesh, const Skeleton& skeleton) {
@@ -325,7 +360,15 @@ void check_skeleton_for_autorig(const Mesh& mesh, const Skeleton& skeleton) {
 
 Rig autorig(const Mesh& mesh, const Skeleton& skeleton, const std::string& mesh_path, const AutorigOptions& options) {
   check_skeleton_for_autorig(mesh, skeleton);
-  return Builder(mesh, skeleton, options).build(mesh_path);
+  const Skeleton ordered = canonical_order(skeleton);
+  const VertexWeld weld = weld_equal_positions(mesh.positions);
+  if (weld.identity()) return Builder(mesh, ordered, options).build(mesh_path);
+  // Seams split by the file's uvs or normals: rigged on the welded skin, constraint points bound to
+  // each place's first copy in the file.
+  Rig rig = Builder(welded_mesh(mesh, weld), ordered, options).build(mesh_path);
+  for (RigPoint& p : rig.points)
+    if (p.vertex) p.vertex = weld.first[*p.vertex];
+  return rig;
 }
 
 }  // namespace handrig

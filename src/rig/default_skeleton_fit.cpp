@@ -1,59 +1,188 @@
 #include "rig/default_skeleton_fit.h"
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
 #include <algorithm>
+#include <map>
+#include <numbers>
 #include <numeric>
 
 #include "dffd/error.h"
 #include "mesh/hand_generator.h"
 #include "mesh/mesh_queries.h"
+#include "mesh/vertex_weld.h"
+#include "rig/bone_layout.h"
 #include "rig/hand_skeleton.h"
+#include "rig/rigid.h"
 
 namespace handrig {
 namespace {
 
-/// Connected pieces of the mesh's vertices whose coordinate `along` lies in [lo, hi].
+/// Connected pieces of the skin's cross-section where the coordinate `along` lies in [lo, hi]: the
+/// components of the edges that reach into the slab (an edge crossing it counts, so that a coarse
+/// mesh whose edges are longer than the slab still has its pieces).
 int slab_pieces(const Mesh& mesh, const std::vector<double>& along, double lo, double hi) {
   const std::size_t n = mesh.vertex_count();
   std::vector<int> parent(n);
   std::iota(parent.begin(), parent.end(), 0);
+  std::vector<bool> touched(n, false);
   const auto find = [&](int v) {
     while (parent[v] != v) v = parent[v] = parent[parent[v]];
     return v;
   };
-  const auto in = [&](int v) { return along[v] >= lo && along[v] <= hi; };
   for (const auto& t : mesh.triangles)
     for (int k = 0; k < 3; ++k) {
       const int a = t[k], b = t[(k + 1) % 3];
-      if (in(a) && in(b)) parent[find(a)] = find(b);
+      if (std::max(along[a], along[b]) < lo || std::min(along[a], along[b]) > hi) continue;
+      touched[a] = touched[b] = true;
+      parent[find(a)] = find(b);
     }
   int pieces = 0;
   for (std::size_t v = 0; v < n; ++v)
-    if (in(static_cast<int>(v)) && find(static_cast<int>(v)) == static_cast<int>(v)) ++pieces;
+    if (touched[v] && find(static_cast<int>(v)) == static_cast<int>(v)) ++pieces;
   return pieces;
+}
+
+/// Each vertex's share of the skin's area (a third of its triangles'), so that the frame does not
+/// depend on how finely each part is meshed.
+std::vector<double> vertex_areas(const Mesh& mesh) {
+  std::vector<double> area(mesh.vertex_count(), 0.0);
+  for (const auto& t : mesh.triangles) {
+    const double a = glm::length(glm::cross(mesh.positions[t[1]] - mesh.positions[t[0]], mesh.positions[t[2]] - mesh.positions[t[0]])) / 6;
+    for (int v : t) area[v] += a;
+  }
+  return area;
+}
+
+/// Per vertex, the joint whose bone (to each child; a last joint's to its digit's tip) is nearest;
+/// -1 when there are none. Unlike bone_layout it needs no skin beyond the last joints.
+std::vector<int> nearest_bones(const Mesh& mesh, const Skeleton& skeleton, const std::array<glm::dvec3, 5>& tips) {
+  std::vector<BoneSegment> segments;
+  const char* last[] = {"thumb_ip", "index_dip", "middle_dip", "ring_dip", "pinky_dip"};
+  for (std::size_t j = 0; j < skeleton.size(); ++j)
+    if (const int p = skeleton.joint(j).parent; p >= 0) segments.push_back({p, skeleton.joint(p).center, skeleton.joint(j).center});
+  for (int d = 0; d < 5; ++d)
+    if (const auto j = skeleton.find(last[d])) segments.push_back({*j, skeleton.joint(*j).center, tips[d]});
+  std::vector<int> owner(mesh.vertex_count(), -1);
+  for (std::size_t v = 0; v < mesh.vertex_count(); ++v) {
+    double best = INFINITY;
+    for (const BoneSegment& s : segments)
+      if (const double d = segment_distance(s, mesh.positions[v]); d < best) best = d, owner[v] = s.joint;
+  }
+  return owner;
+}
+
+double width_of(const Mesh& mesh, const Skeleton& skeleton, const std::vector<int>& owner, const glm::dvec3& across) {
+  double lo = INFINITY, hi = -INFINITY;
+  for (std::size_t v = 0; v < mesh.vertex_count(); ++v) {
+    if (owner[v] < 0 || !skeleton.joint(owner[v]).name.ends_with("_cmc") || skeleton.joint(owner[v]).name.starts_with("thumb")) continue;
+    lo = std::min(lo, glm::dot(mesh.positions[v], across));
+    hi = std::max(hi, glm::dot(mesh.positions[v], across));
+  }
+  return hi > lo ? hi - lo : 0;
+}
+
+/// The rotation taking unit `a` onto unit `b` (about their common normal).
+glm::dmat3 rotation_onto(const glm::dvec3& a, const glm::dvec3& b) {
+  const glm::dvec3 axis = glm::cross(a, b);
+  const double s = glm::length(axis), c = glm::dot(a, b);
+  if (s < 1e-12) return glm::dmat3(1.0);
+  return axis_rotation(axis * (1.0 / s), std::atan2(s, c) * 180 / std::numbers::pi);
+}
+
+/// Each digit's chain turned about its base joint and scaled so that its tip (`tips`, placed with
+/// the skeleton) lands on the skin's furthest point that way among the vertices its bones own.
+void aim_digits(const Mesh& mesh, std::vector<HandJoint>& joints, const std::array<glm::dvec3, 5>& tips) {
+  const Skeleton skeleton = hand_skeleton(joints);
+  const std::vector<int> owner = nearest_bones(mesh, skeleton, tips);
+  const auto index = [&](const std::string& n) {
+    for (std::size_t j = 0; j < joints.size(); ++j)
+      if (joints[j].name == n) return static_cast<int>(j);
+    return -1;
+  };
+  const std::array<std::array<const char*, 3>, 5> chains{{{"thumb_cmc", "thumb_mcp", "thumb_ip"},
+                                                          {"index_mcp", "index_pip", "index_dip"},
+                                                          {"middle_mcp", "middle_pip", "middle_dip"},
+                                                          {"ring_mcp", "ring_pip", "ring_dip"},
+                                                          {"pinky_mcp", "pinky_pip", "pinky_dip"}}};
+  for (int d = 0; d < 5; ++d) {
+    std::array<int, 3> chain;
+    for (int k = 0; k < 3; ++k) chain[k] = index(chains[d][k]);
+    const glm::dvec3 base = joints[chain[0]].center;
+    const glm::dvec3 to_tip = tips[d] - base;
+    if (!(glm::length(to_tip) > 0)) continue;
+    const glm::dvec3 way = glm::normalize(to_tip);
+    // The digit's skin: the vertices the bones beyond its base own.
+    double reach = -INFINITY;
+    glm::dvec3 far;
+    for (std::size_t v = 0; v < mesh.vertex_count(); ++v) {
+      const int o = owner[v];
+      if (o != chain[1] && o != chain[2]) continue;
+      const double a = glm::dot(mesh.positions[v] - base, way);
+      if (a > reach) reach = a, far = mesh.positions[v];
+    }
+    if (!(reach > 0)) continue;
+    const glm::dmat3 r = rotation_onto(way, glm::normalize(far - base));
+    const double k = glm::length(far - base) / glm::length(to_tip);
+    for (int m = 0; m < 3; ++m) {
+      HandJoint& j = joints[chain[m]];
+      if (m > 0) j.center = base + r * (j.center - base) * k;
+      // The thumb's saddle joint keeps the palm's axes; the others turn with their digit.
+      if (m > 0 || d > 0)
+        for (HandDof& dof : j.dofs) dof.axis = glm::normalize(r * dof.axis);
+    }
+  }
+}
+
+bool is_closed(const Mesh& mesh) {
+  std::map<std::pair<int, int>, int> edges;
+  for (const auto& t : mesh.triangles)
+    for (int k = 0; k < 3; ++k) ++edges[std::minmax(t[k], t[(k + 1) % 3])];
+  for (const auto& [edge, count] : edges)
+    if (count != 2) return false;
+  return true;
 }
 
 }  // namespace
 
-/// hand_frame() of the bundled hand, assets/hand.obj (a test keeps it in step with the file).
-const HandFrame kBundledHandFrame{{-0.4486564495204996, 8.7868466037151887, -0.47902900702257928},
-                                   {0.99233571769982654, 0.013009424737989665, 0.12288441009809382},
-                                   {-0.0099250980332097095, 0.9996209864335116, -0.025678315963567525},
-                                   {-0.12317189535848308, 0.024261870284052967, 0.99208872881618759},
-                                   19.022601231045897};
+/// (A test keeps them and kBundledPalmWidth in step with assets/hand.obj.)
+const double kBundledPalmWidth = 8.4151456952440054;
+const std::array<glm::dvec3, 5> kBundledTips{{{-5.6349882392601582, 11.072036191822907, -2.5915732100393858},
+                                        {-3.5908590724291605, 17.518057946840564, -0.91715326761834293},
+                                        {-0.91661050420207646, 18.945109393018438, -0.91668122664246976},
+                                        {1.8242618205521692, 18.027359952523963, -0.96438832574485889},
+                                        {4.2898693192984965, 15.410378676596183, -0.9595822226371078}}};
 
-HandFrame hand_frame(const Mesh& mesh, const std::string& name) {
+/// hand_frame() of the bundled hand, assets/hand.obj (a test keeps it in step with the file).
+const HandFrame kBundledHandFrame{{-0.45146570949045456, 8.4663919375859447, -0.46604267273197997},
+                                   {0.9919882492034906, 0.022247239267745154, 0.12435583535627673},
+                                   {-0.019353999108916161, 0.99951428296641431, -0.024425823724640961},
+                                   {-0.12483884075353226, 0.021823347385285765, 0.99193699666269941},
+                                   19.045371270500603, -8.5566145412324914};
+
+HandFrame hand_frame(const Mesh& file_mesh, const std::string& name) {
+  // Seam copies welded: the finger slabs are counted as connected pieces of the closed skin.
+  const Mesh mesh = welded_mesh(file_mesh, weld_equal_positions(file_mesh.positions));
   const auto cannot = [&](const std::string& why) {
     throw InputError(name + ": cannot fit the default hand skeleton: " + why + "; give one with --skeleton");
   };
   if (mesh.vertex_count() < 100) cannot("the mesh has too few vertices for a hand");
+  // Principal axes of the skin's area (not of its vertices, whose density varies).
+  const std::vector<double> area = vertex_areas(mesh);
+  double total = 0;
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (const glm::dvec3& p : mesh.positions) mean += Eigen::Vector3d(p.x, p.y, p.z);
-  mean /= static_cast<double>(mesh.vertex_count());
+  for (std::size_t v = 0; v < mesh.vertex_count(); ++v) {
+    const glm::dvec3& p = mesh.positions[v];
+    mean += area[v] * Eigen::Vector3d(p.x, p.y, p.z);
+    total += area[v];
+  }
+  if (!(total > 0)) cannot("the mesh has no area");
+  mean /= total;
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-  for (const glm::dvec3& p : mesh.positions) {
+  for (std::size_t v = 0; v < mesh.vertex_count(); ++v) {
+    const glm::dvec3& p = mesh.positions[v];
     const Eigen::Vector3d d = Eigen::Vector3d(p.x, p.y, p.z) - mean;
-    covariance += d * d.transpose();
+    covariance += area[v] * d * d.transpose();
   }
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
   const auto column = [&](int k) { return glm::dvec3{solver.eigenvectors()(0, k), solver.eigenvectors()(1, k), solver.eigenvectors()(2, k)}; };
@@ -74,11 +203,18 @@ HandFrame hand_frame(const Mesh& mesh, const std::string& name) {
     for (double& a : along) a = -a;
   }
   const double wrist_end = *std::min_element(along.begin(), along.end());
-  // The thumb side reaches furthest out from the hand's axis over the lower half of the hand.
+  // The thumb side reaches furthest out from the wrist's middle over the lower half of the hand.
+  double wrist_middle = 0, wrist_area = 0;
+  for (std::size_t v = 0; v < along.size(); ++v)
+    if (along[v] <= wrist_end + 0.1 * extent) {
+      wrist_middle += area[v] * glm::dot(mesh.positions[v] - centre, breadth_axis);
+      wrist_area += area[v];
+    }
+  if (wrist_area > 0) wrist_middle /= wrist_area;
   double plus = 0, minus = 0;
   for (std::size_t v = 0; v < along.size(); ++v) {
     if (along[v] > wrist_end + 0.55 * extent) continue;
-    const double side = glm::dot(mesh.positions[v] - centre, breadth_axis);
+    const double side = glm::dot(mesh.positions[v] - centre, breadth_axis) - wrist_middle;
     plus = std::max(plus, side);
     minus = std::max(minus, -side);
   }
@@ -89,29 +225,124 @@ HandFrame hand_frame(const Mesh& mesh, const std::string& name) {
   frame.y = length_axis;
   frame.z = glm::cross(frame.x, frame.y);  // the back of a right hand
   frame.length = extent;
+  frame.wrist_end = wrist_end;
   return frame;
 }
 
-Skeleton fit_default_skeleton(const Mesh& mesh, const std::string& name) {
+Skeleton fit_default_skeleton(const Mesh& file_mesh, const std::string& name) {
+  const Mesh mesh = welded_mesh(file_mesh, weld_equal_positions(file_mesh.positions));
   const HandFrame in = hand_frame(mesh, name);
   const HandFrame& ref = kBundledHandFrame;
-  const double scale = in.length / ref.length;
-  // Reference coordinates -> the input's: through both hands' principal frames.
+  // Reference coordinates -> the input's: through both hands' principal frames, from the wrist's end.
+  glm::dmat3 correction = glm::dmat3(1.0);
   const auto turn = [&](const glm::dvec3& a) {
-    return in.x * glm::dot(a, ref.x) + in.y * glm::dot(a, ref.y) + in.z * glm::dot(a, ref.z);
+    return correction * (in.x * glm::dot(a, ref.x) + in.y * glm::dot(a, ref.y) + in.z * glm::dot(a, ref.z));
   };
-  const auto place = [&](const glm::dvec3& p) { return in.centre + turn(p - ref.centre) * scale; };
-  std::vector<HandJoint> joints = default_hand_joints();
-  for (HandJoint& j : joints) {
-    j.center = place(j.center);
-    for (HandDof& d : j.dofs) d.axis = glm::normalize(turn(d.axis));
+  const glm::dvec3 in_end = in.centre + in.y * in.wrist_end, ref_end = ref.centre + ref.y * ref.wrist_end;
+  std::vector<HandJoint> joints;
+  std::array<glm::dvec3, 5> tips;
+  const auto place_all = [&](double scale) {
+    const auto place = [&](const glm::dvec3& p) { return in_end + turn(p - ref_end) * scale; };
+    joints = default_hand_joints();
+    for (HandJoint& j : joints) {
+      j.center = place(j.center);
+      for (HandDof& d : j.dofs) d.axis = glm::normalize(turn(d.axis));
+    }
+    for (int d = 0; d < 5; ++d) tips[d] = place(kBundledTips[d]);
+  };
+  place_all(in.length / ref.length);
+  // The principal axes tilt with a spread thumb: turn the skeleton so that the wrist's end and the
+  // four fingertips match the skin's best (Kabsch, about the wrist's end).
+  {
+    const Skeleton placed = hand_skeleton(joints);
+    const std::vector<int> owner = nearest_bones(mesh, placed, tips);
+    const char* fingers[] = {"index", "middle", "ring", "pinky"};
+    Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
+    int found = 0;
+    for (int f = 0; f < 4; ++f) {
+      const int mcp = *placed.find(std::string(fingers[f]) + "_mcp"), pip = *placed.find(std::string(fingers[f]) + "_pip"),
+                dip = *placed.find(std::string(fingers[f]) + "_dip");
+      const glm::dvec3 base = placed.joint(mcp).center, way = glm::normalize(tips[f + 1] - base);
+      double reach = -INFINITY;
+      glm::dvec3 far;
+      for (std::size_t v = 0; v < mesh.vertex_count(); ++v)
+        if ((owner[v] == pip || owner[v] == dip) && glm::dot(mesh.positions[v] - base, way) > reach)
+          reach = glm::dot(mesh.positions[v] - base, way), far = mesh.positions[v];
+      if (!(reach > 0)) continue;
+      const glm::dvec3 a = glm::normalize(tips[f + 1] - in_end), b = glm::normalize(far - in_end);
+      h += Eigen::Vector3d(a.x, a.y, a.z) * Eigen::Vector3d(b.x, b.y, b.z).transpose();
+      ++found;
+    }
+    if (found >= 3) {
+      const Eigen::JacobiSVD<Eigen::Matrix3d> svd(h, Eigen::ComputeFullU | Eigen::ComputeFullV);
+      Eigen::Matrix3d d = Eigen::Matrix3d::Identity();
+      d(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0 ? -1 : 1;
+      const Eigen::Matrix3d r = svd.matrixV() * d * svd.matrixU().transpose();
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) correction[j][i] = r(i, j);  // glm is column-major
+      place_all(in.length / ref.length);
+    }
   }
+  // The palm's width sets the scale: a hand with long fingers is longer, not bigger.
+  const Skeleton first = hand_skeleton(joints);
+  const double width = width_of(mesh, first, nearest_bones(mesh, first, tips), in.x);
+  if (width > 0) place_all(width / kBundledPalmWidth);
+  aim_digits(mesh, joints, tips);
+  if (!is_closed(mesh)) return hand_skeleton(joints);  // inside an open skin is not defined
   const MeshInsideTest inside(mesh);
   for (const HandJoint& j : joints)
     if (!inside.contains(j.center))
       throw InputError(name + ": cannot fit the default hand skeleton: joint " + j.name +
                        " would fall outside the skin; give one with --skeleton");
   return hand_skeleton(joints);
+}
+
+bool is_left_hand(const Mesh& mesh, const HandFrame& frame) {
+  const std::size_t n = mesh.vertex_count();
+  std::vector<double> along(n), thumbward(n);
+  double lo = INFINITY, far = 0;
+  for (std::size_t v = 0; v < n; ++v) {
+    along[v] = glm::dot(mesh.positions[v] - frame.centre, frame.y);
+    thumbward[v] = -glm::dot(mesh.positions[v] - frame.centre, frame.x);
+    lo = std::min(lo, along[v]);
+  }
+  for (std::size_t v = 0; v < n; ++v)
+    if (along[v] <= lo + 0.55 * frame.length) far = std::max(far, thumbward[v]);
+  double z = 0;
+  int count = 0;
+  for (std::size_t v = 0; v < n; ++v)
+    if (along[v] <= lo + 0.55 * frame.length && thumbward[v] >= 0.7 * far) {
+      z += glm::dot(mesh.positions[v] - frame.centre, frame.z);
+      ++count;
+    }
+  return count > 0 && z > 0;
+}
+
+FittedSkeleton fit_hand_skeleton(const Mesh& mesh, const std::string& name) {
+  const HandFrame frame = hand_frame(mesh, name);
+  if (!is_left_hand(mesh, frame)) return {fit_default_skeleton(mesh, name), false};
+  const auto mirror = [&](const glm::dvec3& p) { return p - frame.x * (2 * glm::dot(p - frame.centre, frame.x)); };
+  const auto mirror_axis = [&](const glm::dvec3& a) { return -(a - frame.x * (2 * glm::dot(a, frame.x))); };
+  Mesh mirrored = mesh;
+  for (glm::dvec3& p : mirrored.positions) p = mirror(p);
+  for (auto& t : mirrored.triangles) std::swap(t[1], t[2]);
+  const Skeleton right = fit_default_skeleton(mirrored, name);
+  std::vector<Joint> joints = right.joints();
+  for (Joint& j : joints) {
+    j.center = mirror(j.center);
+    for (Dof& d : j.dofs) d.axis = glm::normalize(mirror_axis(d.axis));
+  }
+  return {Skeleton(std::move(joints)), true};
+}
+
+double palm_width(const Mesh& mesh, const Skeleton& skeleton, const glm::dvec3& across) {
+  std::array<glm::dvec3, 5> tips;
+  const char* last[] = {"thumb_ip", "index_dip", "middle_dip", "ring_dip", "pinky_dip"};
+  for (int d = 0; d < 5; ++d) {
+    const Joint& j = skeleton.joint(*skeleton.find(last[d]));
+    tips[d] = j.center + (j.center - skeleton.joint(j.parent).center) * 0.5;
+  }
+  return width_of(mesh, skeleton, nearest_bones(mesh, skeleton, tips), across);
 }
 
 }  // namespace handrig
