@@ -23,13 +23,13 @@ target_link_libraries(handrig_rig PUBLIC handrig_dffd handrig_mesh PRIVATE nlohm
 handrig_library(handrig_bake bake)
 target_link_libraries(handrig_bake PUBLIC handrig_rig PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json)
 
-# glTF 2.0 (tinygltf, only inside .cpp files) and FBX/Collada (Assimp) import and export.
+# glTF 2.0 and FBX/Collada import and export; tinygltf and Assimp only inside its .cpp files.
 handrig_library(handrig_exchange exchange)
-target_link_libraries(handrig_exchange PUBLIC handrig_rig handrig_mesh PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
+target_link_libraries(handrig_exchange PUBLIC handrig_rig handrig_mesh PRIVATE TinyGLTF::TinyGLTF assimp::assimp nlohmann_json::nlohmann_json)
 
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
 add_executable(handrig ${app_sources})
-target_link_libraries(handrig PRIVATE handrig_rig handrig_mesh handrig_dffd)
+target_link_libraries(handrig PRIVATE handrig_exchange handrig_rig handrig_mesh handrig_dffd)
 set_target_properties(handrig PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 # The last place bundled_rig.cpp looks: the source tree, for a build folder outside it.
 target_compile_definitions(handrig PRIVATE HANDRIG_SOURCE_ASSETS="${PROJECT_SOURCE_DIR}/assets")

@@ -29,6 +29,7 @@ extern const Command kMakeHandCommand;
 extern const Command kValidateCommand;
 extern const Command kScriptCommand;  ///< `handrig script SCRIPT.txt [RIG.json]` (command_script.cpp).
 extern const Command kRomCommand;  ///< `handrig rom RIG.json ...`: the range-of-motion check (command_rom.cpp).
+extern const Command kSkeletonCommand;  ///< `handrig skeleton MESH ... --out S.json` (command_skeleton.cpp).
 extern const Command kRenderCommand;  ///< `handrig render RIG.json ... --out SHOT.png` (command_render.cpp).
 
 /// `handrig export RIG.json --out HAND.glb ...` (command_export.cpp).

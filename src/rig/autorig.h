@@ -5,6 +5,7 @@
 // an inflation point on the flexor side — and the metacarpal wrinkles, which take the wrist's
 // axis and share the points between neighbouring metacarpals; dense layers of points in the gaps
 // between the digits keep one finger's bend from moving the others.
+#include <map>
 #include <string>
 
 #include "mesh/mesh.h"
@@ -37,11 +38,17 @@ struct AutorigOptions {
   /// No standard points are spawned over the skin within this many `spacing`s of an inflation
   /// point's foot, so that the skin there has it for a natural neighbour and bulges as it weighs more.
   double inflation_clearance = 0.8;
+  /// The digits' tips where a file has tip joints (`index_tip`, ..., `thumb_tip`, mesh units): each
+  /// shapes its last segment (bone_layout) instead of the skin found along the segment before.
+  std::map<std::string, glm::dvec3> tips;
 };
 
 /// Rigs `mesh` (rest pose; `mesh_path` is stored in the rig as written) with `skeleton`, whose
 /// joints use the default hand names of DESIGN.md §3 (`wrist`, `*_cmc`, `*_mcp`, `*_pip`, `*_dip`,
-/// `thumb_mcp`, `thumb_ip`). Deterministic. Throws InputError when a joint the rig needs is
+/// `thumb_mcp`, `thumb_ip`). Deterministic, and independent of the order of the skeleton's joints
+/// (the rig's skeleton lists them in the default hand's order). Copies of one position (seams split
+/// by a file's uvs or normals, vertex_weld.h) are welded first: the rig is built on the closed skin
+/// and its constraint points name each place's first copy. Throws InputError when a joint the rig needs is
 /// missing or a joint's skin cannot be found (a skeleton that does not sit in the mesh).
 /// Throws InputError unless `skeleton` has the joints autorig needs and every joint centre lies
 /// within the mesh's box grown by its diagonal (a skeleton that does not sit in the mesh).

@@ -22,7 +22,7 @@ glm::dvec3 bone_direction(const Skeleton& skeleton, const BoneLayout& layout, in
   return glm::normalize(children ? mean * (1.0 / children) - c : layout.tips[j] - c);
 }
 
-BoneLayout bone_layout(std::span<const glm::dvec3> rest, const Skeleton& skeleton) {
+BoneLayout bone_layout(std::span<const glm::dvec3> rest, const Skeleton& skeleton, const std::map<std::string, glm::dvec3>& tips) {
   BoneLayout layout;
   const int n = static_cast<int>(skeleton.size());
   std::vector<std::vector<int>> children(n);
@@ -39,6 +39,12 @@ BoneLayout bone_layout(std::span<const glm::dvec3> rest, const Skeleton& skeleto
     if (joint.parent < 0 && n == 1) throw InputError("the skeleton is a single joint: it has no bones");
     if (joint.parent < 0)
       throw InputError("joint " + joint.name + " has neither a parent nor children: the skeleton must be one tree");
+    if (const auto tip = tips.find(joint.name.substr(0, joint.name.find('_')) + "_tip");
+        tip != tips.end() && glm::distance(tip->second, joint.center) > 0) {
+      layout.tips[j] = tip->second;
+      layout.segments.push_back({j, joint.center, layout.tips[j]});
+      continue;
+    }
     const glm::dvec3 from = skeleton.joint(joint.parent).center;
     const glm::dvec3 d = glm::normalize(joint.center - from);
     const double radius = 0.45 * glm::distance(joint.center, from);

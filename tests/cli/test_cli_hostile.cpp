@@ -25,7 +25,8 @@ TEST(CliHostile, AutorigNamesTheSkeletonFileThatDoesNotSitInTheMesh) {
                                    "--out", dir / "rig.json"});
   EXPECT_EQ(r.status, 1) << r.err;
   EXPECT_THAT(r.err, HasSubstr(dir / "far.skeleton.json"));
-  EXPECT_THAT(r.err, HasSubstr("is centred far outside the mesh"));
+  // The file's hand checks (exchange/hand_import) refuse it before the auto-rig's own check.
+  EXPECT_THAT(r.err, HasSubstr("joint wrist: its centre lies outside the skin"));
 }
 
 TEST(CliHostile, ValidateRefusesAFifoAndDevZeroAtOnce) {
