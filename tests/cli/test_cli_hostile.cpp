@@ -29,6 +29,14 @@ TEST(CliHostile, AutorigNamesTheSkeletonFileThatDoesNotSitInTheMesh) {
   EXPECT_THAT(r.err, HasSubstr("joint wrist: its centre lies outside the skin"));
 }
 
+TEST(CliHostile, AutorigRefusesAGlbThatIsAFifoBeforeTinygltfOpensIt) {
+  TempDir dir;
+  ASSERT_EQ(::mkfifo((dir / "hand.glb").c_str(), 0600), 0);
+  const RunResult r = run_handrig({"autorig", dir / "hand.glb", "--out", dir / "rig.json"});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_THAT(r.err, HasSubstr("hand.glb: is a FIFO"));
+}
+
 TEST(CliHostile, ValidateRefusesAFifoAndDevZeroAtOnce) {
   TempDir dir;
   ASSERT_EQ(::mkfifo((dir / "x.rig.json").c_str(), 0600), 0);
