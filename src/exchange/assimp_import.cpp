@@ -4,8 +4,11 @@
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -56,11 +59,33 @@ std::string fbx_up_axis(const aiScene* scene) {
   return std::string(sign < 0 ? "-" : "+") + "XYZ"[axis];
 }
 
+constexpr unsigned kSteps = aiProcess_Triangulate | aiProcess_ValidateDataStructure;
+
+/// Assimp's parsers (FBX above all) crash on some malformed files: the fuzzer found inputs that
+/// end in SIGSEGV inside Assimp::Importer::ReadFile. So a child process parses the file first; if
+/// it dies, the file is refused instead of taking the program (and unsaved work) with it.
+void require_assimp_survives(const std::string& path) {
+  const pid_t child = ::fork();
+  if (child < 0) return;  // no child to spare: parse in this process as before
+  if (child == 0) {
+    Assimp::Importer importer;
+    importer.ReadFile(path, kSteps);
+    ::_exit(0);
+  }
+  int status = 0;
+  while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (WIFSIGNALED(status))
+    throw InputError(path + ": Assimp's reader crashed on this file (signal " + std::to_string(WTERMSIG(status)) +
+                     "): it is malformed or of a kind Assimp does not read safely");
+}
+
 }  // namespace
 
 MeshFile read_with_assimp(const std::string& path, const MeshReadOptions& options) {
+  require_assimp_survives(path);
   Assimp::Importer importer;
-  const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_ValidateDataStructure);
+  const aiScene* scene = importer.ReadFile(path, kSteps);
   if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE))
     throw InputError(path + ": Assimp cannot read it: " + importer.GetErrorString());
   const auto fail = [&](const std::string& where, const std::string& what) -> void {

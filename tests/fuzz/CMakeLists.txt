@@ -17,6 +17,8 @@ set(handrig_fuzz_targets
   "skeleton  handrig_rig     rigs/*.skeleton.json ../../assets/*.skeleton.json"
   "job       handrig_rig     jobs/*.job.json"
   "animation handrig_rig     animations/*.anim.json"
+  "gltf      handrig_exchange meshes/*.glb"
+  "fbx       handrig_exchange meshes/*.fbx"
   "script    handrig_editor  scripts/*.txt"
 )
 set(HANDRIG_FUZZ_SECONDS 3 CACHE STRING "Seconds each fuzz.NAME ctest test mutates inputs for")
