@@ -9,16 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "png_file.h"
 #include "run_handrig.h"
-
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wunused-function"
-#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
-#define STB_IMAGE_STATIC
-#define STB_IMAGE_IMPLEMENTATION
-#define STBI_ONLY_PNG
-#include <stb/stb_image.h>
-#pragma GCC diagnostic pop
 
 namespace handrig::cli_test {
 namespace {
@@ -26,21 +18,6 @@ namespace {
 using ::testing::HasSubstr;
 
 const std::string kRig = source_path("tests/data/rigs/finger.rig.json");
-
-/// A PNG read back as RGBA8 (empty when it cannot be read).
-struct Png {
-  int width = 0, height = 0;
-  std::vector<unsigned char> rgba;
-};
-
-Png read_png(const std::string& path) {
-  Png png;
-  int channels = 0;
-  std::unique_ptr<unsigned char, void (*)(void*)> data(stbi_load(path.c_str(), &png.width, &png.height, &channels, 4),
-                                                       stbi_image_free);
-  if (data) png.rgba.assign(data.get(), data.get() + std::size_t(png.width) * png.height * 4);
-  return png;
-}
 
 /// Pixels that look like skin: warm (red well above blue), unlike the blue-grey background.
 std::size_t skin_pixels(const Png& png) {

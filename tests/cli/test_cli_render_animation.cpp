@@ -11,16 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "png_file.h"
 #include "run_handrig.h"
-
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wunused-function"
-#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
-#define STB_IMAGE_STATIC
-#define STB_IMAGE_IMPLEMENTATION
-#define STBI_ONLY_PNG
-#include <stb/stb_image.h>
-#pragma GCC diagnostic pop
 
 namespace handrig::cli_test {
 namespace {
@@ -29,12 +21,7 @@ using ::testing::HasSubstr;
 
 const std::string kRig = source_path("tests/data/rigs/finger.rig.json");
 
-std::vector<unsigned char> pixels(const std::string& path) {
-  int w = 0, h = 0, channels = 0;
-  std::unique_ptr<unsigned char, void (*)(void*)> data(stbi_load(path.c_str(), &w, &h, &channels, 4), stbi_image_free);
-  if (!data) return {};
-  return {data.get(), data.get() + std::size_t(w) * h * 4};
-}
+std::vector<unsigned char> pixels(const std::string& path) { return read_png(path).rgba; }
 
 /// pip.flex from 0 to 60 degrees over one second, linearly; 4 frames a second: 5 frames, frame k
 /// at 15 k degrees.
