@@ -37,20 +37,20 @@ constexpr const char* kHelp =
     "  --influences 4|8        joints per vertex (default 4)\n"
     "  --correctives N         morph targets in all (default 32; 0: none)\n"
     "  --animation A.json      an animation to add (repeatable)\n"
-    "  --units m|cm            units of the file (default m, glTF's; the rig is in cm)\n"
+    "  --units m|cm            units of the file (default m, glTF's; converted from the rig's units)\n"
     "  --json REPORT.json      also write the error report as JSON\n"
     "  --help                  show this help\n";
 
 const OptionSpec kOptions[] = {{"out", true},   {"influences", true}, {"correctives", true}, {"animation", true, true},
                                {"units", true}, {"json", true},       {"help", false}};
 
-void print_table(const BakeReport& r, int influences, int correctives) {
+void print_table(const BakeReport& r, int influences, int correctives, double mm_per_unit) {
   char line[256];
   std::printf("error against the DFFD skin on %d held-out random poses (%d sample poses fitted), mm:\n", r.held_out_poses,
               r.sample_poses);
   std::printf("  %-40s %9s %9s\n", "", "mean", "worst");
   const auto row = [&](const std::string& name, const SkinError& e) {
-    std::snprintf(line, sizeof line, "  %-40s %9.3f %9.3f\n", name.c_str(), e.mean * 10, e.worst * 10);
+    std::snprintf(line, sizeof line, "  %-40s %9.3f %9.3f\n", name.c_str(), e.mean * mm_per_unit, e.worst * mm_per_unit);
     std::cout << line;
   };
   row("(a) fitted LBS, " + std::to_string(influences) + " joints", r.fitted);
@@ -85,16 +85,18 @@ int run_export(std::span<const std::string> args) {
   }
   const std::string units = parsed.value("units").value_or("m");
   if (units != "m" && units != "cm") throw UsageError("export: --units must be m or cm", kUsage);
-  options.scale = units == "m" ? 0.01 : 1.0;
   options.animation_files = parsed.values("animation");
 
   const auto start = std::chrono::steady_clock::now();
   const LoadedRig loaded = load_rig(parsed.positionals[0]);
+  const double cm_per_unit = centimetres_per_unit(loaded.rig.units);
+  options.scale = (units == "m" ? 0.01 : 1.0) * cm_per_unit;
   const RigExportResult result = export_rig_gltf(loaded.rig, loaded.mesh, *out, options);
   const BakeReport& r = result.bake.report;
-  print_table(r, options.influences, static_cast<int>(result.bake.skin.correctives.size()));
+  print_table(r, options.influences, static_cast<int>(result.bake.skin.correctives.size()), 10 * cm_per_unit);
   if (const auto json = parsed.value("json"))
-    write_atomically(*json, bake_report_json(r, options.influences, static_cast<int>(result.bake.skin.correctives.size()), "cm", 10));
+    write_atomically(*json, bake_report_json(r, options.influences, static_cast<int>(result.bake.skin.correctives.size()),
+                                        loaded.rig.units.empty() ? "cm" : loaded.rig.units, 10 * cm_per_unit));
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("exported %zu vertices, %zu joints, %zu correctives, %d animations in %.1f s: wrote %s (units %s)\n",
               loaded.mesh.vertex_count(), loaded.rig.skeleton.size() + 1, result.bake.skin.correctives.size(),

@@ -31,7 +31,7 @@ constexpr const char* kHelp =
     "  --set JOINT.DOF=DEG     one angle, e.g. --set index_pip.flex=90 (repeatable)\n"
     "  --out OUT.obj           where to write the posed mesh (.obj, .off, .ply, .stl, or glTF 2.0:\n"
     "                          .glb, .gltf; required)\n"
-    "  --units m|cm            units of a glTF file (default m, glTF's; the rig is in cm)\n"
+    "  --units m|cm            units of a glTF file (default m, glTF's; converted from the rig's units)\n"
     "  --help                  show this help\n";
 
 int run_pose(std::span<const std::string> args) {
@@ -70,7 +70,7 @@ int run_pose(std::span<const std::string> args) {
   refresh_normals(mesh);
   const auto done = std::chrono::steady_clock::now();
   if (gltf)
-    export_posed_gltf(mesh, *out, units == "m" ? 0.01 : 1.0);
+    export_posed_gltf(mesh, *out, (units == "m" ? 0.01 : 1.0) * centimetres_per_unit(loaded.rig.units));
   else
     write_mesh(*out, mesh);
 

@@ -2,6 +2,13 @@
 
 namespace handrig {
 
+double centimetres_per_unit(const std::string& units) {
+  if (units == "m") return 100.0;
+  if (units == "mm") return 0.1;
+  if (units == "in") return 2.54;
+  return 1.0;
+}
+
 double evaluate_curve(const InflationCurve& curve, double angle) {
   if (angle <= curve.front().first) return curve.front().second;
   if (angle >= curve.back().first) return curve.back().second;

@@ -51,6 +51,9 @@ struct Wrinkle {
   friend bool operator==(const Wrinkle&, const Wrinkle&) = default;
 };
 
+/// Centimetres in one unit of `units` ("m", "cm", "mm", "in"; empty: cm, DESIGN.md §4).
+double centimetres_per_unit(const std::string& units);
+
 /// `{joint: {dof: degrees}}`; joints and DOFs left out are at 0.
 using PoseAngles = std::map<std::string, std::map<std::string, double>>;
 

@@ -243,15 +243,16 @@ void Workspace::export_gltf(const std::string& path) {
   RigExportOptions options;
   options.influences = dialogs.gltf_export.influences;
   options.correctives = dialogs.gltf_export.correctives;
-  options.scale = dialogs.gltf_export.metres ? 0.01 : 1.0;
-  start_work("export " + file_name(path), [rig = state().rig(), mesh = state().mesh(), path, options](WorkProgress& progress) mutable -> Action {
+  const double mm_per_unit = 10 * centimetres_per_unit(state().rig().units);
+  options.scale = (dialogs.gltf_export.metres ? 0.01 : 1.0) * mm_per_unit / 10;
+  start_work("export " + file_name(path), [rig = state().rig(), mesh = state().mesh(), path, options, mm_per_unit](WorkProgress& progress) mutable -> Action {
     options.progress = [&progress](double fraction, const std::string& stage) { progress.set(stage, fraction); };
     const RigExportResult result = export_rig_gltf(rig, mesh, path, options);
     const BakeReport& r = result.bake.report;
     char text[256];
     std::snprintf(text, sizeof text, "exported %s: error against the DFFD (mean / worst, mm) LBS %.3f / %.3f, with %zu correctives %.3f / %.3f",
-                  path.c_str(), r.fitted.mean * 10, r.fitted.worst * 10, result.bake.skin.correctives.size(), r.corrected.mean * 10,
-                  r.corrected.worst * 10);
+                  path.c_str(), r.fitted.mean * mm_per_unit, r.fitted.worst * mm_per_unit, result.bake.skin.correctives.size(),
+                  r.corrected.mean * mm_per_unit, r.corrected.worst * mm_per_unit);
     return [status = std::string(text)](Workspace& w) { w.note(status); };
   });
 }
