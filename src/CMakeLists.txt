@@ -1,6 +1,8 @@
 configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/handrig/version.h @ONLY)
 
-# Each folder of src/ is one library; sources are every .cpp in it.
+# Each folder of src/ is one library; sources are every .cpp in it. Layers never point back up:
+# app -> ui -> {editor, render}; editor -> {rig, view, exchange, bake}; exchange -> {rig, mesh};
+# quality -> {rig, mesh}; bake -> rig; rig -> {dffd, mesh}; view -> mesh; render -> {view, mesh}.
 function(handrig_library name folder)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
   add_library(${name} STATIC ${sources})
@@ -27,9 +29,14 @@ target_link_libraries(handrig_bake PUBLIC handrig_rig PRIVATE Eigen3::Eigen nloh
 handrig_library(handrig_exchange exchange)
 target_link_libraries(handrig_exchange PUBLIC handrig_rig handrig_mesh PRIVATE TinyGLTF::TinyGLTF assimp::assimp nlohmann_json::nlohmann_json)
 
+# handrig quality's measures, baselines (LBS, DQS) and report: quality -> {rig, mesh}.
+handrig_library(handrig_quality quality)
+target_link_libraries(handrig_quality PUBLIC handrig_rig handrig_mesh PRIVATE TBB::tbb nlohmann_json::nlohmann_json)
+
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
 add_executable(handrig ${app_sources})
 target_link_libraries(handrig PRIVATE handrig_exchange handrig_rig handrig_mesh handrig_dffd)
+target_link_libraries(handrig PRIVATE handrig_quality)
 set_target_properties(handrig PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 # The last place bundled_rig.cpp looks: the source tree, for a build folder outside it.
 target_compile_definitions(handrig PRIVATE HANDRIG_SOURCE_ASSETS="${PROJECT_SOURCE_DIR}/assets")

@@ -9,7 +9,7 @@ target_link_libraries(handrig_test_support PUBLIC handrig_dffd handrig_rig PRIVA
 handrig_use_cgal(handrig_test_support)
 
 # One GoogleTest binary per folder of tests/unit, mirroring src/, linked with that folder's library.
-foreach(folder dffd mesh rig view editor bake exchange)
+foreach(folder dffd mesh rig view editor bake exchange quality)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/${folder}/*.cpp)
   if(sources)
     add_executable(test_${folder} ${sources})
@@ -38,7 +38,7 @@ if(cli_sources)
   target_link_libraries(test_cli PRIVATE handrig_test_support handrig_mesh GTest::gtest_main)
   target_compile_definitions(test_cli PRIVATE HANDRIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                              HANDRIG_EXE="$<TARGET_FILE:handrig>" HANDRIG_NPM_DIR="${HANDRIG_NPM_DIR}")
-  target_link_libraries(test_cli PRIVATE TinyGLTF::TinyGLTF Eigen3::Eigen)
+  target_link_libraries(test_cli PRIVATE TinyGLTF::TinyGLTF Eigen3::Eigen nlohmann_json::nlohmann_json)
   add_dependencies(test_cli handrig)
   gtest_discover_tests(test_cli NO_PRETTY_VALUES DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endif()

@@ -32,6 +32,9 @@ extern const Command kRomCommand;  ///< `handrig rom RIG.json ...`: the range-of
 extern const Command kSkeletonCommand;  ///< `handrig skeleton MESH ... --out S.json` (command_skeleton.cpp).
 extern const Command kRenderCommand;  ///< `handrig render RIG.json ... --out SHOT.png` (command_render.cpp).
 
+/// `handrig quality RIG.json ...`: DFFD against LBS and DQS, measured (command_quality.cpp).
+extern const Command kQualityCommand;
+
 /// `handrig export RIG.json --out HAND.glb ...` (command_export.cpp).
 extern const Command kExportCommand;
 

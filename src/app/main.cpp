@@ -18,7 +18,8 @@ namespace {
 
 const Command* const kCommands[] = {&kDeformCommand,  &kPoseCommand,  &kRenderCommand,   &kValidateCommand,
                                     &kAutorigCommand, &kSkeletonCommand, &kMorphCommand, &kMakeHandCommand,
-                                    &kScriptCommand, &kExportCommand, &kRomCommand};
+                                    &kScriptCommand, &kExportCommand, &kRomCommand,
+                                    &kQualityCommand};
 
 std::string help_text() {
   std::string text =

@@ -159,6 +159,12 @@ MeshFile read_with_assimp(const std::string& path, const MeshReadOptions& option
 
   bool uvs = true, normals = true;
   std::map<std::string, aiMatrix4x4> bind_of_bone;  // bone name -> its bind transform in mesh space
+  struct BoneWeight {
+    int vertex;
+    std::string bone;
+    double weight;
+  };
+  std::vector<BoneWeight> weights;  // the bones' vertex weights, for MeshFileInfo::skin_weights
   for (unsigned k = 0; k < chosen->node->mNumMeshes; ++k) {
     const aiMesh* m = scene->mMeshes[chosen->node->mMeshes[k]];
     const std::string where = "mesh '" + std::string(m->mName.C_Str()) + "' (node '" + node_name(chosen->node) + "')";
@@ -194,6 +200,11 @@ MeshFile read_with_assimp(const std::string& path, const MeshReadOptions& option
       mesh.triangles.push_back(t);
     }
     for (unsigned b = 0; b < m->mNumBones; ++b) {
+      for (unsigned k = 0; k < m->mBones[b]->mNumWeights; ++k) {
+        const aiVertexWeight& w = m->mBones[b]->mWeights[k];
+        if (w.mVertexId >= m->mNumVertices) fail(where, "bone '" + std::string(m->mBones[b]->mName.C_Str()) + "' weights a vertex that does not exist");
+        if (w.mWeight > 0) weights.push_back({base + static_cast<int>(w.mVertexId), m->mBones[b]->mName.C_Str(), w.mWeight});
+      }
       aiMatrix4x4 bind = m->mBones[b]->mOffsetMatrix;
       bind.Inverse();
       bind_of_bone[m->mBones[b]->mName.C_Str()] = world * bind;
@@ -231,6 +242,11 @@ MeshFile read_with_assimp(const std::string& path, const MeshReadOptions& option
       for (unsigned c = 0; c < node->mNumChildren; ++c) add(node->mChildren[c], here, bind);
     };
     add(scene->mRootNode, -1, aiMatrix4x4());
+    std::map<std::string, int> joint_of_name;
+    for (std::size_t k = 0; k < file.info.joints.size(); ++k) joint_of_name.emplace(file.info.joints[k].name, static_cast<int>(k));
+    file.info.skin_weights.resize(mesh.positions.size());
+    for (const BoneWeight& w : weights)
+      if (const auto it = joint_of_name.find(w.bone); it != joint_of_name.end()) file.info.skin_weights[w.vertex].emplace_back(it->second, w.weight);
   }
   return file;
 }

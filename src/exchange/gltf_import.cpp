@@ -52,12 +52,17 @@ class GltfReader {
   void read_primitive(int node, int p, Mesh& mesh, bool& uvs_everywhere, bool& normals_everywhere);
   void read_texture(const tinygltf::Primitive& primitive, MeshFileInfo& info) const;
   void read_joints(int node, MeshFileInfo& info) const;
+  /// Appends the primitive's `count` vertices' weights to skin_weights_: the first set's joints
+  /// `j` and weights `w` (4 per vertex, checked), then JOINTS_1/WEIGHTS_1 when present.
+  void read_skin_weights(const tinygltf::Primitive& prim, const std::string& where, std::size_t count,
+                         const std::vector<std::uint32_t>& j, const std::vector<double>& w);
 
   std::string path_;
   const tinygltf::Model& model_;
   std::vector<int> parent_;
   std::vector<glm::dmat4> world_;
   std::vector<glm::dmat4> skin_matrices_;  ///< per joint of the chosen node's skin: world * inverse bind
+  std::vector<std::vector<std::pair<int, double>>> skin_weights_;  ///< per vertex read so far (MeshFileInfo::skin_weights)
 };
 
 glm::dmat4 GltfReader::local_transform(int n) const {
@@ -258,6 +263,7 @@ void GltfReader::read_primitive(int n, int p, Mesh& mesh, bool& uvs_everywhere, 
       }
       if (sum > 0) bind[v] = m / sum;
     }
+    read_skin_weights(prim, where, count, j, w);
   }
 
   const int base = static_cast<int>(mesh.positions.size());
@@ -345,6 +351,31 @@ void GltfReader::read_texture(const tinygltf::Primitive& primitive, MeshFileInfo
   }
 }
 
+void GltfReader::read_skin_weights(const tinygltf::Primitive& prim, const std::string& where, std::size_t count,
+                                   const std::vector<std::uint32_t>& j, const std::vector<double>& w) {
+  std::vector<std::uint32_t> j1;
+  std::vector<double> w1;
+  const auto joints1 = prim.attributes.find("JOINTS_1"), weights1 = prim.attributes.find("WEIGHTS_1");
+  if (joints1 != prim.attributes.end() && weights1 != prim.attributes.end()) {
+    j1 = read_integers(joints1->second, 4, where + "/attributes/JOINTS_1");
+    w1 = read_floats(weights1->second, 4, where + "/attributes/WEIGHTS_1");
+    if (j1.size() != 4 * count || w1.size() != 4 * count)
+      fail(where + "/attributes", "JOINTS_1 and WEIGHTS_1 do not have one element per position");
+  }
+  for (std::size_t v = 0; v < count; ++v) {
+    std::vector<std::pair<int, double>>& out = skin_weights_.emplace_back();
+    for (int k = 0; k < 4; ++k)
+      if (w[4 * v + k] > 0) out.emplace_back(static_cast<int>(j[4 * v + k]), w[4 * v + k]);
+    for (std::size_t k = 0; k < 4 && !w1.empty(); ++k) {
+      if (!(w1[4 * v + k] > 0)) continue;
+      if (j1[4 * v + k] >= skin_matrices_.size())
+        fail(where + "/attributes/JOINTS_1", "vertex " + std::to_string(v) + " names joint " + std::to_string(j1[4 * v + k]) +
+                                                 " of a skin with " + std::to_string(skin_matrices_.size()));
+      out.emplace_back(static_cast<int>(j1[4 * v + k]), w1[4 * v + k]);
+    }
+  }
+}
+
 void GltfReader::read_joints(int n, MeshFileInfo& info) const {
   const tinygltf::Skin& skin = model_.skins[model_.nodes[n].skin];
   std::map<int, int> index_of_node;
@@ -414,6 +445,7 @@ MeshFile GltfReader::read(const MeshReadOptions& options) {
   }
   if (!gmesh.primitives.empty()) read_texture(gmesh.primitives[0], file.info);
   if (node.skin >= 0) read_joints(n, file.info);
+  if (node.skin >= 0) file.info.skin_weights = std::move(skin_weights_);
   return file;
 }
 

@@ -2,6 +2,7 @@
 
 #include "dffd/error.h"
 #include "exchange/file_skeleton.h"
+#include "exchange/file_skin_weights.h"
 #include "exchange/mesh_formats.h"
 #include "mesh/mesh_io.h"
 #include "rig/default_skeleton_fit.h"
@@ -35,6 +36,7 @@ ImportedHand import_hand(const std::string& path, const HandImportOptions& optio
   if (!options.skeleton && !options.fit) {
     const std::map<std::string, std::string> map = options.joint_map ? read_joint_map(*options.joint_map) : std::map<std::string, std::string>{};
     from_file = file_hand_skeleton(hand.info, path, map);
+    hand.skin_weights = file_skin_weights(hand.info, map);
   }
   if (options.skeleton) {
     hand.skeleton = read_skeleton(*options.skeleton);

@@ -3,6 +3,7 @@
 // the mesh's name within the file, units, up axis, base-colour texture, and the skeleton it is
 // skinned to.
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mesh/mesh.h"
@@ -30,6 +31,10 @@ struct MeshFileInfo {
     glm::dvec3 position;
   };
   std::vector<Joint> joints;
+  /// The file's skin weights, one list per vertex of the mesh (the file's order): (index in
+  /// `joints`, weight) as the file has them (glTF: JOINTS_0/WEIGHTS_0 and JOINTS_1/WEIGHTS_1;
+  /// Assimp: the bones' vertex weights), zero weights left out. Empty when the mesh is not skinned.
+  std::vector<std::vector<std::pair<int, double>>> skin_weights;
 };
 
 /// A mesh with what its file says about it.

@@ -1,6 +1,6 @@
 #pragma once
 // Linear blend skinning with distance-based weights: the baseline a rigger would otherwise pick,
-// measured against DFFD on the same skeleton (tests/bench/quality).
+// measured against DFFD on the same skeleton (src/quality, `handrig quality`).
 #include <array>
 #include <span>
 #include <vector>

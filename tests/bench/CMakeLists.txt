@@ -12,4 +12,4 @@ target_compile_definitions(handrig_bench PRIVATE HANDRIG_SOURCE_DIR="${PROJECT_S
 
 add_test(NAME bench_smoke COMMAND handrig_bench --benchmark_min_time=0.01)
 set_tests_properties(bench_smoke PROPERTIES ENVIRONMENT HANDRIG_BENCH_VERTICES=5000 TIMEOUT 300 LABELS bench)
-add_subdirectory(quality)
+add_subdirectory(family)

@@ -246,8 +246,25 @@ std::string mixamo_name(const std::string& joint, bool left) {
   return hand + digit + std::to_string(n);
 }
 
+std::vector<std::vector<std::pair<std::string, double>>> blended_weights(const FamilyHand& hand) {
+  const Skeleton& s = hand.truth;
+  const BoneLayout layout = bone_layout(hand.mesh.positions, s, hand.tips);
+  const int root = s.order().front();
+  std::vector<std::vector<std::pair<std::string, double>>> out(hand.mesh.positions.size());
+  for (std::size_t v = 0; v < out.size(); ++v) {
+    const int o = layout.owner[v] >= 0 ? layout.owner[v] : root;
+    const int r = layout.runner_up[v] >= 0 ? layout.runner_up[v] : root;
+    const bool across_joint = r != o && (s.joint(r).parent == o || s.joint(o).parent == r);
+    const double band = 0.25 * glm::distance(s.joint(o).center, layout.tips[o]);
+    const double w = across_joint ? 0.5 * std::clamp(1 - (layout.runner_up_distance[v] - layout.owner_distance[v]) / band, 0.0, 1.0) : 0.0;
+    out[v].emplace_back(s.joint(o).name, 1 - w);
+    if (w > 0) out[v].emplace_back(s.joint(r).name, w);
+  }
+  return out;
+}
+
 void write_skinned_gltf(const std::string& path, const FamilyHand& hand, std::string (*name_of)(const std::string&),
-                        const std::vector<std::string>& order) {
+                        const std::vector<std::string>& order, FamilyWeights weighting) {
   std::vector<std::string> names = order;
   if (names.empty()) {
     for (const Joint& j : hand.truth.joints()) names.push_back(j.name);
@@ -262,6 +279,8 @@ void write_skinned_gltf(const std::string& path, const FamilyHand& hand, std::st
 
   const Mesh& mesh = hand.mesh;
   const BoneLayout layout = bone_layout(mesh.positions, hand.truth);
+  const std::vector<std::vector<std::pair<std::string, double>>> blended =
+      weighting == FamilyWeights::blended ? blended_weights(hand) : std::vector<std::vector<std::pair<std::string, double>>>{};
   std::vector<float> positions, normals, uvs, weights, ibm;
   std::vector<std::uint16_t> joints;
   std::vector<std::uint32_t> indices;
@@ -271,10 +290,20 @@ void write_skinned_gltf(const std::string& path, const FamilyHand& hand, std::st
     for (int c = 0; c < 3; ++c) normals.push_back(static_cast<float>(vn[v][c]));
     uvs.push_back(static_cast<float>(mesh.uvs.empty() ? 0.0 : mesh.uvs[v][0]));
     uvs.push_back(static_cast<float>(mesh.uvs.empty() ? 0.0 : 1.0 - mesh.uvs[v][1]));
+    const auto index_of = [&](const std::string& joint) {
+      const auto it = std::find(written.begin(), written.end(), joint);
+      return static_cast<std::uint16_t>(it == written.end() ? 0 : it - written.begin());
+    };
+    if (weighting == FamilyWeights::blended) {
+      std::array<std::uint16_t, 4> j{0, 0, 0, 0};
+      std::array<float, 4> w{0, 0, 0, 0};
+      for (std::size_t k = 0; k < blended[v].size() && k < 4; ++k) j[k] = index_of(blended[v][k].first), w[k] = static_cast<float>(blended[v][k].second);
+      joints.insert(joints.end(), j.begin(), j.end());
+      weights.insert(weights.end(), w.begin(), w.end());
+      continue;
+    }
     const int owner = layout.owner[v] >= 0 ? layout.owner[v] : *hand.truth.find("wrist");
-    const auto it = std::find(written.begin(), written.end(), hand.truth.joint(owner).name);
-    const int index = it == written.end() ? 0 : static_cast<int>(it - written.begin());
-    joints.insert(joints.end(), {static_cast<std::uint16_t>(index), 0, 0, 0});
+    joints.insert(joints.end(), {index_of(hand.truth.joint(owner).name), 0, 0, 0});
     weights.insert(weights.end(), {1.0f, 0.0f, 0.0f, 0.0f});
   }
   for (const auto& t : mesh.triangles)

@@ -52,12 +52,25 @@ std::string webxr_name(const std::string& joint);
 /// The Mixamo name (`index_mcp` -> `mixamorig:RightHandIndex1`, left: `LeftHand...`).
 std::string mixamo_name(const std::string& joint, bool left);
 
+/// How write_skinned_gltf weights the skin.
+enum class FamilyWeights {
+  rigid,    ///< each vertex fully to its nearest bone
+  blended,  ///< as an artist's rig: blended_weights
+};
+
+/// Smooth weights like an artist's: each vertex to its nearest bone, blended with the bone across
+/// the nearest joint (the runner-up bone, when it is the parent's or a child's) from 1/2 where the
+/// two bones are equally near down to 0 where the runner-up is farther by a quarter of the owner's
+/// bone length. The forearm below the root counts as the root. Per vertex: (joint, weight), one
+/// or two, summing to 1.
+std::vector<std::vector<std::pair<std::string, double>>> blended_weights(const FamilyHand& hand);
+
 /// Writes the hand as a skinned glTF 2.0 file (.glb or .gltf by extension) with tinygltf: one mesh
 /// with positions, normals and uvs; a flat list of joints (all children of one root node, no parent
-/// chain) named by `name_of`, tips included, each vertex weighted fully to its nearest bone; the
-/// joints listed in `order` (default: the skeleton's order, then the tips).
+/// chain) named by `name_of`, tips included, the skin weighted as `weights` says; the joints
+/// listed in `order` (default: the skeleton's order, then the tips).
 void write_skinned_gltf(const std::string& path, const FamilyHand& hand, std::string (*name_of)(const std::string&),
-                        const std::vector<std::string>& order = {});
+                        const std::vector<std::string>& order = {}, FamilyWeights weights = FamilyWeights::rigid);
 
 /// Converts a glTF file to another format through Assimp's importer and exporter (`format_id`:
 /// "fbx", "collada"), renaming the nodes and bones by `rename`. Returns false when Assimp cannot

@@ -1,11 +1,12 @@
-// What the quality tool measures (measures.h) on the bundled hand: where the webs' crotches are, how
+// What handrig quality measures (web_crotches.h, crosstalk.h) on the bundled hand: where the webs' crotches are, how
 // the other digits' skin splits at them, and crease centres.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <set>
 
-#include "bench/quality/measures.h"
+#include "quality/crosstalk.h"
+#include "quality/web_crotches.h"
 #include "mesh/mesh_io.h"
 #include "rig/digit_gap_layers.h"
 #include "rig/hand_skeleton.h"

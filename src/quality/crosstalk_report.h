@@ -1,6 +1,6 @@
 #pragma once
 // Where crosstalk comes from: the vertex that moved most and the moved control points among its
-// natural neighbours, the ones that carry another digit's motion to it (handrig_quality --where).
+// natural neighbours, the ones that carry another digit's motion to it (handrig quality --where).
 #include <string>
 #include <vector>
 

@@ -1,5 +1,5 @@
-#include "bench/quality/crosstalk_report.h"
-#include "bench/quality/measures.h"
+#include "quality/crosstalk_report.h"
+#include "quality/web_crotches.h"
 
 #include <algorithm>
 #include <cstdio>
