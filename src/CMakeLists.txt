@@ -31,7 +31,7 @@ target_link_libraries(handrig_exchange PUBLIC handrig_rig handrig_mesh PRIVATE T
 
 # handrig quality's measures, baselines (LBS, DQS) and report: quality -> {rig, mesh}.
 handrig_library(handrig_quality quality)
-target_link_libraries(handrig_quality PUBLIC handrig_rig handrig_mesh PRIVATE TBB::tbb nlohmann_json::nlohmann_json)
+target_link_libraries(handrig_quality PUBLIC handrig_rig handrig_mesh PRIVATE nlohmann_json::nlohmann_json)
 
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
 add_executable(handrig ${app_sources})

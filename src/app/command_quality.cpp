@@ -56,9 +56,10 @@ constexpr const char* kHelp =
     "off that segment's rigid motion; seam copies pulled apart. Lengths in the rig's units and as a\n"
     "percentage of the hand's length (the root joint to the farthest bone tip).\n"
     "  --json OUT       the whole report as JSON (every pose, every method)\n"
-    "  --pictures DIR   per method, its pose with the most faces turned over, coloured: red where\n"
-    "                   faces turned over or the skin is 0.5% of the hand's length or more off the\n"
-    "                   rigid motion it should follow\n"
+    "  --pictures DIR   per method, its pose with the most faces turned over, as a heat map: where\n"
+    "                   the skin should ride rigidly, blue (on its bone's motion) to red (0.5% of\n"
+    "                   the hand's length or more off it); red also on faces turned over; plain\n"
+    "                   grey where the skin is meant to bend\n"
     "  --joint-map M    the map from the file's joint names to the hand's (as for autorig)\n";
 
 std::string slug(const std::string& text) {

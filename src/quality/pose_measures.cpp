@@ -91,7 +91,7 @@ std::vector<float> error_heat(const MeasuredHand& hand, const JointAngles& angle
       if (bent(angles, j) || (parent >= 0 && bent(angles, parent) && along <= 0.5) || (child_bent && along > 0.5)) continue;
     }
     const glm::dvec3 rigid = j < 0 ? hand.rest.positions[v] : world[j](hand.rest.positions[v]);
-    heat[v] = static_cast<float>(std::min(1.0, glm::distance(posed[v], rigid) / full));
+    heat[v] = static_cast<float>(std::clamp(glm::distance(posed[v], rigid) / full, 1e-4, 1.0));  // > 0: measured
   }
   for (const int f : measures.turned_faces)
     for (const int v : hand.rest.triangles[f]) heat[v] = 1.0f;

@@ -9,7 +9,7 @@ namespace handrig::quality {
 
 struct SkinContacts {
   long intersecting_pairs = 0;  ///< pairs of triangles crossing other than at a shared vertex or edge
-  long inside_vertices = 0;     ///< vertices strictly inside the closed skin
+  long inside_vertices = 0;     ///< vertices that another part of the skin encloses
 };
 
 /// The contacts of the welded skin `welded` (closed, one vertex per position) at `positions` (its

@@ -125,7 +125,7 @@ TEST(Rigidity, ARigidMotionIsNoErrorAndAVertexPushedOffIsMeasuredFromItsSegments
   // Vertices around the bones, at fractions 0.1, 0.4, 0.6, 0.9 along each.
   std::vector<glm::dvec3> rest;
   for (int j = 0; j < 4; ++j)
-    for (const double t : {0.1, 0.4, 0.6, 0.9}) rest.push_back({1, 2 * (j + t), 0.5});
+    for (const double t : {0.1, 0.4, 0.6, 0.9}) rest.push_back({0.5, 2 * (j + t), 0.3});
   const BoneLayout bones = bone_layout(rest, s);
   JointAngles angles = s.rest_angles();
   angles[1][0] = 90;
