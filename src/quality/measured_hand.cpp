@@ -33,6 +33,9 @@ MeasuredHand measured_hand(const Mesh& rest, const Skeleton& skeleton, const std
     for (const Crotch& c : web_crotches(rest, h.bones, skeleton, h.digit, {*thumb, skeleton.order().front()})) h.crotches.push_back(c);
   h.weld = weld_equal_positions(rest.positions);
   h.welded = welded_mesh(rest, h.weld);
+  h.welded_bones = h.bones;
+  h.welded_bones.owner.resize(h.weld.first.size());
+  for (std::size_t u = 0; u < h.weld.first.size(); ++u) h.welded_bones.owner[u] = h.bones.owner[h.weld.first[u]];
   const glm::dvec3 root = skeleton.joint(skeleton.order().front()).center;
   for (const glm::dvec3& t : h.bones.tips) h.hand_length = std::max(h.hand_length, glm::distance(root, t));
   double sum = 0;

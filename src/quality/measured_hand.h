@@ -22,6 +22,7 @@ struct MeasuredHand {
   std::vector<Crotch> crotches;  ///< between neighbouring fingers, and the thumb's first web
   VertexWeld weld;
   Mesh welded;                ///< the rest skin with its seam copies welded
+  BoneLayout welded_bones;    ///< `bones` with `owner` per welded vertex (its first copy's)
   double hand_length = 0;     ///< the farthest bone tip from the root joint's centre, mesh units
   double mean_edge = 0;       ///< mean edge length of the rest skin, mesh units
   SkinContacts rest_contacts; ///< what the rest skin already has

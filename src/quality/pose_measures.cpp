@@ -45,18 +45,19 @@ PoseMeasures measure_pose(const MeasuredHand& hand, const JointAngles& angles, c
   std::vector<int> bent_joints;
   for (int j = 0; j < static_cast<int>(skeleton.size()); ++j)
     if (bent(angles, j)) bent_joints.push_back(j);
-  const Flips flips = turned_over_faces(rest, posed, hand.bones, world, crease_centres(rest, skeleton, hand.crotches, bent_joints),
-                                        0.1 * hand.hand_length);
+  const Flips flips =
+      turned_over_faces(rest, posed, hand.bones, world, creases(rest, skeleton, hand.bones, hand.crotches, bent_joints, 0.1 * hand.hand_length));
   m.turned_over = flips.count;
   m.turned_over_away = flips.away_from_creases;
   m.turned_faces = flips.faces;
-  const std::vector<int> segments = bent_segments(skeleton, angles);
-  if (!segments.empty()) {
-    const double before = region_volume(rest, rest.positions, hand.bones, segments);
-    m.bent_volume = region_volume(rest, posed, hand.bones, segments) / before - 1;
-  }
+  // Volumes on the welded skin: a seam's copies would open the region along the seam.
   Mesh posed_welded = hand.welded;
   for (std::size_t u = 0; u < posed_welded.positions.size(); ++u) posed_welded.positions[u] = posed[hand.weld.first[u]];
+  const std::vector<int> segments = bent_segments(skeleton, angles);
+  if (!segments.empty()) {
+    const double before = region_volume(hand.welded, hand.welded.positions, hand.welded_bones, segments);
+    m.bent_volume = region_volume(hand.welded, posed_welded.positions, hand.welded_bones, segments) / before - 1;
+  }
   m.skin_volume = enclosed_volume(posed_welded) / enclosed_volume(hand.welded) - 1;
   if (m.non_finite == 0) {
     const SkinContacts c = skin_contacts(hand.welded, posed_welded.positions);

@@ -30,7 +30,8 @@ struct PoseMeasures {
 std::vector<int> bent_segments(const Skeleton& skeleton, const JointAngles& angles);
 
 /// Measures `posed` (V positions of hand.rest's vertices) for `angles` (world: their forward
-/// kinematics). A face counts as at a crease within 0.1 hand lengths of a crease centre.
+/// kinematics). A face counts as at a crease within 0.1 hand lengths of a web's crotch beside a bent
+/// proximal joint, or of a bent joint's centre plus the skin's thickness there (creases()).
 PoseMeasures measure_pose(const MeasuredHand& hand, const JointAngles& angles, const std::vector<Rigid>& world,
                           std::span<const glm::dvec3> posed);
 

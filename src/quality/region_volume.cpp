@@ -15,27 +15,26 @@ double region_volume(const Mesh& mesh, std::span<const glm::dvec3> positions, co
     volume += glm::dot(positions[t[0]], glm::cross(positions[t[1]], positions[t[2]])) / 6;
     for (int k = 0; k < 3; ++k) ++edges[{t[k], t[(k + 1) % 3]}];
   }
-  // Boundary edges have no twin in the region; their loops are closed by fans from their centroids.
-  std::vector<std::pair<int, int>> boundary;
+  // Boundary edges have no twin in the region. Each loop of them, traced edge to edge (two loops
+  // touching at a vertex stay two), is closed by a fan from its own centroid.
+  std::multimap<int, int> boundary;  // a -> b for each boundary edge (a, b)
   for (const auto& [e, count] : edges)
-    if (!edges.count({e.second, e.first})) boundary.push_back(e);
-  std::map<int, int> parent;
-  const auto find = [&](int v) {
-    if (!parent.count(v)) parent[v] = v;
-    while (parent[v] != v) v = parent[v] = parent[parent[v]];
-    return v;
-  };
-  for (const auto& [a, b] : boundary) parent[find(a)] = find(b);
-  std::map<int, std::pair<glm::dvec3, int>> centroid;
-  for (const auto& [a, b] : boundary) {
-    auto& c = centroid[find(a)];
-    c.first += positions[a];
-    ++c.second;
-  }
-  for (const auto& [a, b] : boundary) {
-    const auto& c = centroid[find(a)];
-    const glm::dvec3 q = c.first * (1.0 / c.second);
-    volume += glm::dot(positions[b], glm::cross(positions[a], q)) / 6;  // the cap triangle (b, a, q)
+    if (!edges.count({e.second, e.first})) boundary.emplace(e.first, e.second);
+  while (!boundary.empty()) {
+    std::vector<std::pair<int, int>> loop;
+    auto it = boundary.begin();
+    const int start = it->first;
+    while (it != boundary.end()) {
+      const auto [a, b] = *it;
+      loop.emplace_back(a, b);
+      boundary.erase(it);
+      if (b == start) break;
+      it = boundary.find(b);
+    }
+    glm::dvec3 q(0.0);
+    for (const auto& [a, b] : loop) q += positions[a];
+    q *= 1.0 / static_cast<double>(loop.size());
+    for (const auto& [a, b] : loop) volume += glm::dot(positions[b], glm::cross(positions[a], q)) / 6;  // the cap (b, a, q)
   }
   return volume;
 }

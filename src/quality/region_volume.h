@@ -10,8 +10,8 @@
 namespace handrig::quality {
 
 /// Volume enclosed by the faces of `mesh` all of whose vertices belong to `joints` (bones.owner),
-/// at `positions` (V entries), with each of the region's boundary loops closed by a fan from its
-/// centroid; mesh units cubed. Positive for counter-clockwise faces seen from outside.
+/// at `positions` (V entries), with each of the region's boundary loops (traced edge by edge) closed
+/// by a fan from its centroid; mesh units cubed. Positive for counter-clockwise faces seen from outside.
 double region_volume(const Mesh& mesh, std::span<const glm::dvec3> positions, const BoneLayout& bones,
                      const std::vector<int>& joints);
 

@@ -6,7 +6,7 @@
 namespace handrig::quality {
 
 Flips turned_over_faces(const Mesh& rest, std::span<const glm::dvec3> posed, const BoneLayout& bones,
-                        const std::vector<Rigid>& world, const std::vector<glm::dvec3>& crease_centres, double crease_radius) {
+                        const std::vector<Rigid>& world, const std::vector<Crease>& creases) {
   Flips flips;
   for (std::size_t f = 0; f < rest.triangles.size(); ++f) {
     const auto& t = rest.triangles[f];
@@ -18,9 +18,8 @@ Flips turned_over_faces(const Mesh& rest, std::span<const glm::dvec3> posed, con
     ++flips.count;
     flips.faces.push_back(static_cast<int>(f));
     const glm::dvec3 centre = (rest.positions[t[0]] + rest.positions[t[1]] + rest.positions[t[2]]) * (1.0 / 3.0);
-    double nearest = INFINITY;
-    for (const glm::dvec3& c : crease_centres) nearest = std::min(nearest, glm::distance(centre, c));
-    if (nearest > crease_radius) ++flips.away_from_creases;
+    if (std::none_of(creases.begin(), creases.end(), [&](const Crease& c) { return glm::distance(centre, c.centre) <= c.radius; }))
+      ++flips.away_from_creases;
   }
   return flips;
 }

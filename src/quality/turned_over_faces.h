@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "mesh/mesh.h"
+#include "quality/web_crotches.h"
 #include "rig/bone_layout.h"
 #include "rig/rigid.h"
 
@@ -13,15 +14,15 @@ namespace handrig::quality {
 
 struct Flips {
   int count = 0;
-  int away_from_creases = 0;  ///< of them, farther than `crease_radius` from every crease centre
+  int away_from_creases = 0;  ///< of them, outside every crease
   std::vector<int> faces;     ///< the faces turned over, in order
 };
 
 /// The faces of `rest` (its triangles, `posed` its V posed positions) turned over: the posed normal
 /// against the rest normal turned by `world[owner]`, owner the joint of the face's first vertex
 /// (bones.owner; -1: no rotation). A face counts as away from creases when its rest centroid lies
-/// farther than `crease_radius` (mesh units) from every point of `crease_centres`.
+/// outside every ball of `creases`.
 Flips turned_over_faces(const Mesh& rest, std::span<const glm::dvec3> posed, const BoneLayout& bones,
-                        const std::vector<Rigid>& world, const std::vector<glm::dvec3>& crease_centres, double crease_radius);
+                        const std::vector<Rigid>& world, const std::vector<Crease>& creases);
 
 }  // namespace handrig::quality

@@ -44,15 +44,19 @@ std::vector<Crotch> web_crotches(const Mesh& rest, const BoneLayout& bones, cons
   return out;
 }
 
-std::vector<glm::dvec3> crease_centres(const Mesh& rest, const Skeleton& skeleton, const std::vector<Crotch>& crotches,
-                                       const std::vector<int>& joints) {
-  std::vector<glm::dvec3> out;
+std::vector<Crease> creases(const Mesh& rest, const Skeleton& skeleton, const BoneLayout& bones, const std::vector<Crotch>& crotches,
+                            const std::vector<int>& joints, double radius) {
+  std::vector<Crease> out;
   for (const int j : joints) {
-    out.push_back(skeleton.joint(j).center);
+    double sum = 0;
+    int n = 0;
+    for (std::size_t v = 0; v < bones.owner.size(); ++v)
+      if (bones.owner[v] == j) sum += bones.owner_distance[v], ++n;
+    out.push_back({skeleton.joint(j).center, radius + (n ? sum / n : 0.0)});
     if (skeleton.depth(j) != 2) continue;
     const int d = skeleton.joint(j).parent;  // the digit a proximal joint's finger hangs from
     for (const Crotch& c : crotches)
-      if (c.digit_a == d || c.digit_b == d) out.push_back(rest.positions[c.vertex]);
+      if (c.digit_a == d || c.digit_b == d) out.push_back({rest.positions[c.vertex], radius});
   }
   return out;
 }

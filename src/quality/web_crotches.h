@@ -27,9 +27,17 @@ struct Crotch {
 std::vector<Crotch> web_crotches(const Mesh& rest, const BoneLayout& bones, const Skeleton& skeleton,
                                  const std::vector<int>& digit, const std::vector<int>& digits);
 
-/// Where a bend of `joints` creases the skin: the joints' centres and, for a digit's proximal
-/// joint (depth 2), the crotches of the webs beside that digit.
-std::vector<glm::dvec3> crease_centres(const Mesh& rest, const Skeleton& skeleton, const std::vector<Crotch>& crotches,
-                                       const std::vector<int>& joints);
+/// Where a bend creases the skin: a ball about a centre.
+struct Crease {
+  glm::dvec3 centre;
+  double radius = 0;  ///< mesh units
+};
+
+/// Where a bend of `joints` creases the skin: about each joint's centre, within `radius` plus the
+/// skin's thickness there (the mean distance of the joint's bone's vertices from it), and, for a
+/// digit's proximal joint (depth 2), about the crotches of the webs beside that digit, within
+/// `radius`.
+std::vector<Crease> creases(const Mesh& rest, const Skeleton& skeleton, const BoneLayout& bones, const std::vector<Crotch>& crotches,
+                            const std::vector<int>& joints, double radius);
 
 }  // namespace handrig::quality

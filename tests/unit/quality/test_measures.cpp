@@ -52,19 +52,22 @@ TEST(TurnedOverFaces, AMirrorTurnsOverTheFacesItDoesNotLeaveParallel) {
   const Mesh m = box({-1, -1, -1}, {1, 2, 3});
   std::vector<glm::dvec3> mirrored = m.positions;
   for (glm::dvec3& p : mirrored) p.x = -p.x;
-  const Flips none_near = turned_over_faces(m, mirrored, owned_by(8, -1), {}, {}, 1.0);
+  const Flips none_near = turned_over_faces(m, mirrored, owned_by(8, -1), {}, {});
   EXPECT_EQ(none_near.count, 8);
   EXPECT_EQ(none_near.away_from_creases, 8);
-  const Flips all_near = turned_over_faces(m, mirrored, owned_by(8, -1), {}, {{0, 0, 0}}, 10.0);
+  const Flips all_near = turned_over_faces(m, mirrored, owned_by(8, -1), {}, {{{0, 0, 0}, 10.0}});
   EXPECT_EQ(all_near.count, 8);
   EXPECT_EQ(all_near.away_from_creases, 0);
+  // A ball of radius 1.2 about (0, 2.5, 1) holds the centroids of the two faces at y = 2 only, at
+  // (-1/3, 2, 5/3) and (1/3, 2, 1/3), both sqrt(1/9 + 1/4 + 4/9) = 0.90 away; the other six stay away.
+  EXPECT_EQ(turned_over_faces(m, mirrored, owned_by(8, -1), {}, {{{0, 2.5, 1}, 1.2}}).away_from_creases, 6);
   // A rotation by 180 degrees about z turns every face's normal, and the bone that moves them turns
   // with it: nothing counts as turned over.
   const std::vector<Rigid> world = {rotation_about({0, 0, 0}, axis_rotation({0, 0, 1}, 180))};
   std::vector<glm::dvec3> turned;
   for (const glm::dvec3& p : m.positions) turned.push_back(world[0](p));
-  EXPECT_EQ(turned_over_faces(m, turned, owned_by(8, 0), world, {}, 1.0).count, 0);
-  EXPECT_EQ(turned_over_faces(m, turned, owned_by(8, -1), world, {}, 1.0).count, 8);  // judged as if it stayed
+  EXPECT_EQ(turned_over_faces(m, turned, owned_by(8, 0), world, {}).count, 0);
+  EXPECT_EQ(turned_over_faces(m, turned, owned_by(8, -1), world, {}).count, 8);  // judged as if it stayed
 }
 
 TEST(NonFinite, CountsNanAndInfinity) {

@@ -93,9 +93,14 @@ TEST_F(Measures, TheOtherDigitsSkinSplitsAtTheCrotchesIntoFingersAndWebs) {
 
 TEST_F(Measures, AProximalJointsCreasesIncludeTheCrotchesBesideItsFinger) {
   const std::vector<Crotch> crotches = web_crotches(*mesh_, *bones_, *skeleton_, *digit_, fingers());
-  EXPECT_EQ(crease_centres(*mesh_, *skeleton_, crotches, {joint("middle_mcp")}).size(), 3u);  // its centre, two webs
-  EXPECT_EQ(crease_centres(*mesh_, *skeleton_, crotches, {joint("pinky_mcp")}).size(), 2u);
-  EXPECT_EQ(crease_centres(*mesh_, *skeleton_, crotches, {joint("middle_pip")}).size(), 1u);
+  const auto around = [&](const char* j) { return creases(*mesh_, *skeleton_, *bones_, crotches, {joint(j)}, 1.8); };
+  EXPECT_EQ(around("middle_mcp").size(), 3u);  // its centre, two webs
+  EXPECT_EQ(around("pinky_mcp").size(), 2u);
+  ASSERT_EQ(around("middle_pip").size(), 1u);
+  // About a joint: the radius and the skin's thickness there (a finger's: under a centimetre).
+  EXPECT_GT(around("middle_pip")[0].radius, 1.8 + 0.4);
+  EXPECT_LT(around("middle_pip")[0].radius, 1.8 + 1.2);
+  EXPECT_EQ(around("middle_mcp")[1].radius, 1.8);  // about a crotch: the radius alone
 }
 
 }  // namespace
