@@ -80,18 +80,19 @@ PoseMeasures measure_pose(const MeasuredHand& hand, const JointAngles& angles, c
 std::vector<float> error_heat(const MeasuredHand& hand, const JointAngles& angles, const std::vector<Rigid>& world,
                               std::span<const glm::dvec3> posed, const PoseMeasures& measures, double full) {
   const Skeleton& skeleton = hand.skeleton;
+  std::vector<int> bent_joints;
+  for (int j = 0; j < static_cast<int>(skeleton.size()); ++j)
+    if (bent(angles, j)) bent_joints.push_back(j);
+  const std::vector<Crease> folds = creases(hand.rest, skeleton, hand.bones, hand.crotches, bent_joints, 0.1 * hand.hand_length);
   std::vector<float> heat(posed.size(), 0.0f);
   for (std::size_t v = 0; v < posed.size(); ++v) {
     const int j = hand.bones.owner[v];
-    if (j >= 0) {
-      // Skin near a bent joint blends two bones' motions: only the rest should ride rigidly.
-      const int parent = skeleton.joint(j).parent;
-      const double along = along_bone(hand.bones, j, hand.rest.positions[v]);
-      bool child_bent = false;
-      for (int k = 0; k < static_cast<int>(skeleton.size()); ++k) child_bent |= skeleton.joint(k).parent == j && bent(angles, k);
-      if (bent(angles, j) || (parent >= 0 && bent(angles, parent) && along <= 0.5) || (child_bent && along > 0.5)) continue;
-    }
-    const glm::dvec3 rigid = j < 0 ? hand.rest.positions[v] : world[j](hand.rest.positions[v]);
+    const glm::dvec3& x = hand.rest.positions[v];
+    // Skin on a bent bone or in a crease blends several bones' motions: only the rest should ride rigidly.
+    if ((j >= 0 && bent(angles, j)) ||
+        std::any_of(folds.begin(), folds.end(), [&](const Crease& c) { return glm::distance(x, c.centre) <= c.radius; }))
+      continue;
+    const glm::dvec3 rigid = j < 0 ? x : world[j](x);
     heat[v] = static_cast<float>(std::clamp(glm::distance(posed[v], rigid) / full, 1e-4, 1.0));  // > 0: measured
   }
   for (const int f : measures.turned_faces)

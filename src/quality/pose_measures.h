@@ -37,7 +37,7 @@ PoseMeasures measure_pose(const MeasuredHand& hand, const JointAngles& angles, c
 
 /// Per vertex, a value in [0, 1] for a heat map: 1 on the vertices of faces turned over, else the
 /// distance off the rigid motion of its bone (bones.owner) where the skin should ride rigidly (its
-/// bone unbent, and not in the half of it next to a bent joint), over `full` (mesh units), kept in
+/// bone unbent, outside every crease of the pose: creases()), over `full` (mesh units), kept in
 /// [1e-4, 1]; 0 (drawn as the plain skin) where the skin is meant to bend.
 std::vector<float> error_heat(const MeasuredHand& hand, const JointAngles& angles, const std::vector<Rigid>& world,
                               std::span<const glm::dvec3> posed, const PoseMeasures& measures, double full);

@@ -70,6 +70,24 @@ TEST_F(FingerQuality, ASkinMovedRigidlyBoneByBoneHasNoRigidityErrorAndKeepsItsWh
   EXPECT_EQ(m.rigidity.distance, 0.0);
   EXPECT_FALSE(m.crosstalk_measured);  // one digit: no other to disturb
   EXPECT_EQ(m.seams.copies, 0);
+  // The heat map: plain (0) on the bent mcp's bone, on its rigid motion (the least measured value)
+  // on the pip's far from the crease, hot (1) where a vertex there is pushed off by 1% of the length.
+  std::vector<glm::dvec3> pushed = posed;
+  const int pip_joint = *hand_->skeleton.find("pip");
+  int far = -1;
+  for (std::size_t v = 0; v < posed.size(); ++v)
+    if (hand_->bones.owner[v] == pip_joint && hand_->rest.positions[v].y > 8) far = static_cast<int>(v);
+  ASSERT_GE(far, 0);
+  pushed[far] += glm::dvec3(0, 0, 0.01 * hand_->hand_length);
+  const std::vector<float> heat = error_heat(*hand_, angles, world, pushed, m, 0.01 * hand_->hand_length);
+  std::vector<bool> turned(posed.size(), false);  // the forearm stays: faces across its edge turn over, and are hot
+  for (const int f : m.turned_faces)
+    for (const int v : hand_->rest.triangles[f]) turned[v] = true;
+  for (std::size_t v = 0; v < posed.size(); ++v) {
+    const int j = hand_->bones.owner[v];
+    if (j == *hand_->skeleton.find("mcp")) EXPECT_EQ(heat[v], turned[v] ? 1.0f : 0.0f) << v;
+    if (j == pip_joint && hand_->rest.positions[v].y > 8) EXPECT_FLOAT_EQ(heat[v], static_cast<int>(v) == far ? 1.0f : 1e-4f) << v;
+  }
   // A PIP bend carries nothing: the pip is the last joint.
   const JointAngles pip = bend("pip", 90);
   const PoseMeasures p = measure_pose(*hand_, pip, forward_kinematics(hand_->skeleton, pip), hand_->rest.positions);
