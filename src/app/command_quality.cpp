@@ -17,6 +17,7 @@
 #include "exchange/file_skin_weights.h"
 #include "exchange/joint_names.h"
 #include "mesh/mesh_io.h"
+#include "quality/crosstalk_report.h"
 #include "quality/report_json.h"
 #include "quality/report_table.h"
 #include "quality/skinning.h"
@@ -34,11 +35,11 @@ namespace fs = std::filesystem;
 
 constexpr const char* kUsage =
     "usage: handrig quality RIG.json [--digit NAME] [--pose P.json ...] [--baseline file|distance|dqs ...]\n"
-    "                       [--pictures DIR] [--json OUT] [--joint-map M.json]\n";
+    "                       [--pictures DIR] [--json OUT] [--joint-map M.json] [--where]\n";
 
 constexpr const char* kHelp =
     "usage: handrig quality RIG.json [--digit NAME] [--pose P.json ...] [--baseline file|distance|dqs ...]\n"
-    "                       [--pictures DIR] [--json OUT] [--joint-map M.json]\n"
+    "                       [--pictures DIR] [--json OUT] [--joint-map M.json] [--where]\n"
     "\n"
     "Measures the rig's DFFD against the skinning you would otherwise run, on the rig's skeleton:\n"
     "  file      linear blend skinning (LBS) with the mesh file's own skin weights (glTF, FBX)\n"
@@ -60,7 +61,9 @@ constexpr const char* kHelp =
     "                   the skin should ride rigidly, blue (on its bone's motion) to red (0.5% of\n"
     "                   the hand's length or more off it); red also on faces turned over; plain\n"
     "                   grey where the skin is meant to bend\n"
-    "  --joint-map M    the map from the file's joint names to the hand's (as for autorig)\n";
+    "  --joint-map M    the map from the file's joint names to the hand's (as for autorig)\n"
+    "  --where          after the table, for each bend of one digit: the other digits' vertex the\n"
+    "                   DFFD moved most and the moved control points among its natural neighbours\n";
 
 std::string slug(const std::string& text) {
   std::string out;
@@ -103,7 +106,7 @@ void write_text(const std::string& path, const std::string& text) {
 
 int run_quality(std::span<const std::string> args) {
   const std::vector<OptionSpec> options = {{"digit", true},    {"pose", true, true}, {"baseline", true, true}, {"pictures", true},
-                                           {"json", true},     {"joint-map", true},  {"help", false}};
+                                           {"json", true},     {"joint-map", true},  {"where", false}, {"help", false}};
   const ParsedArgs parsed = parse_args(args, options, kUsage);
   if (parsed.has("help")) {
     std::cout << kHelp;
@@ -177,6 +180,14 @@ int run_quality(std::span<const std::string> args) {
   std::cout << quality::report_table(report);
   for (const std::string& n : report.notes) std::cout << "note: " << n << "\n";
   if (const auto json = parsed.value("json")) write_text(*json, quality::report_json(report));
+  if (parsed.has("where"))
+    for (const quality::PoseResult& p : report.poses) {
+      const quality::PoseMeasures& m = p.measures.front();
+      if (!m.crosstalk_measured || m.crosstalk_vertex < 0) continue;
+      std::cout << "\n" << (p.pose.digit.empty() ? p.pose.kind : p.pose.digit + " " + p.pose.kind) << ", " << methods.front().name << ":\n";
+      for (const std::string& line : quality::crosstalk_report(*dffd, hand.bones, p.angles, m.crosstalk_vertex, loaded.mesh.positions))
+        std::cout << "  " << line << "\n";
+    }
 
   if (const auto pictures = parsed.value("pictures")) {
     fs::create_directories(*pictures);

@@ -69,7 +69,9 @@ PoseMeasures measure_pose(const MeasuredHand& hand, const JointAngles& angles, c
   if (const int d = bent_digit(skeleton, angles); d >= 0 && hand.digits.size() > 1) {
     const DigitSkin others = digit_skin(rest, hand.bones, skeleton, hand.digit, hand.crotches, hand.digits, d, hand.mean_edge);
     m.crosstalk_measured = true;
-    m.crosstalk_beyond_webs = largest_displacement(rest.positions, posed, others.beyond_webs).distance;
+    const Displacement beyond = largest_displacement(rest.positions, posed, others.beyond_webs);
+    m.crosstalk_beyond_webs = beyond.distance;
+    m.crosstalk_vertex = beyond.vertex;
     m.crosstalk_webs = largest_displacement(rest.positions, posed, others.webs).distance;
   }
   m.rigidity = rigidity_error(rest.positions, posed, hand.bones, carried_segments(skeleton, angles), world);

@@ -21,6 +21,7 @@ struct PoseMeasures {
   long intersecting_pairs = 0, inside_vertices = 0;  ///< beyond the rest skin's; -1 when not measured (broken vertices)
   bool crosstalk_measured = false;  ///< the pose bends one digit and there are others
   double crosstalk_beyond_webs = 0, crosstalk_webs = 0;
+  int crosstalk_vertex = -1;  ///< the vertex that moved most beyond the webs
   RigidityError rigidity;  ///< vertex -1: no carried segment
   OpenedSeams seams;
   std::vector<int> turned_faces;  ///< for pictures

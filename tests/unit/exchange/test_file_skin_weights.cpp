@@ -38,6 +38,40 @@ TEST_F(FileSkinWeights, AFamilyHandsBlendedWeightsReadBackByTheHandsJointNames) 
   }
 }
 
+TEST_F(FileSkinWeights, TheSameWeightsReadBackThroughAssimpFromFbx) {
+  // Assimp may reorder or split the vertices: each FBX vertex is matched to the written vertex at
+  // its position (to float precision), and its weights compared by joint name.
+  register_exchange_formats();
+  const testing::FamilyHand hand = testing::bundled_family_hand(HANDRIG_SOURCE_DIR, 1200);
+  const auto written = testing::blended_weights(hand);
+  testing::write_skinned_gltf(path("hand.glb"), hand, testing::webxr_name, {}, testing::FamilyWeights::blended);
+  ASSERT_TRUE(testing::convert_with_assimp(path("hand.glb"), path("hand.fbx"), "fbxa", {}));
+  const MeshFile file = read_mesh_file(path("hand.fbx"));
+  const auto read = file_skin_weights(file.info);
+  ASSERT_EQ(read.size(), file.mesh.vertex_count());
+  const auto diagonal = [](const std::vector<glm::dvec3>& p) {
+    glm::dvec3 lo = p[0], hi = p[0];
+    for (const glm::dvec3& x : p) lo = glm::min(lo, x), hi = glm::max(hi, x);
+    return glm::distance(lo, hi);
+  };
+  const double scale = diagonal(file.mesh.positions) / diagonal(hand.mesh.positions);  // the file's units
+  std::size_t matched = 0;
+  for (std::size_t v = 0; v < read.size(); ++v) {
+    std::size_t best = 0;
+    for (std::size_t w = 1; w < hand.mesh.vertex_count(); ++w)
+      if (glm::distance(hand.mesh.positions[w] * scale, file.mesh.positions[v]) < glm::distance(hand.mesh.positions[best] * scale, file.mesh.positions[v]))
+        best = w;
+    if (glm::distance(hand.mesh.positions[best] * scale, file.mesh.positions[v]) > 1e-5 * scale) continue;
+    ++matched;
+    std::map<std::string, double> a, b;
+    for (const auto& [n, w] : written[best]) a[n] += w;
+    for (const auto& [n, w] : read[v]) b[n] += w;
+    ASSERT_EQ(a.size(), b.size()) << v;
+    for (const auto& [n, w] : a) EXPECT_NEAR(b[n], w, 1e-5) << v << " " << n;
+  }
+  EXPECT_EQ(matched, read.size());
+}
+
 TEST(FileSkinWeightsMapping, TipsGoToTheirDigitsLastJointAndUnknownJointsToNone) {
   MeshFileInfo info;
   info.joints = {{"index-finger-tip", -1, {}}, {"thumb-tip", -1, {}}, {"Forearm_Roll", -1, {}}, {"B_Idx1", -1, {}}};
