@@ -28,7 +28,8 @@ struct ImportedHand {
   std::map<std::string, glm::dvec3> tips;  ///< the file's tip joints (`index_tip`, ...), for AutorigOptions::tips
   std::string skeleton_from;       ///< "the skeleton file S", "the file's skeleton (N joints)", "the default skeleton, fitted"
   std::vector<std::string> notes;  ///< one line each: which mesh, units, welded seams, open skin, inferred joints
-  /// The file's skin weights by the hand's joint names (file_skin_weights.h); empty when it has none.
+  /// The file's skin weights by the hand's joint names (file_skin_weights.h), mapped when the file's
+  /// skeleton is taken; empty otherwise, or when the file has none.
   std::vector<std::vector<std::pair<std::string, double>>> skin_weights;
 };
 
