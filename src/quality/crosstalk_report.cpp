@@ -31,9 +31,10 @@ std::vector<std::string> crosstalk_report(const RigDeformer& deformer, const Bon
   const Skeleton& s = deformer.rig().skeleton;
   const int j = bones.owner[v];
   const double along = j < 0 ? 0 : std::max(0.0, along_bone(bones, j, rest[v]));
+  const char* units = deformer.rig().units.empty() ? "cm" : deformer.rig().units.c_str();
   char line[256];
-  std::snprintf(line, sizeof line, "vertex %d of %s at %.2f of its bone, (%.3f, %.3f, %.3f), %.3f cm from the bone", v,
-                j < 0 ? "-" : s.joint(j).name.c_str(), along, rest[v].x, rest[v].y, rest[v].z, bones.owner_distance[v]);
+  std::snprintf(line, sizeof line, "vertex %d of %s at %.2f of its bone, (%.4g, %.4g, %.4g), %.4g %s from the bone", v,
+                j < 0 ? "-" : s.joint(j).name.c_str(), along, rest[v].x, rest[v].y, rest[v].z, bones.owner_distance[v], units);
   out.push_back(line);
   const std::vector<bool> moved = moved_points(deformer, angles);
   const Deformer& d = deformer.deformer();
@@ -47,10 +48,10 @@ std::vector<std::string> crosstalk_report(const RigDeformer& deformer, const Bon
     const int k = reached[i].id - d.cage_count();
     const RigPoint& p = deformer.rig().points[k];
     const PointMotion& m = deformer.motions().motions[k];
-    std::snprintf(line, sizeof line, "  point %d (%s, %s %s) u %.4f at (%.3f, %.3f, %.3f), %.3f cm away", p.id,
+    std::snprintf(line, sizeof line, "  point %d (%s, %s %s) u %.4f at (%.4g, %.4g, %.4g), %.4g %s away", p.id,
                   p.kind == PointKind::Constraint ? "constraint" : p.kind == PointKind::Inflation ? "inflation" : "standard",
                   m.role == PointMotion::Role::Line ? "line of" : "full", joint_names(s, m.joints).c_str(), reached[i].u,
-                  p.position.x, p.position.y, p.position.z, glm::distance(p.position, rest[v]));
+                  p.position.x, p.position.y, p.position.z, glm::distance(p.position, rest[v]), units);
     out.push_back(line);
   }
   return out;

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/run_handrig.h"
+#include "support/hand_family.h"
 
 namespace handrig::cli_test {
 namespace {
@@ -84,6 +85,33 @@ TEST(CliQuality, OneBaselineAlone) {
   ASSERT_EQ(run.status, 0) << run.err;
   const nlohmann::json j = nlohmann::json::parse(read_file(dir / "q.json"));
   EXPECT_EQ(j["methods"], nlohmann::json({"DFFD degree 3 + inflation", "LBS, distance weights"}));
+}
+
+TEST(CliQuality, AFamilyHandsOwnWeightsAreTheFileBaselineAndNeverReachAnotherDigit) {
+  // The family hand's blended weights give each vertex its own digit's bones only (and the bone
+  // across its nearest joint): bending one digit moves no other digit's skin, a segment carried
+  // beyond the next joint moves rigidly, and seam copies (equal weights) stay together.
+  TempDir dir;
+  const testing::FamilyHand hand = testing::transformed(testing::bundled_family_hand(HANDRIG_SOURCE_DIR, 1200),
+                                                        {-0.01, 0, 0, 0, -0.01, 0, 0, 0, 0.01}, {0, 0, 0}, "m");
+  testing::write_skinned_gltf(dir / "hand.glb", hand, testing::webxr_name, {}, testing::FamilyWeights::blended);
+  ASSERT_EQ(run_handrig({"autorig", dir / "hand.glb", "--out", dir / "hand.rig.json"}).status, 0);
+  const RunResult run = run_handrig({"quality", dir / "hand.rig.json", "--digit", "middle", "--baseline", "file", "--json", dir / "q.json", "--where"});
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_THAT(run.out, HasSubstr("hand.rig.json: "));
+  EXPECT_THAT(run.out, HasSubstr("middle MCP 90, DFFD degree 3 + inflation:"));  // --where
+  const nlohmann::json j = nlohmann::json::parse(read_file(dir / "q.json"));
+  EXPECT_EQ(j["units"], "m");
+  EXPECT_EQ(j["methods"], nlohmann::json({"DFFD degree 3 + inflation", "LBS, the file's weights"}));
+  ASSERT_EQ(j["poses"].size(), 3u);  // the middle finger's PIP, MCP, DIP
+  for (const auto& pose : j["poses"]) {
+    const auto& file = pose["methods"]["LBS, the file's weights"];
+    EXPECT_LT(file["crosstalk_beyond_webs_fraction"].get<double>(), 1e-12) << pose["kind"];  // rounding of the weights' sum
+    EXPECT_LT(file["crosstalk_webs_fraction"].get<double>(), 1e-12) << pose["kind"];
+    EXPECT_EQ(file["seams_opened"], 0) << pose["kind"];
+    if (!file["rigidity"].is_null()) EXPECT_LT(file["rigidity_fraction"].get<double>(), 1e-9) << pose["kind"];
+  }
+  EXPECT_FALSE(j["poses"][1]["methods"]["LBS, the file's weights"]["rigidity"].is_null());  // MCP 90 carries two segments
 }
 
 }  // namespace
