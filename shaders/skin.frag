@@ -1,8 +1,9 @@
-// The skin's material, or the heat map over it, with an optional wireframe (not with SKIN_DIRECT:
+// The skin's material (its albedo from the base-colour texture when there is one), or the heat map over it, with an optional wireframe (not with SKIN_DIRECT:
 // then there is no geometry shader to measure edges); translucent in x-ray.
 in vec3 v_view_position;
 in vec3 v_view_normal;
 in float v_heat;
+in vec2 v_uv;  // v = 1 at the texture's top row, which is uploaded first (t = 0)
 #ifndef SKIN_DIRECT
 noperspective in vec3 v_edge_distance;
 flat in float v_triangle_size;
@@ -10,6 +11,8 @@ flat in float v_triangle_size;
 
 uniform vec3 u_albedo;        // linear
 uniform bool u_heat;
+uniform bool u_textured;
+uniform sampler2D u_texture;  // sRGB
 uniform bool u_wireframe;
 uniform vec3 u_wire_color;    // linear
 uniform float u_alpha;        // 1 opaque, < 1 in x-ray
@@ -45,7 +48,8 @@ void main() {
     float light = max(dot(n, kKeyDir), 0.0) * 0.55 + max(dot(n, kFillDir), 0.0) * 0.15 + 0.40;
     color = albedo * light * 1.2;
   } else {
-    color = shade_skin(n, v, u_albedo);
+    vec3 albedo = u_textured ? srgb_to_linear(texture(u_texture, vec2(v_uv.x, 1.0 - v_uv.y)).rgb) : u_albedo;
+    color = shade_skin(n, v, albedo);
   }
 
   vec3 display = to_display(color);

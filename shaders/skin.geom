@@ -7,12 +7,14 @@ layout(triangle_strip, max_vertices = 3) out;
 in vec3 g_view_position[];
 in vec3 g_view_normal[];
 in float g_heat[];
+in vec2 g_uv[];
 
 uniform vec2 u_viewport;  // pixels
 
 out vec3 v_view_position;
 out vec3 v_view_normal;
 out float v_heat;
+out vec2 v_uv;
 noperspective out vec3 v_edge_distance;
 flat out float v_triangle_size;  // the triangle's smallest height, pixels
 
@@ -29,6 +31,7 @@ void main() {
     v_view_position = g_view_position[i];
     v_view_normal = g_view_normal[i];
     v_heat = g_heat[i];
+    v_uv = g_uv[i];
     v_edge_distance = vec3(0.0);
     v_edge_distance[i] = heights[i];
     v_triangle_size = min(heights.x, min(heights.y, heights.z));

@@ -2,6 +2,7 @@
 // [--show ITEMS] --out SHOT.png`: a picture of the posed rig, without a display; with
 // `--animation A.json` and/or `--turntable`, frames (numbered PNGs or a movie through ffmpeg).
 #include <iostream>
+#include <memory>
 
 #include "app/command_line.h"
 #include "app/commands.h"
@@ -9,6 +10,7 @@
 #include "app/render_frames.h"
 #include "app/pose_args.h"
 #include "dffd/error.h"
+#include "mesh/mesh_io.h"
 #include "render/offscreen.h"
 #include "rig/rig_deformer.h"
 #include "rig/animation.h"
@@ -21,15 +23,15 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: handrig render RIG.json [--pose POSE.json] [--set JOINT.DOF=DEG ...] [--size WxH] [--view NAME]\n"
-    "                      [--show skin,wireframe,controls,wrinkles,skeleton,cage,unassigned,xray,heat:ID]\n"
-    "                      [--frame posed|rest] --out SHOT.png\n"
+    "                      [--show skin,wireframe,controls,wrinkles,skeleton,cage,unassigned,xray,texture,\n"
+    "                      heat:ID] [--frame posed|rest] --out SHOT.png\n"
     "       handrig render RIG.json [pose options] [--animation A.json] [--turntable] [--frames N] [--fps F]\n"
     "                      --out FRAMES/%04d.png|CLIP.mp4\n";
 
 constexpr const char* kHelp =
     "usage: handrig render RIG.json [--pose POSE.json] [--set JOINT.DOF=DEG ...] [--size WxH] [--view NAME]\n"
-    "                      [--show skin,wireframe,controls,wrinkles,skeleton,cage,unassigned,xray,heat:ID]\n"
-    "                      --out SHOT.png\n"
+    "                      [--show skin,wireframe,controls,wrinkles,skeleton,cage,unassigned,xray,texture,\n"
+    "                      heat:ID] --out SHOT.png\n"
     "\n"
     "Poses the rig (as `handrig pose` does) and renders it to a PNG without a display: EGL\n"
     "surfaceless, or OSMesa when EGL is unavailable (HANDRIG_GL_BACKEND=egl|osmesa chooses).\n"
@@ -57,6 +59,7 @@ constexpr const char* kHelp =
     "                            unassigned control points in no wrinkle, ringed in magenta\n"
     "                                       (with controls: every point, those flagged)\n"
     "                            xray       translucent skin: what is inside shows\n"
+    "                            texture    the mesh file's base-colour texture on the skin (glTF, FBX)\n"
     "                            heat:ID    the skin coloured by control point ID's influence\n"
     "  --frame posed|rest      what the camera frames: the posed skin (default for a picture) or\n"
     "                          the rest skin (default for frames)\n"
@@ -67,7 +70,18 @@ constexpr const char* kHelp =
     "  --out SHOT.png          where to write the picture (required); for frames a pattern or movie\n"
     "  --help                  show this help\n";
 
-constexpr const char* kShowNames = "skin, wireframe, controls, wrinkles, skeleton, xray, heat:ID, cage, unassigned";
+constexpr const char* kShowNames = "skin, wireframe, controls, wrinkles, skeleton, xray, heat:ID, cage, unassigned, texture";
+
+/// The rig's mesh file's base-colour texture; InputError when it has none (or no uvs).
+std::shared_ptr<const render::Image> base_colour(const LoadedRig& loaded) {
+  const MeshFile file = read_mesh_file(loaded.mesh_file, {loaded.rig.mesh_name});
+  const MeshFileInfo::Image& image = file.info.base_colour;
+  if (image.width <= 0 || file.mesh.uvs.empty())
+    throw InputError(loaded.mesh_file + ": --show texture: the mesh has no base-colour texture with uvs");
+  auto out = std::make_shared<render::Image>(image.width, image.height);
+  out->rgba.assign(image.rgba.begin(), image.rgba.end());
+  return out;
+}
 
 /// Adds one `--show` item to `layers`; throws UsageError naming the valid items.
 void add_show_item(const std::string& item, ui::RigLayers& layers) {
@@ -77,6 +91,7 @@ void add_show_item(const std::string& item, ui::RigLayers& layers) {
   else if (item == "wrinkles") layers.wrinkles = true;
   else if (item == "skeleton") layers.skeleton = true;
   else if (item == "cage") layers.cage = true;
+  else if (item == "texture") layers.texture = true;
   else if (item == "unassigned") layers.unassigned = true;
   else if (item == "xray") layers.xray = true;
   else if (item.starts_with("heat:")) {
@@ -204,7 +219,8 @@ int run_render(std::span<const std::string> args) {
     return 0;
   }
   const ui::PosedRig posed = ui::pose_rig(*rig, pose.angles, layers.heat_point);
-  const render::Scene scene = ui::rig_scene(*rig, loaded.mesh, posed, layers);
+  render::Scene scene = ui::rig_scene(*rig, loaded.mesh, posed, layers);
+  if (layers.texture) scene.skin.texture = base_colour(loaded);
   const view::Camera camera = view::frame_box(view::bounds_of(frame == "rest" ? loaded.mesh.positions : posed.skin), named_view,
                                               static_cast<double>(size.width) / size.height);
 

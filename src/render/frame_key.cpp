@@ -17,6 +17,7 @@ void make_frame_key(const Scene& scene, const glm::mat4& view, const glm::mat4& 
   key.vertex_count = s.positions.size();
   key.triangle_count = s.triangles.size();
   key.heat_count = s.heat.size();
+  key.texture = scene.display.texture && s.uvs.size() == s.positions.size() ? s.texture.get() : nullptr;
   overlay_instances(scene, key.overlays);
 }
 

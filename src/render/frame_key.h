@@ -20,6 +20,7 @@ struct FrameKey {
   bool has_skin = false;  ///< the skin is drawn (shown and not empty)
   std::uint64_t topology_version = 0, positions_version = 0;
   std::size_t vertex_count = 0, triangle_count = 0, heat_count = 0;
+  const Image* texture = nullptr;  ///< the skin's texture drawn, null for none
   OverlayInstances overlays;
   friend bool operator==(const FrameKey&, const FrameKey&) = default;
 };

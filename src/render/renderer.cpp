@@ -60,6 +60,7 @@ struct Renderer::Gpu {
                      {{GL_VERTEX_SHADER, {"segment.vert"}}, {GL_FRAGMENT_SHADER, {"lighting.glsl", "overlay.frag"}}}),
         grid_program(gl, "grid", {{GL_VERTEX_SHADER, {"grid.vert"}}, {GL_FRAGMENT_SHADER, {"grid.frag"}}}),
         skin(gl),
+        texture(gl),
         spheres(gl),
         tubes(gl),
         empty_vao(gl) {}
@@ -75,6 +76,8 @@ struct Renderer::Gpu {
       uploaded.topology = skin.topology_version;
       uploaded.vertex_count = skin.positions.size();
       uploaded.triangle_count = skin.triangles.size();
+      this->skin.update_uvs(skin.uvs.size() == skin.positions.size() ? std::span<const std::array<float, 2>>(skin.uvs)
+                                                                     : std::span<const std::array<float, 2>>());
       ++counts.topology;
     }
     if (topology_changed || skin.positions_version == 0 || uploaded.positions != skin.positions_version) {
@@ -85,6 +88,21 @@ struct Renderer::Gpu {
       this->skin.update_heat(heat_usable ? std::span<const float>(skin.heat) : std::span<const float>());
       ++counts.heat;
     }
+    if (skin.texture && skin.texture != texture_image) upload_texture(skin.texture);
+  }
+
+  /// The base-colour texture, with mipmaps; the image is held so that its address stays its own.
+  void upload_texture(const std::shared_ptr<const Image>& image) {
+    gl.BindTexture(GL_TEXTURE_2D, texture.id());
+    gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image->width, image->height, 0, GL_RGBA, GL_UNSIGNED_BYTE, image->rgba.data());
+    gl.GenerateMipmap(GL_TEXTURE_2D);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    gl.BindTexture(GL_TEXTURE_2D, 0);
+    texture_image = image;
   }
 
   /// Default state (another user of the context, e.g. ImGui, may have changed it), cleared target.
@@ -139,10 +157,16 @@ struct Renderer::Gpu {
     program.set("u_viewport", static_cast<float>(m.width), static_cast<float>(m.height));
     program.set("u_albedo", to_linear(palette::skin));
     program.set("u_heat", scene.display.heat && s.heat.size() == s.positions.size() ? 1 : 0);
+    const bool textured = next.texture != nullptr;
+    program.set("u_textured", textured ? 1 : 0);
+    program.set("u_texture", 0);
+    gl.ActiveTexture(GL_TEXTURE0);
+    gl.BindTexture(GL_TEXTURE_2D, textured ? texture.id() : 0);
     program.set("u_wireframe", scene.display.wireframe ? 1 : 0);
     program.set("u_wire_color", srgb(palette::wire));
     program.set("u_alpha", alpha);
     skin.draw();
+    gl.BindTexture(GL_TEXTURE_2D, 0);
     gl.Disable(GL_CULL_FACE);
     if (translucent) {
       gl.DepthMask(GL_TRUE);
@@ -198,6 +222,8 @@ struct Renderer::Gpu {
   RenderTarget target;
   ShaderProgram background, skin_program, skin_direct_program, sphere_program, tube_program, grid_program;
   SkinBuffers skin;
+  GlTexture texture;
+  std::shared_ptr<const Image> texture_image;  ///< the image in `texture`, null before the first
   SphereImpostors spheres;
   InstancedTubes tubes;
   GlVertexArray empty_vao;  ///< core profile draws need a bound VAO even without attributes

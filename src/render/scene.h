@@ -4,10 +4,13 @@
 // primitives. All positions and sizes in world units (cm).
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <vector>
 
 #include <glm/glm.hpp>
+
+#include "render/image.h"
 
 namespace handrig::render {
 
@@ -24,6 +27,12 @@ struct Skin {
   /// Optional heat map: V values in [0, 1] (e.g. one control point's Sibson coordinates), drawn
   /// over the skin when `Display::heat` is set; empty for none. Uploaded with the positions.
   std::vector<float> heat;
+  /// Optional texture coordinates: V (u, v) pairs, v = 1 at the texture's top row (skin_uvs.h);
+  /// empty for none. Uploaded with the topology.
+  std::vector<std::array<float, 2>> uvs;
+  /// Optional base-colour texture (sRGB, row 0 at the top), drawn as the skin's albedo through
+  /// `uvs` when `Display::texture` is set; null for none. Uploaded when it is another image.
+  std::shared_ptr<const Image> texture;
 };
 
 /// What a sphere stands for; it chooses its colour (see palette.h).
@@ -75,6 +84,7 @@ struct Display {
   bool skin = true;
   bool wireframe = false;  ///< the skin's edges over its shading
   bool heat = false;       ///< colour the skin by Skin::heat instead of its material
+  bool texture = false;    ///< the skin's albedo from Skin::texture (when it has one and uvs)
   bool overlays = true;    ///< spheres, polylines, skeleton, cage
   bool xray = false;       ///< translucent skin: overlays inside and behind it stay visible
   bool grid = true;

@@ -5,7 +5,7 @@
 namespace handrig::render {
 
 SkinBuffers::SkinBuffers(const GladGLContext& gl)
-    : gl_(gl), vao_(gl), positions_(gl), normals_(gl), heat_(gl), indices_(gl) {
+    : gl_(gl), vao_(gl), positions_(gl), normals_(gl), heat_(gl), uvs_(gl), indices_(gl) {
   gl_.BindVertexArray(vao_.id());
   gl_.BindBuffer(GL_ARRAY_BUFFER, positions_.id());
   gl_.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
@@ -16,6 +16,9 @@ SkinBuffers::SkinBuffers(const GladGLContext& gl)
   gl_.BindBuffer(GL_ARRAY_BUFFER, heat_.id());
   gl_.VertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, 0, nullptr);
   gl_.VertexAttrib1f(2, 0.0f);
+  gl_.BindBuffer(GL_ARRAY_BUFFER, uvs_.id());
+  gl_.VertexAttribPointer(3, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
+  gl_.VertexAttrib2f(3, 0.0f, 0.0f);
   gl_.BindVertexArray(0);
 }
 
@@ -52,6 +55,18 @@ void SkinBuffers::update_heat(std::span<const float> heat) {
     gl_.BindBuffer(GL_ARRAY_BUFFER, heat_.id());
     gl_.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(heat.size_bytes()), heat.data(), GL_DYNAMIC_DRAW);
     gl_.EnableVertexAttribArray(2);
+  }
+  gl_.BindVertexArray(0);
+}
+
+void SkinBuffers::update_uvs(std::span<const std::array<float, 2>> uvs) {
+  gl_.BindVertexArray(vao_.id());
+  if (uvs.empty()) {
+    gl_.DisableVertexAttribArray(3);
+  } else {
+    gl_.BindBuffer(GL_ARRAY_BUFFER, uvs_.id());
+    gl_.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(uvs.size_bytes()), uvs.data(), GL_STATIC_DRAW);
+    gl_.EnableVertexAttribArray(3);
   }
   gl_.BindVertexArray(0);
 }

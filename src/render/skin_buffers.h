@@ -1,7 +1,7 @@
 #pragma once
 // The skin on the GPU: triangles (uploaded when the topology changes), positions and normals
 // (when the positions change), heat values (with the positions). Attribute locations: 0 position,
-// 1 normal, 2 heat (constant 0 when there is no heat map).
+// 1 normal, 2 heat (constant 0 when there is no heat map), 3 uv (constant (0, 0) when none).
 #include <array>
 #include <span>
 
@@ -23,6 +23,8 @@ class SkinBuffers {
   void update_positions(std::span<const glm::dvec3> positions, std::span<const std::array<float, 3>> normals);
   /// Uploads V heat values, or turns the heat attribute off (constant 0) when empty.
   void update_heat(std::span<const float> heat);
+  /// Uploads V texture coordinates, or turns the uv attribute off (constant (0, 0)) when empty.
+  void update_uvs(std::span<const std::array<float, 2>> uvs);
   /// Draws the triangles (the program must be in use).
   void draw() const;
 
@@ -31,7 +33,7 @@ class SkinBuffers {
  private:
   const GladGLContext& gl_;
   GlVertexArray vao_;
-  GlBuffer positions_, normals_, heat_, indices_;
+  GlBuffer positions_, normals_, heat_, uvs_, indices_;
   std::size_t vertex_count_ = 0;
   GLsizei index_count_ = 0;
 };

@@ -27,7 +27,8 @@ void display_panel(const DisplaySettings& display, const editor::EditorState& st
                  {"x-ray (X)", &DisplaySettings::xray},     {"control points", &DisplaySettings::controls},
                  {"wrinkles", &DisplaySettings::wrinkles}, {"skeleton", &DisplaySettings::skeleton},
                  {"grid", &DisplaySettings::grid},         {"heat map (H)", &DisplaySettings::heat},
-                 {"cage", &DisplaySettings::cage},         {"no wrinkle", &DisplaySettings::unassigned}};
+                 {"cage", &DisplaySettings::cage},         {"no wrinkle", &DisplaySettings::unassigned},
+                 {"texture", &DisplaySettings::texture}};
     for (const auto& f : flags) {
       ImGui::TableNextColumn();
       toggle(f.label, display.*f.flag, f.flag, actions);

@@ -15,6 +15,7 @@ struct DisplaySettings {
   bool unassigned = false;  ///< control points in no wrinkle flagged with a warning ring
   bool grid = true;
   bool heat = false;       ///< colour the skin by the first selected control point's influence
+  bool texture = true;     ///< the mesh file's base-colour texture on the skin, when it has one
   bool show_rest = false;  ///< the rest configuration instead of the posed one
 };
 

@@ -15,6 +15,7 @@ RigLayers layers_of(const DisplaySettings& display, std::optional<int> heat_poin
   layers.skeleton = display.skeleton;
   layers.cage = display.cage;
   layers.unassigned = display.unassigned;
+  layers.texture = display.texture;
   if (display.heat) layers.heat_point = heat_point;
   return layers;
 }

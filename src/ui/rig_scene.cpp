@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "render/skin_uvs.h"
+
 namespace handrig::ui {
 namespace {
 
@@ -43,7 +45,10 @@ void check_sizes(const Rig& rig, const Mesh& mesh, const RigFrameView& frame) {
 
 void fill_skin(const Mesh& mesh, const RigFrameView& frame, bool heat, render::Skin& skin) {
   const bool new_topology = frame.topology_version == 0 || skin.topology_version != frame.topology_version;
-  if (new_topology) skin.triangles = mesh.triangles;
+  if (new_topology) {
+    skin.triangles = mesh.triangles;
+    skin.uvs = render::vertex_uvs(mesh);
+  }
   const bool same_positions = !new_topology && frame.positions_version != 0 &&
                               skin.positions_version == frame.positions_version &&
                               skin.positions.size() == frame.skin.size() && skin.heat.empty() != heat;
@@ -166,6 +171,7 @@ void build_rig_scene(const Rig& rig, const Mesh& rest_mesh, const RigFrameView& 
   d.wireframe = layers.wireframe;
   d.heat = heat;
   d.xray = layers.xray;
+  d.texture = layers.texture;
   d.overlays = layers.controls || layers.wrinkles || layers.skeleton || layers.cage || layers.unassigned;
 }
 

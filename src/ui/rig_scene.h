@@ -28,6 +28,7 @@ struct RigLayers {
   /// ringed in the warning colour; with `controls` off, only those points are drawn.
   bool unassigned = false;
   bool xray = false;      ///< translucent skin: overlays inside and behind it stay visible
+  bool texture = false;   ///< the base-colour texture on the skin (render::Skin::texture, the mesh's uvs)
   /// Colour the skin by this control point's region of influence (the heat values given to
   /// build_rig_scene); nullopt: the skin's own material.
   std::optional<int> heat_point;
