@@ -9,7 +9,12 @@ namespace handrig {
 
 double segment_distance(const BoneSegment& s, const glm::dvec3& p) {
   const glm::dvec3 d = s.b - s.a;
-  const double t = std::clamp(glm::dot(p - s.a, d) / glm::dot(d, d), 0.0, 1.0);
+  const double t = glm::dot(p - s.a, d) / glm::dot(d, d);
+  // Past either end the nearest point is that end itself, not a + d t rounded: a place beyond a
+  // joint is exactly as near to the bone into it as to the bone out of it, and that tie must fall
+  // the same way in any units (in cm and m, a + (b - a) rounds differently).
+  if (!(t > 0)) return glm::distance(p, s.a);
+  if (t >= 1) return glm::distance(p, s.b);
   return glm::distance(p, s.a + d * t);
 }
 

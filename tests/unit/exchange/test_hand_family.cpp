@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstring>
 #include <iomanip>
+#include <iostream>
 #include <numbers>
 #include <sstream>
 
@@ -122,17 +123,25 @@ class HandFamily : public testing::TempDirTest, public ::testing::WithParamInter
 };
 
 /// The joints and flex axes of `got` against the truth: within 4% of the hand's length and 15 degrees.
+/// Prints the worst joint and the worst flex axis (the figures README and reports quote).
 void expect_close_skeleton(const Skeleton& got, const FamilyHand& hand, const std::string& what) {
+  double worst_joint = 0, worst_axis = 0;
+  std::string worst_joint_name, worst_axis_name;
   for (const Joint& truth : hand.truth.joints()) {
     const std::optional<int> j = got.find(truth.name);
     ASSERT_TRUE(j) << what << ": no " << truth.name;
     const Joint& joint = got.joint(*j);
+    if (const double e = glm::distance(joint.center, truth.center) / hand.length * 100; e > worst_joint) worst_joint = e, worst_joint_name = truth.name;
+    if (!joint.dofs.empty() && !truth.dofs.empty())
+      if (const double e = angle_deg(joint.dofs[0].axis, truth.dofs[0].axis); e > worst_axis) worst_axis = e, worst_axis_name = truth.name;
     EXPECT_LE(glm::distance(joint.center, truth.center), 0.04 * hand.length) << what << ": " << truth.name << " is "
                                                                          << glm::distance(joint.center, truth.center) / hand.length * 100
                                                                          << "% of the hand's length away";
     ASSERT_EQ(joint.dofs.size(), truth.dofs.size()) << truth.name;
     EXPECT_LE(angle_deg(joint.dofs[0].axis, truth.dofs[0].axis), 15.0) << what << ": " << truth.name << "'s flex axis";
   }
+  std::cout << std::fixed << std::setprecision(1) << what << ": worst joint " << worst_joint << "% of the hand's length ("
+            << worst_joint_name << "), worst flex axis " << worst_axis << " deg (" << worst_axis_name << ")\n";
 }
 
 /// Poses `rig` over the file's vertices: every vertex finite, every seam copy equal to its first
@@ -197,9 +206,7 @@ TEST_P(HandFamily, RiggedFromTheFilesSkeleton) {
   expect_poses(rig, from_file.mesh, from_file.left, h.name + " (file's skeleton)");
 }
 
-/// The default fit (no skeleton in the file used). Not on the spread thumb: there the principal
-/// axes tilt with the thumb and the fitted wrist lands 8.8% of the hand's length from the true one
-/// (the fingers 4-9%), so that is not claimed.
+/// The default fit (no skeleton in the file used). Not yet on the spread thumb.
 class HandFamilyFit : public HandFamily {};
 
 TEST_P(HandFamilyFit, RiggedByTheDefaultFit) {
@@ -277,25 +284,38 @@ TEST_F(HandFamilyFiles, TheOrderOfTheFilesJointsDoesNotChangeTheRig) {
   EXPECT_EQ(rig_text(autorig(a.mesh, a.skeleton, "hand.glb")), rig_text(autorig(b.mesh, b.skeleton, "hand.glb")));
 }
 
-/// Nothing in the auto-rig is an absolute length: the same hand at 1/128 of the size (a power of two,
-/// so that every coordinate scales without rounding) gives the same rig at 1/128.
-TEST_F(HandFamilyFiles, TheSameHandAtAnotherScaleGivesTheSameRigUpToScale) {
-  const double k = 1.0 / 128;
+/// Nothing in the auto-rig is an absolute length: the same hand in centimetres, in metres (x 0.01)
+/// and in inches (/ 2.54), each coordinate rounded, gives the same rig up to scale: the same points,
+/// of the same kinds on the same vertices, at positions equal up to the rounding of the coordinates,
+/// and the same wrinkles. (A place beyond a joint, as near to the bone into it as to the bone out
+/// of it, once went to one bone in cm and the other in m: 955 points against 956.)
+TEST_F(HandFamilyFiles, TheSameHandInCentimetresMetresAndInchesGivesTheSameRigUpToScale) {
   const FamilyHand cm = testing::transformed(base_hand("plain"), {1, 0, 0, 0, 1, 0, 0, 0, 1}, {0, 0, 0}, "cm");
-  const FamilyHand m = testing::transformed(base_hand("plain"), {k, 0, 0, 0, k, 0, 0, 0, k}, {0, 0, 0}, "m");
   const Rig a = autorig(cm.mesh, cm.truth, "cm.obj");
-  const Rig b = autorig(m.mesh, m.truth, "m.obj");
-  ASSERT_EQ(a.points.size(), b.points.size());
-  std::size_t kinds_differ = 0;
-  double worst = 0;
-  for (std::size_t i = 0; i < a.points.size(); ++i) {
-    kinds_differ += a.points[i].kind != b.points[i].kind || a.points[i].vertex != b.points[i].vertex;
-    worst = std::max(worst, glm::distance(a.points[i].position * k, b.points[i].position));
+  for (const double k : {0.01, 1 / 2.54}) {
+    const FamilyHand other = testing::transformed(base_hand("plain"), {k, 0, 0, 0, k, 0, 0, 0, k}, {0, 0, 0}, "scaled");
+    const Rig b = autorig(other.mesh, other.truth, "scaled.obj");
+    for (std::size_t i = 0; i < std::min(a.points.size(), b.points.size()); ++i)
+      if (a.points[i].kind != b.points[i].kind || glm::distance(a.points[i].position * k, b.points[i].position) > 1e-9 * other.length) {
+        ADD_FAILURE() << "x " << k << ": first point that differs: " << i << " of " << a.points.size() << " and " << b.points.size()
+                      << ": kinds " << static_cast<int>(a.points[i].kind) << ", " << static_cast<int>(b.points[i].kind) << "; triangles "
+                      << a.points[i].triangle.value_or(-1) << ", " << b.points[i].triangle.value_or(-1);
+        break;
+      }
+    ASSERT_EQ(a.points.size(), b.points.size()) << "x " << k;
+    std::size_t kinds_differ = 0;
+    double worst = 0;
+    for (std::size_t i = 0; i < a.points.size(); ++i) {
+      kinds_differ += a.points[i].kind != b.points[i].kind || a.points[i].vertex != b.points[i].vertex;
+      worst = std::max(worst, glm::distance(a.points[i].position * k, b.points[i].position));
+    }
+    EXPECT_EQ(kinds_differ, 0u) << "x " << k;
+    EXPECT_LE(worst, 1e-12 * other.length) << "x " << k;
+    std::cout << "x " << k << ": " << b.points.size() << " points as in cm, the worst " << std::scientific << std::setprecision(2)
+              << worst / other.length << " of the hand's length from the cm rig's scaled\n" << std::defaultfloat;
+    ASSERT_EQ(a.wrinkles.size(), b.wrinkles.size());
+    for (std::size_t w = 0; w < a.wrinkles.size(); ++w) EXPECT_EQ(a.wrinkles[w].influenced_points, b.wrinkles[w].influenced_points) << "x " << k;
   }
-  EXPECT_EQ(kinds_differ, 0u);
-  EXPECT_LE(worst, 1e-12 * m.length);
-  ASSERT_EQ(a.wrinkles.size(), b.wrinkles.size());
-  for (std::size_t w = 0; w < a.wrinkles.size(); ++w) EXPECT_EQ(a.wrinkles[w].influenced_points, b.wrinkles[w].influenced_points);
 }
 
 }  // namespace
