@@ -12,6 +12,7 @@
 #include "dffd/error.h"
 #include "mesh/mesh_io.h"
 #include "render/offscreen.h"
+#include "render/skin_texture.h"
 #include "rig/rig_deformer.h"
 #include "rig/animation.h"
 #include "rig/rig_file.h"
@@ -74,13 +75,9 @@ constexpr const char* kShowNames = "skin, wireframe, controls, wrinkles, skeleto
 
 /// The rig's mesh file's base-colour texture; InputError when it has none (or no uvs).
 std::shared_ptr<const render::Image> base_colour(const LoadedRig& loaded) {
-  const MeshFile file = read_mesh_file(loaded.mesh_file, {loaded.rig.mesh_name});
-  const MeshFileInfo::Image& image = file.info.base_colour;
-  if (image.width <= 0 || file.mesh.uvs.empty())
-    throw InputError(loaded.mesh_file + ": --show texture: the mesh has no base-colour texture with uvs");
-  auto out = std::make_shared<render::Image>(image.width, image.height);
-  out->rgba.assign(image.rgba.begin(), image.rgba.end());
-  return out;
+  auto texture = render::base_colour_texture(read_mesh_file(loaded.mesh_file, {loaded.rig.mesh_name}));
+  if (!texture) throw InputError(loaded.mesh_file + ": --show texture: the mesh has no base-colour texture with uvs");
+  return texture;
 }
 
 /// Adds one `--show` item to `layers`; throws UsageError naming the valid items.
@@ -165,6 +162,7 @@ FramesRequest frames_request(const ParsedArgs& parsed, const LoadedRig& loaded, 
   request.width = width, request.height = height;
   request.view = named_view;
   request.layers = layers;
+  if (layers.texture) request.texture = base_colour(loaded);
   request.out = out;
   return request;
 }

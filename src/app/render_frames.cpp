@@ -45,7 +45,8 @@ int render_frames(const LoadedRig& loaded, const RigDeformer& rig, const FramesR
     const ResolvedPose resolved = resolve_pose(loaded.rig.skeleton, pose, loaded.path);
     clamped.insert(resolved.clamped.begin(), resolved.clamped.end());
     const ui::PosedRig posed = ui::pose_rig(rig, resolved.angles, request.layers.heat_point);
-    const render::Scene scene = ui::rig_scene(rig, loaded.mesh, posed, request.layers);
+    render::Scene scene = ui::rig_scene(rig, loaded.mesh, posed, request.layers);
+    scene.skin.texture = request.texture;
     view::Camera camera = request.frame_rest ? rest_camera : view::frame_box(view::bounds_of(posed.skin), request.view, aspect);
     if (request.turntable) camera.yaw_deg += 360.0 * k / frames;
     sink.write(renderer.render(scene, camera, request.width, request.height), k);

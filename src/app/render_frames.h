@@ -4,6 +4,7 @@
 // --pose, --set; the tracks replace the DOFs they name), or one pose seen from a camera turning
 // once about the vertical through `frames` frames; both together turn while the hand moves. The
 // camera frames the rest skin by default (it holds still), or each frame's posed skin.
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -26,6 +27,7 @@ struct FramesRequest {
   int width = 800, height = 600;
   view::NamedView view = view::NamedView::three_quarter;
   ui::RigLayers layers;
+  std::shared_ptr<const render::Image> texture;  ///< the skin's base-colour texture (with layers.texture), or null
   std::string out;               ///< frames/%04d.png or clip.mp4
 };
 

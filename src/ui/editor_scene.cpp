@@ -1,5 +1,7 @@
 #include "ui/editor_scene.h"
 
+#include "mesh/mesh_io.h"
+#include "render/skin_texture.h"
 #include "ui/heat_map.h"
 #include "view/camera.h"
 
@@ -37,6 +39,20 @@ void EditorScene::update_heat(const editor::EditorState& state, std::optional<in
   heat_skin_version_ = state.skin_version();
 }
 
+const std::shared_ptr<const render::Image>& EditorScene::texture_of(const editor::EditorState& state) {
+  const editor::RigDocument& document = state.document();
+  if (texture_file_ == document.mesh_file) return texture_;
+  texture_file_ = document.mesh_file;
+  texture_.reset();
+  if (document.mesh_file.ends_with(".obj") || document.mesh_file.empty()) return texture_;
+  try {
+    texture_ = render::base_colour_texture(read_mesh_file(document.mesh_file, {document.rig.mesh_name}));
+  } catch (const std::exception&) {
+    texture_.reset();  // the document was read from it already; a texture that will not come is no error
+  }
+  return texture_;
+}
+
 const render::Scene& EditorScene::build(const editor::EditorState& state, const DisplaySettings& display) {
   const Rig& rig = state.rig();
   std::optional<int> first_selected;
@@ -71,6 +87,7 @@ const render::Scene& EditorScene::build(const editor::EditorState& state, const 
   const OverlaySizes sizes = OverlaySizes::for_diagonal(view::bounds_of(state.mesh().positions).diagonal());
   scene_.display.grid = display.grid;
   build_rig_scene(rig, state.mesh(), frame, selection, layers, sizes, scene_);
+  scene_.skin.texture = display.texture ? texture_of(state) : nullptr;
   return scene_;
 }
 

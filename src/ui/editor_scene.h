@@ -4,6 +4,8 @@
 // posed joint centres the Pose tool picks from. Buffers are kept between frames, so a frame
 // allocates little once they have grown, and the skin is uploaded only when it changed.
 #include <cstdint>
+#include <memory>
+#include <string>
 #include <optional>
 #include <vector>
 
@@ -23,6 +25,8 @@ class EditorScene {
 
  private:
   void update_heat(const editor::EditorState& state, std::optional<int> point);
+  /// The base-colour texture of the document's mesh file, read once per file (null: none, or unreadable).
+  const std::shared_ptr<const render::Image>& texture_of(const editor::EditorState& state);
 
   render::Scene scene_;
   std::vector<glm::dvec3> rest_points_, joints_;
@@ -34,6 +38,8 @@ class EditorScene {
   bool shown_rest_ = false;
   std::optional<int> shown_heat_point_;
   std::uint64_t positions_version_ = 0;
+  std::optional<std::string> texture_file_;  ///< the mesh file `texture_` was read from
+  std::shared_ptr<const render::Image> texture_;
 };
 
 }  // namespace handrig::ui

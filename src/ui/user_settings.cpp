@@ -22,6 +22,7 @@ constexpr Toggle kToggles[] = {
     {"display.wrinkles", &DisplaySettings::wrinkles}, {"display.skeleton", &DisplaySettings::skeleton},
     {"display.cage", &DisplaySettings::cage},         {"display.unassigned", &DisplaySettings::unassigned},
     {"display.grid", &DisplaySettings::grid},         {"display.heat", &DisplaySettings::heat},
+    {"display.texture", &DisplaySettings::texture},
 };
 
 }  // namespace
