@@ -12,6 +12,7 @@
 #include "editor/animation_edit.h"
 #include "editor/document_files.h"
 #include "editor/import_document.h"
+#include "editor/open_hand_checks.h"
 #include "editor/rig_export.h"
 #include "editor/pose_library.h"
 #include "editor/pose_commands.h"
@@ -47,7 +48,13 @@ std::string stem_of(const std::string& path) {
 }  // namespace
 
 Workspace Workspace::open(const std::string& path, editor::EditorOptions options) {
-  Workspace workspace(editor::Editor(editor::open_document(path), options), options);
+  editor::RigDocument document = editor::open_document(path);
+  const editor::OpenFindings findings = editor::open_hand_checks(document);
+  Workspace workspace(editor::Editor(std::move(document), options), options);
+  if (!findings.errors.empty())
+    workspace.warn(editor::open_status(file_name(path), findings));
+  else if (!findings.notes.empty())
+    workspace.note(editor::open_status(file_name(path), findings));
   workspace.load_animation_or_warn();
   if (const auto autosave = editor::newer_autosave(path)) workspace.dialogs.recovery = RecoveryOffer{path, *autosave};
   return workspace;
@@ -130,13 +137,17 @@ void Workspace::open_now(const std::string& path, bool recover) {
   start_work((recover ? "recover " : "open ") + file_name(path), [path, recover, threads](WorkProgress& progress) -> Action {
     progress.set("reading " + path, 0.05);
     editor::RigDocument document = recover ? editor::recover_document(path) : editor::open_document(path);
+    const editor::OpenFindings findings = editor::open_hand_checks(document);
     auto prepared = frozen(std::move(document), threads, progress, 0.3);
-    return [prepared, path, recover](Workspace& w) {
+    return [prepared, path, recover, findings](Workspace& w) {
       w.replace_editor(std::move(*prepared), recover);
       if (recover) {
         w.note("recovered " + editor::autosave_path(path) + " (not saved yet)");
       } else {
-        w.note("opened " + path);
+        if (findings.errors.empty())
+          w.note(editor::open_status(path, findings));
+        else
+          w.warn(editor::open_status(path, findings));
         w.load_animation_or_warn();
         w.keep_user_settings(path);
         if (const auto autosave = editor::newer_autosave(path)) w.dialogs.recovery = RecoveryOffer{path, *autosave};
