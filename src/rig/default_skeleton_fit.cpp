@@ -6,6 +6,7 @@
 #include <map>
 #include <numbers>
 #include <numeric>
+#include <optional>
 
 #include "dffd/error.h"
 #include "mesh/hand_generator.h"
@@ -14,6 +15,7 @@
 #include "rig/bone_layout.h"
 #include "rig/hand_skeleton.h"
 #include "rig/rigid.h"
+#include "rig/skin_extremities.h"
 
 namespace handrig {
 namespace {
@@ -75,7 +77,10 @@ std::vector<int> nearest_bones(const Mesh& mesh, const Skeleton& skeleton, const
 double width_of(const Mesh& mesh, const Skeleton& skeleton, const std::vector<int>& owner, const glm::dvec3& across) {
   double lo = INFINITY, hi = -INFINITY;
   for (std::size_t v = 0; v < mesh.vertex_count(); ++v) {
-    if (owner[v] < 0 || !skeleton.joint(owner[v]).name.ends_with("_cmc") || skeleton.joint(owner[v]).name.starts_with("thumb")) continue;
+    // The middle, ring and little finger's metacarpals: the index's skin meets the thumb's web,
+    // which a spread thumb stretches out across.
+    const std::string& bone = owner[v] < 0 ? std::string() : skeleton.joint(owner[v]).name;
+    if (!bone.ends_with("_cmc") || bone.starts_with("thumb") || bone.starts_with("index")) continue;
     lo = std::min(lo, glm::dot(mesh.positions[v], across));
     hi = std::max(hi, glm::dot(mesh.positions[v], across));
   }
@@ -90,9 +95,34 @@ glm::dmat3 rotation_onto(const glm::dvec3& a, const glm::dvec3& b) {
   return axis_rotation(axis * (1.0 / s), std::atan2(s, c) * 180 / std::numbers::pi);
 }
 
+/// Per digit (thumb, index, middle, ring, pinky), its tip found on the skin, if it was.
+using DigitTargets = std::array<std::optional<glm::dvec3>, 5>;
+
+/// The skin's extremities farthest from the wrist end along the skin (skin_extremities) as the
+/// digits' tips: the four farthest are the fingers' (index to pinky across the palm, along the
+/// frame's x, away from the thumb), the fifth the thumb's. None when the skin has fewer than five,
+/// or a finger's lies in the lower half of the hand (then it is not a hand's finger end).
+DigitTargets digit_targets(const Mesh& mesh, const HandFrame& frame) {
+  std::vector<int> sources;
+  for (std::size_t v = 0; v < mesh.vertex_count(); ++v)
+    if (glm::dot(mesh.positions[v] - frame.centre, frame.y) <= frame.wrist_end + 0.02 * frame.length) sources.push_back(static_cast<int>(v));
+  std::vector<int> peaks = skin_extremities(mesh, sources, 0.08 * frame.length);
+  DigitTargets out;
+  if (peaks.size() < 5) return out;
+  std::vector<int> fingers(peaks.begin(), peaks.begin() + 4);
+  for (const int f : fingers)
+    if (glm::dot(mesh.positions[f] - frame.centre, frame.y) < frame.wrist_end + 0.5 * frame.length) return out;
+  std::sort(fingers.begin(), fingers.end(),
+            [&](int a, int b) { return glm::dot(mesh.positions[a], frame.x) < glm::dot(mesh.positions[b], frame.x); });
+  out[0] = mesh.positions[peaks[4]];
+  for (int f = 0; f < 4; ++f) out[f + 1] = mesh.positions[fingers[f]];
+  return out;
+}
+
 /// Each digit's chain turned about its base joint and scaled so that its tip (`tips`, placed with
-/// the skeleton) lands on the skin's furthest point that way among the vertices its bones own.
-void aim_digits(const Mesh& mesh, std::vector<HandJoint>& joints, const std::array<glm::dvec3, 5>& tips) {
+/// the skeleton, moved with it) lands on the skin's furthest point that way among the vertices its
+/// bones own.
+void aim_digits(const Mesh& mesh, std::vector<HandJoint>& joints, std::array<glm::dvec3, 5>& tips, const DigitTargets& targets) {
   const Skeleton skeleton = hand_skeleton(joints);
   const std::vector<int> owner = nearest_bones(mesh, skeleton, tips);
   const auto index = [&](const std::string& n) {
@@ -112,18 +142,24 @@ void aim_digits(const Mesh& mesh, std::vector<HandJoint>& joints, const std::arr
     const glm::dvec3 to_tip = tips[d] - base;
     if (!(glm::length(to_tip) > 0)) continue;
     const glm::dvec3 way = glm::normalize(to_tip);
-    // The digit's skin: the vertices the bones beyond its base own.
+    // The digit's tip on the skin (skin_extremities), else the farthest skin its bones own that way.
     double reach = -INFINITY;
     glm::dvec3 far;
-    for (std::size_t v = 0; v < mesh.vertex_count(); ++v) {
-      const int o = owner[v];
-      if (o != chain[1] && o != chain[2]) continue;
-      const double a = glm::dot(mesh.positions[v] - base, way);
-      if (a > reach) reach = a, far = mesh.positions[v];
+    if (targets[d]) {
+      far = *targets[d];
+      reach = glm::length(far - base);
+    } else {
+      for (std::size_t v = 0; v < mesh.vertex_count(); ++v) {
+        const int o = owner[v];
+        if (o != chain[1] && o != chain[2]) continue;
+        const double a = glm::dot(mesh.positions[v] - base, way);
+        if (a > reach) reach = a, far = mesh.positions[v];
+      }
     }
     if (!(reach > 0)) continue;
     const glm::dmat3 r = rotation_onto(way, glm::normalize(far - base));
     const double k = glm::length(far - base) / glm::length(to_tip);
+    tips[d] = far;
     for (int m = 0; m < 3; ++m) {
       HandJoint& j = joints[chain[m]];
       if (m > 0) j.center = base + r * (j.center - base) * k;
@@ -145,8 +181,24 @@ bool is_closed(const Mesh& mesh) {
 
 }  // namespace
 
+glm::dvec3 wrist_end_middle(const Mesh& mesh, const HandFrame& frame) {
+  const std::vector<double> area = vertex_areas(mesh);
+  glm::dvec3 sum(0.0);
+  double total = 0;
+  for (std::size_t v = 0; v < mesh.vertex_count(); ++v)
+    if (glm::dot(mesh.positions[v] - frame.centre, frame.y) <= frame.wrist_end + 0.05 * frame.length) {
+      sum += mesh.positions[v] * area[v];
+      total += area[v];
+    }
+  const glm::dvec3 c = total > 0 ? sum / total : frame.centre;
+  return c + frame.y * (frame.wrist_end - glm::dot(c - frame.centre, frame.y));
+}
+
+/// (A test keeps it in step with assets/hand.obj.)
+const glm::dvec3 kBundledWristEndMiddle{0.16497345517137482, -0.070431626991445118, 0.025522908225515915};
+
 /// (A test keeps them and kBundledPalmWidth in step with assets/hand.obj.)
-const double kBundledPalmWidth = 8.4151456952440054;
+const double kBundledPalmWidth = 6.2115454746959555;
 const std::array<glm::dvec3, 5> kBundledTips{{{-5.6349882392601582, 11.072036191822907, -2.5915732100393858},
                                         {-3.5908590724291605, 17.518057946840564, -0.91715326761834293},
                                         {-0.91661050420207646, 18.945109393018438, -0.91668122664246976},
@@ -238,7 +290,7 @@ Skeleton fit_default_skeleton(const Mesh& file_mesh, const std::string& name) {
   const auto turn = [&](const glm::dvec3& a) {
     return correction * (in.x * glm::dot(a, ref.x) + in.y * glm::dot(a, ref.y) + in.z * glm::dot(a, ref.z));
   };
-  const glm::dvec3 in_end = in.centre + in.y * in.wrist_end, ref_end = ref.centre + ref.y * ref.wrist_end;
+  const glm::dvec3 in_end = wrist_end_middle(mesh, in), ref_end = kBundledWristEndMiddle;
   std::vector<HandJoint> joints;
   std::array<glm::dvec3, 5> tips;
   const auto place_all = [&](double scale) {
@@ -251,6 +303,8 @@ Skeleton fit_default_skeleton(const Mesh& file_mesh, const std::string& name) {
     for (int d = 0; d < 5; ++d) tips[d] = place(kBundledTips[d]);
   };
   place_all(in.length / ref.length);
+  // The digits' tips on the skin.
+  const DigitTargets targets = digit_targets(mesh, in);
   // The principal axes tilt with a spread thumb: turn the skeleton so that the wrist's end and the
   // four fingertips match the skin's best (Kabsch, about the wrist's end).
   {
@@ -265,9 +319,14 @@ Skeleton fit_default_skeleton(const Mesh& file_mesh, const std::string& name) {
       const glm::dvec3 base = placed.joint(mcp).center, way = glm::normalize(tips[f + 1] - base);
       double reach = -INFINITY;
       glm::dvec3 far;
-      for (std::size_t v = 0; v < mesh.vertex_count(); ++v)
-        if ((owner[v] == pip || owner[v] == dip) && glm::dot(mesh.positions[v] - base, way) > reach)
-          reach = glm::dot(mesh.positions[v] - base, way), far = mesh.positions[v];
+      if (targets[f + 1]) {
+        far = *targets[f + 1];
+        reach = 1;
+      } else {
+        for (std::size_t v = 0; v < mesh.vertex_count(); ++v)
+          if ((owner[v] == pip || owner[v] == dip) && glm::dot(mesh.positions[v] - base, way) > reach)
+            reach = glm::dot(mesh.positions[v] - base, way), far = mesh.positions[v];
+      }
       if (!(reach > 0)) continue;
       const glm::dvec3 a = glm::normalize(tips[f + 1] - in_end), b = glm::normalize(far - in_end);
       h += Eigen::Vector3d(a.x, a.y, a.z) * Eigen::Vector3d(b.x, b.y, b.z).transpose();
@@ -283,11 +342,15 @@ Skeleton fit_default_skeleton(const Mesh& file_mesh, const std::string& name) {
       place_all(in.length / ref.length);
     }
   }
-  // The palm's width sets the scale: a hand with long fingers is longer, not bigger.
+  // The palm's width sets the scale: a hand with long fingers is longer, not bigger. Measured with
+  // the digits aimed at their tips on the skin, so that a spread thumb's skin goes to the thumb's
+  // bones, and across from the index's tip to the little finger's, not along the principal axis a
+  // spread thumb tilts.
+  aim_digits(mesh, joints, tips, targets);
   const Skeleton first = hand_skeleton(joints);
-  const double width = width_of(mesh, first, nearest_bones(mesh, first, tips), in.x);
+  const double width = palm_width(mesh, first, tips, glm::normalize(turn(ref.y)));
   if (width > 0) place_all(width / kBundledPalmWidth);
-  aim_digits(mesh, joints, tips);
+  aim_digits(mesh, joints, tips, targets);
   if (!is_closed(mesh)) return hand_skeleton(joints);  // inside an open skin is not defined
   const MeshInsideTest inside(mesh);
   for (const HandJoint& j : joints)
@@ -335,14 +398,11 @@ FittedSkeleton fit_hand_skeleton(const Mesh& mesh, const std::string& name) {
   return {Skeleton(std::move(joints)), true};
 }
 
-double palm_width(const Mesh& mesh, const Skeleton& skeleton, const glm::dvec3& across) {
-  std::array<glm::dvec3, 5> tips;
-  const char* last[] = {"thumb_ip", "index_dip", "middle_dip", "ring_dip", "pinky_dip"};
-  for (int d = 0; d < 5; ++d) {
-    const Joint& j = skeleton.joint(*skeleton.find(last[d]));
-    tips[d] = j.center + (j.center - skeleton.joint(j.parent).center) * 0.5;
-  }
-  return width_of(mesh, skeleton, nearest_bones(mesh, skeleton, tips), across);
+double palm_width(const Mesh& mesh, const Skeleton& skeleton, const std::array<glm::dvec3, 5>& tips, const glm::dvec3& up) {
+  const glm::dvec3 span = tips[4] - tips[1];
+  const glm::dvec3 across = span - up * glm::dot(span, up);
+  if (!(glm::length(across) > 0)) return 0;
+  return width_of(mesh, skeleton, nearest_bones(mesh, skeleton, tips), glm::normalize(across));
 }
 
 }  // namespace handrig

@@ -32,25 +32,39 @@ extern const HandFrame kBundledHandFrame;
 /// on average, on +z of the hand's centre belongs to a left hand.
 bool is_left_hand(const Mesh& mesh, const HandFrame& frame);
 
+/// The middle of the skin's wrist end: the area centroid of the skin within 5% of the hand's length
+/// of its wrist end (HandFrame::wrist_end), moved along the frame's y to the end's level. Unlike the
+/// point on the principal axis at that level, it stays on the forearm's axis when a spread thumb
+/// tilts the principal axes.
+glm::dvec3 wrist_end_middle(const Mesh& mesh, const HandFrame& frame);
+/// wrist_end_middle() of the bundled hand in kBundledHandFrame (a test keeps it in step).
+extern const glm::dvec3 kBundledWristEndMiddle;
+
 /// Where the bundled hand's skin ends beyond each digit's last joint (bone_layout's tips of
 /// thumb_ip, index_dip, middle_dip, ring_dip, pinky_dip), in its coordinates, in that order.
 extern const std::array<glm::dvec3, 5> kBundledTips;
-/// The bundled hand's palm width: the extent across (HandFrame::x) of the skin the four
-/// metacarpals' bones own (palm_width()).
+/// The bundled hand's palm width: palm_width() of assets/hand.obj with its skeleton, kBundledTips
+/// and kBundledHandFrame's y.
 extern const double kBundledPalmWidth;
 
-/// The extent along `across` of the vertices of `mesh` whose nearest bone of `skeleton` (default
-/// names) is one of the four finger metacarpals', mesh units.
-double palm_width(const Mesh& mesh, const Skeleton& skeleton, const glm::dvec3& across);
+/// The width of the palm of `mesh`: the extent of the skin that the middle, ring and little
+/// fingers' metacarpals own (the nearest bone of `skeleton`, default names; the last bones end at
+/// `tips`, thumb to little finger), across the palm from the index's tip to the little finger's
+/// (square to `up`, the hand's long axis), mesh units; 0 when that cannot be told. The index's
+/// metacarpal is left out: its skin meets the thumb's web, which a spread thumb stretches across.
+double palm_width(const Mesh& mesh, const Skeleton& skeleton, const std::array<glm::dvec3, 5>& tips, const glm::dvec3& up);
 
 /// The default skeleton (the bundled hand's, default_hand_joints()) moved, turned and scaled into
-/// `mesh`, a right hand in any position, mapping the bundled hand's frame onto the mesh's
-/// (hand_frame) and scaling by their lengths, then again about the wrist's end scaled by the palm's
-/// width (palm_width, so that long or short fingers do not move the palm); then each digit's chain is turned about its base joint
-/// (a finger's MCP, the thumb's CMC) and scaled so that the bundled hand's tip lands on the skin's
-/// tip of that digit (the skin its bones own that reaches furthest that way): a spread or tucked
-/// thumb, spread fingers and longer or shorter ones. Throws InputError naming `name` when it cannot tell
-/// the frame or when a joint would fall outside the skin.
+/// `mesh`, a right hand in any position: the bundled hand's frame mapped onto the mesh's
+/// (hand_frame) from the middle of the wrist's end (wrist_end_middle), scaled by their lengths;
+/// turned about that middle so that the four fingertips point at the fingers' tips found on the
+/// skin (skin_extremities: the four ends farthest from the wrist along the skin, ordered across the
+/// palm; the fifth is the thumb's); scaled again by the palm's width (palm_width, so that long or
+/// short fingers do not move the palm); then each digit's chain turned about its base joint (a
+/// finger's MCP, the thumb's CMC) and scaled so that its tip lands on that digit's tip on the skin
+/// (or, when the skin has fewer than five ends, the skin its bones own that reaches furthest that
+/// way): a spread or tucked thumb, spread fingers and longer or shorter ones. Throws InputError
+/// naming `name` when it cannot tell the frame or when a joint would fall outside the skin.
 Skeleton fit_default_skeleton(const Mesh& mesh, const std::string& name);
 
 /// fit_default_skeleton for a right or left hand (is_left_hand): a left hand is mirrored across its

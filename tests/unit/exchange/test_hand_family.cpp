@@ -141,7 +141,7 @@ void expect_close_skeleton(const Skeleton& got, const FamilyHand& hand, const st
     EXPECT_LE(angle_deg(joint.dofs[0].axis, truth.dofs[0].axis), 15.0) << what << ": " << truth.name << "'s flex axis";
   }
   std::cout << std::fixed << std::setprecision(1) << what << ": worst joint " << worst_joint << "% of the hand's length ("
-            << worst_joint_name << "), worst flex axis " << worst_axis << " deg (" << worst_axis_name << ")\n";
+            << worst_joint_name << "), worst flex axis " << worst_axis << " deg (" << worst_axis_name << ")\n" << std::defaultfloat << std::setprecision(6);
 }
 
 /// Poses `rig` over the file's vertices: every vertex finite, every seam copy equal to its first
@@ -206,7 +206,7 @@ TEST_P(HandFamily, RiggedFromTheFilesSkeleton) {
   expect_poses(rig, from_file.mesh, from_file.left, h.name + " (file's skeleton)");
 }
 
-/// The default fit (no skeleton in the file used). Not yet on the spread thumb.
+/// The default fit (no skeleton in the file used), the spread thumb included.
 class HandFamilyFit : public HandFamily {};
 
 TEST_P(HandFamilyFit, RiggedByTheDefaultFit) {
@@ -233,7 +233,7 @@ INSTANTIATE_TEST_SUITE_P(
 INSTANTIATE_TEST_SUITE_P(
     Hands, HandFamilyFit,
     ::testing::Values(Case{"right_m_down_y", "plain", kDownY}, Case{"left", "plain", product(kMirrorX, kDownY)},
-                      Case{"long_fingers", "long_fingers", kDownY},
+                      Case{"thumb_spread", "thumb_spread", kDownY}, Case{"long_fingers", "long_fingers", kDownY},
                       Case{"rotated", "plain", product(kRotZ90, scaled(kRotX90, 0.01))},
                       Case{"open_wrist", "plain", kDownY, true}),
     [](const auto& info) { return info.param.name; });
@@ -338,8 +338,11 @@ TEST(DefaultSkeletonFitTips, TheBundledTipsAreTheAssetsTips) {
   expected << "}}";
   EXPECT_TRUE(same) << expected.str();
   const Mesh full = read_mesh(std::string(HANDRIG_SOURCE_DIR) + "/assets/hand.obj");
-  const double width = palm_width(full, read_rig(std::string(HANDRIG_SOURCE_DIR) + "/assets/hand.rig.json").skeleton, kBundledHandFrame.x);
+  const double width = palm_width(full, read_rig(std::string(HANDRIG_SOURCE_DIR) + "/assets/hand.rig.json").skeleton, kBundledTips, kBundledHandFrame.y);
   EXPECT_NEAR(width, kBundledPalmWidth, 1e-9) << std::setprecision(17) << "update kBundledPalmWidth to " << width;
+  const glm::dvec3 middle = wrist_end_middle(full, kBundledHandFrame);
+  EXPECT_LT(glm::distance(middle, kBundledWristEndMiddle), 1e-9) << std::setprecision(17) << "update kBundledWristEndMiddle to {"
+                                                                 << middle.x << ", " << middle.y << ", " << middle.z << "}";
 }
 
 }  // namespace

@@ -1,0 +1,62 @@
+#include "rig/skin_extremities.h"
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+#include <utility>
+
+namespace handrig {
+namespace {
+
+using Adjacency = std::vector<std::vector<std::pair<int, double>>>;
+
+Adjacency edge_graph(const Mesh& mesh) {
+  Adjacency graph(mesh.vertex_count());
+  for (const auto& t : mesh.triangles)
+    for (int k = 0; k < 3; ++k) {
+      const int a = t[k], b = t[(k + 1) % 3];
+      const double d = glm::distance(mesh.positions[a], mesh.positions[b]);
+      graph[a].emplace_back(b, d);  // each edge twice per side, once per triangle: harmless
+      graph[b].emplace_back(a, d);
+    }
+  return graph;
+}
+
+/// Dijkstra from `sources` over `graph`, stopping past `limit`; distances (INFINITY unreached).
+std::vector<double> distances(const Adjacency& graph, const std::vector<int>& sources, double limit) {
+  std::vector<double> d(graph.size(), INFINITY);
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+  for (const int s : sources) d[s] = 0, queue.emplace(0.0, s);
+  while (!queue.empty()) {
+    const auto [dist, v] = queue.top();
+    queue.pop();
+    if (dist > d[v] || dist > limit) continue;
+    for (const auto& [u, w] : graph[v])
+      if (dist + w < d[u]) d[u] = dist + w, queue.emplace(d[u], u);
+  }
+  return d;
+}
+
+}  // namespace
+
+std::vector<int> skin_extremities(const Mesh& mesh, const std::vector<int>& sources, double radius) {
+  if (sources.empty()) return {};
+  const Adjacency graph = edge_graph(mesh);
+  const std::vector<double> from_wrist = distances(graph, sources, INFINITY);
+  std::vector<int> out;
+  for (std::size_t v = 0; v < graph.size(); ++v) {
+    if (!std::isfinite(from_wrist[v]) || graph[v].empty()) continue;
+    bool peak = true;
+    for (const auto& [u, w] : graph[v]) peak = peak && from_wrist[u] <= from_wrist[v];
+    if (!peak) continue;
+    const std::vector<double> around = distances(graph, {static_cast<int>(v)}, radius);
+    for (std::size_t u = 0; u < graph.size() && peak; ++u)
+      peak = !(around[u] <= radius && from_wrist[u] > from_wrist[v]);
+    if (peak) out.push_back(static_cast<int>(v));
+  }
+  std::sort(out.begin(), out.end(), [&](int a, int b) { return from_wrist[a] != from_wrist[b] ? from_wrist[a] > from_wrist[b] : a < b; });
+  return out;
+}
+
+}  // namespace handrig
