@@ -381,3 +381,43 @@ std::string assimp_export_formats() {
 }
 
 }  // namespace handrig::testing
+
+namespace handrig::testing {
+
+void add_checker_texture(const std::string& path, int size, int squares, const std::array<unsigned char, 3>& a,
+                         const std::array<unsigned char, 3>& b) {
+  tinygltf::TinyGLTF io;
+  tinygltf::Model model;
+  std::string error, warning;
+  const bool binary = path.ends_with(".glb");
+  const bool read = binary ? io.LoadBinaryFromFile(&model, &error, &warning, path) : io.LoadASCIIFromFile(&model, &error, &warning, path);
+  if (!read) throw std::runtime_error("cannot read " + path + ": " + error);
+  tinygltf::Image image;
+  image.name = "checker";
+  image.width = image.height = size;
+  image.component = 4;
+  image.bits = 8;
+  image.pixel_type = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
+  image.mimeType = "image/png";
+  image.image.resize(static_cast<std::size_t>(size) * size * 4);
+  for (int y = 0; y < size; ++y)
+    for (int x = 0; x < size; ++x) {
+      const bool first = (x * squares / size + y * squares / size) % 2 == 0;
+      unsigned char* p = &image.image[(static_cast<std::size_t>(y) * size + x) * 4];
+      for (int c = 0; c < 3; ++c) p[c] = first ? a[c] : b[c];
+      p[3] = 255;
+    }
+  model.images.push_back(image);
+  tinygltf::Texture texture;
+  texture.source = static_cast<int>(model.images.size()) - 1;
+  model.textures.push_back(texture);
+  tinygltf::Material material;
+  material.name = "Checker";
+  material.pbrMetallicRoughness.baseColorTexture.index = static_cast<int>(model.textures.size()) - 1;
+  model.materials.push_back(material);
+  for (tinygltf::Mesh& mesh : model.meshes)
+    for (tinygltf::Primitive& primitive : mesh.primitives) primitive.material = static_cast<int>(model.materials.size()) - 1;
+  if (!io.WriteGltfSceneToFile(&model, path, true, true, !binary, binary)) throw std::runtime_error("cannot write " + path);
+}
+
+}  // namespace handrig::testing

@@ -69,3 +69,13 @@ bool convert_with_assimp(const std::string& from, const std::string& to, const s
 std::string assimp_export_formats();
 
 }  // namespace handrig::testing
+
+namespace handrig::testing {
+
+/// Gives the glTF file at `path` (as write_skinned_gltf writes it) a base-colour texture: a
+/// `size` x `size` PNG checker of `squares` x `squares` squares, `a` and `b` (RGB) alternating,
+/// `a` in the top-left corner, embedded in the file; its mesh's primitives get the material.
+void add_checker_texture(const std::string& path, int size, int squares, const std::array<unsigned char, 3>& a,
+                         const std::array<unsigned char, 3>& b);
+
+}  // namespace handrig::testing

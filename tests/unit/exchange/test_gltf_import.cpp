@@ -176,3 +176,32 @@ TEST_F(GltfImport, PicksAMeshByNameOrSaysWhichThereAre) {
 
 }  // namespace
 }  // namespace handrig
+
+#include "support/hand_family.h"
+
+namespace handrig {
+namespace {
+
+/// The family hand written with an embedded checker reads back with the checker as its base colour:
+/// its size, the top-left square in the first colour and the next square in the second.
+TEST_F(GltfImport, ReadsTheEmbeddedBaseColourTexture) {
+  exchange::register_exchange_formats();
+  const testing::FamilyHand hand = testing::bundled_family_hand(HANDRIG_SOURCE_DIR, 1200);
+  const std::string file = path("checker.glb");
+  testing::write_skinned_gltf(file, hand, testing::webxr_name);
+  testing::add_checker_texture(file, 64, 4, {200, 10, 10}, {10, 10, 200});
+  const MeshFile read = read_mesh_file(file);
+  ASSERT_EQ(read.info.base_colour.width, 64);
+  ASSERT_EQ(read.info.base_colour.height, 64);
+  const auto pixel = [&](int x, int y) {
+    const unsigned char* p = &read.info.base_colour.rgba[(static_cast<std::size_t>(y) * 64 + x) * 4];
+    return std::array<int, 4>{p[0], p[1], p[2], p[3]};
+  };
+  EXPECT_EQ(pixel(0, 0), (std::array<int, 4>{200, 10, 10, 255}));
+  EXPECT_EQ(pixel(16, 0), (std::array<int, 4>{10, 10, 200, 255}));
+  EXPECT_EQ(pixel(16, 16), (std::array<int, 4>{200, 10, 10, 255}));
+  EXPECT_EQ(read.mesh.uv_triangles.size(), read.mesh.triangles.size());
+}
+
+}  // namespace
+}  // namespace handrig
