@@ -19,6 +19,8 @@ struct RigExportOptions {
   int influences = 4;
   int correctives = 32;
   std::vector<std::string> animation_files;
+  /// Animations already read (the editor's timeline), each with its glTF name, after the files'.
+  std::vector<std::pair<std::string, Animation>> animations;
   double scale = 0.01;
   std::function<void(double, const std::string&)> progress;  ///< fraction done (0..1), stage
 };
@@ -28,12 +30,18 @@ struct RigExportResult {
   int animations = 0;
 };
 
-/// Frames of `animation` at its fps from 0 to its duration (the last key's time, the last frame
-/// on it), each pose clamped to the joints' limits. Throws InputError (naming `file`) for a track
-/// the skeleton does not have.
+/// Samples of `animation`: its frames at its fps from 0 to its duration (the last key's time, the
+/// last frame on it), every key's time, and for each step key whose angle changes at the next key,
+/// the instant just before that key (1 ms, or half the gap to the sample before) holding the
+/// step's angle; each pose clamped to the joints' limits. A joint whose tracks are all steps is
+/// constant between samples (a glTF STEP channel reproduces it exactly), and so are the morph
+/// weights when every animated joint is. Throws InputError (naming `file`) for a track the
+/// skeleton does not have.
 struct SampledAnimation {
-  std::vector<double> times;
-  std::vector<JointAngles> poses;
+  std::vector<double> times;       ///< seconds, increasing
+  std::vector<JointAngles> poses;  ///< one per time
+  std::vector<bool> step_joints;   ///< per joint: constant between samples (no track, or steps only)
+  bool step_weights = false;       ///< some joint is animated, every animated joint by steps only
 };
 SampledAnimation sample_animation_frames(const Animation& animation, const Skeleton& skeleton, const std::string& file);
 

@@ -140,7 +140,11 @@ void add_animation(Builder& b, const GltfExport& scene, const GltfAnimation& a, 
   const Skeleton& s = *scene.skeleton;
   check(!a.times.empty() && a.poses.size() == a.times.size(), path, "animation " + a.name + " has no frames");
   check(a.morph_weights.empty() || a.morph_weights.size() == a.times.size(), path, "animation " + a.name + ": morph weights per frame");
+  check(a.step.empty() || a.step.size() == s.size() + 1, path, "animation " + a.name + ": one interpolation per joint and the weights");
+  const auto interpolation = [&](std::size_t channel) { return !a.step.empty() && a.step[channel] ? "STEP" : "LINEAR"; };
   std::vector<float> times(a.times.begin(), a.times.end());
+  for (std::size_t i = 1; i < times.size(); ++i)
+    check(times[i] > times[i - 1], path, "animation " + a.name + ": times not increasing (as floats) at " + std::to_string(a.times[i]) + " s");
   const int input = b.accessor(times, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_SCALAR, times.size(), 0,
                                {times.front()}, {times.back()});
   tinygltf::Animation anim;
@@ -159,7 +163,7 @@ void add_animation(Builder& b, const GltfExport& scene, const GltfAnimation& a, 
     tinygltf::AnimationSampler sampler;
     sampler.input = input;
     sampler.output = b.accessor(q, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4, a.times.size(), 0);
-    sampler.interpolation = "LINEAR";
+    sampler.interpolation = interpolation(j);
     anim.samplers.push_back(sampler);
     tinygltf::AnimationChannel channel;
     channel.sampler = static_cast<int>(anim.samplers.size()) - 1;
@@ -176,7 +180,7 @@ void add_animation(Builder& b, const GltfExport& scene, const GltfAnimation& a, 
     tinygltf::AnimationSampler sampler;
     sampler.input = input;
     sampler.output = b.accessor(w, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_SCALAR, w.size(), 0);
-    sampler.interpolation = "LINEAR";
+    sampler.interpolation = interpolation(s.size());
     anim.samplers.push_back(sampler);
     tinygltf::AnimationChannel channel;
     channel.sampler = static_cast<int>(anim.samplers.size()) - 1;

@@ -8,7 +8,8 @@
 // root joint's centre; what no joint moves is skinned to it): each joint is a node translated from
 // its parent's centre to its own, rotated by its local rotation R(ax0, a0) R(ax1, a1) (DESIGN.md
 // §3), with inverse bind matrix translate(-centre), so that the glTF joint matrix equals handrig's
-// forward kinematics T_j. Joint names are the skeleton's. Lengths are multiplied by `scale`
+// forward kinematics T_j. Joint nodes are named as the source file
+// named the joint (Joint::source_name), else as the skeleton does. Lengths are multiplied by `scale`
 // (e.g. 0.01 from centimetres to glTF's metres).
 #include <string>
 #include <vector>
@@ -33,13 +34,15 @@ struct GltfMorphTarget {
   std::vector<glm::dvec3> deltas;
 };
 
-/// An animation sampled at frames: joint angles (and morph weights, one per target) per frame;
-/// channels interpolate linearly between frames.
+/// An animation sampled at times: joint angles (and morph weights, one per target) per time; a
+/// channel interpolates linearly between them (glTF LINEAR), or holds each value until the next
+/// time (STEP) where `step` says.
 struct GltfAnimation {
   std::string name;
   std::vector<double> times;                      ///< seconds, increasing
   std::vector<JointAngles> poses;                 ///< one per time
   std::vector<std::vector<double>> morph_weights;  ///< one per time (empty: no morph channel)
+  std::vector<bool> step;  ///< per joint, then one for the morph weights: STEP (empty: all LINEAR)
 };
 
 struct GltfExport {

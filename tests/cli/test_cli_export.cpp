@@ -5,6 +5,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -74,7 +75,7 @@ TEST(CliExport, AnimationFrameEqualsPoseWithinTheReportedError) {
   write(dir / "bend.json", kAnimation);
   ASSERT_EQ(run_handrig({"export", kFinger, "--out", dir / "finger.glb", "--correctives", "6", "--animation", dir / "bend.json",
                          "--json", dir / "report.json"}).status, 0);
-  // Frame 4 is at 1 s: pip.flex 75, mcp.flex 40, mcp.abduct -12.
+  // At 1 s (frame 4): pip.flex 75, mcp.flex 40, mcp.abduct -12.
   write(dir / "frame.json", R"({"format": "handrig-pose", "version": "1.0", "pose": {"pip": {"flex": 75}, "mcp": {"flex": 40, "abduct": -12}}})");
   const RunResult posed = run_handrig({"pose", kFinger, "--pose", dir / "frame.json", "--out", dir / "frame.glb"});
   ASSERT_EQ(posed.status, 0) << posed.err;
@@ -87,7 +88,7 @@ TEST(CliExport, AnimationFrameEqualsPoseWithinTheReportedError) {
   ASSERT_TRUE(loader.LoadBinaryFromFile(&model, &err, &warn, dir / "frame.glb")) << err;
   const std::vector<double> p = testing::accessor_values(model, model.meshes[0].primitives[0].attributes.at("POSITION"));
   ASSERT_EQ(p.size(), 3 * skin.positions.size());
-  const std::vector<Eigen::Vector3d> frame = testing::animated_gltf_skin(skin, 0, 4);
+  const std::vector<Eigen::Vector3d> frame = testing::animated_gltf_skin(skin, 0, 1.0);
   const nlohmann::json report = nlohmann::json::parse(read_file(dir / "report.json"));
   const double worst_m = report["error"]["with_correctives"]["worst"].get<double>() * 0.01;  // cm -> m
   double worst = 0;
@@ -108,6 +109,60 @@ TEST(CliExport, EightInfluencesAndCentimetres) {
   double top = -1e9;
   for (const Eigen::Vector3d& x : skin.positions) top = std::max(top, x.y());
   EXPECT_NEAR(top, 9, 0.05);  // the finger's tip at y = 9 cm
+}
+
+/// The finger rig with its mesh in metres ("units": "m"): every length times 0.01, into `dir`.
+std::string write_metre_finger(const TempDir& dir) {
+  std::ifstream obj(source_path("tests/data/rigs/finger.obj"));
+  std::ofstream out(dir / "finger-m.obj");
+  for (std::string line; std::getline(obj, line);) {
+    if (line.rfind("v ", 0) == 0) {
+      double x, y, z;
+      std::sscanf(line.c_str(), "v %lf %lf %lf", &x, &y, &z);
+      char text[128];
+      std::snprintf(text, sizeof text, "v %.17g %.17g %.17g", x * 0.01, y * 0.01, z * 0.01);
+      line = text;
+    }
+    out << line << "\n";
+  }
+  nlohmann::json rig = nlohmann::json::parse(read_file(kFinger));
+  rig["units"] = "m";
+  rig["mesh"]["path"] = "finger-m.obj";
+  const auto scale = [](nlohmann::json& v) { for (auto& x : v) x = x.get<double>() * 0.01; };
+  for (auto& p : rig["control_points"]) {
+    scale(p["position"]);
+    if (p.contains("offset")) p["offset"] = p["offset"].get<double>() * 0.01;
+  }
+  for (auto& j : rig["skeleton"]["joints"]) scale(j["center"]);
+  write(dir / "finger-m.rig.json", rig.dump(1));
+  return dir / "finger-m.rig.json";
+}
+
+TEST(CliExport, AMetreRigIsWrittenAtItsSizeWithTheSameErrorInMillimetres) {
+  const TempDir dir;
+  const std::string metre = write_metre_finger(dir);
+  const RunResult run = run_handrig({"export", metre, "--out", dir / "m.glb", "--correctives", "4", "--json", dir / "m.json"});
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_THAT(run.out, HasSubstr("(units m)"));
+  EXPECT_VALID_GLTF(dir / "m.glb");
+  double top = -1e9;
+  for (const Eigen::Vector3d& x : testing::read_gltf_skin(dir / "m.glb").positions) top = std::max(top, x.y());
+  EXPECT_NEAR(top, 0.09, 0.0005);  // the tip at 9 cm, in metres as in the centimetre rig's export
+  ASSERT_EQ(run_handrig({"export", metre, "--out", dir / "cm.glb", "--units", "cm", "--correctives", "0"}).status, 0);
+  top = -1e9;
+  for (const Eigen::Vector3d& x : testing::read_gltf_skin(dir / "cm.glb").positions) top = std::max(top, x.y());
+  EXPECT_NEAR(top, 9, 0.05);
+  // The same hand in centimetres: the report in metres, the same millimetres.
+  ASSERT_EQ(run_handrig({"export", kFinger, "--out", dir / "c.glb", "--correctives", "4", "--json", dir / "c.json"}).status, 0);
+  const nlohmann::json m = nlohmann::json::parse(read_file(dir / "m.json")), c = nlohmann::json::parse(read_file(dir / "c.json"));
+  EXPECT_EQ(m["units"], "m");
+  EXPECT_NEAR(m["hand_size"].get<double>(), 0.01 * c["hand_size"].get<double>(), 1e-9);
+  for (const char* skin : {"fitted_lbs", "with_correctives", "distance_lbs"})
+    for (const char* what : {"mean", "worst"}) {
+      const double mm = c["error_mm"][skin][what].get<double>();
+      EXPECT_NEAR(m["error_mm"][skin][what].get<double>(), mm, 1e-3 * mm + 1e-9) << skin << " " << what;
+      EXPECT_NEAR(m["error"][skin][what].get<double>(), mm / 1000, 1e-3 * mm / 1000 + 1e-12) << skin << " " << what;
+    }
 }
 
 TEST(CliExport, BadUsageAndBadInput) {

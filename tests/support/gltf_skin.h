@@ -8,6 +8,7 @@
 
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <array>
 #include <cstring>
 #include <map>
@@ -45,6 +46,7 @@ struct GltfDriver {
   std::vector<double> angles, values;
   int dof2 = -1;  // a bilinear table over (dof, dof2): values[i * angles2.size() + k]
   std::vector<double> angles2;
+  int joint2 = -1;  // the skin joint of dof2 (-1: joint)
 };
 
 struct GltfSkin {
@@ -53,7 +55,8 @@ struct GltfSkin {
   int influences = 0;
   std::vector<std::vector<std::pair<int, double>>> weights;  // per vertex: (skin joint, weight) with weight > 0
   std::vector<std::vector<Eigen::Vector3d>> targets;         // per target, per vertex
-  std::vector<std::string> joint_names;                      // the skin's joints
+  std::vector<std::string> joint_names;                      // the skin's joints, handrig's names (extras' nodes map)
+  std::vector<std::string> node_names;                       // the skin's joints as the nodes are named
   std::vector<int> parent;                                    // per skin joint, -1 for the root
   std::vector<Eigen::Vector3d> translation;                   // per skin joint, local
   std::vector<Eigen::Matrix4d> inverse_bind;
@@ -71,11 +74,12 @@ inline std::pair<std::size_t, double> bracket(const std::vector<double>& knots, 
   return {k - 1, (a - knots[k - 1]) / (knots[k] - knots[k - 1])};
 }
 
-inline double table(const GltfDriver& d, const std::array<double, 2>& angles) {
+/// `angles` per skin joint.
+inline double table(const GltfDriver& d, const std::vector<std::array<double, 2>>& angles) {
   if (d.angles.size() == 1) return d.values[0];
-  const auto [i, s] = bracket(d.angles, angles[d.dof]);
+  const auto [i, s] = bracket(d.angles, angles[d.joint][d.dof]);
   if (d.dof2 < 0) return d.values[i] * (1 - s) + d.values[i + 1] * s;
-  const auto [k, t] = bracket(d.angles2, angles[d.dof2]);
+  const auto [k, t] = bracket(d.angles2, angles[d.joint2 < 0 ? d.joint : d.joint2][d.dof2]);
   const std::size_t n = d.angles2.size();
   const auto v = [&](std::size_t a, std::size_t b) { return d.values[a * n + b]; };
   return (1 - s) * ((1 - t) * v(i, k) + t * v(i, k + 1)) + s * ((1 - t) * v(i + 1, k) + t * v(i + 1, k + 1));
@@ -115,6 +119,7 @@ inline GltfSkin read_gltf_skin(const std::string& path) {
   for (std::size_t k = 0; k < skin.joints.size(); ++k) {
     const tinygltf::Node& node = m.nodes.at(skin.joints[k]);
     s.joint_names.push_back(node.name);
+    s.node_names.push_back(node.name);
     s.translation.emplace_back(node.translation.size() == 3 ? Eigen::Vector3d(node.translation[0], node.translation[1], node.translation[2])
                                                             : Eigen::Vector3d::Zero());
     for (const int child : node.children) s.parent.at(slot_of_node.at(child)) = static_cast<int>(k);
@@ -124,6 +129,11 @@ inline GltfSkin read_gltf_skin(const std::string& path) {
     s.inverse_bind.push_back(b);
   }
   const tinygltf::Value& extras = m.nodes.at(0).extras.Get("handrig_correctives");
+  const tinygltf::Value& nodes = extras.Get("nodes");
+  std::map<std::string, std::string> joint_of_node;
+  for (const std::string& key : nodes.Keys()) joint_of_node[nodes.Get(key).Get<std::string>()] = key;
+  for (std::string& name : s.joint_names)
+    if (const auto it = joint_of_node.find(name); it != joint_of_node.end()) name = it->second;
   s.axes.resize(skin.joints.size());
   for (std::size_t k = 1; k < skin.joints.size(); ++k) {
     const tinygltf::Value& dofs = extras.Get("joints").Get(s.joint_names[k]);
@@ -139,14 +149,19 @@ inline GltfSkin read_gltf_skin(const std::string& path) {
     for (std::size_t i = 0; i < drivers.ArrayLen(); ++i) {
       const tinygltf::Value& d = drivers.Get(static_cast<int>(i));
       GltfDriver g{-1, -1, {}, {}};
-      for (std::size_t k = 0; k < s.joint_names.size(); ++k)
+      const std::string joint2 = d.Has("joint2") ? d.Get("joint2").Get<std::string>() : d.Get("joint").Get<std::string>();
+      for (std::size_t k = 0; k < s.joint_names.size(); ++k) {
         if (s.joint_names[k] == d.Get("joint").Get<std::string>()) g.joint = static_cast<int>(k);
-      const tinygltf::Value& dofs = extras.Get("joints").Get(d.Get("joint").Get<std::string>());
-      for (std::size_t k = 0; k < dofs.ArrayLen(); ++k) {
-        const std::string name = dofs.Get(static_cast<int>(k)).Get("dof").Get<std::string>();
-        if (name == d.Get("dof").Get<std::string>()) g.dof = static_cast<int>(k);
-        if (d.Has("dof2") && name == d.Get("dof2").Get<std::string>()) g.dof2 = static_cast<int>(k);
+        if (d.Has("joint2") && s.joint_names[k] == joint2) g.joint2 = static_cast<int>(k);
       }
+      const auto dof_index = [&](const std::string& joint, const std::string& dof) {
+        const tinygltf::Value& dofs = extras.Get("joints").Get(joint);
+        for (std::size_t k = 0; k < dofs.ArrayLen(); ++k)
+          if (dofs.Get(static_cast<int>(k)).Get("dof").Get<std::string>() == dof) return static_cast<int>(k);
+        throw std::runtime_error("joint " + joint + " has no DOF " + dof);
+      };
+      g.dof = dof_index(d.Get("joint").Get<std::string>(), d.Get("dof").Get<std::string>());
+      if (d.Has("dof2")) g.dof2 = dof_index(joint2, d.Get("dof2").Get<std::string>());
       const auto numbers = [&](const char* key) {
         std::vector<double> out;
         for (std::size_t k = 0; k < d.Get(key).ArrayLen(); ++k) out.push_back(d.Get(key).Get(static_cast<int>(k)).GetNumberAsDouble());
@@ -195,26 +210,36 @@ inline std::vector<Eigen::Vector3d> pose_gltf_skin(const GltfSkin& s, const std:
   std::vector<double> morph;
   for (const std::vector<GltfDriver>& list : s.drivers) {
     double w = 0;
-    for (const GltfDriver& d : list) w += table(d, angles[d.joint]);
+    for (const GltfDriver& d : list) w += table(d, angles);
     morph.push_back(w);
   }
   return pose_gltf_skin(s, local, morph);
 }
 
-/// The skin at frame `frame` of animation `a`, from its channels' sampler outputs.
-inline std::vector<Eigen::Vector3d> animated_gltf_skin(const GltfSkin& s, int a, int frame) {
+/// The skin at `time` (seconds) of animation `a`, from its channels as glTF defines them: the
+/// first and last values held beyond the ends; LINEAR: slerp (rotations) or lerp (weights) between
+/// the samples around the time; STEP: the sample at or before it.
+inline std::vector<Eigen::Vector3d> animated_gltf_skin(const GltfSkin& s, int a, double time) {
   const tinygltf::Animation& anim = s.model.animations.at(a);
   const tinygltf::Skin& skin = s.model.skins.at(0);
   std::vector<Eigen::Quaterniond> local(s.joint_names.size(), Eigen::Quaterniond::Identity());
   std::vector<double> morph(s.targets.size(), 0.0);
   for (const tinygltf::AnimationChannel& c : anim.channels) {
-    const std::vector<double> out = accessor_values(s.model, anim.samplers.at(c.sampler).output);
+    const tinygltf::AnimationSampler& sampler = anim.samplers.at(c.sampler);
+    const std::vector<double> in = accessor_values(s.model, sampler.input);
+    const std::vector<double> out = accessor_values(s.model, sampler.output);
+    std::size_t i = 0;  // in[i] <= time < in[i + 1], or an end
+    while (i + 1 < in.size() && in[i + 1] <= time + 1e-7) ++i;
+    double f = 0;
+    if (i + 1 < in.size() && time > in[i] && sampler.interpolation == "LINEAR") f = (time - in[i]) / (in[i + 1] - in[i]);
+    const std::size_t next = std::min(i + 1, in.size() - 1);
     if (c.target_path == "rotation") {
+      const auto q = [&](std::size_t k) { return Eigen::Quaterniond(out[4 * k + 3], out[4 * k], out[4 * k + 1], out[4 * k + 2]).normalized(); };
       for (std::size_t k = 0; k < skin.joints.size(); ++k)
-        if (skin.joints[k] == c.target_node)
-          local[k] = Eigen::Quaterniond(out[4 * frame + 3], out[4 * frame], out[4 * frame + 1], out[4 * frame + 2]).normalized();
+        if (skin.joints[k] == c.target_node) local[k] = q(i).slerp(f, q(next));
     } else if (c.target_path == "weights") {
-      for (std::size_t t = 0; t < morph.size(); ++t) morph[t] = out[frame * morph.size() + t];
+      const std::size_t n = morph.size();
+      for (std::size_t t = 0; t < n; ++t) morph[t] = out[i * n + t] * (1 - f) + out[next * n + t] * f;
     }
   }
   return pose_gltf_skin(s, local, morph);

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <map>
 #include <set>
 
 #include "bake/sample_poses.h"
@@ -12,6 +14,7 @@
 #include "dffd/error.h"
 #include "editor/rig_export.h"
 #include "exchange/gltf_export.h"
+#include "rig/posing.h"
 #include "rig/rig_deformer.h"
 #include "rig/rig_file.h"
 #include "support/gltf_skin.h"
@@ -31,10 +34,17 @@ class FingerExport : public testing::TempDirTest {
     const std::string anim = write_text("bend.json", R"({"format": "handrig-animation", "version": "1.0", "fps": 10,
       "tracks": {"pip.flex": [{"time": 0, "angle": 0}, {"time": 1, "angle": 100, "interpolation": "smooth"}, {"time": 2, "angle": 40}],
                  "mcp.abduct": [{"time": 0, "angle": -15, "interpolation": "step"}, {"time": 1.5, "angle": 10}]}})");
+    // All steps: every channel STEP, the morph weights too.
+    steps_ = parse_animation(R"({"format": "handrig-animation", "version": "1.0", "fps": 10,
+      "tracks": {"pip.flex": [{"time": 0, "angle": 10, "interpolation": "step"}, {"time": 0.73, "angle": 80, "interpolation": "step"},
+                              {"time": 1.2, "angle": 30}],
+                 "mcp.flex": [{"time": 0.31, "angle": 5, "interpolation": "step"}, {"time": 1.05, "angle": 45}]}})",
+                             "steps", &loaded_.rig.skeleton);
     RigExportOptions options;
     options.correctives = 6;
     options.scale = kScale;
     options.animation_files = {anim};
+    options.animations = {{"steps", steps_}};
     result_ = export_rig_gltf(loaded_.rig, loaded_.mesh, path("finger.glb"), options);
     skin_ = testing::read_gltf_skin(path("finger.glb"));
     for (const glm::dvec3& x : loaded_.mesh.positions) box_.extend(x);
@@ -46,7 +56,13 @@ class FingerExport : public testing::TempDirTest {
     return out;
   }
 
+  /// The pose of `animation` at `t` as the skin's angles.
+  std::vector<std::array<double, 2>> angles_at(const Animation& animation, double t) const {
+    return skin_angles(resolve_pose(skeleton(), sample_animation(animation, t), "a").angles);
+  }
+
   LoadedRig loaded_;
+  Animation steps_;
   RigExportResult result_;
   testing::GltfSkin skin_;
   Box3 box_;
@@ -62,8 +78,9 @@ TEST_F(FingerExport, KeepsTheVertexOrderAndTheSkeleton) {
   EXPECT_EQ(skin_.joint_names[0], "forearm");
   for (std::size_t j = 0; j < skeleton().size(); ++j) EXPECT_EQ(skin_.joint_names[j + 1], skeleton().joint(j).name);
   EXPECT_EQ(skin_.targets.size(), 6u);
-  EXPECT_EQ(skin_.model.animations.size(), 1u);
+  ASSERT_EQ(skin_.model.animations.size(), 2u);  // the file's, then the one given as read
   EXPECT_EQ(skin_.model.animations[0].name, "bend");
+  EXPECT_EQ(skin_.model.animations[1].name, "steps");
 }
 
 TEST_F(FingerExport, WeightsAreNonNegativeAtMostFourAndSumToOne) {
@@ -114,18 +131,43 @@ TEST_F(FingerExport, IndependentEvaluationReproducesTheReportedErrors) {
   EXPECT_LT(r.corrected.mean, r.fitted.mean);
 }
 
-TEST_F(FingerExport, AnimationFramesAreTheSampledPoses) {
+TEST_F(FingerExport, AnimationSamplesAreTheSampledPoses) {
   const Animation a = read_animation(path("bend.json"), &skeleton());
   const SampledAnimation frames = sample_animation_frames(a, skeleton(), "bend.json");
-  ASSERT_EQ(frames.times.size(), 21u);  // 2 s at 10 fps, both ends
-  for (const int k : {0, 7, 10, 15, 20}) {
-    const std::vector<Eigen::Vector3d> animated = testing::animated_gltf_skin(skin_, 0, k);
+  for (int k = 0; k <= 20; ++k)  // 2 s at 10 fps, both ends: every frame is a sample
+    EXPECT_TRUE(std::any_of(frames.times.begin(), frames.times.end(), [&](double t) { return std::abs(t - k / 10.0) < 1e-9; })) << k;
+  ASSERT_EQ(frames.times.size(), 22u);  // and 1 ms before the step key's change at 1.5 s
+  EXPECT_NEAR(frames.times[15], 1.499, 1e-12);
+  for (std::size_t k = 0; k < frames.times.size(); ++k) {
+    const std::vector<Eigen::Vector3d> animated = testing::animated_gltf_skin(skin_, 0, frames.times[k]);
     const std::vector<Eigen::Vector3d> posed = testing::pose_gltf_skin(skin_, skin_angles(frames.poses[k]));
     for (std::size_t v = 0; v < posed.size(); ++v)
-      ASSERT_LT((animated[v] - posed[v]).norm() / kScale, 1e-5 * box_.diagonal()) << "frame " << k << " vertex " << v;
+      ASSERT_LT((animated[v] - posed[v]).norm() / kScale, 1e-5 * box_.diagonal()) << "time " << frames.times[k] << " vertex " << v;
   }
   EXPECT_DOUBLE_EQ(frames.poses[10][*skeleton().find("pip")][0], 100);
-  EXPECT_DOUBLE_EQ(frames.poses[14][*skeleton().find("mcp")][1], -15);  // step holds until 1.5 s
+  EXPECT_DOUBLE_EQ(frames.poses[15][*skeleton().find("mcp")][1], -15);  // the step holds until 1.5 s
+  EXPECT_DOUBLE_EQ(frames.poses[16][*skeleton().find("mcp")][1], 10);
+  // mcp is animated by a step alone: a STEP channel; pip, and the weights with it, LINEAR.
+  const tinygltf::Animation& anim = skin_.model.animations.at(0);
+  std::map<std::string, std::string> interpolation;
+  for (const tinygltf::AnimationChannel& c : anim.channels)
+    interpolation[c.target_path == "weights" ? "weights" : skin_.model.nodes[c.target_node].name] = anim.samplers[c.sampler].interpolation;
+  EXPECT_EQ(interpolation["mcp"], "STEP");
+  EXPECT_EQ(interpolation["pip"], "LINEAR");
+  EXPECT_EQ(interpolation["weights"], "LINEAR");
+}
+
+TEST_F(FingerExport, AStepAnimationIsExactAtEveryInstantNotOnlyAtFrames) {
+  ASSERT_EQ(skin_.model.animations.size(), 2u);
+  EXPECT_EQ(skin_.model.animations[1].name, "steps");
+  for (const tinygltf::AnimationSampler& sampler : skin_.model.animations[1].samplers) EXPECT_EQ(sampler.interpolation, "STEP");
+  // Between frames and next to the keys (0.73 s falls between frames 0.7 and 0.8).
+  for (const double t : {0.0, 0.2, 0.3099, 0.3101, 0.72, 0.7299, 0.7301, 0.76, 1.049, 1.051, 1.19, 1.2, 1.5}) {
+    const std::vector<Eigen::Vector3d> animated = testing::animated_gltf_skin(skin_, 1, t);
+    const std::vector<Eigen::Vector3d> posed = testing::pose_gltf_skin(skin_, angles_at(steps_, t));
+    for (std::size_t v = 0; v < posed.size(); ++v)
+      ASSERT_LT((animated[v] - posed[v]).norm() / kScale, 1e-5 * box_.diagonal()) << "time " << t << " vertex " << v;
+  }
 }
 
 TEST_F(FingerExport, SplitsOnlyWhereAPositionHasSeveralUvOrNormalPairs) {
