@@ -24,11 +24,12 @@ std::vector<std::string> corrective_names(const BakedSkin& skin, const Skeleton&
 }
 
 std::string corrective_extras_json(const BakedSkin& skin, const Skeleton& skeleton) {
-  nlohmann::ordered_json joints = nlohmann::ordered_json::object();
+  nlohmann::ordered_json joints = nlohmann::ordered_json::object(), nodes = nlohmann::ordered_json::object();
   for (const Joint& j : skeleton.joints()) {
     nlohmann::ordered_json dofs = nlohmann::ordered_json::array();
     for (const Dof& d : j.dofs) dofs.push_back({{"dof", d.name}, {"axis", vec(d.axis)}});
     joints[j.name] = dofs;
+    nodes[j.name] = j.name;
   }
   const std::vector<std::string> names = corrective_names(skin, skeleton);
   nlohmann::ordered_json targets = nlohmann::ordered_json::array();
@@ -39,7 +40,8 @@ std::string corrective_extras_json(const BakedSkin& skin, const Skeleton& skelet
       nlohmann::ordered_json driver{{"joint", skeleton.joint(d.joint).name}, {"dof", skeleton.joint(d.joint).dofs[d.dof].name},
                                     {"angles", d.angles}};
       if (d.dof2 >= 0) {
-        driver["dof2"] = skeleton.joint(d.joint).dofs[d.dof2].name;
+        if (d.joint2 >= 0) driver["joint2"] = skeleton.joint(d.joint2).name;
+        driver["dof2"] = skeleton.joint(d.second_joint()).dofs[d.dof2].name;
         driver["angles2"] = d.angles2;
       }
       driver["values"] = d.values;
@@ -47,7 +49,7 @@ std::string corrective_extras_json(const BakedSkin& skin, const Skeleton& skelet
     }
     targets.push_back({{"name", names[t]}, {"region", skeleton.joint(c.joint).name}, {"drivers", drivers}});
   }
-  const nlohmann::ordered_json root{{"handrig_correctives", {{"version", 1}, {"joints", joints}, {"targets", targets}}}};
+  const nlohmann::ordered_json root{{"handrig_correctives", {{"version", 1}, {"joints", joints}, {"nodes", nodes}, {"targets", targets}}}};
   return root.dump();
 }
 

@@ -4,15 +4,19 @@
 //
 // extras: {"handrig_correctives": {"version": 1,
 //   "joints": {"index_pip": [{"dof": "flex", "axis": [x, y, z]}], ...},   rest-space DOF axes
+//   "nodes": {"index_pip": "index_pip", ...},   each joint's node name (the source file's, if any)
 //   "targets": [{"name": "index_pip_0", "region": "index_pip",
 //                "drivers": [{"joint": "index_pip", "dof": "flex",
 //                             "angles": [0, 27.5, ...], "values": [0, 0.31, ...]},
 //                            {"joint": "index_mcp", "dof": "flex", "angles": [...],
-//                             "dof2": "abduct", "angles2": [...], "values": [...]}, ...]}, ...]}}
+//                             "dof2": "abduct", "angles2": [...], "values": [...]},
+//                            {"joint": "index_mcp", "dof": "flex", "angles": [...],
+//                             "joint2": "middle_mcp", "dof2": "flex", "angles2": [...],
+//                             "values": [...]}, ...]}, ...]}}
 // Morph weight t for a pose = the sum over target t's drivers of its table at the DOF's angle
 // (degrees; linear between knots, constant beyond the ends); a driver with `dof2` is a bilinear
-// table over the two DOFs of one joint, values row-major (values[i * len(angles2) + k] at
-// angles[i], angles2[k]). A joint's angles are those of
+// table over two DOFs, of one joint or (with `joint2`) of `joint` and `joint2`, values row-major
+// (values[i * len(angles2) + k] at angles[i], angles2[k]). A joint's angles are those of
 // handrig's skeleton: its local rotation is R(axis0, a0) R(axis1, a1) about its centre.
 #include <string>
 

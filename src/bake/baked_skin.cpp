@@ -21,16 +21,16 @@ void knot_hats(const std::vector<double>& knots, double a, std::span<double> out
   out[k] = s;
 }
 
-double evaluate_driver(const CorrectiveDriver& d, const std::array<double, 2>& angles) {
+double evaluate_driver(const CorrectiveDriver& d, const JointAngles& angles) {
   std::vector<double> h(d.angles.size());
-  knot_hats(d.angles, angles[d.dof], h);
+  knot_hats(d.angles, angles[d.joint][d.dof], h);
   if (d.dof2 < 0) {
     double w = 0;
     for (std::size_t i = 0; i < h.size(); ++i) w += h[i] * d.values[i];
     return w;
   }
   std::vector<double> g(d.angles2.size());
-  knot_hats(d.angles2, angles[d.dof2], g);
+  knot_hats(d.angles2, angles[d.second_joint()][d.dof2], g);
   double w = 0;
   for (std::size_t i = 0; i < h.size(); ++i)
     for (std::size_t k = 0; k < g.size(); ++k) w += h[i] * g[k] * d.values[i * g.size() + k];
@@ -39,7 +39,7 @@ double evaluate_driver(const CorrectiveDriver& d, const std::array<double, 2>& a
 
 double corrective_weight(const Corrective& corrective, const JointAngles& angles) {
   double w = 0;
-  for (const CorrectiveDriver& d : corrective.drivers) w += evaluate_driver(d, angles[d.joint]);
+  for (const CorrectiveDriver& d : corrective.drivers) w += evaluate_driver(d, angles);
   return w;
 }
 

@@ -24,7 +24,8 @@ struct BakedWeights {
 };
 
 /// One DOF's contribution to a corrective's weight: a piecewise-linear table; or, with `dof2`,
-/// two DOFs' of one joint together: a bilinear table over the grid angles x angles2.
+/// two DOFs together (of one joint, or of `joint` and `joint2`): a bilinear table over the grid
+/// angles x angles2.
 struct CorrectiveDriver {
   int joint = 0;
   int dof = 0;
@@ -32,6 +33,8 @@ struct CorrectiveDriver {
   std::vector<double> values;  ///< the table's value at each knot; 2D: [i * angles2.size() + k]
   int dof2 = -1;               ///< the second DOF of a 2D table, or -1
   std::vector<double> angles2;  ///< its knots
+  int joint2 = -1;              ///< the joint `dof2` belongs to when not `joint` (-1: `joint`)
+  int second_joint() const { return joint2 < 0 ? joint : joint2; }
 };
 
 /// One morph target: rest-space deltas of some vertices and the map from a pose to its weight.
@@ -47,9 +50,9 @@ struct BakedSkin {
   std::vector<Corrective> correctives;
 };
 
-/// The table at the joint's angles (the 1D table at `angles[driver.dof]`), linear (bilinear) between
-/// knots, constant beyond the ends.
-double evaluate_driver(const CorrectiveDriver& driver, const std::array<double, 2>& angles);
+/// The table at the pose's angles (the 1D table at `angles[driver.joint][driver.dof]`), linear
+/// (bilinear) between knots, constant beyond the ends.
+double evaluate_driver(const CorrectiveDriver& driver, const JointAngles& angles);
 /// Hat functions of `knots` at `angle` (the piecewise-linear basis: out[k] is 1 at knot k, 0 at
 /// the others; constant beyond the ends). `out` has knots.size() entries.
 void knot_hats(const std::vector<double>& knots, double angle, std::span<double> out);

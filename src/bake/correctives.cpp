@@ -4,29 +4,29 @@
 #include <algorithm>
 #include <cmath>
 
+
 namespace handrig {
 namespace {
 
-/// A driver being fitted: one DOF, or two of one joint (a grid).
+/// A driver being fitted: one DOF, or two (of one joint or of two) on a grid.
 struct DriverSpec {
-  int joint;
-  std::vector<int> dofs;                   // 1 or 2
+  std::vector<std::pair<int, int>> dofs;   // (joint, dof): 1 or 2
   std::vector<std::vector<double>> knots;  // per DOF
   std::size_t features() const { return dofs.size() == 1 ? knots[0].size() : knots[0].size() * knots[1].size(); }
   /// The hats (products of two on a grid) at `angles`.
-  std::vector<double> raw(const std::array<double, 2>& a) const {
+  std::vector<double> raw(const JointAngles& a) const {
     std::vector<double> h(knots[0].size());
-    knot_hats(knots[0], a[dofs[0]], h);
+    knot_hats(knots[0], a[dofs[0].first][dofs[0].second], h);
     if (dofs.size() == 1) return h;
     std::vector<double> g(knots[1].size()), f(h.size() * g.size());
-    knot_hats(knots[1], a[dofs[1]], g);
+    knot_hats(knots[1], a[dofs[1].first][dofs[1].second], g);
     for (std::size_t i = 0; i < h.size(); ++i)
       for (std::size_t k = 0; k < g.size(); ++k) f[i * g.size() + k] = h[i] * g[k];
     return f;
   }
-  /// The basis at `angles` minus the basis at rest, into out[0 .. features()).
-  void basis(const std::array<double, 2>& angles, double* out) const {
-    const std::vector<double> f = raw(angles), f0 = raw({0.0, 0.0});
+  /// The basis at `angles` minus the basis at rest (`rest`), into out[0 .. features()).
+  void basis(const JointAngles& angles, const JointAngles& rest, double* out) const {
+    const std::vector<double> f = raw(angles), f0 = raw(rest);
     for (std::size_t i = 0; i < f.size(); ++i) out[i] = f[i] - f0[i];
   }
 };
@@ -41,8 +41,17 @@ std::vector<double> dof_knots(const Dof& dof, int count) {
   return knots;
 }
 
+std::vector<int> moving_dofs(const Skeleton& s, int j) {
+  std::vector<int> moving;
+  for (std::size_t d = 0; d < s.joint(j).dofs.size(); ++d)
+    if (s.joint(j).dofs[d].max > s.joint(j).dofs[d].min) moving.push_back(static_cast<int>(d));
+  return moving;
+}
+
 /// The region's joint and its parent drive through a grid of their two DOFs (where they have
-/// two), its children and siblings through one table per DOF.
+/// two), its children and siblings through one table per DOF, and each of its neighbours
+/// (neighbour_joints: the joint of the digit beside it) through one table per DOF and a grid of
+/// its first DOF with the joint's first (what two fingers' bends do together at the web).
 std::vector<DriverSpec> region_drivers(const Skeleton& s, int joint, int knot_count) {
   const int parent = s.joint(joint).parent;
   std::vector<std::pair<int, bool>> joints{{joint, true}};  // (joint, as a grid)
@@ -50,16 +59,23 @@ std::vector<DriverSpec> region_drivers(const Skeleton& s, int joint, int knot_co
   for (std::size_t j = 0; j < s.size(); ++j)
     if (static_cast<int>(j) != joint && (s.joint(j).parent == joint || (parent >= 0 && s.joint(j).parent == parent)))
       joints.push_back({static_cast<int>(j), false});
+  const std::vector<int> neighbours = neighbour_joints(s, joint);
+  for (const int k : neighbours) joints.push_back({k, false});
+  const auto knots = [&](int j, int d) { return dof_knots(s.joint(j).dofs[d], knot_count); };
   std::vector<DriverSpec> out;
   for (const auto& [j, grid] : joints) {
-    std::vector<int> moving;
-    for (std::size_t d = 0; d < s.joint(j).dofs.size(); ++d)
-      if (s.joint(j).dofs[d].max > s.joint(j).dofs[d].min) moving.push_back(static_cast<int>(d));
+    const std::vector<int> moving = moving_dofs(s, j);
     if (grid && moving.size() == 2) {
-      out.push_back({j, moving, {dof_knots(s.joint(j).dofs[moving[0]], knot_count), dof_knots(s.joint(j).dofs[moving[1]], knot_count)}});
+      out.push_back({{{j, moving[0]}, {j, moving[1]}}, {knots(j, moving[0]), knots(j, moving[1])}});
       continue;
     }
-    for (const int d : moving) out.push_back({j, {d}, {dof_knots(s.joint(j).dofs[d], knot_count)}});
+    for (const int d : moving) out.push_back({{{j, d}}, {knots(j, d)}});
+  }
+  const std::vector<int> mine = moving_dofs(s, joint);
+  for (const int k : neighbours) {
+    const std::vector<int> theirs = moving_dofs(s, k);
+    if (mine.empty() || theirs.empty()) continue;
+    out.push_back({{{joint, mine[0]}, {k, theirs[0]}}, {knots(joint, mine[0]), knots(k, theirs[0])}});
   }
   return out;
 }
@@ -68,21 +84,45 @@ struct Component {
   int region;
   double energy;  // sigma^2
   int index;      // in the region's eigen order
+  double peak;    // the most of it at one vertex: max_i sigma^2 |v_i|^2, which ranks it
 };
 
 }  // namespace
+
+std::vector<int> neighbour_joints(const Skeleton& s, int joint) {
+  const int parent = s.joint(joint).parent;
+  const int grandparent = parent >= 0 ? s.joint(parent).parent : -1;
+  if (grandparent < 0) return {};
+  std::vector<std::pair<double, int>> cousins;
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    const int p = s.joint(k).parent;
+    if (p < 0 || p == parent || s.joint(p).parent != grandparent) continue;
+    cousins.push_back({glm::distance(s.joint(k).center, s.joint(joint).center), static_cast<int>(k)});
+  }
+  std::sort(cousins.begin(), cousins.end());
+  std::vector<int> out;
+  for (const auto& [d, k] : cousins)
+    if (d <= 1.5 * cousins.front().first) out.push_back(k);
+  return out;
+}
 
 std::vector<int> corrective_regions(const Skeleton& skeleton, const BakedWeights& weights) {
   const std::size_t V = weights.vertex_count(), n = weights.influences;
   const int root = skeleton.order().front();
   std::vector<int> out(V, root);
   for (std::size_t v = 0; v < V; ++v) {
+    int heaviest = -1;  // the joint of the largest weight
+    double most = 0;
+    for (std::size_t k = 0; k < n; ++k)
+      if (weights.joints[v * n + k] >= 0 && weights.weights[v * n + k] > most)
+        heaviest = weights.joints[v * n + k], most = weights.weights[v * n + k];
     int best = -1;
     double best_weight = 0;
     for (std::size_t k = 0; k < n; ++k) {
       const int j = weights.joints[v * n + k];
       const double w = weights.weights[v * n + k];
       if (j < 0 || w < 0.02) continue;
+      if (!skeleton.is_ancestor(j, heaviest) && !skeleton.is_ancestor(heaviest, j)) continue;  // another digit's
       if (best < 0 || skeleton.depth(j) > skeleton.depth(best) || (skeleton.depth(j) == skeleton.depth(best) && w > best_weight))
         best = j, best_weight = w;
     }
@@ -118,10 +158,14 @@ std::vector<Corrective> fit_correctives(const CorrectiveFitInput& in) {
     const Eigen::VectorXd& values = eigen[j].eigenvalues();  // increasing
     for (int c = 0; c < std::min<int>(in.count, static_cast<int>(S)); ++c) {
       const int index = static_cast<int>(S) - 1 - c;
-      if (values(index) > 0) components.push_back({static_cast<int>(j), values(index), index});
+      if (!(values(index) > 0)) continue;
+      const Eigen::VectorXd d = X.transpose() * eigen[j].eigenvectors().col(index);  // sigma times the unit direction
+      double peak = 0;
+      for (Eigen::Index i = 0; i + 2 < d.size(); i += 3) peak = std::max(peak, d.segment<3>(i).squaredNorm());
+      components.push_back({static_cast<int>(j), values(index), index, peak});
     }
   }
-  std::sort(components.begin(), components.end(), [](const Component& a, const Component& b) { return a.energy > b.energy; });
+  std::sort(components.begin(), components.end(), [](const Component& a, const Component& b) { return a.peak > b.peak; });
   double total = 0;
   for (const Component& c : components) total += c.energy;
   std::erase_if(components, [&](const Component& c) { return c.energy < 1e-12 * total; });
@@ -139,10 +183,11 @@ std::vector<Corrective> fit_correctives(const CorrectiveFitInput& in) {
     for (const DriverSpec& d : drivers) p += d.features();
     Eigen::MatrixXd F(S, p);
     std::vector<double> row(p);
+    const JointAngles rest = s.rest_angles();
     for (std::size_t q = 0; q < S; ++q) {
       std::size_t col = 0;
       for (const DriverSpec& d : drivers) {
-        d.basis(poses[q][d.joint], row.data() + col);
+        d.basis(poses[q], rest, row.data() + col);
         col += d.features();
       }
       for (std::size_t c = 0; c < p; ++c) F(q, c) = row[c];
@@ -169,13 +214,14 @@ std::vector<Corrective> fit_correctives(const CorrectiveFitInput& in) {
       std::size_t col = 0;
       for (const DriverSpec& d : drivers) {
         const std::size_t n = d.features();
-        const std::vector<double> f0 = d.raw({0.0, 0.0});
+        const std::vector<double> f0 = d.raw(rest);
         double shift = 0;
         for (std::size_t k = 0; k < n; ++k) shift += theta(col + k) * f0[k];
-        CorrectiveDriver driver{d.joint, d.dofs[0], d.knots[0], {}};
+        CorrectiveDriver driver{d.dofs[0].first, d.dofs[0].second, d.knots[0], {}};
         if (d.dofs.size() == 2) {
-          driver.dof2 = d.dofs[1];
+          driver.dof2 = d.dofs[1].second;
           driver.angles2 = d.knots[1];
+          if (d.dofs[1].first != d.dofs[0].first) driver.joint2 = d.dofs[1].first;
         }
         for (std::size_t k = 0; k < n; ++k) driver.values.push_back(theta(col + k) - shift);
         col += n;

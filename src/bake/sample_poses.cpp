@@ -53,6 +53,17 @@ std::vector<JointAngles> sample_poses(const Skeleton& skeleton, int random_count
         out.push_back(p);
       }
     }
+  for (int j = 0; j < n; ++j) {  // a joint's two DOFs together, across the grid of their ranges
+      const std::vector<Dof>& dofs = skeleton.joint(j).dofs;
+      if (dofs.size() != 2) continue;
+      for (const double a : {dofs[0].min, dofs[0].min / 2, dofs[0].max / 2, dofs[0].max})
+        for (const double b : {dofs[1].min, dofs[1].min / 2, dofs[1].max / 2, dofs[1].max}) {
+          if (a == 0 || b == 0) continue;
+          JointAngles p = skeleton.rest_angles();
+          p[j] = {a, b};
+          out.push_back(p);
+        }
+    }
   for (int j = 0; j < n; ++j)
     if (skeleton.joint(j).parent >= 0) add_corners(skeleton, skeleton.joint(j).parent, j, out);
   for (int j = 0; j < n; ++j)

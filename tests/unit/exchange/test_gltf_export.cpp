@@ -9,6 +9,7 @@
 #include <map>
 #include <set>
 
+#include "bake/bake_json.h"
 #include "bake/sample_poses.h"
 #include "dffd/box3.h"
 #include "dffd/error.h"
@@ -167,6 +168,41 @@ TEST_F(FingerExport, AStepAnimationIsExactAtEveryInstantNotOnlyAtFrames) {
     const std::vector<Eigen::Vector3d> posed = testing::pose_gltf_skin(skin_, angles_at(steps_, t));
     for (std::size_t v = 0; v < posed.size(); ++v)
       ASSERT_LT((animated[v] - posed[v]).norm() / kScale, 1e-5 * box_.diagonal()) << "time " << t << " vertex " << v;
+  }
+}
+
+TEST_F(FingerExport, ATableOverTwoJointsReadsBackFromTheFile) {
+  BakedSkin skin = result_.bake.skin;
+  ASSERT_FALSE(skin.correctives.empty());
+  CorrectiveDriver d;  // pip's flex with mcp's abduct, 0 at rest
+  d.joint = *skeleton().find("pip");
+  d.dof = 0;
+  d.angles = {0, 55, 110};
+  d.joint2 = *skeleton().find("mcp");
+  d.dof2 = 1;
+  d.angles2 = {-20, 0, 20};
+  d.values = {0.2, 0, -0.1, 0.3, 0.1, -0.2, 0.5, 0.4, 0.6};
+  skin.correctives[0].drivers.push_back(d);
+  GltfExport scene;
+  scene.mesh = &loaded_.mesh;
+  scene.skeleton = &skeleton();
+  scene.scale = kScale;
+  scene.weights = {skin.weights.influences, skin.weights.joints, skin.weights.weights};
+  const std::vector<std::string> names = corrective_names(skin, skeleton());
+  for (std::size_t t = 0; t < skin.correctives.size(); ++t)
+    scene.targets.push_back({names[t], skin.correctives[t].vertices, skin.correctives[t].deltas});
+  scene.node_extras_json = corrective_extras_json(skin, skeleton());
+  EXPECT_NE(scene.node_extras_json.find(R"("joint":"pip","dof":"flex","angles":[0.0,55.0,110.0],"joint2":"mcp","dof2":"abduct")"),
+            std::string::npos);
+  write_gltf(path("two.glb"), scene);
+  const testing::GltfSkin file = testing::read_gltf_skin(path("two.glb"));
+  std::vector<glm::dvec3> ours(loaded_.mesh.vertex_count());
+  for (const JointAngles& pose : random_poses(skeleton(), 6, 7)) {
+    evaluate_baked_skin(skin, loaded_.mesh.positions, skeleton(), pose, true, ours);
+    const std::vector<Eigen::Vector3d> theirs = testing::pose_gltf_skin(file, skin_angles(pose));
+    for (std::size_t v = 0; v < ours.size(); ++v)
+      ASSERT_LT((theirs[v] / kScale - Eigen::Vector3d(ours[v].x, ours[v].y, ours[v].z)).norm(), 1e-5 * box_.diagonal()) << v;
+    EXPECT_NE(corrective_weight(skin.correctives[0], pose), corrective_weight(result_.bake.skin.correctives[0], pose));  // it counts
   }
 }
 
