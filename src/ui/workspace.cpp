@@ -245,13 +245,14 @@ void Workspace::export_gltf(const std::string& path) {
   options.correctives = dialogs.gltf_export.correctives;
   const double mm_per_unit = 10 * centimetres_per_unit(state().rig().units);
   options.scale = (dialogs.gltf_export.metres ? 0.01 : 1.0) * mm_per_unit / 10;
+  if (!animation.tracks.empty()) options.animations.push_back({stem_of(state().document().path), animation});  // the timeline's
   start_work("export " + file_name(path), [rig = state().rig(), mesh = state().mesh(), path, options, mm_per_unit](WorkProgress& progress) mutable -> Action {
     options.progress = [&progress](double fraction, const std::string& stage) { progress.set(stage, fraction); };
     const RigExportResult result = export_rig_gltf(rig, mesh, path, options);
     const BakeReport& r = result.bake.report;
     char text[256];
-    std::snprintf(text, sizeof text, "exported %s: error against the DFFD (mean / worst, mm) LBS %.3f / %.3f, with %zu correctives %.3f / %.3f",
-                  path.c_str(), r.fitted.mean * mm_per_unit, r.fitted.worst * mm_per_unit, result.bake.skin.correctives.size(),
+    std::snprintf(text, sizeof text, "exported %s (%d animation%s): error against the DFFD (mean / worst, mm) LBS %.3f / %.3f, with %zu correctives %.3f / %.3f",
+                  path.c_str(), result.animations, result.animations == 1 ? "" : "s", r.fitted.mean * mm_per_unit, r.fitted.worst * mm_per_unit, result.bake.skin.correctives.size(),
                   r.corrected.mean * mm_per_unit, r.corrected.worst * mm_per_unit);
     return [status = std::string(text)](Workspace& w) { w.note(status); };
   });
