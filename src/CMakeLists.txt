@@ -17,7 +17,7 @@ target_compile_definitions(handrig_mesh PRIVATE _USE_MATH_DEFINES)
 handrig_use_cgal(handrig_mesh)
 
 handrig_library(handrig_rig rig)
-target_link_libraries(handrig_rig PUBLIC handrig_dffd handrig_mesh PRIVATE nlohmann_json::nlohmann_json Eigen3::Eigen)
+target_link_libraries(handrig_rig PUBLIC handrig_dffd handrig_mesh PRIVATE nlohmann_json::nlohmann_json Eigen3::Eigen TBB::tbb)
 
 # What engines run, fitted to the DFFD: LBS weights and pose correctives.
 handrig_library(handrig_bake bake)

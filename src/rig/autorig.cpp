@@ -53,7 +53,7 @@ class Builder {
         air_gaps_[v] = 2 * spacing_;
   }
 
-  Rig build(const std::string& mesh_path);
+  AutorigResult build(const std::string& mesh_path);
 
  private:
   int root() const { return skeleton_.order().front(); }
@@ -234,7 +234,7 @@ void Builder::add_inflation_points(std::vector<Wrinkle>& wrinkles) {
   }
 }
 
-Rig Builder::build(const std::string& mesh_path) {
+AutorigResult Builder::build(const std::string& mesh_path) {
   no_spawn_.assign(mesh_.triangles.size(), false);
   Rig rig;
   rig.mesh_path = mesh_path;
@@ -297,7 +297,10 @@ Rig Builder::build(const std::string& mesh_path) {
   }
   rig.points = points_;
   rig.wrinkles = std::move(wrinkles);
-  return rig;
+  AutorigResult out{std::move(rig), {}};
+  if (options_.repair_rounds > 0)
+    out.repair = repair_crossing_links(out.rig, mesh_.positions, bones_.owner, options_.repair_step * length_, options_.repair_rounds);
+  return out;
 }
 
 const std::vector<std::string>& needed_joints() {
@@ -358,17 +361,22 @@ void check_skeleton_for_autorig(const Mesh& mesh, const Skeleton& skeleton) {
   }
 }
 
-Rig autorig(const Mesh& mesh, const Skeleton& skeleton, const std::string& mesh_path, const AutorigOptions& options) {
+AutorigResult autorig_with_report(const Mesh& mesh, const Skeleton& skeleton, const std::string& mesh_path, const AutorigOptions& options) {
   check_skeleton_for_autorig(mesh, skeleton);
   const Skeleton ordered = canonical_order(skeleton);
   const VertexWeld weld = weld_equal_positions(mesh.positions);
   if (weld.identity()) return Builder(mesh, ordered, options).build(mesh_path);
   // Seams split by the file's uvs or normals: rigged on the welded skin, constraint points bound to
   // each place's first copy in the file.
-  Rig rig = Builder(welded_mesh(mesh, weld), ordered, options).build(mesh_path);
-  for (RigPoint& p : rig.points)
+  AutorigResult out = Builder(welded_mesh(mesh, weld), ordered, options).build(mesh_path);
+  for (RigPoint& p : out.rig.points)
     if (p.vertex) p.vertex = weld.first[*p.vertex];
-  return rig;
+  for (RepairedLink& r : out.repair.added) r.vertex = weld.first[r.vertex];
+  return out;
+}
+
+Rig autorig(const Mesh& mesh, const Skeleton& skeleton, const std::string& mesh_path, const AutorigOptions& options) {
+  return autorig_with_report(mesh, skeleton, mesh_path, options).rig;
 }
 
 }  // namespace handrig

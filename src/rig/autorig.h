@@ -5,10 +5,12 @@
 // an inflation point on the flexor side — and the metacarpal wrinkles, which take the wrist's
 // axis and share the points between neighbouring metacarpals; dense layers of points in the gaps
 // between the digits keep one finger's bend from moving the others.
+#include <functional>
 #include <map>
 #include <string>
 
 #include "mesh/mesh.h"
+#include "rig/autorig_repair.h"
 #include "rig/rig.h"
 
 namespace handrig {
@@ -41,6 +43,18 @@ struct AutorigOptions {
   /// The digits' tips where a file has tip joints (`index_tip`, ..., `thumb_tip`, mesh units): each
   /// shapes its last segment (bone_layout) instead of the skin found along the segment before.
   std::map<std::string, glm::dvec3> tips;
+  /// Rounds of the repair pass after the freeze (autorig_repair.h), each adding points up to
+  /// `repair_step` (a fraction of the length) from a linked vertex towards the far point. 0: none.
+  int repair_rounds = 6;
+  double repair_step = 0.0175;
+  /// Called now and then from the calling thread with the share done (0 to 1) and the stage's name.
+  std::function<void(double, const std::string&)> progress;
+};
+
+/// A rig and what the repair pass did to it.
+struct AutorigResult {
+  Rig rig;
+  RepairResult repair;  ///< the points it added (ids in `rig`), the links before and after
 };
 
 /// Rigs `mesh` (rest pose; `mesh_path` is stored in the rig as written) with `skeleton`, whose
@@ -55,5 +69,8 @@ struct AutorigOptions {
 void check_skeleton_for_autorig(const Mesh& mesh, const Skeleton& skeleton);
 
 Rig autorig(const Mesh& mesh, const Skeleton& skeleton, const std::string& mesh_path, const AutorigOptions& options = {});
+/// The same, with the repair pass's report (its vertices are the file's: each place's first copy).
+AutorigResult autorig_with_report(const Mesh& mesh, const Skeleton& skeleton, const std::string& mesh_path,
+                                  const AutorigOptions& options = {});
 
 }  // namespace handrig

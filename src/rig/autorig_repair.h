@@ -1,0 +1,58 @@
+#pragma once
+// The auto-rig's repair pass: after the freeze, every skin vertex whose natural neighbours (the
+// frozen deformer's rows) include a point that does not move with the vertex's segment — a point
+// of another digit, of a segment two or more joints away, a point that stays still or a cage corner
+// under a moving segment — gets a point of its own segment on the way to that point, which cuts the
+// link; the rows are re-frozen locally and the search repeats.
+#include <span>
+#include <string>
+#include <vector>
+
+#include "dffd/deformer.h"
+#include "rig/posing.h"
+#include "rig/rig.h"
+
+namespace handrig {
+
+/// A vertex and a node of its row that do not belong together (node: the Deformer's numbering,
+/// cage corners first).
+struct CrossingLink {
+  int vertex;
+  int node;
+};
+
+/// Whether a vertex of the bone of joint `owner` (-1: below the root, which nothing moves) may take
+/// weight from a point moved by `joints` (empty: a point that stays still or a cage corner): one of
+/// them is the owner, its parent or a child, or both are metacarpals of the palm (children of the
+/// root other than the thumb's, `thumb_metacarpal`).
+bool link_allowed(const Skeleton& skeleton, int owner, std::span<const int> joints, const std::string& thumb_metacarpal = "thumb_cmc");
+
+/// The links of `deformer`'s rows (frozen from `rig`'s points, with motions `motions`) that are not
+/// allowed, for free vertices with owners `owner` (per vertex, bone_layout.h), by vertex then node.
+/// In parallel.
+std::vector<CrossingLink> crossing_links(const Rig& rig, const PointMotions& motions, const Deformer& deformer,
+                                         std::span<const int> owner);
+
+/// A point the repair pass added, and the link it was put in to cut.
+struct RepairedLink {
+  int point_id;       ///< the new point's id in the rig
+  std::string joint;  ///< the joint that moves it ("" : it stays still with the forearm)
+  int vertex;         ///< the vertex whose link it cuts
+  int cut_point;      ///< the id of the point on the other end, or -1 for a cage corner
+};
+
+struct RepairResult {
+  std::vector<RepairedLink> added;
+  std::size_t links_before = 0, links_after = 0;  ///< crossing links before the pass and after it
+  int rounds = 0;
+};
+
+/// Repairs `rig` (rest skin `rest`, V vertices, closed and welded; `owner` per vertex) in place:
+/// up to `max_rounds` rounds of freeze, find crossing links, add for each linked vertex x and far
+/// point p a standard point at x + min(|p - x| / 2, `step`) towards p, moved with x's bone (among
+/// its joint's wrinkle's influenced points; in no wrinkle below the root), none within half its
+/// step of another added in the same round. `step` in mesh units (> 0). `threads` as the Deformer's.
+RepairResult repair_crossing_links(Rig& rig, std::span<const glm::dvec3> rest, std::span<const int> owner, double step,
+                                   int max_rounds = 6, int threads = 0);
+
+}  // namespace handrig
