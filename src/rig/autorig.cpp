@@ -299,7 +299,7 @@ AutorigResult Builder::build(const std::string& mesh_path) {
   rig.wrinkles = std::move(wrinkles);
   AutorigResult out{std::move(rig), {}};
   if (options_.repair_rounds > 0)
-    out.repair = repair_crossing_links(out.rig, mesh_.positions, bones_.owner, options_.repair_step * length_, options_.repair_rounds);
+    out.repair = repair_crossing_links(out.rig, mesh_.positions, bones_, options_.repair_step * length_, options_.repair_rounds);
   return out;
 }
 

@@ -1,6 +1,7 @@
 #include "rig/autorig_repair.h"
 
 #include <algorithm>
+#include <optional>
 
 #include <tbb/parallel_for.h>
 
@@ -35,8 +36,25 @@ bool link_allowed(const Skeleton& skeleton, int owner, std::span<const int> join
   return std::any_of(joints.begin(), joints.end(), one);
 }
 
+std::vector<char> beyond_the_webs(std::span<const glm::dvec3> rest, const Skeleton& skeleton, const BoneLayout& bones) {
+  std::vector<char> out(rest.size(), 0);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rest.size(), 4096), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t v = r.begin(); v < r.end(); ++v) {
+      const int o = bones.owner[v];
+      if (o < 0 || skeleton.depth(o) < 2) continue;
+      if (skeleton.depth(o) >= 3) {
+        out[v] = 1;
+        continue;
+      }
+      const glm::dvec3 c = skeleton.joint(o).center, d = bones.tips[o] - c;
+      out[v] = glm::dot(rest[v] - c, d) > 0.5 * glm::dot(d, d);
+    }
+  });
+  return out;
+}
+
 std::vector<CrossingLink> crossing_links(const Rig& rig, const PointMotions& motions, const Deformer& deformer,
-                                         std::span<const int> owner) {
+                                         std::span<const int> owner, std::span<const char> checked) {
   const std::vector<std::vector<int>> joints = point_joints(motions);
   const int cage = deformer.cage_count();
   const int vertices = static_cast<int>(deformer.vertex_count());
@@ -48,7 +66,7 @@ std::vector<CrossingLink> crossing_links(const Rig& rig, const PointMotions& mot
   std::vector<char> flagged(vertices, 0);
   tbb::parallel_for(tbb::blocked_range<int>(0, vertices, 4096), [&](const tbb::blocked_range<int>& r) {
     for (int v = r.begin(); v < r.end(); ++v) {
-      if (deformer.binding(v) != VertexBinding::Free) continue;
+      if (deformer.binding(v) != VertexBinding::Free || (!checked.empty() && !checked[v])) continue;
       for (const NeighborWeight& n : deformer.row(v))
         if (n.u > 0 && bad(v, n.id)) {
           flagged[v] = 1;
@@ -64,21 +82,24 @@ std::vector<CrossingLink> crossing_links(const Rig& rig, const PointMotions& mot
   return links;
 }
 
-RepairResult repair_crossing_links(Rig& rig, std::span<const glm::dvec3> rest, std::span<const int> owner, double step,
+RepairResult repair_crossing_links(Rig& rig, std::span<const glm::dvec3> rest, const BoneLayout& bones, double step,
                                    int max_rounds, int threads) {
   if (!(step > 0)) throw InputError("repair_crossing_links: the step must be positive");
   DffdOptions options = rig.dffd;
   options.threads = threads;
-  Deformer deformer(rest, rig.control_points(), options);
+  const std::span<const int> owner = bones.owner;
+  const std::vector<char> checked = beyond_the_webs(rest, rig.skeleton, bones);
+  std::optional<Deformer> deformer;
+  deformer.emplace(rest, rig.control_points(), options);
   RepairResult result;
-  const int cage = deformer.cage_count();
+  const int cage = deformer->cage_count();
   const auto wrinkle_of = [&](int j) -> Wrinkle* {
     const auto w = std::find_if(rig.wrinkles.begin(), rig.wrinkles.end(), [&](const Wrinkle& w) { return w.joint == rig.skeleton.joint(j).name; });
     return w == rig.wrinkles.end() ? nullptr : &*w;
   };
   for (int round = 0; round < max_rounds; ++round) {
     const PointMotions motions = assign_point_motions(rig);
-    const std::vector<CrossingLink> links = crossing_links(rig, motions, deformer, owner);
+    const std::vector<CrossingLink> links = crossing_links(rig, motions, *deformer, owner, checked);
     if (round == 0) result.links_before = links.size();
     result.links_after = links.size();
     if (links.empty()) break;
@@ -90,7 +111,7 @@ RepairResult repair_crossing_links(Rig& rig, std::span<const glm::dvec3> rest, s
     std::vector<RigPoint> points;
     for (const CrossingLink& link : links) {
       const glm::dvec3 x = rest[link.vertex];
-      const glm::dvec3 d = deformer.nodes()[link.node] - x;
+      const glm::dvec3 d = deformer->nodes()[link.node] - x;
       const double far = glm::length(d);
       if (!(far > 0)) continue;
       const double s = std::min(0.5 * far, step);
@@ -105,16 +126,14 @@ RepairResult repair_crossing_links(Rig& rig, std::span<const glm::dvec3> rest, s
                             link.node < cage ? -1 : rig.points[link.node - cage].id});
     }
     for (std::size_t k = 0; k < points.size(); ++k) {
-      try {
-        deformer.insert_control_point({points[k].position, points[k].kind, points[k].weight, {}});
-      } catch (const InputError&) {
-        continue;  // a place DFFD cannot take (on another point): the next round finds the link again
-      }
       rig.points.push_back(points[k]);
       if (const int o = owner[this_round[k].vertex]; o >= 0) wrinkle_of(o)->influenced_points.push_back(points[k].id);
       result.added.push_back(this_round[k]);
     }
-    if (round + 1 == max_rounds) result.links_after = crossing_links(rig, assign_point_motions(rig), deformer, owner).size();
+    // One freeze a round: as fast as thousands of local edits on a small mesh, much faster on a big one.
+    deformer.reset();
+    deformer.emplace(rest, rig.control_points(), options);
+    if (round + 1 == max_rounds) result.links_after = crossing_links(rig, assign_point_motions(rig), *deformer, owner, checked).size();
   }
   return result;
 }

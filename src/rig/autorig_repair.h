@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "dffd/deformer.h"
+#include "rig/bone_layout.h"
 #include "rig/posing.h"
 #include "rig/rig.h"
 
@@ -27,11 +28,18 @@ struct CrossingLink {
 /// root other than the thumb's, `thumb_metacarpal`).
 bool link_allowed(const Skeleton& skeleton, int owner, std::span<const int> joints, const std::string& thumb_metacarpal = "thumb_cmc");
 
+/// Per vertex of `rest`, whether it lies on a digit beyond its web: on a phalanx two or more joints
+/// below the root, or on the outer half of the bone of a joint one below a metacarpal (the proximal
+/// phalanges, the thumb's). The palm and the webs, where the skin of neighbouring digits meets and
+/// stretches between them, are left out: points of one digit cutting the links there crowd the
+/// crease and turn faces over when both bend.
+std::vector<char> beyond_the_webs(std::span<const glm::dvec3> rest, const Skeleton& skeleton, const BoneLayout& bones);
+
 /// The links of `deformer`'s rows (frozen from `rig`'s points, with motions `motions`) that are not
-/// allowed, for free vertices with owners `owner` (per vertex, bone_layout.h), by vertex then node.
-/// In parallel.
+/// allowed, for free vertices with owners `owner` (per vertex, bone_layout.h) where `checked` (per
+/// vertex; empty: all), by vertex then node. In parallel.
 std::vector<CrossingLink> crossing_links(const Rig& rig, const PointMotions& motions, const Deformer& deformer,
-                                         std::span<const int> owner);
+                                         std::span<const int> owner, std::span<const char> checked = {});
 
 /// A point the repair pass added, and the link it was put in to cut.
 struct RepairedLink {
@@ -47,12 +55,12 @@ struct RepairResult {
   int rounds = 0;
 };
 
-/// Repairs `rig` (rest skin `rest`, V vertices, closed and welded; `owner` per vertex) in place:
-/// up to `max_rounds` rounds of freeze, find crossing links, add for each linked vertex x and far
+/// Repairs `rig` (rest skin `rest`, V vertices, closed and welded; `bones` its layout) in place:
+/// up to `max_rounds` rounds of freeze, find crossing links beyond the webs, add for each linked vertex x and far
 /// point p a standard point at x + min(|p - x| / 2, `step`) towards p, moved with x's bone (among
 /// its joint's wrinkle's influenced points; in no wrinkle below the root), none within half its
 /// step of another added in the same round. `step` in mesh units (> 0). `threads` as the Deformer's.
-RepairResult repair_crossing_links(Rig& rig, std::span<const glm::dvec3> rest, std::span<const int> owner, double step,
+RepairResult repair_crossing_links(Rig& rig, std::span<const glm::dvec3> rest, const BoneLayout& bones, double step,
                                    int max_rounds = 6, int threads = 0);
 
 }  // namespace handrig

@@ -86,7 +86,8 @@ PoseMeasures measure_pose(const RigDeformer& deformer, const Mesh& mesh, const B
     }
   }
 
-  for (const auto& t : mesh.triangles) {
+  for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
+    const auto& t = mesh.triangles[f];
     const glm::dvec3 n = glm::cross(x[t[1]] - x[t[0]], x[t[2]] - x[t[0]]);
     if (glm::length(n) == 0) continue;
     ++m.faces;
@@ -103,6 +104,7 @@ PoseMeasures measure_pose(const RigDeformer& deformer, const Mesh& mesh, const B
       crease = crease || glm::distance(centre, s.joint(j).center) < radius;
     }
     m.flipped_away += !crease;
+    if (!crease) m.away_faces.push_back(static_cast<int>(f));
   }
   return m;
 }

@@ -17,6 +17,7 @@ struct PoseMeasures {
   double rigidity = 0;   ///< worst vertex of a carried segment, away from its joints, off its rigid motion
   int flipped = 0;       ///< faces turned over against the rest normal turned by its bone
   int flipped_away = 0;  ///< of those, faces away from the bent joints' creases
+  std::vector<int> away_faces;  ///< their triangle indices
   int faces = 0;
   int non_finite = 0;
 };
