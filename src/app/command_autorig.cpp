@@ -66,14 +66,26 @@ int run_autorig(std::span<const std::string> args) {
   const std::string relative = fs::absolute(mesh_file).lexically_relative(out_folder).string();
   AutorigOptions rig_options;
   rig_options.tips = hand.tips;
-  Rig rig;
+  int shown = -1;
+  rig_options.progress = [&shown, start](double done, const std::string& stage) {
+    const int percent = static_cast<int>(done * 100);
+    if (percent == shown) return;
+    shown = percent;
+    const int bar = percent * 30 / 100;
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::fprintf(stderr, "\r[%.*s%*s] %3d%% %-22s %6.1f s", bar, "##############################", 30 - bar, "", percent, stage.c_str(), elapsed);
+    if (percent >= 100) std::fprintf(stderr, "\n");
+    std::fflush(stderr);
+  };
+  AutorigResult result;
   try {
-    rig = autorig(hand.mesh, hand.skeleton, relative.empty() ? fs::absolute(mesh_file).string() : relative, rig_options);
+    result = autorig_with_report(hand.mesh, hand.skeleton, relative.empty() ? fs::absolute(mesh_file).string() : relative, rig_options);
   } catch (const InputError& e) {
     // What autorig refuses is where the skeleton sits in the mesh, or which joints it has.
     const std::string source = options.skeleton ? *options.skeleton : mesh_file + ": " + hand.skeleton_from;
     throw InputError(source + ": cannot rig " + mesh_file + ": " + e.what());
   }
+  Rig& rig = result.rig;
   rig.mesh_name = options.mesh_name;
   rig.units = hand.info.units;
   rig.up_axis = hand.info.up_axis;
@@ -82,6 +94,12 @@ int run_autorig(std::span<const std::string> args) {
   save_rig(*out, rig);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
+  for (const RepairedLink& r : result.repair.added)
+    std::printf("repair: added point %d (moved by %s) at vertex %d, cutting its link to %s\n", r.point_id,
+                r.joint.empty() ? "none: the forearm" : r.joint.c_str(), r.vertex,
+                r.cut_point < 0 ? "a cage corner" : ("point " + std::to_string(r.cut_point)).c_str());
+  std::printf("repair: %zu crossing links beyond the webs, %zu points added in %d rounds, %zu links left\n", result.repair.links_before,
+              result.repair.added.size(), result.repair.rounds, result.repair.links_after);
   std::size_t counts[3] = {0, 0, 0};
   for (const RigPoint& p : rig.points) ++counts[static_cast<int>(p.kind)];
   std::printf("rigged %zu vertices with %zu joints, %zu wrinkles, %zu control points (%zu standard, %zu constraint, %zu inflation) in %.1f s: wrote %s\n",

@@ -25,7 +25,7 @@ class Builder {
         skeleton_(skeleton),
         options_(options),
         normals_(vertex_normals(mesh.positions, mesh.triangles)),
-        bones_(bone_layout(mesh.positions, skeleton, options.tips)) {
+        bones_((progress(0, "bones"), bone_layout(mesh.positions, skeleton, options.tips))) {
     children_.resize(skeleton.size());
     for (int j = 0; j < static_cast<int>(skeleton.size()); ++j)
       if (skeleton.joint(j).parent >= 0) children_[skeleton.joint(j).parent].push_back(j);
@@ -44,6 +44,7 @@ class Builder {
         shared_with_[v] = b;
     }
     digit_ = vertex_digits(skeleton, bones_);
+    progress(0.05, "gaps between digits");
     gaps_ = digit_gaps(mesh.positions, digit_, std::max(2 * spacing_, options.gap_layer_reach * length_));
     // Where the other digit lies along the skin (a web's crotch) rather than across air, there is no
     // gap to keep apart, and dense points pinned to the skin there only shear it when both bend.
@@ -56,6 +57,9 @@ class Builder {
   AutorigResult build(const std::string& mesh_path);
 
  private:
+  void progress(double done, const std::string& stage) const {
+    if (options_.progress) options_.progress(done, stage);
+  }
   int root() const { return skeleton_.order().front(); }
   int joint(const std::string& name) const {
     const std::optional<int> j = skeleton_.find(name);
@@ -235,6 +239,7 @@ void Builder::add_inflation_points(std::vector<Wrinkle>& wrinkles) {
 }
 
 AutorigResult Builder::build(const std::string& mesh_path) {
+  progress(0.15, "wrinkle lines");
   no_spawn_.assign(mesh_.triangles.size(), false);
   Rig rig;
   rig.mesh_path = mesh_path;
@@ -274,10 +279,14 @@ AutorigResult Builder::build(const std::string& mesh_path) {
     w.axis_from = "wrist";
     wrinkles.push_back(w);
   }
+  progress(0.25, "gap layers");
   add_gap_layers(wrinkles);  // first: the spawned points keep clear of the layers
+  progress(0.4, "inflation points");
   add_inflation_points(wrinkles);  // before the spawned points, which keep clear of their skin
+  progress(0.45, "spawned points");
   spawn_over({-1});  // the forearm stump: in no wrinkle, it anchors the skin below the wrist
   for (Wrinkle& w : wrinkles) {
+    progress(0.45 + 0.2 * static_cast<double>(&w - wrinkles.data()) / static_cast<double>(wrinkles.size()), "spawned points");
     const std::vector<int> spawned = spawn_over({joint(w.joint)});
     w.influenced_points.insert(w.influenced_points.end(), spawned.begin(), spawned.end());
   }
@@ -298,8 +307,10 @@ AutorigResult Builder::build(const std::string& mesh_path) {
   rig.points = points_;
   rig.wrinkles = std::move(wrinkles);
   AutorigResult out{std::move(rig), {}};
+  progress(0.65, "repair pass");
   if (options_.repair_rounds > 0)
     out.repair = repair_crossing_links(out.rig, mesh_.positions, bones_, options_.repair_step * length_, options_.repair_rounds);
+  progress(1.0, "done");
   return out;
 }
 

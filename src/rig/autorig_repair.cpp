@@ -87,10 +87,37 @@ RepairResult repair_crossing_links(Rig& rig, std::span<const glm::dvec3> rest, c
   if (!(step > 0)) throw InputError("repair_crossing_links: the step must be positive");
   DffdOptions options = rig.dffd;
   options.threads = threads;
-  const std::span<const int> owner = bones.owner;
-  const std::vector<char> checked = beyond_the_webs(rest, rig.skeleton, bones);
+  // Only the vertices beyond the webs are frozen, with the mesh's extreme vertices so that the cage
+  // (the box of the mesh and the points) is the one of the whole skin, and without the vertices
+  // bound to constraint points: their rows are what a freeze of the whole skin gives them.
+  const std::vector<char> beyond = beyond_the_webs(rest, rig.skeleton, bones);
+  std::vector<char> bound(rest.size(), 0);
+  for (const RigPoint& p : rig.points)
+    if (p.vertex && *p.vertex >= 0 && static_cast<std::size_t>(*p.vertex) < rest.size()) bound[*p.vertex] = 1;
+  std::vector<int> full_of;  // subset vertex -> vertex
+  std::vector<char> extreme(rest.size(), 0);
+  for (int a = 0; a < 3; ++a) {
+    const auto [lo, hi] = std::minmax_element(rest.begin(), rest.end(), [&](const glm::dvec3& p, const glm::dvec3& q) { return p[a] < q[a]; });
+    extreme[lo - rest.begin()] = extreme[hi - rest.begin()] = 1;
+  }
+  std::vector<glm::dvec3> sub_rest;
+  std::vector<int> owner;
+  std::vector<char> checked;
+  for (std::size_t v = 0; v < rest.size(); ++v)
+    if ((beyond[v] && !bound[v]) || extreme[v]) {
+      full_of.push_back(static_cast<int>(v));
+      sub_rest.push_back(rest[v]);
+      owner.push_back(bones.owner[v]);
+      checked.push_back(beyond[v] && !bound[v]);
+    }
+  const auto nodes_of = [&] {
+    std::vector<ControlPoint> controls = rig.control_points();
+    for (ControlPoint& c : controls)
+      if (c.vertex) c.vertex.reset(), c.kind = PointKind::Standard;
+    return controls;
+  };
   std::optional<Deformer> deformer;
-  deformer.emplace(rest, rig.control_points(), options);
+  deformer.emplace(sub_rest, nodes_of(), options);
   RepairResult result;
   const int cage = deformer->cage_count();
   const auto wrinkle_of = [&](int j) -> Wrinkle* {
@@ -110,7 +137,7 @@ RepairResult repair_crossing_links(Rig& rig, std::span<const glm::dvec3> rest, c
     std::vector<RepairedLink> this_round;
     std::vector<RigPoint> points;
     for (const CrossingLink& link : links) {
-      const glm::dvec3 x = rest[link.vertex];
+      const glm::dvec3 x = sub_rest[link.vertex];
       const glm::dvec3 d = deformer->nodes()[link.node] - x;
       const double far = glm::length(d);
       if (!(far > 0)) continue;
@@ -122,17 +149,17 @@ RepairResult repair_crossing_links(Rig& rig, std::span<const glm::dvec3> rest, c
       added.add(q);
       const int id = next_id++;
       points.push_back({id, PointKind::Standard, q, 1.0, {}, {}, {}});
-      this_round.push_back({id, o >= 0 ? rig.skeleton.joint(o).name : "", link.vertex,
+      this_round.push_back({id, o >= 0 ? rig.skeleton.joint(o).name : "", full_of[link.vertex],
                             link.node < cage ? -1 : rig.points[link.node - cage].id});
     }
     for (std::size_t k = 0; k < points.size(); ++k) {
       rig.points.push_back(points[k]);
-      if (const int o = owner[this_round[k].vertex]; o >= 0) wrinkle_of(o)->influenced_points.push_back(points[k].id);
+      if (const int o = bones.owner[this_round[k].vertex]; o >= 0) wrinkle_of(o)->influenced_points.push_back(points[k].id);
       result.added.push_back(this_round[k]);
     }
     // One freeze a round: as fast as thousands of local edits on a small mesh, much faster on a big one.
     deformer.reset();
-    deformer.emplace(rest, rig.control_points(), options);
+    deformer.emplace(sub_rest, nodes_of(), options);
     if (round + 1 == max_rounds) result.links_after = crossing_links(rig, assign_point_motions(rig), *deformer, owner, checked).size();
   }
   return result;

@@ -1,9 +1,12 @@
 #include "rig/digit_gap_layers.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numeric>
 #include <unordered_map>
+
+#include <tbb/parallel_for.h>
 
 #include "dffd/vertex_index.h"
 #include "mesh/mesh_queries.h"
@@ -40,20 +43,74 @@ std::vector<int> vertex_digits(const Skeleton& skeleton, const BoneLayout& bones
 
 DigitGaps digit_gaps(std::span<const glm::dvec3> positions, const std::vector<int>& digit, double cap) {
   DigitGaps gaps{std::vector<double>(positions.size(), cap), std::vector<int>(positions.size(), -1)};
-  std::vector<int> skin;  // digit skin vertices; the index's numbers refer to this list
-  std::vector<glm::dvec3> skin_positions;
+  // Each digit's skin in a dense grid of cubes a third of `cap` wide over the skin's box; a vertex
+  // looks at the other digits' cubes shell by shell outwards and stops once no nearer one can be.
+  std::vector<int> digits;
+  glm::dvec3 lo(INFINITY), hi(-INFINITY);
   for (std::size_t v = 0; v < positions.size(); ++v)
-    if (digit[v] >= 0) skin.push_back(static_cast<int>(v)), skin_positions.push_back(positions[v]);
-  const VertexIndex index(skin_positions);
-  std::vector<int> near;
-  for (const int v : skin) {
-    near.clear();
-    index.in_ball(positions[v], cap * cap, near);
-    for (const int k : near) {
-      const double d = glm::distance(positions[v], skin_positions[k]);
-      if (digit[skin[k]] != digit[v] && d < gaps.gap[v]) gaps.gap[v] = d, gaps.across[v] = skin[k];
+    if (digit[v] >= 0) {
+      lo = glm::min(lo, positions[v]), hi = glm::max(hi, positions[v]);
+      if (std::find(digits.begin(), digits.end(), digit[v]) == digits.end()) digits.push_back(digit[v]);
     }
-  }
+  if (digits.size() < 2 || !(cap > 0)) return gaps;
+  std::sort(digits.begin(), digits.end());
+  double cell = cap / 3;
+  const auto cells_along = [&](double c, int a) { return static_cast<long>(std::floor((hi[a] - lo[a]) / c)) + 1; };
+  while (cells_along(cell, 0) * cells_along(cell, 1) * cells_along(cell, 2) > (1L << 22)) cell *= 2;
+  const long n[3] = {cells_along(cell, 0), cells_along(cell, 1), cells_along(cell, 2)};
+  const long cells = n[0] * n[1] * n[2];
+  const auto coordinates = [&](const glm::dvec3& p) {
+    std::array<long, 3> c;
+    for (int a = 0; a < 3; ++a) c[a] = std::clamp(static_cast<long>(std::floor((p[a] - lo[a]) / cell)), 0L, n[a] - 1);
+    return c;
+  };
+  const auto slot = [&](std::size_t d, long cell_index) { return static_cast<long>(d) * cells + cell_index; };
+  const auto rank = [&](int d) { return static_cast<std::size_t>(std::lower_bound(digits.begin(), digits.end(), d) - digits.begin()); };
+  // Compressed lists: per (digit, cube) a range of vertices, in vertex order.
+  std::vector<int> start(digits.size() * cells + 1, 0), entries;
+  std::vector<long> slot_of(positions.size(), -1);
+  for (std::size_t v = 0; v < positions.size(); ++v)
+    if (digit[v] >= 0) {
+      const auto c = coordinates(positions[v]);
+      slot_of[v] = slot(rank(digit[v]), (c[0] * n[1] + c[1]) * n[2] + c[2]);
+      ++start[slot_of[v] + 1];
+    }
+  for (std::size_t k = 1; k < start.size(); ++k) start[k] += start[k - 1];
+  entries.resize(start.back());
+  std::vector<int> fill(start.begin(), start.end() - 1);
+  for (std::size_t v = 0; v < positions.size(); ++v)
+    if (slot_of[v] >= 0) entries[fill[slot_of[v]]++] = static_cast<int>(v);
+  const long shells = static_cast<long>(std::ceil(cap / cell));
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, positions.size(), 1024), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t v = r.begin(); v < r.end(); ++v) {
+      if (digit[v] < 0) continue;
+      const glm::dvec3& x = positions[v];
+      const auto c = coordinates(x);
+      double best = cap;
+      int across = -1;
+      for (long s = 0; s <= shells; ++s) {
+        if (s > 0 && best <= static_cast<double>(s - 1) * cell) break;  // every cube of this shell is farther
+        for (long dx = -s; dx <= s; ++dx)
+          for (long dy = -s; dy <= s; ++dy)
+            for (long dz = -s; dz <= s; ++dz) {
+              if (std::max({std::abs(dx), std::abs(dy), std::abs(dz)}) != s) continue;
+              const long i = c[0] + dx, j = c[1] + dy, k = c[2] + dz;
+              if (i < 0 || j < 0 || k < 0 || i >= n[0] || j >= n[1] || k >= n[2]) continue;
+              const long index = (i * n[1] + j) * n[2] + k;
+              for (std::size_t d = 0; d < digits.size(); ++d) {
+                if (digits[d] == digit[v]) continue;
+                for (int e = start[slot(d, index)]; e < start[slot(d, index) + 1]; ++e) {
+                  const int u = entries[e];
+                  const double dist = glm::distance(x, positions[u]);
+                  if (dist < best || (dist == best && across >= 0 && u < across)) best = dist, across = u;
+                }
+              }
+            }
+      }
+      gaps.gap[v] = best;
+      gaps.across[v] = across;
+    }
+  });
   return gaps;
 }
 
