@@ -1,0 +1,40 @@
+// `handrig autorig` on a coarse hand from a glTF file (the family hand of tests/support, 1,200
+// vertices in metres): its repair pass says what it added, one line a point and the counts, and a
+// progress bar runs on stderr.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <regex>
+
+#include "cli/run_handrig.h"
+#include "support/hand_family.h"
+
+namespace handrig::cli_test {
+namespace {
+
+using ::testing::HasSubstr;
+
+TEST(CliAutorigRepair, ReportsEveryAddedPointAndShowsProgress) {
+  const TempDir dir("autorig_repair");
+  const testing::FamilyHand hand = testing::transformed(testing::bundled_family_hand(HANDRIG_SOURCE_DIR, 1200),
+                                                        {-0.01, 0, 0, 0, -0.01, 0, 0, 0, 0.01}, {0, 0, 0}, "m");
+  testing::write_skinned_gltf(dir / "hand.glb", hand, testing::webxr_name);
+  const RunResult run = run_handrig({"autorig", dir / "hand.glb", "--out", dir / "hand.rig.json"});
+  ASSERT_EQ(run.status, 0) << run.err;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(run.out, m, std::regex("repair: (\\d+) crossing links beyond the webs, (\\d+) points added in (\\d+) rounds, (\\d+) links left")))
+      << run.out;
+  const int added = std::stoi(m[2]);
+  EXPECT_GT(std::stoi(m[1]), 0);  // the coarse hand has links to cut
+  EXPECT_GT(added, 0);
+  EXPECT_EQ(m[4], "0");
+  int lines = 0;
+  const std::regex line("repair: added point \\d+ \\(moved by [^)]+\\) at vertex \\d+, cutting its link to (point \\d+|a cage corner)");
+  for (auto it = std::sregex_iterator(run.out.begin(), run.out.end(), line); it != std::sregex_iterator(); ++it) ++lines;
+  EXPECT_EQ(lines, added);
+  EXPECT_THAT(run.err, HasSubstr("100% done"));
+  EXPECT_EQ(run_handrig({"validate", dir / "hand.rig.json"}).status, 0);
+}
+
+}  // namespace
+}  // namespace handrig::cli_test
