@@ -25,7 +25,7 @@ class Builder {
         skeleton_(skeleton),
         options_(options),
         normals_(vertex_normals(mesh.positions, mesh.triangles)),
-        bones_(bone_layout(mesh.positions, skeleton, options.tips)) {
+        bones_((progress(0, "bones"), bone_layout(mesh.positions, skeleton, options.tips))) {
     children_.resize(skeleton.size());
     for (int j = 0; j < static_cast<int>(skeleton.size()); ++j)
       if (skeleton.joint(j).parent >= 0) children_[skeleton.joint(j).parent].push_back(j);
@@ -44,6 +44,7 @@ class Builder {
         shared_with_[v] = b;
     }
     digit_ = vertex_digits(skeleton, bones_);
+    progress(0.05, "gaps between digits");
     gaps_ = digit_gaps(mesh.positions, digit_, std::max(2 * spacing_, options.gap_layer_reach * length_));
     // Where the other digit lies along the skin (a web's crotch) rather than across air, there is no
     // gap to keep apart, and dense points pinned to the skin there only shear it when both bend.
@@ -53,9 +54,12 @@ class Builder {
         air_gaps_[v] = 2 * spacing_;
   }
 
-  Rig build(const std::string& mesh_path);
+  AutorigResult build(const std::string& mesh_path);
 
  private:
+  void progress(double done, const std::string& stage) const {
+    if (options_.progress) options_.progress(done, stage);
+  }
   int root() const { return skeleton_.order().front(); }
   int joint(const std::string& name) const {
     const std::optional<int> j = skeleton_.find(name);
@@ -234,7 +238,8 @@ void Builder::add_inflation_points(std::vector<Wrinkle>& wrinkles) {
   }
 }
 
-Rig Builder::build(const std::string& mesh_path) {
+AutorigResult Builder::build(const std::string& mesh_path) {
+  progress(0.15, "wrinkle lines");
   no_spawn_.assign(mesh_.triangles.size(), false);
   Rig rig;
   rig.mesh_path = mesh_path;
@@ -274,10 +279,14 @@ Rig Builder::build(const std::string& mesh_path) {
     w.axis_from = "wrist";
     wrinkles.push_back(w);
   }
+  progress(0.25, "gap layers");
   add_gap_layers(wrinkles);  // first: the spawned points keep clear of the layers
+  progress(0.4, "inflation points");
   add_inflation_points(wrinkles);  // before the spawned points, which keep clear of their skin
+  progress(0.45, "spawned points");
   spawn_over({-1});  // the forearm stump: in no wrinkle, it anchors the skin below the wrist
   for (Wrinkle& w : wrinkles) {
+    progress(0.45 + 0.2 * static_cast<double>(&w - wrinkles.data()) / static_cast<double>(wrinkles.size()), "spawned points");
     const std::vector<int> spawned = spawn_over({joint(w.joint)});
     w.influenced_points.insert(w.influenced_points.end(), spawned.begin(), spawned.end());
   }
@@ -297,7 +306,12 @@ Rig Builder::build(const std::string& mesh_path) {
   }
   rig.points = points_;
   rig.wrinkles = std::move(wrinkles);
-  return rig;
+  AutorigResult out{std::move(rig), {}};
+  progress(0.65, "repair pass");
+  if (options_.repair_rounds > 0)
+    out.repair = repair_crossing_links(out.rig, mesh_.positions, bones_, options_.repair_step * length_, options_.repair_rounds);
+  progress(1.0, "done");
+  return out;
 }
 
 const std::vector<std::string>& needed_joints() {
@@ -358,17 +372,22 @@ void check_skeleton_for_autorig(const Mesh& mesh, const Skeleton& skeleton) {
   }
 }
 
-Rig autorig(const Mesh& mesh, const Skeleton& skeleton, const std::string& mesh_path, const AutorigOptions& options) {
+AutorigResult autorig_with_report(const Mesh& mesh, const Skeleton& skeleton, const std::string& mesh_path, const AutorigOptions& options) {
   check_skeleton_for_autorig(mesh, skeleton);
   const Skeleton ordered = canonical_order(skeleton);
   const VertexWeld weld = weld_equal_positions(mesh.positions);
   if (weld.identity()) return Builder(mesh, ordered, options).build(mesh_path);
   // Seams split by the file's uvs or normals: rigged on the welded skin, constraint points bound to
   // each place's first copy in the file.
-  Rig rig = Builder(welded_mesh(mesh, weld), ordered, options).build(mesh_path);
-  for (RigPoint& p : rig.points)
+  AutorigResult out = Builder(welded_mesh(mesh, weld), ordered, options).build(mesh_path);
+  for (RigPoint& p : out.rig.points)
     if (p.vertex) p.vertex = weld.first[*p.vertex];
-  return rig;
+  for (RepairedLink& r : out.repair.added) r.vertex = weld.first[r.vertex];
+  return out;
+}
+
+Rig autorig(const Mesh& mesh, const Skeleton& skeleton, const std::string& mesh_path, const AutorigOptions& options) {
+  return autorig_with_report(mesh, skeleton, mesh_path, options).rig;
 }
 
 }  // namespace handrig
