@@ -20,6 +20,7 @@
 #include "ui/panels.h"
 #include "ui/redraw_stamp.h"
 #include "ui/viewport_controller.h"
+#include "ui/viewport_overlay.h"
 #include "ui/window_capture.h"
 
 namespace handrig::ui {
@@ -167,6 +168,7 @@ void EditorWindow::frame(Workspace& workspace) {
   noted(workspace, [&] { apply_keys(input, io.WantTextInput, workspace); });
   if (workspace.dialogs.modal()) p.viewport.cancel(workspace);
   else if (!guarded(workspace, [&] { p.viewport.handle(input, io.WantCaptureMouse, workspace); })) p.viewport.cancel(workspace);
+  guarded(workspace, [&] { draw_joint_gizmo(workspace, p.viewport); });
 
   guarded(workspace, [&] {
     const render::Scene& scene = p.scene.build(workspace.state(), workspace.display);

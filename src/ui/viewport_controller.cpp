@@ -108,7 +108,8 @@ void ViewportController::zoom_at(view::Pixel pixel, double factor, Workspace& wo
 }
 
 void ViewportController::cancel(Workspace& workspace) {
-  if (gesture_ == Gesture::move_points || gesture_ == Gesture::pose_joint || gesture_ == Gesture::move_joint)
+  if (gesture_ == Gesture::move_points || gesture_ == Gesture::pose_joint || gesture_ == Gesture::move_joint ||
+      gesture_ == Gesture::turn_ring)
     workspace.end_drag();
   gesture_ = Gesture::none;
 }
@@ -170,6 +171,7 @@ void ViewportController::start_tool_drag(Workspace& workspace) {
     }
     case editor::Tool::pose_joint:
     case editor::Tool::move_joint: {
+      if (state.tool == editor::Tool::pose_joint && start_ring_drag(workspace)) return;
       const std::optional<int> j = joint_at(workspace, start_);
       if (!j) {
         workspace.note("no joint under the cursor: click on a joint (Display > Skeleton shows them)");
@@ -194,6 +196,23 @@ void ViewportController::start_tool_drag(Workspace& workspace) {
     }
     default: return;  // select and place act on release
   }
+}
+
+bool ViewportController::start_ring_drag(Workspace& workspace) {
+  const editor::EditorState& state = workspace.state();
+  if (!state.selection.joint) return false;
+  const std::optional<int> j = state.rig().skeleton.find(*state.selection.joint);
+  if (!j) return false;
+  const std::vector<editor::GizmoRing> rings = editor::joint_rings(state, *j);
+  const auto hit = editor::ring_at(rings, state.view.camera, state.view.viewport, start_);
+  if (!hit) return false;
+  ring_drag_.emplace(rings[*hit], state.view.camera, state.view.viewport, start_);
+  const Joint& joint = state.rig().skeleton.joint(*j);
+  joint_ = joint.name;
+  dof_ = rings[*hit].dof;
+  workspace.note("turning " + joint_ + "." + joint.dofs[dof_].name + ": drag around the ring");
+  gesture_ = Gesture::turn_ring;
+  return true;
 }
 
 void ViewportController::move(const InputEvent& event, Workspace& workspace) {
@@ -227,6 +246,7 @@ void ViewportController::move(const InputEvent& event, Workspace& workspace) {
       break;
     case Gesture::move_points:
     case Gesture::pose_joint:
+    case Gesture::turn_ring:
     case Gesture::move_joint: drag_tool(event.position, workspace); break;
     case Gesture::box:
     case Gesture::none: break;
@@ -236,11 +256,12 @@ void ViewportController::move(const InputEvent& event, Workspace& workspace) {
 void ViewportController::drag_tool(view::Pixel at, Workspace& workspace) {
   const double dx = at.x - start_.x, dy = at.y - start_.y;
   try {
-    if (gesture_ == Gesture::pose_joint) {
+    if (gesture_ == Gesture::pose_joint || gesture_ == Gesture::turn_ring) {
       const editor::EditorState& state = workspace.state();
       const int j = editor::joint_index_of(state.rig().skeleton, joint_);
       const std::string& dof = state.rig().skeleton.joint(j).dofs[dof_].name;
-      workspace.drag(editor::set_joint_angle(joint_, dof, start_angle_ - dy * kPoseDegPerPx), EditKind::pose);
+      const double angle = gesture_ == Gesture::turn_ring ? ring_drag_->angle_at(at) : start_angle_ - dy * kPoseDegPerPx;
+      workspace.drag(editor::set_joint_angle(joint_, dof, angle), EditKind::pose);
     } else if (gesture_ == Gesture::move_joint) {
       workspace.drag(editor::move_joint_center(joint_, base_[0] + per_dx_[0] * dx + per_dy_[0] * dy), EditKind::rest);
     } else {
@@ -273,6 +294,7 @@ void ViewportController::release(const InputEvent& event, Workspace& workspace) 
     }
     case Gesture::move_points:
     case Gesture::pose_joint:
+    case Gesture::turn_ring:
     case Gesture::move_joint: workspace.end_drag(); break;
     case Gesture::orbit:
     case Gesture::pan:

@@ -4,7 +4,8 @@
 // - middle drag or Alt+left drag: orbit; with Shift: pan; Alt+right drag: dolly; wheel: zoom;
 // - left click/drag by tool: Select (click a point, Shift adds, drag a box), Place (click the skin:
 //   standard point, Shift constraint, Ctrl inflation), Move (drag the selected points at rest),
-//   Pose (drag a joint vertically: its first DOF, Shift its second), Move joint (drag a joint's
+//   Pose (drag a joint vertically: its first DOF, Shift its second; or drag one of the selected
+//   joint's gizmo rings around it: that DOF, by the angle swept), Move joint (drag a joint's
 //   rest centre), Wrinkle (Ctrl+click a wrinkle's point: that wrinkle; then a click puts a point in
 //   or out of its line or influenced set, or makes it the axis (two clicks) or inflation point, as
 //   EditorState::wrinkle_step says; a box adds to the line or influenced set; with no wrinkle
@@ -16,6 +17,7 @@
 #include <utility>
 #include <vector>
 
+#include "editor/joint_gizmo.h"
 #include "ui/input_frame.h"
 #include "ui/workspace.h"
 
@@ -35,8 +37,11 @@ class ViewportController {
   /// joint centre being dragged.
   bool moving() const {
     return gesture_ == Gesture::orbit || gesture_ == Gesture::pan || gesture_ == Gesture::dolly ||
-           gesture_ == Gesture::move_points || gesture_ == Gesture::pose_joint || gesture_ == Gesture::move_joint;
+           gesture_ == Gesture::move_points || gesture_ == Gesture::pose_joint || gesture_ == Gesture::move_joint ||
+           gesture_ == Gesture::turn_ring;
   }
+  /// The gizmo ring being dragged (its DOF's angle shown), or null.
+  const editor::RingDrag* ring_drag() const { return gesture_ == Gesture::turn_ring && ring_drag_ ? &*ring_drag_ : nullptr; }
   /// Ends whatever gesture is in progress without finishing it (after an error, or a dialog).
   void cancel(Workspace& workspace);
 
@@ -44,7 +49,7 @@ class ViewportController {
   void handle_event(const InputEvent& event, bool panels_have_mouse, Workspace& workspace);
   /// Dollies by `factor` (< 1: nearer) towards what is under `pixel`.
   void zoom_at(view::Pixel pixel, double factor, Workspace& workspace);
-  enum class Gesture { none, orbit, pan, dolly, click, box, move_points, pose_joint, move_joint };
+  enum class Gesture { none, orbit, pan, dolly, click, box, move_points, pose_joint, move_joint, turn_ring };
 
   void press(const InputEvent& event, Workspace& workspace);
   void move(const InputEvent& event, Workspace& workspace);
@@ -55,6 +60,8 @@ class ViewportController {
   void start_tool_drag(Workspace& workspace);
   void drag_tool(view::Pixel at, Workspace& workspace);
   std::optional<int> joint_at(const Workspace& workspace, view::Pixel pixel) const;
+  /// With the Pose tool and a joint selected: a press on one of its rings starts turning it.
+  bool start_ring_drag(Workspace& workspace);
 
   Gesture gesture_ = Gesture::none;
   MouseButton button_ = MouseButton::left;
@@ -68,6 +75,7 @@ class ViewportController {
   std::string joint_;
   int dof_ = 0;
   double start_angle_ = 0;
+  std::optional<editor::RingDrag> ring_drag_;
   std::optional<int> axis_first_;  // the Wrinkle tool's first axis point, waiting for the second
 };
 

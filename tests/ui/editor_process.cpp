@@ -123,13 +123,24 @@ void EditorProcess::drag(int x0, int y0, int x1, int y1, const std::string& modi
   xdotool(args);
 }
 
-std::string EditorProcess::screenshot() {
+void EditorProcess::press(int x, int y) {
+  xdotool("mousemove --window " + window_ + " " + std::to_string(x) + " " + std::to_string(y) + " sleep 0.2 mousedown 1");
+}
+
+void EditorProcess::move_to(int x, int y) {
+  xdotool("sleep 0.05 mousemove --window " + window_ + " " + std::to_string(x) + " " + std::to_string(y));
+}
+
+void EditorProcess::release() { xdotool("sleep 0.2 mouseup 1"); }
+
+std::string EditorProcess::screenshot(bool holding_button) {
   char suffix[32];
   std::snprintf(suffix, sizeof suffix, "-shot-%03d.png", ++shots_);
   const fs::path rig(rig_);
   const std::string stem = rig.filename().string().substr(0, rig.filename().string().find('.'));
   const std::string path = (rig.parent_path() / (stem + suffix)).string();
-  key("F12");
+  if (holding_button) xdotool("key F12");
+  else key("F12");
   // Written once the frame is drawn; wait until its size settles.
   std::uintmax_t size = 0;
   const bool written = wait_until([&] {

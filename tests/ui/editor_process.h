@@ -38,8 +38,15 @@ class EditorProcess {
   void click(int x, int y, const std::string& modifier = "");
   /// A left-button drag from (x0, y0) to (x1, y1) in `steps` moves, `modifier` held.
   void drag(int x0, int y0, int x1, int y1, const std::string& modifier = "", int steps = 8);
-  /// F12 (the editor's quick screenshot) and waits for the PNG; returns its path.
-  std::string screenshot();
+  /// A left-button press at (x, y), moves with the button held, and its release, for a drag that
+  /// follows a path or takes screenshots on the way.
+  void press(int x, int y);
+  void move_to(int x, int y);
+  void release();
+  /// F12 (the editor's quick screenshot) and waits for the PNG; returns its path. With
+  /// `holding_button` the key goes without xdotool's --clearmodifiers, which would release a
+  /// mouse button held for a drag.
+  std::string screenshot(bool holding_button = false);
 
   std::string title() const;
   bool running();
