@@ -27,7 +27,9 @@ void display_panel(const DisplaySettings& display, const editor::EditorState& st
                  {"x-ray (X)", &DisplaySettings::xray},     {"control points", &DisplaySettings::controls},
                  {"wrinkles", &DisplaySettings::wrinkles}, {"skeleton", &DisplaySettings::skeleton},
                  {"grid", &DisplaySettings::grid},         {"heat map (H)", &DisplaySettings::heat},
-                 {"cage", &DisplaySettings::cage},         {"no wrinkle", &DisplaySettings::unassigned}};
+                 {"cage", &DisplaySettings::cage},         {"no wrinkle", &DisplaySettings::unassigned},
+                 {"only its wrinkle", &DisplaySettings::only_wrinkle}, {"influence", &DisplaySettings::influence},
+                 {"legend", &DisplaySettings::legend}};
     for (const auto& f : flags) {
       ImGui::TableNextColumn();
       toggle(f.label, display.*f.flag, f.flag, actions);
@@ -35,6 +37,9 @@ void display_panel(const DisplaySettings& display, const editor::EditorState& st
     ImGui::EndTable();
   }
   if (display.heat) hint("heat: the first selected point's region of influence");
+  if ((display.only_wrinkle || display.influence) && !state.selection.wrinkle)
+    hint("only its wrinkle, influence: select a wrinkle (Outliner, or Ctrl+click its point with the Wrinkle tool)");
+  else if (display.influence) hint("influence: the skin coloured by how far it moves when the wrinkle's DOF turns");
   ImGui::Separator();
   int degree = state.rig().dffd.degree;
   ImGui::Text("DFFD degree");

@@ -16,6 +16,11 @@ struct DisplaySettings {
   bool grid = true;
   bool heat = false;       ///< colour the skin by the first selected control point's influence
   bool show_rest = false;  ///< the rest configuration instead of the posed one
+  bool only_wrinkle = false;  ///< only the selected wrinkle's control points (all when none is selected)
+  /// The selected wrinkle's influence: only its points, its influenced set ringed, the skin
+  /// coloured by how far it moves when the wrinkle's DOF turns (editor/wrinkle_influence.h).
+  bool influence = false;
+  bool legend = true;  ///< the key of the point and line colours over the 3D view
 };
 
 /// The layers `handrig render` would draw for `display`, the heat map on `heat_point` (the first

@@ -1,5 +1,8 @@
 #include "ui/editor_scene.h"
 
+#include <algorithm>
+
+#include "editor/wrinkle_influence.h"
 #include "ui/heat_map.h"
 #include "view/camera.h"
 
@@ -16,6 +19,7 @@ RigLayers layers_of(const DisplaySettings& display, std::optional<int> heat_poin
   layers.cage = display.cage;
   layers.unassigned = display.unassigned;
   if (display.heat) layers.heat_point = heat_point;
+  layers.only_selected_wrinkle = display.only_wrinkle || display.influence;
   return layers;
 }
 
@@ -24,12 +28,25 @@ void shown_joint_centres(const editor::EditorState& state, bool rest, std::vecto
   posed_joint_centres(skeleton, forward_kinematics(skeleton, rest ? skeleton.rest_angles() : state.angles()), out);
 }
 
+void EditorScene::update_wrinkle_heat(const editor::EditorState& state, const std::string& wrinkle) {
+  if (heat_wrinkle_ == wrinkle && heat_skin_version_ == state.skin_version()) return;
+  const std::vector<double> motion = editor::wrinkle_motion(state, wrinkle);
+  const double top = motion.empty() ? 0.0 : *std::max_element(motion.begin(), motion.end());
+  heat_.resize(motion.size());
+  for (std::size_t v = 0; v < motion.size(); ++v) heat_[v] = top > 0 ? static_cast<float>(motion[v] / top) : 0.f;
+  heat_wrinkle_ = wrinkle;
+  heat_point_.reset();
+  heat_skin_version_ = state.skin_version();
+}
+
 void EditorScene::update_heat(const editor::EditorState& state, std::optional<int> point) {
   if (!point) {
     heat_.clear();
     heat_point_.reset();
+    heat_wrinkle_.clear();
     return;
   }
+  heat_wrinkle_.clear();
   if (heat_point_ == point && heat_skin_version_ == state.skin_version()) return;
   heat_of_control(state.deformer().deformer(), state.deformer().control_of_id(*point), heat_);
   heat_point_ = point;
@@ -41,14 +58,25 @@ const render::Scene& EditorScene::build(const editor::EditorState& state, const 
   std::optional<int> first_selected;
   if (!state.selection.points.empty() && rig.point_index(state.selection.points.front()))
     first_selected = state.selection.points.front();
-  const RigLayers layers = layers_of(display, first_selected);
-  update_heat(state, layers.heat_point);
+  RigLayers layers = layers_of(display, first_selected);
+  // The wrinkle's motion takes the heat layer over from the point's (posed skin only).
+  const bool wrinkle_heat = display.influence && !display.show_rest && state.selection.wrinkle &&
+                            rig.wrinkle_index(*state.selection.wrinkle).has_value();
+  if (wrinkle_heat) {
+    layers.heat_point.reset();
+    layers.heat_values = true;
+    update_wrinkle_heat(state, *state.selection.wrinkle);
+  } else {
+    update_heat(state, layers.heat_point);
+  }
 
-  if (state.skin_version() != shown_skin_version_ || display.show_rest != shown_rest_ || layers.heat_point != shown_heat_point_) {
+  if (state.skin_version() != shown_skin_version_ || display.show_rest != shown_rest_ || layers.heat_point != shown_heat_point_ ||
+      heat_wrinkle_ != shown_heat_wrinkle_) {
     ++positions_version_;
     shown_skin_version_ = state.skin_version();
     shown_rest_ = display.show_rest;
     shown_heat_point_ = layers.heat_point;
+    shown_heat_wrinkle_ = heat_wrinkle_;
   }
   shown_joint_centres(state, display.show_rest, joints_);
   RigFrameView frame{.skin = state.skin(),

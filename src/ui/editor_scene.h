@@ -1,10 +1,12 @@
 #pragma once
 // The picture of the editor's state, refilled every frame (build_rig_scene on the posed or rest
-// configuration, the selection highlighted, the heat map of the first selected point), and the
+// configuration, the selection highlighted, the heat map of the first selected point or of the
+// selected wrinkle's motion), and the
 // posed joint centres the Pose tool picks from. Buffers are kept between frames, so a frame
 // allocates little once they have grown, and the skin is uploaded only when it changed.
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "editor/editor_state.h"
@@ -23,12 +25,16 @@ class EditorScene {
 
  private:
   void update_heat(const editor::EditorState& state, std::optional<int> point);
+  /// The heat values of the selected wrinkle's motion (wrinkle_motion over its largest).
+  void update_wrinkle_heat(const editor::EditorState& state, const std::string& wrinkle);
 
   render::Scene scene_;
   std::vector<glm::dvec3> rest_points_, joints_;
   std::vector<float> heat_;
   // What the heat values and the uploaded positions were made from.
   std::optional<int> heat_point_;
+  std::string heat_wrinkle_;  // non-empty: heat_ holds this wrinkle's motion
+  std::string shown_heat_wrinkle_;
   std::uint64_t heat_skin_version_ = 0;
   std::uint64_t shown_skin_version_ = 0;
   bool shown_rest_ = false;

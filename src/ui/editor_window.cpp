@@ -157,6 +157,9 @@ void EditorWindow::frame(Workspace& workspace) {
                                layout.properties.x - layout.outliner.x - layout.outliner.width, timeline_height},
                    p.scratch, actions);
     status_bar(workspace, p.stats, layout.status);
+    const float view_x = layout.outliner.x + layout.outliner.width;
+    const float view_bottom = layout.status.y - (workspace.timeline_shown ? timeline_height : 0);
+    draw_legend(workspace, {view_x, menu_height, layout.properties.x - view_x, view_bottom - menu_height});
     dialogs_panel(workspace, p.scratch, actions);
     draw_selection_box(p.viewport);
   });
@@ -168,7 +171,10 @@ void EditorWindow::frame(Workspace& workspace) {
   noted(workspace, [&] { apply_keys(input, io.WantTextInput, workspace); });
   if (workspace.dialogs.modal()) p.viewport.cancel(workspace);
   else if (!guarded(workspace, [&] { p.viewport.handle(input, io.WantCaptureMouse, workspace); })) p.viewport.cancel(workspace);
-  guarded(workspace, [&] { draw_joint_gizmo(workspace, p.viewport); });
+  guarded(workspace, [&] {
+    draw_point_rings(workspace);
+    draw_joint_gizmo(workspace, p.viewport);
+  });
 
   guarded(workspace, [&] {
     const render::Scene& scene = p.scene.build(workspace.state(), workspace.display);

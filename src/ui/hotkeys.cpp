@@ -11,6 +11,7 @@ namespace {
 constexpr Modifiers kNone{};
 constexpr Modifiers kCtrl{.ctrl = true};
 constexpr Modifiers kCtrlShift{.shift = true, .ctrl = true};
+constexpr Modifiers kShift{.shift = true};
 
 void delete_selection(Workspace& w) {
   const std::vector<int> ids = w.state().selection.points;
@@ -71,6 +72,10 @@ constexpr Hotkey kHotkeys[] = {
     {GLFW_KEY_W, kNone, "W", "wireframe on/off", [](Workspace& w) { w.display.wireframe = !w.display.wireframe; }},
     {GLFW_KEY_X, kNone, "X", "x-ray on/off", [](Workspace& w) { w.display.xray = !w.display.xray; }},
     {GLFW_KEY_H, kNone, "H", "heat map of the selected point on/off", [](Workspace& w) { w.display.heat = !w.display.heat; }},
+    {GLFW_KEY_O, kNone, "O", "only the selected wrinkle's points on/off",
+     [](Workspace& w) { w.display.only_wrinkle = !w.display.only_wrinkle; }},
+    {GLFW_KEY_O, kShift, "Shift+O", "the selected wrinkle's influence on/off (its points, the skin it moves)",
+     [](Workspace& w) { w.display.influence = !w.display.influence; }},
 };
 
 /// The keypad's digits choose views too.

@@ -60,10 +60,16 @@ void fill_controls(const Rig& rig, const RigFrameView& frame, const RigSelection
                    const OverlaySizes& sizes, std::vector<render::Sphere>& spheres) {
   std::vector<bool> unassigned;
   if (layers.unassigned) points_in_no_wrinkle(rig, unassigned);
+  const Wrinkle* only = nullptr;
+  if (layers.only_selected_wrinkle && selection.wrinkle)
+    for (const Wrinkle& w : rig.wrinkles)
+      if (w.name == *selection.wrinkle) only = &w;
   for (std::size_t k = 0; k < rig.points.size(); ++k) {
     const bool flagged = layers.unassigned && unassigned[k];
     if (!layers.controls && !flagged) continue;
     const RigPoint& p = rig.points[k];
+    if (only && !contains(only->wrinkle_points, p.id) && !contains(only->influenced_points, p.id) && only->inflation_point != p.id)
+      continue;
     double radius = sizes.point_radius;
     if (p.kind == PointKind::Inflation) {
       const double weight = frame.point_weights.empty() ? p.weight : frame.point_weights[k];
@@ -146,7 +152,7 @@ OverlaySizes OverlaySizes::for_diagonal(double diagonal) {
 void build_rig_scene(const Rig& rig, const Mesh& rest_mesh, const RigFrameView& frame, const RigSelection& selection,
                      const RigLayers& layers, const OverlaySizes& sizes, render::Scene& scene) {
   check_sizes(rig, rest_mesh, frame);
-  const bool heat = layers.heat_point.has_value() && !frame.heat.empty();
+  const bool heat = (layers.heat_point.has_value() || layers.heat_values) && !frame.heat.empty();
   fill_skin(rest_mesh, frame, heat, scene.skin);
 
   scene.spheres.clear();

@@ -31,6 +31,11 @@ struct RigLayers {
   /// Colour the skin by this control point's region of influence (the heat values given to
   /// build_rig_scene); nullopt: the skin's own material.
   std::optional<int> heat_point;
+  /// Only the control points of the selected wrinkle (RigSelection::wrinkle): its line, its
+  /// influenced set, its inflation point; all points when no wrinkle is selected.
+  bool only_selected_wrinkle = false;
+  /// Colour the skin by the heat values given (e.g. a wrinkle's motion) without a heat point.
+  bool heat_values = false;
 };
 
 /// What is highlighted: control point ids, one wrinkle and one joint by name (as

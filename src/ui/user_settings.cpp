@@ -22,6 +22,8 @@ constexpr Toggle kToggles[] = {
     {"display.wrinkles", &DisplaySettings::wrinkles}, {"display.skeleton", &DisplaySettings::skeleton},
     {"display.cage", &DisplaySettings::cage},         {"display.unassigned", &DisplaySettings::unassigned},
     {"display.grid", &DisplaySettings::grid},         {"display.heat", &DisplaySettings::heat},
+    {"display.only_wrinkle", &DisplaySettings::only_wrinkle}, {"display.influence", &DisplaySettings::influence},
+    {"display.legend", &DisplaySettings::legend},
 };
 
 }  // namespace

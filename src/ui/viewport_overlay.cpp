@@ -6,6 +6,9 @@
 
 #include "editor/joint_gizmo.h"
 #include "editor/shown_angle.h"
+#include "editor/wrinkle_influence.h"
+#include "render/palette.h"
+#include "ui/rig_scene.h"
 
 namespace handrig::ui {
 namespace {
@@ -13,6 +16,13 @@ namespace {
 constexpr int kRingSegments = 72;
 constexpr ImU32 kRingColours[2] = {IM_COL32(235, 80, 70, 255), IM_COL32(70, 150, 245, 255)};
 constexpr ImU32 kActiveColour = IM_COL32(255, 235, 120, 255);
+constexpr ImU32 kSelectedRing = IM_COL32(15, 15, 20, 255);
+constexpr ImU32 kInfluencedRing = IM_COL32(235, 245, 255, 235);
+constexpr std::size_t kMostRingedPoints = 2000;  // beyond this many, no rings (each needs a visibility ray)
+
+ImU32 colour_of(render::Rgb c, int alpha = 255) {
+  return IM_COL32(static_cast<int>(c.r * 255 + 0.5f), static_cast<int>(c.g * 255 + 0.5f), static_cast<int>(c.b * 255 + 0.5f), alpha);
+}
 
 /// Window pixels (framebuffer) -> ImGui's display units.
 std::optional<ImVec2> screen_of(const editor::EditorState& state, const glm::dvec3& world) {
@@ -64,6 +74,80 @@ void draw_joint_gizmo(const Workspace& workspace, const ViewportController& view
   ImDrawList* front = ImGui::GetForegroundDrawList();
   front->AddRectFilled({at.x - 4, at.y - 2}, {at.x + size.x + 4, at.y + size.y + 2}, IM_COL32(20, 20, 24, 220), 3.f);
   front->AddText(at, kActiveColour, text);
+}
+
+namespace {
+
+/// A ring of `thickness` just outside the projected sphere of control point `id` (posed), when
+/// it is not hidden by the skin (or x-ray is on).
+void ring_point(ImDrawList* draw, const Workspace& workspace, int id, double radius, ImU32 colour, float gap, float thickness) {
+  const editor::EditorState& state = workspace.state();
+  const auto k = state.rig().point_index(id);
+  if (!k) return;
+  if (!workspace.display.xray && !workspace.editor().point_visible(id)) return;
+  const glm::dvec3 centre = state.control_pose().positions[*k];
+  const auto c = screen_of(state, centre), edge = screen_of(state, centre + state.view.camera.up() * radius);
+  if (!c || !edge) return;
+  const float r = std::hypot(edge->x - c->x, edge->y - c->y);
+  draw->AddCircle(*c, r + gap, colour, 0, thickness);
+}
+
+}  // namespace
+
+void draw_point_rings(const Workspace& workspace) {
+  const editor::EditorState& state = workspace.state();
+  if (workspace.display.show_rest || !workspace.display.controls) return;
+  const double radius = OverlaySizes::for_diagonal(view::bounds_of(state.mesh().positions).diagonal()).point_radius;
+  ImDrawList* draw = ImGui::GetBackgroundDrawList();
+  if (workspace.display.influence && state.selection.wrinkle)
+    if (const auto w = state.rig().wrinkle_index(*state.selection.wrinkle)) {
+      const std::vector<int>& influenced = state.rig().wrinkles[*w].influenced_points;
+      if (influenced.size() <= kMostRingedPoints)
+        for (const int id : influenced) ring_point(draw, workspace, id, radius, kInfluencedRing, 1.5f, 1.5f);
+    }
+  if (state.selection.points.size() <= kMostRingedPoints)
+    for (const int id : state.selection.points) ring_point(draw, workspace, id, radius, kSelectedRing, 1.0f, 3.0f);
+}
+
+void draw_legend(const Workspace& workspace, const PanelRect& view) {
+  const DisplaySettings& display = workspace.display;
+  if (!display.legend) return;
+  namespace palette = render::palette;
+  ImGui::SetNextWindowPos({view.x + 8, view.y + view.height - 8}, ImGuiCond_Always, {0, 1});
+  ImGui::SetNextWindowBgAlpha(0.55f);
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_AlwaysAutoResize |
+                                 ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav;
+  if (!ImGui::Begin("Legend", nullptr, flags)) return ImGui::End();
+  const float size = ImGui::GetTextLineHeight();
+  const auto swatch = [&](ImU32 fill, const char* text, std::optional<ImU32> ring = std::nullopt) {
+    const ImVec2 at = ImGui::GetCursorScreenPos();
+    const ImVec2 c{at.x + size * 0.5f, at.y + size * 0.5f};
+    ImDrawList* draw = ImGui::GetWindowDrawList();
+    draw->AddCircleFilled(c, size * 0.36f, fill);
+    if (ring) draw->AddCircle(c, size * 0.46f, *ring, 0, 2.0f);
+    ImGui::Dummy({size, size});
+    ImGui::SameLine();
+    ImGui::TextUnformatted(text);
+  };
+  if (display.controls) {
+    swatch(colour_of(palette::standard_point), "standard point");
+    swatch(colour_of(palette::constraint_point), "constraint point (on the skin)");
+    swatch(colour_of(palette::inflation_point), "inflation point");
+    swatch(colour_of(palette::selected), "selected (dark ring)", kSelectedRing);
+    if (display.influence) swatch(colour_of(palette::standard_point), "influenced by the wrinkle", kInfluencedRing);
+  }
+  if (display.unassigned) swatch(IM_COL32(0, 0, 0, 0), "in no wrinkle", colour_of(palette::flag));
+  if (display.wrinkles) {
+    swatch(colour_of(palette::wrinkle_line), "wrinkle line");
+    swatch(colour_of(palette::marker), "wrinkle axis point");
+  }
+  if (display.skeleton) swatch(colour_of(palette::joint), "joint");
+  if (display.cage) swatch(colour_of(palette::cage), "DFFD cage");
+  if (display.influence && workspace.state().selection.wrinkle)
+    ImGui::Text("skin: how far it moves when the wrinkle's\nDOF turns %.0f deg (indigo none, yellow most)", editor::kInfluenceTestDegrees);
+  else if (display.heat)
+    ImGui::TextUnformatted("skin: the selected point's influence\n(indigo none, yellow most)");
+  ImGui::End();
 }
 
 }  // namespace handrig::ui
