@@ -81,11 +81,16 @@ void Editor::set_viewport(view::Viewport viewport) {
 
 void Editor::set_view(view::NamedView named) {
   state_.view.named_view = named;
-  state_.view.camera = view::frame_box(box_of(state_.skin()), named, state_.view.viewport.aspect());
+  set_camera(view::frame_box(box_of(state_.skin()), named, state_.view.viewport.aspect()));
 }
 
 void Editor::orbit(double dyaw_deg, double dpitch_deg) { state_.view.camera.orbit(dyaw_deg, dpitch_deg); }
-void Editor::set_camera(const view::Camera& camera) { state_.view.camera = camera; }
+void Editor::set_camera(const view::Camera& camera) {
+  const bool orthographic = state_.view.camera.orthographic;
+  state_.view.camera = camera;
+  state_.view.camera.orthographic = orthographic;
+}
+void Editor::set_orthographic(bool orthographic) { state_.view.camera.orthographic = orthographic; }
 void Editor::set_tool(Tool tool) { state_.tool = tool; }
 
 void Editor::select_points(const std::vector<int>& ids) {

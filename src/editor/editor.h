@@ -73,8 +73,10 @@ class Editor {
   void set_view(view::NamedView view);
   /// Turns the camera about its target (degrees).
   void orbit(double dyaw_deg, double dpitch_deg);
-  /// Replaces the camera (the window's orbit, pan and dolly).
+  /// Replaces the camera (the window's orbit, pan and dolly), keeping the current projection.
   void set_camera(const view::Camera& camera);
+  /// Parallel or perspective projection from now on (set_view and set_camera keep it).
+  void set_orthographic(bool orthographic);
   void set_tool(Tool tool);
   void set_wrinkle_step(WrinkleStep step);
 

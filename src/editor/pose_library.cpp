@@ -1,6 +1,7 @@
 #include "editor/pose_library.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "dffd/error.h"
@@ -68,24 +69,57 @@ PoseAngles pose_of(const Skeleton& skeleton, const JointAngles& angles) {
   return pose;
 }
 
-PoseAngles copied_digit_pose(const Skeleton& skeleton, const JointAngles& angles, const std::string& from, const std::string& to) {
+namespace {
+
+/// The first joint (in skeleton order) of digit `digit`.
+std::optional<int> first_joint_of(const Skeleton& skeleton, const std::string& digit) {
+  for (std::size_t j = 0; j < skeleton.size(); ++j)
+    if (digit_prefix(skeleton.joint(static_cast<int>(j)).name) == digit) return static_cast<int>(j);
+  return std::nullopt;
+}
+
+/// copied_digit_pose, each angle through `map(source joint, dof, target joint, target dof, angle)`.
+template <typename Map>
+PoseAngles digit_pose(const Skeleton& skeleton, const JointAngles& angles, const std::string& from, const std::string& to, Map map) {
   PoseAngles pose = pose_of(skeleton, angles);
   int copied = 0;
   for (std::size_t j = 0; j < skeleton.size(); ++j) {
     const Joint& source = skeleton.joint(static_cast<int>(j));
     if (digit_prefix(source.name) != from) continue;
-    const std::string target_name = to + source.name.substr(from.size());
-    const std::optional<int> t = skeleton.find(target_name);
+    const std::optional<int> t = skeleton.find(to + source.name.substr(from.size()));
     if (!t) continue;
-    const Joint& target = skeleton.joint(*t);
     for (std::size_t d = 0; d < source.dofs.size(); ++d)
-      if (skeleton.find_dof(*t, source.dofs[d].name)) {
-        pose[target.name][source.dofs[d].name] = angles[j][d];
+      if (const auto td = skeleton.find_dof(*t, source.dofs[d].name)) {
+        pose[skeleton.joint(*t).name][source.dofs[d].name] = map(source, source.dofs[d], skeleton.joint(*t), skeleton.joint(*t).dofs[*td], angles[j][d]);
         ++copied;
       }
   }
   if (copied == 0) throw InputError("digits " + from + " and " + to + " have no joints in common (" + from + "_X and " + to + "_X)");
   return pose;
+}
+
+}  // namespace
+
+PoseAngles mirrored_digit_pose(const Skeleton& skeleton, const JointAngles& angles, const std::string& from, const std::string& to) {
+  const auto a = first_joint_of(skeleton, from), b = first_joint_of(skeleton, to);
+  glm::dvec3 normal{0, 0, 0};
+  if (a && b) normal = skeleton.joint(*b).center - skeleton.joint(*a).center;
+  const bool reflect = glm::length(normal) > 0;
+  if (reflect) normal = glm::normalize(normal);
+  return digit_pose(skeleton, angles, from, to, [&](const Joint&, const Dof& dof, const Joint&, const Dof& target, double angle) {
+    double sign = 1;
+    if (reflect) {
+      // A rotation about `axis`, mirrored by M, is the same angle about -M axis (axes are pseudovectors).
+      const glm::dvec3 mirrored = -(dof.axis - normal * (2 * glm::dot(normal, dof.axis)));
+      const double c = glm::dot(mirrored, target.axis);
+      if (std::abs(c) >= 0.5) sign = c > 0 ? 1 : -1;
+    }
+    return std::clamp(sign * angle, target.min, target.max);
+  });
+}
+
+PoseAngles copied_digit_pose(const Skeleton& skeleton, const JointAngles& angles, const std::string& from, const std::string& to) {
+  return digit_pose(skeleton, angles, from, to, [](const Joint&, const Dof&, const Joint&, const Dof&, double angle) { return angle; });
 }
 
 }  // namespace handrig::editor

@@ -34,6 +34,15 @@ std::string digit_prefix(const std::string& joint);
 /// digits have no joint suffix in common.
 PoseAngles copied_digit_pose(const Skeleton& skeleton, const JointAngles& angles, const std::string& from, const std::string& to);
 
+/// The same as a mirror image: each DOF's angle times the sign that maps the source DOF's
+/// rotation, reflected across the plane halfway between the two digits (its normal runs from the
+/// first joint of `from` to that of `to`, rest centres), onto the target DOF's axis — flexion
+/// keeps its sign, abduction (an axis in that plane) turns the other way, so index spread towards
+/// the thumb becomes ring spread towards the little finger. Where the reflected axis is not
+/// within 60 degrees of the target's either way the angle is copied as it is. Angles are clamped
+/// to the target's limits. Refused as copied_digit_pose is.
+PoseAngles mirrored_digit_pose(const Skeleton& skeleton, const JointAngles& angles, const std::string& from, const std::string& to);
+
 /// The pose as a file would hold it: every DOF of every joint.
 PoseAngles pose_of(const Skeleton& skeleton, const JointAngles& angles);
 

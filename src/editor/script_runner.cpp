@@ -8,6 +8,7 @@
 #include "editor/joint_commands.h"
 #include "editor/point_commands.h"
 #include "editor/pose_commands.h"
+#include "editor/pose_library.h"
 #include "editor/rig_commands.h"
 #include "editor/rig_lookup.h"
 #include "editor/summary.h"
@@ -45,7 +46,7 @@ const ScriptRunner::Entry ScriptRunner::kCommands[] = {
      "joint add NAME PARENT|none X Y Z | joint remove NAME | joint rename NAME NEW | joint parent NAME PARENT|none | "
      "joint center NAME X Y Z",
      &ScriptRunner::joint},
-    {"pose", "pose JOINT.DOF DEG | pose rest | pose file PATH", &ScriptRunner::pose},
+    {"pose", "pose JOINT.DOF DEG | pose rest | pose file PATH | pose copy|mirror FROM_DIGIT TO_DIGIT", &ScriptRunner::pose},
     {"degree", "degree 1|3", &ScriptRunner::degree},
     {"fit-skeleton", "fit-skeleton", &ScriptRunner::fit_skeleton},
     {"autorig", "autorig", &ScriptRunner::autorig},
@@ -285,6 +286,17 @@ void ScriptRunner::joint(const ScriptArgs& args) {
 }
 
 void ScriptRunner::pose(const ScriptArgs& args) {
+  args.expect(1, 3);
+  if (args.word(0) == "copy" || args.word(0) == "mirror") {
+    args.expect(3);
+    const bool mirror = args.word(0) == "mirror";
+    const std::string &from = args.word(1), &to = args.word(2);
+    const Skeleton& skeleton = editor_.state().rig().skeleton;
+    const JointAngles& angles = editor_.state().angles();
+    PoseAngles pose = mirror ? mirrored_digit_pose(skeleton, angles, from, to) : copied_digit_pose(skeleton, angles, from, to);
+    note(editor_.execute(set_pose(std::move(pose), (mirror ? "mirror " : "copy ") + from + " to " + to)));
+    return;
+  }
   args.expect(1, 2);
   if (args.word(0) == "rest") {
     args.expect(1);

@@ -10,7 +10,7 @@ namespace handrig::editor {
 glm::dvec3 view_plane_offset(const view::Camera& camera, const view::Viewport& viewport, const glm::dvec3& at, double dx, double dy) {
   const std::optional<view::ScreenPoint> s = view::project(camera, viewport, at);
   if (!s) return {};
-  const double per_pixel = 2 * s->depth * std::tan(camera.fov_y_deg * std::numbers::pi / 360) / viewport.height;
+  const double per_pixel = 2 * (camera.orthographic ? camera.distance : s->depth) * std::tan(camera.fov_y_deg * std::numbers::pi / 360) / viewport.height;
   return (camera.right() * dx - camera.up() * dy) * per_pixel;
 }
 

@@ -32,20 +32,32 @@ void help_window(Actions& actions) {
   ImGui::SetNextWindowPos(ImGui::GetMainViewport()->GetCenter(), ImGuiCond_Appearing, {0.5f, 0.5f});
   bool open = true;
   if (ImGui::Begin("Keys and mouse", &open)) {
-    ImGui::TextUnformatted(
-        "Mouse in the 3D view:\n"
-        "  middle drag, Alt+left drag   orbit\n"
-        "  Shift+middle, Alt+Shift+left pan\n"
-        "  wheel, Alt+right drag        zoom\n"
-        "  left: the tool (Select, Place, Move, Pose, Joint)\n");
+    ImGui::TextUnformatted("Mouse in the 3D view:");
+    const char* mouse[][2] = {{"middle drag, Alt+left drag", "orbit"},
+                              {"Shift+middle, Alt+Shift+left", "pan"},
+                              {"wheel, Alt+right drag", "zoom (the wheel towards the cursor)"},
+                              {"left", "the tool (Select, Place, Move, Pose, Joint, Wrinkle)"},
+                              {"Pose: drag a ring", "turns that DOF of the selected joint"}};
+    if (ImGui::BeginTable("mouse", 2, ImGuiTableFlags_RowBg)) {
+      ImGui::TableSetupColumn("mouse", ImGuiTableColumnFlags_WidthFixed, ImGui::GetFontSize() * 14);
+      ImGui::TableSetupColumn("what", ImGuiTableColumnFlags_WidthStretch);
+      for (const auto& row : mouse) {
+        ImGui::TableNextColumn();
+        ImGui::TextWrapped("%s", row[0]);
+        ImGui::TableNextColumn();
+        ImGui::TextWrapped("%s", row[1]);
+      }
+      ImGui::EndTable();
+    }
+    ImGui::Spacing();
     if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg)) {
       ImGui::TableSetupColumn("keys", ImGuiTableColumnFlags_WidthFixed, ImGui::GetFontSize() * 9);
       ImGui::TableSetupColumn("what", ImGuiTableColumnFlags_WidthStretch);
       for (const Hotkey& h : hotkeys()) {
         ImGui::TableNextColumn();
-        ImGui::TextUnformatted(h.keys);
+        ImGui::TextWrapped("%s", h.keys);
         ImGui::TableNextColumn();
-        ImGui::TextUnformatted(h.what);
+        ImGui::TextWrapped("%s", h.what);
       }
       ImGui::EndTable();
     }

@@ -1,6 +1,8 @@
 // The Display panel: which layers to draw, the DFFD degree, rest or posed.
 #include <imgui.h>
 
+#include <algorithm>
+
 #include "editor/rig_commands.h"
 #include "ui/panel_widgets.h"
 #include "ui/panels.h"
@@ -16,20 +18,23 @@ void toggle(const char* label, bool value, bool DisplaySettings::*flag, Actions&
 }  // namespace
 
 void display_panel(const DisplaySettings& display, const editor::EditorState& state, const PanelRect& rect, Actions& actions) {
-  ImGui::SetNextWindowPos({rect.x, rect.y});
-  ImGui::SetNextWindowSize({rect.width, rect.height});
-  ImGui::Begin("Display", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
-  if (ImGui::BeginTable("layers", 2)) {
-    const struct {
-      const char* label;
-      bool DisplaySettings::*flag;
-    } flags[] = {{"skin", &DisplaySettings::skin},         {"wireframe (W)", &DisplaySettings::wireframe},
-                 {"x-ray (X)", &DisplaySettings::xray},     {"control points", &DisplaySettings::controls},
+  begin_side_panel("Display", rect, PanelRole::display, actions);
+  const struct {
+    const char* label;
+    bool DisplaySettings::*flag;
+  } flags[] = {{"skin", &DisplaySettings::skin},         {"wireframe (W)", &DisplaySettings::wireframe},
+                 {"x-ray (X)", &DisplaySettings::xray},     {"points", &DisplaySettings::controls},
                  {"wrinkles", &DisplaySettings::wrinkles}, {"skeleton", &DisplaySettings::skeleton},
                  {"grid", &DisplaySettings::grid},         {"heat map (H)", &DisplaySettings::heat},
                  {"cage", &DisplaySettings::cage},         {"no wrinkle", &DisplaySettings::unassigned},
-                 {"only its wrinkle", &DisplaySettings::only_wrinkle}, {"influence", &DisplaySettings::influence},
+                 {"its wrinkle (O)", &DisplaySettings::only_wrinkle}, {"influence", &DisplaySettings::influence},
                  {"legend", &DisplaySettings::legend}};
+  // Two columns when the longest label fits twice, else one: no label cut.
+  float longest = 0;
+  for (const auto& f : flags) longest = std::max(longest, ImGui::CalcTextSize(f.label).x);
+  const float cell = longest + ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x + ImGui::GetStyle().CellPadding.x * 2;
+  const int columns = ImGui::GetContentRegionAvail().x >= 2 * cell ? 2 : 1;
+  if (ImGui::BeginTable("layers", columns)) {
     for (const auto& f : flags) {
       ImGui::TableNextColumn();
       toggle(f.label, display.*f.flag, f.flag, actions);

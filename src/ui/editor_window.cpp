@@ -141,8 +141,10 @@ void EditorWindow::frame(Workspace& workspace) {
   const ImGuiIO& io = ImGui::GetIO();
   Actions actions;
   const float menu_height = main_menu(workspace, actions);
-  const PanelLayout layout = layout_panels(io.DisplaySize.x, io.DisplaySize.y, menu_height, ImGui::GetFontSize() / 13);
+  const PanelLayout layout =
+      layout_panels(io.DisplaySize.x, io.DisplaySize.y, menu_height, ImGui::GetFontSize() / 13, workspace.panel_sizes);
   workspace.free_fraction = layout.free_fraction;
+  workspace.panel_column = layout.tools.height + layout.outliner.height;
   const editor::EditorState& state = workspace.state();
   p.scratch.pose_folder = workspace.pose_library;
   p.scratch.worst_motion = workspace.worst_motion;

@@ -65,6 +65,7 @@ constexpr Hotkey kHotkeys[] = {
     {GLFW_KEY_3, kNone, "3", "palm view", [](Workspace& w) { w.set_view(view::NamedView::palm); }},
     {GLFW_KEY_4, kNone, "4", "side view (thumb side)", [](Workspace& w) { w.set_view(view::NamedView::side); }},
     {GLFW_KEY_5, kNone, "5", "three-quarter view", [](Workspace& w) { w.set_view(view::NamedView::three_quarter); }},
+    {GLFW_KEY_5, kShift, "Shift+5", "orthographic / perspective", [](Workspace& w) { w.toggle_orthographic(); }},
     {GLFW_KEY_T, kNone, "T", "the Timeline on/off", [](Workspace& w) { w.timeline_shown = !w.timeline_shown; }},
     {GLFW_KEY_SPACE, kNone, "Space", "play / pause the animation", [](Workspace& w) { w.toggle_play(); }},
     {GLFW_KEY_K, kCtrl, "Ctrl+K", "key the selected joint (all joints when none) at the timeline's cursor",

@@ -33,7 +33,7 @@ void joint_properties(const editor::EditorState& state, Actions& actions) {
     }
   }
   if (ImGui::Button("Rest pose")) actions.add([](Workspace& w) { w.edit(editor::rest_pose(), EditKind::pose); });
-  ImGui::SameLine();
+  same_line_if_fits("Fit skeleton to wrinkles");
   if (ImGui::Button("Fit skeleton to wrinkles")) actions.add([](Workspace& w) { w.edit(editor::fit_skeleton(), EditKind::rest); });
 }
 

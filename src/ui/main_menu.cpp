@@ -47,7 +47,7 @@ void edit_menu(const Workspace& workspace, Actions& actions) {
   ImGui::EndMenu();
 }
 
-void view_menu(Actions& actions) {
+void view_menu(bool orthographic, Actions& actions) {
   if (!ImGui::BeginMenu("View")) return;
   const struct {
     const char* label;
@@ -61,6 +61,8 @@ void view_menu(Actions& actions) {
   for (const auto& v : views)
     if (ImGui::MenuItem(v.label, v.key)) actions.add([named = v.view](Workspace& w) { w.set_view(named); });
   ImGui::Separator();
+  if (ImGui::MenuItem("Orthographic", "Shift+5", orthographic)) actions.add([](Workspace& w) { w.toggle_orthographic(); });
+  if (ImGui::MenuItem("Reset panel sizes")) actions.add([](Workspace& w) { w.panel_sizes = {}; });
   if (ImGui::MenuItem("Frame all", "Home")) actions.add([](Workspace& w) { w.frame_all(); });
   if (ImGui::MenuItem("Frame selection", "F")) actions.add([](Workspace& w) { w.frame_selected(); });
   if (ImGui::MenuItem("Timeline", "T")) actions.add([](Workspace& w) { w.timeline_shown = !w.timeline_shown; });
@@ -79,7 +81,7 @@ float main_menu(const Workspace& workspace, Actions& actions) {
   if (!ImGui::BeginMainMenuBar()) return 0;
   file_menu(workspace, actions);
   edit_menu(workspace, actions);
-  view_menu(actions);
+  view_menu(workspace.state().view.camera.orthographic, actions);
   help_menu(actions);
   const float height = ImGui::GetWindowSize().y;
   ImGui::EndMainMenuBar();

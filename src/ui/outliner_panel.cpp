@@ -36,6 +36,9 @@ void wrinkle_list(const editor::EditorState& state, Actions& actions) {
                               " line, " + std::to_string(w.influenced_points.size()) + " influenced)";
     if (ImGui::Selectable(label.c_str(), state.selection.wrinkle == w.name))
       actions.add([name = w.name](Workspace& ws) { ws.editor().select_wrinkle(name); });
+    // A row wider than the panel: the whole of it on hover (and the panel's edge drags wider).
+    if (ImGui::IsItemHovered() && ImGui::CalcTextSize(label.c_str()).x > ImGui::GetContentRegionAvail().x)
+      ImGui::SetTooltip("%s", label.c_str());
   }
   if (state.rig().wrinkles.empty()) hint("none yet: select points, then Properties > Wrinkle");
 }
@@ -56,11 +59,13 @@ void point_list(const editor::EditorState& state, Actions& actions) {
   const Rig& rig = state.rig();
   int counts[3] = {0, 0, 0};
   for (const RigPoint& p : rig.points) ++counts[static_cast<int>(p.kind)];
-  ImGui::Text("%d standard, %d constraint, %d inflation", counts[0], counts[1], counts[2]);
+  ImGui::TextWrapped("%d standard, %d constraint, %d inflation", counts[0], counts[1], counts[2]);
   const std::vector<int> free = points_in_no_wrinkle(rig);
   if (!free.empty()) {
-    ImGui::TextColored({1.0f, 0.75f, 0.3f, 1}, "%zu in no wrinkle (posing never moves them)", free.size());
-    ImGui::SameLine();
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4{1.0f, 0.75f, 0.3f, 1});
+    ImGui::TextWrapped("%zu in no wrinkle (posing never moves them)", free.size());
+    ImGui::PopStyleColor();
+    same_line_if_fits("select");
     if (ImGui::SmallButton("select")) actions.add([free](Workspace& w) { w.editor().select_points(free); });
   }
   if (!ImGui::TreeNode("points", "All %zu points", rig.points.size())) return;
@@ -84,9 +89,7 @@ void point_list(const editor::EditorState& state, Actions& actions) {
 }  // namespace
 
 void outliner_panel(const editor::EditorState& state, const PanelRect& rect, Actions& actions) {
-  ImGui::SetNextWindowPos({rect.x, rect.y});
-  ImGui::SetNextWindowSize({rect.width, rect.height});
-  ImGui::Begin("Outliner", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  begin_side_panel("Outliner", rect, PanelRole::outliner, actions);
   if (ImGui::CollapsingHeader("Skeleton", ImGuiTreeNodeFlags_DefaultOpen)) {
     const Skeleton& skeleton = state.rig().skeleton;
     for (std::size_t j = 0; j < skeleton.size(); ++j)

@@ -1,6 +1,6 @@
 // The Pose section: every joint's DOF sliders grouped by digit, each digit and the whole hand
 // with a reset; the pose library (one click applies a pose, the slider blends towards it); one
-// digit's angles copied to another. Each change is one undo step (a slider drag merges).
+// digit's angles copied or mirrored onto another. Each change is one undo step (a slider drag merges).
 #include <imgui.h>
 
 #include <algorithm>
@@ -92,11 +92,20 @@ void copy_digit(const editor::EditorState& state, std::vector<std::string> digit
   ImGui::SameLine();
   combo("##copy_to", scratch.copy_to);
   ImGui::SameLine();
-  if (ImGui::Button("Copy digit"))
-    actions.add([from = digits[scratch.copy_from], to = digits[scratch.copy_to]](Workspace& w) {
-      const editor::EditorState& s = w.state();
-      w.edit(editor::set_pose(editor::copied_digit_pose(s.rig().skeleton, s.angles(), from, to), "copy " + from + " to " + to), EditKind::pose);
-    });
+  // Copy: the same angles joint by joint; Mirror: abduction turned the other way (a mirror image).
+  for (const bool mirror : {false, true}) {
+    if (mirror) same_line_if_fits("Mirror");
+    if (ImGui::Button(mirror ? "Mirror" : "Copy"))
+      actions.add([from = digits[scratch.copy_from], to = digits[scratch.copy_to], mirror](Workspace& w) {
+        const editor::EditorState& s = w.state();
+        PoseAngles pose = mirror ? editor::mirrored_digit_pose(s.rig().skeleton, s.angles(), from, to)
+                                 : editor::copied_digit_pose(s.rig().skeleton, s.angles(), from, to);
+        w.edit(editor::set_pose(std::move(pose), (mirror ? "mirror " : "copy ") + from + " to " + to), EditKind::pose);
+      });
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip(mirror ? "the angles joint by joint, abduction mirrored (spread towards the other side)"
+                               : "the same angles joint by joint (index_mcp -> middle_mcp, ...)");
+  }
   (void)state;
 }
 

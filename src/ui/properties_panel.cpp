@@ -1,14 +1,13 @@
 // The Properties panel: the selected points, joint and wrinkle, one section each.
 #include <imgui.h>
 
+#include "ui/panel_widgets.h"
 #include "ui/panels.h"
 
 namespace handrig::ui {
 
 void properties_panel(const editor::EditorState& state, const PanelRect& rect, PanelScratch& scratch, Actions& actions) {
-  ImGui::SetNextWindowPos({rect.x, rect.y});
-  ImGui::SetNextWindowSize({rect.width, rect.height});
-  ImGui::Begin("Properties", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  begin_side_panel("Properties", rect, PanelRole::properties, actions);
   ImGui::PushItemWidth(-90);
   if (ImGui::CollapsingHeader("Control points", ImGuiTreeNodeFlags_DefaultOpen)) point_properties(state, scratch, actions);
   if (ImGui::CollapsingHeader("Joint", ImGuiTreeNodeFlags_DefaultOpen)) joint_properties(state, actions);

@@ -2,6 +2,7 @@
 #include <imgui.h>
 
 #include "editor/point_commands.h"
+#include "ui/panel_widgets.h"
 #include "ui/panels.h"
 
 namespace handrig::ui {
@@ -35,9 +36,7 @@ bool is_active(const ToolButton& button, editor::Tool tool) {
 }  // namespace
 
 void tools_panel(const editor::EditorState& state, const PanelRect& rect, Actions& actions) {
-  ImGui::SetNextWindowPos({rect.x, rect.y});
-  ImGui::SetNextWindowSize({rect.width, rect.height});
-  ImGui::Begin("Tools", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  begin_side_panel("Tools", rect, PanelRole::tools, actions);
   int n = 0;
   for (const ToolButton& button : kTools) {
     if (n++ % 3) ImGui::SameLine();

@@ -1,6 +1,7 @@
 #include "ui/user_settings.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -26,6 +27,16 @@ constexpr Toggle kToggles[] = {
     {"display.legend", &DisplaySettings::legend},
 };
 
+constexpr const char* kPanelKeys[] = {"panels.side", "panels.tools", "panels.display"};
+
+/// The size `key` names in `panels`, or null.
+float* panel_size(PanelSizes& panels, const std::string& key) {
+  if (key == kPanelKeys[0]) return &panels.side;
+  if (key == kPanelKeys[1]) return &panels.tools;
+  if (key == kPanelKeys[2]) return &panels.display;
+  return nullptr;
+}
+
 }  // namespace
 
 std::string user_settings_path() {
@@ -50,6 +61,12 @@ UserSettings parse_user_settings(const std::string& text) {
         settings.recent.push_back(value);
     } else if (key == "view") {
       settings.view = view::parse_named_view(value);
+    } else if (key == "view.orthographic") {
+      if (value == "0" || value == "1") settings.orthographic = value == "1";
+    } else if (float* size = panel_size(settings.panels, key)) {
+      char* end = nullptr;
+      const float v = std::strtof(value.c_str(), &end);
+      if (!value.empty() && end && *end == '\0' && std::isfinite(v) && v >= 0 && v < 1e5f) *size = v;
     } else {
       for (const Toggle& t : kToggles)
         if (key == t.key && (value == "0" || value == "1")) settings.display.*t.field = value == "1";
@@ -62,6 +79,10 @@ std::string user_settings_text(const UserSettings& settings) {
   std::string text = "# handrig user settings (the editor rewrites this file)\n";
   for (const Toggle& t : kToggles) text += std::string(t.key) + "=" + (settings.display.*t.field ? "1" : "0") + "\n";
   if (settings.view) text += "view=" + view::to_string(*settings.view) + "\n";
+  text += std::string("view.orthographic=") + (settings.orthographic ? "1" : "0") + "\n";
+  PanelSizes panels = settings.panels;
+  for (const char* key : kPanelKeys)
+    if (const float v = *panel_size(panels, key); v > 0) text += std::string(key) + "=" + std::to_string(static_cast<int>(std::lround(v))) + "\n";
   for (const std::string& r : settings.recent) text += "recent=" + r + "\n";
   return text;
 }

@@ -1,7 +1,8 @@
 #pragma once
 // What the window keeps per user between runs: the display toggles, the named view, the recent
-// rigs (newest first, at most kMaxRecent). A plain text file, one `key=value` a line
-// (`display.xray=1`, `view=palm`, `recent=/home/me/hand.rig.json`), in
+// rigs (newest first, at most kMaxRecent), the projection, the panels' sizes. A plain text file,
+// one `key=value` a line (`display.xray=1`, `view=palm`, `view.orthographic=1`,
+// `panels.side=320`, `recent=/home/me/hand.rig.json`), in
 // $XDG_CONFIG_HOME/handrig/settings.txt or ~/.config/handrig/settings.txt. Unknown keys and bad
 // values are skipped (a newer or hand-edited file never stops the editor); a file that cannot be
 // read gives the defaults.
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "ui/display_settings.h"
+#include "ui/panel_layout.h"
 #include "view/camera.h"
 
 namespace handrig::ui {
@@ -18,6 +20,8 @@ struct UserSettings {
   static constexpr std::size_t kMaxRecent = 8;
   DisplaySettings display;
   std::optional<view::NamedView> view;
+  bool orthographic = false;
+  PanelSizes panels;  ///< ImGui units, 0: the default
   std::vector<std::string> recent;  ///< absolute paths, newest first, unique
 };
 

@@ -97,6 +97,11 @@ void Workspace::set_view(view::NamedView view) {
   note(view::to_string(view) + " view");
 }
 
+void Workspace::toggle_orthographic() {
+  editor_->set_orthographic(!state().view.camera.orthographic);
+  note(state().view.camera.orthographic ? "orthographic view" : "perspective view");
+}
+
 void Workspace::frame_all() { editor_->set_camera(framed_all(state(), free_fraction)); }
 
 void Workspace::frame_selected() {
@@ -457,6 +462,8 @@ void Workspace::load_user_settings(const std::string& path) {
   settings = read_user_settings(path);
   display = settings.display;
   display.show_rest = false;
+  panel_sizes = settings.panels;
+  editor_->set_orthographic(settings.orthographic);
   if (settings.view) set_view(*settings.view);
 }
 
@@ -464,6 +471,8 @@ void Workspace::keep_user_settings(const std::string& recent) {
   if (settings_path.empty()) return;
   settings.display = display;
   settings.view = state().view.named_view;
+  settings.orthographic = state().view.camera.orthographic;
+  settings.panels = panel_sizes;
   if (!recent.empty()) add_recent(settings, recent);
   try {
     save_user_settings(settings_path, settings);

@@ -15,6 +15,7 @@
 #include "ui/background_work.h"
 #include "ui/dialog_state.h"
 #include "ui/display_settings.h"
+#include "ui/panel_layout.h"
 #include "ui/user_settings.h"
 
 namespace handrig::ui {
@@ -55,11 +56,17 @@ class Workspace {
   /// middle; later ones keep the camera, and change nothing while the size stays.
   void set_viewport(view::Viewport viewport);
   void set_view(view::NamedView view);
+  /// Parallel projection on or off (the status line says which).
+  void toggle_orthographic();
   void frame_all();
   /// Frames the selection (framed_selection); everything when nothing is selected.
   void frame_selected();
   /// The fraction of the viewport's width the side panels leave free (for framing).
   double free_fraction = 1.0;
+  /// The panels' sizes as the user dragged them (kept per user) and the side columns' height
+  /// (the window sets it each frame).
+  PanelSizes panel_sizes;
+  float panel_column = 0;
 
   // --- long work: on a worker thread, its progress in a modal; the result applies when done -----
   /// Auto-rig of the rest mesh with the rig's skeleton, as one undo step. When the rig has

@@ -55,10 +55,10 @@ void membership_buttons(const Wrinkle& w, const std::vector<int>& selected, Acti
     if (ImGui::Button(label)) actions.add([make, name = w.name, selected](Workspace& ws) { ws.edit(make(name, selected), EditKind::rest); });
   };
   button("+ line", [](const std::string& n, const std::vector<int>& ids) { return editor::add_to_wrinkle(n, WrinkleRole::line, ids); });
-  ImGui::SameLine();
+  same_line_if_fits("- line");
   button("- line", [](const std::string& n, const std::vector<int>& ids) { return editor::remove_from_wrinkle(n, WrinkleRole::line, ids); });
   button("+ influenced", [](const std::string& n, const std::vector<int>& ids) { return editor::add_to_wrinkle(n, WrinkleRole::influenced, ids); });
-  ImGui::SameLine();
+  same_line_if_fits("- influenced");
   button("- influenced", [](const std::string& n, const std::vector<int>& ids) { return editor::remove_from_wrinkle(n, WrinkleRole::influenced, ids); });
   ImGui::EndDisabled();
   if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("the selected points join or leave the line or influenced set");
@@ -69,7 +69,7 @@ void membership_buttons(const Wrinkle& w, const std::vector<int>& selected, Acti
       ws.edit(editor::set_axis_points(name, a, b), EditKind::rest);
     });
   ImGui::EndDisabled();
-  ImGui::SameLine();
+  same_line_if_fits("Inflation: the 1");
   ImGui::BeginDisabled(selected.size() != 1);
   if (ImGui::Button("Inflation: the 1"))
     actions.add([name = w.name, id = selected[0]](Workspace& ws) {

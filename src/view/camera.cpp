@@ -52,6 +52,10 @@ glm::dvec3 Camera::eye() const { return target - forward() * distance; }
 glm::dmat4 Camera::view_matrix() const { return glm::lookAt(eye(), target, up()); }
 
 glm::dmat4 Camera::projection_matrix(double aspect) const {
+  if (orthographic) {
+    const double h = distance * std::tan(glm::radians(fov_y_deg) / 2);
+    return glm::ortho(-h * aspect, h * aspect, -h, h, near_plane, far_plane);
+  }
   return glm::perspective(glm::radians(fov_y_deg), aspect, near_plane, far_plane);
 }
 

@@ -31,6 +31,9 @@ struct Camera {
   double fov_y_deg = 30;     ///< vertical field of view, degrees, in (0, 180)
   double near_plane = 0.1;   ///< distance of the near clipping plane from the eye, cm, > 0
   double far_plane = 1000;   ///< distance of the far clipping plane, cm, > near_plane
+  /// Parallel projection: the image shows 2 distance tan(fov_y / 2) cm from top to bottom (what the
+  /// perspective shows at the target's depth), whatever the depth.
+  bool orthographic = false;
 
   /// View space -> world directions: view space's -z goes to forward(), +x to right(), +y to up().
   glm::dquat orientation() const;
@@ -42,7 +45,7 @@ struct Camera {
   /// World -> view space (rigid): glm::lookAt from the eye to the target with up().
   glm::dmat4 view_matrix() const;
   /// View space -> clip space, OpenGL convention (NDC z in [-1, 1]); `aspect` = width / height.
-  /// glm::perspective (right-handed, NDC z in [-1, 1]).
+  /// glm::perspective (right-handed, NDC z in [-1, 1]); glm::ortho when `orthographic`.
   glm::dmat4 projection_matrix(double aspect) const;
 
   /// Turns the camera about the target by the given angles (pitch clamped to [-90, 90]).

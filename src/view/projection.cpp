@@ -16,7 +16,9 @@ Ray pixel_ray(const Camera& camera, const Viewport& viewport, const Pixel& pixel
   const double y = viewport.height - pixel.y;
   const glm::dvec3 near = glm::unProject(glm::dvec3{pixel.x, y, 0}, view, projection, window(viewport));
   const glm::dvec3 far = glm::unProject(glm::dvec3{pixel.x, y, 1}, view, projection, window(viewport));
-  return {camera.eye(), glm::normalize(far - near)};
+  const glm::dvec3 direction = glm::normalize(far - near);
+  if (camera.orthographic) return {near - direction * camera.near_plane, direction};
+  return {camera.eye(), direction};
 }
 
 std::optional<ScreenPoint> project(const Camera& camera, const Viewport& viewport, const glm::dvec3& point) {

@@ -34,7 +34,8 @@ struct Ray {
   glm::dvec3 at(double t) const { return origin + direction * t; }
 };
 
-/// The ray from the eye through `pixel`.
+/// The ray from the eye through `pixel` (orthographic: from the pixel's point of the eye's plane,
+/// along the view direction).
 Ray pixel_ray(const Camera& camera, const Viewport& viewport, const Pixel& pixel);
 
 /// Where a world point lands in the image.

@@ -25,6 +25,12 @@ TEST(UserSettings, RoundTripAndSkipWhatTheyDoNotKnow) {
   EXPECT_FALSE(back.display.grid);
   EXPECT_EQ(back.view, view::NamedView::palm);
   EXPECT_EQ(back.recent, s.recent);
+  s.orthographic = true;
+  s.panels = {.side = 312, .tools = 140, .display = 0};
+  const UserSettings sized = parse_user_settings(user_settings_text(s));
+  EXPECT_TRUE(sized.orthographic);
+  EXPECT_EQ(sized.panels, s.panels);
+  EXPECT_EQ(parse_user_settings("panels.side=-4\npanels.tools=12x\npanels.display=nan\n").panels, PanelSizes{});
   const UserSettings odd = parse_user_settings("display.xray=maybe\nfuture.key=1\nno equals sign\nview=sideways\ndisplay.cage=1\n");
   EXPECT_FALSE(odd.display.xray);
   EXPECT_TRUE(odd.display.cage);
@@ -45,6 +51,8 @@ TEST(UserSettings, AWorkspaceAppliesThemAndKeepsTheNewestRig) {
     EXPECT_FALSE(w.display.xray);
     w.display.xray = true;
     w.set_view(view::NamedView::back);
+    w.toggle_orthographic();
+    w.panel_sizes = {.side = 330, .tools = 0, .display = 250};
     w.keep_user_settings(testing::kFingerRig);
   }
   Workspace again = Workspace::open(testing::kFingerRig);
@@ -52,9 +60,39 @@ TEST(UserSettings, AWorkspaceAppliesThemAndKeepsTheNewestRig) {
   again.load_user_settings(path);
   EXPECT_TRUE(again.display.xray);
   EXPECT_EQ(again.state().view.named_view, view::NamedView::back);
+  EXPECT_TRUE(again.state().view.camera.orthographic) << "the projection is kept";
+  EXPECT_EQ(again.panel_sizes, (PanelSizes{.side = 330, .tools = 0, .display = 250})) << "the panel layout is kept";
   ASSERT_FALSE(again.settings.recent.empty());
   EXPECT_EQ(again.settings.recent.front(), std::filesystem::absolute(testing::kFingerRig).lexically_normal().string());
   std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace handrig::ui
+
+namespace handrig::ui {
+namespace {
+
+TEST(PanelLayout, DraggedSizesAreKeptWithinRoomForEveryPanelAndTheView) {
+  const PanelLayout plain = layout_panels(1280, 800, 20, 1);
+  const PanelLayout wide = layout_panels(1280, 800, 20, 1, {.side = 400, .tools = 300, .display = 250});
+  EXPECT_EQ(wide.tools.width, 400);
+  EXPECT_EQ(wide.properties.width, 400) << "both columns alike: the free middle stays centred";
+  EXPECT_EQ(wide.properties.x, 880);
+  EXPECT_EQ(wide.tools.height, 300);
+  EXPECT_EQ(wide.outliner.y, 320);
+  EXPECT_EQ(wide.display.height, 250);
+  EXPECT_LT(wide.free_fraction, plain.free_fraction);
+  const PanelLayout huge = layout_panels(1280, 800, 20, 1, {.side = 5000, .tools = 5000, .display = 1});
+  EXPECT_LE(huge.tools.width, 1280 * 0.4f);
+  EXPECT_GE(huge.outliner.height, 80);
+  EXPECT_GE(huge.display.height, 60);
+  // What a drag of each panel's inner edge sets.
+  const float column = plain.tools.height + plain.outliner.height;
+  EXPECT_EQ(resized({}, PanelRole::outliner, plain.outliner, 300, plain.outliner.height, column).side, 300);
+  EXPECT_EQ(resized({}, PanelRole::outliner, plain.outliner, plain.outliner.width, 400, column).tools, column - 400);
+  EXPECT_EQ(resized({}, PanelRole::properties, plain.properties, plain.properties.width, 500, column).display, column - 500);
+  EXPECT_EQ(resized({}, PanelRole::display, plain.display, plain.display.width, 150, column).display, 150);
 }
 
 }  // namespace

@@ -1,11 +1,18 @@
 // The pose library and the Pose panel's pose arithmetic (src/editor/pose_library.h): the bundled
-// poses read against the bundled skeleton, blending, copying one digit to another.
+// poses read against the bundled skeleton, blending, copying and mirroring one digit onto another.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "dffd/error.h"
 #include "editor/pose_library.h"
 #include "rig/pose_file.h"
+#include "rig/skeleton.h"
 #include "rig/skeleton_file.h"
 
 namespace handrig::editor {
@@ -73,6 +80,42 @@ TEST(PoseLibrary, CopyingADigitSetsTheOtherDigitsJointsOfTheSameNames) {
     ADD_FAILURE() << "no error";
   } catch (const InputError& e) {
     EXPECT_THAT(e.what(), HasSubstr("no joints in common"));
+  }
+}
+
+/// The largest entry of a - b.
+double largest_difference(const glm::dmat3& a, const glm::dmat3& b) {
+  double d = 0;
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) d = std::max(d, std::abs(a[c][r] - b[c][r]));
+  return d;
+}
+
+TEST(PoseLibrary, MirroringADigitGivesTheMirrorImageOfItsJointsTurns) {
+  const Skeleton skeleton = hand_skeleton();
+  // The bundled hand's abduction axes point one way for index and middle, the other for ring and
+  // pinky: a copy is a mirror image from index to ring but not from index to middle.
+  for (const auto& [from, to] : {std::pair{"index", "ring"}, {"index", "middle"}, {"pinky", "ring"}, {"middle", "pinky"}}) {
+    SCOPED_TRACE(std::string(from) + " -> " + to);
+    JointAngles angles = skeleton.rest_angles();
+    const int source = *skeleton.find(std::string(from) + "_mcp"), target = *skeleton.find(std::string(to) + "_mcp");
+    angles[source] = {35, 12};
+    angles[*skeleton.find(std::string(from) + "_pip")][0] = 60;
+    const PoseAngles mirrored = mirrored_digit_pose(skeleton, angles, from, to);
+    EXPECT_EQ(mirrored.at(std::string(to) + "_pip").at("flex"), 60) << "flexion keeps its sign";
+    EXPECT_EQ(mirrored.at(std::string(to) + "_mcp").at("flex"), 35);
+    // The target's turn is the source's reflected across the plane between the two digits.
+    const glm::dvec3 n = glm::normalize(skeleton.joint(*skeleton.find(std::string(to) + "_cmc")).center -
+                                        skeleton.joint(*skeleton.find(std::string(from) + "_cmc")).center);
+    const glm::dmat3 reflect = glm::dmat3(1.0) - 2.0 * glm::outerProduct(n, n);
+    const glm::dmat3 expected = reflect * joint_rotation(skeleton.joint(source), angles[source]) * reflect;
+    // Closer to it than with the abduction the other way (the skeletons' digits are not exact
+    // mirror images, so neither is exact).
+    const auto& m = mirrored.at(std::string(to) + "_mcp");
+    const double mirror_error = largest_difference(joint_rotation(skeleton.joint(target), {m.at("flex"), m.at("abduct")}), expected);
+    const double other_error = largest_difference(joint_rotation(skeleton.joint(target), {m.at("flex"), -m.at("abduct")}), expected);
+    EXPECT_LT(mirror_error, 0.2);
+    EXPECT_LT(mirror_error, other_error - 0.15);
   }
 }
 
