@@ -13,6 +13,7 @@
 
 #include "render/glfw_window.h"
 #include "render/renderer.h"
+#include "render/vertex_normals.h"
 #include "ui/editor_scene.h"
 #include "ui/glfw_input.h"
 #include "ui/hotkeys.h"
@@ -130,9 +131,21 @@ int EditorWindow::run(Workspace& workspace) {
   return 0;
 }
 
-void EditorWindow::frame(Workspace& workspace) {
+FrameBreakdown EditorWindow::timed_frame(Workspace& workspace) {
+  glfwPollEvents();
+  FrameBreakdown breakdown;
+  frame(workspace, &breakdown);
+  return breakdown;
+}
+
+void EditorWindow::frame(Workspace& workspace, FrameBreakdown* breakdown) {
   Parts& p = *parts_;
   const Clock::time_point start = Clock::now();
+  // Milliseconds since `from`, the GPU's work finished first when timing.
+  const auto since = [&](Clock::time_point from) {
+    if (breakdown) p.renderer.finish();
+    return std::chrono::duration<double, std::milli>(Clock::now() - from).count();
+  };
   int width = 0, height = 0;
   p.window.framebuffer_size(width, height);
   if (width <= 0 || height <= 0) return;  // minimised
@@ -178,16 +191,28 @@ void EditorWindow::frame(Workspace& workspace) {
     draw_joint_gizmo(workspace, p.viewport);
   });
 
+  if (breakdown) breakdown->ui = since(start);
   guarded(workspace, [&] {
+    Clock::time_point t = Clock::now();
     const render::Scene& scene = p.scene.build(workspace.state(), workspace.display);
+    if (breakdown) breakdown->scene = since(t), t = Clock::now();
     // Hovering and panel work change nothing in the scene: the last 3D frame stands. While the
     // view or the rig is dragged, a quarter of the pixels (the CPU rasteriser's cost is per pixel),
     // scaled up by present(); the frame after the drag is full size again (the size is in the key).
     const int scale = p.viewport.moving() ? kDragDownscale : 1;
     p.renderer.draw_if_changed(scene, workspace.state().view.camera, std::max(1, width / scale), std::max(1, height / scale));
     p.renderer.present(width, height);
+    if (!breakdown) return;
+    breakdown->render = since(t), t = Clock::now();
+    const auto normals = render::area_weighted_normals(scene.skin.positions, scene.skin.triangles);
+    breakdown->normals = since(t), t = Clock::now();
+    p.renderer.draw(scene, workspace.state().view.camera, std::max(1, width / scale), std::max(1, height / scale));
+    breakdown->draw = since(t);
+    (void)normals;
   });
+  const Clock::time_point ui_start = Clock::now();
   p.imgui.render();
+  if (breakdown) breakdown->ui += since(ui_start);
   if (const auto path = workspace.take_screenshot_request()) {
     int now_width = 0, now_height = 0;
     p.window.framebuffer_size(now_width, now_height);
@@ -198,7 +223,9 @@ void EditorWindow::frame(Workspace& workspace) {
         workspace.note("screenshot: wrote " + *path);
       });
   }
+  const Clock::time_point swap_start = Clock::now();
   p.window.swap_buffers();
+  if (breakdown) breakdown->swap = since(swap_start);
 
   if (const std::string title = workspace.title(); title != p.title) {
     glfwSetWindowTitle(p.window.handle(), title.c_str());
@@ -206,6 +233,7 @@ void EditorWindow::frame(Workspace& workspace) {
   }
   const Clock::time_point end = Clock::now();
   p.stats.frame_ms = std::chrono::duration<double, std::milli>(end - start).count();
+  if (breakdown) breakdown->total = p.stats.frame_ms - breakdown->normals - breakdown->draw;  // without the extra work
   p.recent_frames.push_back(end);
   while (end - p.recent_frames.front() > std::chrono::seconds(1)) p.recent_frames.pop_front();
   p.stats.fps = static_cast<double>(p.recent_frames.size());

@@ -15,6 +15,16 @@ struct EditorWindowOptions {
   int height = 800;
 };
 
+/// What one frame of the window cost, milliseconds, each part finished on the GPU (glFinish)
+/// before its stamp: `scene` building the render::Scene from the state, `render` the renderer's
+/// draw with its uploads (skin normals recomputed, positions and normals sent) and present,
+/// `normals` the skin's normals computed again alone, `draw` the same frame drawn again with
+/// nothing to upload, `ui` the panels and ImGui's drawing, `swap` the buffer swap, `total` all
+/// of the frame. Upload is about render - normals - draw.
+struct FrameBreakdown {
+  double scene = 0, render = 0, normals = 0, draw = 0, ui = 0, swap = 0, total = 0;
+};
+
 class EditorWindow {
  public:
   /// Opens the window; throws render::GlError when there is no display or no GL 3.3 core.
@@ -26,10 +36,13 @@ class EditorWindow {
   /// Runs the editor on `workspace` until the user quits (Ctrl+Q, File > Quit, the close button;
   /// unsaved changes are asked about first). Returns the exit status, 0.
   int run(Workspace& workspace);
+  /// One frame as run() draws it (events polled, input handled, panels, scene, 3D view, swap),
+  /// timed part by part (the window loop's benchmark, tests/bench/bench_window.cpp).
+  FrameBreakdown timed_frame(Workspace& workspace);
 
  private:
   struct Parts;
-  void frame(Workspace& workspace);
+  void frame(Workspace& workspace, FrameBreakdown* breakdown = nullptr);
   std::unique_ptr<Parts> parts_;
 };
 

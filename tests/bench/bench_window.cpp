@@ -1,0 +1,91 @@
+// The editor's real window loop (ui::EditorWindow, GLFW + Dear ImGui, OpenGL through Mesa) at
+// 1280x800 on the bundled hand, under an X server (xvfb-run): each iteration a joint is dragged
+// through the Workspace as the Pose tool drags it (one pose edit: posing and the CPU DFFD deform),
+// then one frame is drawn as the window draws it, its parts timed (ui::FrameBreakdown). The idle
+// benchmark, a frame with nothing changed, is the baseline of the same run. Without DISPLAY both
+// are skipped (ctest's bench_smoke runs without an X server).
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <string>
+
+#include "editor/pose_commands.h"
+#include "ui/editor_window.h"
+#include "ui/workspace.h"
+
+namespace handrig::bench {
+namespace {
+
+constexpr int kWidth = 1280, kHeight = 800;
+
+bool have_display() {
+  const char* d = std::getenv("DISPLAY");
+  return d && *d;
+}
+
+struct Sums {
+  double deform = 0, scene = 0, render = 0, normals = 0, draw = 0, ui = 0, swap = 0, total = 0;
+  int n = 0;
+  void add(double deform_ms, const ui::FrameBreakdown& b) {
+    deform += deform_ms, scene += b.scene, render += b.render, normals += b.normals, draw += b.draw, ui += b.ui, swap += b.swap;
+    total += deform_ms + b.total;
+    ++n;
+  }
+  void report(benchmark::State& state) const {
+    if (n == 0) return;
+    const auto mean = [&](double v) { return v / n; };
+    state.counters["deform_ms"] = mean(deform);
+    state.counters["scene_ms"] = mean(scene);
+    state.counters["render_ms"] = mean(render);
+    state.counters["normals_ms"] = mean(normals);
+    state.counters["draw_ms"] = mean(draw);
+    state.counters["upload_ms"] = mean(render - normals - draw);
+    state.counters["ui_ms"] = mean(ui);
+    state.counters["swap_ms"] = mean(swap);
+    state.counters["frame_ms"] = mean(total);
+    state.counters["fps"] = 1000.0 / mean(total);
+  }
+};
+
+void window_loop(benchmark::State& state, bool drag) {
+  if (!have_display()) {
+    state.SkipWithError("no DISPLAY: run under xvfb-run -s '-screen 0 1280x1024x24'");
+    return;
+  }
+  ui::Workspace workspace = ui::Workspace::open(std::string(HANDRIG_SOURCE_DIR) + "/assets/hand.rig.json");
+  ui::EditorWindow window({.width = kWidth, .height = kHeight});
+  workspace.editor().set_tool(editor::Tool::pose_joint);
+  workspace.editor().select_joint("index_pip");
+  for (int k = 0; k < 5; ++k) window.timed_frame(workspace);  // the first frames upload and settle ImGui
+  Sums sums;
+  int step = 0;
+  for (auto _ : state) {
+    double deform_ms = 0;
+    if (drag) {
+      // Back and forth between 0 and 90 degrees, 3 degrees a frame, as one drag (one undo step).
+      const double angle = 3.0 * (step < 30 ? step : 60 - step);
+      step = (step + 1) % 60;
+      const auto start = std::chrono::steady_clock::now();
+      workspace.drag(editor::set_joint_angle("index_pip", "flex", angle), ui::EditKind::pose);
+      deform_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    }
+    sums.add(deform_ms, window.timed_frame(workspace));
+  }
+  workspace.end_drag();
+  sums.report(state);
+  state.counters["vertices"] = static_cast<double>(workspace.state().mesh().positions.size());
+}
+
+const bool registered = [] {
+  benchmark::RegisterBenchmark("window_idle", [](benchmark::State& s) { window_loop(s, false); })
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
+  benchmark::RegisterBenchmark("window_drag", [](benchmark::State& s) { window_loop(s, true); })
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
+  return true;
+}();
+
+}  // namespace
+}  // namespace handrig::bench
