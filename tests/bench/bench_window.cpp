@@ -80,9 +80,11 @@ void window_loop(benchmark::State& state, bool drag) {
 const bool registered = [] {
   benchmark::RegisterBenchmark("window_idle", [](benchmark::State& s) { window_loop(s, false); })
       ->Unit(benchmark::kMillisecond)
+      ->MeasureProcessCPUTime()
       ->UseRealTime();
   benchmark::RegisterBenchmark("window_drag", [](benchmark::State& s) { window_loop(s, true); })
       ->Unit(benchmark::kMillisecond)
+      ->MeasureProcessCPUTime()
       ->UseRealTime();
   return true;
 }();
