@@ -187,7 +187,7 @@ void EditorWindow::frame(Workspace& workspace, FrameBreakdown* breakdown) {
   if (workspace.dialogs.modal()) p.viewport.cancel(workspace);
   else if (!guarded(workspace, [&] { p.viewport.handle(input, io.WantCaptureMouse, workspace); })) p.viewport.cancel(workspace);
   guarded(workspace, [&] {
-    draw_point_rings(workspace);
+    draw_point_rings(workspace, p.viewport.moving());
     draw_joint_gizmo(workspace, p.viewport);
   });
 

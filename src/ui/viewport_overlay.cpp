@@ -80,11 +80,12 @@ namespace {
 
 /// A ring of `thickness` just outside the projected sphere of control point `id` (posed), when
 /// it is not hidden by the skin (or x-ray is on).
-void ring_point(ImDrawList* draw, const Workspace& workspace, int id, double radius, ImU32 colour, float gap, float thickness) {
+void ring_point(ImDrawList* draw, const Workspace& workspace, int id, double radius, ImU32 colour, float gap, float thickness,
+                bool test_hidden) {
   const editor::EditorState& state = workspace.state();
   const auto k = state.rig().point_index(id);
   if (!k) return;
-  if (!workspace.display.xray && !workspace.editor().point_visible(id)) return;
+  if (test_hidden && !workspace.display.xray && !workspace.editor().point_visible(id)) return;
   const glm::dvec3 centre = state.control_pose().positions[*k];
   const auto c = screen_of(state, centre), edge = screen_of(state, centre + state.view.camera.up() * radius);
   if (!c || !edge) return;
@@ -94,7 +95,7 @@ void ring_point(ImDrawList* draw, const Workspace& workspace, int id, double rad
 
 }  // namespace
 
-void draw_point_rings(const Workspace& workspace) {
+void draw_point_rings(const Workspace& workspace, bool moving) {
   const editor::EditorState& state = workspace.state();
   if (workspace.display.show_rest || !workspace.display.controls) return;
   const double radius = OverlaySizes::for_diagonal(view::bounds_of(state.mesh().positions).diagonal()).point_radius;
@@ -103,10 +104,10 @@ void draw_point_rings(const Workspace& workspace) {
     if (const auto w = state.rig().wrinkle_index(*state.selection.wrinkle)) {
       const std::vector<int>& influenced = state.rig().wrinkles[*w].influenced_points;
       if (influenced.size() <= kMostRingedPoints)
-        for (const int id : influenced) ring_point(draw, workspace, id, radius, kInfluencedRing, 1.5f, 1.5f);
+        for (const int id : influenced) ring_point(draw, workspace, id, radius, kInfluencedRing, 1.5f, 1.5f, !moving);
     }
   if (state.selection.points.size() <= kMostRingedPoints)
-    for (const int id : state.selection.points) ring_point(draw, workspace, id, radius, kSelectedRing, 1.0f, 3.0f);
+    for (const int id : state.selection.points) ring_point(draw, workspace, id, radius, kSelectedRing, 1.0f, 3.0f, !moving);
 }
 
 void draw_legend(const Workspace& workspace, const PanelRect& view) {

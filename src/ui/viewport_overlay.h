@@ -16,8 +16,9 @@ namespace handrig::ui {
 void draw_joint_gizmo(const Workspace& workspace, const ViewportController& viewport);
 
 /// The rings around selected points and, with Display > influence, the selected wrinkle's
-/// influenced points.
-void draw_point_rings(const Workspace& workspace);
+/// influenced points. `moving`: the picture is being dragged, so points are not tested for being
+/// hidden (that needs the skin's ray tree rebuilt for each new skin).
+void draw_point_rings(const Workspace& workspace, bool moving);
 
 /// The colour key in the lower left corner of `view` (the 3D view's free area, ImGui units),
 /// when Display > legend is on.

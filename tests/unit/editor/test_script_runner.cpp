@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "dffd/error.h"
+#include "editor/pose_library.h"
 #include "editor/script_runner.h"
 #include "editor/script_words.h"
 #include "editor_fixture.h"
@@ -156,6 +157,29 @@ TEST(ScriptRunner, PrintSummary) {
   EXPECT_THAT(text, HasSubstr("pose: pip.flex 45\n"));
   EXPECT_THAT(text, HasSubstr("selection: points 170; wrinkle none; joint none\n"));
   EXPECT_THAT(text, HasSubstr("history: 1 undo, 0 redo\n"));
+}
+
+TEST(ScriptRunner, PoseCopyAndMirrorOneDigitOntoAnotherAsOneUndoStepEach) {
+  Editor editor(open_document(std::string(HANDRIG_SOURCE_DIR) + "/assets/hand.rig.json"), {.threads = 1});
+  std::ostringstream out;
+  ScriptRunner runner(editor, out, "", nullptr);
+  runner.run("pose index_mcp.flex 30\npose index_mcp.abduct 12\npose index_pip.flex 50\n", "s.txt");
+  const Skeleton& skeleton = editor.state().rig().skeleton;
+  const auto angle = [&](const char* joint, int dof) { return editor.state().angles()[*skeleton.find(joint)][dof]; };
+  const PoseAngles mirrored = mirrored_digit_pose(skeleton, editor.state().angles(), "index", "middle");
+  runner.run_line("pose copy index middle");
+  EXPECT_EQ(angle("middle_mcp", 0), 30);
+  EXPECT_EQ(angle("middle_mcp", 1), 12);
+  EXPECT_EQ(angle("middle_pip", 0), 50);
+  runner.run_line("undo");
+  runner.run_line("pose mirror index middle");
+  EXPECT_EQ(angle("middle_mcp", 1), mirrored.at("middle_mcp").at("abduct"));
+  EXPECT_EQ(angle("middle_mcp", 1), -12) << "index and middle abduct about one axis: a mirror turns the other way";
+  EXPECT_EQ(angle("middle_pip", 0), 50);
+  runner.run_line("undo");
+  EXPECT_EQ(angle("middle_mcp", 1), 0) << "one undo step";
+  EXPECT_THAT(error_of(editor, "pose mirror index\n", out), HasSubstr("s.txt:1"));
+  EXPECT_THAT(error_of(editor, "pose mirror index wrist\n", out), HasSubstr("no joints in common"));
 }
 
 }  // namespace
