@@ -27,12 +27,12 @@ void display_panel(const DisplaySettings& display, const editor::EditorState& st
                  {"wrinkles", &DisplaySettings::wrinkles}, {"skeleton", &DisplaySettings::skeleton},
                  {"grid", &DisplaySettings::grid},         {"heat map (H)", &DisplaySettings::heat},
                  {"cage", &DisplaySettings::cage},         {"no wrinkle", &DisplaySettings::unassigned},
-                 {"its wrinkle (O)", &DisplaySettings::only_wrinkle}, {"influence", &DisplaySettings::influence},
+                 {"its wrinkle", &DisplaySettings::only_wrinkle}, {"influence", &DisplaySettings::influence},
                  {"legend", &DisplaySettings::legend}};
   // Two columns when the longest label fits twice, else one: no label cut.
   float longest = 0;
   for (const auto& f : flags) longest = std::max(longest, ImGui::CalcTextSize(f.label).x);
-  const float cell = longest + ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x + ImGui::GetStyle().CellPadding.x * 2;
+  const float cell = longest + ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x + ImGui::GetStyle().CellPadding.x;
   const int columns = ImGui::GetContentRegionAvail().x >= 2 * cell ? 2 : 1;
   if (ImGui::BeginTable("layers", columns)) {
     for (const auto& f : flags) {
