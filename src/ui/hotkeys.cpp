@@ -11,6 +11,7 @@ namespace {
 constexpr Modifiers kNone{};
 constexpr Modifiers kCtrl{.ctrl = true};
 constexpr Modifiers kCtrlShift{.shift = true, .ctrl = true};
+constexpr Modifiers kShift{.shift = true};
 
 void delete_selection(Workspace& w) {
   const std::vector<int> ids = w.state().selection.points;
@@ -64,6 +65,7 @@ constexpr Hotkey kHotkeys[] = {
     {GLFW_KEY_3, kNone, "3", "palm view", [](Workspace& w) { w.set_view(view::NamedView::palm); }},
     {GLFW_KEY_4, kNone, "4", "side view (thumb side)", [](Workspace& w) { w.set_view(view::NamedView::side); }},
     {GLFW_KEY_5, kNone, "5", "three-quarter view", [](Workspace& w) { w.set_view(view::NamedView::three_quarter); }},
+    {GLFW_KEY_5, kShift, "Shift+5", "orthographic / perspective", [](Workspace& w) { w.toggle_orthographic(); }},
     {GLFW_KEY_T, kNone, "T", "the Timeline on/off", [](Workspace& w) { w.timeline_shown = !w.timeline_shown; }},
     {GLFW_KEY_SPACE, kNone, "Space", "play / pause the animation", [](Workspace& w) { w.toggle_play(); }},
     {GLFW_KEY_K, kCtrl, "Ctrl+K", "key the selected joint (all joints when none) at the timeline's cursor",
@@ -71,6 +73,10 @@ constexpr Hotkey kHotkeys[] = {
     {GLFW_KEY_W, kNone, "W", "wireframe on/off", [](Workspace& w) { w.display.wireframe = !w.display.wireframe; }},
     {GLFW_KEY_X, kNone, "X", "x-ray on/off", [](Workspace& w) { w.display.xray = !w.display.xray; }},
     {GLFW_KEY_H, kNone, "H", "heat map of the selected point on/off", [](Workspace& w) { w.display.heat = !w.display.heat; }},
+    {GLFW_KEY_O, kNone, "O", "only the selected wrinkle's points on/off",
+     [](Workspace& w) { w.display.only_wrinkle = !w.display.only_wrinkle; }},
+    {GLFW_KEY_O, kShift, "Shift+O", "the selected wrinkle's influence on/off (its points, the skin it moves)",
+     [](Workspace& w) { w.display.influence = !w.display.influence; }},
 };
 
 /// The keypad's digits choose views too.
