@@ -117,7 +117,7 @@ struct Deformer::Impl {
           else entries += blocks[b].row(local).size();
         }
         FrozenBlock next(blocks[b].first(), blocks[b].size(), memory);
-        next.reserve(entries, ctx.degree);
+        next.reserve(entries, ctx);
         std::size_t k = begin;
         for (int local = 0; local < blocks[b].size(); ++local) {
           if (k < end && vertices[k] == blocks[b].first() + local) {
@@ -143,8 +143,9 @@ struct Deformer::Impl {
     return q.compute(rest[v], row) == SibsonStatus::Outside ? VertexBinding::Outside : VertexBinding::Free;
   }
 
-  void set_context(std::span<const ControlPoint> controls, int cage_count, int degree) {
-    ctx.degree = degree;
+  void set_context(std::span<const ControlPoint> controls, int cage_count, const DffdOptions& options) {
+    ctx.degree = options.degree;
+    ctx.double_coefficients = options.double_coefficients;
     ctx.nodes = tets().points;
     ctx.weighted.assign(ctx.nodes.size(), 0);
     for (std::size_t k = 0; k < controls.size(); ++k)
@@ -189,7 +190,7 @@ void Deformer::full_freeze(const std::vector<ControlPoint>& controls) {
   nodes.insert(nodes.end(), control_rest.begin(), control_rest.end());
   // Inside the arena, so that the triangulation's parallel parts keep to options_.threads too.
   impl->run([&] { impl->dt = std::make_unique<Delaunay>(nodes, node_labels(cage_count, controls.size())); });
-  impl->set_context(controls, cage_count, options_.degree);
+  impl->set_context(controls, cage_count, options_);
   const std::size_t n = impl->rest.size();
   for (std::size_t first = 0; first < n; first += kBlockSize)
     impl->blocks.emplace_back(static_cast<int>(first), static_cast<int>(std::min(kBlockSize, n - first)));
@@ -202,6 +203,13 @@ void Deformer::full_freeze(const std::vector<ControlPoint>& controls) {
 }
 
 std::size_t Deformer::vertex_count() const { return impl_->rest.size(); }
+
+std::size_t Deformer::frozen_bytes() const {
+  std::size_t bytes = impl_->rest.capacity() * sizeof(glm::dvec3) + impl_->constraint_of_vertex.capacity() * sizeof(int) +
+                      impl_->blocks.capacity() * sizeof(FrozenBlock);
+  for (const FrozenBlock& b : impl_->blocks) bytes += b.bytes();
+  return bytes;
+}
 std::span<const glm::dvec3> Deformer::nodes() const { return impl_->tets().points; }
 
 std::span<const NeighborWeight> Deformer::row(int v) const {
@@ -260,6 +268,10 @@ FramePose Deformer::frame_pose(const ControlPose& pose) const {
   }
   for (std::size_t i = 0; i < f.weights.size(); ++i)
     if (f.weights[i] != 1.0 && !impl_->ctx.weighted[i]) f.generic = true;
+  {
+    f.motions.resize(nodes.size());
+    for (std::size_t i = 0; i < nodes.size(); ++i) f.motions[i] = node_motion(nodes[i], f.positions[i], f.jacobians[i]);
+  }
   return f;
 }
 
@@ -346,7 +358,7 @@ EditStats Deformer::apply_edit(std::vector<ControlPoint> next, const std::functi
         for (FrozenBlock& b : impl_->blocks) b.forget_node(removed_node);
       controls_ = std::move(next);
       impl_->constraint_of_vertex = std::move(owners);
-      impl_->set_context(controls_, cage_count_, options_.degree);
+      impl_->set_context(controls_, cage_count_, options_);
       impl_->refreeze(vertices, cage_count_);
       stats.recomputed = vertices.size();
       return stats;
@@ -404,7 +416,7 @@ EditStats Deformer::set_control_point_weight(int k, PointKind kind, double weigh
     impl_->constraint_of_vertex[*controls_[k].vertex] = -1;
     controls_[k].vertex.reset();
   }
-  impl_->set_context(controls_, cage_count_, options_.degree);
+  impl_->set_context(controls_, cage_count_, options_);
   // Rows holding the point were built for its old weighted flag: rebuild them for the new one.
   if (static_cast<bool>(impl_->ctx.weighted[node]) != was_weighted)
     for (const Influence& i : region_of_influence(k)) vertices.push_back(i.vertex);

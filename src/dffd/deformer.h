@@ -21,6 +21,11 @@ struct DffdOptions {
   int degree = 3;  ///< 1 (Sibson-linear) or 3 (Farin's cubic Bezier simplex)
   CageSpec cage;
   int threads = 0;  ///< 0: all cores
+  /// Degree 3 keeps each row entry's frame coefficients in double (40 bytes an entry) instead of
+  /// single precision (20 bytes), which costs at most 2^-24 (sum |alpha_i| |p'_i - p_i| +
+  /// sum |beta_i| |J_i - I|_2) a vertex: about 1e-7 of the hand's size for a bent finger, and
+  /// nothing at rest. The rows themselves (row()) are double either way. For reference tests.
+  bool double_coefficients = false;
 };
 
 /// How a mesh vertex is tied to the nodes.
@@ -79,6 +84,9 @@ class Deformer {
   Deformer& operator=(Deformer&&) noexcept;
 
   std::size_t vertex_count() const;
+  /// Bytes of the per-vertex state: rest positions, rows and their coefficients (capacities).
+  /// The triangulation of the nodes and the vertex index of local edits are not counted.
+  std::size_t frozen_bytes() const;
   std::size_t control_count() const { return controls_.size(); }
   int cage_count() const { return cage_count_; }
   int node_of_control(int k) const { return cage_count_ + k; }

@@ -78,7 +78,7 @@ struct Renderer::Gpu {
       ++counts.topology;
     }
     if (topology_changed || skin.positions_version == 0 || uploaded.positions != skin.positions_version) {
-      this->skin.update_positions(skin.positions, area_weighted_normals(skin.positions, skin.triangles));
+      this->skin.update_positions(skin.positions, normals.update(skin.positions, skin.triangles, topology_changed));
       uploaded.positions = skin.positions_version;
       ++counts.positions;
       const bool heat_usable = skin.heat.size() == skin.positions.size();
@@ -202,6 +202,7 @@ struct Renderer::Gpu {
   InstancedTubes tubes;
   GlVertexArray empty_vao;  ///< core profile draws need a bound VAO even without attributes
   Uploaded uploaded;
+  IncrementalNormals normals;  ///< of the uploaded skin, recomputed where it moved
   bool cull_skin = false;  ///< the uploaded skin is closed and faces outwards
   FrameKey next, last;  ///< the frame being drawn, the last one drawn (valid when `drawn`)
   bool drawn = false;

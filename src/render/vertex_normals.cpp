@@ -1,22 +1,84 @@
 #include "render/vertex_normals.h"
 
+#include <cmath>
+
 namespace handrig::render {
+namespace {
+
+glm::dvec3 face_normal(std::span<const glm::dvec3> positions, const std::array<int, 3>& t) {
+  return glm::cross(positions[t[1]] - positions[t[0]], positions[t[2]] - positions[t[0]]);
+}
+
+std::array<float, 3> unit(const glm::dvec3& sum) {
+  const double len = glm::length(sum);
+  return len > 0 && std::isfinite(len) ? std::array<float, 3>{float(sum.x / len), float(sum.y / len), float(sum.z / len)}
+                                       : std::array<float, 3>{0, 0, 1};
+}
+
+}  // namespace
 
 std::vector<std::array<float, 3>> area_weighted_normals(std::span<const glm::dvec3> positions,
                                                         std::span<const std::array<int, 3>> triangles) {
   std::vector<glm::dvec3> sum(positions.size());
   for (const auto& t : triangles) {
-    const glm::dvec3 n = glm::cross(positions[t[1]] - positions[t[0]], positions[t[2]] - positions[t[0]]);
+    const glm::dvec3 n = face_normal(positions, t);
     for (int k : t) sum[k] += n;
   }
   std::vector<std::array<float, 3>> normals(positions.size());
-  for (std::size_t i = 0; i < sum.size(); ++i) {
-    const double len = glm::length(sum[i]);
-    normals[i] = len > 0 && std::isfinite(len)
-                     ? std::array<float, 3>{float(sum[i].x / len), float(sum[i].y / len), float(sum[i].z / len)}
-                     : std::array<float, 3>{0, 0, 1};
-  }
+  for (std::size_t i = 0; i < sum.size(); ++i) normals[i] = unit(sum[i]);
   return normals;
+}
+
+void IncrementalNormals::rebuild(std::span<const glm::dvec3> positions, std::span<const std::array<int, 3>> triangles) {
+  const std::size_t V = positions.size();
+  previous_.assign(positions.begin(), positions.end());
+  face_.resize(triangles.size());
+  first_face_.assign(V + 1, 0);
+  for (const auto& t : triangles)
+    for (int k : t) ++first_face_[k + 1];
+  for (std::size_t v = 0; v < V; ++v) first_face_[v + 1] += first_face_[v];
+  faces_of_.resize(first_face_[V]);
+  std::vector<std::uint32_t> fill(first_face_.begin(), first_face_.end() - 1);
+  for (std::size_t f = 0; f < triangles.size(); ++f) {
+    face_[f] = face_normal(positions, triangles[f]);
+    for (int k : triangles[f]) faces_of_[fill[k]++] = static_cast<std::uint32_t>(f);
+  }
+  mark_.assign(V, 0);
+  normals_.resize(V);
+  for (std::size_t v = 0; v < V; ++v) normal_of(static_cast<std::uint32_t>(v));
+  recomputed_ = V;
+}
+
+void IncrementalNormals::normal_of(std::uint32_t v) {
+  glm::dvec3 sum{};
+  for (std::uint32_t i = first_face_[v]; i < first_face_[v + 1]; ++i) sum += face_[faces_of_[i]];
+  normals_[v] = unit(sum);
+}
+
+std::span<const std::array<float, 3>> IncrementalNormals::update(std::span<const glm::dvec3> positions,
+                                                                 std::span<const std::array<int, 3>> triangles,
+                                                                 bool topology_changed) {
+  if (topology_changed || positions.size() != previous_.size() || triangles.size() != face_.size()) {
+    rebuild(positions, triangles);
+    return normals_;
+  }
+  dirty_.clear();
+  for (std::uint32_t v = 0; v < positions.size(); ++v) {
+    if (positions[v] == previous_[v]) continue;
+    previous_[v] = positions[v];
+    for (std::uint32_t i = first_face_[v]; i < first_face_[v + 1]; ++i) {
+      const std::array<int, 3>& t = triangles[faces_of_[i]];
+      face_[faces_of_[i]] = face_normal(positions, t);
+      for (int k : t)
+        if (!mark_[k]) mark_[k] = 1, dirty_.push_back(static_cast<std::uint32_t>(k));
+    }
+  }
+  for (const std::uint32_t v : dirty_) {
+    normal_of(v);
+    mark_[v] = 0;
+  }
+  recomputed_ = dirty_.size();
+  return normals_;
 }
 
 }  // namespace handrig::render

@@ -1,6 +1,8 @@
 #pragma once
-// Vertex normals of a triangle mesh, recomputed from (deformed) positions every frame.
+// Vertex normals of a triangle mesh, recomputed from (deformed) positions every frame: all of them,
+// or (IncrementalNormals) only where the skin moved since the previous frame.
 #include <array>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -14,5 +16,34 @@ namespace handrig::render {
 /// gets (0, 0, 1). V unit vectors as floats, ready to upload.
 std::vector<std::array<float, 3>> area_weighted_normals(std::span<const glm::dvec3> positions,
                                                         std::span<const std::array<int, 3>> triangles);
+
+/// The same normals kept from frame to frame: update() recomputes the triangles that have a vertex
+/// whose position changed since the previous update, and the normals of those triangles' vertices,
+/// summing each vertex's triangles in the order area_weighted_normals does, so the result equals
+/// it bit for bit. Costs about 140 bytes a vertex between frames (previous positions, triangle
+/// normals, vertex-to-triangle lists).
+class IncrementalNormals {
+ public:
+  /// The normals of `positions` (V entries; triangles index them). A different V or triangle count
+  /// than the previous call, or `topology_changed`, recomputes everything.
+  std::span<const std::array<float, 3>> update(std::span<const glm::dvec3> positions,
+                                               std::span<const std::array<int, 3>> triangles,
+                                               bool topology_changed = false);
+  /// Vertices whose normal the last update() recomputed.
+  std::size_t recomputed() const { return recomputed_; }
+
+ private:
+  std::vector<glm::dvec3> previous_;
+  std::vector<glm::dvec3> face_;
+  std::vector<std::uint32_t> first_face_;  // V + 1: vertex v's triangles are faces_of_[first_face_[v] ..]
+  std::vector<std::uint32_t> faces_of_;    // ascending per vertex
+  std::vector<std::uint32_t> dirty_;       // scratch
+  std::vector<std::uint8_t> mark_;         // scratch, per vertex
+  std::vector<std::array<float, 3>> normals_;
+  std::size_t recomputed_ = 0;
+
+  void rebuild(std::span<const glm::dvec3> positions, std::span<const std::array<int, 3>> triangles);
+  void normal_of(std::uint32_t v);
+};
 
 }  // namespace handrig::render

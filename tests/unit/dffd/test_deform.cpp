@@ -49,8 +49,10 @@ double max_error(const std::vector<glm::dvec3>& a, const std::vector<glm::dvec3>
 TEST(Deform, IdentityAndAffineAreReproducedByBothDegrees) {
   Scene s;
   std::mt19937_64 rng(1);
-  for (int degree : {1, 3}) {
-    Deformer d(s.vertices, s.controls, {.degree = degree, .cage = {.enabled = false}});
+  // Double coefficients: to rounding. Single ones (degree 3): 2^-24 of the motion (deformer.h),
+  // here about 2.4 of the scene's ~1.7: 1e-6 of it leaves a factor 4 of room.
+  for (auto [degree, exact] : {std::pair{1, true}, {3, true}, {3, false}}) {
+    Deformer d(s.vertices, s.controls, {.degree = degree, .cage = {.enabled = false}, .double_coefficients = exact});
     const auto identity = d.deform(affine_pose(s.controls, glm::dmat3(1.0), {}));
     EXPECT_LE(max_error(identity, s.vertices), 1e-12) << "degree " << degree;
     const glm::dmat3 A = random_matrix(rng, 0.5);
@@ -58,13 +60,13 @@ TEST(Deform, IdentityAndAffineAreReproducedByBothDegrees) {
     const auto moved = d.deform(affine_pose(s.controls, A, t));
     std::vector<glm::dvec3> expected;
     for (const auto& x : s.vertices) expected.push_back(A * x + t);
-    EXPECT_LE(max_error(moved, expected), 1e-11) << "degree " << degree;
+    EXPECT_LE(max_error(moved, expected), exact ? 1e-11 : 1e-6) << "degree " << degree << " double " << exact;
   }
 }
 
 TEST(Deform, CubicMatchesCgalFarinPerCoordinate) {
   Scene s;
-  Deformer d(s.vertices, s.controls, {.degree = 3, .cage = {.enabled = false}});
+  Deformer d(s.vertices, s.controls, {.degree = 3, .cage = {.enabled = false}, .double_coefficients = true});
   std::mt19937_64 rng(2);
   std::normal_distribution<double> g(0.0, 0.05);
   ControlPose pose;
@@ -99,7 +101,7 @@ TEST(Deform, FastPathEqualsTheBernsteinSumWithWeightsAndJacobians) {
   std::normal_distribution<double> g(0.0, 0.05);
   for (int degree : {1, 3}) {
     for (bool cage : {false, true}) {
-      Deformer d(s.vertices, s.controls, {.degree = degree, .cage = {.enabled = cage}});
+      Deformer d(s.vertices, s.controls, {.degree = degree, .cage = {.enabled = cage}, .double_coefficients = true});
       ControlPose pose;
       for (const auto& c : s.controls) {
         pose.positions.push_back(c.rest + glm::dvec3{g(rng), g(rng), g(rng)});
@@ -190,7 +192,7 @@ TEST(Deform, EstimatedJacobiansRecoverAnAffineMotion) {
   Scene s;
   std::mt19937_64 rng(5);
   const glm::dmat3 A = random_matrix(rng, 0.3);
-  Deformer d(s.vertices, s.controls, {.degree = 3, .cage = {.enabled = false}});
+  Deformer d(s.vertices, s.controls, {.degree = 3, .cage = {.enabled = false}, .double_coefficients = true});
   ControlPose pose = affine_pose(s.controls, A, {1, 2, 3});
   const auto J = d.estimate_jacobians(pose.positions);
   for (const auto& j : J)

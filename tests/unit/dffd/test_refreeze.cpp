@@ -120,7 +120,7 @@ TEST(RefreezeEdits, ChangingAWeightKeepsTheFastPathExact) {
   const auto vertices = testing::uniform_points(1000, 41);
   auto lattice = testing::jittered_grid(64, 0.2, 42);
   for (auto& x : lattice) x = x * 1.2 - glm::dvec3{0.1, 0.1, 0.1};
-  Deformer d(vertices, testing::as_controls(lattice));
+  Deformer d(vertices, testing::as_controls(lattice), {.double_coefficients = true});  // to 1e-9
   d.set_control_point_weight(21, PointKind::Inflation, 2.5);
   ControlPose pose = jiggle(d, 7);
   const auto a = d.deform(pose), b = d.deform_reference(pose);
@@ -139,7 +139,7 @@ TEST(RefreezeEdits, AConstraintPointTurnedInflationKeepsTheFastPathExact) {
   for (auto& x : lattice) x = x * 1.2 - glm::dvec3{0.1, 0.1, 0.1};
   auto controls = testing::as_controls(lattice);
   controls.push_back({vertices[17], PointKind::Constraint, 1.0, 17});
-  Deformer d(vertices, controls);
+  Deformer d(vertices, controls, {.double_coefficients = true});  // to 1e-9
   const int k = static_cast<int>(controls.size()) - 1;
   d.set_control_point_weight(k, PointKind::Inflation, 2.5);
   EXPECT_EQ(d.binding(17), VertexBinding::Free);

@@ -1,0 +1,160 @@
+// Single-precision frame coefficients (the default) against double ones: the error bound stated in
+// deformer.h holds vertex by vertex, stays under 1e-6 of the mesh's size for a bent finger, the rest
+// pose is exact, and translations and affine motions are reproduced to that bound.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "dffd/bezier.h"
+#include "dffd/deformer.h"
+#include "support/point_sets.h"
+
+namespace handrig {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Mesh vertices random in [0, 1]^3, control points a jittered lattice over [-0.1, 1.1]^3; with
+// `weighted`, two weighted ones (so the one-weighted and general rows are there too).
+struct Scene {
+  explicit Scene(bool weighted = true) {
+    if (!weighted) return;
+    controls[100].kind = PointKind::Inflation;
+    controls[150].weight = 2.0;
+  }
+  std::vector<glm::dvec3> vertices = testing::uniform_points(4000, 21);
+  std::vector<ControlPoint> controls = [] {
+    auto p = testing::jittered_grid(216, 0.2, 22);
+    for (auto& x : p) x = x * 1.2 - glm::dvec3{0.1, 0.1, 0.1};
+    return testing::as_controls(p);
+  }();
+  double size() const { return std::sqrt(3.0); }  // the vertices' box diagonal, near enough
+};
+
+glm::dmat3 rotation_x(double degrees) {
+  const double a = degrees * kPi / 180, c = std::cos(a), s = std::sin(a);
+  return glm::dmat3(1, 0, 0, 0, c, s, 0, -s, c);  // columns
+}
+
+// A finger bending: points above y = 0.5 turn by 70 degrees about the x axis through (0.5, 0.5, 0.5).
+ControlPose bent(const std::vector<ControlPoint>& controls) {
+  ControlPose pose;
+  const glm::dmat3 R = rotation_x(70);
+  const glm::dvec3 c{0.5, 0.5, 0.5};
+  for (const auto& p : controls) {
+    const bool moves = p.rest.y > 0.5;
+    pose.positions.push_back(moves ? c + R * (p.rest - c) : p.rest);
+    pose.jacobians.push_back(moves ? R : glm::dmat3(1.0));
+  }
+  return pose;
+}
+
+double frobenius(const glm::dmat3& m) {
+  double s = 0;
+  for (int c = 0; c < 3; ++c) s += glm::dot(m[c], m[c]);
+  return std::sqrt(s);
+}
+
+TEST(Precision, SingleCoefficientsStayWithinTheStatedBoundOfDoubleOnes) {
+  Scene s;
+  Deformer single(s.vertices, s.controls, {.degree = 3});
+  Deformer exact(s.vertices, s.controls, {.degree = 3, .double_coefficients = true});
+  const ControlPose pose = bent(s.controls);
+  const auto a = single.deform(pose), b = exact.deform(pose);
+  // The bound of deformer.h per vertex, from the coefficients recomputed out of the double rows.
+  const auto nodes = single.nodes();
+  std::vector<glm::dvec3> motion(nodes.size(), glm::dvec3{});
+  std::vector<double> turn(nodes.size(), 0.0);
+  for (std::size_t k = 0; k < s.controls.size(); ++k) {
+    motion[single.node_of_control(k)] = pose.positions[k] - s.controls[k].rest;
+    turn[single.node_of_control(k)] = frobenius(*pose.jacobians[k] - glm::dmat3(1.0));
+  }
+  double worst = 0;
+  std::size_t checked = 0;
+  std::vector<double> v, alpha;
+  std::vector<glm::dvec3> p, beta;
+  for (int x = 0; x < static_cast<int>(s.vertices.size()); ++x) {
+    const double error = glm::distance(a[x], b[x]);
+    worst = std::max(worst, error);
+    const auto row = single.row(x);
+    bool weighted = false;
+    for (const auto& e : row) weighted = weighted || e.id == single.node_of_control(100) || e.id == single.node_of_control(150);
+    if (weighted || row.size() < 2) continue;  // those rows keep double coefficients
+    v.clear(), p.clear();
+    for (const auto& e : row) v.push_back(e.u), p.push_back(nodes[e.id]);
+    alpha.resize(v.size()), beta.resize(v.size());
+    cubic_coefficients(v, p, alpha, beta);
+    double bound = 0;
+    for (std::size_t e = 0; e < row.size(); ++e)
+      bound += std::abs(alpha[e]) * glm::length(motion[row[e].id]) + glm::length(beta[e]) * turn[row[e].id];
+    EXPECT_LE(error, 0x1p-24 * bound * (1 + 1e-6) + 1e-15) << "vertex " << x;
+    ++checked;
+  }
+  EXPECT_GT(checked, s.vertices.size() / 2);
+  RecordProperty("worst_over_size", std::to_string(worst / s.size()));
+  EXPECT_GT(worst, 0.0) << "single precision should differ somewhere";
+  EXPECT_LE(worst, 1e-6 * s.size());
+}
+
+TEST(Precision, SingleCoefficientsAgreeWithTheBernsteinSum) {
+  Scene s;
+  Deformer d(s.vertices, s.controls, {.degree = 3});
+  ControlPose pose = bent(s.controls);
+  pose.weights.assign(s.controls.size(), 1.0);
+  pose.weights[100] = 2.5;
+  double worst = 0;
+  const auto fast = d.deform(pose), reference = d.deform_reference(pose);
+  for (std::size_t x = 0; x < fast.size(); ++x) worst = std::max(worst, glm::distance(fast[x], reference[x]));
+  RecordProperty("worst_over_size", std::to_string(worst / s.size()));
+  EXPECT_LE(worst, 1e-6 * s.size());
+}
+
+TEST(Precision, TheRestPoseIsExactInSinglePrecision) {
+  Scene s(false);  // weights other than 1 change the rest pose
+  for (int degree : {1, 3}) {
+    Deformer d(s.vertices, s.controls, {.degree = degree});
+    ControlPose rest;
+    for (const auto& c : s.controls) rest.positions.push_back(c.rest), rest.jacobians.push_back(glm::dmat3(1.0));
+    const auto out = d.deform(rest);
+    for (std::size_t x = 0; x < out.size(); ++x) ASSERT_EQ(out[x], s.vertices[x]) << "degree " << degree << " vertex " << x;
+  }
+}
+
+// Partition of unity: a translation t with J = I moves every vertex by t, to 2^-24 sum |alpha| |t|;
+// linear precision: an affine motion is reproduced to the stated bound, here under 1e-6 of the size.
+TEST(Precision, TranslationsAndAffineMotionsAreReproducedInSinglePrecision) {
+  Scene s(false);  // weights other than 1 break linear precision
+  Deformer d(s.vertices, s.controls, {.degree = 3, .cage = {.enabled = false}});
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-0.4, 0.4);
+  glm::dmat3 A = rotation_x(35);
+  for (int i = 0; i < 9; ++i) A[i % 3][i / 3] += 0.2 * u(rng);
+  const glm::dvec3 t{0.4, -0.3, 0.5};
+  for (const glm::dmat3& M : {glm::dmat3(1.0), A}) {
+    ControlPose pose;
+    for (const auto& c : s.controls) pose.positions.push_back(M * c.rest + t), pose.jacobians.push_back(M);
+    const auto out = d.deform(pose);
+    double worst = 0;
+    for (std::size_t x = 0; x < out.size(); ++x)
+      if (d.binding(static_cast<int>(x)) != VertexBinding::Outside)
+        worst = std::max(worst, glm::distance(out[x], M * s.vertices[x] + t));
+    RecordProperty(M == glm::dmat3(1.0) ? "translation_over_size" : "affine_over_size", std::to_string(worst / s.size()));
+    EXPECT_LE(worst, 1e-6 * s.size());
+    EXPECT_GT(worst, 0.0);
+  }
+}
+
+TEST(Precision, SingleCoefficientsHalveTheFrozenBytes) {
+  Scene s;
+  Deformer single(s.vertices, s.controls, {.degree = 3});
+  Deformer exact(s.vertices, s.controls, {.degree = 3, .double_coefficients = true});
+  std::size_t entries = 0;
+  for (std::size_t x = 0; x < s.vertices.size(); ++x) entries += single.row(static_cast<int>(x)).size();
+  // 20 bytes an entry of coefficients against 40, the rest the same.
+  const double saved = static_cast<double>(exact.frozen_bytes()) - static_cast<double>(single.frozen_bytes());
+  EXPECT_NEAR(saved, 20.0 * entries, 0.05 * 20.0 * entries);
+}
+
+}  // namespace
+}  // namespace handrig
