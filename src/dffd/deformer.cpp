@@ -268,9 +268,11 @@ FramePose Deformer::frame_pose(const ControlPose& pose) const {
   }
   for (std::size_t i = 0; i < f.weights.size(); ++i)
     if (f.weights[i] != 1.0 && !impl_->ctx.weighted[i]) f.generic = true;
-  {
-    f.motions.resize(nodes.size());
-    for (std::size_t i = 0; i < nodes.size(); ++i) f.motions[i] = node_motion(nodes[i], f.positions[i], f.jacobians[i]);
+  const bool single = options_.degree == 3 && !options_.double_coefficients;
+  (single ? f.single_motions.resize(nodes.size()) : f.motions.resize(nodes.size()));
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    if (single) f.single_motions[i] = node_motion<float>(nodes[i], f.positions[i], f.jacobians[i]);
+    else f.motions[i] = node_motion<double>(nodes[i], f.positions[i], f.jacobians[i]);
   }
   return f;
 }

@@ -21,9 +21,9 @@ struct DffdOptions {
   int degree = 3;  ///< 1 (Sibson-linear) or 3 (Farin's cubic Bezier simplex)
   CageSpec cage;
   int threads = 0;  ///< 0: all cores
-  /// Degree 3 keeps each row entry's frame coefficients in double (40 bytes an entry) instead of
-  /// single precision (20 bytes), which costs at most 2^-24 (sum |alpha_i| |p'_i - p_i| +
-  /// sum |beta_i| |J_i - I|_2) a vertex: about 1e-7 of the hand's size for a bent finger, and
+  /// Degree 3 keeps each entry's frame coefficients in double (40 bytes an entry), summed in double,
+  /// instead of single precision (20 bytes, summed in float against the nodes' displacements),
+  /// whose error bound row_kernel.h states: a few 1e-8 of the hand's size for a bent finger, and
   /// nothing at rest. The rows themselves (row()) are double either way. For reference tests.
   bool double_coefficients = false;
 };

@@ -19,7 +19,7 @@ void lagrange(double w, double L[4]) {
 
 template <class Real>
 RowCoefficient<Real> coefficient(int node, double alpha, const glm::dvec3& beta) {
-  return {static_cast<std::uint32_t>(node), {Real(beta.x), Real(beta.y), Real(beta.z)}, Real(alpha)};
+  return {static_cast<std::uint32_t>(node), {Real(beta.x), Real(beta.y), Real(beta.z), Real(alpha)}};
 }
 
 }  // namespace
@@ -178,7 +178,7 @@ void FrozenBlock::deform(const FramePose& f, const RowContext& ctx, std::span<co
       deform_plain_rows(size_, offsets_.data(), kinds, plain, double_.data(), f.motions.data(), rest.data() + first_,
                         out.data() + first_);
     else
-      deform_plain_rows(size_, offsets_.data(), kinds, plain, single_.data(), f.motions.data(), rest.data() + first_,
+      deform_plain_rows(size_, offsets_.data(), kinds, plain, single_.data(), f.single_motions.data(), rest.data() + first_,
                         out.data() + first_);
   }
   std::vector<double> v, a;
@@ -204,8 +204,8 @@ void FrozenBlock::deform(const FramePose& f, const RowContext& ctx, std::span<co
         double d[3] = {0, 0, 0};
         for (std::uint32_t e = begin; e < end; ++e) {
           const double u = entries_[e].u;
-          const double* m = f.motions[entries_[e].id].column[3];
-          d[0] += u * m[0], d[1] += u * m[1], d[2] += u * m[2];
+          const auto& m = f.motions[entries_[e].id].row;
+          d[0] += u * m[0][3], d[1] += u * m[1][3], d[2] += u * m[2][3];
         }
         x = rest[vtx] + glm::dvec3(d[0], d[1], d[2]);
         break;

@@ -30,7 +30,8 @@ struct FramePose {
   std::vector<glm::dvec3> positions;
   std::vector<glm::dmat3> jacobians;
   std::vector<double> weights;
-  std::vector<NodeMotion> motions;
+  std::vector<NodeMotion<double>> motions;       // degree 1, and degree 3 with double coefficients
+  std::vector<NodeMotion<float>> single_motions;  // degree 3 with single coefficients
   bool generic = false;
 };
 

@@ -1,10 +1,18 @@
 // handrig_bench: registers the benchmarks in report order and describes the scene in the context.
+// Own flags (before Google Benchmark's): --hands=R[,R...] picks the generated hand's resolutions
+// for the hand benchmarks (0: 26k vertices, the default; 2: 424k; 3: 1.7M; "none": skip them);
+// --hands_table prints their scaling table (markdown) after the run.
 #include <tbb/info.h>
 
+#include <cstring>
+#include <iostream>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "bench/bench_scene.h"
 #include "bench/benchmarks.h"
+#include "bench/hand_table.h"
 
 namespace handrig::bench {
 namespace {
@@ -26,21 +34,80 @@ void register_all() {
   RegisterBenchmark("refreeze_local", refreeze_local)->Unit(ms)->UseRealTime();
 }
 
+// LBS and the two degrees side by side, so that their ratio comes from one stretch of the run.
+void register_hand(int r) {
+  using benchmark::RegisterBenchmark;
+  const auto ms = benchmark::kMillisecond;
+  const std::string p = "hand" + std::to_string(r) + "/";
+  // One freeze at the large sizes: seconds each.
+  auto* freeze = RegisterBenchmark((p + "freeze").c_str(), [r](benchmark::State& s) { hand_freeze(s, r); });
+  freeze->Unit(ms)->UseRealTime();
+  if (r >= 2) freeze->Iterations(1);
+  RegisterBenchmark((p + "deform_lbs").c_str(), [r](benchmark::State& s) { hand_deform_lbs(s, r); })->Unit(ms)->UseRealTime();
+  RegisterBenchmark((p + "deform_d1").c_str(), [r](benchmark::State& s) { hand_deform_dffd(s, r, 1); })->Unit(ms)->UseRealTime();
+  RegisterBenchmark((p + "deform_d3").c_str(), [r](benchmark::State& s) { hand_deform_dffd(s, r, 3); })->Unit(ms)->UseRealTime();
+  RegisterBenchmark((p + "refreeze_local").c_str(), [r](benchmark::State& s) { hand_refreeze_local(s, r); })
+      ->Unit(ms)
+      ->UseRealTime();
+  RegisterBenchmark((p + "normals_full").c_str(), [r](benchmark::State& s) { hand_normals(s, r, false); })
+      ->Unit(ms)
+      ->UseRealTime();
+  RegisterBenchmark((p + "normals_incremental").c_str(), [r](benchmark::State& s) { hand_normals(s, r, true); })
+      ->Unit(ms)
+      ->UseRealTime();
+}
+
+// Takes --hands=... and --hands_table out of argv; returns the resolutions.
+std::vector<int> hand_flags(int& argc, char** argv, bool& table) {
+  std::vector<int> resolutions{0};
+  int kept = 1;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a.starts_with("--hands=")) {
+      resolutions.clear();
+      std::stringstream list(a.substr(8));
+      for (std::string item; std::getline(list, item, ',');) {
+        if (item == "none") continue;
+        if (item.size() != 1 || item[0] < '0' || item[0] > '3')
+          throw std::invalid_argument("--hands: resolutions are 0 to 3 (or none), got " + item);
+        resolutions.push_back(item[0] - '0');
+      }
+    } else if (a == "--hands_table") {
+      table = true;
+    } else {
+      argv[kept++] = argv[i];
+    }
+  }
+  argc = kept;
+  return resolutions;
+}
+
 }  // namespace
 }  // namespace handrig::bench
 
 int main(int argc, char** argv) {
   using namespace handrig::bench;
+  bool table = false;
+  std::vector<int> hands;
+  try {
+    hands = hand_flags(argc, argv, table);
+  } catch (const std::exception& e) {
+    std::cerr << "handrig_bench: " << e.what() << "\n";
+    return 2;
+  }
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   register_all();
+  for (int r : hands) register_hand(r);
   const Scene& s = shared_scene();
   benchmark::AddCustomContext("scene", "finger capsule, " + std::to_string(s.mesh.vertex_count()) + " vertices, " +
                                            std::to_string(s.controls.size()) + " control points (" +
                                            std::to_string(s.constraint_count) + " constraint), " +
                                            std::to_string(s.bones.size()) + " bones");
   benchmark::AddCustomContext("tbb_threads", std::to_string(tbb::info::default_concurrency()));
-  benchmark::RunSpecifiedBenchmarks();
+  HandTableReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  if (table) reporter.write_table(std::cout);
   benchmark::Shutdown();
   return 0;
 }

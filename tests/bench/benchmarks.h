@@ -21,3 +21,18 @@ void deform_lbs(benchmark::State& state);
 void deform_dffd(benchmark::State& state, int degree);
 
 }  // namespace handrig::bench
+
+namespace handrig::bench {
+
+/// The generated hand at `resolution` (hand_scene.h): a full freeze (degree 3, all cores).
+void hand_freeze(benchmark::State& state, int resolution);
+/// Linear blend skinning of the hand to its posed bones, 4 influences, all cores.
+void hand_deform_lbs(benchmark::State& state, int resolution);
+/// Deformer::deform of the posed hand at `degree`, all cores.
+void hand_deform_dffd(benchmark::State& state, int resolution, int degree);
+/// Inserting one standard point near the index finger (local re-freeze), all cores.
+void hand_refreeze_local(benchmark::State& state, int resolution);
+/// Vertex normals of the posed hand: over IncrementalNormals after the rest frame, or in full.
+void hand_normals(benchmark::State& state, int resolution, bool incremental);
+
+}  // namespace handrig::bench

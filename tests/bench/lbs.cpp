@@ -45,30 +45,36 @@ LinearBlendSkin::LinearBlendSkin(std::span<const glm::dvec3> rest, std::span<con
   }
 }
 
+// Built for AVX2 + FMA and for baseline x86-64 as the Deformer's kernel is (dffd/row_kernel.cpp),
+// so that the baseline gets the same instructions.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+__attribute__((target_clones("arch=haswell", "default")))
+#endif
+void LinearBlendSkin::skin_range(const Mat34* T, std::size_t begin, std::size_t end, glm::dvec3* o) const {
+  const SkinVertex* skin = skin_.data();
+  for (std::size_t v = begin; v < end; ++v) {
+    const SkinVertex& s = skin[v];
+    double m[12];
+    const double* t = T[s.bone[0]].data();
+    const double w0 = s.weight[0];
+    for (int i = 0; i < 12; ++i) m[i] = w0 * t[i];
+    for (int k = 1; k < kInfluences; ++k) {
+      t = T[s.bone[k]].data();
+      const double w = s.weight[k];
+      for (int i = 0; i < 12; ++i) m[i] += w * t[i];
+    }
+    const glm::dvec3& p = s.rest;
+    o[v] = {m[0] * p.x + m[1] * p.y + m[2] * p.z + m[3], m[4] * p.x + m[5] * p.y + m[6] * p.z + m[7],
+            m[8] * p.x + m[9] * p.y + m[10] * p.z + m[11]};
+  }
+}
+
 void LinearBlendSkin::deform(std::span<const Mat34> transforms, std::span<glm::dvec3> out) const {
   if (transforms.size() != bone_count_ || out.size() != skin_.size())
     throw std::invalid_argument("LinearBlendSkin::deform: wrong number of transforms or output vertices");
-  const Mat34* T = transforms.data();
-  const SkinVertex* skin = skin_.data();
-  glm::dvec3* o = out.data();
   const std::size_t n = skin_.size();
-  tbb::parallel_for(std::size_t(0), (n + kBlockSize - 1) / kBlockSize, [=](std::size_t block) {
-    const std::size_t end = std::min(n, (block + 1) * kBlockSize);
-    for (std::size_t v = block * kBlockSize; v < end; ++v) {
-      const SkinVertex& s = skin[v];
-      double m[12];
-      const double* t = T[s.bone[0]].data();
-      const double w0 = s.weight[0];
-      for (int i = 0; i < 12; ++i) m[i] = w0 * t[i];
-      for (int k = 1; k < kInfluences; ++k) {
-        t = T[s.bone[k]].data();
-        const double w = s.weight[k];
-        for (int i = 0; i < 12; ++i) m[i] += w * t[i];
-      }
-      const glm::dvec3& p = s.rest;
-      o[v] = {m[0] * p.x + m[1] * p.y + m[2] * p.z + m[3], m[4] * p.x + m[5] * p.y + m[6] * p.z + m[7],
-              m[8] * p.x + m[9] * p.y + m[10] * p.z + m[11]};
-    }
+  tbb::parallel_for(std::size_t(0), (n + kBlockSize - 1) / kBlockSize, [&](std::size_t block) {
+    skin_range(transforms.data(), block * kBlockSize, std::min(n, (block + 1) * kBlockSize), out.data());
   });
 }
 

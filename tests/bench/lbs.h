@@ -41,6 +41,7 @@ class LinearBlendSkin {
   };
   std::vector<SkinVertex> skin_;
   std::size_t bone_count_;
+  void skin_range(const Mat34* transforms, std::size_t begin, std::size_t end, glm::dvec3* out) const;
 };
 
 }  // namespace handrig::bench

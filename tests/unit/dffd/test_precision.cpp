@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <string>
 #include <random>
 
 #include "dffd/bezier.h"
@@ -50,10 +52,10 @@ ControlPose bent(const std::vector<ControlPoint>& controls) {
   return pose;
 }
 
-double frobenius(const glm::dmat3& m) {
-  double s = 0;
-  for (int c = 0; c < 3; ++c) s += glm::dot(m[c], m[c]);
-  return std::sqrt(s);
+std::string relative(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", x);
+  return text;
 }
 
 TEST(Precision, SingleCoefficientsStayWithinTheStatedBoundOfDoubleOnes) {
@@ -62,21 +64,21 @@ TEST(Precision, SingleCoefficientsStayWithinTheStatedBoundOfDoubleOnes) {
   Deformer exact(s.vertices, s.controls, {.degree = 3, .double_coefficients = true});
   const ControlPose pose = bent(s.controls);
   const auto a = single.deform(pose), b = exact.deform(pose);
-  // The bound of deformer.h per vertex, from the coefficients recomputed out of the double rows.
+  // The bound of row_kernel.h per vertex and component, from the coefficients recomputed out of
+  // the double rows.
   const auto nodes = single.nodes();
   std::vector<glm::dvec3> motion(nodes.size(), glm::dvec3{});
-  std::vector<double> turn(nodes.size(), 0.0);
+  std::vector<glm::dmat3> turn(nodes.size(), glm::dmat3(0.0));
   for (std::size_t k = 0; k < s.controls.size(); ++k) {
     motion[single.node_of_control(k)] = pose.positions[k] - s.controls[k].rest;
-    turn[single.node_of_control(k)] = frobenius(*pose.jacobians[k] - glm::dmat3(1.0));
+    turn[single.node_of_control(k)] = *pose.jacobians[k] - glm::dmat3(1.0);
   }
   double worst = 0;
   std::size_t checked = 0;
   std::vector<double> v, alpha;
   std::vector<glm::dvec3> p, beta;
   for (int x = 0; x < static_cast<int>(s.vertices.size()); ++x) {
-    const double error = glm::distance(a[x], b[x]);
-    worst = std::max(worst, error);
+    worst = std::max(worst, glm::distance(a[x], b[x]));
     const auto row = single.row(x);
     bool weighted = false;
     for (const auto& e : row) weighted = weighted || e.id == single.node_of_control(100) || e.id == single.node_of_control(150);
@@ -85,14 +87,19 @@ TEST(Precision, SingleCoefficientsStayWithinTheStatedBoundOfDoubleOnes) {
     for (const auto& e : row) v.push_back(e.u), p.push_back(nodes[e.id]);
     alpha.resize(v.size()), beta.resize(v.size());
     cubic_coefficients(v, p, alpha, beta);
-    double bound = 0;
-    for (std::size_t e = 0; e < row.size(); ++e)
-      bound += std::abs(alpha[e]) * glm::length(motion[row[e].id]) + glm::length(beta[e]) * turn[row[e].id];
-    EXPECT_LE(error, 0x1p-24 * bound * (1 + 1e-6) + 1e-15) << "vertex " << x;
+    for (int k = 0; k < 3; ++k) {
+      double sum = 0;
+      for (std::size_t e = 0; e < row.size(); ++e) {
+        sum += std::abs(alpha[e]) * std::abs(motion[row[e].id][k]);
+        for (int j = 0; j < 3; ++j) sum += std::abs(turn[row[e].id][j][k]) * std::abs(beta[e][j]);
+      }
+      const double bound = (row.size() + 4) * 0x1p-24 * sum;
+      EXPECT_LE(std::abs(a[x][k] - b[x][k]), bound * (1 + 1e-6) + 1e-15) << "vertex " << x << " axis " << k;
+    }
     ++checked;
   }
   EXPECT_GT(checked, s.vertices.size() / 2);
-  RecordProperty("worst_over_size", std::to_string(worst / s.size()));
+  RecordProperty("worst_over_size", relative(worst / s.size()));
   EXPECT_GT(worst, 0.0) << "single precision should differ somewhere";
   EXPECT_LE(worst, 1e-6 * s.size());
 }
@@ -106,7 +113,7 @@ TEST(Precision, SingleCoefficientsAgreeWithTheBernsteinSum) {
   double worst = 0;
   const auto fast = d.deform(pose), reference = d.deform_reference(pose);
   for (std::size_t x = 0; x < fast.size(); ++x) worst = std::max(worst, glm::distance(fast[x], reference[x]));
-  RecordProperty("worst_over_size", std::to_string(worst / s.size()));
+  RecordProperty("worst_over_size", relative(worst / s.size()));
   EXPECT_LE(worst, 1e-6 * s.size());
 }
 
@@ -139,7 +146,7 @@ TEST(Precision, TranslationsAndAffineMotionsAreReproducedInSinglePrecision) {
     for (std::size_t x = 0; x < out.size(); ++x)
       if (d.binding(static_cast<int>(x)) != VertexBinding::Outside)
         worst = std::max(worst, glm::distance(out[x], M * s.vertices[x] + t));
-    RecordProperty(M == glm::dmat3(1.0) ? "translation_over_size" : "affine_over_size", std::to_string(worst / s.size()));
+    RecordProperty(M == glm::dmat3(1.0) ? "translation_over_size" : "affine_over_size", relative(worst / s.size()));
     EXPECT_LE(worst, 1e-6 * s.size());
     EXPECT_GT(worst, 0.0);
   }

@@ -1,0 +1,121 @@
+// The generated hand at the resolutions --hands selects (bench_main.cpp): a full freeze, the
+// frame's deform at degrees 1 and 3 against linear blend skinning with 4 influences on the same
+// mesh, a local re-freeze after inserting one point, and the vertex normals after a frame, all
+// over the incremental path and recomputed in full. Counters: vertices, bytes_per_vertex (the
+// Deformer's per-vertex state, Deformer::frozen_bytes), neighbours.
+#include <map>
+#include <memory>
+#include <vector>
+
+#include "bench/bench_scene.h"
+#include "bench/benchmarks.h"
+#include "bench/hand_scene.h"
+#include "render/vertex_normals.h"
+
+namespace handrig::bench {
+namespace {
+
+DffdOptions hand_options(const HandScene& s, int degree) {
+  DffdOptions o = s.rig.dffd;
+  o.degree = degree;
+  o.threads = 0;
+  return o;
+}
+
+const Deformer& hand_deformer(const HandScene& s, int degree) {
+  static std::map<std::pair<int, int>, std::unique_ptr<Deformer>> frozen;
+  auto& d = frozen[{s.resolution, degree}];
+  if (!d) d = std::make_unique<Deformer>(s.mesh.positions, s.rig.control_points(), hand_options(s, degree));
+  return *d;
+}
+
+void counters(benchmark::State& state, const HandScene& s, std::size_t items) {
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * items));
+  state.counters["vertices"] = static_cast<double>(s.mesh.vertex_count());
+}
+
+}  // namespace
+
+void hand_freeze(benchmark::State& state, int resolution) {
+  const HandScene& s = hand_scene(resolution);
+  std::unique_ptr<Deformer> d;
+  for (auto _ : state) {
+    state.PauseTiming();
+    d.reset();
+    state.ResumeTiming();
+    d = std::make_unique<Deformer>(s.mesh.positions, s.rig.control_points(), hand_options(s, 3));
+  }
+  counters(state, s, s.mesh.vertex_count());
+  state.counters["bytes_per_vertex"] = static_cast<double>(d->frozen_bytes()) / s.mesh.vertex_count();
+  state.counters["neighbours"] = mean_neighbours(*d);
+  state.counters["nodes"] = static_cast<double>(d->nodes().size());
+}
+
+void hand_deform_lbs(benchmark::State& state, int resolution) {
+  const HandScene& s = hand_scene(resolution);
+  const LinearBlendSkin skin(s.mesh.positions, s.bones);
+  std::vector<glm::dvec3> out(skin.vertex_count());
+  for (auto _ : state) {
+    skin.deform(s.bone_pose, out);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  counters(state, s, out.size());
+  state.counters["influences"] = LinearBlendSkin::kInfluences;
+}
+
+void hand_deform_dffd(benchmark::State& state, int resolution, int degree) {
+  const HandScene& s = hand_scene(resolution);
+  const Deformer& d = hand_deformer(s, degree);
+  std::vector<glm::dvec3> out(d.vertex_count());
+  for (auto _ : state) {
+    d.deform(s.pose, out);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  counters(state, s, out.size());
+  state.counters["bytes_per_vertex"] = static_cast<double>(d.frozen_bytes()) / s.mesh.vertex_count();
+}
+
+// As refreeze_local on the finger: insert the probe timed, remove it untimed.
+void hand_refreeze_local(benchmark::State& state, int resolution) {
+  const HandScene& s = hand_scene(resolution);
+  Deformer d(s.mesh.positions, s.rig.control_points(), hand_options(s, 3));
+  const int inserted = static_cast<int>(d.control_count());
+  EditStats insert;
+  for (auto _ : state) {
+    insert = d.insert_control_point(s.probe);
+    state.PauseTiming();
+    d.remove_control_point(inserted);
+    state.ResumeTiming();
+  }
+  counters(state, s, insert.recomputed);
+  state.counters["recomputed"] = static_cast<double>(insert.recomputed);
+  state.counters["full"] = insert.full;
+}
+
+// Normals of the posed skin after the rest frame: `incremental` through IncrementalNormals (only
+// where the skin moved: a fist moves most of the fingers, not the palm and wrist), else in full.
+void hand_normals(benchmark::State& state, int resolution, bool incremental) {
+  const HandScene& s = hand_scene(resolution);
+  const Deformer& d = hand_deformer(s, 3);
+  const std::vector<glm::dvec3> posed = d.deform(s.pose);
+  render::IncrementalNormals normals;
+  std::size_t recomputed = 0;
+  for (auto _ : state) {
+    if (incremental) {
+      state.PauseTiming();
+      normals.update(s.mesh.positions, s.mesh.triangles);  // the rest frame
+      state.ResumeTiming();
+      benchmark::DoNotOptimize(normals.update(posed, s.mesh.triangles).data());
+      recomputed = normals.recomputed();
+    } else {
+      benchmark::DoNotOptimize(render::area_weighted_normals(posed, s.mesh.triangles).data());
+      recomputed = posed.size();
+    }
+  }
+  counters(state, s, posed.size());
+  state.counters["recomputed"] = static_cast<double>(recomputed);
+}
+
+}  // namespace handrig::bench
