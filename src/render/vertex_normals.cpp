@@ -44,6 +44,7 @@ void IncrementalNormals::rebuild(std::span<const glm::dvec3> positions, std::spa
     for (int k : triangles[f]) faces_of_[fill[k]++] = static_cast<std::uint32_t>(f);
   }
   mark_.assign(V, 0);
+  face_mark_.assign(triangles.size(), 0);
   normals_.resize(V);
   for (std::size_t v = 0; v < V; ++v) normal_of(static_cast<std::uint32_t>(v));
   recomputed_ = V;
@@ -63,15 +64,32 @@ std::span<const std::array<float, 3>> IncrementalNormals::update(std::span<const
     return normals_;
   }
   dirty_.clear();
-  for (std::uint32_t v = 0; v < positions.size(); ++v) {
-    if (positions[v] == previous_[v]) continue;
-    previous_[v] = positions[v];
-    for (std::uint32_t i = first_face_[v]; i < first_face_[v + 1]; ++i) {
-      const std::array<int, 3>& t = triangles[faces_of_[i]];
-      face_[faces_of_[i]] = face_normal(positions, t);
-      for (int k : t)
-        if (!mark_[k]) mark_[k] = 1, dirty_.push_back(static_cast<std::uint32_t>(k));
+  for (std::uint32_t v = 0; v < positions.size(); ++v)
+    if (positions[v] != previous_[v]) previous_[v] = positions[v], dirty_.push_back(v);
+  if (dirty_.size() > positions.size() / 8) {
+    // Most of the skin moved: one pass over the triangles is cheaper than the lists, and sums
+    // each vertex's triangles in the same order.
+    std::vector<glm::dvec3>& sum = sum_;
+    sum.assign(positions.size(), glm::dvec3{});
+    for (std::size_t f = 0; f < triangles.size(); ++f) {
+      face_[f] = face_normal(positions, triangles[f]);
+      for (int k : triangles[f]) sum[k] += face_[f];
     }
+    for (std::size_t v = 0; v < positions.size(); ++v) normals_[v] = unit(sum[v]);
+    recomputed_ = positions.size();
+    return normals_;
+  }
+  // The triangles of the moved vertices, each once, then the vertices of those triangles.
+  faces_.clear();
+  for (const std::uint32_t v : dirty_)
+    for (std::uint32_t i = first_face_[v]; i < first_face_[v + 1]; ++i)
+      if (!face_mark_[faces_of_[i]]) face_mark_[faces_of_[i]] = 1, faces_.push_back(faces_of_[i]);
+  dirty_.clear();
+  for (const std::uint32_t f : faces_) {
+    face_mark_[f] = 0;
+    face_[f] = face_normal(positions, triangles[f]);
+    for (int k : triangles[f])
+      if (!mark_[k]) mark_[k] = 1, dirty_.push_back(static_cast<std::uint32_t>(k));
   }
   for (const std::uint32_t v : dirty_) {
     normal_of(v);

@@ -20,7 +20,8 @@ std::vector<std::array<float, 3>> area_weighted_normals(std::span<const glm::dve
 /// The same normals kept from frame to frame: update() recomputes the triangles that have a vertex
 /// whose position changed since the previous update, and the normals of those triangles' vertices,
 /// summing each vertex's triangles in the order area_weighted_normals does, so the result equals
-/// it bit for bit. Costs about 140 bytes a vertex between frames (previous positions, triangle
+/// it bit for bit (when more than an eighth of the vertices moved, it recomputes everything, in
+/// the same order). Costs about 150 bytes a vertex between frames (previous positions, triangle
 /// normals, vertex-to-triangle lists).
 class IncrementalNormals {
  public:
@@ -37,8 +38,9 @@ class IncrementalNormals {
   std::vector<glm::dvec3> face_;
   std::vector<std::uint32_t> first_face_;  // V + 1: vertex v's triangles are faces_of_[first_face_[v] ..]
   std::vector<std::uint32_t> faces_of_;    // ascending per vertex
-  std::vector<std::uint32_t> dirty_;       // scratch
-  std::vector<std::uint8_t> mark_;         // scratch, per vertex
+  std::vector<std::uint32_t> dirty_, faces_;   // scratch: vertices, triangles
+  std::vector<std::uint8_t> mark_, face_mark_;  // scratch, per vertex and per triangle
+  std::vector<glm::dvec3> sum_;                 // scratch, per vertex
   std::vector<std::array<float, 3>> normals_;
   std::size_t recomputed_ = 0;
 

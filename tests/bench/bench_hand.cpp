@@ -94,12 +94,12 @@ void hand_refreeze_local(benchmark::State& state, int resolution) {
   state.counters["full"] = insert.full;
 }
 
-// Normals of the posed skin after the rest frame: `incremental` through IncrementalNormals (only
-// where the skin moved: a fist moves most of the fingers, not the palm and wrist), else in full.
+// Normals of the skin with index_pip flexed after the rest frame (a joint drag): `incremental`
+// through IncrementalNormals (only where the skin moved), else in full.
 void hand_normals(benchmark::State& state, int resolution, bool incremental) {
   const HandScene& s = hand_scene(resolution);
   const Deformer& d = hand_deformer(s, 3);
-  const std::vector<glm::dvec3> posed = d.deform(s.pose);
+  const std::vector<glm::dvec3> posed = d.deform(s.one_joint);
   render::IncrementalNormals normals;
   std::size_t recomputed = 0;
   for (auto _ : state) {

@@ -58,7 +58,11 @@ HandScene build(int resolution) {
   s.size = glm::distance(lo, hi);
 
   const JointAngles angles = fist(s.rig.skeleton);
-  s.pose = pose_control_points(s.rig, assign_point_motions(s.rig), angles);
+  const PointMotions motions = assign_point_motions(s.rig);
+  s.pose = pose_control_points(s.rig, motions, angles);
+  JointAngles drag = s.rig.skeleton.rest_angles();
+  drag[*s.rig.skeleton.find("index_pip")][0] = 60;
+  s.one_joint = pose_control_points(s.rig, motions, drag);
   const std::vector<Rigid> world = forward_kinematics(s.rig.skeleton, angles);
   for (const BoneSegment& b : bone_layout(V, s.rig.skeleton).segments) {
     s.bones.push_back({b.a, b.b});

@@ -18,6 +18,7 @@ struct HandScene {
   Mesh mesh;
   Rig rig;                      ///< the bundled rig, constraint points re-bound to this mesh
   ControlPose pose;             ///< control points posed (each Jacobian its rotation)
+  ControlPose one_joint;        ///< only index_pip flexed by 60 degrees: a joint drag's frame
   std::vector<Bone> bones;      ///< the skeleton's bone segments (bone_layout)
   std::vector<Mat34> bone_pose;  ///< the posed world transform of each bone's joint
   ControlPoint probe;           ///< a standard point just outside the index finger: refreeze_local's

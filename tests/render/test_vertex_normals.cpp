@@ -1,0 +1,57 @@
+// IncrementalNormals: recomputing only where the skin moved gives the full recomputation's normals
+// bit for bit, frame after frame, and touches only the moved region. No GL needed.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "mesh/primitives.h"
+#include "render/vertex_normals.h"
+
+namespace handrig::render {
+namespace {
+
+void expect_equal_to_full(std::span<const std::array<float, 3>> got, std::span<const glm::dvec3> positions,
+                          std::span<const std::array<int, 3>> triangles) {
+  const auto full = area_weighted_normals(positions, triangles);
+  ASSERT_EQ(got.size(), full.size());
+  for (std::size_t v = 0; v < full.size(); ++v) ASSERT_EQ(got[v], full[v]) << "vertex " << v;
+}
+
+TEST(IncrementalNormals, EqualsTheFullRecomputationWhereverTheSkinMoved) {
+  const Mesh mesh = make_capsule(0.1, 0.8, 6, 40, 32);
+  std::vector<glm::dvec3> p = mesh.positions;
+  IncrementalNormals normals;
+  expect_equal_to_full(normals.update(p, mesh.triangles), p, mesh.triangles);
+  EXPECT_EQ(normals.recomputed(), p.size());
+
+  // Nothing moved: nothing recomputed.
+  expect_equal_to_full(normals.update(p, mesh.triangles), p, mesh.triangles);
+  EXPECT_EQ(normals.recomputed(), 0u);
+
+  // The tip bends: vertices above y = 0.7 turn; only they and their ring of neighbours change.
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> g(0.0, 0.002);
+  std::size_t moved = 0;
+  for (int frame = 0; frame < 5; ++frame) {
+    moved = 0;
+    for (glm::dvec3& x : p)
+      if (x.y > 0.7) x += glm::dvec3{g(rng), g(rng), g(rng)}, ++moved;
+    expect_equal_to_full(normals.update(p, mesh.triangles), p, mesh.triangles);
+    EXPECT_GE(normals.recomputed(), moved);
+    EXPECT_LT(normals.recomputed(), p.size() / 4);
+  }
+
+  // Most of it moves: the whole-mesh pass, same normals.
+  for (glm::dvec3& x : p) x += glm::dvec3{g(rng), g(rng), g(rng)};
+  expect_equal_to_full(normals.update(p, mesh.triangles), p, mesh.triangles);
+  EXPECT_EQ(normals.recomputed(), p.size());
+
+  // A new topology (here: the triangles reversed) is recomputed in full.
+  std::vector<std::array<int, 3>> reversed = mesh.triangles;
+  for (auto& t : reversed) std::swap(t[1], t[2]);
+  expect_equal_to_full(normals.update(p, reversed, true), p, reversed);
+  EXPECT_EQ(normals.recomputed(), p.size());
+}
+
+}  // namespace
+}  // namespace handrig::render
