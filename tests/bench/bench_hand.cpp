@@ -99,13 +99,13 @@ void hand_refreeze_local(benchmark::State& state, int resolution) {
 void hand_normals(benchmark::State& state, int resolution, bool incremental) {
   const HandScene& s = hand_scene(resolution);
   const Deformer& d = hand_deformer(s, 3);
-  const std::vector<glm::dvec3> posed = d.deform(s.one_joint);
+  const std::vector<glm::dvec3> rest = d.deform(s.rest_pose), posed = d.deform(s.one_joint);
   render::IncrementalNormals normals;
   std::size_t recomputed = 0;
   for (auto _ : state) {
     if (incremental) {
       state.PauseTiming();
-      normals.update(s.mesh.positions, s.mesh.triangles);  // the rest frame
+      normals.update(rest, s.mesh.triangles);  // the frame before
       state.ResumeTiming();
       benchmark::DoNotOptimize(normals.update(posed, s.mesh.triangles).data());
       recomputed = normals.recomputed();

@@ -60,6 +60,7 @@ HandScene build(int resolution) {
   const JointAngles angles = fist(s.rig.skeleton);
   const PointMotions motions = assign_point_motions(s.rig);
   s.pose = pose_control_points(s.rig, motions, angles);
+  s.rest_pose = pose_control_points(s.rig, motions, s.rig.skeleton.rest_angles());
   JointAngles drag = s.rig.skeleton.rest_angles();
   drag[*s.rig.skeleton.find("index_pip")][0] = 60;
   s.one_joint = pose_control_points(s.rig, motions, drag);

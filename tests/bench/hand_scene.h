@@ -18,6 +18,7 @@ struct HandScene {
   Mesh mesh;
   Rig rig;                      ///< the bundled rig, constraint points re-bound to this mesh
   ControlPose pose;             ///< control points posed (each Jacobian its rotation)
+  ControlPose rest_pose;        ///< every angle 0 (inflation points at their curves' rest weights)
   ControlPose one_joint;        ///< only index_pip flexed by 60 degrees: a joint drag's frame
   std::vector<Bone> bones;      ///< the skeleton's bone segments (bone_layout)
   std::vector<Mat34> bone_pose;  ///< the posed world transform of each bone's joint
