@@ -12,7 +12,7 @@
 
 namespace handrig {
 
-inline constexpr std::size_t kBlockSize = 128;
+inline constexpr std::size_t kBlockSize = 16;
 
 /// What coefficients depend on besides the coordinates: node rest positions, which nodes carry a
 /// weight that may differ from 1 (inflation points, weights != 1), the degree.

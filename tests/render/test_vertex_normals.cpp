@@ -2,6 +2,7 @@
 // bit for bit, frame after frame, and touches only the moved region. No GL needed.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "mesh/primitives.h"
@@ -28,14 +29,19 @@ TEST(IncrementalNormals, EqualsTheFullRecomputationWhereverTheSkinMoved) {
   expect_equal_to_full(normals.update(p, mesh.triangles), p, mesh.triangles);
   EXPECT_EQ(normals.recomputed(), 0u);
 
-  // The tip bends: vertices above y = 0.7 turn; only they and their ring of neighbours change.
+  // The tip moves: the highest twentieth of the vertices; only they and their ring of neighbours
+  // are recomputed.
+  std::vector<double> heights;
+  for (const glm::dvec3& x : p) heights.push_back(x.y);
+  std::sort(heights.begin(), heights.end());
+  const double tip = heights[heights.size() * 19 / 20];
   std::mt19937_64 rng(3);
   std::normal_distribution<double> g(0.0, 0.002);
   std::size_t moved = 0;
   for (int frame = 0; frame < 5; ++frame) {
     moved = 0;
     for (glm::dvec3& x : p)
-      if (x.y > 0.7) x += glm::dvec3{g(rng), g(rng), g(rng)}, ++moved;
+      if (x.y > tip) x += glm::dvec3{g(rng), g(rng), g(rng)}, ++moved;
     expect_equal_to_full(normals.update(p, mesh.triangles), p, mesh.triangles);
     EXPECT_GE(normals.recomputed(), moved);
     EXPECT_LT(normals.recomputed(), p.size() / 4);
