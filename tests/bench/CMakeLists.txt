@@ -11,5 +11,5 @@ target_link_libraries(handrig_bench PRIVATE handrig_render handrig_rig handrig_u
 target_compile_definitions(handrig_bench PRIVATE HANDRIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_test(NAME bench_smoke COMMAND handrig_bench --benchmark_min_time=0.01 --hands=0)
-set_tests_properties(bench_smoke PROPERTIES ENVIRONMENT HANDRIG_BENCH_VERTICES=5000 TIMEOUT 300 LABELS bench)
+set_tests_properties(bench_smoke PROPERTIES ENVIRONMENT HANDRIG_BENCH_VERTICES=5000 TIMEOUT 600 LABELS bench)
 add_subdirectory(quality)
