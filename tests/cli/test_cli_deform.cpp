@@ -66,7 +66,9 @@ TEST(CliDeform, TranslatedJobTranslatesTheMesh) {
   const Mesh in = read_mesh(job("cube.obj"));
   ASSERT_EQ(out.vertex_count(), in.vertex_count());
   const glm::dvec3 t{0.25, -0.5, 1.0};
-  const double tolerance = 1e-9 * mesh_size(in);
+  // The deform sums single-precision coefficients (DffdOptions::double_coefficients off): the
+  // stated bound is 1e-6 of the mesh's size.
+  const double tolerance = 1e-6 * mesh_size(in);
   for (std::size_t v = 0; v < in.vertex_count(); ++v)
     EXPECT_LE(glm::distance(out.positions[v], in.positions[v] + t), tolerance) << "vertex " << v;
 }
