@@ -29,7 +29,7 @@ std::string corrective_extras_json(const BakedSkin& skin, const Skeleton& skelet
     nlohmann::ordered_json dofs = nlohmann::ordered_json::array();
     for (const Dof& d : j.dofs) dofs.push_back({{"dof", d.name}, {"axis", vec(d.axis)}});
     joints[j.name] = dofs;
-    nodes[j.name] = j.name;
+    nodes[j.name] = j.source_name.empty() ? j.name : j.source_name;
   }
   const std::vector<std::string> names = corrective_names(skin, skeleton);
   nlohmann::ordered_json targets = nlohmann::ordered_json::array();

@@ -141,6 +141,8 @@ std::optional<FileSkeleton> file_hand_skeleton(const MeshFileInfo& info, const s
     out.notes.push_back(cmc + ": not in the file; placed as in the bundled hand, between the wrist and " + f + "_mcp");
   }
   out.skeleton = hand_skeleton_at(centres, out.tips, out.side == Side::Left);
+  for (std::size_t j = 0; j < out.skeleton.size(); ++j)
+    if (const auto it = source.find(out.skeleton.joint(j).name); it != source.end()) out.skeleton.set_source_name(static_cast<int>(j), it->second);
   return out;
 }
 

@@ -119,7 +119,7 @@ void add_skeleton(Builder& b, const GltfExport& scene) {
     const Joint& joint = s.joint(j);
     const glm::dvec3 from = joint.parent >= 0 ? s.joint(joint.parent).center : origin;
     tinygltf::Node node;
-    node.name = joint.name;
+    node.name = joint.source_name.empty() ? joint.name : joint.source_name;
     const glm::dvec3 t = (joint.center - from) * k;
     node.translation = {t.x, t.y, t.z};
     b.model.nodes.push_back(node);

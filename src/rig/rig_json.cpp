@@ -85,7 +85,7 @@ Skeleton read_joints(const JsonValue& list) {
   const std::vector<JsonValue> items = list.elements();
   if (items.empty()) list.fail("a skeleton needs at least one joint");
   std::vector<Joint> joints(items.size());
-  std::unordered_map<std::string, int> index;
+  std::unordered_map<std::string, int> index, source_index;
   std::vector<std::optional<JsonValue>> parent_fields(items.size());
   for (std::size_t j = 0; j < items.size(); ++j) {
     const JsonValue& item = items[j];
@@ -119,6 +119,12 @@ Skeleton read_joints(const JsonValue& list) {
       joints[j].dofs.push_back(dof);
     }
     parent_fields[j] = item.find("parent");
+    if (const auto source = item.find("source_name")) {
+      joints[j].source_name = source->string();
+      if (joints[j].source_name.empty()) source->fail("a source name, when given, must not be empty");
+      if (const auto [it, fresh] = source_index.emplace(joints[j].source_name, static_cast<int>(j)); !fresh)
+        source->fail("duplicate source name \"" + joints[j].source_name + "\" (also " + json_pointer_index(list.pointer(), it->second) + ")");
+    }
   }
   for (std::size_t j = 0; j < items.size(); ++j) {
     if (!parent_fields[j]) continue;
@@ -143,10 +149,12 @@ Ordered joints_json(const Skeleton& skeleton) {
     Ordered dofs = Ordered::array();
     for (const Dof& d : joint.dofs)
       dofs.push_back(Ordered{{"name", d.name}, {"axis", vec3_json(d.axis)}, {"min", d.min}, {"max", d.max}});
-    list.push_back(Ordered{{"name", joint.name},
-                           {"parent", joint.parent < 0 ? Ordered(nullptr) : Ordered(skeleton.joint(joint.parent).name)},
-                           {"center", vec3_json(joint.center)},
-                           {"dofs", dofs}});
+    Ordered item{{"name", joint.name},
+                 {"parent", joint.parent < 0 ? Ordered(nullptr) : Ordered(skeleton.joint(joint.parent).name)},
+                 {"center", vec3_json(joint.center)},
+                 {"dofs", dofs}};
+    if (!joint.source_name.empty()) item["source_name"] = joint.source_name;
+    list.push_back(item);
   }
   return list;
 }

@@ -28,7 +28,8 @@ DffdOptions read_dffd_settings(const JsonValue& settings);
 nlohmann::ordered_json dffd_settings_json(const DffdOptions& options);
 
 /// `joints` (DESIGN.md §4): unique names, parents by name (or null) with no cycles, one or two
-/// DOFs with unique names, non-zero axes (normalised on reading), min <= max.
+/// DOFs with unique names, non-zero axes (normalised on reading), min <= max; an optional
+/// `source_name` (the joint's name in the mesh file it came from), non-empty and unique.
 Skeleton read_joints(const JsonValue& joints);
 nlohmann::ordered_json joints_json(const Skeleton& skeleton);
 

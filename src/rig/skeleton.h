@@ -24,6 +24,9 @@ struct Joint {
   int parent = -1;       ///< index in Skeleton::joints, -1 for a root
   glm::dvec3 center;           ///< rest centre, mesh units
   std::vector<Dof> dofs;  ///< one or two
+  /// The joint's name in the mesh file its skeleton came from (a glTF node, an FBX bone), which
+  /// exports give back; empty when it came from no such file.
+  std::string source_name;
   friend bool operator==(const Joint&, const Joint&) = default;
 };
 
@@ -61,6 +64,8 @@ class Skeleton {
   /// Changes a joint's rest centre or DOF axes (skeleton fitting, the editor); keeps the tree.
   void set_center(int j, const glm::dvec3& center) { joints_[j].center = center; }
   void set_axis(int j, int dof, const glm::dvec3& unit_axis) { joints_[j].dofs[dof].axis = unit_axis; }
+  /// Records the joint's name in its source file (the import).
+  void set_source_name(int j, std::string name) { joints_[j].source_name = std::move(name); }
 
   friend bool operator==(const Skeleton& a, const Skeleton& b) { return a.joints_ == b.joints_; }
 

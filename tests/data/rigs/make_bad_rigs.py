@@ -45,6 +45,8 @@ bad("dangling-axis-from", lambda r: (wrinkle(r, 1).pop("axis_points"), wrinkle(r
 bad("dangling-inflation", lambda r: wrinkle(r, 1).update(inflation_point=77))
 bad("joint-cycle", lambda r: joints(r)[0].update(parent="pip"))
 bad("axis-from-cycle", lambda r: [(wrinkle(r, k).pop("axis_points"), wrinkle(r, k).update(axis_from=wrinkle(r, 1 - k)["name"])) for k in (0, 1)])
+bad("empty-source-name", lambda r: joints(r)[1].update(source_name=""))
+bad("duplicate-source-name", lambda r: (joints(r)[0].update(source_name="Bone.001"), joints(r)[1].update(source_name="Bone.001")))
 bad("zero-axis", lambda r: joints(r)[1]["dofs"][0].update(axis=[0, 0, 0]))
 bad("same-axis-points", lambda r: wrinkle(r, 0)["axis_points"].__setitem__(1, wrinkle(r, 0)["axis_points"][0]))
 bad("axis-point-outside", lambda r: wrinkle(r, 0)["axis_points"].__setitem__(1, wrinkle(r, 1)["wrinkle_points"][2]))

@@ -206,6 +206,20 @@ TEST_F(FingerExport, ATableOverTwoJointsReadsBackFromTheFile) {
   }
 }
 
+TEST_F(FingerExport, JointsCarryTheSourceFilesNames) {
+  Rig rig = loaded_.rig;
+  rig.skeleton.set_source_name(*rig.skeleton.find("pip"), "mixamorig:RightHandIndex2");
+  RigExportOptions options;
+  options.correctives = 2;
+  options.scale = kScale;
+  export_rig_gltf(rig, loaded_.mesh, path("named.glb"), options);
+  const testing::GltfSkin file = testing::read_gltf_skin(path("named.glb"));
+  const auto at = std::find(file.node_names.begin(), file.node_names.end(), "mixamorig:RightHandIndex2");
+  ASSERT_NE(at, file.node_names.end());
+  EXPECT_EQ(file.joint_names[at - file.node_names.begin()], "pip") << "the extras map the node back to handrig's joint";
+  EXPECT_NE(std::find(file.node_names.begin(), file.node_names.end(), "mcp"), file.node_names.end()) << "no source name: handrig's";
+}
+
 TEST_F(FingerExport, SplitsOnlyWhereAPositionHasSeveralUvOrNormalPairs) {
   Mesh m;
   m.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}};

@@ -202,6 +202,8 @@ TEST_P(HandFamily, RiggedFromTheFilesSkeleton) {
   options.tips = from_file.tips;
   EXPECT_EQ(options.tips.size(), 5u);
   const Rig rig = autorig(from_file.mesh, from_file.skeleton, file, options);
+  for (const Joint& j : rig.skeleton.joints())  // the file's names kept for the export
+    if (j.name.find("_cmc") == std::string::npos || j.name == "thumb_cmc") EXPECT_EQ(j.source_name, testing::webxr_name(j.name)) << j.name;
   check_rig_mesh(rig, from_file.mesh, "rig");
   expect_poses(rig, from_file.mesh, from_file.left, h.name + " (file's skeleton)");
 }
@@ -267,6 +269,7 @@ TEST_F(HandFamilyFiles, FbxWithMixamoNamesThroughAssimp) {
   EXPECT_FALSE(hand.left);
   expect_close_skeleton(hand.skeleton, h, "FBX, Mixamo names");
   const Rig rig = autorig(hand.mesh, hand.skeleton, fbx);
+  EXPECT_EQ(rig.skeleton.joint(*rig.skeleton.find("index_mcp")).source_name, mixamo_right("index_mcp"));
   expect_poses(rig, hand.mesh, false, "FBX, Mixamo names");
 }
 

@@ -59,6 +59,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadRig{"dangling-inflation", "/wrinkles/1/inflation_point: ", "control point 77 does not exist"},
         BadRig{"joint-cycle", "/skeleton/joints/0/parent: ", "form a cycle"},
         BadRig{"axis-from-cycle", "/wrinkles/0/axis_from: ", "form a cycle"},
+        BadRig{"empty-source-name", "/skeleton/joints/1/source_name: ", "must not be empty"},
+        BadRig{"duplicate-source-name", "/skeleton/joints/1/source_name: ", "duplicate source name \"Bone.001\" (also /skeleton/joints/0)"},
         BadRig{"zero-axis", "/skeleton/joints/1/dofs/0/axis: ", "zero-length axis"},
         BadRig{"same-axis-points", "/wrinkles/0/axis_points: ", "zero-length axis"},
         BadRig{"axis-point-outside", "/wrinkles/0/axis_points/1: ", "is not one of the wrinkle's points"},

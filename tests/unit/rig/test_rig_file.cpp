@@ -61,8 +61,11 @@ TEST(RigFile, RoundTripKeepsEveryOptionalField) {
   rig.points[0].offset = 1.0 / 3.0;
   rig.wrinkles[0].axis_points.reset();
   rig.wrinkles[0].axis_from = "pip";
+  rig.skeleton.set_source_name(0, "mixamorig:RightHandIndex1");
   const Rig back = parse_rig(rig_text(rig), testing::kFingerRig);
   EXPECT_TRUE(back == rig);
+  EXPECT_EQ(back.skeleton.joint(0).source_name, "mixamorig:RightHandIndex1");
+  EXPECT_EQ(back.skeleton.joint(1).source_name, "");
   EXPECT_EQ(back.points[0].weight, 0.1 + 0.2);
   EXPECT_EQ(rig_text(back), rig_text(rig));
 }
