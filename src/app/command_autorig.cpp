@@ -16,10 +16,10 @@ namespace handrig::app {
 namespace {
 
 constexpr const char* kUsage =
-    "usage: handrig autorig MESH [--mesh NAME] [--skeleton SKELETON.json | --fit] [--joint-map MAP.json] --out RIG.json\n";
+    "usage: handrig autorig MESH [--mesh NAME] [--skeleton SKELETON.json | --fit] [--joint-map MAP.json] [--repair] --out RIG.json\n";
 
 constexpr const char* kHelp =
-    "usage: handrig autorig MESH [--mesh NAME] [--skeleton SKELETON.json | --fit] [--joint-map MAP.json] --out RIG.json\n"
+    "usage: handrig autorig MESH [--mesh NAME] [--skeleton SKELETON.json | --fit] [--joint-map MAP.json] [--repair] --out RIG.json\n"
     "\n"
     "Rigs a hand mesh (glTF .glb/.gltf, FBX, Collada, OBJ, OFF, PLY, STL), right or left, as the paper\n"
     "does: for every bending joint a wrinkle line of constraint points around the joint with its axis\n"
@@ -28,19 +28,22 @@ constexpr const char* kHelp =
     "else the file's own (glTF/FBX joints, named as OpenXR/WebXR, Mixamo, Unreal or Rigify name them,\n"
     "or mapped with --joint-map); else the default skeleton fitted to the mesh. Seams split by uvs or\n"
     "normals are welded (equal positions) and always move together; an open mesh is rigged as it is.\n"
-    "A repair pass then freezes the rig and adds, for every vertex beyond the webs that takes weight\n"
-    "from a point of another digit, of a segment two joints away, or from a point that stays still, a\n"
-    "point of its own segment between them (a line each on stdout). Progress is shown on stderr.\n"
+    "With --repair a repair pass then freezes the rig and adds, for every vertex beyond the webs that\n"
+    "takes weight from a point of another digit, of a segment two joints away, or from a point that\n"
+    "stays still, a point of its own segment between them (a line each on stdout). It is off by\n"
+    "default: its points can tear the webs at an MCP bend (check with handrig quality). Progress is\n"
+    "shown on stderr.\n"
     "\n"
     "options:\n"
     "  --mesh NAME        the mesh to take from a file that holds several (default: the skinned one)\n"
     "  --skeleton FILE    the hand's skeleton (\"handrig-skeleton\")\n"
     "  --fit              ignore the file's skeleton and fit the default one\n"
     "  --joint-map FILE   the file's joint names -> the hand's (\"handrig-joint-map\")\n"
+    "  --repair           run the repair pass after the freeze (above)\n"
     "  --out RIG.json     where to write the rig (required); its mesh path is relative to it\n"
     "  --help             show this help\n";
 
-const OptionSpec kOptions[] = {{"skeleton", true}, {"mesh", true}, {"fit", false}, {"joint-map", true}, {"out", true}, {"help", false}};
+const OptionSpec kOptions[] = {{"skeleton", true}, {"mesh", true}, {"fit", false}, {"joint-map", true}, {"out", true}, {"repair", false}, {"help", false}};
 
 int run_autorig(std::span<const std::string> args) {
   const ParsedArgs parsed = parse_args(args, kOptions, kUsage);
@@ -69,6 +72,7 @@ int run_autorig(std::span<const std::string> args) {
   const std::string relative = fs::absolute(mesh_file).lexically_relative(out_folder).string();
   AutorigOptions rig_options;
   rig_options.tips = hand.tips;
+  if (parsed.has("repair")) rig_options.repair_rounds = 6;
   int shown = -1;
   rig_options.progress = [&shown, start](double done, const std::string& stage) {
     const int percent = static_cast<int>(done * 100);
@@ -101,8 +105,9 @@ int run_autorig(std::span<const std::string> args) {
     std::printf("repair: added point %d (moved by %s) at vertex %d, cutting its link to %s\n", r.point_id,
                 r.joint.empty() ? "none: the forearm" : r.joint.c_str(), r.vertex,
                 r.cut_point < 0 ? "a cage corner" : ("point " + std::to_string(r.cut_point)).c_str());
-  std::printf("repair: %zu crossing links beyond the webs, %zu points added in %d rounds, %zu links left\n", result.repair.links_before,
-              result.repair.added.size(), result.repair.rounds, result.repair.links_after);
+  if (rig_options.repair_rounds > 0)
+    std::printf("repair: %zu crossing links beyond the webs, %zu points added in %d rounds, %zu links left\n", result.repair.links_before,
+                result.repair.added.size(), result.repair.rounds, result.repair.links_after);
   std::size_t counts[3] = {0, 0, 0};
   for (const RigPoint& p : rig.points) ++counts[static_cast<int>(p.kind)];
   std::printf("rigged %zu vertices with %zu joints, %zu wrinkles, %zu control points (%zu standard, %zu constraint, %zu inflation) in %.1f s: wrote %s\n",

@@ -45,7 +45,10 @@ struct AutorigOptions {
   std::map<std::string, glm::dvec3> tips;
   /// Rounds of the repair pass after the freeze (autorig_repair.h), each adding points up to
   /// `repair_step` (a fraction of the length) from a linked vertex towards the far point. 0: none.
-  int repair_rounds = 6;
+  /// Off by default (`autorig --repair` turns it on): it cuts the links beyond the webs, but its
+  /// points in the gaps tear the webs of the bundled hand at an MCP bend (ring MCP 90: the webs'
+  /// crosstalk 1.6 -> 3.1 cm, `handrig quality`).
+  int repair_rounds = 0;
   double repair_step = 0.0175;
   /// Called now and then from the calling thread with the share done (0 to 1) and the stage's name.
   std::function<void(double, const std::string&)> progress;

@@ -19,7 +19,7 @@ TEST(CliAutorigRepair, ReportsEveryAddedPointAndShowsProgress) {
   const testing::FamilyHand hand = testing::transformed(testing::bundled_family_hand(HANDRIG_SOURCE_DIR, 1200),
                                                         {-0.01, 0, 0, 0, -0.01, 0, 0, 0, 0.01}, {0, 0, 0}, "m");
   testing::write_skinned_gltf(dir / "hand.glb", hand, testing::webxr_name);
-  const RunResult run = run_handrig({"autorig", dir / "hand.glb", "--out", dir / "hand.rig.json"});
+  const RunResult run = run_handrig({"autorig", dir / "hand.glb", "--out", dir / "hand.rig.json", "--repair"});
   ASSERT_EQ(run.status, 0) << run.err;
   std::smatch m;
   ASSERT_TRUE(std::regex_search(run.out, m, std::regex("repair: (\\d+) crossing links beyond the webs, (\\d+) points added in (\\d+) rounds, (\\d+) links left")))

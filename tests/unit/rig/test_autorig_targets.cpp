@@ -73,6 +73,7 @@ TEST_P(AutorigTargets, HoldOnTheFamilyHand) {
   const testing::FamilyHand h = family_hand(GetParam());
   AutorigOptions options;
   options.tips = h.tips;
+  options.repair_rounds = 6;
   const Rig rig = autorig(h.mesh, h.truth, h.name + ".glb", options);
   expect_targets(rig, h.mesh, h.tips, h.length, h.name);
 }
@@ -85,7 +86,9 @@ INSTANTIATE_TEST_SUITE_P(Family, AutorigTargets,
 TEST(AutorigTargetsBundled, HoldOnTheBundledHand) {
   const Mesh mesh = read_mesh(std::string(HANDRIG_SOURCE_DIR) + "/assets/hand.obj");
   const Skeleton skeleton = hand_skeleton(default_hand_joints());
-  const Rig rig = autorig(mesh, skeleton, "hand.obj");
+  AutorigOptions options;
+  options.repair_rounds = 6;
+  const Rig rig = autorig(mesh, skeleton, "hand.obj", options);
   const BoneLayout bones = bone_layout(mesh.positions, skeleton);
   double length = 0;
   for (const glm::dvec3& t : bones.tips) length = std::max(length, glm::distance(t, skeleton.joint(skeleton.order().front()).center));
