@@ -16,8 +16,7 @@ using ::testing::HasSubstr;
 
 TEST(CliAutorigRepair, ReportsEveryAddedPointAndShowsProgress) {
   const TempDir dir("autorig_repair");
-  const testing::FamilyHand hand = testing::transformed(testing::bundled_family_hand(HANDRIG_SOURCE_DIR, 1200),
-                                                        {-0.01, 0, 0, 0, -0.01, 0, 0, 0, 0.01}, {0, 0, 0}, "m");
+  const testing::FamilyHand& hand = testing::metre_hand_down_y(HANDRIG_SOURCE_DIR);
   testing::write_skinned_gltf(dir / "hand.glb", hand, testing::webxr_name);
   const RunResult run = run_handrig({"autorig", dir / "hand.glb", "--out", dir / "hand.rig.json", "--repair"});
   ASSERT_EQ(run.status, 0) << run.err;

@@ -14,12 +14,7 @@ namespace {
 
 using ::testing::HasSubstr;
 
-/// The bundled hand decimated, in metres with its fingers along -y, as skinned glTF (made once).
-const testing::FamilyHand& family_hand() {
-  static const testing::FamilyHand hand = testing::transformed(testing::bundled_family_hand(HANDRIG_SOURCE_DIR, 1200),
-                                                              {-0.01, 0, 0, 0, -0.01, 0, 0, 0, 0.01}, {0, 0, 0}, "m");
-  return hand;
-}
+const testing::FamilyHand& family_hand() { return testing::metre_hand_down_y(HANDRIG_SOURCE_DIR); }
 
 class CliImport : public ::testing::Test {
  protected:

@@ -92,8 +92,7 @@ TEST(CliQuality, AFamilyHandsOwnWeightsAreTheFileBaselineAndNeverReachAnotherDig
   // across its nearest joint): bending one digit moves no other digit's skin, a segment carried
   // beyond the next joint moves rigidly, and seam copies (equal weights) stay together.
   TempDir dir;
-  const testing::FamilyHand hand = testing::transformed(testing::bundled_family_hand(HANDRIG_SOURCE_DIR, 1200),
-                                                        {-0.01, 0, 0, 0, -0.01, 0, 0, 0, 0.01}, {0, 0, 0}, "m");
+  const testing::FamilyHand& hand = testing::metre_hand_down_y(HANDRIG_SOURCE_DIR);
   testing::write_skinned_gltf(dir / "hand.glb", hand, testing::webxr_name, {}, testing::FamilyWeights::blended);
   ASSERT_EQ(run_handrig({"autorig", dir / "hand.glb", "--out", dir / "hand.rig.json"}).status, 0);
   const RunResult run = run_handrig({"quality", dir / "hand.rig.json", "--digit", "middle", "--baseline", "file", "--json", dir / "q.json", "--where"});

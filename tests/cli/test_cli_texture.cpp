@@ -18,11 +18,7 @@ namespace {
 
 using ::testing::HasSubstr;
 
-const testing::FamilyHand& family_hand() {
-  static const testing::FamilyHand hand = testing::transformed(testing::bundled_family_hand(HANDRIG_SOURCE_DIR, 1200),
-                                                              {-0.01, 0, 0, 0, -0.01, 0, 0, 0, 0.01}, {0, 0, 0}, "m");
-  return hand;
-}
+const testing::FamilyHand& family_hand() { return testing::metre_hand_down_y(HANDRIG_SOURCE_DIR); }
 
 /// Pixels of `png` that read as the checker's red, and as its blue (shaded: hue, not brightness).
 std::pair<int, int> red_and_blue(const Png& png) {

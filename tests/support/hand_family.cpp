@@ -449,4 +449,9 @@ void add_checker_texture(const std::string& path, int size, int squares, const s
   if (!io.WriteGltfSceneToFile(&model, path, true, true, !binary, binary)) throw std::runtime_error("cannot write " + path);
 }
 
+const FamilyHand& metre_hand_down_y(const std::string& source_dir) {
+  static const FamilyHand hand = transformed(bundled_family_hand(source_dir, 1200), {-0.01, 0, 0, 0, -0.01, 0, 0, 0, 0.01}, {0, 0, 0}, "m");
+  return hand;
+}
+
 }  // namespace handrig::testing

@@ -43,6 +43,10 @@ FamilyHand bundled_family_hand(const std::string& source_dir, int vertices);
 /// turns each axis `a` into `-m a` and reverses the triangles).
 FamilyHand transformed(const FamilyHand& hand, const std::array<double, 9>& m, const glm::dvec3& t, const std::string& name);
 
+/// The family's first member as a rigger brings it: the bundled hand decimated to about 1,200
+/// vertices, in metres with its fingers along -y (made once, then shared).
+const FamilyHand& metre_hand_down_y(const std::string& source_dir);
+
 /// The skin's triangles whose three vertices lie within `fraction` of the hand's length from the
 /// wrist end (below the wrist joint) removed: a wrist without a cap.
 FamilyHand without_wrist_cap(const FamilyHand& hand, double fraction);
