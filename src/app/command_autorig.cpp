@@ -72,7 +72,7 @@ int run_autorig(std::span<const std::string> args) {
   const std::string relative = fs::absolute(mesh_file).lexically_relative(out_folder).string();
   AutorigOptions rig_options;
   rig_options.tips = hand.tips;
-  if (parsed.has("repair")) rig_options.repair_rounds = 6;
+  if (parsed.has("repair")) rig_options.repair_rounds = kRepairRounds;
   int shown = -1;
   rig_options.progress = [&shown, start](double done, const std::string& stage) {
     const int percent = static_cast<int>(done * 100);

@@ -307,9 +307,10 @@ AutorigResult Builder::build(const std::string& mesh_path) {
   rig.points = points_;
   rig.wrinkles = std::move(wrinkles);
   AutorigResult out{std::move(rig), {}};
-  progress(0.65, "repair pass");
-  if (options_.repair_rounds > 0)
+  if (options_.repair_rounds > 0) {
+    progress(0.65, "repair pass");
     out.repair = repair_crossing_links(out.rig, mesh_.positions, bones_, options_.repair_step * length_, options_.repair_rounds);
+  }
   progress(1.0, "done");
   return out;
 }

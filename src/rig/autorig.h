@@ -15,6 +15,10 @@
 
 namespace handrig {
 
+/// Rounds of the repair pass when it is asked for (`autorig --repair`): enough for every hand tested
+/// (the bundled and family hands need 2 or 3).
+inline constexpr int kRepairRounds = 6;
+
 struct AutorigOptions {
   /// Spacing of the spawned standard points, as a fraction of the hand's length (the skeleton's
   /// root-to-fingertip extent).

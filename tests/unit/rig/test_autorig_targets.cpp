@@ -73,7 +73,7 @@ TEST_P(AutorigTargets, HoldOnTheFamilyHand) {
   const testing::FamilyHand h = family_hand(GetParam());
   AutorigOptions options;
   options.tips = h.tips;
-  options.repair_rounds = 6;
+  options.repair_rounds = kRepairRounds;
   const Rig rig = autorig(h.mesh, h.truth, h.name + ".glb", options);
   expect_targets(rig, h.mesh, h.tips, h.length, h.name);
 }
@@ -87,7 +87,7 @@ TEST(AutorigTargetsBundled, HoldOnTheBundledHand) {
   const Mesh mesh = read_mesh(std::string(HANDRIG_SOURCE_DIR) + "/assets/hand.obj");
   const Skeleton skeleton = hand_skeleton(default_hand_joints());
   AutorigOptions options;
-  options.repair_rounds = 6;
+  options.repair_rounds = kRepairRounds;
   const Rig rig = autorig(mesh, skeleton, "hand.obj", options);
   const BoneLayout bones = bone_layout(mesh.positions, skeleton);
   double length = 0;
