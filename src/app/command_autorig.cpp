@@ -3,10 +3,10 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <iostream>
 
 #include "app/command_line.h"
 #include "app/commands.h"
+#include "app/progress_bar.h"
 #include "dffd/error.h"
 #include "exchange/hand_import.h"
 #include "rig/autorig.h"
@@ -19,8 +19,6 @@ constexpr const char* kUsage =
     "usage: handrig autorig MESH [--mesh NAME] [--skeleton SKELETON.json | --fit] [--joint-map MAP.json] [--repair] --out RIG.json\n";
 
 constexpr const char* kHelp =
-    "usage: handrig autorig MESH [--mesh NAME] [--skeleton SKELETON.json | --fit] [--joint-map MAP.json] [--repair] --out RIG.json\n"
-    "\n"
     "Rigs a hand mesh (glTF .glb/.gltf, FBX, Collada, OBJ, OFF, PLY, STL), right or left, as the paper\n"
     "does: for every bending joint a wrinkle line of constraint points around the joint with its axis\n"
     "points, standard points spawned over the segment it moves, an inflation point on the flexor side;\n"
@@ -43,22 +41,27 @@ constexpr const char* kHelp =
     "  --out RIG.json     where to write the rig (required); its mesh path is relative to it\n"
     "  --help             show this help\n";
 
-const OptionSpec kOptions[] = {{"skeleton", true}, {"mesh", true}, {"fit", false}, {"joint-map", true}, {"out", true}, {"repair", false}, {"help", false}};
+const CommandSyntax kSyntax{"autorig",
+                            kUsage,
+                            kHelp,
+                            {{"skeleton", true},
+                             {"mesh", true},
+                             {"fit", false},
+                             {"joint-map", true},
+                             {.name = "out", .takes_value = true, .required = "RIG.json"},
+                             {"repair", false}},
+                            {"MESH"}};
 
 int run_autorig(std::span<const std::string> args) {
-  const ParsedArgs parsed = parse_args(args, kOptions, kUsage);
-  if (parsed.has("help")) {
-    std::cout << kHelp;
-    return 0;
-  }
-  if (parsed.positionals.size() != 1)
-    throw UsageError(parsed.positionals.empty() ? "autorig: missing MESH" : "autorig: unexpected argument " + parsed.positionals[1], kUsage);
+  const std::optional<ParsedArgs> found = parse_command(args, kSyntax);
+  if (!found) return 0;  // --help
+  const ParsedArgs& parsed = *found;
   const std::optional<std::string> out = parsed.value("out");
-  if (!out) throw UsageError("autorig: missing --out RIG.json", kUsage);
   if (parsed.has("fit") && parsed.has("skeleton")) throw UsageError("autorig: --fit and --skeleton exclude each other", kUsage);
   const std::string mesh_file = parsed.positionals[0];
 
   const auto start = std::chrono::steady_clock::now();
+  ProgressBar bar("autorig", false);
   exchange::HandImportOptions options;
   options.mesh_name = parsed.value("mesh").value_or("");
   options.skeleton = parsed.value("skeleton");
@@ -73,17 +76,7 @@ int run_autorig(std::span<const std::string> args) {
   AutorigOptions rig_options;
   rig_options.tips = hand.tips;
   if (parsed.has("repair")) rig_options.repair_rounds = kRepairRounds;
-  int shown = -1;
-  rig_options.progress = [&shown, start](double done, const std::string& stage) {
-    const int percent = static_cast<int>(done * 100);
-    if (percent == shown) return;
-    shown = percent;
-    const int bar = percent * 30 / 100;
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::fprintf(stderr, "\r[%.*s%*s] %3d%% %-22s %6.1f s", bar, "##############################", 30 - bar, "", percent, stage.c_str(), elapsed);
-    if (percent >= 100) std::fprintf(stderr, "\n");
-    std::fflush(stderr);
-  };
+  rig_options.progress = [&bar](double done, const std::string& stage) { bar.update(done, 1, stage); };
   AutorigResult result;
   try {
     result = autorig_with_report(hand.mesh, hand.skeleton, relative.empty() ? fs::absolute(mesh_file).string() : relative, rig_options);

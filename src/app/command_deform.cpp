@@ -14,8 +14,6 @@ namespace {
 constexpr const char* kUsage = "usage: handrig deform JOB.json --out OUT.obj\n";
 
 constexpr const char* kHelp =
-    "usage: handrig deform JOB.json --out OUT.obj\n"
-    "\n"
     "Deforms the job's mesh by Dirichlet free-form deformation with the job's control points\n"
     "(a \"handrig-dffd-job\" JSON file) and writes the result. The output format follows the\n"
     "extension of OUT (.obj, .off, .ply, .stl); vertex order and faces are kept.\n"
@@ -24,30 +22,25 @@ constexpr const char* kHelp =
     "  --out OUT.obj   where to write the deformed mesh (required)\n"
     "  --help          show this help\n";
 
-const OptionSpec kOptions[] = {{"out", true}, {"help", false}};
+const CommandSyntax kSyntax{"deform", kUsage, kHelp, {{.name = "out", .takes_value = true, .required = "OUT.obj"}}, {"JOB.json"}};
 
 int run_deform(std::span<const std::string> args) {
-  const ParsedArgs parsed = parse_args(args, kOptions, kUsage);
-  if (parsed.has("help")) {
-    std::cout << kHelp;
-    return 0;
-  }
-  if (parsed.positionals.empty()) throw UsageError("deform: missing JOB.json", kUsage);
-  if (parsed.positionals.size() > 1) throw UsageError("deform: unexpected argument " + parsed.positionals[1], kUsage);
-  const std::optional<std::string> out = parsed.value("out");
-  if (!out) throw UsageError("deform: missing --out OUT.obj", kUsage);
+  const std::optional<ParsedArgs> found = parse_command(args, kSyntax);
+  if (!found) return 0;  // --help
+  const ParsedArgs& parsed = *found;
+  const std::string out = *parsed.value("out");
 
   const auto start = std::chrono::steady_clock::now();
   const DffdJob job = read_dffd_job(parsed.positionals[0]);
   const Mesh deformed = run_dffd_job(job);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  write_mesh(*out, deformed);
+  write_mesh(out, deformed);
 
   char summary[512];
   std::snprintf(summary, sizeof summary,
                 "deformed %zu vertices with %zu control points, degree %d, cage %s, in %.3f s: wrote %s\n",
                 deformed.vertex_count(), job.controls.size(), job.options.degree,
-                job.options.cage.enabled ? "box" : "none", seconds, out->c_str());
+                job.options.cage.enabled ? "box" : "none", seconds, out.c_str());
   std::cout << summary;
   return 0;
 }

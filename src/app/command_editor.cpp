@@ -22,7 +22,7 @@ namespace fs = std::filesystem;
 
 constexpr const char* kUsage = "usage: handrig [RIG.json] [--size WxH]\n";
 
-const OptionSpec kOptions[] = {{"size", true}};
+const CommandSyntax kSyntax{"", kUsage, "", {{"size", true}}, {}, 1};
 
 struct WindowSize {
   int width = 1280;
@@ -64,8 +64,7 @@ bool is_editor_invocation(std::span<const std::string> args) {
 }
 
 int run_editor(std::span<const std::string> args) {
-  const ParsedArgs parsed = parse_args(args, kOptions, kUsage);
-  if (parsed.positionals.size() > 1) throw UsageError("unexpected argument " + parsed.positionals[1], kUsage);
+  const ParsedArgs parsed = *parse_command(args, kSyntax);  // no --help: always parsed
   const WindowSize size = parsed.value("size") ? window_size(*parsed.value("size")) : WindowSize{};
   const std::optional<std::string> rig = parsed.positionals.empty() ? bundled_rig() : std::optional(parsed.positionals[0]);
   if (!rig) throw UsageError("the bundled rig assets/hand.rig.json is not there: give RIG.json", kUsage);

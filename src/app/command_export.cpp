@@ -20,9 +20,6 @@ constexpr const char* kUsage =
     "                      [--units m|cm] [--json REPORT.json]\n";
 
 constexpr const char* kHelp =
-    "usage: handrig export RIG.json --out HAND.glb [--influences 4|8] [--correctives N] [--animation A.json ...]\n"
-    "                      [--units m|cm] [--json REPORT.json]\n"
-    "\n"
     "Writes the rig as glTF 2.0 (.glb binary, or .gltf) for engines that run linear blend skinning\n"
     "(LBS) and morph targets instead of DFFD: the rest skin (vertex order of the rig's mesh, split\n"
     "only where a position has several uv/normal pairs), the skeleton as a joint hierarchy under a\n"
@@ -41,8 +38,16 @@ constexpr const char* kHelp =
     "  --json REPORT.json      also write the error report as JSON\n"
     "  --help                  show this help\n";
 
-const OptionSpec kOptions[] = {{"out", true},   {"influences", true}, {"correctives", true}, {"animation", true, true},
-                               {"units", true}, {"json", true},       {"help", false}};
+const CommandSyntax kSyntax{"export",
+                            kUsage,
+                            kHelp,
+                            {{.name = "out", .takes_value = true, .required = "HAND.glb"},
+                             {"influences", true},
+                             {"correctives", true},
+                             {"animation", true, true},
+                             {"units", true},
+                             {"json", true}},
+                            {"RIG.json"}};
 
 void print_table(const BakeReport& r, int influences, int correctives, double mm_per_unit) {
   char line[256];
@@ -62,15 +67,10 @@ void print_table(const BakeReport& r, int influences, int correctives, double mm
 }
 
 int run_export(std::span<const std::string> args) {
-  const ParsedArgs parsed = parse_args(args, kOptions, kUsage);
-  if (parsed.has("help")) {
-    std::cout << kHelp;
-    return 0;
-  }
-  if (parsed.positionals.size() != 1)
-    throw UsageError(parsed.positionals.empty() ? "export: missing RIG.json" : "export: unexpected argument " + parsed.positionals[1], kUsage);
+  const std::optional<ParsedArgs> found = parse_command(args, kSyntax);
+  if (!found) return 0;  // --help
+  const ParsedArgs& parsed = *found;
   const std::optional<std::string> out = parsed.value("out");
-  if (!out) throw UsageError("export: missing --out HAND.glb", kUsage);
   if (!out->ends_with(".glb") && !out->ends_with(".gltf")) throw UsageError("export: --out must end in .glb or .gltf", kUsage);
   RigExportOptions options;
   if (const auto v = parsed.value("influences")) {

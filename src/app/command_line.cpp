@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <iostream>
 
 #include "dffd/number_limits.h"
 
@@ -77,6 +78,25 @@ ParsedArgs parse_args(std::span<const std::string> args, std::span<const OptionS
       parsed.add(name, value);
     }
   }
+  return parsed;
+}
+
+std::optional<ParsedArgs> parse_command(std::span<const std::string> args, const CommandSyntax& syntax) {
+  std::vector<OptionSpec> options = syntax.options;
+  if (!syntax.help.empty()) options.push_back({"help", false});
+  ParsedArgs parsed = parse_args(args, options, syntax.usage);
+  if (parsed.has("help")) {
+    std::cout << syntax.usage << "\n" << syntax.help;
+    return std::nullopt;
+  }
+  const std::string prefix = syntax.name.empty() ? "" : syntax.name + ": ";
+  const std::vector<std::string>& given = parsed.positionals;
+  if (given.size() < syntax.positionals.size()) throw UsageError(prefix + "missing " + syntax.positionals[given.size()], syntax.usage);
+  if (const std::size_t most = syntax.positionals.size() + syntax.optional_positionals; given.size() > most)
+    throw UsageError(prefix + "unexpected argument " + given[most], syntax.usage);
+  for (const OptionSpec& option : syntax.options)
+    if (!option.required.empty() && !parsed.has(option.name))
+      throw UsageError(prefix + "missing --" + option.name + " " + option.required, syntax.usage);
   return parsed;
 }
 

@@ -2,7 +2,6 @@
 // procedural right hand and its default skeleton (assets/hand.obj, assets/hand.skeleton.json).
 #include <chrono>
 #include <cstdio>
-#include <iostream>
 
 #include "app/command_line.h"
 #include "app/commands.h"
@@ -17,8 +16,6 @@ namespace {
 constexpr const char* kUsage = "usage: handrig make-hand [--resolution N] --out HAND.obj [--skeleton HAND.skeleton.json]\n";
 
 constexpr const char* kHelp =
-    "usage: handrig make-hand [--resolution N] --out HAND.obj [--skeleton HAND.skeleton.json]\n"
-    "\n"
     "Generates the bundled adult right hand (centimetres; wrist cut at y = 0, fingers along +y, palm\n"
     "facing -z, thumb on -x) as a closed triangle mesh, and writes its default skeleton (DESIGN.md\n"
     "section 3) as a skeleton file. Deterministic: the same resolution gives the same files.\n"
@@ -30,17 +27,14 @@ constexpr const char* kHelp =
     "  --skeleton FILE  where to write the skeleton file\n"
     "  --help           show this help\n";
 
-const OptionSpec kOptions[] = {{"resolution", true}, {"out", true}, {"skeleton", true}, {"help", false}};
+const CommandSyntax kSyntax{
+    "make-hand", kUsage, kHelp, {{"resolution", true}, {.name = "out", .takes_value = true, .required = "HAND.obj"}, {"skeleton", true}}};
 
 int run_make_hand(std::span<const std::string> args) {
-  const ParsedArgs parsed = parse_args(args, kOptions, kUsage);
-  if (parsed.has("help")) {
-    std::cout << kHelp;
-    return 0;
-  }
-  if (!parsed.positionals.empty()) throw UsageError("make-hand: unexpected argument " + parsed.positionals[0], kUsage);
+  const std::optional<ParsedArgs> found = parse_command(args, kSyntax);
+  if (!found) return 0;  // --help
+  const ParsedArgs& parsed = *found;
   const std::optional<std::string> out = parsed.value("out");
-  if (!out) throw UsageError("make-hand: missing --out HAND.obj", kUsage);
   HandOptions options;
   if (const auto r = parsed.value("resolution")) {
     if (r->size() != 1 || (*r)[0] < '0' || (*r)[0] > '3') throw UsageError("make-hand: --resolution must be 0 to 3, got " + *r, kUsage);

@@ -3,7 +3,6 @@
 #include <cstring>
 #include <cstdio>
 #include <filesystem>
-#include <iostream>
 
 #include "app/command_line.h"
 #include "app/commands.h"
@@ -17,8 +16,6 @@ namespace {
 constexpr const char* kUsage = "usage: handrig morph RIG.json --set PARAM=VALUE ... --out NEW.rig.json\n";
 
 constexpr const char* kHelp =
-    "usage: handrig morph RIG.json --set PARAM=VALUE ... --out NEW.rig.json\n"
-    "\n"
     "Makes a new rest hand (paper section 3.3): the parameters move the control points and the\n"
     "joints, and DFFD carries the skin along. Writes the new rig and its mesh beside it (NEW.obj).\n"
     "\n"
@@ -32,7 +29,8 @@ constexpr const char* kHelp =
     "  --out NEW.rig.json     where to write the new rig (required)\n"
     "  --help                 show this help\n";
 
-const OptionSpec kOptions[] = {{"set", true, true}, {"out", true}, {"help", false}};
+const CommandSyntax kSyntax{
+    "morph", kUsage, kHelp, {{"set", true, true}, {.name = "out", .takes_value = true, .required = "NEW.rig.json"}}, {"RIG.json"}};
 
 /// NEW.rig.json -> NEW.obj, beside it.
 std::string mesh_beside(const std::string& rig_path) {
@@ -46,15 +44,10 @@ std::string mesh_beside(const std::string& rig_path) {
 }
 
 int run_morph(std::span<const std::string> args) {
-  const ParsedArgs parsed = parse_args(args, kOptions, kUsage);
-  if (parsed.has("help")) {
-    std::cout << kHelp;
-    return 0;
-  }
-  if (parsed.positionals.size() != 1)
-    throw UsageError(parsed.positionals.empty() ? "morph: missing RIG.json" : "morph: unexpected argument " + parsed.positionals[1], kUsage);
+  const std::optional<ParsedArgs> found = parse_command(args, kSyntax);
+  if (!found) return 0;  // --help
+  const ParsedArgs& parsed = *found;
   const std::optional<std::string> out = parsed.value("out");
-  if (!out) throw UsageError("morph: missing --out NEW.rig.json", kUsage);
   MorphParameters parameters;
   for (const std::string& set : parsed.values("set")) {
     const std::size_t equals = set.find('=');

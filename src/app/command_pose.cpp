@@ -5,9 +5,9 @@
 
 #include "app/command_line.h"
 #include "app/commands.h"
+#include "app/frozen_rig.h"
 #include "app/pose_args.h"
 #include "editor/rig_export.h"
-#include "dffd/error.h"
 #include "mesh/mesh_io.h"
 #include "mesh/normals.h"
 #include "rig/rig_deformer.h"
@@ -19,8 +19,6 @@ namespace {
 constexpr const char* kUsage = "usage: handrig pose RIG.json [--pose POSE.json] [--set JOINT.DOF=DEG ...] --out OUT.obj\n";
 
 constexpr const char* kHelp =
-    "usage: handrig pose RIG.json [--pose POSE.json] [--set JOINT.DOF=DEG ...] --out OUT.obj\n"
-    "\n"
     "Poses the rig and writes the deformed skin, with the rig mesh's vertex order, faces and\n"
     "texture coordinates (normals, if the mesh has them, are recomputed). The pose is the rig's\n"
     "stored pose, or POSE.json (\"handrig-pose\"), with each --set on top. Angles are in degrees;\n"
@@ -34,20 +32,14 @@ constexpr const char* kHelp =
     "  --units m|cm            units of a glTF file (default m, glTF's; converted from the rig's units)\n"
     "  --help                  show this help\n";
 
+const CommandSyntax kSyntax{"pose", kUsage, kHelp,
+                            with_pose_options({{.name = "out", .takes_value = true, .required = "OUT.obj"}, {"units", true}}), {"RIG.json"}};
+
 int run_pose(std::span<const std::string> args) {
-  std::vector<OptionSpec> options = pose_options();
-  options.push_back({"out", true});
-  options.push_back({"units", true});
-  options.push_back({"help", false});
-  const ParsedArgs parsed = parse_args(args, options, kUsage);
-  if (parsed.has("help")) {
-    std::cout << kHelp;
-    return 0;
-  }
-  if (parsed.positionals.size() != 1)
-    throw UsageError(parsed.positionals.empty() ? "pose: missing RIG.json" : "pose: unexpected argument " + parsed.positionals[1], kUsage);
+  const std::optional<ParsedArgs> found = parse_command(args, kSyntax);
+  if (!found) return 0;  // --help
+  const ParsedArgs& parsed = *found;
   const std::optional<std::string> out = parsed.value("out");
-  if (!out) throw UsageError("pose: missing --out OUT.obj", kUsage);
 
   const bool gltf = out->ends_with(".glb") || out->ends_with(".gltf");
   const std::string units = parsed.value("units").value_or("m");
@@ -58,15 +50,10 @@ int run_pose(std::span<const std::string> args) {
   LoadedRig loaded = load_rig(parsed.positionals[0]);
   const ResolvedPose pose = pose_from_args(parsed, loaded.rig, kUsage);
   const auto frozen = std::chrono::steady_clock::now();
-  std::optional<RigDeformer> rig;
-  try {
-    rig.emplace(loaded.rig, loaded.mesh.positions);
-  } catch (const InputError& e) {
-    throw InputError(loaded.path + ": " + e.what());
-  }
+  const RigDeformer rig = frozen_rig(loaded);
   const auto posed = std::chrono::steady_clock::now();
   Mesh mesh = std::move(loaded.mesh);
-  mesh.positions = rig->pose(pose.angles);
+  mesh.positions = rig.pose(pose.angles);
   refresh_normals(mesh);
   const auto done = std::chrono::steady_clock::now();
   if (gltf)

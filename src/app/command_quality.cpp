@@ -13,6 +13,7 @@
 #include "app/bundled_rig.h"
 #include "app/command_line.h"
 #include "app/commands.h"
+#include "app/frozen_rig.h"
 #include "dffd/error.h"
 #include "exchange/file_skin_weights.h"
 #include "exchange/joint_names.h"
@@ -38,9 +39,6 @@ constexpr const char* kUsage =
     "                       [--pictures DIR] [--json OUT] [--joint-map M.json] [--where]\n";
 
 constexpr const char* kHelp =
-    "usage: handrig quality RIG.json [--digit NAME] [--pose P.json ...] [--baseline file|distance|dqs ...]\n"
-    "                       [--pictures DIR] [--json OUT] [--joint-map M.json] [--where]\n"
-    "\n"
     "Measures the rig's DFFD against the skinning you would otherwise run, on the rig's skeleton:\n"
     "  file      linear blend skinning (LBS) with the mesh file's own skin weights (glTF, FBX)\n"
     "  distance  LBS with distance weights (the four nearest bones, 1/d^4)\n"
@@ -104,16 +102,17 @@ void write_text(const std::string& path, const std::string& text) {
   if (!out) throw InputError(path + ": cannot write the file");
 }
 
+const CommandSyntax kSyntax{"quality",
+                            kUsage,
+                            kHelp,
+                            {{"digit", true}, {"pose", true, true}, {"baseline", true, true}, {"pictures", true}, {"json", true},
+                             {"joint-map", true}, {"where", false}},
+                            {"RIG.json"}};
+
 int run_quality(std::span<const std::string> args) {
-  const std::vector<OptionSpec> options = {{"digit", true},    {"pose", true, true}, {"baseline", true, true}, {"pictures", true},
-                                           {"json", true},     {"joint-map", true},  {"where", false}, {"help", false}};
-  const ParsedArgs parsed = parse_args(args, options, kUsage);
-  if (parsed.has("help")) {
-    std::cout << kHelp;
-    return 0;
-  }
-  if (parsed.positionals.size() != 1)
-    throw UsageError(parsed.positionals.empty() ? "quality: missing RIG.json" : "quality: unexpected argument " + parsed.positionals[1], kUsage);
+  const std::optional<ParsedArgs> found = parse_command(args, kSyntax);
+  if (!found) return 0;  // --help
+  const ParsedArgs& parsed = *found;
   std::vector<std::string> baselines = parsed.values("baseline");
   for (const std::string& b : baselines)
     if (b != "file" && b != "distance" && b != "dqs") throw UsageError("--baseline " + b + ": expected file, distance or dqs", kUsage);
@@ -124,12 +123,7 @@ int run_quality(std::span<const std::string> args) {
   const LoadedRig loaded = load_rig(parsed.positionals[0]);
   const Rig& rig = loaded.rig;
   const std::string name = fs::path(loaded.path).filename().string();
-  std::optional<RigDeformer> dffd;
-  try {
-    dffd.emplace(rig, loaded.mesh.positions);
-  } catch (const InputError& e) {
-    throw InputError(loaded.path + ": " + e.what());
-  }
+  const RigDeformer dffd = frozen_rig(loaded);
   quality::MeasuredHand hand;
   try {
     hand = quality::measured_hand(loaded.mesh, rig.skeleton);
@@ -149,7 +143,7 @@ int run_quality(std::span<const std::string> args) {
   std::vector<quality::Method> methods;
   const bool inflation = std::any_of(rig.wrinkles.begin(), rig.wrinkles.end(), [](const Wrinkle& w) { return w.inflation_point && !w.inflation_curve.empty(); });
   methods.push_back({"DFFD degree " + std::to_string(rig.dffd.degree) + (inflation ? " + inflation" : ""),
-                     [&](const JointAngles& a) { return dffd->pose(a); }});
+                     [&](const JointAngles& a) { return dffd.pose(a); }});
   const std::optional<quality::VertexWeights> from_file = wants("file") || wants("dqs") ? file_weights(loaded, parsed.value("joint-map")) : std::nullopt;
   if (asked && wants("file") && !from_file)
     throw InputError(loaded.path + ": --baseline file: the mesh " + loaded.mesh_file + " has no skin weights");
@@ -185,7 +179,7 @@ int run_quality(std::span<const std::string> args) {
       const quality::PoseMeasures& m = p.measures.front();
       if (!m.crosstalk_measured || m.crosstalk_vertex < 0) continue;
       std::cout << "\n" << (p.pose.digit.empty() ? p.pose.kind : p.pose.digit + " " + p.pose.kind) << ", " << methods.front().name << ":\n";
-      for (const std::string& line : quality::crosstalk_report(*dffd, hand.bones, p.angles, m.crosstalk_vertex, loaded.mesh.positions))
+      for (const std::string& line : quality::crosstalk_report(dffd, hand.bones, p.angles, m.crosstalk_vertex, loaded.mesh.positions))
         std::cout << "  " << line << "\n";
     }
 

@@ -7,6 +7,7 @@
 #include "app/command_line.h"
 #include "app/commands.h"
 #include "app/frame_sink.h"
+#include "app/frozen_rig.h"
 #include "app/render_frames.h"
 #include "app/pose_args.h"
 #include "dffd/error.h"
@@ -30,10 +31,6 @@ constexpr const char* kUsage =
     "                      --out FRAMES/%04d.png|CLIP.mp4\n";
 
 constexpr const char* kHelp =
-    "usage: handrig render RIG.json [--pose POSE.json] [--set JOINT.DOF=DEG ...] [--size WxH] [--view NAME]\n"
-    "                      [--show skin,wireframe,controls,wrinkles,skeleton,cage,unassigned,xray,texture,\n"
-    "                      heat:ID] --out SHOT.png\n"
-    "\n"
     "Poses the rig (as `handrig pose` does) and renders it to a PNG without a display: EGL\n"
     "surfaceless, or OSMesa when EGL is unavailable (HANDRIG_GL_BACKEND=egl|osmesa chooses).\n"
     "The camera frames the posed skin from the named view.\n"
@@ -167,19 +164,25 @@ FramesRequest frames_request(const ParsedArgs& parsed, const LoadedRig& loaded, 
   return request;
 }
 
+const CommandSyntax kSyntax{"render",
+                            kUsage,
+                            kHelp,
+                            with_pose_options({{"size", true},
+                                               {"view", true},
+                                               {"show", true, true},
+                                               {.name = "out", .takes_value = true, .required = "SHOT.png"},
+                                               {"frame", true},
+                                               {"animation", true},
+                                               {"turntable", false},
+                                               {"frames", true},
+                                               {"fps", true}}),
+                            {"RIG.json"}};
+
 int run_render(std::span<const std::string> args) {
-  std::vector<OptionSpec> options = pose_options();
-  options.insert(options.end(), {{"size", true}, {"view", true}, {"show", true, true}, {"out", true}, {"help", false},
-                                 {"frame", true}, {"animation", true}, {"turntable", false}, {"frames", true}, {"fps", true}});
-  const ParsedArgs parsed = parse_args(args, options, kUsage);
-  if (parsed.has("help")) {
-    std::cout << kHelp;
-    return 0;
-  }
-  if (parsed.positionals.size() != 1)
-    throw UsageError(parsed.positionals.empty() ? "render: missing RIG.json" : "render: unexpected argument " + parsed.positionals[1], kUsage);
+  const std::optional<ParsedArgs> found = parse_command(args, kSyntax);
+  if (!found) return 0;  // --help
+  const ParsedArgs& parsed = *found;
   const std::optional<std::string> out = parsed.value("out");
-  if (!out) throw UsageError("render: missing --out SHOT.png", kUsage);
   const bool frames = parsed.value("animation") || parsed.has("turntable");
   if (!frames && !out->ends_with(".png")) throw UsageError("render: --out " + *out + ": the picture is written as PNG, name it .png", kUsage);
   if (frames && !FrameSink::is_movie(*out) && out->find('%') == std::string::npos)
@@ -199,16 +202,11 @@ int run_render(std::span<const std::string> args) {
   std::optional<FramesRequest> request;
   if (frames) request = frames_request(parsed, loaded, layers, size.width, size.height, named_view, frame == "rest", *out);
   const ResolvedPose pose = pose_from_args(parsed, loaded.rig, kUsage);
-  std::optional<RigDeformer> rig;
-  try {
-    rig.emplace(loaded.rig, loaded.mesh.positions);
-  } catch (const InputError& e) {
-    throw InputError(loaded.path + ": " + e.what());
-  }
+  const RigDeformer rig = frozen_rig(loaded);
   if (request) {
     try {
       render::OffscreenRenderer renderer;
-      const int count = render_frames(loaded, *rig, *request, renderer);
+      const int count = render_frames(loaded, rig, *request, renderer);
       std::cout << "rendered " << count << " frames " << size.width << "x" << size.height << " " << view::to_string(named_view)
                 << " view at " << frame_rate(*request) << " fps (" << renderer.description() << "): wrote " << *out << "\n";
     } catch (const render::GlError& e) {
@@ -216,8 +214,8 @@ int run_render(std::span<const std::string> args) {
     }
     return 0;
   }
-  const ui::PosedRig posed = ui::pose_rig(*rig, pose.angles, layers.heat_point);
-  render::Scene scene = ui::rig_scene(*rig, loaded.mesh, posed, layers);
+  const ui::PosedRig posed = ui::pose_rig(rig, pose.angles, layers.heat_point);
+  render::Scene scene = ui::rig_scene(rig, loaded.mesh, posed, layers);
   if (layers.texture) scene.skin.texture = base_colour(loaded);
   const view::Camera camera = view::frame_box(view::bounds_of(frame == "rest" ? loaded.mesh.positions : posed.skin), named_view,
                                               static_cast<double>(size.width) / size.height);

@@ -8,6 +8,7 @@
 
 #include "app/command_line.h"
 #include "app/commands.h"
+#include "app/frozen_rig.h"
 #include "editor/range_of_motion.h"
 #include "rig/rig_file.h"
 #include "dffd/error.h"
@@ -22,12 +23,12 @@ namespace {
 constexpr const char* kUsage = "usage: handrig rom RIG.json [--steps N] [--worst K] [--pictures DIR] [--size WxH]\n";
 
 constexpr const char* kHelp =
-    "usage: handrig rom RIG.json [--steps N] [--worst K] [--pictures DIR] [--size WxH]\n"
-    "\n"
     "Range-of-motion check: turns each DOF of each joint alone from its lower to its upper limit\n"
     "in N steps (default 8) and counts the skin's faces turned over (posed normal against the rest\n"
     "normal turned by its joint). Prints each DOF's worst step and the K (default 5) worst steps;\n"
     "--pictures DIR writes a PNG of each of those (side and three-quarter views, wireframe).\n";
+
+const CommandSyntax kSyntax{"rom", kUsage, kHelp, {{"steps", true}, {"worst", true}, {"pictures", true}, {"size", true}}, {"RIG.json"}};
 
 int whole(const ParsedArgs& parsed, const char* name, int fallback, int max) {
   const auto text = parsed.value(name);
@@ -39,14 +40,9 @@ int whole(const ParsedArgs& parsed, const char* name, int fallback, int max) {
 }
 
 int run_rom(std::span<const std::string> args) {
-  const std::vector<OptionSpec> options = {{"steps", true}, {"worst", true}, {"pictures", true}, {"size", true}, {"help", false}};
-  const ParsedArgs parsed = parse_args(args, options, kUsage);
-  if (parsed.has("help")) {
-    std::cout << kHelp;
-    return 0;
-  }
-  if (parsed.positionals.size() != 1)
-    throw UsageError(parsed.positionals.empty() ? "rom: missing RIG.json" : "rom: unexpected argument " + parsed.positionals[1], kUsage);
+  const std::optional<ParsedArgs> found = parse_command(args, kSyntax);
+  if (!found) return 0;  // --help
+  const ParsedArgs& parsed = *found;
   const int steps = whole(parsed, "steps", 8, 1000), worst = whole(parsed, "worst", 5, 1000);
   int width = 480, height = 360;
   if (const auto s = parsed.value("size")) {
@@ -55,13 +51,8 @@ int run_rom(std::span<const std::string> args) {
     width = size->first, height = size->second;
   }
   const LoadedRig loaded = load_rig(parsed.positionals[0]);
-  std::optional<RigDeformer> rig;
-  try {
-    rig.emplace(loaded.rig, loaded.mesh.positions);
-  } catch (const InputError& e) {
-    throw InputError(loaded.path + ": " + e.what());
-  }
-  const std::vector<editor::MotionStep> all = editor::range_of_motion(loaded.mesh, *rig, steps);
+  const RigDeformer rig = frozen_rig(loaded);
+  const std::vector<editor::MotionStep> all = editor::range_of_motion(loaded.mesh, rig, steps);
   const std::size_t faces = loaded.mesh.triangles.size();
   const auto line = [&](const editor::MotionStep& s) {
     char text[160];
@@ -96,8 +87,8 @@ int run_rom(std::span<const std::string> args) {
     if (renderer) {
       ui::RigLayers layers;
       layers.wireframe = true;
-      const ui::PosedRig posed = ui::pose_rig(*rig, s.angles);
-      const render::Scene scene = ui::rig_scene(*rig, loaded.mesh, posed, layers);
+      const ui::PosedRig posed = ui::pose_rig(rig, s.angles);
+      const render::Scene scene = ui::rig_scene(rig, loaded.mesh, posed, layers);
       char name[128];
       std::snprintf(name, sizeof name, "%02zu-%s.%s-%.0f.png", k + 1, s.joint.c_str(), s.dof.c_str(), s.angle);
       const std::string path = (std::filesystem::path(*pictures) / name).string();

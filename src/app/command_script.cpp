@@ -19,15 +19,13 @@ namespace {
 constexpr const char* kUsage = "usage: handrig script SCRIPT.txt [RIG.json]\n";
 
 constexpr const char* kHelp =
-    "usage: handrig script SCRIPT.txt [RIG.json]\n"
-    "\n"
     "Runs editor commands from SCRIPT.txt, one per line (# starts a comment), on RIG.json or, without\n"
     "it, on the bundled rig (assets/hand.rig.json). Every command goes through the editor's own\n"
     "command layer, with undo; relative paths in the script are relative to the script's folder.\n"
     "The first line that fails stops the script: \"SCRIPT.txt:LINE: message\", exit status 1.\n"
     "The commands are listed in the README, section Scripting.\n";
 
-const OptionSpec kOptions[] = {{"help", false}};
+const CommandSyntax kSyntax{"script", kUsage, kHelp, {}, {"SCRIPT.txt"}, 1};
 
 /// `screenshot PATH`: what the window's view would show, rendered without a display.
 class OffscreenScreenshots : public editor::ScreenshotRenderer {
@@ -42,13 +40,9 @@ class OffscreenScreenshots : public editor::ScreenshotRenderer {
 };
 
 int run_script(std::span<const std::string> args) {
-  const ParsedArgs parsed = parse_args(args, kOptions, kUsage);
-  if (parsed.has("help")) {
-    std::cout << kHelp;
-    return 0;
-  }
-  if (parsed.positionals.empty()) throw UsageError("script: missing SCRIPT.txt", kUsage);
-  if (parsed.positionals.size() > 2) throw UsageError("script: unexpected argument " + parsed.positionals[2], kUsage);
+  const std::optional<ParsedArgs> found = parse_command(args, kSyntax);
+  if (!found) return 0;  // --help
+  const ParsedArgs& parsed = *found;
   std::optional<std::string> rig = parsed.positionals.size() == 2 ? std::optional(parsed.positionals[1]) : bundled_rig();
   if (!rig)
     throw UsageError("script: needs a rig: give RIG.json (the bundled assets/hand.rig.json is not there)", kUsage);

@@ -2,7 +2,6 @@
 // skeleton autorig would use for a mesh — the file's own, mapped onto the hand's joints, or the
 // default one fitted — written so that a user can inspect and edit it.
 #include <cstdio>
-#include <iostream>
 
 #include "app/command_line.h"
 #include "app/commands.h"
@@ -15,8 +14,6 @@ namespace {
 constexpr const char* kUsage = "usage: handrig skeleton MESH [--mesh NAME] [--fit] [--joint-map MAP.json] --out SKELETON.json\n";
 
 constexpr const char* kHelp =
-    "usage: handrig skeleton MESH [--mesh NAME] [--fit] [--joint-map MAP.json] --out SKELETON.json\n"
-    "\n"
     "Writes the hand skeleton autorig would use for MESH: the file's own (glTF/FBX joints mapped onto\n"
     "the default hand's names, DOF axes derived from the geometry), or with --fit (or when the file\n"
     "has none) the default skeleton fitted to the mesh. The skeleton is checked as autorig checks it.\n"
@@ -28,18 +25,17 @@ constexpr const char* kHelp =
     "  --out FILE         where to write the skeleton (required)\n"
     "  --help             show this help\n";
 
-const OptionSpec kOptions[] = {{"mesh", true}, {"fit", false}, {"joint-map", true}, {"out", true}, {"help", false}};
+const CommandSyntax kSyntax{"skeleton",
+                            kUsage,
+                            kHelp,
+                            {{"mesh", true}, {"fit", false}, {"joint-map", true}, {.name = "out", .takes_value = true, .required = "SKELETON.json"}},
+                            {"MESH"}};
 
 int run_skeleton(std::span<const std::string> args) {
-  const ParsedArgs parsed = parse_args(args, kOptions, kUsage);
-  if (parsed.has("help")) {
-    std::cout << kHelp;
-    return 0;
-  }
-  if (parsed.positionals.size() != 1)
-    throw UsageError(parsed.positionals.empty() ? "skeleton: missing MESH" : "skeleton: unexpected argument " + parsed.positionals[1], kUsage);
+  const std::optional<ParsedArgs> found = parse_command(args, kSyntax);
+  if (!found) return 0;  // --help
+  const ParsedArgs& parsed = *found;
   const std::optional<std::string> out = parsed.value("out");
-  if (!out) throw UsageError("skeleton: missing --out SKELETON.json", kUsage);
   exchange::HandImportOptions options;
   options.mesh_name = parsed.value("mesh").value_or("");
   options.fit = parsed.has("fit");

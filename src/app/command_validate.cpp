@@ -14,8 +14,6 @@ namespace {
 constexpr const char* kUsage = "usage: handrig validate RIG.json\n";
 
 constexpr const char* kHelp =
-    "usage: handrig validate RIG.json\n"
-    "\n"
     "Checks a rig file (\"handrig-rig\") and its mesh: syntax, types, references between control\n"
     "points, joints and wrinkles, cycles, axes, constraint points on their vertices, the mesh.\n"
     "Prints one line: joints, wrinkles, control points by kind, mesh vertices; exit status 0.\n"
@@ -25,16 +23,12 @@ constexpr const char* kHelp =
     "Notes (welded seams, an open skin, extra joints) and warnings (a point in no wrinkle away from the root, a point claimed by two unrelated\n"
     "joints) are printed to stderr but do not fail.\n";
 
-const OptionSpec kOptions[] = {{"help", false}};
+const CommandSyntax kSyntax{"validate", kUsage, kHelp, {}, {"RIG.json"}};
 
 int run_validate(std::span<const std::string> args) {
-  const ParsedArgs parsed = parse_args(args, kOptions, kUsage);
-  if (parsed.has("help")) {
-    std::cout << kHelp;
-    return 0;
-  }
-  if (parsed.positionals.size() != 1)
-    throw UsageError(parsed.positionals.empty() ? "validate: missing RIG.json" : "validate: unexpected argument " + parsed.positionals[1], kUsage);
+  const std::optional<ParsedArgs> found = parse_command(args, kSyntax);
+  if (!found) return 0;  // --help
+  const ParsedArgs& parsed = *found;
   const LoadedRig loaded = load_rig(parsed.positionals[0]);
   const Rig& rig = loaded.rig;
   // A hand (it has a wrist): the default hand's joints, DOF names, flex axes, joints in the skin.

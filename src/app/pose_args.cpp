@@ -6,7 +6,10 @@
 
 namespace handrig::app {
 
-std::vector<OptionSpec> pose_options() { return {{"pose", true}, {"set", true, true}}; }
+std::vector<OptionSpec> with_pose_options(std::vector<OptionSpec> others) {
+  others.insert(others.begin(), {{"pose", true}, {"set", true, true}});
+  return others;
+}
 
 ResolvedPose pose_from_args(const ParsedArgs& args, const Rig& rig, const std::string& usage) {
   ResolvedPose resolved = resolve_pose(rig.skeleton, requested_pose(args, rig, usage), "--set");

@@ -8,8 +8,8 @@
 
 namespace handrig::app {
 
-/// The options pose_from_args reads, to add to a command's OptionSpec list.
-std::vector<OptionSpec> pose_options();
+/// The options pose_from_args reads (--pose, --set) followed by `others`: a command's options.
+std::vector<OptionSpec> with_pose_options(std::vector<OptionSpec> others);
 
 /// The pose the arguments ask for: the rig's stored pose, replaced by `--pose` if given, then each
 /// `--set` on top. Angles are clamped to their limits; each clamped one is printed to stderr as a

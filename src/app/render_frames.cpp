@@ -5,20 +5,10 @@
 #include <set>
 
 #include "app/frame_sink.h"
+#include "app/progress_bar.h"
 #include "ui/posed_rig.h"
 
 namespace handrig::app {
-namespace {
-
-/// "\rframes [#####.....] 12/60" on stderr, the last one with a newline.
-void progress(int done, int total) {
-  constexpr int kWidth = 30;
-  const int filled = total > 0 ? done * kWidth / total : kWidth;
-  std::cerr << "\rframes [" << std::string(filled, '#') << std::string(kWidth - filled, '.') << "] " << done << "/" << total
-            << (done == total ? "\n" : "") << std::flush;
-}
-
-}  // namespace
 
 double frame_rate(const FramesRequest& request) {
   if (request.fps) return *request.fps;
@@ -37,6 +27,7 @@ int render_frames(const LoadedRig& loaded, const RigDeformer& rig, const FramesR
   const double aspect = static_cast<double>(request.width) / request.height;
   const view::Camera rest_camera = view::frame_box(view::bounds_of(loaded.mesh.positions), request.view, aspect);
   std::set<std::string> clamped;
+  ProgressBar bar("frames", true);
   for (int k = 0; k < frames; ++k) {
     PoseAngles pose = request.base_pose;
     if (request.animation)
@@ -50,7 +41,7 @@ int render_frames(const LoadedRig& loaded, const RigDeformer& rig, const FramesR
     view::Camera camera = request.frame_rest ? rest_camera : view::frame_box(view::bounds_of(posed.skin), request.view, aspect);
     if (request.turntable) camera.yaw_deg += 360.0 * k / frames;
     sink.write(renderer.render(scene, camera, request.width, request.height), k);
-    progress(k + 1, frames);
+    bar.update(k + 1, frames);
   }
   sink.finish();
   for (const std::string& line : clamped) std::cerr << "handrig: warning: " << line << " (its limit)\n";

@@ -1,11 +1,13 @@
 // `handrig autorig` on a coarse hand from a glTF file (the family hand of tests/support, 1,200
 // vertices in metres): its repair pass says what it added, one line a point and the counts, and a
-// progress bar runs on stderr.
+// progress bar runs on stderr: into a file, whole lines (no '\r'), one a stage or a tenth.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <regex>
 
+#include "cli/progress_lines.h"
 #include "cli/run_handrig.h"
 #include "support/hand_family.h"
 
@@ -32,6 +34,13 @@ TEST(CliAutorigRepair, ReportsEveryAddedPointAndShowsProgress) {
   for (auto it = std::sregex_iterator(run.out.begin(), run.out.end(), line); it != std::sregex_iterator(); ++it) ++lines;
   EXPECT_EQ(lines, added);
   EXPECT_THAT(run.err, HasSubstr("100% done"));
+  EXPECT_EQ(run.err.find('\r'), std::string::npos);
+  const std::vector<ProgressLine> progress = progress_lines(run.err, "autorig");
+  expect_log_progress(progress);
+  EXPECT_EQ(progress.back().stage, "done");
+  EXPECT_EQ(progress.front().stage, "bones");
+  EXPECT_TRUE(std::any_of(progress.begin(), progress.end(), [](const ProgressLine& l) { return l.stage == "repair pass"; }));
+  EXPECT_EQ(progress.back().done, -1);  // a fraction of the work: no DONE/TOTAL
   EXPECT_EQ(run_handrig({"validate", dir / "hand.rig.json"}).status, 0);
 }
 

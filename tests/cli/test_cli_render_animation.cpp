@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "png_file.h"
+#include "progress_lines.h"
 #include "run_handrig.h"
 
 namespace handrig::cli_test {
@@ -81,6 +82,25 @@ TEST(CliRenderAnimation, ATurntableTurnsTheCameraOverItsFrames) {
   EXPECT_FALSE(f1 == f2);
   EXPECT_TRUE(std::filesystem::exists(dir / "t3.png"));
   EXPECT_FALSE(std::filesystem::exists(dir / "t4.png"));
+}
+
+/// stderr is a file here, not a terminal: the frames' bar writes whole lines, one each tenth of
+/// the frames (frame 1, then 4, 8, ..., 40 of 40), no '\r'.
+TEST(CliRenderAnimation, TheProgressBarIntoAFileWritesALineATenth) {
+  const TempDir dir;
+  const RunResult run = run_handrig({"render", kRig, "--turntable", "--frames", "40", "--size", "32x24", "--out", dir / "t%02d.png"});
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(run.err.find('\r'), std::string::npos);
+  const std::vector<ProgressLine> lines = progress_lines(run.err, "frames");
+  expect_log_progress(lines);
+  std::vector<long> done;
+  for (const ProgressLine& l : lines) {
+    EXPECT_EQ(l.total, 40);
+    EXPECT_EQ(l.percent, l.done * 100 / 40);
+    EXPECT_EQ(l.filled, l.done * 30 / 40);
+    done.push_back(l.done);
+  }
+  EXPECT_EQ(done, (std::vector<long>{1, 4, 8, 12, 16, 20, 24, 28, 32, 36, 40}));
 }
 
 TEST(CliRenderAnimation, BadUsageAndInputAreRefused) {
