@@ -7,13 +7,18 @@
 #include <numbers>
 #include <numeric>
 #include <optional>
+#include <cstdio>
+#include <cstdlib>
+#include <stdexcept>
 
 #include "dffd/error.h"
 #include "mesh/hand_generator.h"
 #include "mesh/mesh_queries.h"
 #include "mesh/vertex_weld.h"
 #include "rig/bone_layout.h"
+#include "rig/digit_joints.h"
 #include "rig/hand_skeleton.h"
+#include "rig/knuckle_frame.h"
 #include "rig/rigid.h"
 #include "rig/skin_extremities.h"
 
@@ -170,6 +175,28 @@ void aim_digits(const Mesh& mesh, std::vector<HandJoint>& joints, std::array<glm
   }
 }
 
+/// The rotation that best takes the directions a onto b, from h = sum a b^T (Kabsch).
+glm::dmat3 kabsch(const Eigen::Matrix3d& h) {
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(h, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d d = Eigen::Matrix3d::Identity();
+  d(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0 ? -1 : 1;
+  const Eigen::Matrix3d r = svd.matrixV() * d * svd.matrixU().transpose();
+  glm::dmat3 out;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) out[j][i] = r(i, j);  // glm is column-major
+  return out;
+}
+
+glm::dvec3 joint_center(const std::vector<HandJoint>& joints, const std::string& name) {
+  for (const HandJoint& j : joints)
+    if (j.name == name) return j.center;
+  throw std::logic_error("no default joint " + name);
+}
+
+/// The least tilt of the palm (degrees) that the fingers' lines correct: below it, what the
+/// lines show is their own noise (a few tenths of a degree on the family's unbent hands).
+constexpr double kLeastTilt = 3;
+
 bool is_closed(const Mesh& mesh) {
   std::map<std::pair<int, int>, int> edges;
   for (const auto& t : mesh.triangles)
@@ -270,10 +297,25 @@ HandFrame hand_frame(const Mesh& file_mesh, const std::string& name) {
     plus = std::max(plus, side);
     minus = std::max(minus, -side);
   }
-  if (std::abs(plus - minus) < 0.05 * extent) cannot("it has no side that reaches out like a thumb");
+  bool thumb_on_plus = plus > minus;
+  if (std::abs(plus - minus) < 0.05 * extent) {
+    // A thumb tucked against the palm, or fingers curled over it, reaches out no farther than the
+    // other side: then the thumb's tip tells, the fifth end of the skin from the wrist (after the
+    // four fingers'), on its side of the fingertips.
+    std::vector<int> sources;
+    for (std::size_t v = 0; v < along.size(); ++v)
+      if (along[v] <= wrist_end + 0.02 * extent) sources.push_back(static_cast<int>(v));
+    const std::vector<int> ends = skin_extremities(mesh, sources, 0.08 * extent);
+    if (ends.size() < 5) cannot("it has no side that reaches out like a thumb, and fewer than five digit ends");
+    glm::dvec3 fingertips(0.0);
+    for (int k = 0; k < 4; ++k) fingertips += mesh.positions[ends[k]] * 0.25;
+    const double side = glm::dot(mesh.positions[ends[4]] - fingertips, breadth_axis);
+    if (std::abs(side) < 0.05 * extent) cannot("it has no side that reaches out like a thumb, and no digit end to one side of the others");
+    thumb_on_plus = side > 0;
+  }
   HandFrame frame;
   frame.centre = centre;
-  frame.x = plus > minus ? -breadth_axis : breadth_axis;  // a right hand's thumb is on -x
+  frame.x = thumb_on_plus ? -breadth_axis : breadth_axis;  // a right hand's thumb is on -x
   frame.y = length_axis;
   frame.z = glm::cross(frame.x, frame.y);  // the back of a right hand
   frame.length = extent;
@@ -281,7 +323,7 @@ HandFrame hand_frame(const Mesh& file_mesh, const std::string& name) {
   return frame;
 }
 
-Skeleton fit_default_skeleton(const Mesh& file_mesh, const std::string& name) {
+Skeleton fit_default_skeleton(const Mesh& file_mesh, const std::string& name, const FitOptions& options, std::vector<std::string>* notes) {
   const Mesh mesh = welded_mesh(file_mesh, weld_equal_positions(file_mesh.positions));
   const HandFrame in = hand_frame(mesh, name);
   const HandFrame& ref = kBundledHandFrame;
@@ -290,7 +332,8 @@ Skeleton fit_default_skeleton(const Mesh& file_mesh, const std::string& name) {
   const auto turn = [&](const glm::dvec3& a) {
     return correction * (in.x * glm::dot(a, ref.x) + in.y * glm::dot(a, ref.y) + in.z * glm::dot(a, ref.z));
   };
-  const glm::dvec3 in_end = wrist_end_middle(mesh, in), ref_end = kBundledWristEndMiddle;
+  glm::dvec3 in_end = wrist_end_middle(mesh, in);
+  const glm::dvec3 ref_end = kBundledWristEndMiddle;
   std::vector<HandJoint> joints;
   std::array<glm::dvec3, 5> tips;
   const auto place_all = [&](double scale) {
@@ -333,12 +376,7 @@ Skeleton fit_default_skeleton(const Mesh& file_mesh, const std::string& name) {
       ++found;
     }
     if (found >= 3) {
-      const Eigen::JacobiSVD<Eigen::Matrix3d> svd(h, Eigen::ComputeFullU | Eigen::ComputeFullV);
-      Eigen::Matrix3d d = Eigen::Matrix3d::Identity();
-      d(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0 ? -1 : 1;
-      const Eigen::Matrix3d r = svd.matrixV() * d * svd.matrixU().transpose();
-      for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) correction[j][i] = r(i, j);  // glm is column-major
+      correction = kabsch(h);
       place_all(in.length / ref.length);
     }
   }
@@ -349,8 +387,49 @@ Skeleton fit_default_skeleton(const Mesh& file_mesh, const std::string& name) {
   aim_digits(mesh, joints, tips, targets);
   const Skeleton first = hand_skeleton(joints);
   const double width = palm_width(mesh, first, tips, glm::normalize(turn(ref.y)));
-  if (width > 0) place_all(width / kBundledPalmWidth);
+  double scale = in.length / ref.length;
+  if (width > 0) place_all(scale = width / kBundledPalmWidth);
   aim_digits(mesh, joints, tips, targets);
+  if (options.knuckles_from_skin) {
+    const auto palm_back = [&] {
+      std::map<std::string, glm::dvec3> centres;
+      for (const HandJoint& j : joints) centres[j.name] = j.center;
+      return knuckle_frame(centres, false).back;
+    };
+    // Fingers curled at their MCPs tilt the principal axes and the fingertips' directions, and
+    // the palm with them: turned back (about the wrist's end) so that the MCPs sit on their
+    // fingers' lines into the palm, when that is more than the lines' own noise.
+    // The wrist's end is found again along the corrected long axis (a tilted one cuts the forearm
+    // aslant), and the lines looked at once more from there.
+    for (int round = 0; round < 2; ++round) {
+      const std::array<std::optional<glm::dvec3>, 4> on_lines = mcps_on_finger_lines(mesh, joints, tips, palm_back(), in.length);
+      Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
+      int lines = 0;
+      const char* fingers[] = {"index_mcp", "middle_mcp", "ring_mcp", "pinky_mcp"};
+      for (int f = 0; f < 4; ++f) {
+        if (!on_lines[f]) continue;
+        const glm::dvec3 a = joint_center(joints, fingers[f]) - in_end, b = *on_lines[f] - in_end;
+        h += Eigen::Vector3d(a.x, a.y, a.z) * Eigen::Vector3d(b.x, b.y, b.z).transpose();
+        ++lines;
+      }
+      if (lines < 3) break;
+      const glm::dmat3 tilt = kabsch(h);
+      const double angle = std::acos(std::clamp((tilt[0][0] + tilt[1][1] + tilt[2][2] - 1) / 2, -1.0, 1.0)) * 180 / std::numbers::pi;
+      if (std::getenv("FIT_DEBUG")) std::fprintf(stderr, "tilt %.2f deg\n", angle);
+      if (angle <= kLeastTilt) break;
+      correction = tilt * correction;
+      HandFrame tilted = in;
+      tilted.y = glm::normalize(turn(ref.y));
+      tilted.wrist_end = INFINITY;
+      for (const glm::dvec3& p : mesh.positions) tilted.wrist_end = std::min(tilted.wrist_end, glm::dot(p - in.centre, tilted.y));
+      in_end = wrist_end_middle(mesh, tilted);
+      place_all(scale);
+      aim_digits(mesh, joints, tips, targets);
+    }
+    std::vector<std::string> placed;
+    place_digit_joints(mesh, joints, tips, palm_back(), in.length, placed);
+    if (notes) notes->insert(notes->end(), placed.begin(), placed.end());
+  }
   if (!is_closed(mesh)) return hand_skeleton(joints);  // inside an open skin is not defined
   const MeshInsideTest inside(mesh);
   for (const HandJoint& j : joints)
@@ -381,21 +460,27 @@ bool is_left_hand(const Mesh& mesh, const HandFrame& frame) {
   return count > 0 && z > 0;
 }
 
-FittedSkeleton fit_hand_skeleton(const Mesh& mesh, const std::string& name) {
+FittedSkeleton fit_hand_skeleton(const Mesh& mesh, const std::string& name, const FitOptions& options) {
   const HandFrame frame = hand_frame(mesh, name);
-  if (!is_left_hand(mesh, frame)) return {fit_default_skeleton(mesh, name), false};
+  FittedSkeleton out;
+  if (!is_left_hand(mesh, frame)) {
+    out.skeleton = fit_default_skeleton(mesh, name, options, &out.notes);
+    return out;
+  }
   const auto mirror = [&](const glm::dvec3& p) { return p - frame.x * (2 * glm::dot(p - frame.centre, frame.x)); };
   const auto mirror_axis = [&](const glm::dvec3& a) { return -(a - frame.x * (2 * glm::dot(a, frame.x))); };
   Mesh mirrored = mesh;
   for (glm::dvec3& p : mirrored.positions) p = mirror(p);
   for (auto& t : mirrored.triangles) std::swap(t[1], t[2]);
-  const Skeleton right = fit_default_skeleton(mirrored, name);
+  const Skeleton right = fit_default_skeleton(mirrored, name, options, &out.notes);
   std::vector<Joint> joints = right.joints();
   for (Joint& j : joints) {
     j.center = mirror(j.center);
     for (Dof& d : j.dofs) d.axis = glm::normalize(mirror_axis(d.axis));
   }
-  return {Skeleton(std::move(joints)), true};
+  out.skeleton = Skeleton(std::move(joints));
+  out.left = true;
+  return out;
 }
 
 double palm_width(const Mesh& mesh, const Skeleton& skeleton, const std::array<glm::dvec3, 5>& tips, const glm::dvec3& up) {

@@ -2,6 +2,7 @@
 // Placing the default hand skeleton in a hand mesh that comes without one.
 #include <array>
 #include <string>
+#include <vector>
 
 #include "mesh/mesh.h"
 #include "rig/skeleton.h"
@@ -54,6 +55,13 @@ extern const double kBundledPalmWidth;
 /// metacarpal is left out: its skin meets the thumb's web, which a spread thumb stretches across.
 double palm_width(const Mesh& mesh, const Skeleton& skeleton, const std::array<glm::dvec3, 5>& tips, const glm::dvec3& up);
 
+/// How fit_default_skeleton places the joints.
+struct FitOptions {
+  /// Each digit's joints moved to the knuckles read from the skin's cross-section profile
+  /// (digit_joints.h); false: the scaled and aimed default skeleton as it is.
+  bool knuckles_from_skin = true;
+};
+
 /// The default skeleton (the bundled hand's, default_hand_joints()) moved, turned and scaled into
 /// `mesh`, a right hand in any position: the bundled hand's frame mapped onto the mesh's
 /// (hand_frame) from the middle of the wrist's end (wrist_end_middle), scaled by their lengths;
@@ -63,9 +71,13 @@ double palm_width(const Mesh& mesh, const Skeleton& skeleton, const std::array<g
 /// short fingers do not move the palm); then each digit's chain turned about its base joint (a
 /// finger's MCP, the thumb's CMC) and scaled so that its tip lands on that digit's tip on the skin
 /// (or, when the skin has fewer than five ends, the skin its bones own that reaches furthest that
-/// way): a spread or tucked thumb, spread fingers and longer or shorter ones. Throws InputError
-/// naming `name` when it cannot tell the frame or when a joint would fall outside the skin.
-Skeleton fit_default_skeleton(const Mesh& mesh, const std::string& name);
+/// way): a spread or tucked thumb, spread fingers and longer or shorter ones. Then (unless
+/// `options` say not) each digit's joints go to its knuckles on the skin (place_digit_joints):
+/// other phalanx proportions, curled digits. `notes` (when given) gets a line per joint that kept
+/// the default proportions for want of a clear knuckle. Throws InputError naming `name` when it
+/// cannot tell the frame or when a joint would fall outside the skin.
+Skeleton fit_default_skeleton(const Mesh& mesh, const std::string& name, const FitOptions& options = {},
+                              std::vector<std::string>* notes = nullptr);
 
 /// fit_default_skeleton for a right or left hand (is_left_hand): a left hand is mirrored across its
 /// frame's x, fitted, and the skeleton mirrored back, each axis `a` turned into `-M a` so that the
@@ -73,7 +85,8 @@ Skeleton fit_default_skeleton(const Mesh& mesh, const std::string& name);
 struct FittedSkeleton {
   Skeleton skeleton;
   bool left = false;
+  std::vector<std::string> notes;  ///< fit_default_skeleton's notes
 };
-FittedSkeleton fit_hand_skeleton(const Mesh& mesh, const std::string& name);
+FittedSkeleton fit_hand_skeleton(const Mesh& mesh, const std::string& name, const FitOptions& options = {});
 
 }  // namespace handrig

@@ -38,22 +38,44 @@ std::vector<double> distances(const Adjacency& graph, const std::vector<int>& so
   return d;
 }
 
+/// Whether no vertex within `radius` of `v` along the skin lies farther from the wrist: a Dijkstra
+/// from `v` that stops at the first such vertex or past `radius`. `d` holds INFINITY for every
+/// vertex on entry and on return (only the vertices it reached are reset).
+bool is_peak(const Adjacency& graph, const std::vector<double>& from_wrist, int v, double radius, std::vector<double>& d) {
+  std::vector<int> touched{v};
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+  d[v] = 0;
+  queue.emplace(0.0, v);
+  bool peak = true;
+  while (!queue.empty() && peak) {
+    const auto [dist, x] = queue.top();
+    queue.pop();
+    if (dist > d[x]) continue;
+    if (from_wrist[x] > from_wrist[v]) peak = false;
+    for (const auto& [u, w] : graph[x])
+      if (dist + w <= radius && dist + w < d[u]) {
+        if (!std::isfinite(d[u])) touched.push_back(u);
+        d[u] = dist + w, queue.emplace(d[u], u);
+      }
+  }
+  for (const int u : touched) d[u] = INFINITY;
+  return peak;
+}
+
 }  // namespace
 
 std::vector<int> skin_extremities(const Mesh& mesh, const std::vector<int>& sources, double radius) {
   if (sources.empty()) return {};
   const Adjacency graph = edge_graph(mesh);
   const std::vector<double> from_wrist = distances(graph, sources, INFINITY);
+  std::vector<double> scratch(graph.size(), INFINITY);
   std::vector<int> out;
   for (std::size_t v = 0; v < graph.size(); ++v) {
     if (!std::isfinite(from_wrist[v]) || graph[v].empty()) continue;
     bool peak = true;
     for (const auto& [u, w] : graph[v]) peak = peak && from_wrist[u] <= from_wrist[v];
-    if (!peak) continue;
-    const std::vector<double> around = distances(graph, {static_cast<int>(v)}, radius);
-    for (std::size_t u = 0; u < graph.size() && peak; ++u)
-      peak = !(around[u] <= radius && from_wrist[u] > from_wrist[v]);
-    if (peak) out.push_back(static_cast<int>(v));
+    if (peak && is_peak(graph, from_wrist, static_cast<int>(v), radius, scratch)) out.push_back(static_cast<int>(v));
   }
   std::sort(out.begin(), out.end(), [&](int a, int b) { return from_wrist[a] != from_wrist[b] ? from_wrist[a] > from_wrist[b] : a < b; });
   return out;

@@ -17,8 +17,10 @@
 #include <stdexcept>
 
 #include "mesh/mesh_io.h"
+#include "mesh/mesh_subdivision.h"
 #include "mesh/normals.h"
 #include "rig/bone_layout.h"
+#include "rig/rig_deformer.h"
 #include "rig/rig_file.h"
 #include "rig/rigid.h"
 
@@ -452,6 +454,123 @@ void add_checker_texture(const std::string& path, int size, int squares, const s
 const FamilyHand& metre_hand_down_y(const std::string& source_dir) {
   static const FamilyHand hand = transformed(bundled_family_hand(source_dir, 1200), {-0.01, 0, 0, 0, -0.01, 0, 0, 0, 0.01}, {0, 0, 0}, "m");
   return hand;
+}
+
+}  // namespace handrig::testing
+
+namespace handrig::testing {
+
+namespace {
+
+/// The last joint of each digit, in kDigits' order.
+std::string last_joint(const std::string& digit) { return digit == "thumb" ? "thumb_ip" : digit + "_dip"; }
+
+/// The bundled hand's full skin, rig and tips.
+struct Bundled {
+  Mesh mesh;
+  Rig rig;
+  std::map<std::string, glm::dvec3> tips;
+};
+Bundled bundled(const std::string& source_dir) {
+  Bundled b{read_mesh(source_dir + "/assets/hand.obj"), read_rig(source_dir + "/assets/hand.rig.json"), {}};
+  const BoneLayout layout = bone_layout(b.mesh.positions, b.rig.skeleton);
+  for (const char* d : kDigits) b.tips[std::string(d) + "_tip"] = layout.tips[*b.rig.skeleton.find(last_joint(d))];
+  return b;
+}
+
+FamilyHand finished(const std::string& name, const Mesh& rest, const Skeleton& truth, const std::map<std::string, glm::dvec3>& tips,
+                    int vertices) {
+  FamilyHand hand;
+  hand.name = name;
+  hand.truth = truth;
+  hand.tips = tips;
+  hand.mesh = with_uv_seams(vertices > 0 ? decimated(rest, vertices) : rest, {0, 0, 1});
+  hand.length = glm::distance(tips.at("middle_tip"), truth.joint(*truth.find("wrist")).center);
+  return hand;
+}
+
+}  // namespace
+
+FamilyHand posed_family_hand(const std::string& source_dir, int vertices, const FamilyPose& pose, const std::string& name) {
+  const Bundled b = bundled(source_dir);
+  const Skeleton& s = b.rig.skeleton;
+  JointAngles angles = s.rest_angles();
+  for (const auto& [joint, a] : pose) {
+    const std::optional<int> j = s.find(joint);
+    if (!j) throw std::invalid_argument("posed_family_hand: no joint " + joint);
+    angles[*j] = a;
+  }
+  Mesh rest = b.mesh;
+  rest.positions = RigDeformer(b.rig, b.mesh.positions).pose(angles);
+  const std::vector<Rigid> fk = forward_kinematics(s, angles);
+  std::vector<Joint> joints = s.joints();
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    const int p = joints[j].parent;
+    if (p < 0) continue;
+    joints[j].center = fk[p](joints[j].center);
+    for (Dof& d : joints[j].dofs) d.axis = glm::normalize(fk[p].rotation * d.axis);
+  }
+  std::map<std::string, glm::dvec3> tips = b.tips;
+  for (const char* d : kDigits) tips[std::string(d) + "_tip"] = fk[*s.find(last_joint(d))](b.tips.at(std::string(d) + "_tip"));
+  return finished(name, rest, Skeleton(joints), tips, vertices);
+}
+
+FamilyHand proportioned_family_hand(const std::string& source_dir, int vertices, double proximal, double distal) {
+  const Bundled b = bundled(source_dir);
+  const Skeleton& s = b.rig.skeleton;
+  const BoneLayout layout = bone_layout(b.mesh.positions, s);
+  // Per digit: its three bones (start, end, scale) from the base outwards.
+  struct Bone {
+    int joint;
+    glm::dvec3 start, end;
+    double scale;
+  };
+  std::map<int, std::pair<int, int>> bone_of;  // joint -> (digit, bone)
+  std::vector<std::array<Bone, 3>> digits;
+  for (const char* d : kDigits) {
+    const std::string n = d;
+    const std::array<std::string, 3> chain = n == "thumb" ? std::array<std::string, 3>{"thumb_cmc", "thumb_mcp", "thumb_ip"}
+                                                          : std::array<std::string, 3>{n + "_mcp", n + "_pip", n + "_dip"};
+    const std::array<double, 3> scale = n == "thumb" ? std::array<double, 3>{1, proximal, distal} : std::array<double, 3>{proximal, 1, distal};
+    std::array<Bone, 3> bones;
+    for (int k = 0; k < 3; ++k) {
+      const int j = *s.find(chain[k]);
+      bones[k] = {j, s.joint(j).center, k < 2 ? s.joint(*s.find(chain[k + 1])).center : b.tips.at(n + "_tip"), scale[k]};
+      bone_of[j] = {static_cast<int>(digits.size()), k};
+    }
+    digits.push_back(bones);
+  }
+  // The motion of a point of bone k at `t` along it: the bones before it lengthened, and its own up to t.
+  const auto shift = [&](const std::array<Bone, 3>& bones, int k, double t) {
+    glm::dvec3 m(0.0);
+    for (int i = 0; i < k; ++i) m += (bones[i].end - bones[i].start) * (bones[i].scale - 1);
+    const glm::dvec3 way = bones[k].end - bones[k].start;
+    const double length = glm::length(way);
+    return m + way / length * (std::clamp(t, 0.0, length) * (bones[k].scale - 1));
+  };
+  Mesh rest = b.mesh;
+  for (std::size_t v = 0; v < rest.positions.size(); ++v) {
+    const auto it = bone_of.find(layout.owner[v]);
+    if (it == bone_of.end()) continue;
+    const std::array<Bone, 3>& bones = digits[it->second.first];
+    const Bone& bone = bones[it->second.second];
+    rest.positions[v] += shift(bones, it->second.second, glm::dot(rest.positions[v] - bone.start, glm::normalize(bone.end - bone.start)));
+  }
+  std::vector<Joint> joints = s.joints();
+  std::map<std::string, glm::dvec3> tips = b.tips;
+  for (std::size_t d = 0; d < digits.size(); ++d) {
+    const std::array<Bone, 3>& bones = digits[d];
+    for (int k = 1; k < 3; ++k) joints[bones[k].joint].center += shift(bones, k, 0);
+    tips[std::string(kDigits[d]) + "_tip"] += shift(bones, 2, INFINITY);
+  }
+  return finished("proportioned", rest, Skeleton(joints), tips, vertices);
+}
+
+FamilyHand subdivided_family_hand(const std::string& source_dir, int levels) {
+  const Bundled b = bundled(source_dir);
+  Mesh big = b.mesh;
+  for (int k = 0; k < levels; ++k) big = subdivide_midpoint(big);
+  return finished("subdivided", big, b.rig.skeleton, b.tips, 0);
 }
 
 }  // namespace handrig::testing

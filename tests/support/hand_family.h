@@ -39,6 +39,25 @@ struct FamilyHand {
 /// centimetres as bundled. `source_dir` is the source tree (HANDRIG_SOURCE_DIR).
 FamilyHand bundled_family_hand(const std::string& source_dir, int vertices);
 
+/// Joint angles by joint name, degrees, per DOF (flex first), for posed_family_hand.
+using FamilyPose = std::map<std::string, std::array<double, 2>>;
+
+/// The bundled hand posed by its own rig (DFFD) at `pose` before decimation to about `vertices`
+/// with seams: its true joints moved with their parents' transforms (axes turned with them), its
+/// tips with their last joints'. A curled hand, a tucked thumb.
+FamilyHand posed_family_hand(const std::string& source_dir, int vertices, const FamilyPose& pose, const std::string& name);
+
+/// The bundled hand with other proportions: in each digit, the proximal phalanx (a finger's
+/// MCP -> PIP, the thumb's MCP -> IP) `proximal` times as long and the distal one (DIP or IP ->
+/// tip) `distal` times, the skin stretched along each bone piecewise linearly (each vertex moved
+/// with the nearest bone's, bone_layout, point nearest to it), then decimated to about `vertices`
+/// with seams; the true joints and tips moved the same way.
+FamilyHand proportioned_family_hand(const std::string& source_dir, int vertices, double proximal, double distal);
+
+/// The bundled hand as bundled (assets/hand.obj, no decimation), midpoint-subdivided `levels`
+/// times (about 4x the vertices each), with seams: a big mesh (two levels: about 424,000 vertices).
+FamilyHand subdivided_family_hand(const std::string& source_dir, int levels);
+
 /// A rigid motion or mirror x -> m x + t applied to the hand (mesh, centres, tips, axes: a mirror
 /// turns each axis `a` into `-m a` and reverses the triangles).
 FamilyHand transformed(const FamilyHand& hand, const std::array<double, 9>& m, const glm::dvec3& t, const std::string& name);

@@ -1,0 +1,221 @@
+#include "rig/digit_joints.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <optional>
+
+#include "rig/digit_profile.h"
+#include "rig/rigid.h"
+
+namespace handrig {
+namespace {
+
+constexpr const char* kChains[5][3] = {{"thumb_cmc", "thumb_mcp", "thumb_ip"},
+                                       {"index_mcp", "index_pip", "index_dip"},
+                                       {"middle_mcp", "middle_pip", "middle_dip"},
+                                       {"ring_mcp", "ring_pip", "ring_dip"},
+                                       {"pinky_mcp", "pinky_pip", "pinky_dip"}};
+
+/// A joint's window around its default place, as a share of its bone's length.
+constexpr double kWindow = 0.4;
+/// The least knuckle a profile must show, as a share of the digit's width: the skin's thickness
+/// through the digit at the joint above the mean of its thickness a fifth of the width to either
+/// side. (On the family's 1,200-vertex hands the knuckles show 0.03 to 0.06, a phalanx's pads at
+/// most 0.02.)
+constexpr double kLeastKnuckle = 0.025;
+
+glm::dmat3 rotation_onto(const glm::dvec3& a, const glm::dvec3& b) {
+  const glm::dvec3 axis = glm::cross(a, b);
+  const double s = glm::length(axis), c = glm::dot(a, b);
+  if (s < 1e-12) return glm::dmat3(1.0);
+  return axis_rotation(axis * (1.0 / s), std::atan2(s, c) * 180 / std::numbers::pi);
+}
+
+/// The profile read: per cut, how far its thickness stands above its neighbours' (the knuckle).
+struct Reading {
+  std::vector<DigitSection> cuts;
+  std::vector<double> knuckle;  // per cut, share of the width; -inf where not measured
+  double width = 0, step = 0;
+
+  /// The centre of the digit's middle at arc length s (between cuts), clamped to the cuts.
+  glm::dvec3 centre(double s) const {
+    const double k = std::clamp(s / step - 1, 0.0, static_cast<double>(cuts.size() - 1));
+    const std::size_t i = std::min(static_cast<std::size_t>(k), cuts.size() - 1), j = std::min(i + 1, cuts.size() - 1);
+    return cuts[i].centre + (cuts[j].centre - cuts[i].centre) * (k - static_cast<double>(i));
+  }
+
+  /// The arc length of the cut whose centre is nearest to `p`.
+  double nearest(const glm::dvec3& p) const {
+    double best = INFINITY, s = 0;
+    for (const DigitSection& c : cuts)
+      if (const double d = glm::distance(c.centre, p); d < best) best = d, s = c.s;
+    return s;
+  }
+
+  /// The first arc length beyond `from` where the middle line comes within `distance` of `p`
+  /// (coming from the tip), refined between the cuts; none when it does not.
+  std::optional<double> at_distance(const glm::dvec3& p, double distance, double from) const {
+    for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
+      if (cuts[i].s < from) continue;
+      const double a = glm::distance(cuts[i].centre, p) - distance, b = glm::distance(cuts[i + 1].centre, p) - distance;
+      if (a > 0 && b <= 0) return cuts[i].s + (cuts[i + 1].s - cuts[i].s) * a / (a - b);
+    }
+    return std::nullopt;
+  }
+
+  /// The strongest knuckle within [lo, hi] of arc length, if one stands out; its place refined
+  /// between the cuts by a parabola through the three best.
+  std::optional<double> knuckle_in(double lo, double hi) const {
+    std::optional<std::size_t> best;
+    for (std::size_t i = 1; i + 1 < cuts.size(); ++i) {
+      if (cuts[i].s < lo || cuts[i].s > hi) continue;
+      if (knuckle[i] < kLeastKnuckle || knuckle[i] < knuckle[i - 1] || knuckle[i] < knuckle[i + 1]) continue;
+      if (!best || knuckle[i] > knuckle[*best]) best = i;
+    }
+    if (!best) return std::nullopt;
+    const double a = knuckle[*best - 1], b = knuckle[*best], c = knuckle[*best + 1];
+    const double curvature = a - 2 * b + c;
+    const double shift = curvature < 0 ? std::clamp(0.5 * (a - c) / curvature, -0.5, 0.5) : 0.0;
+    return cuts[*best].s + shift * step;
+  }
+};
+
+Reading read_profile(const Mesh& mesh, const DigitProbe& probe) {
+  Reading r;
+  r.cuts = digit_profile(mesh, probe);
+  r.step = probe.step;
+  std::vector<double> widths;
+  for (const DigitSection& c : r.cuts)
+    if (c.in_digit) widths.push_back(c.left + c.right);
+  std::sort(widths.begin(), widths.end());
+  r.width = widths.empty() ? 2 * probe.radius : widths[widths.size() / 2];
+  const std::size_t n = r.cuts.size();
+  std::vector<double> thickness(n, NAN), smooth(n, NAN);
+  for (std::size_t i = 0; i < n; ++i)
+    if (r.cuts[i].dorsal > 0 && r.cuts[i].palmar > 0) thickness[i] = r.cuts[i].dorsal + r.cuts[i].palmar;
+  for (std::size_t i = 1; i + 1 < n; ++i) smooth[i] = (thickness[i - 1] + thickness[i] + thickness[i + 1]) / 3;
+  const std::size_t h = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(0.2 * r.width / r.step)));
+  r.knuckle.assign(n, -INFINITY);
+  for (std::size_t i = h; i + h < n; ++i) {
+    const double k = (smooth[i] - 0.5 * (smooth[i - h] + smooth[i + h])) / r.width;
+    if (std::isfinite(k)) r.knuckle[i] = k;
+  }
+  return r;
+}
+
+int index_of(const std::vector<HandJoint>& joints, const std::string& name) {
+  for (std::size_t j = 0; j < joints.size(); ++j)
+    if (joints[j].name == name) return static_cast<int>(j);
+  return -1;
+}
+
+/// A finger's flex axis at a joint whose bone runs along `bone`: the normal of the finger's plane
+/// of flexion (`proximal` x palm side) made square to `bone`; the second DOF (the MCP's
+/// abduction) re-squared to it, keeping its sense.
+void finger_axes(HandJoint& joint, const glm::dvec3& proximal, const glm::dvec3& bone, const glm::dvec3& back) {
+  const glm::dvec3 plane = glm::cross(proximal, -back);
+  const glm::dvec3 axis = plane - bone * glm::dot(plane, bone);
+  if (!(glm::length(axis) > 1e-9)) return;
+  glm::dvec3 flex = glm::normalize(axis);
+  if (glm::dot(flex, joint.dofs[0].axis) < 0) flex = -flex;  // keeps the default's sense
+  joint.dofs[0].axis = flex;
+  for (std::size_t k = 1; k < joint.dofs.size(); ++k) {
+    const glm::dvec3 a = joint.dofs[k].axis - flex * glm::dot(joint.dofs[k].axis, flex);
+    if (glm::length(a) > 1e-9) joint.dofs[k].axis = glm::normalize(a);
+  }
+}
+
+DigitProbe probe_for(const std::vector<HandJoint>& joints, const int chain[3], const glm::dvec3& tip, const glm::dvec3& back, double length) {
+  DigitProbe probe;
+  probe.tip = tip;
+  probe.inward = glm::normalize(joints[chain[2]].center - tip);
+  probe.back = back;
+  probe.radius = 0.05 * length;
+  probe.step = 0.004 * length;
+  return probe;
+}
+
+}  // namespace
+
+std::array<std::optional<glm::dvec3>, 4> mcps_on_finger_lines(const Mesh& mesh, const std::vector<HandJoint>& joints,
+                                                             const std::array<glm::dvec3, 5>& tips, const glm::dvec3& back, double length) {
+  std::array<std::optional<glm::dvec3>, 4> out;
+  for (int d = 1; d < 5; ++d) {
+    int chain[3];
+    for (int k = 0; k < 3; ++k) chain[k] = index_of(joints, kChains[d][k]);
+    if (chain[0] < 0 || chain[1] < 0 || chain[2] < 0 || !(glm::distance(joints[chain[2]].center, tips[d]) > 0)) continue;
+    const glm::dvec3 mcp = joints[chain[0]].center;
+    DigitProbe probe = probe_for(joints, chain, tips[d], back, length);
+    probe.reach = (glm::distance(tips[d], joints[chain[2]].center) + glm::distance(joints[chain[2]].center, joints[chain[1]].center) +
+                   glm::distance(joints[chain[1]].center, mcp)) * (1 + kWindow);
+    const std::vector<DigitSection> cuts = digit_profile(mesh, probe);
+    double best = INFINITY;
+    for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
+      const glm::dvec3 a = cuts[i].centre, b = cuts[i + 1].centre;
+      const double t = glm::dot(b - a, b - a) > 0 ? std::clamp(glm::dot(mcp - a, b - a) / glm::dot(b - a, b - a), 0.0, 1.0) : 0.0;
+      const glm::dvec3 p = a + (b - a) * t;
+      if (const double dist = glm::distance(p, mcp); dist < best) best = dist, out[d - 1] = p;
+    }
+  }
+  return out;
+}
+
+void place_digit_joints(const Mesh& mesh, std::vector<HandJoint>& joints, const std::array<glm::dvec3, 5>& tips, const glm::dvec3& back,
+                        double length, std::vector<std::string>& notes) {
+  for (int d = 0; d < 5; ++d) {
+    int chain[3];
+    for (int k = 0; k < 3; ++k) chain[k] = index_of(joints, kChains[d][k]);
+    if (chain[0] < 0 || chain[1] < 0 || chain[2] < 0) continue;
+    const glm::dvec3 base = joints[chain[0]].center, middle = joints[chain[1]].center, last = joints[chain[2]].center;
+    const double distal = glm::distance(tips[d], last), mid = glm::distance(last, middle), proximal = glm::distance(middle, base);
+    if (!(distal > 0) || !(mid > 0) || !(proximal > 0)) continue;
+    DigitProbe probe = probe_for(joints, chain, tips[d], back, length);
+    probe.reach = (distal + mid + proximal) * (1 + kWindow);
+    const Reading profile = read_profile(mesh, probe);
+    if (profile.cuts.size() < 8) {
+      notes.push_back(std::string(kChains[d][2]) + ", " + kChains[d][1] + ": the skin has no cross-sections there; kept at the default proportions");
+      continue;
+    }
+    // A joint's knuckle is sought around the default proportions' place from the joint found
+    // before it; without one, the joint keeps the default's place, taken onto the middle line.
+    const auto found = [&](int k, double prior, double bone) {
+      const std::optional<double> s = profile.knuckle_in(std::max(prior - kWindow * bone, 0.5 * profile.width), prior + kWindow * bone);
+      if (s) return *s;
+      notes.push_back(std::string(kChains[d][k]) + ": no clear knuckle in the skin's profile; placed at the default proportions");
+      return profile.nearest(joints[chain[k]].center);
+    };
+    const double s_last = found(2, distal, distal);
+    double s_middle = profile.knuckle_in(s_last + (1 - kWindow) * mid, s_last + (1 + kWindow) * mid).value_or(-1);
+    if (s_middle < 0) {
+      // No knuckle (the thumb's MCP, often): the joint where its bone from the base has the
+      // default's length, along the middle line inwards from the last joint, else the default's place.
+      s_middle = profile.at_distance(base, proximal, s_last).value_or(profile.nearest(middle));
+      notes.push_back(std::string(kChains[d][1]) + ": no clear knuckle in the skin's profile; placed at the default length from " +
+                      kChains[d][0]);
+    }
+    const glm::dvec3 new_last = profile.centre(s_last), new_middle = profile.centre(s_middle);
+    // The digit's end on its middle line: where the distal bone is aimed.
+    const glm::dvec3 end = profile.centre(std::min(0.5 * profile.width, 0.5 * s_last));
+    const glm::dvec3 bones_before[3] = {middle - base, last - middle, tips[d] - last};
+    const glm::dvec3 bones_after[3] = {new_middle - base, new_last - new_middle, end - new_last};
+    joints[chain[1]].center = new_middle;
+    joints[chain[2]].center = new_last;
+    for (int k = 0; k < 3; ++k) {
+      if (!(glm::length(bones_after[k]) > 0) || !(glm::length(bones_before[k]) > 0)) continue;
+      HandJoint& joint = joints[chain[k]];
+      if (d > 0) {
+        // A finger flexes in the plane of its proximal bone and the palm's normal: its three flex
+        // axes are that plane's normal (from the proximal bone, which lies near the palm's plane
+        // even when the finger curls), made square to each bone.
+        finger_axes(joint, glm::normalize(bones_after[0]), glm::normalize(bones_after[k]), back);
+      } else if (k > 0) {
+        // The thumb bends across the palm, not in a plane square to it: its axes turn with its bones.
+        const glm::dmat3 turn = rotation_onto(glm::normalize(bones_before[k]), glm::normalize(bones_after[k]));
+        for (HandDof& dof : joint.dofs) dof.axis = glm::normalize(turn * dof.axis);
+      }
+    }
+  }
+}
+
+}  // namespace handrig

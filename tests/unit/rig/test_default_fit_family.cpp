@@ -1,0 +1,178 @@
+// The default fit without any skeleton (fit_hand_skeleton) on hands of the family whose shape is
+// not the bundled hand's moved (tests/support/hand_family.h): other phalanx proportions, curled
+// fingers, a tucked thumb, and a big mesh. Fitted joints within 4% of the hand's length of the
+// true ones and flex axes within 15 degrees; rigged and posed (index PIP 90, middle MCP 90, a fist)
+// with no non-finite vertex and every seam closed.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <numbers>
+
+#include "dffd/error.h"
+#include "dffd/finite.h"
+#include "mesh/primitives.h"
+#include "mesh/vertex_weld.h"
+#include "rig/autorig.h"
+#include "rig/default_skeleton_fit.h"
+#include "rig/rig_deformer.h"
+#include "support/hand_family.h"
+
+namespace handrig {
+namespace {
+
+using testing::FamilyHand;
+
+// Fingers along -Y in metres (turned 180 degrees about z), as the third-party hand.
+const std::array<double, 9> kDownY = {-0.01, 0, 0, 0, -0.01, 0, 0, 0, 0.01};
+// Metres, turned 90 degrees about two axes.
+const std::array<double, 9> kRotated = {0, 0, 0.01, 0.01, 0, 0, 0, 0.01, 0};
+
+double angle_deg(const glm::dvec3& a, const glm::dvec3& b) {
+  return std::acos(std::clamp(glm::dot(glm::normalize(a), glm::normalize(b)), -1.0, 1.0)) * 180 / std::numbers::pi;
+}
+
+/// The worst joint (share of the hand's length) and flex axis (degrees) of `got` against the truth.
+struct Worst {
+  double joint = 0, axis = 0;
+  std::string joint_name, axis_name;
+};
+Worst worst_errors(const Skeleton& got, const FamilyHand& hand) {
+  Worst w;
+  for (const Joint& truth : hand.truth.joints()) {
+    const Joint& joint = got.joint(*got.find(truth.name));
+    if (const double e = glm::distance(joint.center, truth.center) / hand.length; e > w.joint) w.joint = e, w.joint_name = truth.name;
+    if (const double e = angle_deg(joint.dofs[0].axis, truth.dofs[0].axis); e > w.axis) w.axis = e, w.axis_name = truth.name;
+  }
+  return w;
+}
+
+void expect_close_skeleton(const Skeleton& got, const FamilyHand& hand) {
+  ASSERT_EQ(got.size(), hand.truth.size());
+  for (const Joint& truth : hand.truth.joints()) {
+    const std::optional<int> j = got.find(truth.name);
+    ASSERT_TRUE(j) << truth.name;
+    EXPECT_LE(glm::distance(got.joint(*j).center, truth.center), 0.04 * hand.length)
+        << hand.name << ": " << truth.name << " is " << 100 * glm::distance(got.joint(*j).center, truth.center) / hand.length
+        << "% of the hand's length away";
+    EXPECT_LE(angle_deg(got.joint(*j).dofs[0].axis, truth.dofs[0].axis), 15.0) << hand.name << ": " << truth.name << "'s flex axis";
+  }
+  const Worst w = worst_errors(got, hand);
+  std::printf("%s (default fit): worst joint %.1f%% of the hand's length (%s), worst flex axis %.1f deg (%s)\n", hand.name.c_str(),
+              100 * w.joint, w.joint_name.c_str(), w.axis, w.axis_name.c_str());
+}
+
+/// Poses the rig over the hand's vertices: no non-finite vertex, every seam copy equal to its
+/// first copy to the bit.
+void expect_poses(const Rig& rig, const Mesh& mesh, const std::string& what) {
+  const RigDeformer deformer(rig, mesh.positions);
+  const VertexWeld weld = weld_equal_positions(mesh.positions);
+  ASSERT_GT(weld.copies(), 0u);
+  const Skeleton& s = rig.skeleton;
+  const auto set = [&](JointAngles& a, const std::string& joint, double deg) { a[*s.find(joint)][0] = deg; };
+  JointAngles pip = s.rest_angles(), mcp = s.rest_angles(), fist = s.rest_angles();
+  set(pip, "index_pip", 90);
+  set(mcp, "middle_mcp", 90);
+  for (const char* f : {"index", "middle", "ring", "pinky"}) {
+    set(fist, std::string(f) + "_mcp", 85);
+    set(fist, std::string(f) + "_pip", 100);
+    set(fist, std::string(f) + "_dip", 60);
+  }
+  set(fist, "thumb_mcp", 40);
+  set(fist, "thumb_ip", 50);
+  for (const auto& [name, angles] : {std::pair{"index PIP 90", pip}, std::pair{"middle MCP 90", mcp}, std::pair{"fist", fist}}) {
+    const std::vector<glm::dvec3> posed = deformer.pose(angles);
+    std::size_t bad = 0, open = 0;
+    for (std::size_t v = 0; v < posed.size(); ++v) {
+      bad += !is_finite(posed[v]);
+      open += std::memcmp(&posed[v], &posed[weld.first[weld.welded[v]]], sizeof(glm::dvec3)) != 0;
+    }
+    EXPECT_EQ(bad, 0u) << what << ", " << name << ": non-finite vertices";
+    EXPECT_EQ(open, 0u) << what << ", " << name << ": seam copies apart";
+  }
+}
+
+struct FitCase {
+  std::string name;
+  FamilyHand (*make)();
+};
+
+FamilyHand proportioned() {
+  return testing::transformed(testing::proportioned_family_hand(HANDRIG_SOURCE_DIR, 1200, 1.25, 0.8), kDownY, {0.01, -0.02, 0.03},
+                              "proportioned");
+}
+FamilyHand curled() {
+  testing::FamilyPose pose;
+  for (const char* f : {"index", "middle", "ring", "pinky"}) {
+    pose[std::string(f) + "_mcp"] = {25, 0};
+    pose[std::string(f) + "_pip"] = {25, 0};
+    pose[std::string(f) + "_dip"] = {20, 0};
+  }
+  pose["thumb_mcp"] = {15, 0};
+  pose["thumb_ip"] = {20, 0};
+  return testing::transformed(testing::posed_family_hand(HANDRIG_SOURCE_DIR, 1200, pose, "curled"), kRotated, {0.01, -0.02, 0.03}, "curled");
+}
+FamilyHand tucked_thumb() {
+  const testing::FamilyPose pose{{"thumb_cmc", {20, 0}}, {"thumb_mcp", {15, 0}}};
+  return testing::transformed(testing::posed_family_hand(HANDRIG_SOURCE_DIR, 1200, pose, "tucked_thumb"), kDownY, {0.01, -0.02, 0.03},
+                              "tucked_thumb");
+}
+
+class DefaultFitFamily : public ::testing::TestWithParam<FitCase> {};
+
+TEST_P(DefaultFitFamily, FindsTheJointsAndRigsAndPoses) {
+  const FamilyHand h = GetParam().make();
+  const FittedSkeleton fitted = fit_hand_skeleton(h.mesh, h.name + ".obj");
+  EXPECT_FALSE(fitted.left);
+  for (const std::string& note : fitted.notes) std::printf("%s: %s\n", h.name.c_str(), note.c_str());
+  expect_close_skeleton(fitted.skeleton, h);
+  const Rig rig = autorig(h.mesh, fitted.skeleton, h.name + ".obj");
+  expect_poses(rig, h.mesh, h.name);
+}
+
+INSTANTIATE_TEST_SUITE_P(Family, DefaultFitFamily,
+                         ::testing::Values(FitCase{"proportioned", proportioned}, FitCase{"curled", curled},
+                                           FitCase{"tucked_thumb", tucked_thumb}),
+                         [](const auto& info) { return info.param.name; });
+
+/// Scaling and aiming the bundled skeleton cannot follow other phalanx proportions; the knuckles
+/// read from the skin can.
+TEST(DefaultFitProportions, TheScaledDefaultMissesWhatTheKnucklesFind) {
+  const FamilyHand h = proportioned();
+  FitOptions scaled_only;
+  scaled_only.knuckles_from_skin = false;
+  const Worst scaled = worst_errors(fit_hand_skeleton(h.mesh, "p.obj", scaled_only).skeleton, h);
+  const Worst found = worst_errors(fit_hand_skeleton(h.mesh, "p.obj").skeleton, h);
+  std::printf("proportioned: scaled default %.1f%% (%s), knuckles from the skin %.1f%% (%s)\n", 100 * scaled.joint,
+              scaled.joint_name.c_str(), 100 * found.joint, found.joint_name.c_str());
+  EXPECT_GT(scaled.joint, 0.04);
+  EXPECT_LE(found.joint, 0.04);
+}
+
+/// A big mesh: the bundled hand midpoint-subdivided twice (about 424,000 vertices), in metres,
+/// turned about two axes; only the fit (the auto-rig of so big a mesh is a benchmark's matter).
+TEST(DefaultFitBig, FindsTheJointsOfAHandOfFourHundredThousandVertices) {
+  const FamilyHand h = testing::transformed(testing::subdivided_family_hand(HANDRIG_SOURCE_DIR, 2), kRotated, {0.01, -0.02, 0.03}, "big");
+  ASSERT_GT(h.mesh.vertex_count(), 400000u);
+  const FittedSkeleton fitted = fit_hand_skeleton(h.mesh, "big.obj");
+  EXPECT_FALSE(fitted.left);
+  expect_close_skeleton(fitted.skeleton, h);
+}
+
+TEST(DefaultFitRefuses, WhatIsNotAHandSayingWhy) {
+  const auto message = [](const Mesh& mesh) {
+    try {
+      fit_hand_skeleton(mesh, "shape.obj");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_THAT(message(make_uv_sphere(1, 16, 32)), ::testing::HasSubstr("neither end of its long axis splits into fingers"));
+  EXPECT_THAT(message(make_capsule(1, 8, 8, 16, 24)), ::testing::StartsWith("shape.obj: cannot fit the default hand skeleton: "));
+}
+
+}  // namespace
+}  // namespace handrig
