@@ -60,6 +60,7 @@ ImportedHand import_hand(const std::string& path, const HandImportOptions& optio
     hand.skeleton = fitted.skeleton;
     hand.left = fitted.left;
     hand.skeleton_from = std::string("the default skeleton, fitted (") + (hand.left ? "left" : "right") + " hand)";
+    for (const std::string& note : fitted.notes) hand.notes.push_back("default fit: " + note);
   }
   const HandFindings skeleton = check_hand_skeleton(hand.skeleton, hand.left);
   if (!skeleton.errors.empty()) throw InputError(path + ": " + hand.skeleton_from + ": " + joined_errors(skeleton));

@@ -7,8 +7,6 @@
 #include <numbers>
 #include <numeric>
 #include <optional>
-#include <cstdio>
-#include <cstdlib>
 #include <stdexcept>
 
 #include "dffd/error.h"
@@ -111,7 +109,7 @@ DigitTargets digit_targets(const Mesh& mesh, const HandFrame& frame) {
   std::vector<int> sources;
   for (std::size_t v = 0; v < mesh.vertex_count(); ++v)
     if (glm::dot(mesh.positions[v] - frame.centre, frame.y) <= frame.wrist_end + 0.02 * frame.length) sources.push_back(static_cast<int>(v));
-  std::vector<int> peaks = skin_extremities(mesh, sources, 0.08 * frame.length);
+  std::vector<int> peaks = skin_extremities(mesh, sources, 0.08 * frame.length, 5);
   DigitTargets out;
   if (peaks.size() < 5) return out;
   std::vector<int> fingers(peaks.begin(), peaks.begin() + 4);
@@ -194,8 +192,9 @@ glm::dvec3 joint_center(const std::vector<HandJoint>& joints, const std::string&
 }
 
 /// The least tilt of the palm (degrees) that the fingers' lines correct: below it, what the
-/// lines show is their own noise (a few tenths of a degree on the family's unbent hands).
-constexpr double kLeastTilt = 3;
+/// lines show is their own noise (1.2 to 2.6 degrees on the family's hands with straight fingers;
+/// fingers curled 20 to 25 degrees at each joint show 15).
+constexpr double kLeastTilt = 5;
 
 bool is_closed(const Mesh& mesh) {
   std::map<std::pair<int, int>, int> edges;
@@ -305,7 +304,7 @@ HandFrame hand_frame(const Mesh& file_mesh, const std::string& name) {
     std::vector<int> sources;
     for (std::size_t v = 0; v < along.size(); ++v)
       if (along[v] <= wrist_end + 0.02 * extent) sources.push_back(static_cast<int>(v));
-    const std::vector<int> ends = skin_extremities(mesh, sources, 0.08 * extent);
+    const std::vector<int> ends = skin_extremities(mesh, sources, 0.08 * extent, 5);
     if (ends.size() < 5) cannot("it has no side that reaches out like a thumb, and fewer than five digit ends");
     glm::dvec3 fingertips(0.0);
     for (int k = 0; k < 4; ++k) fingertips += mesh.positions[ends[k]] * 0.25;
@@ -415,7 +414,6 @@ Skeleton fit_default_skeleton(const Mesh& file_mesh, const std::string& name, co
       if (lines < 3) break;
       const glm::dmat3 tilt = kabsch(h);
       const double angle = std::acos(std::clamp((tilt[0][0] + tilt[1][1] + tilt[2][2] - 1) / 2, -1.0, 1.0)) * 180 / std::numbers::pi;
-      if (std::getenv("FIT_DEBUG")) std::fprintf(stderr, "tilt %.2f deg\n", angle);
       if (angle <= kLeastTilt) break;
       correction = tilt * correction;
       HandFrame tilted = in;

@@ -98,6 +98,8 @@ Reading read_profile(const Mesh& mesh, const DigitProbe& probe) {
   const std::size_t h = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(0.2 * r.width / r.step)));
   r.knuckle.assign(n, -INFINITY);
   for (std::size_t i = h; i + h < n; ++i) {
+    // Only through the digit alone: beyond its webs a cut's thickness is the palm's.
+    if (!r.cuts[i + h].in_digit) continue;
     const double k = (smooth[i] - 0.5 * (smooth[i - h] + smooth[i + h])) / r.width;
     if (std::isfinite(k)) r.knuckle[i] = k;
   }
@@ -187,14 +189,23 @@ void place_digit_joints(const Mesh& mesh, std::vector<HandJoint>& joints, const 
     };
     const double s_last = found(2, distal, distal);
     double s_middle = profile.knuckle_in(s_last + (1 - kWindow) * mid, s_last + (1 + kWindow) * mid).value_or(-1);
+    std::optional<glm::dvec3> kept_middle;
     if (s_middle < 0) {
-      // No knuckle (the thumb's MCP, often): the joint where its bone from the base has the
-      // default's length, along the middle line inwards from the last joint, else the default's place.
-      s_middle = profile.at_distance(base, proximal, s_last).value_or(profile.nearest(middle));
-      notes.push_back(std::string(kChains[d][1]) + ": no clear knuckle in the skin's profile; placed at the default length from " +
-                      kChains[d][0]);
+      // No knuckle (the thumb's MCP, often): the default's place where that lies within the
+      // digit's half-width of the middle line, else where the middle line comes within the
+      // default's bone length of the base.
+      const double s_near = profile.nearest(middle);
+      if (glm::distance(profile.centre(s_near), middle) < 0.5 * profile.width) {
+        kept_middle = middle;
+        s_middle = s_near;
+        notes.push_back(std::string(kChains[d][1]) + ": no clear knuckle in the skin's profile; kept at the default proportions");
+      } else {
+        s_middle = profile.at_distance(base, proximal, s_last).value_or(s_near);
+        notes.push_back(std::string(kChains[d][1]) + ": no clear knuckle in the skin's profile; placed at the default length from " +
+                        kChains[d][0]);
+      }
     }
-    const glm::dvec3 new_last = profile.centre(s_last), new_middle = profile.centre(s_middle);
+    const glm::dvec3 new_last = profile.centre(s_last), new_middle = kept_middle.value_or(profile.centre(s_middle));
     // The digit's end on its middle line: where the distal bone is aimed.
     const glm::dvec3 end = profile.centre(std::min(0.5 * profile.width, 0.5 * s_last));
     const glm::dvec3 bones_before[3] = {middle - base, last - middle, tips[d] - last};
@@ -210,8 +221,9 @@ void place_digit_joints(const Mesh& mesh, std::vector<HandJoint>& joints, const 
         // even when the finger curls), made square to each bone.
         finger_axes(joint, glm::normalize(bones_after[0]), glm::normalize(bones_after[k]), back);
       } else if (k > 0) {
-        // The thumb bends across the palm, not in a plane square to it: its axes turn with its bones.
-        const glm::dmat3 turn = rotation_onto(glm::normalize(bones_before[k]), glm::normalize(bones_after[k]));
+        // The thumb bends across the palm, not in a plane square to it: its MCP's and IP's axes
+        // turn with its distal bone (the best found: from the IP's knuckle to the tip).
+        const glm::dmat3 turn = rotation_onto(glm::normalize(bones_before[2]), glm::normalize(bones_after[2]));
         for (HandDof& dof : joint.dofs) dof.axis = glm::normalize(turn * dof.axis);
       }
     }

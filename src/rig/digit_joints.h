@@ -14,14 +14,18 @@ namespace handrig {
 /// Moves the joints of each digit in `joints` (the default skeleton with its default names, already
 /// scaled and aimed into `mesh`, which is welded) to the knuckles of the skin. Per digit, from its
 /// tip on the skin (`tips`, thumb to little finger) inwards: the last joint (DIP, the thumb's IP)
-/// and the middle one (PIP, the thumb's MCP) go where the cuts' profile creases (the skin nearest
-/// the digit's middle on the palm's side, less the bulge on the back) within 40% of a bone's
-/// length of where the default proportions put them, measured from the joint found before; a
-/// joint whose window shows no crease deeper than a twentieth of the digit's width keeps the
-/// default proportions' place along the digit (on the cuts' middle line), and gets a line in
-/// `notes`. The bases (finger MCPs, the thumb's CMC) stay where the palm's fit put them. Axes:
-/// a finger's flex axes are square to its bones and to `back` (the palm's normal, out of the back
-/// of a right hand): bone x palm side; the thumb's DOF axes turn with its bones. `length` is the
+/// and the middle one (PIP, the thumb's MCP) go to the knuckles of the cuts' profile: where the
+/// skin's thickness through the digit (back to palm side) bulges over a joint (the knuckle on its
+/// back; the pads between the joints are broader), within 40% of a bone's length of where the
+/// default proportions put it, measured from the joint found before, in cuts through the digit
+/// alone (before its webs). A last joint without one keeps the default's place taken onto the
+/// cuts' middle line; a middle joint without one keeps the default's place where that lies
+/// within the digit's half-width of the middle line, else goes where the middle line comes within
+/// the default's bone length of the base; each such joint gets a line in `notes`. The bases
+/// (finger MCPs, the thumb's CMC) stay where the palm's fit put them. Axes: a finger's flex axes
+/// are the normal of its plane of flexion (its proximal bone x the palm side, `back` being the
+/// palm's normal out of the back of a right hand) made square to each bone; the thumb's MCP and
+/// IP axes turn with its distal bone. `length` is the
 /// hand's length, mesh units.
 void place_digit_joints(const Mesh& mesh, std::vector<HandJoint>& joints, const std::array<glm::dvec3, 5>& tips, const glm::dvec3& back,
                         double length, std::vector<std::string>& notes);

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <unordered_map>
 
 namespace handrig {
 namespace {
@@ -45,6 +47,51 @@ double first_hit(const Cut& cut, double sign, bool swap) {
   return std::isfinite(best) ? best : -1;
 }
 
+/// The triangles in a uniform grid of cubes `cell` wide, each in every cube its box overlaps, so
+/// that a cut looks only at the triangles near its plane and its centre.
+class TriangleGrid {
+ public:
+  TriangleGrid(const Mesh& mesh, const std::vector<int>& triangles, double cell) : cell_(cell), seen_(mesh.triangles.size(), -1) {
+    for (const int f : triangles) {
+      glm::dvec3 lo(INFINITY), hi(-INFINITY);
+      for (const int v : mesh.triangles[f]) lo = glm::min(lo, mesh.positions[v]), hi = glm::max(hi, mesh.positions[v]);
+      const glm::ivec3 a = index(lo), b = index(hi);
+      for (int x = a.x; x <= b.x; ++x)
+        for (int y = a.y; y <= b.y; ++y)
+          for (int z = a.z; z <= b.z; ++z) cells_[key({x, y, z})].push_back(f);
+    }
+  }
+
+  /// The triangles in the cubes within `reach` of `c` (along each axis) that the plane through `c`
+  /// square to `n` passes through or near; `stamp` a number not used before.
+  std::vector<int> near(const glm::dvec3& c, const glm::dvec3& n, double reach, int stamp) {
+    std::vector<int> out;
+    const glm::ivec3 a = index(c - glm::dvec3(reach)), b = index(c + glm::dvec3(reach));
+    const double slack = 0.87 * cell_;  // half a cube's diagonal
+    for (int x = a.x; x <= b.x; ++x)
+      for (int y = a.y; y <= b.y; ++y)
+        for (int z = a.z; z <= b.z; ++z) {
+          const glm::dvec3 middle = (glm::dvec3(x, y, z) + 0.5) * cell_;
+          if (std::abs(glm::dot(middle - c, n)) > slack) continue;
+          const auto it = cells_.find(key({x, y, z}));
+          if (it == cells_.end()) continue;
+          for (const int f : it->second)
+            if (seen_[f] != stamp) seen_[f] = stamp, out.push_back(f);
+        }
+    return out;
+  }
+
+ private:
+  glm::ivec3 index(const glm::dvec3& p) const { return glm::ivec3(glm::floor(p / cell_)); }
+  static std::int64_t key(const glm::ivec3& i) {
+    return (static_cast<std::int64_t>(i.x) & 0x1fffff) | ((static_cast<std::int64_t>(i.y) & 0x1fffff) << 21) |
+           ((static_cast<std::int64_t>(i.z) & 0x1fffff) << 42);
+  }
+  double cell_;
+  std::unordered_map<std::int64_t, std::vector<int>> cells_;
+  std::vector<int> seen_;
+};
+
 }  // namespace
 
 std::vector<DigitSection> digit_profile(const Mesh& mesh, const DigitProbe& probe) {
@@ -59,6 +106,10 @@ std::vector<DigitSection> digit_profile(const Mesh& mesh, const DigitProbe& prob
         near.push_back(static_cast<int>(f));
         break;
       }
+  // A cut sees the skin within four digit radii of its centre.
+  const double sight = 4 * probe.radius;
+  TriangleGrid grid(mesh, near, 0.5 * probe.radius);
+  int stamp = 0;
   // How far back the direction is taken from: about a digit's width, so that a coarse skin's
   // jitter does not turn it.
   const int baseline = std::max(2, static_cast<int>(std::lround(probe.radius / probe.step)));
@@ -68,7 +119,7 @@ std::vector<DigitSection> digit_profile(const Mesh& mesh, const DigitProbe& prob
   for (double s = probe.step; s <= probe.reach; s += probe.step) {
     const glm::dvec3 b = glm::normalize(probe.back - along * glm::dot(probe.back, along));
     const glm::dvec3 a = glm::cross(b, along);
-    const Cut here = cut(mesh, near, centre, along, a, b);
+    const Cut here = cut(mesh, grid.near(centre, along, sight, stamp++), centre, along, a, b);
     DigitSection section;
     section.s = s;
     section.along = along;
@@ -84,8 +135,10 @@ std::vector<DigitSection> digit_profile(const Mesh& mesh, const DigitProbe& prob
     if (across && !left_digit) entered = true;
     if (!across && entered) left_digit = true;
     section.in_digit = across && !left_digit;
-    // Re-centred between the skin on either side while within the digit; beyond, straight on.
-    if (!left_digit && section.dorsal > 0 && section.palmar > 0) centre += b * (0.5 * (section.dorsal - section.palmar));
+    // Re-centred between the skin on either side while within the digit (a ray that leaves the
+    // digit's skin and meets other skin farther off does not count); beyond, straight on.
+    const bool through = section.dorsal > 0 && section.palmar > 0 && section.dorsal + section.palmar < 3 * probe.radius;
+    if (!left_digit && through) centre += b * (0.5 * (section.dorsal - section.palmar));
     if (section.in_digit) centre += a * (0.5 * (section.right - section.left));
     section.centre = centre;
     out.push_back(section);

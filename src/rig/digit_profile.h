@@ -11,7 +11,7 @@ namespace handrig {
 
 /// One cut. Lengths in mesh units; `dorsal`, `palmar`, `left`, `right` are the distances from
 /// `origin` along the cut's plane to the first skin hit that way (back, palm, and the two sides
-/// across the digit), or -1 when the ray leaves the skin without a hit.
+/// across the digit), or -1 when the ray meets no skin within four `DigitProbe::radius` of it.
 struct DigitSection {
   double s = 0;          ///< arc length from the tip along the digit's middle
   glm::dvec3 origin;     ///< where the cut's rays start (the middle as tracked so far)

@@ -65,19 +65,26 @@ bool is_peak(const Adjacency& graph, const std::vector<double>& from_wrist, int 
 
 }  // namespace
 
-std::vector<int> skin_extremities(const Mesh& mesh, const std::vector<int>& sources, double radius) {
-  if (sources.empty()) return {};
+std::vector<int> skin_extremities(const Mesh& mesh, const std::vector<int>& sources, double radius, std::size_t count) {
+  if (sources.empty() || count == 0) return {};
   const Adjacency graph = edge_graph(mesh);
   const std::vector<double> from_wrist = distances(graph, sources, INFINITY);
-  std::vector<double> scratch(graph.size(), INFINITY);
-  std::vector<int> out;
+  // The candidates, farthest first: the vertices no neighbour of which is farther.
+  std::vector<int> candidates;
   for (std::size_t v = 0; v < graph.size(); ++v) {
     if (!std::isfinite(from_wrist[v]) || graph[v].empty()) continue;
     bool peak = true;
     for (const auto& [u, w] : graph[v]) peak = peak && from_wrist[u] <= from_wrist[v];
-    if (peak && is_peak(graph, from_wrist, static_cast<int>(v), radius, scratch)) out.push_back(static_cast<int>(v));
+    if (peak) candidates.push_back(static_cast<int>(v));
   }
-  std::sort(out.begin(), out.end(), [&](int a, int b) { return from_wrist[a] != from_wrist[b] ? from_wrist[a] > from_wrist[b] : a < b; });
+  std::sort(candidates.begin(), candidates.end(),
+            [&](int a, int b) { return from_wrist[a] != from_wrist[b] ? from_wrist[a] > from_wrist[b] : a < b; });
+  std::vector<double> scratch(graph.size(), INFINITY);
+  std::vector<int> out;
+  for (const int v : candidates) {
+    if (out.size() == count) break;
+    if (is_peak(graph, from_wrist, v, radius, scratch)) out.push_back(v);
+  }
   return out;
 }
 

@@ -491,6 +491,18 @@ FamilyHand finished(const std::string& name, const Mesh& rest, const Skeleton& t
 
 }  // namespace
 
+FamilyPose curled_fingers_pose() {
+  FamilyPose pose{{"thumb_mcp", {15, 0}}, {"thumb_ip", {20, 0}}};
+  for (const char* f : {"index", "middle", "ring", "pinky"}) {
+    pose[std::string(f) + "_mcp"] = {25, 0};
+    pose[std::string(f) + "_pip"] = {25, 0};
+    pose[std::string(f) + "_dip"] = {20, 0};
+  }
+  return pose;
+}
+
+FamilyPose tucked_thumb_pose() { return {{"thumb_cmc", {20, 0}}, {"thumb_mcp", {15, 0}}}; }
+
 FamilyHand posed_family_hand(const std::string& source_dir, int vertices, const FamilyPose& pose, const std::string& name) {
   const Bundled b = bundled(source_dir);
   const Skeleton& s = b.rig.skeleton;

@@ -42,6 +42,11 @@ FamilyHand bundled_family_hand(const std::string& source_dir, int vertices);
 /// Joint angles by joint name, degrees, per DOF (flex first), for posed_family_hand.
 using FamilyPose = std::map<std::string, std::array<double, 2>>;
 
+/// Fingers slightly curled: MCP 25, PIP 25, DIP 20 degrees of flex; the thumb's MCP 15, IP 20.
+FamilyPose curled_fingers_pose();
+/// The thumb tucked against the palm: its CMC flexed 20 degrees, its MCP 15.
+FamilyPose tucked_thumb_pose();
+
 /// The bundled hand posed by its own rig (DFFD) at `pose` before decimation to about `vertices`
 /// with seams: its true joints moved with their parents' transforms (axes turned with them), its
 /// tips with their last joints'. A curled hand, a tucked thumb.

@@ -104,20 +104,12 @@ FamilyHand proportioned() {
                               "proportioned");
 }
 FamilyHand curled() {
-  testing::FamilyPose pose;
-  for (const char* f : {"index", "middle", "ring", "pinky"}) {
-    pose[std::string(f) + "_mcp"] = {25, 0};
-    pose[std::string(f) + "_pip"] = {25, 0};
-    pose[std::string(f) + "_dip"] = {20, 0};
-  }
-  pose["thumb_mcp"] = {15, 0};
-  pose["thumb_ip"] = {20, 0};
-  return testing::transformed(testing::posed_family_hand(HANDRIG_SOURCE_DIR, 1200, pose, "curled"), kRotated, {0.01, -0.02, 0.03}, "curled");
+  return testing::transformed(testing::posed_family_hand(HANDRIG_SOURCE_DIR, 1200, testing::curled_fingers_pose(), "curled"), kRotated,
+                              {0.01, -0.02, 0.03}, "curled");
 }
 FamilyHand tucked_thumb() {
-  const testing::FamilyPose pose{{"thumb_cmc", {20, 0}}, {"thumb_mcp", {15, 0}}};
-  return testing::transformed(testing::posed_family_hand(HANDRIG_SOURCE_DIR, 1200, pose, "tucked_thumb"), kDownY, {0.01, -0.02, 0.03},
-                              "tucked_thumb");
+  return testing::transformed(testing::posed_family_hand(HANDRIG_SOURCE_DIR, 1200, testing::tucked_thumb_pose(), "tucked_thumb"), kDownY,
+                              {0.01, -0.02, 0.03}, "tucked_thumb");
 }
 
 class DefaultFitFamily : public ::testing::TestWithParam<FitCase> {};
