@@ -1,0 +1,40 @@
+#pragma once
+// A digit's joints put at its knuckles, read from the skin's cross-section profile (digit_profile.h),
+// for the default fit (default_skeleton_fit.h).
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mesh/hand_generator.h"
+#include "mesh/mesh.h"
+
+namespace handrig {
+
+/// Moves the joints of each digit in `joints` (the default skeleton with its default names, already
+/// scaled and aimed into `mesh`, which is welded) to the knuckles of the skin. Per digit, from its
+/// tip on the skin (`tips`, thumb to little finger) inwards: the last joint (DIP, the thumb's IP)
+/// and the middle one (PIP, the thumb's MCP) go to the knuckles of the cuts' profile: where the
+/// skin's thickness through the digit (back to palm side) bulges over a joint (the knuckle on its
+/// back; the pads between the joints are broader), within 40% of a bone's length of where the
+/// default proportions put it, measured from the joint found before, in cuts through the digit
+/// alone (before its webs). A last joint without one keeps the default's place taken onto the
+/// cuts' middle line; a middle joint without one keeps the default's place where that lies
+/// within the digit's half-width of the middle line, else goes where the middle line comes within
+/// the default's bone length of the base; each such joint gets a line in `notes`. The bases
+/// (finger MCPs, the thumb's CMC) stay where the palm's fit put them. Axes: a finger's flex axes
+/// are the normal of its plane of flexion (its proximal bone x the palm side, `back` being the
+/// palm's normal out of the back of a right hand) made square to each bone; the thumb's MCP and
+/// IP axes turn with its distal bone. `length` is the
+/// hand's length, mesh units.
+void place_digit_joints(const Mesh& mesh, std::vector<HandJoint>& joints, const std::array<glm::dvec3, 5>& tips, const glm::dvec3& back,
+                        double length, std::vector<std::string>& notes);
+
+/// Per finger (index to little), the point nearest to its MCP in `joints` on the middle line of
+/// its cross-sections, followed from its tip (`tips[1..4]`) along the finger and on straight into
+/// the palm (where an MCP sits on its proximal phalanx's line); none when the skin has no cuts
+/// there. The other arguments as place_digit_joints'.
+std::array<std::optional<glm::dvec3>, 4> mcps_on_finger_lines(const Mesh& mesh, const std::vector<HandJoint>& joints,
+                                                             const std::array<glm::dvec3, 5>& tips, const glm::dvec3& back, double length);
+
+}  // namespace handrig
