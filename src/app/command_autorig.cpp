@@ -16,10 +16,10 @@ namespace handrig::app {
 namespace {
 
 constexpr const char* kUsage =
-    "usage: handrig autorig MESH [--mesh NAME] [--skeleton SKELETON.json | --fit] [--joint-map MAP.json] [--repair] --out RIG.json\n";
+    "usage: handrig autorig MESH [--mesh NAME] [--skeleton SKELETON.json | --fit] [--joint-map MAP.json] [--no-repair] --out RIG.json\n";
 
 constexpr const char* kHelp =
-    "usage: handrig autorig MESH [--mesh NAME] [--skeleton SKELETON.json | --fit] [--joint-map MAP.json] [--repair] --out RIG.json\n"
+    "usage: handrig autorig MESH [--mesh NAME] [--skeleton SKELETON.json | --fit] [--joint-map MAP.json] [--no-repair] --out RIG.json\n"
     "\n"
     "Rigs a hand mesh (glTF .glb/.gltf, FBX, Collada, OBJ, OFF, PLY, STL), right or left, as the paper\n"
     "does: for every bending joint a wrinkle line of constraint points around the joint with its axis\n"
@@ -28,22 +28,22 @@ constexpr const char* kHelp =
     "else the file's own (glTF/FBX joints, named as OpenXR/WebXR, Mixamo, Unreal or Rigify name them,\n"
     "or mapped with --joint-map); else the default skeleton fitted to the mesh. Seams split by uvs or\n"
     "normals are welded (equal positions) and always move together; an open mesh is rigged as it is.\n"
-    "With --repair a repair pass then freezes the rig and adds, for every vertex beyond the webs that\n"
-    "takes weight from a point of another digit, of a segment two joints away, or from a point that\n"
-    "stays still, a point of its own segment between them (a line each on stdout). It is off by\n"
-    "default: its points can tear the webs at an MCP bend (check with handrig quality). Progress is\n"
-    "shown on stderr.\n"
+    "A repair pass then freezes the rig and adds, for every vertex beyond the webs that takes weight\n"
+    "from a point of another digit, of a segment two joints away, or from a point that stays still,\n"
+    "a point of its own segment between them (a line each on stdout), and takes back any such point\n"
+    "that would itself pull another digit's skin or webs along. Progress is shown on stderr.\n"
     "\n"
     "options:\n"
     "  --mesh NAME        the mesh to take from a file that holds several (default: the skinned one)\n"
     "  --skeleton FILE    the hand's skeleton (\"handrig-skeleton\")\n"
     "  --fit              ignore the file's skeleton and fit the default one\n"
     "  --joint-map FILE   the file's joint names -> the hand's (\"handrig-joint-map\")\n"
-    "  --repair           run the repair pass after the freeze (above)\n"
+    "  --no-repair        skip the repair pass (above)\n"
+    "  --repair           run it (the default; kept for scripts)\n"
     "  --out RIG.json     where to write the rig (required); its mesh path is relative to it\n"
     "  --help             show this help\n";
 
-const OptionSpec kOptions[] = {{"skeleton", true}, {"mesh", true}, {"fit", false}, {"joint-map", true}, {"out", true}, {"repair", false}, {"help", false}};
+const OptionSpec kOptions[] = {{"skeleton", true}, {"mesh", true}, {"fit", false}, {"joint-map", true}, {"out", true}, {"repair", false}, {"no-repair", false}, {"help", false}};
 
 int run_autorig(std::span<const std::string> args) {
   const ParsedArgs parsed = parse_args(args, kOptions, kUsage);
@@ -72,7 +72,8 @@ int run_autorig(std::span<const std::string> args) {
   const std::string relative = fs::absolute(mesh_file).lexically_relative(out_folder).string();
   AutorigOptions rig_options;
   rig_options.tips = hand.tips;
-  if (parsed.has("repair")) rig_options.repair_rounds = kRepairRounds;
+  if (parsed.has("repair") && parsed.has("no-repair")) throw UsageError("autorig: --repair and --no-repair exclude each other", kUsage);
+  if (parsed.has("no-repair")) rig_options.repair_rounds = 0;
   int shown = -1;
   rig_options.progress = [&shown, start](double done, const std::string& stage) {
     const int percent = static_cast<int>(done * 100);

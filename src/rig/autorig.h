@@ -15,8 +15,8 @@
 
 namespace handrig {
 
-/// Rounds of the repair pass when it is asked for (`autorig --repair`): enough for every hand tested
-/// (the bundled and family hands need 2 or 3).
+/// Rounds of the repair pass (on by default; `autorig --no-repair` turns it off): enough for every
+/// hand tested (the bundled and family hands stop after 2 to 4, when a round keeps no new point).
 inline constexpr int kRepairRounds = 6;
 
 struct AutorigOptions {
@@ -48,11 +48,10 @@ struct AutorigOptions {
   /// shapes its last segment (bone_layout) instead of the skin found along the segment before.
   std::map<std::string, glm::dvec3> tips;
   /// Rounds of the repair pass after the freeze (autorig_repair.h), each adding points up to
-  /// `repair_step` (a fraction of the length) from a linked vertex towards the far point. 0: none.
-  /// Off by default (`autorig --repair` turns it on): it cuts the links beyond the webs, but its
-  /// points in the gaps tear the webs of the bundled hand at an MCP bend (ring MCP 90: the webs'
-  /// crosstalk 1.6 -> 3.1 cm, `handrig quality`).
-  int repair_rounds = 0;
+  /// `repair_step` (a fraction of the length) from a linked vertex towards the far point; a point
+  /// that would link another digit's skin (its webs included) to it is taken back. 0: none
+  /// (`autorig --no-repair`).
+  int repair_rounds = kRepairRounds;
   double repair_step = 0.0175;
   /// Called now and then from the calling thread with the share done (0 to 1) and the stage's name.
   std::function<void(double, const std::string&)> progress;
