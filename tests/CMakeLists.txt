@@ -19,6 +19,10 @@ foreach(folder dffd mesh rig view editor bake exchange quality)
     gtest_discover_tests(test_${folder} NO_PRETTY_VALUES DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
   endif()
 endforeach()
+# The auto-rig's targets are measured as `handrig quality` measures them.
+if(TARGET test_rig)
+  target_link_libraries(test_rig PRIVATE handrig_quality)
+endif()
 # The glTF export is read back with tinygltf and checked against the DFFD through the export glue.
 if(TARGET test_exchange)
   target_link_libraries(test_exchange PRIVATE handrig_editor TinyGLTF::TinyGLTF Eigen3::Eigen)
