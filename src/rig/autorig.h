@@ -52,7 +52,7 @@ struct AutorigOptions {
   /// that would link another digit's skin (its webs included) to it is taken back. 0: none
   /// (`autorig --no-repair`).
   int repair_rounds = kRepairRounds;
-  double repair_step = 0.0175;
+  double repair_step = 0.025;
   /// Called now and then from the calling thread with the share done (0 to 1) and the stage's name.
   std::function<void(double, const std::string&)> progress;
 };

@@ -86,17 +86,16 @@ void expect_targets(const Mesh& mesh, const Skeleton& skeleton, const std::map<s
 
 TEST(AutorigQualityTargets, FamilyHand) {
   const testing::FamilyHand& h = testing::metre_hand_down_y(HANDRIG_SOURCE_DIR);
-  // Missed on this 1,374-vertex hand: the fist turns 1.13% of its faces over (the file's own LBS
-  // 1.08%), and an MCP bend swells its segments by up to 10.5% (the inflation point's bulge on
-  // coarse skin); both asserted at the best reached.
-  expect_targets(h.mesh, h.truth, h.tips, "", {0.012, 0.11}, "family");
+  // Missed on this 1,374-vertex hand: the fist turns 1.08% of its faces over (as the file's own
+  // LBS), and the bent segments' volume changes by up to 10.5% (middle MCP 90: the inflation
+  // point's bulge on coarse skin; PIP bends lose up to 7.4%); both asserted at the best reached.
+  expect_targets(h.mesh, h.truth, h.tips, "", {0.011, 0.11}, "family");
 }
 
 TEST(AutorigQualityTargets, BundledHandRingBendsAndFist) {
-  // The bends that tore the webs; the fist turns over 1.00% of its faces (530 of 52,968: the
-  // target, under 1%, missed by a few faces), asserted at the best reached.
+  // The bends that tore the webs, and the fist: every target met (the fist turns over 0.97%).
   const Mesh mesh = read_mesh(std::string(HANDRIG_SOURCE_DIR) + "/assets/hand.obj");
-  expect_targets(mesh, hand_skeleton(default_hand_joints()), {}, "ring", {0.0101, 0.03}, "bundled");
+  expect_targets(mesh, hand_skeleton(default_hand_joints()), {}, "ring", {0.01, 0.03}, "bundled");
 }
 
 }  // namespace
