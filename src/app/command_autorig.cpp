@@ -16,7 +16,7 @@ namespace handrig::app {
 namespace {
 
 constexpr const char* kUsage =
-    "usage: handrig autorig MESH [--mesh NAME] [--skeleton SKELETON.json | --fit] [--joint-map MAP.json] [--repair] --out RIG.json\n";
+    "usage: handrig autorig MESH [--mesh NAME] [--skeleton SKELETON.json | --fit] [--joint-map MAP.json] [--no-repair] --out RIG.json\n";
 
 constexpr const char* kHelp =
     "Rigs a hand mesh (glTF .glb/.gltf, FBX, Collada, OBJ, OFF, PLY, STL), right or left, as the paper\n"
@@ -26,18 +26,18 @@ constexpr const char* kHelp =
     "else the file's own (glTF/FBX joints, named as OpenXR/WebXR, Mixamo, Unreal or Rigify name them,\n"
     "or mapped with --joint-map); else the default skeleton fitted to the mesh. Seams split by uvs or\n"
     "normals are welded (equal positions) and always move together; an open mesh is rigged as it is.\n"
-    "With --repair a repair pass then freezes the rig and adds, for every vertex beyond the webs that\n"
-    "takes weight from a point of another digit, of a segment two joints away, or from a point that\n"
-    "stays still, a point of its own segment between them (a line each on stdout). It is off by\n"
-    "default: its points can tear the webs at an MCP bend (check with handrig quality). Progress is\n"
-    "shown on stderr.\n"
+    "A repair pass then freezes the rig and adds, for every vertex beyond the webs that takes weight\n"
+    "from a point of another digit, of a segment two joints away, or from a point that stays still,\n"
+    "a point of its own segment between them (a line each on stdout), and takes back any such point\n"
+    "that would itself pull another digit's skin or webs along. Progress is shown on stderr.\n"
     "\n"
     "options:\n"
     "  --mesh NAME        the mesh to take from a file that holds several (default: the skinned one)\n"
     "  --skeleton FILE    the hand's skeleton (\"handrig-skeleton\")\n"
     "  --fit              ignore the file's skeleton and fit the default one\n"
     "  --joint-map FILE   the file's joint names -> the hand's (\"handrig-joint-map\")\n"
-    "  --repair           run the repair pass after the freeze (above)\n"
+    "  --no-repair        skip the repair pass (above)\n"
+    "  --repair           run it (the default; kept for scripts)\n"
     "  --out RIG.json     where to write the rig (required); its mesh path is relative to it\n"
     "  --help             show this help\n";
 
@@ -49,7 +49,8 @@ const CommandSyntax kSyntax{"autorig",
                              {"fit", false},
                              {"joint-map", true},
                              {.name = "out", .takes_value = true, .required = "RIG.json"},
-                             {"repair", false}},
+                             {"repair", false},
+                             {"no-repair", false}},
                             {"MESH"}};
 
 int run_autorig(std::span<const std::string> args) {
@@ -75,7 +76,8 @@ int run_autorig(std::span<const std::string> args) {
   const std::string relative = fs::absolute(mesh_file).lexically_relative(out_folder).string();
   AutorigOptions rig_options;
   rig_options.tips = hand.tips;
-  if (parsed.has("repair")) rig_options.repair_rounds = kRepairRounds;
+  if (parsed.has("repair") && parsed.has("no-repair")) throw UsageError("autorig: --repair and --no-repair exclude each other", kUsage);
+  if (parsed.has("no-repair")) rig_options.repair_rounds = 0;
   rig_options.progress = [&bar](double done, const std::string& stage) { bar.update(done, 1, stage); };
   AutorigResult result;
   try {
