@@ -2,6 +2,7 @@
 
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
 #include <tbb/task_arena.h>
 
 #include <algorithm>
@@ -52,18 +53,56 @@ std::vector<int> check_controls(std::span<const ControlPoint> controls, std::siz
   return owners;
 }
 
+// 21 bits of x, y and z interleaved: consecutive codes are near in space.
+std::uint64_t morton(const glm::dvec3& p, const Box3& box) {
+  std::uint64_t code = 0;
+  for (int axis = 0; axis < 3; ++axis) {
+    const double extent = box.hi[axis] - box.lo[axis];
+    const double t = extent > 0 ? (p[axis] - box.lo[axis]) / extent : 0.0;
+    const auto q = static_cast<std::uint64_t>(std::clamp(t, 0.0, 1.0) * 2097151.0);
+    for (int bit = 0; bit < 21; ++bit) code |= ((q >> bit) & 1u) << (3 * bit + axis);
+  }
+  return code;
+}
+
 }  // namespace
+
+/// The mesh's rest vertices in the order the rows keep them: a Morton order, so that the vertices
+/// of a block (and of an edit's region) are near one another in space. A vertex's place in it is
+/// its slot. Shared between a deformer's successive freezes.
+struct VertexOrder {
+  std::vector<glm::dvec3> rest;  // by slot
+  std::vector<int> vertex;       // slot -> mesh vertex
+  std::vector<int> slot;         // mesh vertex -> slot
+  Box3 box;
+
+  explicit VertexOrder(std::span<const glm::dvec3> vertices) {
+    const std::size_t n = vertices.size();
+    for (const glm::dvec3& v : vertices) box.extend(v);
+    std::vector<std::pair<std::uint64_t, int>> keys(n);
+    tbb::parallel_for(std::size_t(0), n, [&](std::size_t v) { keys[v] = {morton(vertices[v], box), static_cast<int>(v)}; });
+    tbb::parallel_sort(keys.begin(), keys.end());
+    rest.resize(n), vertex.resize(n), slot.resize(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      vertex[k] = keys[k].second;
+      slot[keys[k].second] = static_cast<int>(k);
+      rest[k] = vertices[keys[k].second];
+    }
+  }
+  std::size_t bytes() const {
+    return rest.capacity() * sizeof(glm::dvec3) + (vertex.capacity() + slot.capacity()) * sizeof(int);
+  }
+};
 
 /// Everything a freeze produces. Built whole into a new object and swapped in, so a failed
 /// (re)freeze leaves the deformer as it was.
 struct Deformer::Impl {
-  std::vector<glm::dvec3> rest;  // mesh vertices
-  Box3 mesh_box;
+  std::shared_ptr<const VertexOrder> order;
   Box3 box;                // the box the cage was made from
   std::unique_ptr<Delaunay> dt;
-  std::shared_ptr<const VertexIndex> index;  // built at the first local edit
+  std::shared_ptr<const VertexIndex> index;  // built at the first local edit, over the slots
   std::unique_ptr<HugePageArena> arena_memory;  // the full freeze's rows; before `blocks`, outlives them
-  std::vector<FrozenBlock> blocks;
+  std::vector<FrozenBlock> blocks;  // by slot
   std::vector<int> constraint_of_vertex;  // control index or -1
   RowContext ctx;                         // node rest positions, weighted flags, degree
   std::shared_ptr<tbb::task_arena> arena;
@@ -75,16 +114,24 @@ struct Deformer::Impl {
 
   const TetMesh& tets() const { return dt->tets(); }
 
-  // Recomputes the rows of `vertices` (sorted) and rebuilds the blocks that hold them.
+  // Recomputes the rows of `vertices` (mesh vertices, sorted) and rebuilds the blocks that hold them.
   // `memory`: where the new blocks live (the full freeze's arena, or the heap for local edits).
   // With `given`, the rows of `vertices` are taken from it (same vertices) instead of computed.
   void refreeze(const std::vector<int>& vertices, int cage_count, std::pmr::memory_resource* memory = nullptr,
                 const SavedRows* given = nullptr) {
-    std::vector<std::pair<std::size_t, std::size_t>> ranges;  // per touched block: [begin, end) in vertices
-    for (std::size_t i = 0; i < vertices.size();) {
-      const std::size_t b = vertices[i] / kBlockSize;
+    std::vector<std::pair<int, int>> slots(vertices.size());  // slot, index in vertices
+    for (std::size_t k = 0; k < vertices.size(); ++k) slots[k] = {order->slot[vertices[k]], static_cast<int>(k)};
+    if (!std::is_sorted(slots.begin(), slots.end())) tbb::parallel_sort(slots.begin(), slots.end());
+    refreeze_slots(slots, cage_count, memory, given);
+  }
+
+  void refreeze_slots(const std::vector<std::pair<int, int>>& slots, int cage_count, std::pmr::memory_resource* memory,
+                      const SavedRows* given) {
+    std::vector<std::pair<std::size_t, std::size_t>> ranges;  // per touched block: [begin, end) in slots
+    for (std::size_t i = 0; i < slots.size();) {
+      const std::size_t b = slots[i].first / kBlockSize;
       std::size_t j = i;
-      while (j < vertices.size() && vertices[j] / kBlockSize == b) ++j;
+      while (j < slots.size() && slots[j].first / kBlockSize == b) ++j;
       ranges.emplace_back(i, j);
       i = j;
     }
@@ -95,52 +142,39 @@ struct Deformer::Impl {
         auto& q = queries.local();
         if (!q) q = std::make_unique<SibsonQuery>(t);
         const auto [begin, end] = ranges[r];
-        const std::size_t b = vertices[begin] / kBlockSize;
-        // The new rows first, so that the block is allocated at its final size (a guess would touch,
-        // and have the kernel clear, memory it never uses).
-        std::vector<NeighborWeight> rows, row;
-        std::vector<std::pair<VertexBinding, std::size_t>> ends;  // per new row: binding, end in rows
-        for (std::size_t k = begin; k < end; ++k) {
-          VertexBinding binding;
-          if (given) {
-            binding = given->bindings[k];
-            row.assign(given->row(k).begin(), given->row(k).end());
-          } else {
-            binding = compute_row(*q, vertices[k], cage_count, row);
-          }
-          if (binding != VertexBinding::Outside) rows.insert(rows.end(), row.begin(), row.end());
-          ends.emplace_back(binding, rows.size());
-        }
-        std::size_t entries = rows.size();
-        for (int local = 0, k = static_cast<int>(begin); local < blocks[b].size(); ++local) {
-          if (k < static_cast<int>(end) && vertices[k] == blocks[b].first() + local) ++k;
-          else entries += blocks[b].row(local).size();
-        }
-        FrozenBlock next(blocks[b].first(), blocks[b].size(), memory);
-        next.reserve(entries, ctx);
+        const std::size_t b = slots[begin].first / kBlockSize;
+        thread_local FrozenBlock::Builder next;  // scratch: the block is copied out at its exact size
+        thread_local std::vector<NeighborWeight> row;
+        next.start(blocks[b].first(), blocks[b].size());
         std::size_t k = begin;
         for (int local = 0; local < blocks[b].size(); ++local) {
-          if (k < end && vertices[k] == blocks[b].first() + local) {
-            const std::size_t first = k == begin ? 0 : ends[k - begin - 1].second;
-            const auto [binding, last] = ends[k - begin];
-            next.append_row(binding, std::span(rows).subspan(first, last - first), ctx);
+          if (k < end && slots[k].first == blocks[b].first() + local) {
+            VertexBinding binding;
+            if (given) {
+              binding = given->bindings[slots[k].second];
+              row.assign(given->row(slots[k].second).begin(), given->row(slots[k].second).end());
+            } else {
+              binding = compute_row(*q, slots[k].first, cage_count, row);
+            }
+            next.append_row(binding, row, ctx);
             ++k;
           } else {
             next.append_copy(blocks[b], local);
           }
         }
+        FrozenBlock built = next.build(memory);
         std::destroy_at(&blocks[b]);  // not move-assignment: that would copy into the old block's memory
-        std::construct_at(&blocks[b], std::move(next));
+        std::construct_at(&blocks[b], std::move(built));
       });
     });
   }
 
-  VertexBinding compute_row(SibsonQuery& q, int v, int cage_count, std::vector<NeighborWeight>& row) const {
-    if (constraint_of_vertex[v] >= 0) {
-      row.assign(1, {cage_count + constraint_of_vertex[v], 1.0});
+  VertexBinding compute_row(SibsonQuery& q, int slot, int cage_count, std::vector<NeighborWeight>& row) const {
+    if (const int c = constraint_of_vertex[order->vertex[slot]]; c >= 0) {
+      row.assign(1, {cage_count + c, 1.0});
       return VertexBinding::Constraint;
     }
-    return q.compute(rest[v], row) == SibsonStatus::Outside ? VertexBinding::Outside : VertexBinding::Free;
+    return q.compute(order->rest[slot], row) == SibsonStatus::Outside ? VertexBinding::Outside : VertexBinding::Free;
   }
 
   void set_context(std::span<const ControlPoint> controls, int cage_count, const DffdOptions& options) {
@@ -163,10 +197,9 @@ Deformer::Deformer(std::span<const glm::dvec3> rest_vertices, std::vector<Contro
   if (options_.cage.enabled && !(std::isfinite(options_.cage.scale) && options_.cage.scale > 1.0))
     throw InputError("cage scale must be a finite number > 1");
   auto impl = std::make_unique<Impl>();
-  impl->rest.assign(rest_vertices.begin(), rest_vertices.end());
-  for (const glm::dvec3& v : impl->rest) impl->mesh_box.extend(v);
   const int automatic = tbb::task_arena::automatic;  // a copy: the constant has no definition to bind to
   impl->arena = std::make_shared<tbb::task_arena>(options_.threads > 0 ? options_.threads : automatic);
+  impl->run([&] { impl->order = std::make_shared<const VertexOrder>(rest_vertices); });
   impl_ = std::move(impl);
   full_freeze(controls_);
 }
@@ -176,36 +209,36 @@ Deformer::Deformer(Deformer&&) noexcept = default;
 Deformer& Deformer::operator=(Deformer&&) noexcept = default;
 
 void Deformer::full_freeze(const std::vector<ControlPoint>& controls) {
-  std::vector<int> owners = check_controls(controls, impl_->rest.size());
+  std::vector<int> owners = check_controls(controls, impl_->order->rest.size());
   const std::vector<glm::dvec3> control_rest = rest_positions(controls);
   auto impl = std::make_unique<Impl>();
-  impl->rest = impl_->rest;
-  impl->mesh_box = impl_->mesh_box;
+  impl->order = impl_->order;
   impl->index = impl_->index;
   impl->arena = impl_->arena;
   impl->constraint_of_vertex = std::move(owners);
-  impl->box = rig_box(impl->mesh_box, controls);
+  impl->box = rig_box(impl->order->box, controls);
   std::vector<glm::dvec3> nodes = cage_corners(options_.cage, impl->box);
   const int cage_count = static_cast<int>(nodes.size());
   nodes.insert(nodes.end(), control_rest.begin(), control_rest.end());
   // Inside the arena, so that the triangulation's parallel parts keep to options_.threads too.
   impl->run([&] { impl->dt = std::make_unique<Delaunay>(nodes, node_labels(cage_count, controls.size())); });
   impl->set_context(controls, cage_count, options_);
-  const std::size_t n = impl->rest.size();
+  const std::size_t n = impl->order->rest.size();
+  impl->blocks.reserve((n + kBlockSize - 1) / kBlockSize);
   for (std::size_t first = 0; first < n; first += kBlockSize)
     impl->blocks.emplace_back(static_cast<int>(first), static_cast<int>(std::min(kBlockSize, n - first)));
-  std::vector<int> all(n);
-  for (std::size_t v = 0; v < n; ++v) all[v] = static_cast<int>(v);
+  std::vector<std::pair<int, int>> all(n);
+  for (std::size_t v = 0; v < n; ++v) all[v] = {static_cast<int>(v), 0};
   impl->arena_memory = std::make_unique<HugePageArena>();
-  impl->refreeze(all, cage_count, impl->arena_memory.get());
+  impl->refreeze_slots(all, cage_count, impl->arena_memory.get(), nullptr);
   impl_ = std::move(impl);
   cage_count_ = cage_count;
 }
 
-std::size_t Deformer::vertex_count() const { return impl_->rest.size(); }
+std::size_t Deformer::vertex_count() const { return impl_->order->rest.size(); }
 
 std::size_t Deformer::frozen_bytes() const {
-  std::size_t bytes = impl_->rest.capacity() * sizeof(glm::dvec3) + impl_->constraint_of_vertex.capacity() * sizeof(int) +
+  std::size_t bytes = impl_->order->bytes() + impl_->constraint_of_vertex.capacity() * sizeof(int) +
                       impl_->blocks.capacity() * sizeof(FrozenBlock);
   for (const FrozenBlock& b : impl_->blocks) bytes += b.bytes();
   return bytes;
@@ -213,10 +246,14 @@ std::size_t Deformer::frozen_bytes() const {
 std::span<const glm::dvec3> Deformer::nodes() const { return impl_->tets().points; }
 
 std::span<const NeighborWeight> Deformer::row(int v) const {
-  return impl_->blocks.at(v / kBlockSize).row(v % kBlockSize);
+  const int slot = impl_->order->slot.at(v);
+  return impl_->blocks[slot / kBlockSize].row(slot % kBlockSize);
 }
 
-VertexBinding Deformer::binding(int v) const { return impl_->blocks.at(v / kBlockSize).binding(v % kBlockSize); }
+VertexBinding Deformer::binding(int v) const {
+  const int slot = impl_->order->slot.at(v);
+  return impl_->blocks[slot / kBlockSize].binding(slot % kBlockSize);
+}
 
 std::vector<glm::dmat3> Deformer::estimate_jacobians(std::span<const glm::dvec3> deformed) const {
   if (deformed.size() != controls_.size())
@@ -285,7 +322,11 @@ void Deformer::deform(const ControlPose& pose, std::span<glm::dvec3> out) const 
   const Impl& impl = *impl_;
   impl_->run([&] {
     tbb::parallel_for(std::size_t(0), impl.blocks.size(), [&](std::size_t b) {
-      impl.blocks[b].deform(f, impl.ctx, impl.rest, out);
+      const FrozenBlock& block = impl.blocks[b];
+      glm::dvec3 here[kBlockSize];
+      block.deform(f, impl.ctx, impl.order->rest.data() + block.first(), here);
+      const int* vertex = impl.order->vertex.data() + block.first();
+      for (int r = 0; r < block.size(); ++r) out[vertex[r]] = here[r];
     });
   });
 }
@@ -305,7 +346,7 @@ std::vector<glm::dvec3> Deformer::deform_reference(const ControlPose& pose) cons
   for (std::size_t x = 0; x < out.size(); ++x) {
     const auto r = row(static_cast<int>(x));
     if (binding(static_cast<int>(x)) == VertexBinding::Outside) {
-      out[x] = impl_->rest[x];
+      out[x] = impl_->order->rest[impl_->order->slot[x]];
       continue;
     }
     v.clear(), p.clear(), q.clear(), J.clear();
@@ -347,14 +388,14 @@ EditStats Deformer::apply_edit(std::vector<ControlPoint> next, const std::functi
     Change change;  // the edit throws (changing nothing) if the point collides
     impl_->run([&] { change = edit(*impl_->dt); });
     if (!change.global) {
-      if (!impl_->index) impl_->index = std::make_shared<VertexIndex>(impl_->rest);
-      // The spheres overlap: keep each vertex once (marks), then order the few that remain.
-      std::vector<int> found = std::move(extra_vertices), vertices;
+      if (!impl_->index) impl_->index = std::make_shared<VertexIndex>(impl_->order->rest);
+      // The spheres overlap: keep each vertex once.
+      std::vector<int> found;
       for (const Sphere& s : change.spheres) impl_->index->in_ball(s.center, s.squared_radius, found);
-      std::vector<std::uint8_t> seen(vertex_count(), 0);
-      for (const int v : found)
-        if (!seen[v]) seen[v] = 1, vertices.push_back(v);
+      std::vector<int> vertices = std::move(extra_vertices);
+      for (const int slot : found) vertices.push_back(impl_->order->vertex[slot]);
       std::sort(vertices.begin(), vertices.end());
+      vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
       stats.previous = saved_rows(vertices);  // before forget_node renumbers them
       if (removed_node >= 0)
         for (FrozenBlock& b : impl_->blocks) b.forget_node(removed_node);
@@ -446,7 +487,7 @@ SavedRows rows_without(const SavedRows& rows, const std::vector<int>& skip) {
 }
 
 bool Deformer::moves_cage(std::span<const ControlPoint> controls) const {
-  return options_.cage.enabled && !(rig_box(impl_->mesh_box, controls) == impl_->box);
+  return options_.cage.enabled && !(rig_box(impl_->order->box, controls) == impl_->box);
 }
 
 SavedRows Deformer::saved_rows(std::span<const int> vertices) const {

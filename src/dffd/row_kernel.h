@@ -1,12 +1,18 @@
 #pragma once
-// The per-frame inner loop of degree-3 DFFD over compressed rows: x' = x + sum_i alpha_i (p'_i - p_i)
-// + sum_i (J_i - I) beta_i, which equals sum_i alpha_i p'_i + J_i beta_i (DESIGN.md §2) because the
-// coefficients reproduce the identity (sum alpha_i p_i + sum beta_i = x). Written against the
-// displacements so that single precision costs an error proportional to how far the nodes moved,
-// not to where they are: the rest pose comes out exact whatever the precision.
+// The per-frame inner loop of degree-3 DFFD over one block of compressed rows, in one pass:
+// x' = x + sum_i alpha_i (p'_i - p_i) + sum_i (J_i - I) beta_i, which equals sum_i alpha_i p'_i +
+// J_i beta_i (DESIGN.md §2) because the coefficients reproduce the identity (sum alpha_i p_i +
+// sum beta_i = x). Written against the displacements so that single precision costs an error
+// proportional to how far the nodes moved, not to where they are: the rest pose comes out exact
+// whatever the precision. Rows with one weighted neighbour k (an inflation point) take the same
+// form with coefficients that are cubics in its weight w (kept at the weights 1, 2, 3, 4):
+// x' = (x + (w - 1) u_k p_k) / D + sum_i (alpha_i(w) (p'_i - p_i) + (J_i - I) beta_i(w)) / D^3,
+// D = 1 + (w - 1) u_k, the first term being where the weights alone put x at rest.
 #include <cstdint>
 
 #include <glm/glm.hpp>
+
+#include "dffd/sibson.h"
 
 namespace handrig {
 
@@ -16,6 +22,20 @@ template <class Real>
 struct RowCoefficient {
   std::uint32_t node;
   Real s[4];
+};
+
+/// An entry of a row with one weighted neighbour: s[t] = D^3 (beta, alpha) at weight t + 1 (float:
+/// 68 bytes an entry; double: 136).
+template <class Real>
+struct WeightedCoefficient {
+  std::uint32_t node;
+  Real s[4][4];
+};
+
+/// A row's one weighted neighbour (node) and its Sibson coordinate u.
+struct WeightedRow {
+  std::uint32_t node;
+  double u;
 };
 
 /// A node's motion in one frame, row by row: row[k] = ((J - I)[k][0..2], (p' - p)[k]), so that
@@ -35,16 +55,46 @@ NodeMotion<Real> node_motion(const glm::dvec3& rest, const glm::dvec3& deformed,
   return m;
 }
 
-/// For each row r in [0, rows) with kind[r] == plain: out[r] = rest[r] + sum over its entries
-/// offsets[r] - offsets[0] .. offsets[r + 1] - offsets[0] - 1 of coef of row[k] . s. Other rows
-/// are left alone. The float version multiplies and sums in float (4 lanes, one per component of
-/// s): with n entries its error per component is at most (n + 4) 2^-24 sum_i sum_j |row_i[k][j]|
+/// How a frozen row is evaluated.
+enum class RowKind : std::uint8_t {
+  Fixed,        ///< outside the hull: stays at rest
+  Single,       ///< one neighbour (on a node, or a constraint vertex): follows it
+  Plain,        ///< no weighted neighbour: RowCoefficient entries
+  OneWeighted,  ///< one weighted neighbour: WeightedCoefficient entries and a WeightedRow
+  Generic,      ///< several weighted neighbours: evaluated from the coordinates (not here)
+};
+
+/// One block's rows as the kernel reads them. Row r's entries are offsets[r] - offsets[0] ..
+/// offsets[r + 1] - offsets[0] - 1 of `entries`; the Plain rows' coefficients follow one another
+/// in `plain`, the OneWeighted rows' in `weighted` (with one `weighted_rows` each).
+template <class Real>
+struct BlockRows {
+  int rows = 0;
+  const std::uint32_t* offsets = nullptr;
+  const RowKind* kind = nullptr;
+  const NeighborWeight* entries = nullptr;
+  const RowCoefficient<Real>* plain = nullptr;
+  const WeightedCoefficient<Real>* weighted = nullptr;
+  const WeightedRow* weighted_rows = nullptr;
+};
+
+/// One frame as the kernel reads it, by node: motions, deformed and rest positions, weights.
+template <class Real>
+struct FrameNodes {
+  const NodeMotion<Real>* motion = nullptr;
+  const glm::dvec3* positions = nullptr;
+  const glm::dvec3* rest = nullptr;
+  const double* weights = nullptr;
+};
+
+/// out[r] for every row r of `b` but the Generic ones (left alone), `rest` the block's rest vertices.
+/// The float version multiplies and sums in float (4 lanes, one per component of s): for a Plain
+/// row of n entries its error per component is at most (n + 4) 2^-24 sum_i sum_j |row_i[k][j]|
 /// |s_i[j]|. Compiled for AVX2 + FMA and for baseline x86-64, picked at load time.
-void deform_plain_rows(int rows, const std::uint32_t* offsets, const std::uint8_t* kind, std::uint8_t plain,
-                       const RowCoefficient<float>* coef, const NodeMotion<float>* motion, const glm::dvec3* rest,
-                       glm::dvec3* out);
-void deform_plain_rows(int rows, const std::uint32_t* offsets, const std::uint8_t* kind, std::uint8_t plain,
-                       const RowCoefficient<double>* coef, const NodeMotion<double>* motion, const glm::dvec3* rest,
-                       glm::dvec3* out);
+void deform_block(const BlockRows<float>& b, const FrameNodes<float>& f, const glm::dvec3* rest, glm::dvec3* out);
+void deform_block(const BlockRows<double>& b, const FrameNodes<double>& f, const glm::dvec3* rest, glm::dvec3* out);
+
+/// Lagrange basis at w over the sample weights 1, 2, 3, 4 of WeightedCoefficient.
+void weight_basis(double w, double L[4]);
 
 }  // namespace handrig

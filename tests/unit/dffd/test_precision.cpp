@@ -82,7 +82,7 @@ TEST(Precision, SingleCoefficientsStayWithinTheStatedBoundOfDoubleOnes) {
     const auto row = single.row(x);
     bool weighted = false;
     for (const auto& e : row) weighted = weighted || e.id == single.node_of_control(100) || e.id == single.node_of_control(150);
-    if (weighted || row.size() < 2) continue;  // those rows keep double coefficients
+    if (weighted || row.size() < 2) continue;  // the bound below is the plain rows'
     v.clear(), p.clear();
     for (const auto& e : row) v.push_back(e.u), p.push_back(nodes[e.id]);
     alpha.resize(v.size()), beta.resize(v.size());
@@ -156,11 +156,21 @@ TEST(Precision, SingleCoefficientsHalveTheFrozenBytes) {
   Scene s;
   Deformer single(s.vertices, s.controls, {.degree = 3});
   Deformer exact(s.vertices, s.controls, {.degree = 3, .double_coefficients = true});
-  std::size_t entries = 0;
-  for (std::size_t x = 0; x < s.vertices.size(); ++x) entries += single.row(static_cast<int>(x)).size();
-  // 20 bytes an entry of coefficients against 40, the rest the same.
+  // Rows of two or more entries keep coefficients: plain ones (no weighted neighbour) one set an
+  // entry, 20 bytes against 40; rows with one weighted neighbour four, 68 bytes against 136.
+  const int weighted[2] = {single.node_of_control(100), single.node_of_control(150)};
+  std::size_t plain = 0, one_weighted = 0;
+  for (std::size_t x = 0; x < s.vertices.size(); ++x) {
+    const auto row = single.row(static_cast<int>(x));
+    int n = 0;
+    for (const auto& e : row) n += e.id == weighted[0] || e.id == weighted[1];
+    if (row.size() < 2) continue;
+    if (n == 0) plain += row.size();
+    if (n == 1) one_weighted += row.size();
+  }
+  ASSERT_GT(one_weighted, 0u);
   const double saved = static_cast<double>(exact.frozen_bytes()) - static_cast<double>(single.frozen_bytes());
-  EXPECT_NEAR(saved, 20.0 * entries, 0.05 * 20.0 * entries);
+  EXPECT_EQ(saved, 20.0 * plain + 68.0 * one_weighted);
 }
 
 }  // namespace
