@@ -6,6 +6,7 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <bit>
 #include <stdexcept>
 
 #include "dffd/bezier.h"
@@ -389,20 +390,26 @@ EditStats Deformer::apply_edit(std::vector<ControlPoint> next, const std::functi
     impl_->run([&] { change = edit(*impl_->dt); });
     if (!change.global) {
       if (!impl_->index) impl_->index = std::make_shared<VertexIndex>(impl_->order->rest);
-      // The spheres overlap: keep each vertex once.
+      // The spheres overlap: keep each slot once (a bitmap), in slot order.
       std::vector<int> found;
       for (const Sphere& s : change.spheres) impl_->index->in_ball(s.center, s.squared_radius, found);
-      std::vector<int> vertices = std::move(extra_vertices);
-      for (const int slot : found) vertices.push_back(impl_->order->vertex[slot]);
+      for (const int v : extra_vertices) found.push_back(impl_->order->slot[v]);
+      std::vector<std::uint64_t> seen((vertex_count() + 63) / 64, 0);
+      for (const int slot : found) seen[slot >> 6] |= std::uint64_t(1) << (slot & 63);
+      std::vector<int> vertices;
+      std::vector<std::pair<int, int>> slots;  // slot, 0 (no given rows)
+      for (std::size_t word = 0; word < seen.size(); ++word)
+        for (std::uint64_t bits = seen[word]; bits; bits &= bits - 1)
+          slots.push_back({static_cast<int>(64 * word + std::countr_zero(bits)), 0});
+      for (const auto& [slot, index] : slots) vertices.push_back(impl_->order->vertex[slot]);
       std::sort(vertices.begin(), vertices.end());
-      vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
       stats.previous = saved_rows(vertices);  // before forget_node renumbers them
       if (removed_node >= 0)
         for (FrozenBlock& b : impl_->blocks) b.forget_node(removed_node);
       controls_ = std::move(next);
       impl_->constraint_of_vertex = std::move(owners);
       impl_->set_context(controls_, cage_count_, options_);
-      impl_->refreeze(vertices, cage_count_);
+      impl_->refreeze_slots(slots, cage_count_, nullptr, nullptr);
       stats.recomputed = vertices.size();
       return stats;
     }

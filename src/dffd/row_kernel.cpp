@@ -1,13 +1,13 @@
 #include "dffd/row_kernel.h"
 
 #include <cstring>
+#include <type_traits>
 
-// GCC builds one copy per target and picks it at load time (an ifunc): portable binaries, AVX2
-// where the CPU has it. Other compilers get the baseline.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
-#define HANDRIG_SIMD_CLONES __attribute__((target_clones("arch=haswell", "default")))
-#else
-#define HANDRIG_SIMD_CLONES
+// Each kernel is compiled twice, for AVX2 + FMA and for baseline x86-64, and the first call picks
+// one by what the CPU supports. (GCC's target_clones("arch=haswell") tests for that very CPU
+// model, so it took the baseline on later ones.) Other compilers and CPUs get the baseline.
+#if defined(__GNUC__) && defined(__x86_64__)
+#define HANDRIG_AVX2 1
 #endif
 
 // The helpers below return 32-byte vectors; they are always inlined, so no call ever passes one
@@ -17,25 +17,37 @@
 namespace handrig {
 namespace {
 
-// Four lanes of Real (GCC and Clang vector extension; a dependent vector_size is not allowed).
+// Four lanes of Real (GCC and Clang vector extension; a dependent vector_size is not allowed), and
+// the same type at the alignment of one Real, to load from entries that are not 16-byte aligned.
 template <class Real>
 struct FourLanes;
 template <>
 struct FourLanes<float> {
   typedef float type __attribute__((vector_size(16)));
+  typedef float unaligned __attribute__((vector_size(16), aligned(4)));
 };
 template <>
 struct FourLanes<double> {
   typedef double type __attribute__((vector_size(32)));
+  typedef double unaligned __attribute__((vector_size(32), aligned(8)));
 };
+
+// Eight float lanes: two entries at once, halving the multiply-add chains of a row.
+typedef float EightFloats __attribute__((vector_size(32)));
 
 constexpr double kSamples[4] = {1.0, 2.0, 3.0, 4.0};
 
-template <class Lanes>
-inline __attribute__((always_inline)) Lanes load(const void* p) {
-  Lanes v;
-  std::memcpy(&v, p, sizeof v);  // entries are not 16-byte aligned
-  return v;
+template <class Real>
+inline __attribute__((always_inline)) typename FourLanes<Real>::type load(const Real* p) {
+  return *reinterpret_cast<const typename FourLanes<Real>::unaligned*>(p);
+}
+
+inline __attribute__((always_inline)) EightFloats load_pair(const float* a, const float* b) {
+  return __builtin_shufflevector(load(a), load(b), 0, 1, 2, 3, 4, 5, 6, 7);
+}
+
+inline __attribute__((always_inline)) FourLanes<float>::type halves(const EightFloats& v) {
+  return __builtin_shufflevector(v, v, 0, 1, 2, 3) + __builtin_shufflevector(v, v, 4, 5, 6, 7);
 }
 
 template <class Lanes>
@@ -63,12 +75,24 @@ inline __attribute__((always_inline)) void block(const BlockRows<Real>& b, const
         break;
       case RowKind::Plain: {
         Lanes x{}, y{}, z{};
-        for (std::uint32_t e = 0; e < n; ++e, ++plain) {
-          const Lanes s = load<Lanes>(plain->s);
+        std::uint32_t e = 0;
+        if constexpr (std::is_same_v<Real, float>) {
+          EightFloats x8{}, y8{}, z8{};
+          for (; e + 1 < n; e += 2, plain += 2) {
+            const EightFloats s = load_pair(plain[0].s, plain[1].s);
+            const NodeMotion<float>&m0 = f.motion[plain[0].node], &m1 = f.motion[plain[1].node];
+            x8 += load_pair(m0.row[0], m1.row[0]) * s;
+            y8 += load_pair(m0.row[1], m1.row[1]) * s;
+            z8 += load_pair(m0.row[2], m1.row[2]) * s;
+          }
+          x = halves(x8), y = halves(y8), z = halves(z8);
+        }
+        for (; e < n; ++e, ++plain) {
+          const Lanes s = load(plain->s);
           const NodeMotion<Real>& m = f.motion[plain->node];
-          x += load<Lanes>(m.row[0]) * s;
-          y += load<Lanes>(m.row[1]) * s;
-          z += load<Lanes>(m.row[2]) * s;
+          x += load(m.row[0]) * s;
+          y += load(m.row[1]) * s;
+          z += load(m.row[2]) * s;
         }
         out[r] = rest[r] + total(x, y, z);
         break;
@@ -80,12 +104,12 @@ inline __attribute__((always_inline)) void block(const BlockRows<Real>& b, const
         const Real l0 = Real(L[0]), l1 = Real(L[1]), l2 = Real(L[2]), l3 = Real(L[3]);
         Lanes x{}, y{}, z{};
         for (std::uint32_t e = 0; e < n; ++e, ++weighted) {
-          const Lanes s = l0 * load<Lanes>(weighted->s[0]) + l1 * load<Lanes>(weighted->s[1]) +
-                          l2 * load<Lanes>(weighted->s[2]) + l3 * load<Lanes>(weighted->s[3]);
+          const Lanes s = l0 * load(weighted->s[0]) + l1 * load(weighted->s[1]) +
+                          l2 * load(weighted->s[2]) + l3 * load(weighted->s[3]);
           const NodeMotion<Real>& m = f.motion[weighted->node];
-          x += load<Lanes>(m.row[0]) * s;
-          y += load<Lanes>(m.row[1]) * s;
-          z += load<Lanes>(m.row[2]) * s;
+          x += load(m.row[0]) * s;
+          y += load(m.row[1]) * s;
+          z += load(m.row[2]) * s;
         }
         const double D = 1.0 + (w - 1.0) * wrow->u;
         out[r] = (rest[r] + ((w - 1.0) * wrow->u) * f.rest[wrow->node]) * (1.0 / D) + total(x, y, z) * (1.0 / (D * D * D));
@@ -109,14 +133,36 @@ void weight_basis(double w, double L[4]) {
   }
 }
 
-HANDRIG_SIMD_CLONES
-void deform_block(const BlockRows<float>& b, const FrameNodes<float>& f, const glm::dvec3* rest, glm::dvec3* out) {
+namespace {
+
+#ifdef HANDRIG_AVX2
+bool has_avx2() {
+  static const bool yes = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  return yes;
+}
+template <class Real>
+__attribute__((target("avx2,fma"))) void block_avx2(const BlockRows<Real>& b, const FrameNodes<Real>& f,
+                                                    const glm::dvec3* rest, glm::dvec3* out) {
+  block(b, f, rest, out);
+}
+#endif
+
+template <class Real>
+void dispatch(const BlockRows<Real>& b, const FrameNodes<Real>& f, const glm::dvec3* rest, glm::dvec3* out) {
+#ifdef HANDRIG_AVX2
+  if (has_avx2()) return block_avx2(b, f, rest, out);
+#endif
   block(b, f, rest, out);
 }
 
-HANDRIG_SIMD_CLONES
+}  // namespace
+
+void deform_block(const BlockRows<float>& b, const FrameNodes<float>& f, const glm::dvec3* rest, glm::dvec3* out) {
+  dispatch(b, f, rest, out);
+}
+
 void deform_block(const BlockRows<double>& b, const FrameNodes<double>& f, const glm::dvec3* rest, glm::dvec3* out) {
-  block(b, f, rest, out);
+  dispatch(b, f, rest, out);
 }
 
 }  // namespace handrig

@@ -90,7 +90,7 @@ struct FrameNodes {
 /// out[r] for every row r of `b` but the Generic ones (left alone), `rest` the block's rest vertices.
 /// The float version multiplies and sums in float (4 lanes, one per component of s): for a Plain
 /// row of n entries its error per component is at most (n + 4) 2^-24 sum_i sum_j |row_i[k][j]|
-/// |s_i[j]|. Compiled for AVX2 + FMA and for baseline x86-64, picked at load time.
+/// |s_i[j]|. Compiled for AVX2 + FMA and for baseline x86-64, picked at the first call by what the CPU supports.
 void deform_block(const BlockRows<float>& b, const FrameNodes<float>& f, const glm::dvec3* rest, glm::dvec3* out);
 void deform_block(const BlockRows<double>& b, const FrameNodes<double>& f, const glm::dvec3* rest, glm::dvec3* out);
 
