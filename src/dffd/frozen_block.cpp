@@ -1,5 +1,8 @@
 #include "dffd/frozen_block.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "dffd/bezier.h"
 
 namespace handrig {
@@ -24,6 +27,7 @@ std::size_t capacity_bytes(const std::pmr::vector<T>& v) {
 struct Scratch {
   std::vector<double> v, a;
   std::vector<glm::dvec3> p, b;
+  std::vector<glm::dvec4> samples;
   void resize(std::size_t n) { v.resize(n), a.resize(n), p.resize(n), b.resize(n); }
 };
 thread_local Scratch scratch;
@@ -45,27 +49,47 @@ void FrozenBlock::Builder::start(int first, int size) {
 }
 
 template <class Real>
-void FrozenBlock::Builder::push_weighted(std::span<const NeighborWeight> row, int k, const RowContext& ctx,
+bool FrozenBlock::Builder::push_weighted(std::span<const NeighborWeight> row, int k, const RowContext& ctx,
                                          std::vector<WeightedCoefficient<Real>>& out) {
-  // x' D^3 is a cubic in the weight w of neighbour k: kept at 4 sample weights (Lagrange form).
-  const std::size_t n = row.size(), at = out.size();
+  // D^3 (beta, alpha) of each entry at t = w - 1 = 0, 1, 2, 3, then its coefficients in t by
+  // forward differences: N(t) = N0 + d1 t + d2 t(t-1)/2 + d3 t(t-1)(t-2)/6.
+  const std::size_t n = row.size();
   Scratch& s = scratch;
   s.resize(n);
   for (std::size_t e = 0; e < n; ++e) s.p[e] = ctx.nodes[row[e].id];
-  out.resize(at + n);
-  for (std::size_t e = 0; e < n; ++e) out[at + e].node = static_cast<std::uint32_t>(row[e].id);
+  s.samples.resize(4 * n);
   for (int t = 0; t < 4; ++t) {
     const double w = t + 1.0;
-    const double D = 1.0 + (w - 1.0) * row[k].u;
+    const double D = 1.0 + t * row[k].u;
     for (std::size_t e = 0; e < n; ++e) s.v[e] = (static_cast<int>(e) == k ? w : 1.0) * row[e].u / D;
     cubic_coefficients(s.v, s.p, s.a, s.b);
     const double D3 = D * D * D;
-    for (std::size_t e = 0; e < n; ++e) {
-      Real* c = out[at + e].s[t];
-      c[0] = Real(s.b[e].x * D3), c[1] = Real(s.b[e].y * D3), c[2] = Real(s.b[e].z * D3), c[3] = Real(s.a[e] * D3);
+    for (std::size_t e = 0; e < n; ++e) s.samples[4 * e + t] = glm::dvec4(s.b[e] * D3, s.a[e] * D3);
+  }
+  WeightedRow wrow{static_cast<std::uint32_t>(row[k].id), static_cast<std::uint32_t>(k), row[k].u, {}};
+  const std::size_t at = out.size();
+  out.resize(at + n);
+  double largest = 0, stray = 0;  // the t^2, t^3 terms of entries other than k should vanish
+  for (std::size_t e = 0; e < n; ++e) {
+    const glm::dvec4* N = &s.samples[4 * e];
+    const glm::dvec4 d1 = N[1] - N[0], d2 = N[2] - 2.0 * N[1] + N[0], d3 = N[3] - 3.0 * N[2] + 3.0 * N[1] - N[0];
+    const glm::dvec4 c[4] = {N[0], d1 - 0.5 * d2 + d3 / 3.0, 0.5 * (d2 - d3), d3 / 6.0};
+    out[at + e].node = static_cast<std::uint32_t>(row[e].id);
+    for (int m = 0; m < 2; ++m)
+      for (int j = 0; j < 4; ++j) out[at + e].s[m][j] = Real(c[m][j]);
+    for (int j = 0; j < 4; ++j) largest = std::max({largest, std::abs(c[0][j]), std::abs(c[1][j])});
+    if (static_cast<int>(e) == k) {
+      for (int j = 0; j < 4; ++j) wrow.s[0][j] = c[2][j], wrow.s[1][j] = c[3][j];
+    } else {
+      for (int j = 0; j < 4; ++j) stray = std::max({stray, std::abs(c[2][j]), std::abs(c[3][j])});
     }
   }
-  weighted_rows_.push_back({static_cast<std::uint32_t>(row[k].id), row[k].u});
+  if (stray > 1e-9 * largest) {  // not the structure row_kernel.h relies on: take the general path
+    out.resize(at);
+    return false;
+  }
+  weighted_rows_.push_back(wrow);
+  return true;
 }
 
 void FrozenBlock::Builder::append_row(VertexBinding binding, std::span<const NeighborWeight> row, const RowContext& ctx) {
@@ -83,10 +107,9 @@ void FrozenBlock::Builder::append_row(VertexBinding binding, std::span<const Nei
   if (ctx.degree == 1) return kind_.push_back(nweighted == 0 ? RowKind::Plain : RowKind::Generic);
   if (nweighted > 1) return kind_.push_back(RowKind::Generic);
   if (nweighted == 1) {
-    kind_.push_back(RowKind::OneWeighted);
-    if (ctx.double_coefficients) push_weighted(row, k, ctx, weighted_double_);
-    else push_weighted(row, k, ctx, weighted_);
-    return;
+    const bool fits = ctx.double_coefficients ? push_weighted(row, k, ctx, weighted_double_)
+                                              : push_weighted(row, k, ctx, weighted_);
+    return kind_.push_back(fits ? RowKind::OneWeighted : RowKind::Generic);
   }
   kind_.push_back(RowKind::Plain);
   Scratch& s = scratch;

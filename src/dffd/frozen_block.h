@@ -62,8 +62,10 @@ class FrozenBlock {
     std::vector<WeightedCoefficient<float>> weighted_;
     std::vector<WeightedCoefficient<double>> weighted_double_;
     std::vector<WeightedRow> weighted_rows_;
+    // Appends the coefficients of a row whose entry k is its one weighted neighbour; false (and
+    // nothing appended) if they do not take the form row_kernel.h evaluates.
     template <class Real>
-    void push_weighted(std::span<const NeighborWeight> row, int k, const RowContext& ctx,
+    bool push_weighted(std::span<const NeighborWeight> row, int k, const RowContext& ctx,
                        std::vector<WeightedCoefficient<Real>>& out);
   };
 

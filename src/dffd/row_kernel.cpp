@@ -35,8 +35,6 @@ struct FourLanes<double> {
 // Eight float lanes: two entries at once, halving the multiply-add chains of a row.
 typedef float EightFloats __attribute__((vector_size(32)));
 
-constexpr double kSamples[4] = {1.0, 2.0, 3.0, 4.0};
-
 template <class Real>
 inline __attribute__((always_inline)) typename FourLanes<Real>::type load(const Real* p) {
   return *reinterpret_cast<const typename FourLanes<Real>::unaligned*>(p);
@@ -98,21 +96,22 @@ inline __attribute__((always_inline)) void block(const BlockRows<Real>& b, const
         break;
       }
       case RowKind::OneWeighted: {
-        const double w = f.weights[wrow->node];
-        double L[4];
-        weight_basis(w, L);
-        const Real l0 = Real(L[0]), l1 = Real(L[1]), l2 = Real(L[2]), l3 = Real(L[3]);
+        const double t = f.weights[wrow->node] - 1.0;
+        const Real tr = Real(t);
         Lanes x{}, y{}, z{};
         for (std::uint32_t e = 0; e < n; ++e, ++weighted) {
-          const Lanes s = l0 * load(weighted->s[0]) + l1 * load(weighted->s[1]) +
-                          l2 * load(weighted->s[2]) + l3 * load(weighted->s[3]);
+          const Lanes s = load(weighted->s[0]) + tr * load(weighted->s[1]);
           const NodeMotion<Real>& m = f.motion[weighted->node];
           x += load(m.row[0]) * s;
           y += load(m.row[1]) * s;
           z += load(m.row[2]) * s;
         }
-        const double D = 1.0 + (w - 1.0) * wrow->u;
-        out[r] = (rest[r] + ((w - 1.0) * wrow->u) * f.rest[wrow->node]) * (1.0 / D) + total(x, y, z) * (1.0 / (D * D * D));
+        glm::dvec3 sum = total(x, y, z);
+        const NodeMotion<Real>& mk = f.motion[wrow->node];
+        for (int k = 0; k < 3; ++k)
+          for (int j = 0; j < 4; ++j) sum[k] += double(mk.row[k][j]) * (t * t * (wrow->s[0][j] + t * wrow->s[1][j]));
+        const double D = 1.0 + t * wrow->u;
+        out[r] = (rest[r] + (t * wrow->u) * f.rest[wrow->node]) * (1.0 / D) + sum * (1.0 / (D * D * D));
         ++wrow;
         break;
       }
@@ -123,15 +122,6 @@ inline __attribute__((always_inline)) void block(const BlockRows<Real>& b, const
 }
 
 }  // namespace
-
-void weight_basis(double w, double L[4]) {
-  for (int s = 0; s < 4; ++s) {
-    double l = 1;
-    for (int t = 0; t < 4; ++t)
-      if (t != s) l *= (w - kSamples[t]) / (kSamples[s] - kSamples[t]);
-    L[s] = l;
-  }
-}
 
 namespace {
 

@@ -5,9 +5,12 @@
 // sum beta_i = x). Written against the displacements so that single precision costs an error
 // proportional to how far the nodes moved, not to where they are: the rest pose comes out exact
 // whatever the precision. Rows with one weighted neighbour k (an inflation point) take the same
-// form with coefficients that are cubics in its weight w (kept at the weights 1, 2, 3, 4):
-// x' = (x + (w - 1) u_k p_k) / D + sum_i (alpha_i(w) (p'_i - p_i) + (J_i - I) beta_i(w)) / D^3,
-// D = 1 + (w - 1) u_k, the first term being where the weights alone put x at rest.
+// form with coefficients that are polynomials in t = w - 1, w its weight:
+// x' = (x + t u_k p_k) / D + sum_i (alpha_i(t) (p'_i - p_i) + (J_i - I) beta_i(t)) / D^3,
+// D = 1 + t u_k, the first term being where the weights alone put x at rest. D^3 x' is the Bezier
+// sum over the unnormalised coordinates (u_i, and w u_k): a term of multi-index K carries
+// w^(K_k), and only the ordinates b_kkk, b_kkj touch w^2 and w^3, all of them neighbour k's
+// position and Jacobian. So alpha_i, beta_i are linear in t for every i != k, cubic for k.
 #include <cstdint>
 
 #include <glm/glm.hpp>
@@ -24,18 +27,21 @@ struct RowCoefficient {
   Real s[4];
 };
 
-/// An entry of a row with one weighted neighbour: s[t] = D^3 (beta, alpha) at weight t + 1 (float:
-/// 68 bytes an entry; double: 136).
+/// An entry of a row with one weighted neighbour: s[m] = the t^m coefficient of D^3 (beta, alpha),
+/// m = 0, 1 (float: 36 bytes an entry; double: 72).
 template <class Real>
 struct WeightedCoefficient {
   std::uint32_t node;
-  Real s[4][4];
+  Real s[2][4];
 };
 
-/// A row's one weighted neighbour (node) and its Sibson coordinate u.
+/// A row's one weighted neighbour: its node, its place in the row, its Sibson coordinate u, and
+/// the t^2 and t^3 coefficients of its (beta, alpha) (in double: one per row).
 struct WeightedRow {
   std::uint32_t node;
+  std::uint32_t entry;
   double u;
+  double s[2][4];
 };
 
 /// A node's motion in one frame, row by row: row[k] = ((J - I)[k][0..2], (p' - p)[k]), so that
@@ -93,8 +99,5 @@ struct FrameNodes {
 /// |s_i[j]|. Compiled for AVX2 + FMA and for baseline x86-64, picked at the first call by what the CPU supports.
 void deform_block(const BlockRows<float>& b, const FrameNodes<float>& f, const glm::dvec3* rest, glm::dvec3* out);
 void deform_block(const BlockRows<double>& b, const FrameNodes<double>& f, const glm::dvec3* rest, glm::dvec3* out);
-
-/// Lagrange basis at w over the sample weights 1, 2, 3, 4 of WeightedCoefficient.
-void weight_basis(double w, double L[4]);
 
 }  // namespace handrig

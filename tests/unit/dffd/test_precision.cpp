@@ -157,7 +157,7 @@ TEST(Precision, SingleCoefficientsHalveTheFrozenBytes) {
   Deformer single(s.vertices, s.controls, {.degree = 3});
   Deformer exact(s.vertices, s.controls, {.degree = 3, .double_coefficients = true});
   // Rows of two or more entries keep coefficients: plain ones (no weighted neighbour) one set an
-  // entry, 20 bytes against 40; rows with one weighted neighbour four, 68 bytes against 136.
+  // entry, 20 bytes against 40; rows with one weighted neighbour two, 36 bytes against 72.
   const int weighted[2] = {single.node_of_control(100), single.node_of_control(150)};
   std::size_t plain = 0, one_weighted = 0;
   for (std::size_t x = 0; x < s.vertices.size(); ++x) {
@@ -170,7 +170,7 @@ TEST(Precision, SingleCoefficientsHalveTheFrozenBytes) {
   }
   ASSERT_GT(one_weighted, 0u);
   const double saved = static_cast<double>(exact.frozen_bytes()) - static_cast<double>(single.frozen_bytes());
-  EXPECT_EQ(saved, 20.0 * plain + 68.0 * one_weighted);
+  EXPECT_EQ(saved, 20.0 * plain + 36.0 * one_weighted);
 }
 
 }  // namespace
