@@ -66,8 +66,6 @@ std::uint64_t morton(const glm::dvec3& p, const Box3& box) {
   return code;
 }
 
-}  // namespace
-
 /// The mesh's rest vertices in the order the rows keep them: a Morton order, so that the vertices
 /// of a block (and of an edit's region) are near one another in space. A vertex's place in it is
 /// its slot. Shared between a deformer's successive freezes.
@@ -94,6 +92,8 @@ struct VertexOrder {
     return rest.capacity() * sizeof(glm::dvec3) + (vertex.capacity() + slot.capacity()) * sizeof(int);
   }
 };
+
+}  // namespace
 
 /// Everything a freeze produces. Built whole into a new object and swapped in, so a failed
 /// (re)freeze leaves the deformer as it was.
