@@ -202,8 +202,11 @@ TEST_P(HandFamily, RiggedFromTheFilesSkeleton) {
   options.tips = from_file.tips;
   EXPECT_EQ(options.tips.size(), 5u);
   const Rig rig = autorig(from_file.mesh, from_file.skeleton, file, options);
-  for (const Joint& j : rig.skeleton.joints())  // the file's names kept for the export
-    if (j.name.find("_cmc") == std::string::npos || j.name == "thumb_cmc") EXPECT_EQ(j.source_name, testing::webxr_name(j.name)) << j.name;
+  for (const Joint& j : rig.skeleton.joints()) {  // the file's names kept for the export
+    if (j.name.find("_cmc") == std::string::npos || j.name == "thumb_cmc") {
+      EXPECT_EQ(j.source_name, testing::webxr_name(j.name)) << j.name;
+    }
+  }
   check_rig_mesh(rig, from_file.mesh, "rig");
   expect_poses(rig, from_file.mesh, from_file.left, h.name + " (file's skeleton)");
 }
