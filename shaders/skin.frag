@@ -9,6 +9,7 @@ noperspective in vec3 v_edge_distance;
 flat in float v_triangle_size;
 #endif
 
+uniform mat4 u_projection;
 uniform vec3 u_albedo;        // linear
 uniform bool u_heat;
 uniform bool u_textured;
@@ -32,7 +33,7 @@ vec3 heat_ramp(float t) {
 void main() {
   vec3 n = normalize(v_view_normal);
   if (!gl_FrontFacing) n = -n;
-  vec3 v = normalize(-v_view_position);
+  vec3 v = u_projection[3][3] > 0.5 ? vec3(0.0, 0.0, 1.0) : normalize(-v_view_position);  // parallel: along the view
 
   vec3 color;
   if (u_heat) {

@@ -48,10 +48,10 @@ void RenderTarget::bind() const {
   gl_.Viewport(0, 0, width_, height_);
 }
 
-void RenderTarget::resolve() const {
+void RenderTarget::resolve(int x0, int y0, int x1, int y1) const {
   gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, multisampled_.id());
   gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolved_.id());
-  gl_.BlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  gl_.BlitFramebuffer(x0, y0, x1, y1, x0, y0, x1, y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
 }
 
 Image RenderTarget::read() const {
@@ -70,7 +70,9 @@ Image RenderTarget::read() const {
 void RenderTarget::blit_to_default(int width, int height) const {
   gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, resolved_.id());
   gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-  gl_.BlitFramebuffer(0, 0, width_, height_, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_LINEAR);
+  // Nearest when the sizes agree: a plain copy (cheaper on a CPU rasteriser), the same pixels.
+  const GLenum filter = width == width_ && height == height_ ? GL_NEAREST : GL_LINEAR;
+  gl_.BlitFramebuffer(0, 0, width_, height_, 0, 0, width, height, GL_COLOR_BUFFER_BIT, filter);
 }
 
 }  // namespace handrig::render

@@ -18,8 +18,10 @@ class RenderTarget {
   void resize(int width, int height);
   /// Binds the multisampled framebuffer for drawing and sets the viewport to all of it.
   void bind() const;
-  /// Resolves the samples into the single-sample framebuffer.
-  void resolve() const;
+  /// Resolves the samples into the single-sample framebuffer: all of them, or the pixels
+  /// [x0, x1) x [y0, y1) (GL's rows, from the bottom).
+  void resolve() const { resolve(0, 0, width_, height_); }
+  void resolve(int x0, int y0, int x1, int y1) const;
   /// The resolved pixels, row 0 at the top.
   Image read() const;
   /// Copies the resolved pixels into the default framebuffer (a window's back buffer) of size

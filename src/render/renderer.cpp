@@ -5,11 +5,13 @@
 #include <glad/gl.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <optional>
 
 #include "dffd/box3.h"
 #include "render/closed_surface.h"
+#include "render/damage_rect.h"
 #include "render/frame_key.h"
 #include "render/instanced_tubes.h"
 #include "render/overlay_instances.h"
@@ -17,6 +19,7 @@
 #include "render/render_target.h"
 #include "render/shader_program.h"
 #include "render/skin_buffers.h"
+#include "render/skin_chunks.h"
 #include "render/sphere_impostors.h"
 #include "render/vertex_normals.h"
 
@@ -39,6 +42,82 @@ struct Matrices {
   glm::mat4 view, projection;  ///< the camera's matrices in the floats GL takes
   int width, height;
 };
+
+/// Where the grid lies and how large it is (its shader's uniforms), from the scene's extent.
+struct GridPlacement {
+  float center_x = 0, center_z = 0, half_extent = 0, height = 0, spacing = 0;
+  friend bool operator==(const GridPlacement&, const GridPlacement&) = default;
+};
+
+GridPlacement grid_placement(const Scene& scene, const view::Camera& camera) {
+  Box3 box;
+  if (scene.grid.box) {
+    box.extend((*scene.grid.box)[0]), box.extend((*scene.grid.box)[1]);
+  } else {
+    for (const auto& p : scene.skin.positions) box.extend(p);
+    for (const auto& s : scene.spheres) box.extend(s.center);
+    for (const auto& j : scene.skeleton.joints) box.extend(j);
+  }
+  if (box.empty()) box.extend(camera.target);
+  const double size = std::max(box.diagonal(), 1.0);
+  const double spacing = scene.grid.spacing > 0 ? scene.grid.spacing : 1.0;
+  return {static_cast<float>(std::round(box.center().x / spacing) * spacing),
+          static_cast<float>(std::round(box.center().z / spacing) * spacing),
+          static_cast<float>(std::ceil(2.5 * size / spacing) * spacing),
+          static_cast<float>(scene.grid.height.value_or(box.lo.y - 0.02 * size)), static_cast<float>(spacing)};
+}
+
+/// Everything but the skin's positions and the overlays' instances is as in the last frame.
+bool only_moved(const FrameKey& next, const FrameKey& last) {
+  return next.width == last.width && next.height == last.height && next.view == last.view &&
+         next.projection == last.projection && next.display == last.display && next.grid == last.grid &&
+         next.has_skin == last.has_skin && next.topology_version == last.topology_version &&
+         next.vertex_count == last.vertex_count && next.triangle_count == last.triangle_count &&
+         next.heat_count == last.heat_count && next.texture == last.texture &&
+         next.overlays.spheres.size() == last.overlays.spheres.size() &&
+         next.overlays.tubes.size() == last.overlays.tubes.size();
+}
+
+/// The instances that differ between two frames of equal counts, where they were and where they are.
+void add_moved_overlays(const OverlayInstances& next, const OverlayInstances& last, DamageRect& damage) {
+  const auto sphere = [&](const SphereInstance& s) {
+    const float extent = s.color_marks[3] >= 2 ? s.center_radius[3] * kRingOuter : s.center_radius[3];
+    damage.add_cube({s.center_radius[0], s.center_radius[1], s.center_radius[2]}, extent);
+  };
+  for (std::size_t i = 0; i < next.spheres.size() && !damage.all(); ++i)
+    if (!(next.spheres[i] == last.spheres[i])) sphere(next.spheres[i]), sphere(last.spheres[i]);
+  const auto tube = [&](const TubeInstance& t) {
+    const float r = std::max(t.from_radius[3], t.to_radius[3]);
+    damage.add_cube({t.from_radius[0], t.from_radius[1], t.from_radius[2]}, r);
+    damage.add_cube({t.to_radius[0], t.to_radius[1], t.to_radius[2]}, r);
+  };
+  for (std::size_t i = 0; i < next.tubes.size() && !damage.all(); ++i)
+    if (!(next.tubes[i] == last.tubes[i])) tube(next.tubes[i]), tube(last.tubes[i]);
+}
+
+/// The instances of `all` whose image (grown by `margin` pixels) meets `rect`, in their order.
+void instances_meeting(const OverlayInstances& all, const glm::mat4& view_projection, int width, int height,
+                       const PixelRect& rect, int margin, OverlayInstances& out) {
+  out.spheres.clear();
+  out.tubes.clear();
+  for (const SphereInstance& s : all.spheres) {
+    DamageRect box(view_projection, width, height);
+    const float extent = s.color_marks[3] >= 2 ? s.center_radius[3] * kRingOuter : s.center_radius[3];
+    box.add_cube({s.center_radius[0], s.center_radius[1], s.center_radius[2]}, extent);
+    if (meet(box.rect(margin), rect)) out.spheres.push_back(s);
+  }
+  for (const TubeInstance& t : all.tubes) {
+    DamageRect box(view_projection, width, height);
+    const float r = std::max(t.from_radius[3], t.to_radius[3]);
+    box.add_cube({t.from_radius[0], t.from_radius[1], t.from_radius[2]}, r);
+    box.add_cube({t.to_radius[0], t.to_radius[1], t.to_radius[2]}, r);
+    if (meet(box.rect(margin), rect)) out.tubes.push_back(t);
+  }
+}
+
+using Runs = std::vector<std::pair<std::size_t, std::size_t>>;
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point from) { return std::chrono::duration<double, std::milli>(Clock::now() - from).count(); }
 
 }  // namespace
 
@@ -66,12 +145,15 @@ struct Renderer::Gpu {
         empty_vao(gl) {}
 
   /// Sends the skin's triangles, positions + normals and heat to the GPU, each only if changed.
-  void upload(const Skin& skin, UploadCounts& counts) {
+  /// Adds to `damage` the skin's triangles whose corners moved or whose normals were recomputed,
+  /// where they were drawn and where they are now; a new topology or heat damages everything.
+  void upload(const Skin& skin, UploadCounts& counts, DamageRect& damage) {
     const bool topology_changed = skin.topology_version == 0 || uploaded.topology != skin.topology_version ||
                                   uploaded.vertex_count != skin.positions.size() ||
                                   uploaded.triangle_count != skin.triangles.size();
     if (topology_changed) {
-      this->skin.set_topology(skin.triangles, skin.positions.size());
+      chunks.build(skin.positions, skin.triangles);
+      this->skin.set_topology(chunks.ordered(), skin.positions.size());
       cull_skin = is_closed_outward(skin.positions, skin.triangles);
       uploaded.topology = skin.topology_version;
       uploaded.vertex_count = skin.positions.size();
@@ -79,16 +161,60 @@ struct Renderer::Gpu {
       this->skin.update_uvs(skin.uvs.size() == skin.positions.size() ? std::span<const std::array<float, 2>>(skin.uvs)
                                                                      : std::span<const std::array<float, 2>>());
       ++counts.topology;
+      damage.add_all();
     }
     if (topology_changed || skin.positions_version == 0 || uploaded.positions != skin.positions_version) {
-      this->skin.update_positions(skin.positions, normals.update(skin.positions, skin.triangles, topology_changed));
+      Clock::time_point t = Clock::now();
+      const auto vertex_normals = normals.update(skin.positions, skin.triangles, topology_changed);
+      times.normals += ms_since(t);
+      t = Clock::now();
+      add_skin_damage(skin, damage);
+      this->skin.update_positions(skin.positions, vertex_normals);
       uploaded.positions = skin.positions_version;
       ++counts.positions;
       const bool heat_usable = skin.heat.size() == skin.positions.size();
       this->skin.update_heat(heat_usable ? std::span<const float>(skin.heat) : std::span<const float>());
+      if (heat_usable && skin.heat != drawn_heat) damage.add_all();
+      drawn_heat.assign(skin.heat.begin(), skin.heat.end());
       ++counts.heat;
+      times.upload += ms_since(t);
     }
-    if (skin.texture && skin.texture != texture_image) upload_texture(skin.texture);
+    if (skin.texture && skin.texture != texture_image) upload_texture(skin.texture), damage.add_all();
+  }
+
+  /// After normals.update(): the triangles whose corners moved or whose normals changed (those
+  /// with a corner in a moved vertex's triangles), their corners where they were and are now.
+  void add_skin_damage(const Skin& skin, DamageRect& damage) {
+    const std::size_t V = skin.positions.size();
+    if (drawn_positions.size() != V) {
+      if (V > 0) damage.add_all();
+      drawn_positions.assign(skin.positions.begin(), skin.positions.end());
+      corner_mark.assign(V, 0);
+      return;
+    }
+    // Marks: 1 moved, 2 a corner of a moved vertex's triangle (its normal changed), 3 damaged.
+    const auto mark_corners = [&](std::vector<std::uint32_t>& from, std::uint8_t mark, std::vector<std::uint32_t>& to) {
+      for (const std::uint32_t v : from)
+        for (const std::uint32_t f : normals.triangles_of(v))
+          for (const int k : skin.triangles[f])
+            if (corner_mark[k] < mark) corner_mark[k] = mark, to.push_back(static_cast<std::uint32_t>(k));
+    };
+    moved.clear();
+    for (std::uint32_t v = 0; v < V; ++v)
+      if (skin.positions[v] != drawn_positions[v]) moved.push_back(v), corner_mark[v] = 1;
+    if (moved.empty()) return;
+    renormed.clear();
+    mark_corners(moved, 2, renormed);
+    corners.clear();
+    mark_corners(renormed, 3, corners);
+    for (const std::uint32_t k : corners) {
+      damage.add_point(glm::vec3(drawn_positions[k]));
+      drawn_positions[k] = skin.positions[k];
+      damage.add_point(glm::vec3(drawn_positions[k]));
+      corner_mark[k] = 0;
+    }
+    for (const std::uint32_t k : renormed) corner_mark[k] = 0;
+    for (const std::uint32_t k : moved) corner_mark[k] = 0;  // one in no triangle
   }
 
   /// The base-colour texture, with mipmaps; the image is held so that its address stays its own.
@@ -106,10 +232,12 @@ struct Renderer::Gpu {
   }
 
   /// Default state (another user of the context, e.g. ImGui, may have changed it), cleared target.
-  void begin(int width, int height) {
-    target.resize(width, height);
+  /// Only the pixels of `scissor` are cleared and drawn.
+  void begin(int width, int height, const PixelRect& scissor) {
     target.bind();
-    gl.Disable(GL_SCISSOR_TEST);
+    const bool all = scissor.x0 == 0 && scissor.y0 == 0 && scissor.x1 == width && scissor.y1 == height;
+    if (all) gl.Disable(GL_SCISSOR_TEST);
+    else gl.Enable(GL_SCISSOR_TEST), gl.Scissor(scissor.x0, scissor.y0, scissor.x1 - scissor.x0, scissor.y1 - scissor.y0);
     gl.Disable(GL_STENCIL_TEST);
     gl.Disable(GL_CULL_FACE);
     gl.Disable(GL_BLEND);
@@ -137,7 +265,7 @@ struct Renderer::Gpu {
   /// The skin, opaque (alpha 1) or translucent in x-ray (blended, front faces only, no depth write).
   /// Opaque, a closed outward skin's back faces are culled: hidden anyway, they would cost as much
   /// as the front ones.
-  void draw_skin(const Scene& scene, const Matrices& m, float alpha) {
+  void draw_skin(const Scene& scene, const Matrices& m, float alpha, const Runs* runs) {
     const bool translucent = alpha < 1;
     if (translucent || cull_skin) {
       gl.Enable(GL_CULL_FACE);
@@ -165,7 +293,8 @@ struct Renderer::Gpu {
     program.set("u_wireframe", scene.display.wireframe ? 1 : 0);
     program.set("u_wire_color", srgb(palette::wire));
     program.set("u_alpha", alpha);
-    skin.draw();
+    if (runs) skin.draw(*runs);
+    else skin.draw();
     gl.BindTexture(GL_TEXTURE_2D, 0);
     gl.Disable(GL_CULL_FACE);
     if (translucent) {
@@ -192,25 +321,17 @@ struct Renderer::Gpu {
   }
 
   /// The grid, blended over what is drawn, centred under the scene and sized to it.
-  void draw_grid(const Scene& scene, const view::Camera& camera, const Matrices& m) {
-    Box3 box;
-    for (const auto& p : scene.skin.positions) box.extend(p);
-    for (const auto& s : scene.spheres) box.extend(s.center);
-    for (const auto& j : scene.skeleton.joints) box.extend(j);
-    if (box.empty()) box.extend(camera.target);
-    const double size = std::max(box.diagonal(), 1.0);
-    const double spacing = scene.grid.spacing > 0 ? scene.grid.spacing : 1.0;
+  void draw_grid(const GridPlacement& place, const Matrices& m) {
     gl.Enable(GL_BLEND);
     gl.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
     gl.DepthMask(GL_FALSE);
     grid_program.use();
     grid_program.set("u_view", m.view);
     grid_program.set("u_projection", m.projection);
-    grid_program.set("u_center", static_cast<float>(std::round(box.center().x / spacing) * spacing),
-                     static_cast<float>(std::round(box.center().z / spacing) * spacing));
-    grid_program.set("u_half_extent", static_cast<float>(std::ceil(2.5 * size / spacing) * spacing));
-    grid_program.set("u_height", static_cast<float>(scene.grid.height.value_or(box.lo.y - 0.02 * size)));
-    grid_program.set("u_spacing", static_cast<float>(spacing));
+    grid_program.set("u_center", place.center_x, place.center_z);
+    grid_program.set("u_half_extent", place.half_extent);
+    grid_program.set("u_height", place.height);
+    grid_program.set("u_spacing", place.spacing);
     grid_program.set("u_line_color", srgb(palette::grid_line));
     gl.BindVertexArray(empty_vao.id());
     gl.DrawArrays(GL_TRIANGLE_STRIP, 0, 4);
@@ -229,6 +350,15 @@ struct Renderer::Gpu {
   GlVertexArray empty_vao;  ///< core profile draws need a bound VAO even without attributes
   Uploaded uploaded;
   IncrementalNormals normals;  ///< of the uploaded skin, recomputed where it moved
+  SkinChunks chunks;           ///< the uploaded skin's triangles in chunks
+  OverlayInstances culled;     ///< scratch: the overlays meeting a partial frame's pixels
+  std::vector<glm::dvec3> drawn_positions;  ///< the uploaded skin's positions
+  std::vector<float> drawn_heat;           ///< and its heat values
+  std::vector<std::uint32_t> moved, renormed, corners;  ///< scratch: vertices moved, renormalised, of damaged triangles
+  std::vector<std::uint8_t> corner_mark;   ///< scratch, per vertex
+  GridPlacement grid, last_grid;           ///< of the frame being drawn, of the last one
+  DrawTimes times;
+  bool timing = false;
   bool cull_skin = false;  ///< the uploaded skin is closed and faces outwards
   FrameKey next, last;  ///< the frame being drawn, the last one drawn (valid when `drawn`)
   bool drawn = false;
@@ -254,29 +384,61 @@ bool Renderer::draw_frame(const Scene& scene, const view::Camera& camera, int wi
                    width, height};
   make_frame_key(scene, m.view, m.projection, width, height, g.next);
   if (!always && g.drawn && same_picture(g.next, g.last)) return false;
+  g.times = {};
+  const GladGLContext& gl = g.gl;
+  g.target.resize(width, height);  // throws for a size the driver cannot draw
+  if (g.timing) gl.Finish();
+  // Only what moved is redrawn when nothing else changed (the window's frames while a joint or a
+  // point is dragged); draw() always draws everything.
+  DamageRect damage(m.projection * m.view, width, height);
+  g.grid = grid_placement(scene, camera);
+  if (always || !g.drawn || !only_moved(g.next, g.last) || !(g.grid == g.last_grid)) damage.add_all();
+  else add_moved_overlays(g.next.overlays, g.last.overlays, damage);
   g.drawn = false;
   const bool has_skin = g.next.has_skin;
-  if (has_skin) g.upload(scene.skin, uploads_);
-  g.begin(width, height);
-
-  if (scene.display.background_gradient) g.draw_background();
-  const bool xray = scene.display.xray;
-  if (has_skin && !xray) g.draw_skin(scene, m, 1.0f);
-  if (scene.display.overlays) g.draw_overlays(g.next.overlays, m);
-  if (scene.display.grid) g.draw_grid(scene, camera, m);
-  if (has_skin && xray) g.draw_skin(scene, m, kXrayAlpha);
-
-  const GladGLContext& gl = g.gl;
-  gl.BindVertexArray(0);
-  gl.UseProgram(0);
-  g.target.resolve();
+  if (has_skin) g.upload(scene.skin, uploads_, damage);
+  if (g.timing) {
+    const Clock::time_point t = Clock::now();
+    gl.Finish();
+    g.times.upload += ms_since(t);
+  }
+  // 2 pixels beyond the bounds: the anti-aliased fringe of silhouettes and sphere impostors.
+  const PixelRect rect = damage.rect(2);
+  g.times.drawn_fraction = static_cast<double>(rect.area()) / (static_cast<double>(width) * height);
+  const Clock::time_point draw_start = Clock::now();
+  if (!rect.empty()) {
+    // A partial frame sends only the skin's chunks and the overlays that can reach its pixels:
+    // the others have none there, so the pixels are those of a full frame.
+    const bool partial = !damage.all();
+    Runs runs;
+    if (partial && has_skin) runs = g.chunks.runs_meeting(scene.skin.positions, m.projection * m.view, width, height, rect, 2);
+    if (partial) instances_meeting(g.next.overlays, m.projection * m.view, width, height, rect, 2, g.culled);
+    const Runs* skin_runs = partial ? &runs : nullptr;
+    g.begin(width, height, rect);
+    if (scene.display.background_gradient) g.draw_background();
+    const bool xray = scene.display.xray;
+    if (has_skin && !xray) g.draw_skin(scene, m, 1.0f, skin_runs);
+    if (scene.display.overlays) g.draw_overlays(partial ? g.culled : g.next.overlays, m);
+    if (scene.display.grid) g.draw_grid(g.grid, m);
+    if (has_skin && xray) g.draw_skin(scene, m, kXrayAlpha, skin_runs);
+    gl.BindVertexArray(0);
+    gl.UseProgram(0);
+    g.target.resolve(rect.x0, rect.y0, rect.x1, rect.y1);
+    gl.Disable(GL_SCISSOR_TEST);
+  }
   if (const GLenum error = gl.GetError(); error != GL_NO_ERROR)
     throw GlError("OpenGL error " + std::to_string(error) + " while drawing the frame");
+  if (g.timing) gl.Finish(), g.times.draw = ms_since(draw_start);
   std::swap(g.next, g.last);
+  g.last_grid = g.grid;
   g.drawn = true;
   ++frames_drawn_;
   return true;
 }
+
+void Renderer::set_timing(bool on) { gpu_->timing = on; }
+
+const DrawTimes& Renderer::times() const { return gpu_->times; }
 
 Image Renderer::capture() const { return gpu_->target.read(); }
 

@@ -18,6 +18,14 @@ struct UploadCounts {
   int heat = 0;       ///< heat map uploads
 };
 
+/// What the last frame drawn cost, milliseconds, with set_timing(true) (glFinish before each stamp):
+/// `normals` the skin's normals (recomputed where it moved), `upload` sending positions, normals
+/// and heat (and what else the GPU still had to do before the frame), `draw` the drawing and the
+/// resolve; `drawn_fraction` the part of the target's pixels redrawn (1: all of it).
+struct DrawTimes {
+  double normals = 0, upload = 0, draw = 0, drawn_fraction = 0;
+};
+
 class Renderer {
  public:
   /// Compiles the shaders and creates the GPU objects in `context`, which must be current now and
@@ -35,7 +43,10 @@ class Renderer {
   /// As draw(), unless the frame would be the last one again: the same size, camera, display and
   /// grid, the skin's versions known (non-zero) and unchanged, the same overlays. Then nothing is
   /// drawn and the last frame stands (capture() and present() give it). Returns whether it drew.
-  /// For a window that redraws on every event, most of which change nothing in the scene.
+  /// For a window that redraws on every event, most of which change nothing in the scene. When
+  /// only skin positions and overlay instances changed (a drag), only the rectangle of pixels
+  /// bounding what moved, before and after, is redrawn (DamageRect): every layer in it, so the
+  /// picture is the one draw() would give.
   bool draw_if_changed(const Scene& scene, const view::Camera& camera, int width, int height);
   /// The last frame drawn, RGBA8, row 0 at the top; alpha is 255.
   Image capture() const;
@@ -43,6 +54,9 @@ class Renderer {
   void present(int width, int height) const;
   /// Waits until the GPU has finished every command issued so far (for timing frames).
   void finish() const;
+  /// Times the parts of each frame drawn from now on (times()); costs a glFinish per part.
+  void set_timing(bool on);
+  const DrawTimes& times() const;
 
   const UploadCounts& uploads() const { return uploads_; }
   /// Frames drawn (draw() and draw_if_changed() that drew), for tests of "only what changed".

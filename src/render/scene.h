@@ -76,6 +76,10 @@ struct Cage {
 struct Grid {
   std::optional<double> height;  ///< cm; nullopt: just below the skin's lowest point
   double spacing = 1;            ///< between minor lines, cm; every fifth line is major
+  /// The box (lo, hi corners, cm) the grid is centred and sized under; nullopt: the box of the
+  /// skin, spheres and joints drawn. A fixed box (the rest shape's) keeps the grid still while
+  /// the hand is posed.
+  std::optional<std::array<glm::dvec3, 2>> box;
   friend bool operator==(const Grid&, const Grid&) = default;
 };
 

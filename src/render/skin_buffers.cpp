@@ -1,5 +1,6 @@
 #include "render/skin_buffers.h"
 
+#include <cstdint>
 #include <vector>
 
 namespace handrig::render {
@@ -75,6 +76,19 @@ void SkinBuffers::draw() const {
   if (index_count_ == 0) return;
   gl_.BindVertexArray(vao_.id());
   gl_.DrawElements(GL_TRIANGLES, index_count_, GL_UNSIGNED_INT, nullptr);
+  gl_.BindVertexArray(0);
+}
+
+}  // namespace handrig::render
+
+namespace handrig::render {
+
+void SkinBuffers::draw(std::span<const std::pair<std::size_t, std::size_t>> runs) const {
+  if (index_count_ == 0 || runs.empty()) return;
+  gl_.BindVertexArray(vao_.id());
+  for (const auto& [first, count] : runs)
+    gl_.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(count * 3), GL_UNSIGNED_INT,
+                     reinterpret_cast<const void*>(static_cast<std::uintptr_t>(first * 3 * sizeof(std::uint32_t))));
   gl_.BindVertexArray(0);
 }
 

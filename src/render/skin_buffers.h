@@ -4,6 +4,7 @@
 // 1 normal, 2 heat (constant 0 when there is no heat map), 3 uv (constant (0, 0) when none).
 #include <array>
 #include <span>
+#include <utility>
 
 #include <glad/gl.h>
 
@@ -25,8 +26,9 @@ class SkinBuffers {
   void update_heat(std::span<const float> heat);
   /// Uploads V texture coordinates, or turns the uv attribute off (constant (0, 0)) when empty.
   void update_uvs(std::span<const std::array<float, 2>> uvs);
-  /// Draws the triangles (the program must be in use).
+  /// Draws the triangles (the program must be in use): all, or the runs [first, first + count).
   void draw() const;
+  void draw(std::span<const std::pair<std::size_t, std::size_t>> runs) const;
 
   std::size_t vertex_count() const { return vertex_count_; }
 

@@ -32,6 +32,10 @@ class IncrementalNormals {
                                                bool topology_changed = false);
   /// Vertices whose normal the last update() recomputed.
   std::size_t recomputed() const { return recomputed_; }
+  /// The triangles of vertex `v` (ascending), as of the last update().
+  std::span<const std::uint32_t> triangles_of(std::uint32_t v) const {
+    return std::span<const std::uint32_t>(faces_of_).subspan(first_face_[v], first_face_[v + 1] - first_face_[v]);
+  }
 
  private:
   std::vector<glm::dvec3> previous_;

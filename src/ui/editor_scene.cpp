@@ -112,9 +112,14 @@ const render::Scene& EditorScene::build(const editor::EditorState& state, const 
     frame.point_weights = {};
   }
   const RigSelection selection{state.selection.points, state.selection.wrinkle, state.selection.joint};
-  const OverlaySizes sizes = OverlaySizes::for_diagonal(view::bounds_of(state.mesh().positions).diagonal());
+  const Box3 rest_box = view::bounds_of(state.mesh().positions);
+  const OverlaySizes sizes = OverlaySizes::for_diagonal(rest_box.diagonal());
   scene_.display.grid = display.grid;
   build_rig_scene(rig, state.mesh(), frame, selection, layers, sizes, scene_);
+  // Under the rest shape: the grid stays still while the hand is posed (and a drag redraws only
+  // the pixels it changes).
+  if (!rest_box.empty()) scene_.grid.box = std::array<glm::dvec3, 2>{rest_box.lo, rest_box.hi};
+  else scene_.grid.box.reset();
   scene_.skin.texture = display.texture ? texture_of(state) : nullptr;
   return scene_;
 }

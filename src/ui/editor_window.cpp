@@ -13,7 +13,6 @@
 
 #include "render/glfw_window.h"
 #include "render/renderer.h"
-#include "render/vertex_normals.h"
 #include "ui/editor_scene.h"
 #include "ui/glfw_input.h"
 #include "ui/hotkeys.h"
@@ -31,7 +30,7 @@ using Clock = std::chrono::steady_clock;
 
 constexpr int kFramesAfterEvent = 3;  // ImGui settles hover and popups over a few frames
 constexpr double kIdleWaitSeconds = 0.5;
-constexpr int kDragDownscale = 2;  // per axis, while something is dragged
+constexpr int kDragDownscale = 2;  // per axis, while the camera moves
 
 /// Runs `step`; an exception becomes the error modal. Returns false when one was thrown.
 template <typename Step>
@@ -195,20 +194,23 @@ void EditorWindow::frame(Workspace& workspace, FrameBreakdown* breakdown) {
   guarded(workspace, [&] {
     Clock::time_point t = Clock::now();
     const render::Scene& scene = p.scene.build(workspace.state(), workspace.display);
-    if (breakdown) breakdown->scene = since(t), t = Clock::now();
-    // Hovering and panel work change nothing in the scene: the last 3D frame stands. While the
-    // view or the rig is dragged, a quarter of the pixels (the CPU rasteriser's cost is per pixel),
-    // scaled up by present(); the frame after the drag is full size again (the size is in the key).
-    const int scale = p.viewport.moving() ? kDragDownscale : 1;
-    p.renderer.draw_if_changed(scene, workspace.state().view.camera, std::max(1, width / scale), std::max(1, height / scale));
+    if (breakdown) breakdown->scene = since(t);
+    // Hovering and panel work change nothing in the scene: the last 3D frame stands; a dragged
+    // joint or point redraws only the pixels it changes (Renderer::draw_if_changed). While the
+    // camera moves every pixel changes: a quarter of them (the CPU rasteriser's cost is per pixel),
+    // scaled up by present(); the frame after is full size again (the size is in the key).
+    const int scale = p.viewport.camera_moving() ? kDragDownscale : 1;
+    p.renderer.set_timing(breakdown != nullptr);
+    const bool drew = p.renderer.draw_if_changed(scene, workspace.state().view.camera, std::max(1, width / scale),
+                                                 std::max(1, height / scale));
+    if (breakdown && drew) {
+      const render::DrawTimes& times = p.renderer.times();
+      breakdown->normals = times.normals, breakdown->upload = times.upload, breakdown->draw = times.draw;
+      breakdown->drawn_fraction = times.drawn_fraction;
+    }
+    t = Clock::now();
     p.renderer.present(width, height);
-    if (!breakdown) return;
-    breakdown->render = since(t), t = Clock::now();
-    const auto normals = render::area_weighted_normals(scene.skin.positions, scene.skin.triangles);
-    breakdown->normals = since(t), t = Clock::now();
-    p.renderer.draw(scene, workspace.state().view.camera, std::max(1, width / scale), std::max(1, height / scale));
-    breakdown->draw = since(t);
-    (void)normals;
+    if (breakdown) breakdown->present = since(t);
   });
   const Clock::time_point ui_start = Clock::now();
   p.imgui.render();
@@ -233,7 +235,7 @@ void EditorWindow::frame(Workspace& workspace, FrameBreakdown* breakdown) {
   }
   const Clock::time_point end = Clock::now();
   p.stats.frame_ms = std::chrono::duration<double, std::milli>(end - start).count();
-  if (breakdown) breakdown->total = p.stats.frame_ms - breakdown->normals - breakdown->draw;  // without the extra work
+  if (breakdown) breakdown->total = p.stats.frame_ms;
   p.recent_frames.push_back(end);
   while (end - p.recent_frames.front() > std::chrono::seconds(1)) p.recent_frames.pop_front();
   p.stats.fps = static_cast<double>(p.recent_frames.size());

@@ -16,13 +16,13 @@ struct EditorWindowOptions {
 };
 
 /// What one frame of the window cost, milliseconds, each part finished on the GPU (glFinish)
-/// before its stamp: `scene` building the render::Scene from the state, `render` the renderer's
-/// draw with its uploads (skin normals recomputed, positions and normals sent) and present,
-/// `normals` the skin's normals computed again alone, `draw` the same frame drawn again with
-/// nothing to upload, `ui` the panels and ImGui's drawing, `swap` the buffer swap, `total` all
-/// of the frame. Upload is about render - normals - draw.
+/// before its stamp: `scene` building the render::Scene from the state; the renderer's `normals`
+/// (recomputed where the skin moved), `upload` (positions, normals, heat) and `draw` (the 3D view,
+/// only the pixels that changed: `drawn_fraction` of them), `present` copying it into the window,
+/// `ui` the panels and ImGui's drawing, `swap` the buffer swap, `total` all of the frame.
 struct FrameBreakdown {
-  double scene = 0, render = 0, normals = 0, draw = 0, ui = 0, swap = 0, total = 0;
+  double scene = 0, normals = 0, upload = 0, draw = 0, present = 0, ui = 0, swap = 0, total = 0;
+  double drawn_fraction = 0;
 };
 
 class EditorWindow {

@@ -35,6 +35,8 @@ class ViewportController {
   }
   /// A drag that moves the picture is in progress: orbit, pan, dolly, or points, a joint or a
   /// joint centre being dragged.
+  /// The camera is being turned, panned or dollied (every pixel changes each frame).
+  bool camera_moving() const { return gesture_ == Gesture::orbit || gesture_ == Gesture::pan || gesture_ == Gesture::dolly; }
   bool moving() const {
     return gesture_ == Gesture::orbit || gesture_ == Gesture::pan || gesture_ == Gesture::dolly ||
            gesture_ == Gesture::move_points || gesture_ == Gesture::pose_joint || gesture_ == Gesture::move_joint ||

@@ -205,21 +205,29 @@ void Workspace::answer_confirmation(bool yes) {
 }
 
 void Workspace::autorig_now() {
-  replace_in_background("auto-rig", "placing control points", [](editor::RigDocument d) { return editor::autorigged(std::move(d)); });
+  replace_in_background("auto-rig", "placing control points", [](editor::RigDocument d, const Report& report) {
+    AutorigOptions options;
+    options.progress = report;  // the auto-rig's own stages ("wrinkle lines", ...) in the progress modal
+    return editor::autorigged(std::move(d), std::nullopt, options);
+  });
 }
 
 void Workspace::morph(MorphParameters parameters) {
-  replace_in_background("morph", "moving the control points and the skin", [parameters = std::move(parameters)](editor::RigDocument d) {
+  replace_in_background("morph", "moving the control points and the skin", [parameters = std::move(parameters)](editor::RigDocument d, const Report&) {
     return editor::morphed(std::move(d), parameters);
   });
 }
 
 void Workspace::replace_in_background(std::string name, std::string stage,
-                                      std::function<editor::RigDocument(editor::RigDocument)> make) {
+                                      std::function<editor::RigDocument(editor::RigDocument, const Report&)> make) {
   const int threads = options_.threads;
   start_work(name, [document = state().document(), name, stage, make = std::move(make), threads](WorkProgress& progress) mutable -> Action {
     progress.set(stage, 0.1);
-    auto prepared = frozen(make(std::move(document)), threads, progress, 0.4);
+    // `make`'s progress (0 to 1) moves the bar from 0.1 to 0.4, its stage named after `stage`.
+    const Report report = [&progress, &stage](double done, const std::string& what) {
+      progress.set(stage + ": " + what, 0.1 + 0.3 * std::clamp(done, 0.0, 1.0));
+    };
+    auto prepared = frozen(make(std::move(document), report), threads, progress, 0.4);
     return [prepared, name](Workspace& w) { w.edit(editor::replace_document(name, std::move(*prepared)), EditKind::rest); };
   });
 }

@@ -191,9 +191,13 @@ class Workspace {
   void open_now(const std::string& path, bool recover);
   void import_now(const std::string& path);
   void autorig_now();
+  /// What long work says of its progress: the fraction done in [0, 1] and the stage's name.
+  using Report = std::function<void(double, const std::string&)>;
   /// Replaces the document by `make` of a copy of it, computed and frozen on the worker, as the
-  /// undo step `name`; `stage` is the progress shown while `make` runs.
-  void replace_in_background(std::string name, std::string stage, std::function<editor::RigDocument(editor::RigDocument)> make);
+  /// undo step `name`; `stage` is the progress shown while `make` runs, followed by the stage
+  /// `make` reports (when it does) through its second argument.
+  void replace_in_background(std::string name, std::string stage,
+                             std::function<editor::RigDocument(editor::RigDocument, const Report&)> make);
   /// Runs `job` on the worker (BackgroundWork::start), the window's modal showing `title`.
   void start_work(std::string title, BackgroundWork::Job job);
   /// Runs `then` now, or after the unsaved-changes question when the rig is dirty.

@@ -25,10 +25,11 @@ bool have_display() {
 }
 
 struct Sums {
-  double deform = 0, scene = 0, render = 0, normals = 0, draw = 0, ui = 0, swap = 0, total = 0;
+  double deform = 0, scene = 0, normals = 0, upload = 0, draw = 0, present = 0, ui = 0, swap = 0, total = 0, drawn = 0;
   int n = 0;
   void add(double deform_ms, const ui::FrameBreakdown& b) {
-    deform += deform_ms, scene += b.scene, render += b.render, normals += b.normals, draw += b.draw, ui += b.ui, swap += b.swap;
+    deform += deform_ms, scene += b.scene, normals += b.normals, upload += b.upload, draw += b.draw;
+    present += b.present, ui += b.ui, swap += b.swap, drawn += b.drawn_fraction;
     total += deform_ms + b.total;
     ++n;
   }
@@ -37,12 +38,13 @@ struct Sums {
     const auto mean = [&](double v) { return v / n; };
     state.counters["deform_ms"] = mean(deform);
     state.counters["scene_ms"] = mean(scene);
-    state.counters["render_ms"] = mean(render);
     state.counters["normals_ms"] = mean(normals);
+    state.counters["upload_ms"] = mean(upload);
     state.counters["draw_ms"] = mean(draw);
-    state.counters["upload_ms"] = mean(render - normals - draw);
+    state.counters["present_ms"] = mean(present);
     state.counters["ui_ms"] = mean(ui);
     state.counters["swap_ms"] = mean(swap);
+    state.counters["drawn_pct"] = 100 * mean(drawn);
     state.counters["frame_ms"] = mean(total);
     state.counters["fps"] = 1000.0 / mean(total);
   }

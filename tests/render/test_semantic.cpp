@@ -1,7 +1,7 @@
 // Checks that do not trust the goldens: spheres land where their centres project, in their kind's
 // colour; the heat map is hottest at its peak and neutral far from it; the background gradient
 // has its palette colours at the edges; x-ray reveals a sphere hidden inside the skin; bending one
-// finger changes only its own pixels.
+// finger changes only its own pixels; in a parallel projection a sphere is a sharp disc of its radius.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -71,6 +71,42 @@ TEST_F(Semantic, ASphereIsCentredWhereItsCentreProjectsAndWearsItsKindsColour) {
     EXPECT_NEAR(blob.count, kPi * radius_px * radius_px, 0.12 * kPi * radius_px * radius_px) << "sphere " << i;
     const int cx = static_cast<int>(s->pixel.x), cy = static_cast<int>(s->pixel.y);
     EXPECT_TRUE(reads_as(color_at(image, cx, cy), kinds[i])) << "sphere " << i << " at its centre pixel";
+  }
+}
+
+// In a parallel projection every pixel's ray runs along the view direction: a sphere is a disc of
+// its radius in the image's scale wherever it is, with a sharp (one-pixel) anti-aliased edge.
+TEST_F(Semantic, InAParallelProjectionASphereIsASharpDiscOfItsRadius) {
+  Scene empty;
+  empty.display.grid = false;
+  view::Camera cam;
+  cam.distance = 30;
+  cam.yaw_deg = -30;
+  cam.pitch_deg = 15;
+  cam.orthographic = true;
+  const Image base = render(empty, cam, "semantic_ortho_empty");
+  const double half_height = cam.distance * std::tan(cam.fov_y_deg * kPi / 360);
+  const double radius = 0.6, radius_px = radius / half_height * vp.height / 2;
+  const glm::dvec3 centres[] = {{0, 0, 0}, {3.5, 2.0, -1}, {-4.5, -2.5, 6}};
+  for (int i = 0; i < 3; ++i) {
+    Scene scene = empty;
+    scene.spheres.push_back({centres[i], radius, SphereKind::standard});
+    const Image image = render(scene, cam, "semantic_ortho_sphere_" + std::to_string(i));
+    const Blob blob = changed(image, base, 0.02);
+    const auto s = view::project(cam, vp, centres[i]);
+    ASSERT_TRUE(s);
+    EXPECT_NEAR(blob.centroid.x, s->pixel.x, 0.5) << "sphere " << i;
+    EXPECT_NEAR(blob.centroid.y, s->pixel.y, 0.5) << "sphere " << i;
+    // Every pixel of the disc, and at most a one-pixel anti-aliased fringe around it.
+    EXPECT_GE(blob.count, kPi * radius_px * radius_px) << "sphere " << i;
+    EXPECT_LE(blob.count, kPi * (radius_px + 1) * (radius_px + 1)) << "sphere " << i;
+    double farthest = 0;
+    for (int y = 0; y < image.height; ++y)
+      for (int x = 0; x < image.width; ++x)
+        if (color_distance(color_at(image, x, y), color_at(base, x, y)) > 0.02)
+          farthest = std::max(farthest, std::hypot(x + 0.5 - s->pixel.x, y + 0.5 - s->pixel.y));
+    EXPECT_LT(farthest, radius_px + 2.0) << "sphere " << i << ": its edge is blurred";
+    EXPECT_TRUE(reads_as(color_at(image, static_cast<int>(s->pixel.x), static_cast<int>(s->pixel.y)), SphereKind::standard));
   }
 }
 

@@ -24,6 +24,7 @@
 namespace handrig::ui {
 namespace {
 
+using ::testing::Contains;
 using ::testing::HasSubstr;
 using ::testing::Not;
 
@@ -151,6 +152,37 @@ TEST(WorkspaceInput, AutoRigAsksBeforeReplacingTheWrinkles) {
   // The finger's skeleton is not the default hand's: auto-rig fails, and says so.
   EXPECT_THROW(finish_work(w), InputError);
   EXPECT_THAT(w.status(), HasSubstr("auto-rig failed"));
+}
+
+TEST(WorkspaceInput, AutoRigShowsItsOwnStagesInTheProgressWhileItRuns) {
+  editor::EditorOptions options;
+  options.viewport = {400, 400};
+  Workspace w = Workspace::open(std::string(HANDRIG_SOURCE_DIR) + "/assets/hand.rig.json", options);
+  w.autorig();
+  w.answer_confirmation(true);  // it replaces the bundled rig's wrinkles
+  ASSERT_TRUE(w.work().busy());
+  std::vector<WorkProgress::Snapshot> seen;
+  for (int k = 0; k < 60000 && w.work().busy(); ++k) {
+    const WorkProgress::Snapshot now = w.work().progress();
+    if (seen.empty() || now.stage != seen.back().stage) seen.push_back(now);
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  std::vector<std::string> autorig_stages;
+  double last = 0;
+  for (const WorkProgress::Snapshot& s : seen) {
+    EXPECT_GE(s.fraction, last) << s.stage << ": the bar went back";
+    last = s.fraction;
+    if (s.stage.starts_with("placing control points: ")) {
+      autorig_stages.push_back(s.stage);
+      EXPECT_GE(s.fraction, 0.1);
+      EXPECT_LE(s.fraction, 0.4);
+    }
+  }
+  EXPECT_THAT(autorig_stages, Contains(HasSubstr("wrinkle lines"))) << "the auto-rig's stages were not shown";
+  EXPECT_GE(autorig_stages.size(), 3u);
+  finish_work(w);
+  EXPECT_FALSE(w.work().busy());
+  EXPECT_THAT(w.status(), Not(HasSubstr("failed")));
 }
 
 TEST(WorkspaceInput, OpeningADialogChangesTheRedrawStamp) {
