@@ -178,7 +178,8 @@ TEST(WorkspaceInput, AutoRigShowsItsOwnStagesInTheProgressWhileItRuns) {
       EXPECT_LE(s.fraction, 0.4);
     }
   }
-  EXPECT_THAT(autorig_stages, Contains(HasSubstr("wrinkle lines"))) << "the auto-rig's stages were not shown";
+  // Polled, so a short stage may pass unseen; the long ones are seen.
+  EXPECT_THAT(autorig_stages, Contains(HasSubstr("spawned points"))) << "the auto-rig's stages were not shown";
   EXPECT_GE(autorig_stages.size(), 3u);
   finish_work(w);
   EXPECT_FALSE(w.work().busy());
