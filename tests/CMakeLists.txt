@@ -81,8 +81,9 @@ if(ui_test_sources)
   pkg_check_modules(test_imgui REQUIRED IMPORTED_TARGET imgui)  # test_pose_mirror runs the panels headless
   target_link_libraries(test_ui PRIVATE PkgConfig::test_imgui)
   if(XVFB_RUN AND XDOTOOL)
+    # WorkspaceInput needs no display and runs on its own below (its auto-rig of the bundled hand is long).
     add_test(NAME ui.EditorWindowUnderXvfb
-             COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_ui>)
+             COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_ui> --gtest_filter=-WorkspaceInput.*)
     set_tests_properties(ui.EditorWindowUnderXvfb PROPERTIES TIMEOUT 600)
   endif()
   add_test(NAME ui.StartWithoutDisplay COMMAND $<TARGET_FILE:test_ui> --gtest_filter=StartWithoutDisplay.*)
