@@ -503,6 +503,8 @@ FamilyPose curled_fingers_pose() {
 
 FamilyPose tucked_thumb_pose() { return {{"thumb_cmc", {20, 0}}, {"thumb_mcp", {15, 0}}}; }
 
+FamilyPose spread_fingers_pose() { return {{"index_mcp", {0, 12}}, {"ring_mcp", {0, 8}}, {"pinky_mcp", {0, 15}}}; }
+
 FamilyHand posed_family_hand(const std::string& source_dir, int vertices, const FamilyPose& pose, const std::string& name) {
   const Bundled b = bundled(source_dir);
   const Skeleton& s = b.rig.skeleton;
@@ -520,7 +522,10 @@ FamilyHand posed_family_hand(const std::string& source_dir, int vertices, const 
     const int p = joints[j].parent;
     if (p < 0) continue;
     joints[j].center = fk[p](joints[j].center);
-    for (Dof& d : joints[j].dofs) d.axis = glm::normalize(fk[p].rotation * d.axis);
+    // The axes turn with the joint's own transform: a hand modelled in this pose has its joints'
+    // frames along its bones (a spread finger's flex axis square to it; a flexed joint's flex axis
+    // is turned about itself, so stays).
+    for (Dof& d : joints[j].dofs) d.axis = glm::normalize(fk[j].rotation * d.axis);
   }
   std::map<std::string, glm::dvec3> tips = b.tips;
   for (const char* d : kDigits) tips[std::string(d) + "_tip"] = fk[*s.find(last_joint(d))](b.tips.at(std::string(d) + "_tip"));

@@ -46,10 +46,13 @@ using FamilyPose = std::map<std::string, std::array<double, 2>>;
 FamilyPose curled_fingers_pose();
 /// The thumb tucked against the palm: its CMC flexed 20 degrees, its MCP 15.
 FamilyPose tucked_thumb_pose();
+/// Fingers spread apart at the MCPs: index 12, ring 8, pinky 15 degrees of abduction away from the
+/// middle finger, which stays.
+FamilyPose spread_fingers_pose();
 
 /// The bundled hand posed by its own rig (DFFD) at `pose` before decimation to about `vertices`
-/// with seams: its true joints moved with their parents' transforms (axes turned with them), its
-/// tips with their last joints'. A curled hand, a tucked thumb.
+/// with seams: its true joints moved with their parents' transforms, their axes turned with their
+/// own, its tips with their last joints'. A curled hand, a tucked thumb.
 FamilyHand posed_family_hand(const std::string& source_dir, int vertices, const FamilyPose& pose, const std::string& name);
 
 /// The bundled hand with other proportions: in each digit, the proximal phalanx (a finger's

@@ -2,7 +2,8 @@
 // about N vertices (default 1200) with UV seams, in metres with its fingers along -y (as the import
 // tests' hand), written as skinned glTF with WebXR joint names and blended skin weights
 // (hand_family.h). --member picks another of the family (the default fit's tests'):
-// `proportioned` (proximal phalanges 1.25x, distal 0.8x), `curled` (fingers 25/25/20 degrees at
+// `proportioned` (proximal phalanges 1.25x, distal 0.8x), `short_fingers` (both 0.8x),
+// `spread_fingers` (index, ring, pinky abducted 12, 8, 15 degrees), `curled` (fingers 25/25/20 degrees at
 // MCP/PIP/DIP), `tucked_thumb` (thumb CMC 20, MCP 15 degrees), `big` (not decimated: the bundled
 // hand midpoint-subdivided twice, about 424,000 vertices; --vertices is ignored).
 #include <cstdio>
@@ -20,7 +21,7 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--out") && i + 1 < argc) out = argv[++i];
     else if (!std::strcmp(argv[i], "--member") && i + 1 < argc) member = argv[++i];
     else {
-      std::fprintf(stderr, "usage: make_family_hand [--vertices N] [--member plain|proportioned|curled|tucked_thumb|big] --out HAND.glb\n");
+      std::fprintf(stderr, "usage: make_family_hand [--vertices N] [--member plain|proportioned|short_fingers|spread_fingers|curled|tucked_thumb|big] --out HAND.glb\n");
       return 2;
     }
   }
@@ -35,6 +36,10 @@ int main(int argc, char** argv) {
       base = bundled_family_hand(HANDRIG_SOURCE_DIR, vertices);
     } else if (member == "proportioned") {
       base = proportioned_family_hand(HANDRIG_SOURCE_DIR, vertices, 1.25, 0.8);
+    } else if (member == "short_fingers") {
+      base = proportioned_family_hand(HANDRIG_SOURCE_DIR, vertices, 0.8, 0.8);
+    } else if (member == "spread_fingers") {
+      base = posed_family_hand(HANDRIG_SOURCE_DIR, vertices, spread_fingers_pose(), member);
     } else if (member == "curled") {
       base = posed_family_hand(HANDRIG_SOURCE_DIR, vertices, curled_fingers_pose(), member);
     } else if (member == "tucked_thumb") {

@@ -1,6 +1,6 @@
 // The default fit without any skeleton (fit_hand_skeleton) on hands of the family whose shape is
-// not the bundled hand's moved (tests/support/hand_family.h): other phalanx proportions, curled
-// fingers, a tucked thumb, and a big mesh. Fitted joints within 4% of the hand's length of the
+// not the bundled hand's moved (tests/support/hand_family.h): other phalanx proportions, short
+// fingers, curled fingers, fingers spread, a tucked thumb, and a big mesh. Fitted joints within 4% of the hand's length of the
 // true ones and flex axes within 15 degrees; rigged and posed (index PIP 90, middle MCP 90, a fist)
 // with no non-finite vertex and every seam closed.
 #include <gmock/gmock.h>
@@ -103,6 +103,14 @@ FamilyHand proportioned() {
   return testing::transformed(testing::proportioned_family_hand(HANDRIG_SOURCE_DIR, 1200, 1.25, 0.8), kDownY, {0.01, -0.02, 0.03},
                               "proportioned");
 }
+FamilyHand short_fingers() {
+  return testing::transformed(testing::proportioned_family_hand(HANDRIG_SOURCE_DIR, 1200, 0.8, 0.8), kRotated, {0.01, -0.02, 0.03},
+                              "short_fingers");
+}
+FamilyHand spread_fingers() {
+  return testing::transformed(testing::posed_family_hand(HANDRIG_SOURCE_DIR, 1200, testing::spread_fingers_pose(), "spread_fingers"),
+                              kDownY, {0.01, -0.02, 0.03}, "spread_fingers");
+}
 FamilyHand curled() {
   return testing::transformed(testing::posed_family_hand(HANDRIG_SOURCE_DIR, 1200, testing::curled_fingers_pose(), "curled"), kRotated,
                               {0.01, -0.02, 0.03}, "curled");
@@ -125,7 +133,8 @@ TEST_P(DefaultFitFamily, FindsTheJointsAndRigsAndPoses) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Family, DefaultFitFamily,
-                         ::testing::Values(FitCase{"proportioned", proportioned}, FitCase{"curled", curled},
+                         ::testing::Values(FitCase{"proportioned", proportioned}, FitCase{"short_fingers", short_fingers},
+                                           FitCase{"spread_fingers", spread_fingers}, FitCase{"curled", curled},
                                            FitCase{"tucked_thumb", tucked_thumb}),
                          [](const auto& info) { return info.param.name; });
 
