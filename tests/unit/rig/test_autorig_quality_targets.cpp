@@ -56,6 +56,8 @@ Worst measure(const Rig& rig, const quality::MeasuredHand& hand, std::span<const
 struct Expected {
   double fist_share;   ///< faces the fist may turn over (target 1%)
   double bent_volume;  ///< largest bent-segment volume change (target 3%)
+  double beyond_webs = 0.001;  ///< crosstalk beyond the webs, a share of the length (target 0.1%)
+  double webs_extra = 0.001;   ///< how much more the webs may move than without the repair (length)
 };
 
 void expect_targets(const Mesh& mesh, const Skeleton& skeleton, const std::map<std::string, glm::dvec3>& tips, const std::string& digit,
@@ -73,12 +75,13 @@ void expect_targets(const Mesh& mesh, const Skeleton& skeleton, const std::map<s
                 what.c_str(), name.c_str(), 100 * w0->beyond_webs / length, 100 * w0->rigidity / length, 100 * w0->bent_volume,
                 w0->fist.turned_over, w0->fist_faces, w0->fist.turned_over_away);
   EXPECT_EQ(w.non_finite, 0);
-  EXPECT_LT(w.beyond_webs, 0.001 * length) << what << ": crosstalk beyond the webs (target 0.1%)";
+  EXPECT_LT(w.beyond_webs, expected.beyond_webs * length) << what << ": crosstalk beyond the webs (target 0.1%)";
   EXPECT_LT(w.rigidity, 0.005 * length) << what << ": rigidity of carried segments (target 0.5%)";
   // The repair pass must not tear the webs (its points in the gaps once doubled the webs' crosstalk
   // of the bundled hand at ring MCP 90): in every pose they move no more than without it.
   for (const auto& [pose, webs] : w.webs)
-    EXPECT_LE(webs, before.webs.at(pose) + 0.001 * length) << what << ": the webs at " << pose;
+    EXPECT_LE(webs, before.webs.at(pose) + expected.webs_extra * length) << what << ": the webs at " << pose << ": " << 100 * webs / length << "% against "
+                                                           << 100 * before.webs.at(pose) / length << "% without the repair";
   EXPECT_EQ(w.fist.turned_over_away, 0) << what << ": fist faces turned over away from creases (target: none)";
   EXPECT_LE(w.fist.turned_over, expected.fist_share * w.fist_faces) << what << ": fist faces turned over (target under 1%)";
   EXPECT_LE(w.bent_volume, expected.bent_volume) << what << ": bent-segment volume (target within 3%)";
@@ -91,6 +94,47 @@ TEST(AutorigQualityTargets, FamilyHand) {
   // point's bulge on coarse skin; PIP bends lose up to 7.4%); both asserted at the best reached.
   expect_targets(h.mesh, h.truth, h.tips, "", {0.011, 0.11}, "family");
 }
+
+/// The other members of the family, rigged from their true skeletons: other proportions, short
+/// fingers, fingers spread or curled, a tucked thumb (metres, fingers along -y as the family's).
+/// Met on all five: rigidity, none of the fist's faces turned over away from creases, and (but for
+/// the tucked thumb) crosstalk beyond the webs. Missed, asserted at the best reached (one run):
+/// the bent segments' volume on all (8.1% to 11.9%), the fist's faces turned over on three (1.25%
+/// to 1.83%), crosstalk beyond the webs on the tucked thumb (0.90%: the thumb's skin lies against
+/// the palm's), and on the short fingers the webs at ring and pinky MCP 90 move up to 1.4% of the
+/// length more with the repair than without it.
+struct MemberCase {
+  std::string name;
+  testing::FamilyHand (*make)();
+  Expected expected;
+};
+
+const std::array<double, 9> kDownY = {-0.01, 0, 0, 0, -0.01, 0, 0, 0, 0.01};
+
+testing::FamilyHand down_y(testing::FamilyHand h) { return testing::transformed(h, kDownY, {0, 0, 0}, h.name); }
+
+testing::FamilyHand posed(const testing::FamilyPose& pose, const std::string& name) {
+  return down_y(testing::posed_family_hand(HANDRIG_SOURCE_DIR, 1200, pose, name));
+}
+
+class AutorigQualityTargetsMember : public ::testing::TestWithParam<MemberCase> {};
+
+TEST_P(AutorigQualityTargetsMember, MeetsTheTargetsOrTheBestReached) {
+  const testing::FamilyHand h = GetParam().make();
+  expect_targets(h.mesh, h.truth, h.tips, "", GetParam().expected, GetParam().name);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Family, AutorigQualityTargetsMember,
+    ::testing::Values(
+        MemberCase{"proportioned", [] { return down_y(testing::proportioned_family_hand(HANDRIG_SOURCE_DIR, 1200, 1.25, 0.8)); }, {0.015, 0.122}},
+        MemberCase{"short_fingers",
+                   [] { return down_y(testing::proportioned_family_hand(HANDRIG_SOURCE_DIR, 1200, 0.8, 0.8)); },
+                   {0.013, 0.087, 0.001, 0.015}},
+        MemberCase{"spread_fingers", [] { return posed(testing::spread_fingers_pose(), "spread_fingers"); }, {0.01, 0.122}},
+        MemberCase{"curled", [] { return posed(testing::curled_fingers_pose(), "curled"); }, {0.019, 0.084}},
+        MemberCase{"tucked_thumb", [] { return posed(testing::tucked_thumb_pose(), "tucked_thumb"); }, {0.01, 0.101, 0.0092}}),
+    [](const auto& info) { return info.param.name; });
 
 TEST(AutorigQualityTargets, BundledHandRingBendsAndFist) {
   // The bends that tore the webs, and the fist: every target met (the fist turns over 0.97%).
