@@ -18,8 +18,10 @@ namespace handrig {
 /// skin's thickness through the digit (back to palm side) bulges over a joint (the knuckle on its
 /// back; the pads between the joints are broader), within 40% of a bone's length of where the
 /// default proportions put it, measured from the joint found before, in cuts through the digit
-/// alone (before its webs). A last joint without one keeps the default's place taken onto the
-/// cuts' middle line; a middle joint without one keeps the default's place where that lies
+/// alone (before its webs). The thumb's MCP, which sits at its first web, where those cuts end,
+/// goes, when they show no knuckle, to the bulge of the thumb's free side (the side across it that
+/// the web does not reach) in the cuts past the web, within the same window. A last joint
+/// without one keeps the default's place taken onto the cuts' middle line; a middle joint without one keeps the default's place where that lies
 /// within the digit's half-width of the middle line, else goes where the middle line comes within
 /// the default's bone length of the base; each such joint gets a line in `notes`. The bases
 /// (finger MCPs, the thumb's CMC) stay where the palm's fit put them. Axes: a finger's flex axes

@@ -1,6 +1,6 @@
 // The default fit without any skeleton (fit_hand_skeleton) on hands of the family whose shape is
 // not the bundled hand's moved (tests/support/hand_family.h): other phalanx proportions, short
-// fingers, curled fingers, fingers spread, a tucked thumb, and a big mesh. Fitted joints within 4% of the hand's length of the
+// fingers, curled fingers, fingers spread, a tucked thumb, and a big mesh; the plain member too. Fitted joints within 4% of the hand's length of the
 // true ones and flex axes within 15 degrees; rigged and posed (index PIP 90, middle MCP 90, a fist)
 // with no non-finite vertex and every seam closed.
 #include <gmock/gmock.h>
@@ -47,6 +47,11 @@ Worst worst_errors(const Skeleton& got, const FamilyHand& hand) {
     if (const double e = angle_deg(joint.dofs[0].axis, truth.dofs[0].axis); e > w.axis) w.axis = e, w.axis_name = truth.name;
   }
   return w;
+}
+
+/// How far `got`'s joint `name` is from the true one, share of the hand's length.
+double joint_error(const Skeleton& got, const FamilyHand& hand, const std::string& name) {
+  return glm::distance(got.joint(*got.find(name)).center, hand.truth.joint(*hand.truth.find(name)).center) / hand.length;
 }
 
 void expect_close_skeleton(const Skeleton& got, const FamilyHand& hand) {
@@ -99,6 +104,9 @@ struct FitCase {
   FamilyHand (*make)();
 };
 
+FamilyHand plain() {
+  return testing::transformed(testing::bundled_family_hand(HANDRIG_SOURCE_DIR, 1200), kDownY, {0.01, -0.02, 0.03}, "plain");
+}
 FamilyHand proportioned() {
   return testing::transformed(testing::proportioned_family_hand(HANDRIG_SOURCE_DIR, 1200, 1.25, 0.8), kDownY, {0.01, -0.02, 0.03},
                               "proportioned");
@@ -128,14 +136,15 @@ TEST_P(DefaultFitFamily, FindsTheJointsAndRigsAndPoses) {
   EXPECT_FALSE(fitted.left);
   for (const std::string& note : fitted.notes) std::printf("%s: %s\n", h.name.c_str(), note.c_str());
   expect_close_skeleton(fitted.skeleton, h);
+  std::printf("%s: thumb_mcp %.2f%% of the hand's length\n", h.name.c_str(), 100 * joint_error(fitted.skeleton, h, "thumb_mcp"));
   const Rig rig = autorig(h.mesh, fitted.skeleton, h.name + ".obj");
   expect_poses(rig, h.mesh, h.name);
 }
 
 INSTANTIATE_TEST_SUITE_P(Family, DefaultFitFamily,
-                         ::testing::Values(FitCase{"proportioned", proportioned}, FitCase{"short_fingers", short_fingers},
-                                           FitCase{"spread_fingers", spread_fingers}, FitCase{"curled", curled},
-                                           FitCase{"tucked_thumb", tucked_thumb}),
+                         ::testing::Values(FitCase{"plain", plain}, FitCase{"proportioned", proportioned},
+                                           FitCase{"short_fingers", short_fingers}, FitCase{"spread_fingers", spread_fingers},
+                                           FitCase{"curled", curled}, FitCase{"tucked_thumb", tucked_thumb}),
                          [](const auto& info) { return info.param.name; });
 
 /// Scaling and aiming the bundled skeleton cannot follow other phalanx proportions; the knuckles
@@ -150,6 +159,21 @@ TEST(DefaultFitProportions, TheScaledDefaultMissesWhatTheKnucklesFind) {
               scaled.joint_name.c_str(), 100 * found.joint, found.joint_name.c_str());
   EXPECT_GT(scaled.joint, 0.04);
   EXPECT_LE(found.joint, 0.04);
+}
+
+/// The thumb's MCP sits at its first web, where the cuts through the thumb alone end: it is found
+/// from the bulge of the thumb's free side past the web, not kept at the default proportions.
+TEST(DefaultFitThumb, FindsTheThumbsMcpFromTheSkin) {
+  const FamilyHand h = plain();
+  FitOptions scaled_only;
+  scaled_only.knuckles_from_skin = false;
+  const double scaled = joint_error(fit_hand_skeleton(h.mesh, "plain.obj", scaled_only).skeleton, h, "thumb_mcp");
+  const FittedSkeleton fitted = fit_hand_skeleton(h.mesh, "plain.obj");
+  for (const std::string& note : fitted.notes) EXPECT_EQ(note.find("thumb_mcp"), std::string::npos) << note;
+  const double found = joint_error(fitted.skeleton, h, "thumb_mcp");
+  std::printf("plain: thumb_mcp scaled default %.2f%%, from the skin %.2f%% of the hand's length\n", 100 * scaled, 100 * found);
+  EXPECT_LE(found, 0.01);
+  EXPECT_LT(found, scaled);
 }
 
 /// A big mesh: the bundled hand midpoint-subdivided twice (about 424,000 vertices), in metres,
