@@ -1,7 +1,7 @@
 // The default fit without any skeleton (fit_hand_skeleton) on hands of the family whose shape is
 // not the bundled hand's moved (tests/support/hand_family.h): other phalanx proportions, short
-// fingers, curled fingers, fingers spread, a tucked thumb, and a big mesh; the plain member too. Fitted joints within 4% of the hand's length of the
-// true ones and flex axes within 15 degrees; rigged and posed (index PIP 90, middle MCP 90, a fist)
+// fingers, curled fingers, fingers spread, a tucked thumb, and a big mesh; the plain member too.
+// Fitted joints within 4% of the hand's length of the true ones and flex axes within 15 degrees; rigged and posed (index PIP 90, middle MCP 90, a fist)
 // with no non-finite vertex and every seam closed.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
