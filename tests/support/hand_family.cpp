@@ -16,9 +16,11 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "dffd/finite.h"
 #include "mesh/mesh_io.h"
 #include "mesh/mesh_subdivision.h"
 #include "mesh/normals.h"
+#include "mesh/vertex_weld.h"
 #include "rig/bone_layout.h"
 #include "rig/rig_deformer.h"
 #include "rig/rig_file.h"
@@ -530,6 +532,33 @@ FamilyHand posed_family_hand(const std::string& source_dir, int vertices, const 
   std::map<std::string, glm::dvec3> tips = b.tips;
   for (const char* d : kDigits) tips[std::string(d) + "_tip"] = fk[*s.find(last_joint(d))](b.tips.at(std::string(d) + "_tip"));
   return finished(name, rest, Skeleton(joints), tips, vertices);
+}
+
+std::vector<PoseCheck> check_poses(const Rig& rig, const Mesh& mesh) {
+  const RigDeformer deformer(rig, mesh.positions);
+  const VertexWeld weld = weld_equal_positions(mesh.positions);
+  const Skeleton& s = rig.skeleton;
+  const auto set = [&](JointAngles& a, const std::string& joint, double deg) { a[*s.find(joint)][0] = deg; };
+  std::vector<PoseCheck> out(3);
+  out[0].name = "index PIP 90", out[1].name = "middle MCP 90", out[2].name = "fist";
+  for (PoseCheck& c : out) c.angles = s.rest_angles();
+  set(out[0].angles, "index_pip", 90);
+  set(out[1].angles, "middle_mcp", 90);
+  for (const char* f : {"index", "middle", "ring", "pinky"}) {
+    set(out[2].angles, std::string(f) + "_mcp", 85);
+    set(out[2].angles, std::string(f) + "_pip", 100);
+    set(out[2].angles, std::string(f) + "_dip", 60);
+  }
+  set(out[2].angles, "thumb_mcp", 40);
+  set(out[2].angles, "thumb_ip", 50);
+  for (PoseCheck& c : out) {
+    c.posed = deformer.pose(c.angles);
+    for (std::size_t v = 0; v < c.posed.size(); ++v) {
+      c.non_finite += !is_finite(c.posed[v]);
+      c.seams_open += std::memcmp(&c.posed[v], &c.posed[weld.first[weld.welded[v]]], sizeof(glm::dvec3)) != 0;
+    }
+  }
+  return out;
 }
 
 FamilyHand proportioned_family_hand(const std::string& source_dir, int vertices, double proximal, double distal) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "mesh/mesh.h"
+#include "rig/rig.h"
 #include "rig/skeleton.h"
 
 namespace handrig::testing {
@@ -65,6 +66,19 @@ FamilyHand proportioned_family_hand(const std::string& source_dir, int vertices,
 /// The bundled hand as bundled (assets/hand.obj, no decimation), midpoint-subdivided `levels`
 /// times (about 4x the vertices each), with seams: a big mesh (two levels: about 424,000 vertices).
 FamilyHand subdivided_family_hand(const std::string& source_dir, int levels);
+
+/// One of the poses the family's tests check a rig in, and what it did to the skin.
+struct PoseCheck {
+  std::string name;  ///< "index PIP 90", "middle MCP 90" or "fist"
+  JointAngles angles;
+  std::vector<glm::dvec3> posed;  ///< the posed skin, a position per vertex of the mesh
+  std::size_t non_finite = 0;     ///< vertices not finite
+  std::size_t seams_open = 0;     ///< seam copies not equal to their first copy, bit for bit
+};
+
+/// Poses `rig` over `mesh`'s vertices at index PIP 90, middle MCP 90 and a fist (the fingers' MCP
+/// 85, PIP 100, DIP 60 degrees; the thumb's MCP 40, IP 50).
+std::vector<PoseCheck> check_poses(const Rig& rig, const Mesh& mesh);
 
 /// A rigid motion or mirror x -> m x + t applied to the hand (mesh, centres, tips, axes: a mirror
 /// turns each axis `a` into `-m a` and reverses the triangles).

@@ -12,7 +12,6 @@
 #include <numbers>
 #include <sstream>
 
-#include "dffd/finite.h"
 #include "exchange/hand_import.h"
 #include "exchange/mesh_formats.h"
 #include "mesh/mesh_io.h"
@@ -147,37 +146,18 @@ void expect_close_skeleton(const Skeleton& got, const FamilyHand& hand, const st
 /// Poses `rig` over the file's vertices: every vertex finite, every seam copy equal to its first
 /// copy bit for bit, and a bent index curling towards the palm.
 void expect_poses(const Rig& rig, const Mesh& mesh, bool left, const std::string& what) {
-  const RigDeformer deformer(rig, mesh.positions);
-  const VertexWeld weld = weld_equal_positions(mesh.positions);
-  ASSERT_GT(weld.copies(), 0u);
+  ASSERT_GT(weld_equal_positions(mesh.positions).copies(), 0u);
+  const std::vector<testing::PoseCheck> checks = testing::check_poses(rig, mesh);
+  for (const testing::PoseCheck& c : checks) {
+    EXPECT_EQ(c.non_finite, 0u) << what << ", " << c.name << ": non-finite vertices";
+    EXPECT_EQ(c.seams_open, 0u) << what << ", " << c.name << ": seam copies apart";
+  }
   const Skeleton& s = rig.skeleton;
-  const auto set = [&](JointAngles& a, const std::string& joint, double deg) { a[*s.find(joint)][0] = deg; };
-  JointAngles pip = s.rest_angles(), mcp = s.rest_angles(), fist = s.rest_angles();
-  set(pip, "index_pip", 90);
-  set(mcp, "middle_mcp", 90);
-  for (const char* f : {"index", "middle", "ring", "pinky"}) {
-    set(fist, std::string(f) + "_mcp", 85);
-    set(fist, std::string(f) + "_pip", 100);
-    set(fist, std::string(f) + "_dip", 60);
-  }
-  set(fist, "thumb_mcp", 40);
-  set(fist, "thumb_ip", 50);
-  for (const auto& [name, angles] : {std::pair{"index PIP 90", pip}, std::pair{"middle MCP 90", mcp}, std::pair{"fist", fist}}) {
-    const std::vector<glm::dvec3> posed = deformer.pose(angles);
-    std::size_t bad = 0, open = 0;
-    for (std::size_t v = 0; v < posed.size(); ++v) {
-      bad += !is_finite(posed[v]);
-      const glm::dvec3& first = posed[weld.first[weld.welded[v]]];
-      open += std::memcmp(&posed[v], &first, sizeof(glm::dvec3)) != 0;
-    }
-    EXPECT_EQ(bad, 0u) << what << ", " << name << ": non-finite vertices";
-    EXPECT_EQ(open, 0u) << what << ", " << name << ": seam copies apart";
-  }
   // The bent index's tip moves towards the palm.
   std::map<std::string, glm::dvec3> centres;
   for (const Joint& j : s.joints()) centres[j.name] = j.center;
   const glm::dvec3 palmar = -knuckle_frame(centres, left).back;
-  const std::vector<glm::dvec3> posed = deformer.pose(pip);
+  const std::vector<glm::dvec3>& posed = checks[0].posed;  // index PIP 90
   const glm::dvec3 dip = centres.at("index_dip"), pipc = centres.at("index_pip");
   double moved = 0;
   for (std::size_t v = 0; v < mesh.positions.size(); ++v)

@@ -8,16 +8,13 @@
 
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <numbers>
 
 #include "dffd/error.h"
-#include "dffd/finite.h"
 #include "mesh/primitives.h"
 #include "mesh/vertex_weld.h"
 #include "rig/autorig.h"
 #include "rig/default_skeleton_fit.h"
-#include "rig/rig_deformer.h"
 #include "support/hand_family.h"
 
 namespace handrig {
@@ -72,30 +69,10 @@ void expect_close_skeleton(const Skeleton& got, const FamilyHand& hand) {
 /// Poses the rig over the hand's vertices: no non-finite vertex, every seam copy equal to its
 /// first copy to the bit.
 void expect_poses(const Rig& rig, const Mesh& mesh, const std::string& what) {
-  const RigDeformer deformer(rig, mesh.positions);
-  const VertexWeld weld = weld_equal_positions(mesh.positions);
-  ASSERT_GT(weld.copies(), 0u);
-  const Skeleton& s = rig.skeleton;
-  const auto set = [&](JointAngles& a, const std::string& joint, double deg) { a[*s.find(joint)][0] = deg; };
-  JointAngles pip = s.rest_angles(), mcp = s.rest_angles(), fist = s.rest_angles();
-  set(pip, "index_pip", 90);
-  set(mcp, "middle_mcp", 90);
-  for (const char* f : {"index", "middle", "ring", "pinky"}) {
-    set(fist, std::string(f) + "_mcp", 85);
-    set(fist, std::string(f) + "_pip", 100);
-    set(fist, std::string(f) + "_dip", 60);
-  }
-  set(fist, "thumb_mcp", 40);
-  set(fist, "thumb_ip", 50);
-  for (const auto& [name, angles] : {std::pair{"index PIP 90", pip}, std::pair{"middle MCP 90", mcp}, std::pair{"fist", fist}}) {
-    const std::vector<glm::dvec3> posed = deformer.pose(angles);
-    std::size_t bad = 0, open = 0;
-    for (std::size_t v = 0; v < posed.size(); ++v) {
-      bad += !is_finite(posed[v]);
-      open += std::memcmp(&posed[v], &posed[weld.first[weld.welded[v]]], sizeof(glm::dvec3)) != 0;
-    }
-    EXPECT_EQ(bad, 0u) << what << ", " << name << ": non-finite vertices";
-    EXPECT_EQ(open, 0u) << what << ", " << name << ": seam copies apart";
+  ASSERT_GT(weld_equal_positions(mesh.positions).copies(), 0u);
+  for (const testing::PoseCheck& c : testing::check_poses(rig, mesh)) {
+    EXPECT_EQ(c.non_finite, 0u) << what << ", " << c.name << ": non-finite vertices";
+    EXPECT_EQ(c.seams_open, 0u) << what << ", " << c.name << ": seam copies apart";
   }
 }
 
