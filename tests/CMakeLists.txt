@@ -82,7 +82,7 @@ if(ui_test_sources)
   target_link_libraries(test_ui PRIVATE handrig_test_support handrig_ui handrig_rig GTest::gtest_main GTest::gmock)
   target_compile_definitions(test_ui PRIVATE HANDRIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HANDRIG_EXE="$<TARGET_FILE:handrig>")
   add_dependencies(test_ui handrig)
-  pkg_check_modules(test_imgui REQUIRED IMPORTED_TARGET imgui)  # test_pose_mirror runs the panels headless
+  pkg_check_modules(test_imgui REQUIRED IMPORTED_TARGET imgui)  # test_pose_panel_window runs the panels headless
   target_link_libraries(test_ui PRIVATE PkgConfig::test_imgui)
   if(XVFB_RUN AND XDOTOOL)
     # WorkspaceInput needs no display and runs on its own below (its auto-rig of the bundled hand is long).

@@ -1,5 +1,5 @@
-// The Pose panel's Mirror button in the real window: index's pose mirrored onto middle, one undo
-// step. The panel's widgets are found where the editor's own panels put them: the same panels run
+// The Pose panel in the real window: its Mirror button (index's pose mirrored onto middle, one undo
+// step) and its library (one click poses the hand as the pose file says, one undo step). The panel's widgets are found where the editor's own panels put them: the same panels run
 // headless in this process (a Dear ImGui context of the window's size and style, no drawing), the
 // mouse moved over the Properties column until ImGui reports the widget wanted as hovered; each
 // click goes to both, so the headless panels follow the window (headers opened, combos chosen).
@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <optional>
 
+#include "rig/pose_file.h"
 #include "rig/rig_file.h"
 #include "support/temp_dir.h"
 #include "ui/panel_layout.h"
@@ -96,6 +97,7 @@ class ShadowPanels {
 };
 
 class PoseMirrorWindow : public testing::TempDirTest {};
+class PoseLibraryWindow : public testing::TempDirTest {};
 
 TEST_F(PoseMirrorWindow, MirrorPutsIndexsPoseOnMiddleAbductionTurnedTheOtherWay) {
   if (!have_display()) GTEST_SKIP() << "no DISPLAY (ctest runs these tests under xvfb-run)";
@@ -139,6 +141,51 @@ TEST_F(PoseMirrorWindow, MirrorPutsIndexsPoseOnMiddleAbductionTurnedTheOtherWay)
   ASSERT_TRUE(wait_until([&] { return std::filesystem::last_write_time(rig_path) != saved; }));
   const Rig undone = load_rig(rig_path).rig;
   EXPECT_FALSE(undone.pose->count("middle_mcp") && undone.pose->at("middle_mcp").at("abduct") != 0);
+  editor.key("ctrl+q");
+  EXPECT_EQ(editor.wait_exit(), 0);
+}
+
+TEST_F(PoseLibraryWindow, AClickOnFistPosesTheHandAsItsFileSaysAndCtrlZTakesItBack) {
+  if (!have_display()) GTEST_SKIP() << "no DISPLAY (ctest runs these tests under xvfb-run)";
+  const std::string source = std::string(HANDRIG_SOURCE_DIR) + "/assets/";
+  std::filesystem::copy_file(source + "hand.obj", dir_ / "hand.obj");
+  std::filesystem::copy_file(source + "hand.rig.json", dir_ / "hand.rig.json");
+  const std::string rig_path = path("hand.rig.json");
+
+  EditorProcess editor(rig_path, kWidth, kHeight, path("editor.log"));
+  ShadowPanels shadow(rig_path);
+  const auto click = [&](const char* id) {
+    const auto at = shadow.find("Properties", id);
+    ASSERT_TRUE(at) << "no " << id << " in Properties";
+    editor.click(static_cast<int>(at->x), static_cast<int>(at->y));
+    shadow.click(*at);
+  };
+  const auto save = [&] {
+    const auto before = std::filesystem::last_write_time(rig_path);
+    editor.key("ctrl+s");
+    ASSERT_TRUE(wait_until([&] { return std::filesystem::last_write_time(rig_path) != before; }));
+  };
+  click("Pose");  // opens the section
+  click("fist");
+  ASSERT_TRUE(wait_until([&] { return editor.title().ends_with(" *"); })) << "the library's fist changed nothing";
+  keep_shot(editor.screenshot(), "library-fist");
+  save();
+  const Rig posed = load_rig(rig_path).rig;
+  const PoseAngles fist = read_pose(source + "poses/fist.pose.json", posed.skeleton);
+  ASSERT_TRUE(posed.pose);
+  for (const auto& [joint, dofs] : fist)
+    for (const auto& [dof, degrees] : dofs) {
+      ASSERT_TRUE(posed.pose->count(joint) && posed.pose->at(joint).count(dof)) << joint << "." << dof;
+      EXPECT_DOUBLE_EQ(posed.pose->at(joint).at(dof), degrees) << joint << "." << dof;
+    }
+  // One undo step takes the whole pose back to rest.
+  editor.key("ctrl+z");
+  save();
+  const Rig undone = load_rig(rig_path).rig;
+  if (undone.pose) {
+    for (const auto& [joint, dofs] : *undone.pose)
+      for (const auto& [dof, degrees] : dofs) EXPECT_EQ(degrees, 0) << joint << "." << dof;
+  }
   editor.key("ctrl+q");
   EXPECT_EQ(editor.wait_exit(), 0);
 }
