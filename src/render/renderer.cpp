@@ -78,21 +78,23 @@ bool only_moved(const FrameKey& next, const FrameKey& last) {
          next.overlays.tubes.size() == last.overlays.tubes.size();
 }
 
+/// Adds a sphere's image (its selection ring included) or a tube's to `damage`.
+void add_overlay(DamageRect& damage, const SphereInstance& s) {
+  const float extent = s.color_marks[3] >= 2 ? s.center_radius[3] * kRingOuter : s.center_radius[3];
+  damage.add_cube({s.center_radius[0], s.center_radius[1], s.center_radius[2]}, extent);
+}
+void add_overlay(DamageRect& damage, const TubeInstance& t) {
+  const float r = std::max(t.from_radius[3], t.to_radius[3]);
+  damage.add_cube({t.from_radius[0], t.from_radius[1], t.from_radius[2]}, r);
+  damage.add_cube({t.to_radius[0], t.to_radius[1], t.to_radius[2]}, r);
+}
+
 /// The instances that differ between two frames of equal counts, where they were and where they are.
 void add_moved_overlays(const OverlayInstances& next, const OverlayInstances& last, DamageRect& damage) {
-  const auto sphere = [&](const SphereInstance& s) {
-    const float extent = s.color_marks[3] >= 2 ? s.center_radius[3] * kRingOuter : s.center_radius[3];
-    damage.add_cube({s.center_radius[0], s.center_radius[1], s.center_radius[2]}, extent);
-  };
   for (std::size_t i = 0; i < next.spheres.size() && !damage.all(); ++i)
-    if (!(next.spheres[i] == last.spheres[i])) sphere(next.spheres[i]), sphere(last.spheres[i]);
-  const auto tube = [&](const TubeInstance& t) {
-    const float r = std::max(t.from_radius[3], t.to_radius[3]);
-    damage.add_cube({t.from_radius[0], t.from_radius[1], t.from_radius[2]}, r);
-    damage.add_cube({t.to_radius[0], t.to_radius[1], t.to_radius[2]}, r);
-  };
+    if (!(next.spheres[i] == last.spheres[i])) add_overlay(damage, next.spheres[i]), add_overlay(damage, last.spheres[i]);
   for (std::size_t i = 0; i < next.tubes.size() && !damage.all(); ++i)
-    if (!(next.tubes[i] == last.tubes[i])) tube(next.tubes[i]), tube(last.tubes[i]);
+    if (!(next.tubes[i] == last.tubes[i])) add_overlay(damage, next.tubes[i]), add_overlay(damage, last.tubes[i]);
 }
 
 /// The instances of `all` whose image (grown by `margin` pixels) meets `rect`, in their order.
@@ -100,19 +102,15 @@ void instances_meeting(const OverlayInstances& all, const glm::mat4& view_projec
                        const PixelRect& rect, int margin, OverlayInstances& out) {
   out.spheres.clear();
   out.tubes.clear();
-  for (const SphereInstance& s : all.spheres) {
+  const auto meets = [&](const auto& instance) {
     DamageRect box(view_projection, width, height);
-    const float extent = s.color_marks[3] >= 2 ? s.center_radius[3] * kRingOuter : s.center_radius[3];
-    box.add_cube({s.center_radius[0], s.center_radius[1], s.center_radius[2]}, extent);
-    if (meet(box.rect(margin), rect)) out.spheres.push_back(s);
-  }
-  for (const TubeInstance& t : all.tubes) {
-    DamageRect box(view_projection, width, height);
-    const float r = std::max(t.from_radius[3], t.to_radius[3]);
-    box.add_cube({t.from_radius[0], t.from_radius[1], t.from_radius[2]}, r);
-    box.add_cube({t.to_radius[0], t.to_radius[1], t.to_radius[2]}, r);
-    if (meet(box.rect(margin), rect)) out.tubes.push_back(t);
-  }
+    add_overlay(box, instance);
+    return meet(box.rect(margin), rect);
+  };
+  for (const SphereInstance& s : all.spheres)
+    if (meets(s)) out.spheres.push_back(s);
+  for (const TubeInstance& t : all.tubes)
+    if (meets(t)) out.tubes.push_back(t);
 }
 
 using Runs = std::vector<std::pair<std::size_t, std::size_t>>;
