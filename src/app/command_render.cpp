@@ -72,7 +72,7 @@ constexpr const char* kShowNames = "skin, wireframe, controls, wrinkles, skeleto
 
 /// The rig's mesh file's base-colour texture; InputError when it has none (or no uvs).
 std::shared_ptr<const render::Image> base_colour(const LoadedRig& loaded) {
-  auto texture = render::base_colour_texture(read_mesh_file(loaded.mesh_file, {loaded.rig.mesh_name}));
+  auto texture = render::base_colour_texture(loaded.base_colour.get(), loaded.mesh);
   if (!texture) throw InputError(loaded.mesh_file + ": --show texture: the mesh has no base-colour texture with uvs");
   return texture;
 }

@@ -41,7 +41,7 @@ std::optional<std::string> newer_autosave(const std::string& rig_path) {
 
 RigDocument open_document(const std::string& path) {
   LoadedRig loaded = load_rig(path);
-  return {loaded.path, loaded.mesh_file, std::move(loaded.rig), std::move(loaded.mesh)};
+  return {loaded.path, loaded.mesh_file, std::move(loaded.rig), std::move(loaded.mesh), std::move(loaded.base_colour)};
 }
 
 RigDocument recover_document(const std::string& path) {

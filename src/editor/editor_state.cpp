@@ -100,6 +100,7 @@ void EditorState::swap_document(PreparedDocument& other) {
   std::swap(document_.rig, other.document.rig);
   std::swap(document_.mesh, other.document.mesh);
   std::swap(document_.mesh_file, other.document.mesh_file);
+  std::swap(document_.base_colour, other.document.base_colour);
   std::swap(deformer_, other.deformer);
   motions_ = std::move(p.motions);
   angles_ = std::move(p.angles);

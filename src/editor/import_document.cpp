@@ -18,6 +18,8 @@ ImportedDocument imported_document(const std::string& path) {
   out.document.rig.up_axis = hand.info.up_axis;
   out.document.rig.left = hand.left;
   out.document.mesh = std::move(hand.mesh);
+  if (!hand.info.base_colour.rgba.empty())
+    out.document.base_colour = std::make_shared<const MeshFileInfo::Image>(std::move(hand.info.base_colour));
   out.skeleton_from = hand.skeleton_from;
   out.notes = std::move(hand.notes);
   return out;

@@ -1,8 +1,10 @@
 #pragma once
 // What the editor edits and saves: a rig, its rest mesh, and where they live on disk.
+#include <memory>
 #include <string>
 
 #include "mesh/mesh.h"
+#include "mesh/mesh_file.h"
 #include "rig/rig.h"
 
 namespace handrig::editor {
@@ -14,6 +16,8 @@ struct RigDocument {
   std::string mesh_file;
   Rig rig;
   Mesh mesh;  ///< the rest mesh
+  /// The mesh file's base-colour texture, read with the mesh; null when it has none.
+  std::shared_ptr<const MeshFileInfo::Image> base_colour;
 };
 
 }  // namespace handrig::editor

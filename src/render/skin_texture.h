@@ -8,8 +8,8 @@
 
 namespace handrig::render {
 
-/// The file's base-colour texture as an Image; null when the file has none or the mesh has no uvs
-/// (nothing to map it with).
-std::shared_ptr<const Image> base_colour_texture(const MeshFile& file);
+/// A file's base-colour texture (`image`, null for none) as an Image for `mesh`; null when there is
+/// none or the mesh has no uvs (nothing to map it with).
+std::shared_ptr<const Image> base_colour_texture(const MeshFileInfo::Image* image, const Mesh& mesh);
 
 }  // namespace handrig::render

@@ -249,7 +249,10 @@ LoadedRig load_rig(const std::string& path) {
   if (mesh.is_relative()) mesh = fs::path(path).parent_path() / mesh;
   loaded.mesh_file = mesh.lexically_normal().string();
   try {
-    loaded.mesh = read_mesh(loaded.mesh_file, {loaded.rig.mesh_name});
+    MeshFile file = read_mesh_file(loaded.mesh_file, {loaded.rig.mesh_name});
+    loaded.mesh = std::move(file.mesh);
+    if (!file.info.base_colour.rgba.empty())
+      loaded.base_colour = std::make_shared<const MeshFileInfo::Image>(std::move(file.info.base_colour));
   } catch (const InputError& e) {
     throw_json_error(path, "/mesh/path", e.what());
   }

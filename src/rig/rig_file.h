@@ -19,11 +19,13 @@
 //
 // Every failure throws InputError naming the file, the JSON pointer and the problem, e.g.
 // `hand.rig.json: /wrinkles/3/axis_points/1: control point 77 does not exist`.
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "mesh/atomic_file.h"
 #include "mesh/mesh.h"
+#include "mesh/mesh_file.h"
 #include "rig/rig.h"
 
 namespace handrig {
@@ -48,6 +50,8 @@ struct LoadedRig {
   std::string mesh_file;  ///< the mesh, resolved against the rig file's folder
   Rig rig;
   Mesh mesh;
+  /// The mesh file's base-colour texture, read with the mesh; null when the file has none.
+  std::shared_ptr<const MeshFileInfo::Image> base_colour;
 };
 
 /// read_rig, then the mesh (missing, unreadable or non-manifold: named as `/mesh/path`), then

@@ -3,7 +3,6 @@
 #include <algorithm>
 
 #include "editor/wrinkle_influence.h"
-#include "mesh/mesh_io.h"
 #include "render/skin_texture.h"
 #include "ui/heat_map.h"
 #include "view/camera.h"
@@ -58,15 +57,9 @@ void EditorScene::update_heat(const editor::EditorState& state, std::optional<in
 
 const std::shared_ptr<const render::Image>& EditorScene::texture_of(const editor::EditorState& state) {
   const editor::RigDocument& document = state.document();
-  if (texture_file_ == document.mesh_file) return texture_;
-  texture_file_ = document.mesh_file;
-  texture_.reset();
-  if (document.mesh_file.ends_with(".obj") || document.mesh_file.empty()) return texture_;
-  try {
-    texture_ = render::base_colour_texture(read_mesh_file(document.mesh_file, {document.rig.mesh_name}));
-  } catch (const std::exception&) {
-    texture_.reset();  // the document was read from it already; a texture that will not come is no error
-  }
+  if (texture_source_ == document.base_colour) return texture_;
+  texture_source_ = document.base_colour;
+  texture_ = render::base_colour_texture(document.base_colour.get(), document.mesh);
   return texture_;
 }
 

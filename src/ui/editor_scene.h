@@ -43,7 +43,7 @@ class EditorScene {
   bool shown_rest_ = false;
   std::optional<int> shown_heat_point_;
   std::uint64_t positions_version_ = 0;
-  std::optional<std::string> texture_file_;  ///< the mesh file `texture_` was read from
+  std::shared_ptr<const MeshFileInfo::Image> texture_source_;  ///< the document's texture `texture_` was made from
   std::shared_ptr<const render::Image> texture_;
 };
 
