@@ -24,6 +24,9 @@ constexpr double kWindow = 0.4;
 /// side. (On the family's 1,200-vertex hands the knuckles show 0.03 to 0.06, a phalanx's pads at
 /// most 0.02.)
 constexpr double kLeastKnuckle = 0.025;
+/// How far to either side of a cut the back's knuckle is measured against, as a share of the
+/// digit's width.
+constexpr double kBackReach = 0.2;
 
 glm::dmat3 rotation_onto(const glm::dvec3& a, const glm::dvec3& b) {
   const glm::dvec3 axis = glm::cross(a, b);
@@ -132,6 +135,37 @@ std::optional<glm::dvec3> free_side_knuckle(const Reading& r, double lo, double 
   return c.origin + across * (b - depth) + c.back * (0.5 * (c.dorsal - c.palmar)) - c.along * (shift * r.step);
 }
 
+/// A finger's MCP from the knuckle on its back, in the cuts past its webs (where the cuts go on
+/// straight along the proximal phalanx's line into the palm, on which the MCP lies): the head of
+/// the metacarpal bulges the back of the hand, and the back's distance from the line peaks over
+/// it. The peak (a cut whose distance is the greatest within `reach` of arc length to either
+/// side) within [lo, hi] of arc length nearest to `prior`, refined between the cuts by a
+/// parabola. The joint lies in that cut, at the line's depth, across the finger where `guess` (the
+/// palm fit's place) lies: the line's straight run into the palm drifts sideways more than the
+/// palm's fit does. None when the back shows no peak there.
+std::optional<glm::dvec3> back_knuckle(const Reading& r, double lo, double hi, double prior, double reach, const glm::dvec3& guess) {
+  const std::vector<DigitSection>& cuts = r.cuts;
+  const std::size_t n = cuts.size();
+  std::size_t end = 0;
+  while (end < n && !cuts[end].in_digit) ++end;
+  while (end < n && cuts[end].in_digit) ++end;
+  const std::size_t h = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(reach / r.step)));
+  std::optional<std::size_t> best;
+  for (std::size_t i = std::max(end, h); i + h < n; ++i) {
+    if (cuts[i].s < lo || cuts[i].s > hi || !(cuts[i].dorsal > 0)) continue;
+    bool peak = true;
+    for (std::size_t j = i - h; j <= i + h && peak; ++j) peak = j == i || (cuts[j].dorsal > 0 && cuts[j].dorsal < cuts[i].dorsal);
+    if (peak && (!best || std::abs(cuts[i].s - prior) < std::abs(cuts[*best].s - prior))) best = i;
+  }
+  if (!best) return std::nullopt;
+  const double a = cuts[*best - 1].dorsal, b = cuts[*best].dorsal, e = cuts[*best + 1].dorsal;
+  const double curvature = a - 2 * b + e;
+  const double shift = curvature < 0 ? std::clamp(0.5 * (a - e) / curvature, -0.5, 0.5) : 0.0;
+  const DigitSection& c = cuts[*best];
+  const glm::dvec3 across = glm::cross(c.back, c.along);
+  return c.origin + across * glm::dot(guess - c.origin, across) - c.along * (shift * r.step);
+}
+
 Reading read_profile(const Mesh& mesh, const DigitProbe& probe) {
   Reading r;
   r.cuts = digit_profile(mesh, probe);
@@ -144,7 +178,11 @@ Reading read_profile(const Mesh& mesh, const DigitProbe& probe) {
   const std::size_t n = r.cuts.size();
   std::vector<double> thickness(n, NAN), smooth(n, NAN);
   for (std::size_t i = 0; i < n; ++i)
-    if (r.cuts[i].dorsal > 0 && r.cuts[i].palmar > 0) thickness[i] = r.cuts[i].dorsal + r.cuts[i].palmar;
+    // A cut whose back or palm ray leaves the digit's skin and meets other skin farther off (as
+    // digit_profile tells it: farther than three radii through) has no thickness of the digit's:
+    // a thumb that lies against the palm steps there, which would read as a knuckle.
+    if (r.cuts[i].dorsal > 0 && r.cuts[i].palmar > 0 && r.cuts[i].dorsal + r.cuts[i].palmar < 3 * probe.radius)
+      thickness[i] = r.cuts[i].dorsal + r.cuts[i].palmar;
   for (std::size_t i = 1; i + 1 < n; ++i) smooth[i] = (thickness[i - 1] + thickness[i] + thickness[i + 1]) / 3;
   const std::size_t h = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(0.2 * r.width / r.step)));
   r.knuckle.assign(n, -INFINITY);
@@ -216,12 +254,14 @@ std::array<std::optional<glm::dvec3>, 4> mcps_on_finger_lines(const Mesh& mesh, 
 
 void place_digit_joints(const Mesh& mesh, std::vector<HandJoint>& joints, const std::array<glm::dvec3, 5>& tips, const glm::dvec3& back,
                         double length, std::vector<std::string>& notes) {
+  std::array<std::optional<glm::dvec3>, 5> ends;     // per digit, its end on the middle line, once read
+  std::array<std::optional<double>, 5> shifts;       // per finger, how far its MCP moved to the back's knuckle
   for (int d = 0; d < 5; ++d) {
     int chain[3];
     for (int k = 0; k < 3; ++k) chain[k] = index_of(joints, kChains[d][k]);
     if (chain[0] < 0 || chain[1] < 0 || chain[2] < 0) continue;
-    const glm::dvec3 base = joints[chain[0]].center, middle = joints[chain[1]].center, last = joints[chain[2]].center;
-    const double distal = glm::distance(tips[d], last), mid = glm::distance(last, middle), proximal = glm::distance(middle, base);
+    const glm::dvec3 old_base = joints[chain[0]].center, middle = joints[chain[1]].center, last = joints[chain[2]].center;
+    const double distal = glm::distance(tips[d], last), mid = glm::distance(last, middle), proximal = glm::distance(middle, old_base);
     if (!(distal > 0) || !(mid > 0) || !(proximal > 0)) continue;
     DigitProbe probe = probe_for(joints, chain, tips[d], back, length);
     probe.reach = (distal + mid + proximal) * (1 + kWindow);
@@ -246,42 +286,73 @@ void place_digit_joints(const Mesh& mesh, std::vector<HandJoint>& joints, const 
       if (kept_middle) s_middle = profile.nearest(*kept_middle);
     }
     if (s_middle < 0) {
-      // No knuckle (the thumb's MCP, often): the default's place where that lies within the
-      // digit's half-width of the middle line, else where the middle line comes within the
+      // No knuckle (the thumb's MCP, often): the middle line where the default's place lies
+      // within the digit's half-width of it, else where the middle line comes within the
       // default's bone length of the base.
       const double s_near = profile.nearest(middle);
       if (glm::distance(profile.centre(s_near), middle) < 0.5 * profile.width) {
-        kept_middle = middle;
+        kept_middle = profile.centre(s_near);
         s_middle = s_near;
-        notes.push_back(std::string(kChains[d][1]) + ": no clear knuckle in the skin's profile; kept at the default proportions");
+        notes.push_back(std::string(kChains[d][1]) + ": no clear knuckle in the skin's profile; placed at the default proportions");
       } else {
-        s_middle = profile.at_distance(base, proximal, s_last).value_or(s_near);
+        s_middle = profile.at_distance(old_base, proximal, s_last).value_or(s_near);
         notes.push_back(std::string(kChains[d][1]) + ": no clear knuckle in the skin's profile; placed at the default length from " +
                         kChains[d][0]);
       }
     }
     const glm::dvec3 new_last = profile.centre(s_last), new_middle = kept_middle.value_or(profile.centre(s_middle));
     // The digit's end on its middle line: where the distal bone is aimed.
-    const glm::dvec3 end = profile.centre(std::min(0.5 * profile.width, 0.5 * s_last));
-    const glm::dvec3 bones_before[3] = {middle - base, last - middle, tips[d] - last};
-    const glm::dvec3 bones_after[3] = {new_middle - base, new_last - new_middle, end - new_last};
+    ends[d] = profile.centre(std::min(0.5 * profile.width, 0.5 * s_last));
     joints[chain[1]].center = new_middle;
     joints[chain[2]].center = new_last;
-    for (int k = 0; k < 3; ++k) {
-      if (!(glm::length(bones_after[k]) > 0) || !(glm::length(bones_before[k]) > 0)) continue;
-      HandJoint& joint = joints[chain[k]];
-      if (d > 0) {
-        // A finger flexes in the plane of its proximal bone and the palm's normal: its three flex
-        // axes are that plane's normal (from the proximal bone, which lies near the palm's plane
-        // even when the finger curls), made square to each bone.
-        finger_axes(joint, glm::normalize(bones_after[0]), glm::normalize(bones_after[k]), back);
-      } else if (k > 0) {
-        // The thumb bends across the palm, not in a plane square to it: its MCP's and IP's axes
-        // turn with its distal bone (the best found: from the IP's knuckle to the tip).
-        const glm::dmat3 turn = rotation_onto(glm::normalize(bones_before[2]), glm::normalize(bones_after[2]));
-        for (HandDof& dof : joint.dofs) dof.axis = glm::normalize(turn * dof.axis);
+    if (d > 0) {
+      // The MCP moves along the finger's proximal bone to the knuckle on the back.
+      const glm::dvec3 way = glm::normalize(new_middle - old_base);
+      if (const std::optional<glm::dvec3> mcp = back_knuckle(profile, s_middle + (1 - kWindow) * proximal, s_middle + (1 + kWindow) * proximal,
+                                                             s_middle + proximal, kBackReach * profile.width, old_base)) {
+        shifts[d] = glm::dot(*mcp - old_base, way);
+        joints[chain[0]].center = *mcp;
       }
+      continue;
     }
+    // The thumb bends across the palm, not in a plane square to it: its MCP's and IP's axes turn
+    // with its distal bone (the best found: from the IP's knuckle to the tip).
+    const glm::dvec3 before = tips[d] - last, after = *ends[d] - new_last;
+    if (!(glm::length(before) > 0) || !(glm::length(after) > 0)) continue;
+    const glm::dmat3 turn = rotation_onto(glm::normalize(before), glm::normalize(after));
+    for (int k = 1; k < 3; ++k)
+      for (HandDof& dof : joints[chain[k]].dofs) dof.axis = glm::normalize(turn * dof.axis);
+  }
+  // A finger whose back shows no knuckle (the little finger's line runs aslant into the palm,
+  // under a back that rises all the way) moves its MCP along its proximal bone as far as its
+  // nearest neighbour's found knuckle moved that one's: the knuckles lie on one arc across the
+  // palm.
+  for (int d = 1; d < 5; ++d) {
+    if (shifts[d] || !ends[d]) continue;
+    std::optional<double> shift;
+    for (int gap = 1; gap < 4 && !shift; ++gap)
+      for (const int n : {d + gap, d - gap})
+        if (n >= 1 && n < 5 && shifts[n] && !shift) shift = shifts[n];
+    const int mcp = index_of(joints, kChains[d][0]), pip = index_of(joints, kChains[d][1]);
+    if (!shift) {
+      notes.push_back(std::string(kChains[d][0]) + ": no clear knuckle on the back of the hand; kept where the palm's fit put it");
+      continue;
+    }
+    notes.push_back(std::string(kChains[d][0]) + ": no clear knuckle on the back of the hand; moved as its neighbour's");
+    joints[mcp].center += glm::normalize(joints[pip].center - joints[mcp].center) * *shift;
+  }
+  // A finger flexes in the plane of its proximal bone and the palm's normal: its three flex axes
+  // are that plane's normal (from the proximal bone, which lies near the palm's plane even when
+  // the finger curls), made square to each bone.
+  for (int d = 1; d < 5; ++d) {
+    if (!ends[d]) continue;
+    int chain[3];
+    for (int k = 0; k < 3; ++k) chain[k] = index_of(joints, kChains[d][k]);
+    const glm::dvec3 bones[3] = {joints[chain[1]].center - joints[chain[0]].center, joints[chain[2]].center - joints[chain[1]].center,
+                                 *ends[d] - joints[chain[2]].center};
+    if (!(glm::length(bones[0]) > 0)) continue;
+    for (int k = 0; k < 3; ++k)
+      if (glm::length(bones[k]) > 0) finger_axes(joints[chain[k]], glm::normalize(bones[0]), glm::normalize(bones[k]), back);
   }
 }
 

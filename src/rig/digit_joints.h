@@ -20,15 +20,21 @@ namespace handrig {
 /// default proportions put it, measured from the joint found before, in cuts through the digit
 /// alone (before its webs). The thumb's MCP, which sits at its first web, where those cuts end,
 /// goes, when they show no knuckle, to the bulge of the thumb's free side (the side across it that
-/// the web does not reach) in the cuts past the web, within the same window. A last joint
-/// without one keeps the default's place taken onto the cuts' middle line; a middle joint without
-/// one keeps the default's place where that lies within the digit's half-width of the middle line,
-/// else goes where the middle line comes within the default's bone length of the base; each such
-/// joint gets a line in `notes`. The bases (finger MCPs, the thumb's CMC) stay where the palm's fit
-/// put them. Axes: a finger's flex axes are the normal of its plane of flexion (its proximal bone x
-/// the palm side, `back` being the palm's normal out of the back of a right hand) made square to
-/// each bone; the thumb's MCP and IP axes turn with its distal bone. `length` is the hand's length,
-/// mesh units.
+/// the web does not reach) in the cuts past the web, within the same window. A cut whose back or
+/// palm ray meets skin farther off than the digit's thickness (a thumb lying against the palm)
+/// shows no knuckle. A last joint without one keeps the default's place taken onto the cuts'
+/// middle line; a middle joint without one goes onto the middle line where the default's place
+/// lies within the digit's half-width of it, else where the middle line comes within the
+/// default's bone length of the base. A finger's MCP moves along its proximal bone to the knuckle
+/// on the back of the hand (the back's peak over the metacarpal's head in the cuts past the webs,
+/// which go on straight along the proximal phalanx's line, within 40% of the bone's length of the
+/// default's place from the PIP found), keeping its place across the finger and taking the
+/// line's depth; a finger without one moves its MCP along its bone as far as its nearest
+/// neighbour's moved. Each joint left without a knuckle gets a line in `notes`. The thumb's CMC
+/// stays where the palm's fit put it. Axes: a finger's flex axes are the normal of its plane of
+/// flexion (its proximal bone x the palm side, `back` being the palm's normal out of the back of a
+/// right hand) made square to each bone; the thumb's MCP and IP axes turn with its distal bone.
+/// `length` is the hand's length, mesh units.
 void place_digit_joints(const Mesh& mesh, std::vector<HandJoint>& joints, const std::array<glm::dvec3, 5>& tips, const glm::dvec3& back,
                         double length, std::vector<std::string>& notes);
 
