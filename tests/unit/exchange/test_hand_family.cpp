@@ -107,6 +107,9 @@ struct Case {
   std::string base;
   std::array<double, 9> m;
   bool open = false;
+  /// The default fit's worst joint as measured, share of the hand's length, with a little room: a
+  /// regression bound within the 4%.
+  double fit_bound = 0.04;
 };
 
 class HandFamily : public testing::TempDirTest, public ::testing::WithParamInterface<Case> {
@@ -203,6 +206,9 @@ TEST_P(HandFamilyFit, RiggedByTheDefaultFit) {
   const exchange::ImportedHand fitted = exchange::import_hand(file, fit);
   EXPECT_EQ(fitted.left, h.left) << h.name << " (fitted)";
   expect_close_skeleton(fitted.skeleton, h, h.name + " (default fit)");
+  for (const Joint& truth : h.truth.joints())
+    EXPECT_LE(glm::distance(fitted.skeleton.joint(*fitted.skeleton.find(truth.name)).center, truth.center), GetParam().fit_bound * h.length)
+        << h.name << ": " << truth.name;
   const Rig rig = autorig(fitted.mesh, fitted.skeleton, file);
   expect_poses(rig, fitted.mesh, fitted.left, h.name + " (default fit)");
 }
@@ -217,10 +223,11 @@ INSTANTIATE_TEST_SUITE_P(
 
 INSTANTIATE_TEST_SUITE_P(
     Hands, HandFamilyFit,
-    ::testing::Values(Case{"right_m_down_y", "plain", kDownY}, Case{"left", "plain", product(kMirrorX, kDownY)},
-                      Case{"thumb_spread", "thumb_spread", kDownY}, Case{"long_fingers", "long_fingers", kDownY},
-                      Case{"rotated", "plain", product(kRotZ90, scaled(kRotX90, 0.01))},
-                      Case{"open_wrist", "plain", kDownY, true}),
+    ::testing::Values(Case{"right_m_down_y", "plain", kDownY, false, 0.015}, Case{"left", "plain", product(kMirrorX, kDownY), false, 0.015},
+                      Case{"thumb_spread", "thumb_spread", kDownY, false, 0.032},
+                      Case{"long_fingers", "long_fingers", kDownY, false, 0.024},
+                      Case{"rotated", "plain", product(kRotZ90, scaled(kRotX90, 0.01)), false, 0.015},
+                      Case{"open_wrist", "plain", kDownY, true, 0.028}),
     [](const auto& info) { return info.param.name; });
 
 }  // namespace

@@ -1,6 +1,7 @@
 // The default fit without any skeleton (fit_hand_skeleton) on hands of the family whose shape is
 // not the bundled hand's moved (tests/support/hand_family.h): other phalanx proportions, short
-// fingers, curled fingers, fingers spread, a tucked thumb, and a big mesh; the plain member too.
+// fingers, curled fingers, fingers spread, a thumb tucked (CMC 20 and 30 degrees), and a big mesh;
+// the plain member too.
 // Fitted joints within 4% of the hand's length of the true ones and flex axes within 15 degrees; rigged and posed (index PIP 90, middle MCP 90, a fist)
 // with no non-finite vertex and every seam closed.
 #include <gmock/gmock.h>
@@ -79,6 +80,9 @@ void expect_poses(const Rig& rig, const Mesh& mesh, const std::string& what) {
 struct FitCase {
   std::string name;
   FamilyHand (*make)();
+  /// What this member's fit measured (worst joint, share of the hand's length; worst flex axis,
+  /// degrees) with a little room: a regression bound within the 4% and 15 degrees.
+  double joint_bound = 0.04, axis_bound = 15;
 };
 
 FamilyHand plain() {
@@ -105,6 +109,12 @@ FamilyHand tucked_thumb() {
                               {0.01, -0.02, 0.03}, "tucked_thumb");
 }
 
+FamilyHand tucked_thumb_30() {
+  return testing::transformed(
+      testing::posed_family_hand(HANDRIG_SOURCE_DIR, 1200, {{"thumb_cmc", {30, 0}}, {"thumb_mcp", {15, 0}}}, "tucked_thumb_30"), kDownY,
+      {0.01, -0.02, 0.03}, "tucked_thumb_30");
+}
+
 class DefaultFitFamily : public ::testing::TestWithParam<FitCase> {};
 
 TEST_P(DefaultFitFamily, FindsTheJointsAndRigsAndPoses) {
@@ -113,15 +123,19 @@ TEST_P(DefaultFitFamily, FindsTheJointsAndRigsAndPoses) {
   EXPECT_FALSE(fitted.left);
   for (const std::string& note : fitted.notes) std::printf("%s: %s\n", h.name.c_str(), note.c_str());
   expect_close_skeleton(fitted.skeleton, h);
+  const Worst w = worst_errors(fitted.skeleton, h);
+  EXPECT_LE(w.joint, GetParam().joint_bound) << h.name << ": " << w.joint_name;
+  EXPECT_LE(w.axis, GetParam().axis_bound) << h.name << ": " << w.axis_name;
   std::printf("%s: thumb_mcp %.2f%% of the hand's length\n", h.name.c_str(), 100 * joint_error(fitted.skeleton, h, "thumb_mcp"));
   const Rig rig = autorig(h.mesh, fitted.skeleton, h.name + ".obj");
   expect_poses(rig, h.mesh, h.name);
 }
 
 INSTANTIATE_TEST_SUITE_P(Family, DefaultFitFamily,
-                         ::testing::Values(FitCase{"plain", plain}, FitCase{"proportioned", proportioned},
-                                           FitCase{"short_fingers", short_fingers}, FitCase{"spread_fingers", spread_fingers},
-                                           FitCase{"curled", curled}, FitCase{"tucked_thumb", tucked_thumb}),
+                         ::testing::Values(FitCase{"plain", plain, 0.015, 2.5}, FitCase{"proportioned", proportioned, 0.025, 2.5},
+                                           FitCase{"short_fingers", short_fingers, 0.02, 4}, FitCase{"spread_fingers", spread_fingers, 0.032, 4},
+                                           FitCase{"curled", curled, 0.032, 3.5}, FitCase{"tucked_thumb", tucked_thumb, 0.03, 3.5},
+                                           FitCase{"tucked_thumb_30", tucked_thumb_30, 0.02, 5}),
                          [](const auto& info) { return info.param.name; });
 
 /// Scaling and aiming the bundled skeleton cannot follow other phalanx proportions; the knuckles
@@ -135,7 +149,37 @@ TEST(DefaultFitProportions, TheScaledDefaultMissesWhatTheKnucklesFind) {
   std::printf("proportioned: scaled default %.1f%% (%s), knuckles from the skin %.1f%% (%s)\n", 100 * scaled.joint,
               scaled.joint_name.c_str(), 100 * found.joint, found.joint_name.c_str());
   EXPECT_GT(scaled.joint, 0.04);
-  EXPECT_LE(found.joint, 0.04);
+  EXPECT_LE(found.joint, 0.025);
+}
+
+/// Short fingers move the palm's fit of the finger MCPs (the scaled default puts them 3.6% to 3.9%
+/// of the hand's length short of the true ones); the knuckles on the back of the hand do not.
+TEST(DefaultFitMcps, FindsTheFingerMcpsAtTheKnucklesOnTheBack) {
+  const FamilyHand h = short_fingers();
+  FitOptions scaled_only;
+  scaled_only.knuckles_from_skin = false;
+  const Skeleton scaled = fit_hand_skeleton(h.mesh, "s.obj", scaled_only).skeleton;
+  const Skeleton found = fit_hand_skeleton(h.mesh, "s.obj").skeleton;
+  for (const char* mcp : {"index_mcp", "middle_mcp", "ring_mcp", "pinky_mcp"}) {
+    std::printf("short_fingers: %s scaled default %.2f%%, from the skin %.2f%%\n", mcp, 100 * joint_error(scaled, h, mcp),
+                100 * joint_error(found, h, mcp));
+    EXPECT_GT(joint_error(scaled, h, mcp), 0.03) << mcp;
+    EXPECT_LE(joint_error(found, h, mcp), 0.015) << mcp;
+  }
+}
+
+/// A thumb that lies against the palm: past its MCP the cuts' back ray leaves the thumb for the
+/// palm's skin, a step in its thickness that is no knuckle. The MCP goes onto the thumb's middle
+/// line at the default proportions, and a note says so.
+TEST(DefaultFitThumb, ReadsNoKnuckleWhereATuckedThumbMeetsThePalm) {
+  const FamilyHand h = tucked_thumb();
+  const FittedSkeleton fitted = fit_hand_skeleton(h.mesh, "tucked.obj");
+  bool noted = false;
+  for (const std::string& note : fitted.notes) noted = noted || note.starts_with("thumb_mcp: no clear knuckle");
+  EXPECT_TRUE(noted);
+  const double found = joint_error(fitted.skeleton, h, "thumb_mcp");
+  std::printf("tucked_thumb: thumb_mcp %.2f%% of the hand's length\n", 100 * found);
+  EXPECT_LE(found, 0.028);
 }
 
 /// The thumb's MCP sits at its first web, where the cuts through the thumb alone end: it is found
@@ -161,6 +205,7 @@ TEST(DefaultFitBig, FindsTheJointsOfAHandOfFourHundredThousandVertices) {
   const FittedSkeleton fitted = fit_hand_skeleton(h.mesh, "big.obj");
   EXPECT_FALSE(fitted.left);
   expect_close_skeleton(fitted.skeleton, h);
+  EXPECT_LE(worst_errors(fitted.skeleton, h).joint, 0.018);
 }
 
 TEST(DefaultFitRefuses, WhatIsNotAHandSayingWhy) {
