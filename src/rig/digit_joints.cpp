@@ -95,7 +95,11 @@ struct Reading {
 /// thumb's half-thickness there and its half-width through the thumb alone (the median width of
 /// the cuts before the web). On the family's 1,200-vertex hands the free side bulges 0.036 to
 /// 0.052 of the width there, about 0.4% of the hand's length before the true MCP; the depth puts
-/// the joint within 0.8% of the hand's length of it. None when no such bulge stands out.
+/// the joint within 0.8% of the hand's length of it. That depth is a choice made on this family,
+/// not a rule read from the geometry: either half alone (a round thumb, as deep under its side as
+/// under its back: the half-thickness; or the half-width before the web) puts the joint 1.0% to
+/// 1.4% of the hand's length off on the same hands, across the thumb one way or the other.
+/// None when no such bulge stands out.
 std::optional<glm::dvec3> free_side_knuckle(const Reading& r, double lo, double hi) {
   const std::vector<DigitSection>& cuts = r.cuts;
   const std::size_t n = cuts.size();
