@@ -205,6 +205,15 @@ bool is_closed(const Mesh& mesh) {
   return true;
 }
 
+/// wrist_end_middle() of `mesh` with `frame`'s long axis replaced by `y` (unit).
+glm::dvec3 wrist_end_along(const Mesh& mesh, const HandFrame& frame, const glm::dvec3& y) {
+  HandFrame tilted = frame;
+  tilted.y = y;
+  tilted.wrist_end = INFINITY;
+  for (const glm::dvec3& p : mesh.positions) tilted.wrist_end = std::min(tilted.wrist_end, glm::dot(p - frame.centre, y));
+  return wrist_end_middle(mesh, tilted);
+}
+
 }  // namespace
 
 glm::dvec3 wrist_end_middle(const Mesh& mesh, const HandFrame& frame) {
@@ -376,6 +385,9 @@ Skeleton fit_default_skeleton(const Mesh& file_mesh, const std::string& name, co
     }
     if (found >= 3) {
       correction = kabsch(h);
+      // The wrist's end found again along the corrected long axis: the tilted one cuts the
+      // forearm aslant, and the middle of that cut lies off the forearm's axis.
+      in_end = wrist_end_along(mesh, in, glm::normalize(turn(ref.y)));
       place_all(in.length / ref.length);
     }
   }
@@ -416,11 +428,7 @@ Skeleton fit_default_skeleton(const Mesh& file_mesh, const std::string& name, co
       const double angle = std::acos(std::clamp((tilt[0][0] + tilt[1][1] + tilt[2][2] - 1) / 2, -1.0, 1.0)) * 180 / std::numbers::pi;
       if (angle <= kLeastTilt) break;
       correction = tilt * correction;
-      HandFrame tilted = in;
-      tilted.y = glm::normalize(turn(ref.y));
-      tilted.wrist_end = INFINITY;
-      for (const glm::dvec3& p : mesh.positions) tilted.wrist_end = std::min(tilted.wrist_end, glm::dot(p - in.centre, tilted.y));
-      in_end = wrist_end_middle(mesh, tilted);
+      in_end = wrist_end_along(mesh, in, glm::normalize(turn(ref.y)));
       place_all(scale);
       aim_digits(mesh, joints, tips, targets);
     }

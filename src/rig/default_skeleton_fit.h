@@ -67,7 +67,8 @@ struct FitOptions {
 /// (hand_frame) from the middle of the wrist's end (wrist_end_middle), scaled by their lengths;
 /// turned about that middle so that the four fingertips point at the fingers' tips found on the
 /// skin (skin_extremities: the four ends farthest from the wrist along the skin, ordered across the
-/// palm; the fifth is the thumb's); scaled again by the palm's width (palm_width, so that long or
+/// palm; the fifth is the thumb's), the wrist's end's middle then found again along the turned long
+/// axis; scaled again by the palm's width (palm_width, so that long or
 /// short fingers do not move the palm); then each digit's chain turned about its base joint (a
 /// finger's MCP, the thumb's CMC) and scaled so that its tip lands on that digit's tip on the skin
 /// (or, when the skin has fewer than five ends, the skin its bones own that reaches furthest that
