@@ -84,6 +84,8 @@ if(ui_test_sources)
   add_dependencies(test_ui handrig)
   pkg_check_modules(test_imgui REQUIRED IMPORTED_TARGET imgui)  # test_pose_panel_window runs the panels headless
   target_link_libraries(test_ui PRIVATE PkgConfig::test_imgui)
+  find_package(X11 REQUIRED)  # x_window_capture reads the window's pixels without an event
+  target_link_libraries(test_ui PRIVATE X11::X11)
   if(XVFB_RUN AND XDOTOOL)
     # WorkspaceInput needs no display and runs on its own below (its auto-rig of the bundled hand is long).
     add_test(NAME ui.EditorWindowUnderXvfb
