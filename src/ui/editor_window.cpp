@@ -182,9 +182,16 @@ void EditorWindow::frame(Workspace& workspace, FrameBreakdown* breakdown) {
   const InputFrame input = p.input.take();
   guarded(workspace, [&] { workspace.set_viewport({width, height}); });
   guarded(workspace, [&] { actions.run(workspace); });
-  noted(workspace, [&] { apply_keys(input, io.WantTextInput, workspace); });
+  // Keys and mouse events in the order they happened: a frame of a big mesh can hold a tool's key
+  // and the click after it (or before it), and the click must meet the tool chosen by then.
+  for (const InputEvent& event : input.events) {
+    InputFrame one = input;
+    one.events = {event};
+    noted(workspace, [&] { apply_keys(one, io.WantTextInput, workspace); });
+    if (!workspace.dialogs.modal() && !guarded(workspace, [&] { p.viewport.handle(one, io.WantCaptureMouse, workspace); }))
+      p.viewport.cancel(workspace);
+  }
   if (workspace.dialogs.modal()) p.viewport.cancel(workspace);
-  else if (!guarded(workspace, [&] { p.viewport.handle(input, io.WantCaptureMouse, workspace); })) p.viewport.cancel(workspace);
   guarded(workspace, [&] {
     draw_point_rings(workspace, p.viewport.moving());
     draw_joint_gizmo(workspace, p.viewport);

@@ -383,7 +383,10 @@ void ViewportController::wrinkle_box(view::Pixel corner, Workspace& workspace) {
   std::vector<int> boxed = editor.points_in_box(start_, corner, workspace.display.xray);
   const bool line = workspace.state().wrinkle_step == editor::WrinkleStep::line;
   const Wrinkle& w = state.rig().wrinkles[editor::wrinkle_index_of(state.rig(), name)];
+  // Not what the wrinkle holds already, and in the influenced step not its own line either: a box
+  // sweeping over the line must not take the line apart (a click on one of its points still moves it).
   boxed = editor::without(boxed, line ? w.wrinkle_points : w.influenced_points);
+  if (!line) boxed = editor::without(boxed, w.wrinkle_points);
   // Only the wrinkle's own digit, unless Alt was held: a box over a gap must not pull another
   // finger's points in.
   const std::vector<int> own = editor::points_of_digit(state.rig(), boxed, editor::joint_digit(state.rig().skeleton,

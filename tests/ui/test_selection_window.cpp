@@ -1,0 +1,184 @@
+// Fixes 1 and 6 of issue 19 in the real window, on the bundled hand seen from the back (number
+// key 2): a box over the gap between the index and middle fingers takes only the points the camera
+// sees unless x-ray is on, the Wrinkle tool's box keeps to its wrinkle's digit and says what it
+// left out, the Select tool's box names the digits it spans; a point placed next to a DIP while the
+// DIP's wrinkle is selected joins that wrinkle, not the PIP's whose segment holds the skin there.
+// The Wrinkle tool's box in the influenced step leaves the wrinkle's own line alone.
+// What went where is read from the saved rig; the status line from the window's pixels.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "editor/joint_segments.h"
+#include "editor/point_digits.h"
+#include "editor/rig_lookup.h"
+#include "editor/spawn_placement.h"
+#include "render/image.h"
+#include "rig/rig_file.h"
+#include "screen_text.h"
+#include "support/temp_dir.h"
+#include "ui/panel_layout.h"
+#include "window_geometry.h"
+#include "window_status.h"
+#include "window_test.h"
+
+namespace handrig::ui_test {
+namespace {
+namespace fs = std::filesystem;
+
+using ::testing::HasSubstr;
+
+// As wide as the Xvfb screen, so that the status line's longer messages on the bundled hand show whole.
+constexpr int kWidth = 1280, kHeight = 900;
+
+bool has(const std::vector<int>& ids, int id) { return std::find(ids.begin(), ids.end(), id) != ids.end(); }
+
+class SelectionWindow : public testing::TempDirTest {
+ protected:
+  void SetUp() override {
+    TempDirTest::SetUp();
+    if (!have_display()) GTEST_SKIP() << "no DISPLAY (ctest runs these tests under xvfb-run)";
+    const fs::path assets = fs::path(HANDRIG_SOURCE_DIR) / "assets";
+    for (const char* file : {"hand.rig.json", "hand.obj"}) fs::copy_file(assets / file, dir_ / file);
+    rig_ = path("hand.rig.json");
+  }
+
+  void save(EditorProcess& editor) {
+    const auto before = fs::last_write_time(rig_);
+    editor.key("ctrl+s");
+    ASSERT_TRUE(wait_until([&] { return fs::last_write_time(rig_) != before; }, std::chrono::seconds(60))) << "Ctrl+S wrote nothing";
+  }
+  /// The window's status line once it holds `part` (at most 20 s), kept as `keep_as`.png.
+  std::string status_once_it_holds(const std::string& part, const std::string& keep_as) const {
+    return ui_test::status_once_it_holds(text_, kWidth, kHeight, part, dir_.string(), keep_as);
+  }
+  /// The pixel of a point of `ids` that a click there picks (the nearest visible point to it).
+  std::optional<WindowGeometry::Point> clickable(const WindowGeometry& g, const std::vector<int>& ids) const {
+    const editor::EditorState& state = g.workspace().state();
+    for (const int id : ids) {
+      const auto at = g.of(state.control_pose().positions[*state.rig().point_index(id)]);
+      if (g.workspace().editor().point_at({double(at.x), double(at.y)}) == id) return at;
+    }
+    return std::nullopt;
+  }
+  /// Ctrl+click with the Wrinkle tool on a point of wrinkle `name`'s line: that wrinkle is the one edited.
+  void select_wrinkle(EditorProcess& editor, const WindowGeometry& g, const std::string& name) {
+    const Rig& rig = g.workspace().state().rig();
+    std::vector<int> own;
+    for (const int id : rig.wrinkles[*rig.wrinkle_index(name)].wrinkle_points)
+      if (editor::wrinkle_of_point(rig, id)->name == name) own.push_back(id);
+    const auto at = clickable(g, own);
+    ASSERT_TRUE(at) << "no point of " << name << "'s line to click on";
+    editor.key("k");
+    editor.click(at->x, at->y, "ctrl");
+  }
+
+  std::string rig_;
+  ScreenText text_;
+};
+
+TEST_F(SelectionWindow, ABoxOverTheIndexMiddleGapTakesOnlyVisiblePointsOfTheWrinklesDigitAndSaysWhatItLeftOut) {
+  const WindowGeometry geometry(rig_, kWidth, kHeight, view::NamedView::back);
+  const editor::Editor& model = geometry.workspace().editor();
+  const Rig& before = geometry.workspace().state().rig();
+  // From the index's PIP to the middle's, over the proximal phalanges on both sides of the gap.
+  const auto a = geometry.joint("index_pip"), b = geometry.joint("middle_pip"), m = geometry.joint("index_mcp");
+  const int half = std::abs(m.y - a.y) / 2;
+  const view::Pixel from{double(std::min(a.x, b.x)), double(std::min(a.y, b.y))};
+  const view::Pixel to{double(std::max(a.x, b.x)), double(std::max(a.y, b.y) + half)};
+  const std::vector<int> xray = model.points_in_box(from, to, true), visible = model.points_in_box(from, to, false);
+  const int index = *editor::joint_digit(before.skeleton, *before.skeleton.find("index_pip"));
+  const Wrinkle& pip_before = before.wrinkles[*before.wrinkle_index("index_pip")];
+  const std::vector<int>& wrinkle_before = pip_before.influenced_points;
+  const std::vector<int> boxed = editor::without(editor::without(visible, wrinkle_before), pip_before.wrinkle_points);
+  const std::vector<int> own = editor::points_of_digit(before, boxed, index);
+  // The box is a fair test: it holds points the skin hides and points of the middle finger.
+  ASSERT_GT(xray.size(), visible.size()) << "the box holds no hidden points";
+  ASSERT_GT(boxed.size(), own.size()) << "the box holds no other digit's visible points";
+  ASSERT_FALSE(own.empty());
+  ASSERT_NE(editor::without(pip_before.wrinkle_points, visible), pip_before.wrinkle_points) << "the box holds none of the line";
+
+  EditorProcess editor(rig_, kWidth, kHeight, path("editor.log"));
+  editor.key("2");
+  select_wrinkle(editor, geometry, "index_pip");
+  editor.key("i");
+  editor.drag(int(from.x), int(from.y), int(to.x), int(to.y));
+  ASSERT_TRUE(wait_until([&] { return editor.title().ends_with(" *"); }, std::chrono::seconds(60))) << "the box added nothing";
+  const std::string status = status_once_it_holds("left out", "wrinkle-box-over-the-gap");
+  EXPECT_THAT(status, HasSubstr("added " + std::to_string(own.size()) + " points; left out " + std::to_string(boxed.size() - own.size()) +
+                                " on other digits"))
+      << status;
+  save(editor);
+  const Rig after = load_rig(rig_).rig;
+  std::vector<int> added = editor::without(after.wrinkles[*after.wrinkle_index("index_pip")].influenced_points, wrinkle_before);
+  for (const int id : added) {
+    EXPECT_TRUE(has(visible, id)) << "point " << id << " is hidden from the camera";
+    EXPECT_EQ(editor::point_digit(before, id), index) << "point " << id << " is on another digit";
+  }
+  std::vector<int> expected = own;
+  std::sort(added.begin(), added.end());
+  std::sort(expected.begin(), expected.end());
+  EXPECT_EQ(added, expected);
+  EXPECT_EQ(after.wrinkles[*after.wrinkle_index("index_pip")].wrinkle_points, pip_before.wrinkle_points)
+      << "the box over the line took points off the line";
+
+  // The Select tool's box: the visible points, and the status names both digits; with x-ray (X)
+  // every point in the box.
+  editor.key("q");
+  editor.drag(int(from.x), int(from.y), int(to.x), int(to.y));
+  const std::vector<std::string> digits = editor::digits_of_points(before, visible);
+  ASSERT_EQ(digits.size(), 2u);
+  const std::string selected = status_once_it_holds("points selected", "select-box-over-the-gap");
+  EXPECT_THAT(selected, HasSubstr(std::to_string(visible.size()) + " points selected, on 2 digits: " + digits[0] + " " + digits[1]))
+      << selected;
+  editor.key("x");
+  editor.drag(int(from.x), int(from.y), int(to.x), int(to.y));
+  const std::string xrayed = status_once_it_holds(std::to_string(xray.size()) + " points selected", "select-box-with-xray");
+  EXPECT_THAT(xrayed, HasSubstr(std::to_string(xray.size()) + " points selected")) << xrayed;
+  editor.key("ctrl+q");
+  editor.key("d");
+  EXPECT_EQ(editor.wait_exit(std::chrono::seconds(60)), 0);
+}
+
+TEST_F(SelectionWindow, APointPlacedNextToTheDipJoinsTheSelectedDipWrinkleNotThePips) {
+  const WindowGeometry geometry(rig_, kWidth, kHeight, view::NamedView::back);
+  const editor::EditorState& state = geometry.workspace().state();
+  const Rig& before = state.rig();
+  const int pip = *before.skeleton.find("index_pip");
+  const glm::dvec3 dip_centre = before.skeleton.joint(*before.skeleton.find("index_dip")).center;
+  // The pixel nearest the DIP whose skin is on the PIP's segment (the middle phalanx).
+  const auto dip = geometry.joint("index_dip");
+  std::optional<WindowGeometry::Point> at;
+  double nearest = 1e300;
+  for (int y = dip.y - 40; y <= dip.y + 40; ++y)
+    for (int x = dip.x - 40; x <= dip.x + 40; ++x) {
+      const auto pick = geometry.workspace().editor().pick_skin({double(x), double(y)});
+      if (!pick) continue;
+      const glm::dvec3 rest = editor::rest_point(state.mesh(), *pick);
+      if (editor::segment_joint(before.skeleton, rest) != pip) continue;
+      if (const double d = glm::distance(rest, dip_centre); d < nearest) nearest = d, at = WindowGeometry::Point{x, y};
+    }
+  ASSERT_TRUE(at) << "no skin of the middle phalanx near the DIP";
+
+  EditorProcess editor(rig_, kWidth, kHeight, path("editor.log"));
+  editor.key("2");
+  select_wrinkle(editor, geometry, "index_dip");
+  editor.key("p");
+  editor.click(at->x, at->y);
+  ASSERT_TRUE(wait_until([&] { return editor.title().ends_with(" *"); }, std::chrono::seconds(60))) << "the click placed nothing";
+  const std::string status = status_once_it_holds("influenced by", "placed-next-to-the-dip");
+  EXPECT_THAT(status, HasSubstr("influenced by the selected wrinkle index_dip")) << status;
+  save(editor);
+  const Rig after = load_rig(rig_).rig;
+  ASSERT_EQ(after.points.size(), before.points.size() + 1);
+  const int id = after.points.back().id;
+  EXPECT_TRUE(has(after.wrinkles[*after.wrinkle_index("index_dip")].influenced_points, id)) << "not in the selected wrinkle";
+  EXPECT_FALSE(has(after.wrinkles[*after.wrinkle_index("index_pip")].influenced_points, id)) << "it slipped into index_pip";
+  editor.key("ctrl+q");
+  EXPECT_EQ(editor.wait_exit(std::chrono::seconds(60)), 0);
+}
+
+}  // namespace
+}  // namespace handrig::ui_test
