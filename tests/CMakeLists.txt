@@ -89,8 +89,14 @@ if(ui_test_sources)
   if(XVFB_RUN AND XDOTOOL)
     # WorkspaceInput needs no display and runs on its own below (its auto-rig of the bundled hand is long).
     add_test(NAME ui.EditorWindowUnderXvfb
-             COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_ui> --gtest_filter=-WorkspaceInput.*)
+             COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_ui> --gtest_filter=-WorkspaceInput.*:StatusWindow.*:SelectionWindow.*)
     set_tests_properties(ui.EditorWindowUnderXvfb PROPERTIES TIMEOUT 600)
+    # Issue 19's fixes 1-4 and 6 in the window (test_status_window.cpp, test_selection_window.cpp).
+    foreach(suite StatusWindow SelectionWindow)
+      add_test(NAME ui.${suite}UnderXvfb
+               COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_ui> --gtest_filter=${suite}.*)
+      set_tests_properties(ui.${suite}UnderXvfb PROPERTIES TIMEOUT 600)
+    endforeach()
   endif()
   add_test(NAME ui.StartWithoutDisplay COMMAND $<TARGET_FILE:test_ui> --gtest_filter=StartWithoutDisplay.*)
   add_test(NAME ui.BackgroundWork COMMAND $<TARGET_FILE:test_ui> --gtest_filter=BackgroundWork.*)

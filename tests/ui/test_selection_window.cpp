@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <iterator>
 
 #include "editor/joint_segments.h"
 #include "editor/point_digits.h"
@@ -88,7 +89,11 @@ TEST_F(SelectionWindow, ABoxOverTheIndexMiddleGapTakesOnlyVisiblePointsOfTheWrin
   const int half = std::abs(m.y - a.y) / 2;
   const view::Pixel from{double(std::min(a.x, b.x)), double(std::min(a.y, b.y))};
   const view::Pixel to{double(std::max(a.x, b.x)), double(std::max(a.y, b.y) + half)};
-  const std::vector<int> xray = model.points_in_box(from, to, true), visible = model.points_in_box(from, to, false);
+  // Every point in the box, and those the skin does not hide (Editor::point_visible: the ray from
+  // the eye meets no skin before the point).
+  const std::vector<int> xray = model.points_in_box(from, to, true);
+  std::vector<int> visible;
+  std::copy_if(xray.begin(), xray.end(), std::back_inserter(visible), [&](int id) { return model.point_visible(id); });
   const int index = *editor::joint_digit(before.skeleton, *before.skeleton.find("index_pip"));
   const Wrinkle& pip_before = before.wrinkles[*before.wrinkle_index("index_pip")];
   const std::vector<int>& wrinkle_before = pip_before.influenced_points;
