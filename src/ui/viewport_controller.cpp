@@ -387,18 +387,18 @@ void ViewportController::wrinkle_box(view::Pixel corner, Workspace& workspace) {
   // sweeping over the line must not take the line apart (a click on one of its points still moves it).
   boxed = editor::without(boxed, line ? w.wrinkle_points : w.influenced_points);
   if (!line) boxed = editor::without(boxed, w.wrinkle_points);
-  // Only the wrinkle's own digit, unless Alt was held: a box over a gap must not pull another
-  // finger's points in.
+  // Only the wrinkle's own digit, unless Ctrl was held (Alt+drag orbits): a box over a gap must
+  // not pull another finger's points in.
   const std::vector<int> own = editor::points_of_digit(state.rig(), boxed, editor::joint_digit(state.rig().skeleton,
       editor::joint_index_of(state.rig().skeleton, w.joint)));
   const std::size_t others = boxed.size() - own.size();
-  if (!start_modifiers_.alt) boxed = own;
-  if (boxed.empty()) return workspace.note(others ? "the box holds only other digits' points (Alt+drag takes them)" : "no new points in the box");
+  if (!start_modifiers_.ctrl) boxed = own;
+  if (boxed.empty()) return workspace.note(others ? "the box holds only other digits' points (Ctrl+drag takes them)" : "no new points in the box");
   workspace.edit(editor::add_to_wrinkle(name, line ? editor::WrinkleRole::line : editor::WrinkleRole::influenced, boxed), EditKind::rest);
   if (others)
-    workspace.note(start_modifiers_.alt ? "added " + std::to_string(boxed.size()) + " points, " + std::to_string(others) + " of them on other digits than " + w.joint
+    workspace.note(start_modifiers_.ctrl ? "added " + std::to_string(boxed.size()) + " points, " + std::to_string(others) + " of them on other digits than " + w.joint
                                         : "added " + std::to_string(boxed.size()) + " points; left out " + std::to_string(others) +
-                                              " on other digits (Alt+drag takes them)");
+                                              " on other digits (Ctrl+drag takes them)");
 }
 
 }  // namespace handrig::ui

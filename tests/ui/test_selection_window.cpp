@@ -1,9 +1,9 @@
 // Fixes 1 and 6 of issue 19 in the real window, on the bundled hand seen from the back (number
 // key 2): a box over the gap between the index and middle fingers takes only the points the camera
-// sees unless x-ray is on, the Wrinkle tool's box keeps to its wrinkle's digit and says what it
-// left out, the Select tool's box names the digits it spans; a point placed next to a DIP while the
+// sees unless x-ray is on; the Wrinkle tool's box keeps to its wrinkle's digit and says what it
+// left out (Ctrl+drag takes them too), and in the influenced step leaves the wrinkle's own line
+// alone; the Select tool's box names the digits it spans. A point placed next to a DIP while the
 // DIP's wrinkle is selected joins that wrinkle, not the PIP's whose segment holds the skin there.
-// The Wrinkle tool's box in the influenced step leaves the wrinkle's own line alone.
 // What went where is read from the saved rig; the status line from the window's pixels.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -128,6 +128,22 @@ TEST_F(SelectionWindow, ABoxOverTheIndexMiddleGapTakesOnlyVisiblePointsOfTheWrin
   EXPECT_EQ(added, expected);
   EXPECT_EQ(after.wrinkles[*after.wrinkle_index("index_pip")].wrinkle_points, pip_before.wrinkle_points)
       << "the box over the line took points off the line";
+
+  // Ctrl+drag takes the other digits' visible points too, and says how many.
+  const std::vector<int> others = editor::without(boxed, own);
+  editor.drag(int(from.x), int(from.y), int(to.x), int(to.y), "ctrl");
+  const std::string with_ctrl = status_once_it_holds("of them on other digits", "wrinkle-box-with-ctrl");
+  EXPECT_THAT(with_ctrl, HasSubstr("added " + std::to_string(others.size()) + " points, " + std::to_string(others.size()) +
+                                   " of them on other digits than index_pip"))
+      << with_ctrl;
+  save(editor);
+  const Rig taken = load_rig(rig_).rig;
+  std::vector<int> all_added = editor::without(taken.wrinkles[*taken.wrinkle_index("index_pip")].influenced_points, wrinkle_before);
+  std::vector<int> all_expected = editor::without(visible, pip_before.wrinkle_points);
+  all_expected = editor::without(all_expected, wrinkle_before);
+  std::sort(all_added.begin(), all_added.end());
+  std::sort(all_expected.begin(), all_expected.end());
+  EXPECT_EQ(all_added, all_expected) << "Ctrl+drag: every visible point of the box that the wrinkle did not hold";
 
   // The Select tool's box: the visible points, and the status names both digits; with x-ray (X)
   // every point in the box.
