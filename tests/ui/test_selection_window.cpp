@@ -24,6 +24,7 @@
 #include "window_geometry.h"
 #include "window_status.h"
 #include "window_test.h"
+#include "x_window_capture.h"
 
 namespace handrig::ui_test {
 namespace {
@@ -198,6 +199,27 @@ TEST_F(SelectionWindow, APointPlacedNextToTheDipJoinsTheSelectedDipWrinkleNotThe
   EXPECT_TRUE(has(after.wrinkles[*after.wrinkle_index("index_dip")].influenced_points, id)) << "not in the selected wrinkle";
   EXPECT_FALSE(has(after.wrinkles[*after.wrinkle_index("index_pip")].influenced_points, id)) << "it slipped into index_pip";
   editor.key("ctrl+q");
+  EXPECT_EQ(editor.wait_exit(std::chrono::seconds(60)), 0);
+}
+
+/// Keys and clicks in one frame act in the order they came: a click with the Select tool followed
+/// at once by P (Place tool) selects, and places nothing. On the bundled hand a frame after a view
+/// change takes long enough for the click and the key to arrive together.
+TEST_F(SelectionWindow, AClickMeetsTheToolOfTheKeysBeforeItNotOfTheKeysAfter) {
+  const WindowGeometry geometry(rig_, kWidth, kHeight, view::NamedView::back);
+  const auto palm = geometry.joint("middle_mcp");  // on the back of the hand, on skin
+  ASSERT_TRUE(geometry.workspace().editor().pick_skin({double(palm.x), double(palm.y + 30)}));
+  EditorProcess editor(rig_, kWidth, kHeight, path("editor.log"));
+  editor.key("5");
+  editor.key("q");
+  status_once_it_holds("Select tool", "select-tool-before-the-burst");
+  const std::string window = window_named("^handrig");
+  xdotool("key 2 mousemove --window " + window + " " + std::to_string(palm.x) + " " + std::to_string(palm.y + 30) + " click 1 key p");
+  const std::string status = status_once_it_holds("Place tool", "click-then-place-key");
+  EXPECT_THAT(status, HasSubstr("Place tool")) << status;
+  EXPECT_FALSE(editor.title().ends_with(" *")) << "the click placed a point: it met the tool chosen after it";
+  editor.key("ctrl+q");
+  editor.key("d");
   EXPECT_EQ(editor.wait_exit(std::chrono::seconds(60)), 0);
 }
 
