@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <iterator>
 
@@ -19,6 +20,7 @@
 #include "render/image.h"
 #include "rig/rig_file.h"
 #include "screen_text.h"
+#include "support/rig_fixtures.h"
 #include "support/temp_dir.h"
 #include "ui/panel_layout.h"
 #include "window_geometry.h"
@@ -200,6 +202,53 @@ TEST_F(SelectionWindow, APointPlacedNextToTheDipJoinsTheSelectedDipWrinkleNotThe
   EXPECT_FALSE(has(after.wrinkles[*after.wrinkle_index("index_pip")].influenced_points, id)) << "it slipped into index_pip";
   editor.key("ctrl+q");
   EXPECT_EQ(editor.wait_exit(std::chrono::seconds(60)), 0);
+}
+
+/// A Select click where only a point behind the skin projects selects nothing; with x-ray (X) it
+/// selects that point. On the finger rig, whose points are few enough to leave such places.
+TEST_F(SelectionWindow, AClickSelectsOnlyAPointTheCameraSeesUnlessXRay) {
+  for (const char* file : {"finger.rig.json", "finger.obj"}) fs::copy_file(testing::kRigData + file, dir_ / file);
+  rig_ = path("finger.rig.json");
+  const WindowGeometry geometry(rig_, kWidth, kHeight, view::NamedView::back);
+  const editor::Editor& model = geometry.workspace().editor();
+  const editor::EditorState& state = model.state();
+  // A hidden point with no point the camera sees within the pick radius of its pixel.
+  const double radius = model.options().point_pick_radius_px;
+  const auto seen_near = [&](WindowGeometry::Point s) {
+    for (std::size_t k = 0; k < state.rig().points.size(); ++k) {
+      const auto q = geometry.of(state.control_pose().positions[k]);
+      if (std::hypot(q.x - s.x, q.y - s.y) <= radius + 1 && model.point_visible(state.rig().points[k].id)) return true;
+    }
+    return false;
+  };
+  std::optional<WindowGeometry::Point> at;
+  int hidden = -1;
+  for (std::size_t k = 0; k < state.rig().points.size() && !at; ++k) {
+    const int id = state.rig().points[k].id;
+    const auto s = geometry.of(state.control_pose().positions[k]);
+    if (!model.point_visible(id) && !seen_near(s) && model.point_at({double(s.x), double(s.y)}, true) == id) at = s, hidden = id;
+  }
+  ASSERT_TRUE(at) << "no hidden point alone under its pixel";
+  const PixelRegion properties = [&] {
+    const ui::PanelRect r = ui::layout_panels(kWidth, kHeight, 0, 1).properties;
+    return PixelRegion{int(r.x), int(r.y), int(r.x + r.width), int(r.y + r.height)};
+  }();
+  const std::string none = "none selected (Select tool: click,";
+
+  EditorProcess editor(rig_, kWidth, kHeight, path("editor.log"));
+  editor.key("2");
+  editor.key("q");
+  editor.click(at->x, at->y);
+  editor.key("2");  // after the click (events run in order): once its note shows, the click was handled
+  status_once_it_holds("back view", "click-on-a-hidden-point");
+  EXPECT_TRUE(text_.find(shown_window(), none, properties)) << "the click selected a point hidden behind the skin";
+  editor.key("x");
+  editor.click(at->x, at->y);
+  const std::string status = status_once_it_holds("control point", "click-on-a-hidden-point-xray");
+  EXPECT_THAT(status, HasSubstr("control point " + std::to_string(hidden))) << status;
+  EXPECT_FALSE(text_.find(shown_window(), none, properties)) << "x-ray: the click selected nothing";
+  editor.key("ctrl+q");
+  EXPECT_EQ(editor.wait_exit(), 0);
 }
 
 /// Keys and clicks in one frame act in the order they came: a click with the Select tool followed
