@@ -397,8 +397,8 @@ void ViewportController::wrinkle_box(view::Pixel corner, Workspace& workspace) {
   workspace.edit(editor::add_to_wrinkle(name, line ? editor::WrinkleRole::line : editor::WrinkleRole::influenced, boxed), EditKind::rest);
   if (others)
     workspace.note(start_modifiers_.ctrl ? "added " + std::to_string(boxed.size()) + " points, " + std::to_string(others) + " of them on other digits than " + w.joint
-                                        : "added " + std::to_string(boxed.size()) + " points; left out " + std::to_string(others) +
-                                              " on other digits (Ctrl+drag takes them)");
+                                         : "added " + std::to_string(boxed.size()) + " points; left out " + std::to_string(others) +
+                                               " on other digits (Ctrl+drag takes them)");
 }
 
 }  // namespace handrig::ui
