@@ -34,14 +34,15 @@ class StatusWindow : public FingerWindowTest {
     return ui_test::status_once_it_holds(text_, kWidth, kHeight, part, dir_.string(), keep_as);
   }
   /// Whether the window, read with no event sent to it, shows `text` anywhere.
-  bool window_shows(const std::string& text, const std::string& keep_as = "") const {
+  bool window_shows(const std::string& text) const {
     const render::Image now = shown_window();
-    if (!keep_as.empty()) {
-      const std::string file = path(keep_as + ".png");
-      render::write_png(now, file);
-      keep_shot(file, keep_as);
-    }
     return text_.find(now, text, {0, 0, now.width, now.height}).has_value();
+  }
+  /// Keeps what the window shows now (no event sent) as `name`.png.
+  void keep_window(const std::string& name) const {
+    const std::string file = path(name + ".png");
+    render::write_png(shown_window(), file);
+    keep_shot(file, name);
   }
   /// The skin point facing the back view (largest z) halfway up the finger's proximal segment.
   WindowGeometry::Point skin_between_joints(const WindowGeometry& geometry) const {
@@ -152,8 +153,11 @@ TEST_F(StatusWindow, TheExportDialogAppearsWithoutMovingTheMouse) {
   click_label("Export posed mesh (OBJ)...");  // the pointer stays there: no event after the click
   EXPECT_TRUE(wait_until([&] { return window_shows("Choose a file"); }, std::chrono::seconds(5)))
       << "the dialog did not appear without input";
-  window_shows("", "export-dialog-without-input");
+  keep_window("export-dialog-without-input");
   editor->key("Escape");
+  // Ctrl+Q only once the dialog has closed: in the frame that closes it its name field still has
+  // the keyboard.
+  EXPECT_TRUE(wait_until([&] { return !window_shows("Choose a file"); }));
   editor->key("ctrl+q");
   EXPECT_EQ(editor->wait_exit(), 0);
 }
@@ -170,7 +174,7 @@ TEST_F(StatusWindow, TheWorkingBoxClosesWhenAnImportEndsWithoutInput) {
       << "no new rig: " << editor->title();
   EXPECT_TRUE(wait_until([&] { return !window_shows("Working"); }, std::chrono::seconds(5)))
       << "the Working box stays after the import ended";
-  window_shows("", "import-ended-without-input");
+  keep_window("import-ended-without-input");
   editor->key("ctrl+q");
   editor->key("d");  // don't save the imported rig
   EXPECT_EQ(editor->wait_exit(std::chrono::seconds(60)), 0);
