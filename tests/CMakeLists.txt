@@ -84,11 +84,19 @@ if(ui_test_sources)
   add_dependencies(test_ui handrig)
   pkg_check_modules(test_imgui REQUIRED IMPORTED_TARGET imgui)  # test_pose_panel_window runs the panels headless
   target_link_libraries(test_ui PRIVATE PkgConfig::test_imgui)
+  find_package(X11 REQUIRED)  # x_window_capture reads the window's pixels without an event
+  target_link_libraries(test_ui PRIVATE X11::X11)
   if(XVFB_RUN AND XDOTOOL)
     # WorkspaceInput needs no display and runs on its own below (its auto-rig of the bundled hand is long).
     add_test(NAME ui.EditorWindowUnderXvfb
-             COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_ui> --gtest_filter=-WorkspaceInput.*)
+             COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_ui> --gtest_filter=-WorkspaceInput.*:StatusWindow.*:SelectionWindow.*)
     set_tests_properties(ui.EditorWindowUnderXvfb PROPERTIES TIMEOUT 600)
+    # Issue 19's fixes 1-4 and 6 in the window (test_status_window.cpp, test_selection_window.cpp).
+    foreach(suite StatusWindow SelectionWindow)
+      add_test(NAME ui.${suite}UnderXvfb
+               COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_ui> --gtest_filter=${suite}.*)
+      set_tests_properties(ui.${suite}UnderXvfb PROPERTIES TIMEOUT 600)
+    endforeach()
   endif()
   add_test(NAME ui.StartWithoutDisplay COMMAND $<TARGET_FILE:test_ui> --gtest_filter=StartWithoutDisplay.*)
   add_test(NAME ui.BackgroundWork COMMAND $<TARGET_FILE:test_ui> --gtest_filter=BackgroundWork.*)
