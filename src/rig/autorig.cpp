@@ -11,7 +11,9 @@
 #include "mesh/normals.h"
 #include "mesh/vertex_weld.h"
 #include "rig/bone_layout.h"
+#include "rig/bone_feature_size.h"
 #include "rig/digit_gap_layers.h"
+#include "rig/digit_tip_caps.h"
 #include "rig/spacing_grid.h"
 
 namespace handrig {
@@ -44,6 +46,8 @@ class Builder {
         shared_with_[v] = b;
     }
     digit_ = vertex_digits(skeleton, bones_);
+    features_ = bone_feature_sizes(mesh, bones_, spacing_);
+    for (const BoneFeatureSize& f : features_) radii_.push_back(f.radius);
     progress(0.05, "gaps between digits");
     gaps_ = digit_gaps(mesh.positions, digit_, std::max(2 * spacing_, options.gap_layer_reach * length_));
     // Where the other digit lies along the skin (a web's crotch) rather than across air, there is no
@@ -71,12 +75,19 @@ class Builder {
     const int p = skeleton_.joint(j).parent;
     return p < 0 ? bone_out(j) : glm::normalize(skeleton_.joint(j).center - skeleton_.joint(p).center);
   }
+  /// The spacing and offset of the points spawned over joint j's skin (-1: the forearm): the
+  /// options' fractions of the hand's length, or, where the mesh resolves the skin coarsely
+  /// (AutorigOptions::coarse_edge), of the skin's distance from the bone where that is smaller.
+  bool coarse(int j) const { return j >= 0 && features_[j].edge >= options_.coarse_edge * features_[j].radius; }
+  double local_spacing_of(int j) const { return coarse(j) ? std::min(spacing_, options_.radius_spacing * radii_[j]) : spacing_; }
+  double local_offset_of(int j) const { return coarse(j) ? std::min(offset_, options_.radius_offset * radii_[j]) : offset_; }
   double bone_length(int j) const { return glm::distance(bones_.tips[j], skeleton_.joint(j).center); }
 
   void add_inflation_points(std::vector<Wrinkle>& wrinkles);
   int add_point(RigPoint p);
   int spawn_on_triangle(int t, double offset);
   void add_gap_layers(std::vector<Wrinkle>& wrinkles);
+  void add_tip_caps(std::vector<Wrinkle>& wrinkles);
   std::vector<int> wrinkle_line(int j, bool closed, bool standard_on_back);
   std::vector<int> spawn_over(const std::vector<int>& owners);
 
@@ -88,6 +99,8 @@ class Builder {
   std::vector<std::vector<int>> children_;
   std::vector<int> shared_with_;  ///< per vertex: a second metacarpal it turns with, or -1
   std::vector<int> digit_;        ///< per vertex: its digit (vertex_digits), or -1
+  std::vector<BoneFeatureSize> features_;  ///< per joint: the skin's distance from its bone, the edges' length there
+  std::vector<double> radii_;              ///< per joint: features_' radius
   DigitGaps gaps_;                ///< per vertex: distance to the skin of another digit (capped), and its vertex
   std::vector<double> air_gaps_;  ///< per vertex: that distance where the skin faces the other digit, else 2 spacings
   double length_ = 0, spacing_ = 0, offset_ = 0;
@@ -179,14 +192,15 @@ std::vector<int> Builder::spawn_over(const std::vector<int>& owners) {
     const glm::dvec3 centre = (mesh_.positions[tri[0]] + mesh_.positions[tri[1]] + mesh_.positions[tri[2]]) * (1.0 / 3.0);
     // Between digits the points come closer together and nearer the skin, so that each digit's
     // points, not its neighbour's, are the natural neighbours of its skin.
-    const double gap = std::min({air_gaps_[tri[0]], air_gaps_[tri[1]], air_gaps_[tri[2]], 2 * spacing_});
-    const double spacing = std::clamp(0.9 * gap, 0.35 * spacing_, spacing_);
+    const double local_spacing = local_spacing_of(bones_.owner[tri[0]]), local_offset = local_offset_of(bones_.owner[tri[0]]);
+    const double gap = std::min({air_gaps_[tri[0]], air_gaps_[tri[1]], air_gaps_[tri[2]], 2 * local_spacing});
+    const double spacing = std::clamp(0.9 * gap, 0.35 * local_spacing, local_spacing);
     if (taken.any_within(centre, spacing)) continue;
-    ids.push_back(spawn_on_triangle(static_cast<int>(t), std::min(offset_, 0.3 * gap)));
+    ids.push_back(spawn_on_triangle(static_cast<int>(t), std::min(local_offset, 0.3 * gap)));
     taken.add(points_.back().position);
     // Where the next digit is far (the fingertips, the outer sides), a second point further out
     // closes this skin's Voronoi cells, which would otherwise reach across to the next digit.
-    if (gap > spacing_ && !outer.any_within(centre, 2 * spacing_)) {
+    if (gap > local_spacing && !outer.any_within(centre, 2 * local_spacing)) {
       ids.push_back(spawn_on_triangle(static_cast<int>(t), 0.4 * gap));
       outer.add(centre);
     }
@@ -203,6 +217,20 @@ void Builder::add_gap_layers(std::vector<Wrinkle>& wrinkles) {
     const auto w = std::find_if(wrinkles.begin(), wrinkles.end(), [&](const Wrinkle& w) { return w.joint == name; });
     if (w == wrinkles.end()) continue;
     w->influenced_points.push_back(add_point({0, PointKind::Standard, g.position, 1.0, {}, {}, {}}));
+  }
+}
+
+/// A cap of points beyond each digit's tip (digit_tip_caps.h), moved with the tip's segment.
+void Builder::add_tip_caps(std::vector<Wrinkle>& wrinkles) {
+  if (!options_.tip_caps) return;
+  SpacingGrid taken(spacing_);
+  for (const RigPoint& p : points_) taken.add(p.position);
+  for (const TipCapPoint& c : digit_tip_caps(mesh_, skeleton_, bones_, radii_, offset_, spacing_)) {
+    const std::string& name = skeleton_.joint(c.joint).name;
+    const auto w = std::find_if(wrinkles.begin(), wrinkles.end(), [&](const Wrinkle& w) { return w.joint == name; });
+    if (w == wrinkles.end() || taken.any_within(c.position, 0.5 * spacing_)) continue;
+    w->influenced_points.push_back(add_point({0, PointKind::Standard, c.position, 1.0, {}, {}, {}}));
+    taken.add(c.position);
   }
 }
 
@@ -281,6 +309,7 @@ AutorigResult Builder::build(const std::string& mesh_path) {
   }
   progress(0.25, "gap layers");
   add_gap_layers(wrinkles);  // first: the spawned points keep clear of the layers
+  add_tip_caps(wrinkles);
   progress(0.4, "inflation points");
   add_inflation_points(wrinkles);  // before the spawned points, which keep clear of their skin
   progress(0.45, "spawned points");

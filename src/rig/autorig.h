@@ -23,6 +23,15 @@ struct AutorigOptions {
   /// Spacing of the spawned standard points, as a fraction of the hand's length (the skeleton's
   /// root-to-fingertip extent).
   double spacing = 0.035;
+  /// Where the mesh resolves a bone's skin coarsely (bone_feature_size.h: its edges at least
+  /// `coarse_edge` of the skin's distance from the bone, a digit crossed by fewer than about 16
+  /// edges around), the points spawned over it come closer, about one to a triangle: spacing at most
+  /// `radius_spacing`, offset at most `radius_offset` of that distance (so a thinner digit gets
+  /// closer points). On a finer mesh (the bundled hand's edges are 0.08 to 0.19 of it) they keep
+  /// `spacing` and `offset`: closer points there turn more of the fist's faces over.
+  double coarse_edge = 0.4;
+  double radius_spacing = 0.5;
+  double radius_offset = 0.3;
   /// How far out along its triangle's normal a spawned point sits, as a fraction of the length.
   double offset = 0.015;
   /// Points on a closed wrinkle line (open lines get the share of them that lies in their band).
@@ -39,6 +48,11 @@ struct AutorigOptions {
   double gap_layer_facing = 0.2;
   double gap_layer_fraction = 0.4;
   double gap_layer_spacing = 0.4;
+  /// A cap of points beyond each digit's tip (digit_tip_caps.h), `offset` out, `spacing` apart,
+  /// moved by the tip's joint. Off by default: on the family it changed the measures by a face of
+  /// the fist at most (the points spawned over the tips already close them), and on the bundled
+  /// hand it moves the fingertips' skin by up to 0.4 mm in a curled pose.
+  bool tip_caps = false;
   /// The inflation curve of every wrinkle that has an inflation point: weight against flex angle.
   InflationCurve inflation_curve{{0, 1}, {90, 4}};
   /// No standard points are spawned over the skin within this many `spacing`s of an inflation

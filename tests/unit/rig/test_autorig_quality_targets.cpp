@@ -89,20 +89,20 @@ void expect_targets(const Mesh& mesh, const Skeleton& skeleton, const std::map<s
 
 TEST(AutorigQualityTargets, FamilyHand) {
   const testing::FamilyHand& h = testing::metre_hand_down_y(HANDRIG_SOURCE_DIR);
-  // Missed on this 1,374-vertex hand: the fist turns 1.08% of its faces over (as the file's own
-  // LBS), and the bent segments' volume changes by up to 10.5% (middle MCP 90: the inflation
-  // point's bulge on coarse skin; PIP bends lose up to 7.4%); both asserted at the best reached.
-  expect_targets(h.mesh, h.truth, h.tips, "", {0.011, 0.11}, "family");
+  // Met on this 1,374-vertex hand: the fist turns 0.96% of its faces over (1.08%, as the file's own
+  // LBS, before the points came closer on coarse skin). Missed: the bent segments' volume changes
+  // by up to 9.3%, asserted at the best reached.
+  expect_targets(h.mesh, h.truth, h.tips, "", {0.01, 0.094}, "family");
 }
 
 /// The other members of the family, rigged from their true skeletons: other proportions, short
 /// fingers, fingers spread or curled, a tucked thumb (metres, fingers along -y as the family's).
-/// Met on all five: rigidity, none of the fist's faces turned over away from creases, and (but for
-/// the tucked thumb) crosstalk beyond the webs. Missed, asserted at the best reached (one run):
-/// the bent segments' volume on all (8.1% to 11.9%), the fist's faces turned over on three (1.25%
-/// to 1.83%), crosstalk beyond the webs on the tucked thumb (0.90%: the thumb's skin lies against
-/// the palm's), and on the short fingers the webs at ring and pinky MCP 90 move up to 1.4% of the
-/// length more with the repair than without it.
+/// Met on all five: rigidity, none of the fist's faces turned over away from creases, crosstalk
+/// beyond the webs (the tucked thumb's 0.047%, 0.90% before the points came closer on coarse skin).
+/// Missed, asserted at the best reached (one run): the bent segments' volume on all (7.2% to
+/// 12.5%; the proportioned hand's ring MCP 90 gained 11.9% before, 12.5% now), the fist's faces
+/// turned over on three (1.25% to 1.67%), and on the short fingers the webs at ring and pinky MCP
+/// 90 move up to 0.86% of the length more with the repair than without it (1.4% before).
 struct MemberCase {
   std::string name;
   testing::FamilyHand (*make)();
@@ -127,13 +127,13 @@ TEST_P(AutorigQualityTargetsMember, MeetsTheTargetsOrTheBestReached) {
 INSTANTIATE_TEST_SUITE_P(
     Family, AutorigQualityTargetsMember,
     ::testing::Values(
-        MemberCase{"proportioned", [] { return down_y(testing::proportioned_family_hand(HANDRIG_SOURCE_DIR, 1200, 1.25, 0.8)); }, {0.015, 0.122}},
+        MemberCase{"proportioned", [] { return down_y(testing::proportioned_family_hand(HANDRIG_SOURCE_DIR, 1200, 1.25, 0.8)); }, {0.0126, 0.126}},
         MemberCase{"short_fingers",
                    [] { return down_y(testing::proportioned_family_hand(HANDRIG_SOURCE_DIR, 1200, 0.8, 0.8)); },
-                   {0.013, 0.087, 0.001, 0.015}},
-        MemberCase{"spread_fingers", [] { return posed(testing::spread_fingers_pose(), "spread_fingers"); }, {0.01, 0.122}},
-        MemberCase{"curled", [] { return posed(testing::curled_fingers_pose(), "curled"); }, {0.019, 0.084}},
-        MemberCase{"tucked_thumb", [] { return posed(testing::tucked_thumb_pose(), "tucked_thumb"); }, {0.01, 0.101, 0.0092}}),
+                   {0.0126, 0.083, 0.001, 0.009}},
+        MemberCase{"spread_fingers", [] { return posed(testing::spread_fingers_pose(), "spread_fingers"); }, {0.01, 0.109}},
+        MemberCase{"curled", [] { return posed(testing::curled_fingers_pose(), "curled"); }, {0.0167, 0.073}},
+        MemberCase{"tucked_thumb", [] { return posed(testing::tucked_thumb_pose(), "tucked_thumb"); }, {0.01, 0.1}}),
     [](const auto& info) { return info.param.name; });
 
 TEST(AutorigQualityTargets, BundledHandRingBendsAndFist) {
