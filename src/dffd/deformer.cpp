@@ -157,7 +157,7 @@ struct Deformer::Impl {
             } else {
               binding = compute_row(*q, slots[k].first, cage_count, row);
             }
-            next.append_row(binding, row, ctx);
+            next.append_row(binding, row, order->rest[slots[k].first], ctx);
             ++k;
           } else {
             next.append_copy(blocks[b], local);
@@ -180,7 +180,8 @@ struct Deformer::Impl {
 
   void set_context(std::span<const ControlPoint> controls, int cage_count, const DffdOptions& options) {
     ctx.degree = options.degree;
-    ctx.double_coefficients = options.double_coefficients;
+    ctx.double_rows = options.double_coefficients;
+    ctx.origin = 0.5 * (order->box.lo + order->box.hi);
     ctx.nodes = tets().points;
     ctx.weighted.assign(ctx.nodes.size(), 0);
     for (std::size_t k = 0; k < controls.size(); ++k)
@@ -246,9 +247,11 @@ std::size_t Deformer::frozen_bytes() const {
 }
 std::span<const glm::dvec3> Deformer::nodes() const { return impl_->tets().points; }
 
-std::span<const NeighborWeight> Deformer::row(int v) const {
+std::vector<NeighborWeight> Deformer::row(int v) const {
   const int slot = impl_->order->slot.at(v);
-  return impl_->blocks[slot / kBlockSize].row(slot % kBlockSize);
+  std::vector<NeighborWeight> out;
+  impl_->blocks[slot / kBlockSize].row(slot % kBlockSize, out);
+  return out;
 }
 
 VertexBinding Deformer::binding(int v) const {
@@ -306,11 +309,13 @@ FramePose Deformer::frame_pose(const ControlPose& pose) const {
   }
   for (std::size_t i = 0; i < f.weights.size(); ++i)
     if (f.weights[i] != 1.0 && !impl_->ctx.weighted[i]) f.generic = true;
-  const bool single = options_.degree == 3 && !options_.double_coefficients;
-  (single ? f.single_motions.resize(nodes.size()) : f.motions.resize(nodes.size()));
-  for (std::size_t i = 0; i < nodes.size(); ++i) {
-    if (single) f.single_motions[i] = node_motion<float>(nodes[i], f.positions[i], f.jacobians[i]);
-    else f.motions[i] = node_motion<double>(nodes[i], f.positions[i], f.jacobians[i]);
+  if (options_.degree == 1) {
+    f.displacements.resize(nodes.size());
+    for (std::size_t i = 0; i < nodes.size(); ++i) f.displacements[i] = f.positions[i] - nodes[i];
+  } else if (!options_.double_coefficients) {
+    f.frames.resize(nodes.size());
+    for (std::size_t i = 0; i < nodes.size(); ++i)
+      f.frames[i] = node_frame(nodes[i], f.positions[i], f.jacobians[i], impl_->ctx.origin);
   }
   return f;
 }
@@ -375,9 +380,12 @@ std::vector<Influence> Deformer::region_of_influence(int k) const {
     throw InputError("control point " + std::to_string(k) + " does not exist");
   const int node = node_of_control(k);
   std::vector<Influence> out;
-  for (std::size_t v = 0; v < vertex_count(); ++v)
-    for (const auto& e : row(static_cast<int>(v)))
-      if (e.id == node) out.push_back({static_cast<int>(v), e.u});
+  for (const FrozenBlock& b : impl_->blocks)
+    for (int local = 0; local < b.size(); ++local)
+      for (std::size_t i = 0; i < b.row_size(local); ++i)
+        if (const NeighborWeight e = b.entry(local, i); e.id == node)
+          out.push_back({impl_->order->vertex[b.first() + local], e.u});
+  std::sort(out.begin(), out.end(), [](const Influence& a, const Influence& b) { return a.vertex < b.vertex; });
   return out;
 }
 
@@ -505,7 +513,7 @@ SavedRows Deformer::saved_rows(std::span<const int> vertices) const {
     if (v < 0 || static_cast<std::size_t>(v) >= vertex_count() || (k > 0 && v <= vertices[k - 1]))
       throw std::invalid_argument("Deformer::saved_rows: vertices must be sorted, unique and < " + std::to_string(vertex_count()));
     saved.bindings.push_back(binding(v));
-    const std::span<const NeighborWeight> r = row(v);
+    const std::vector<NeighborWeight> r = row(v);
     saved.entries.insert(saved.entries.end(), r.begin(), r.end());
     saved.ends.push_back(saved.entries.size());
   }

@@ -21,10 +21,11 @@ struct DffdOptions {
   int degree = 3;  ///< 1 (Sibson-linear) or 3 (Farin's cubic Bezier simplex)
   CageSpec cage;
   int threads = 0;  ///< 0: all cores
-  /// Degree 3 keeps each entry's frame coefficients in double (40 bytes an entry), summed in double,
-  /// instead of single precision (20 bytes, summed in float against the nodes' displacements),
-  /// whose error bound row_kernel.h states: a few 1e-8 of the hand's size for a bent finger, and
-  /// nothing at rest. The rows themselves (row()) are double either way. For reference tests.
+  /// Keep the rows' coordinates in double too (8 bytes an entry more) and deform from them in
+  /// double, computing each frame's coefficients anew (slow), instead of the default: coordinates
+  /// rounded to float (4 bytes), the frame summed in float against the nodes' motions
+  /// (row_kernel.h), within 1e-6 of the hand's size of the double rows for a bent finger and exact
+  /// at rest (tests/unit/dffd/test_precision.cpp). For reference tests.
   bool double_coefficients = false;
 };
 
@@ -84,7 +85,7 @@ class Deformer {
   Deformer& operator=(Deformer&&) noexcept;
 
   std::size_t vertex_count() const;
-  /// Bytes of the per-vertex state: rest positions, rows and their coefficients (capacities).
+  /// Bytes of the per-vertex state: rest positions, rows and their sums (capacities).
   /// The triangulation of the nodes and the vertex index of local edits are not counted.
   std::size_t frozen_bytes() const;
   std::size_t control_count() const { return controls_.size(); }
@@ -95,8 +96,10 @@ class Deformer {
   /// Rest positions of all nodes (cage corners, then control points).
   std::span<const glm::dvec3> nodes() const;
 
-  /// Frozen coordinates of vertex v over the nodes, sorted by node index.
-  std::span<const NeighborWeight> row(int v) const;
+  /// Frozen coordinates of vertex v over the nodes, sorted by node index: as the deformer keeps
+  /// them, rounded to float unless DffdOptions::double_coefficients. A copy (the rows are stored
+  /// compressed).
+  std::vector<NeighborWeight> row(int v) const;
   VertexBinding binding(int v) const;
 
   /// The deformed mesh for `pose`. `out` has vertex_count() entries.

@@ -1,8 +1,5 @@
 #include "dffd/row_kernel.h"
 
-#include <cstring>
-#include <type_traits>
-
 // Each kernel is compiled twice, for AVX2 + FMA and for baseline x86-64, and the first call picks
 // one by what the CPU supports. (GCC's target_clones("arch=haswell") tests for that very CPU
 // model, so it took the baseline on later ones.) Other compilers and CPUs get the baseline.
@@ -15,104 +12,120 @@
 #pragma GCC diagnostic ignored "-Wpsabi"
 
 namespace handrig {
+
+NodeFrame node_frame(const glm::dvec3& rest, const glm::dvec3& deformed, const glm::dmat3& jacobian,
+                     const glm::dvec3& origin) {
+  NodeFrame m{};
+  for (int k = 0; k < 3; ++k) {
+    for (int c = 0; c < 3; ++c) m.row[k][c] = float(jacobian[c][k] - (c == k ? 1.0 : 0.0));  // glm: [column][row]
+    m.row[k][3] = float(deformed[k] - rest[k]);
+    m.rest[k] = float(rest[k] - origin[k]);
+  }
+  return m;
+}
+
 namespace {
 
-// Four lanes of Real (GCC and Clang vector extension; a dependent vector_size is not allowed), and
-// the same type at the alignment of one Real, to load from entries that are not 16-byte aligned.
-template <class Real>
-struct FourLanes;
-template <>
-struct FourLanes<float> {
-  typedef float type __attribute__((vector_size(16)));
-  typedef float unaligned __attribute__((vector_size(16), aligned(4)));
-};
-template <>
-struct FourLanes<double> {
-  typedef double type __attribute__((vector_size(32)));
-  typedef double unaligned __attribute__((vector_size(32), aligned(8)));
-};
+// Four and eight float lanes (GCC and Clang vector extension); NodeFrame's rows are 16-byte aligned.
+typedef float Four __attribute__((vector_size(16)));
+typedef float Eight __attribute__((vector_size(32)));
 
-// Eight float lanes: two entries at once, halving the multiply-add chains of a row.
-typedef float EightFloats __attribute__((vector_size(32)));
+inline __attribute__((always_inline)) Four load(const float* p) { return *reinterpret_cast<const Four*>(p); }
 
-template <class Real>
-inline __attribute__((always_inline)) typename FourLanes<Real>::type load(const Real* p) {
-  return *reinterpret_cast<const typename FourLanes<Real>::unaligned*>(p);
+inline __attribute__((always_inline)) Eight pair(const Four& a, const Four& b) {
+  return __builtin_shufflevector(a, b, 0, 1, 2, 3, 4, 5, 6, 7);
 }
 
-inline __attribute__((always_inline)) EightFloats load_pair(const float* a, const float* b) {
-  return __builtin_shufflevector(load(a), load(b), 0, 1, 2, 3, 4, 5, 6, 7);
-}
-
-inline __attribute__((always_inline)) FourLanes<float>::type halves(const EightFloats& v) {
+inline __attribute__((always_inline)) Four halves(const Eight& v) {
   return __builtin_shufflevector(v, v, 0, 1, 2, 3) + __builtin_shufflevector(v, v, 4, 5, 6, 7);
 }
 
-template <class Lanes>
-inline __attribute__((always_inline)) glm::dvec3 total(const Lanes& x, const Lanes& y, const Lanes& z) {
-  return {(x[0] + x[1]) + (x[2] + x[3]), (y[0] + y[1]) + (y[2] + y[3]), (z[0] + z[1]) + (z[2] + z[3])};
+inline __attribute__((always_inline)) glm::dvec3 total(const Four& x, const Four& y, const Four& z) {
+  return {(double(x[0]) + double(x[1])) + (double(x[2]) + double(x[3])),
+          (double(y[0]) + double(y[1])) + (double(y[2]) + double(y[3])),
+          (double(z[0]) + double(z[1])) + (double(z[2]) + double(z[3]))};
 }
 
-// One vector multiply-add per component and entry, four lanes: the components of s.
-template <class Real>
-inline __attribute__((always_inline)) void block(const BlockRows<Real>& b, const FrameNodes<Real>& f,
-                                                 const glm::dvec3* rest, glm::dvec3* out) {
-  using Lanes = typename FourLanes<Real>::type;
+// What a row's loop needs: its entries' scale (v_i = scale u_i, and w times that at entry k), 1 - Q,
+// C and the point X (relative to the origin, lane 3 = 2 so that lane 3 of the coefficient vector
+// comes out as alpha).
+struct RowSetup {
+  float scale, w, one_minus_q;
+  std::uint32_t k;
+  Four c, x;
+};
+
+// The sum over a row's entries of M_i (beta_i, alpha_i), M_i the node's frame rows, lane by lane.
+inline __attribute__((always_inline)) glm::dvec3 row_sum(const RowSetup& s, const std::uint32_t* nodes, const float* u,
+                                                         std::uint32_t n, const NodeFrame* frames) {
+  Eight x8{}, y8{}, z8{};
+  const Eight c8 = pair(s.c, s.c), X8 = pair(s.x, s.x);
+  std::uint32_t e = 0;
+  for (; e + 1 < n; e += 2) {
+    float a0 = s.scale * u[e], a1 = s.scale * u[e + 1];
+    if (e == s.k) a0 *= s.w;
+    if (e + 1 == s.k) a1 *= s.w;
+    const float h0 = 0.5f * a0, h1 = 0.5f * a1;  // beta = h (g d - c), alpha = 2 h g
+    const float g0 = h0 * (s.one_minus_q + a0), g1 = h1 * (s.one_minus_q + a1);
+    const NodeFrame &m0 = frames[nodes[e]], &m1 = frames[nodes[e + 1]];
+    const Eight d = X8 - pair(load(m0.rest), load(m1.rest));
+    const Eight G = {g0, g0, g0, g0, g1, g1, g1, g1}, H = {h0, h0, h0, h0, h1, h1, h1, h1};
+    const Eight coefficient = G * d - H * c8;
+    x8 += pair(load(m0.row[0]), load(m1.row[0])) * coefficient;
+    y8 += pair(load(m0.row[1]), load(m1.row[1])) * coefficient;
+    z8 += pair(load(m0.row[2]), load(m1.row[2])) * coefficient;
+  }
+  Four x = halves(x8), y = halves(y8), z = halves(z8);
+  if (e < n) {
+    float a = s.scale * u[e];
+    if (e == s.k) a *= s.w;
+    const float h = 0.5f * a, g = h * (s.one_minus_q + a);
+    const NodeFrame& m = frames[nodes[e]];
+    const Four coefficient = g * (s.x - load(m.rest)) - h * s.c;
+    x += load(m.row[0]) * coefficient;
+    y += load(m.row[1]) * coefficient;
+    z += load(m.row[2]) * coefficient;
+  }
+  return total(x, y, z);
+}
+
+inline __attribute__((always_inline)) Four relative(const glm::dvec3& p, const glm::dvec3& origin) {
+  return Four{float(p.x - origin.x), float(p.y - origin.y), float(p.z - origin.z), 2.0f};
+}
+
+inline __attribute__((always_inline)) void block(const BlockRows& b, const FrameNodes& f, const glm::dvec3* rest,
+                                                 glm::dvec3* out) {
   const std::uint32_t base = b.offsets[0];
-  const RowCoefficient<Real>* plain = b.plain;
-  const WeightedCoefficient<Real>* weighted = b.weighted;
-  const WeightedRow* wrow = b.weighted_rows;
+  const RowShape* shape = b.shapes;
+  const std::uint32_t* weighted_at = b.weighted_at;
   for (int r = 0; r < b.rows; ++r) {
-    const std::uint32_t n = b.offsets[r + 1] - b.offsets[r];
+    const std::uint32_t begin = b.offsets[r] - base, n = b.offsets[r + 1] - b.offsets[r];
     switch (b.kind[r]) {
       case RowKind::Fixed:
         out[r] = rest[r];
         break;
       case RowKind::Single:
-        out[r] = f.positions[b.entries[b.offsets[r] - base].id];
+        out[r] = f.positions[b.nodes[begin]];
         break;
       case RowKind::Plain: {
-        Lanes x{}, y{}, z{};
-        std::uint32_t e = 0;
-        if constexpr (std::is_same_v<Real, float>) {
-          EightFloats x8{}, y8{}, z8{};
-          for (; e + 1 < n; e += 2, plain += 2) {
-            const EightFloats s = load_pair(plain[0].s, plain[1].s);
-            const NodeMotion<float>&m0 = f.motion[plain[0].node], &m1 = f.motion[plain[1].node];
-            x8 += load_pair(m0.row[0], m1.row[0]) * s;
-            y8 += load_pair(m0.row[1], m1.row[1]) * s;
-            z8 += load_pair(m0.row[2], m1.row[2]) * s;
-          }
-          x = halves(x8), y = halves(y8), z = halves(z8);
-        }
-        for (; e < n; ++e, ++plain) {
-          const Lanes s = load(plain->s);
-          const NodeMotion<Real>& m = f.motion[plain->node];
-          x += load(m.row[0]) * s;
-          y += load(m.row[1]) * s;
-          z += load(m.row[2]) * s;
-        }
-        out[r] = rest[r] + total(x, y, z);
+        const RowSetup s{1.0f, 1.0f, 1.0f - shape->q, n, Four{shape->c[0], shape->c[1], shape->c[2], 0.0f},
+                         relative(rest[r], f.origin)};
+        out[r] = rest[r] + row_sum(s, b.nodes + begin, b.u + begin, n, f.node);
+        ++shape;
         break;
       }
       case RowKind::OneWeighted: {
-        const double t = f.weights[wrow->node] - 1.0;
-        const Real tr = Real(t);
-        Lanes x{}, y{}, z{};
-        for (std::uint32_t e = 0; e < n; ++e, ++weighted) {
-          const Lanes s = load(weighted->s[0]) + tr * load(weighted->s[1]);
-          const NodeMotion<Real>& m = f.motion[weighted->node];
-          x += load(m.row[0]) * s;
-          y += load(m.row[1]) * s;
-          z += load(m.row[2]) * s;
-        }
-        glm::dvec3 sum = total(x, y, z);
-        const NodeMotion<Real>& mk = f.motion[wrow->node];
-        for (int k = 0; k < 3; ++k)
-          for (int j = 0; j < 4; ++j) sum[k] += double(mk.row[k][j]) * (t * t * (wrow->s[0][j] + t * wrow->s[1][j]));
-        const double D = 1.0 + t * wrow->u;
-        out[r] = (rest[r] + (t * wrow->u) * f.rest[wrow->node]) * (1.0 / D) + sum * (1.0 / (D * D * D));
-        ++wrow;
+        const std::uint32_t k = *weighted_at++;
+        const std::uint32_t node = b.nodes[begin + k];
+        const double w = f.weights[node], t = w - 1.0, uk = b.u[begin + k];
+        const double D = 1.0 + t * uk, sk = (w * w - 1.0) * uk * uk, q = shape->q + sk;
+        const glm::dvec3 toward = f.rest[node] - rest[r];
+        const glm::dvec3 X = rest[r] + (t * uk / D) * toward;
+        const glm::dvec3 C = (glm::dvec3(shape->c[0], shape->c[1], shape->c[2]) + (sk - q * t * uk / D) * toward) / (D * D);
+        const RowSetup s{float(1.0 / D), float(w), float(1.0 - q / (D * D)), k, Four{float(C.x), float(C.y), float(C.z), 0.0f},
+                         relative(X, f.origin)};
+        out[r] = X + row_sum(s, b.nodes + begin, b.u + begin, n, f.node);
+        ++shape;
         break;
       }
       case RowKind::Generic:
@@ -121,38 +134,24 @@ inline __attribute__((always_inline)) void block(const BlockRows<Real>& b, const
   }
 }
 
-}  // namespace
-
-namespace {
-
 #ifdef HANDRIG_AVX2
 bool has_avx2() {
   static const bool yes = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
   return yes;
 }
-template <class Real>
-__attribute__((target("avx2,fma"))) void block_avx2(const BlockRows<Real>& b, const FrameNodes<Real>& f,
-                                                    const glm::dvec3* rest, glm::dvec3* out) {
+__attribute__((target("avx2,fma"))) void block_avx2(const BlockRows& b, const FrameNodes& f, const glm::dvec3* rest,
+                                                    glm::dvec3* out) {
   block(b, f, rest, out);
 }
 #endif
 
-template <class Real>
-void dispatch(const BlockRows<Real>& b, const FrameNodes<Real>& f, const glm::dvec3* rest, glm::dvec3* out) {
+}  // namespace
+
+void deform_block(const BlockRows& b, const FrameNodes& f, const glm::dvec3* rest, glm::dvec3* out) {
 #ifdef HANDRIG_AVX2
   if (has_avx2()) return block_avx2(b, f, rest, out);
 #endif
   block(b, f, rest, out);
-}
-
-}  // namespace
-
-void deform_block(const BlockRows<float>& b, const FrameNodes<float>& f, const glm::dvec3* rest, glm::dvec3* out) {
-  dispatch(b, f, rest, out);
-}
-
-void deform_block(const BlockRows<double>& b, const FrameNodes<double>& f, const glm::dvec3* rest, glm::dvec3* out) {
-  dispatch(b, f, rest, out);
 }
 
 }  // namespace handrig

@@ -1,6 +1,6 @@
-// Single-precision frame coefficients (the default) against double ones: the error bound stated in
-// deformer.h holds vertex by vertex, stays under 1e-6 of the mesh's size for a bent finger, the rest
-// pose is exact, and translations and affine motions are reproduced to that bound.
+// Float rows summed in float (the default) against the double rows: the error bound stated in
+// row_kernel.h holds vertex by vertex, stays under 1e-6 of the mesh's size for a bent finger, the
+// rest pose is exact, and translations and affine motions are reproduced to that bound.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -58,28 +58,37 @@ std::string relative(double x) {
   return text;
 }
 
-TEST(Precision, SingleCoefficientsStayWithinTheStatedBoundOfDoubleOnes) {
+TEST(Precision, FloatRowsStayWithinTheStatedBoundOfTheDoubleRows) {
   Scene s;
   Deformer single(s.vertices, s.controls, {.degree = 3});
   Deformer exact(s.vertices, s.controls, {.degree = 3, .double_coefficients = true});
   const ControlPose pose = bent(s.controls);
   const auto a = single.deform(pose), b = exact.deform(pose);
-  // The bound of row_kernel.h per vertex and component, from the coefficients recomputed out of
-  // the double rows.
+  // A bound per vertex and component (row_kernel.h) for the plain rows, from the coefficients of
+  // the double rows: the coordinates' rounding and the float sums, a few 2^-24 of each term; and
+  // x - p_i formed from coordinates rounded relative to the mesh's centre, 2^-24 of their
+  // distances to it times alpha_i / 2 |J_i - I|.
   const auto nodes = single.nodes();
+  glm::dvec3 lo = s.vertices[0], hi = s.vertices[0];
+  for (const auto& x : s.vertices) lo = glm::min(lo, x), hi = glm::max(hi, x);
+  const glm::dvec3 centre = 0.5 * (lo + hi);
   std::vector<glm::dvec3> motion(nodes.size(), glm::dvec3{});
   std::vector<glm::dmat3> turn(nodes.size(), glm::dmat3(0.0));
   for (std::size_t k = 0; k < s.controls.size(); ++k) {
     motion[single.node_of_control(k)] = pose.positions[k] - s.controls[k].rest;
     turn[single.node_of_control(k)] = *pose.jacobians[k] - glm::dmat3(1.0);
   }
+  const auto far = [&](const glm::dvec3& p) {
+    const glm::dvec3 d = glm::abs(p - centre);
+    return std::max({d.x, d.y, d.z});
+  };
   double worst = 0;
   std::size_t checked = 0;
   std::vector<double> v, alpha;
   std::vector<glm::dvec3> p, beta;
   for (int x = 0; x < static_cast<int>(s.vertices.size()); ++x) {
     worst = std::max(worst, glm::distance(a[x], b[x]));
-    const auto row = single.row(x);
+    const auto row = exact.row(x);
     bool weighted = false;
     for (const auto& e : row) weighted = weighted || e.id == single.node_of_control(100) || e.id == single.node_of_control(150);
     if (weighted || row.size() < 2) continue;  // the bound below is the plain rows'
@@ -91,10 +100,11 @@ TEST(Precision, SingleCoefficientsStayWithinTheStatedBoundOfDoubleOnes) {
       double sum = 0;
       for (std::size_t e = 0; e < row.size(); ++e) {
         sum += std::abs(alpha[e]) * std::abs(motion[row[e].id][k]);
-        for (int j = 0; j < 3; ++j) sum += std::abs(turn[row[e].id][j][k]) * std::abs(beta[e][j]);
+        const double reach = std::abs(alpha[e]) * (far(s.vertices[x]) + far(p[e]));
+        for (int j = 0; j < 3; ++j) sum += std::abs(turn[row[e].id][j][k]) * (std::abs(beta[e][j]) + reach);
       }
-      const double bound = (row.size() + 4) * 0x1p-24 * sum;
-      EXPECT_LE(std::abs(a[x][k] - b[x][k]), bound * (1 + 1e-6) + 1e-15) << "vertex " << x << " axis " << k;
+      const double bound = (row.size() + 8) * 0x1p-24 * sum;
+      EXPECT_LE(std::abs(a[x][k] - b[x][k]), bound + 1e-15) << "vertex " << x << " axis " << k;
     }
     ++checked;
   }
@@ -152,25 +162,27 @@ TEST(Precision, TranslationsAndAffineMotionsAreReproducedInSinglePrecision) {
   }
 }
 
-TEST(Precision, SingleCoefficientsHalveTheFrozenBytes) {
+TEST(Precision, FloatRowsKeepEightBytesAnEntryAndTwoSumsARow) {
   Scene s;
   Deformer single(s.vertices, s.controls, {.degree = 3});
   Deformer exact(s.vertices, s.controls, {.degree = 3, .double_coefficients = true});
-  // Rows of two or more entries keep coefficients: plain ones (no weighted neighbour) one set an
-  // entry, 20 bytes against 40; rows with one weighted neighbour two, 36 bytes against 72.
+  // The double rows keep each coordinate in double as well (8 bytes an entry more) and no sums;
+  // the float rows keep, in a row of two or more entries with at most one weighted neighbour,
+  // q and c (16 bytes) and, with one, the weighted neighbour's place (4 bytes).
   const int weighted[2] = {single.node_of_control(100), single.node_of_control(150)};
-  std::size_t plain = 0, one_weighted = 0;
+  std::size_t entries = 0, plain = 0, one_weighted = 0;
   for (std::size_t x = 0; x < s.vertices.size(); ++x) {
     const auto row = single.row(static_cast<int>(x));
+    entries += row.size();
     int n = 0;
     for (const auto& e : row) n += e.id == weighted[0] || e.id == weighted[1];
     if (row.size() < 2) continue;
-    if (n == 0) plain += row.size();
-    if (n == 1) one_weighted += row.size();
+    if (n == 0) plain += 1;
+    if (n == 1) one_weighted += 1;
   }
   ASSERT_GT(one_weighted, 0u);
-  const double saved = static_cast<double>(exact.frozen_bytes()) - static_cast<double>(single.frozen_bytes());
-  EXPECT_EQ(saved, 20.0 * plain + 36.0 * one_weighted);
+  const double more = static_cast<double>(exact.frozen_bytes()) - static_cast<double>(single.frozen_bytes());
+  EXPECT_EQ(more, 8.0 * entries - 16.0 * plain - 20.0 * one_weighted);
 }
 
 }  // namespace

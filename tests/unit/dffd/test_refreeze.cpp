@@ -21,7 +21,9 @@ void expect_same_rows(const Deformer& local, const Deformer& full, int edit) {
     ASSERT_EQ(a.size(), b.size()) << "edit " << edit << " vertex " << v;
     for (std::size_t i = 0; i < a.size(); ++i) {
       ASSERT_EQ(a[i].id, b[i].id) << "edit " << edit << " vertex " << v;
-      ASSERT_NEAR(a[i].u, b[i].u, 1e-12 * std::max(1.0, std::abs(b[i].u))) << "edit " << edit << " vertex " << v;
+      // Stored in float: coordinates that differ in their last double bits (summed in another
+      // order) may round to neighbouring floats.
+      ASSERT_NEAR(a[i].u, b[i].u, 0x1p-23 * std::abs(b[i].u) + 1e-12) << "edit " << edit << " vertex " << v;
     }
   }
 }
@@ -92,7 +94,9 @@ TEST_P(Refreeze, HundredRandomEditsEqualAFullFreeze) {
     if (edit % 10 == 0) {
       const ControlPose pose = jiggle(local, edit);
       const auto a = local.deform(pose), b = full.deform(pose);
-      for (std::size_t v = 0; v < a.size(); ++v) ASSERT_LE(glm::distance(a[v], b[v]), 1e-11) << "edit " << edit;
+      // The same float rows give the same positions; a coordinate a float apart moves them by
+      // 2^-24 of the motion (0.03 here) and less.
+      for (std::size_t v = 0; v < a.size(); ++v) ASSERT_LE(glm::distance(a[v], b[v]), 1e-9) << "edit " << edit;
     }
   }
   EXPECT_GT(edits, 90);
@@ -175,7 +179,8 @@ TEST(RefreezeEdits, RestoringTheRowsTheEditsReplacedGivesTheFreezeBackBitForBit)
   for (std::size_t k = 0; k < all.vertices.size(); ++k) {
     const int v = all.vertices[k];
     ASSERT_EQ(d.binding(v), all.bindings[k]) << "vertex " << v;
-    const auto now = d.row(v), then = all.row(k);
+    const auto now = d.row(v);
+    const auto then = all.row(k);
     ASSERT_EQ(now.size(), then.size()) << "vertex " << v;
     for (std::size_t i = 0; i < now.size(); ++i) {
       EXPECT_EQ(now[i].id, then[i].id) << "vertex " << v;
