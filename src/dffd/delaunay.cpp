@@ -72,10 +72,11 @@ struct Delaunay::Impl {
     return {from_cgal(cc), CGAL::squared_distance(cc, p0)};
   }
   // Also marks the cells as changed, so that rebuild_tets() recomputes their spheres and planes.
-  void add_spheres(const std::vector<DT::Cell_handle>& cells, Change& change) const {
+  // `incident`: the cells have the edited point as a vertex, and their spheres go to `change`.
+  void add_spheres(const std::vector<DT::Cell_handle>& cells, Change& change, bool incident) const {
     for (DT::Cell_handle c : cells) {
       if (dt.is_infinite(c)) change.global = true;
-      else change.spheres.push_back(sphere_of(c));
+      else if (incident) change.spheres.push_back(sphere_of(c));
       c->info() = kChangedCell;
     }
   }
@@ -113,13 +114,13 @@ Change Delaunay::insert(const glm::dvec3& p) {
   std::vector<DT::Cell_handle> destroyed;
   DT::Cell_handle start = impl_->dt.locate(q);
   impl_->dt.find_conflicts(q, start, CGAL::Emptyset_iterator(), std::back_inserter(destroyed));
-  impl_->add_spheres(destroyed, change);
+  impl_->add_spheres(destroyed, change, false);
   DT::Vertex_handle v = impl_->dt.insert(q, start);
   v->info() = static_cast<int>(impl_->handles.size());
   impl_->handles.push_back(v);
   std::vector<DT::Cell_handle> created;
   impl_->dt.incident_cells(v, std::back_inserter(created));
-  impl_->add_spheres(created, change);
+  impl_->add_spheres(created, change, true);
   rebuild_tets(true);
   return change;
 }
@@ -129,10 +130,10 @@ Change Delaunay::remove(int index) {
   DT::Vertex_handle v = impl_->handles.at(index);
   std::vector<DT::Cell_handle> destroyed;
   impl_->dt.incident_cells(v, std::back_inserter(destroyed));
-  impl_->add_spheres(destroyed, change);
+  impl_->add_spheres(destroyed, change, true);
   std::vector<DT::Cell_handle> created;
   impl_->dt.remove_and_give_new_cells(v, std::back_inserter(created));
-  impl_->add_spheres(created, change);
+  impl_->add_spheres(created, change, false);
   impl_->handles.erase(impl_->handles.begin() + index);
   for (std::size_t i = index; i < impl_->handles.size(); ++i) impl_->handles[i]->info() = static_cast<int>(i);
   rebuild_tets(true);
@@ -145,21 +146,21 @@ Change Delaunay::move(int index, const glm::dvec3& p) {
   DT::Vertex_handle v = impl_->handles.at(index);
   std::vector<DT::Cell_handle> cells;
   impl_->dt.incident_cells(v, std::back_inserter(cells));
-  impl_->add_spheres(cells, change);
+  impl_->add_spheres(cells, change, true);
   cells.clear();
   impl_->dt.remove_and_give_new_cells(v, std::back_inserter(cells));
-  impl_->add_spheres(cells, change);
+  impl_->add_spheres(cells, change, false);
   const Point q = to_cgal(p);
   cells.clear();
   DT::Cell_handle start = impl_->dt.locate(q);
   impl_->dt.find_conflicts(q, start, CGAL::Emptyset_iterator(), std::back_inserter(cells));
-  impl_->add_spheres(cells, change);
+  impl_->add_spheres(cells, change, false);
   v = impl_->dt.insert(q, start);
   v->info() = index;
   impl_->handles[index] = v;
   cells.clear();
   impl_->dt.incident_cells(v, std::back_inserter(cells));
-  impl_->add_spheres(cells, change);
+  impl_->add_spheres(cells, change, true);
   rebuild_tets(true);
   return change;
 }

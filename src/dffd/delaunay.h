@@ -16,8 +16,13 @@ struct Sphere {
   double squared_radius = 0;
 };
 
-/// What an edit changed: the circumspheres of every tetrahedron it destroyed or created. `global`
-/// when the convex hull changed (an infinite cell was involved): then anything may have changed.
+/// What an edit changed: the circumspheres of the tetrahedra incident to the point inserted, removed
+/// or moved (before and after a move). A query point's natural-neighbour coordinates change exactly
+/// when the edited point is one of its natural neighbours (before or after), that is when it lies
+/// in one of those spheres: the other cells the edit destroys or creates do not change them (the
+/// Voronoi cell of a query point that does not touch the edited point's is the same, and so are
+/// the volumes it takes from the others). `global` when the convex hull changed (an infinite cell
+/// was involved): then anything may have changed.
 struct Change {
   bool global = false;
   std::vector<Sphere> spheres;
