@@ -512,9 +512,11 @@ SavedRows Deformer::saved_rows(std::span<const int> vertices) const {
     const int v = vertices[k];
     if (v < 0 || static_cast<std::size_t>(v) >= vertex_count() || (k > 0 && v <= vertices[k - 1]))
       throw std::invalid_argument("Deformer::saved_rows: vertices must be sorted, unique and < " + std::to_string(vertex_count()));
-    saved.bindings.push_back(binding(v));
-    const std::vector<NeighborWeight> r = row(v);
-    saved.entries.insert(saved.entries.end(), r.begin(), r.end());
+    const int slot = impl_->order->slot[v];
+    const FrozenBlock& b = impl_->blocks[slot / kBlockSize];
+    const int local = slot % kBlockSize;
+    saved.bindings.push_back(b.binding(local));
+    for (std::size_t i = 0; i < b.row_size(local); ++i) saved.entries.push_back(b.entry(local, i));
     saved.ends.push_back(saved.entries.size());
   }
   return saved;

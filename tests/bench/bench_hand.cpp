@@ -3,6 +3,7 @@
 // mesh, a local re-freeze after inserting one point, and the vertex normals after a frame, all
 // over the incremental path and recomputed in full. Counters: vertices, bytes_per_vertex (the
 // Deformer's per-vertex state, Deformer::frozen_bytes), neighbours.
+#include <chrono>
 #include <map>
 #include <memory>
 #include <vector>
@@ -82,6 +83,12 @@ void hand_refreeze_local(benchmark::State& state, int resolution) {
   const HandScene& s = hand_scene(resolution);
   Deformer d(s.mesh.positions, s.rig.control_points(), hand_options(s, 3));
   const int inserted = static_cast<int>(d.control_count());
+  // The first local edit also builds the index of the mesh's vertices that every later edit
+  // reuses: it is done before the timed loop, its wall time reported as `first_edit_ms`.
+  const auto start = std::chrono::steady_clock::now();
+  d.insert_control_point(s.probe);
+  const std::chrono::duration<double, std::milli> first = std::chrono::steady_clock::now() - start;
+  d.remove_control_point(inserted);
   EditStats insert;
   for (auto _ : state) {
     insert = d.insert_control_point(s.probe);
@@ -92,6 +99,7 @@ void hand_refreeze_local(benchmark::State& state, int resolution) {
   counters(state, s, insert.recomputed);
   state.counters["recomputed"] = static_cast<double>(insert.recomputed);
   state.counters["full"] = insert.full;
+  state.counters["first_edit_ms"] = first.count();
 }
 
 // Normals of the skin with index_pip flexed after the rest frame (a joint drag): `incremental`
