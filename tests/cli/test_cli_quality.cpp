@@ -14,6 +14,7 @@ namespace handrig::cli_test {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 const std::string kFinger = source_path("tests/data/rigs/finger.rig.json");
 
@@ -98,8 +99,16 @@ TEST(CliQuality, AFamilyHandsOwnWeightsAreTheFileBaselineAndNeverReachAnotherDig
   const RunResult run = run_handrig({"quality", dir / "hand.rig.json", "--digit", "middle", "--baseline", "file", "--json", dir / "q.json", "--where"});
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_THAT(run.out, HasSubstr("hand.rig.json: "));
-  EXPECT_THAT(run.out, HasSubstr("middle MCP 90, DFFD degree 3 + inflation:"));  // --where
   const nlohmann::json j = nlohmann::json::parse(read_file(dir / "q.json"));
+  // --where: the other digits' vertex the DFFD moved most in each bend, if one moved at all (at
+  // rest the DFFD leaves a vertex whose neighbours all stay exactly where it was).
+  for (const auto& pose : j["poses"]) {
+    const std::string where = "middle " + pose["kind"].get<std::string>() + ", DFFD degree 3 + inflation:";
+    if (pose["methods"]["DFFD degree 3 + inflation"]["crosstalk_beyond_webs_fraction"].get<double>() > 0)
+      EXPECT_THAT(run.out, HasSubstr(where));
+    else
+      EXPECT_THAT(run.out, Not(HasSubstr(where)));
+  }
   EXPECT_EQ(j["units"], "m");
   EXPECT_EQ(j["methods"], nlohmann::json({"DFFD degree 3 + inflation", "LBS, the file's weights"}));
   ASSERT_EQ(j["poses"].size(), 3u);  // the middle finger's PIP, MCP, DIP
