@@ -85,9 +85,14 @@ if(ui_test_sources)
   pkg_check_modules(test_imgui REQUIRED IMPORTED_TARGET imgui)  # test_pose_panel_window runs the panels headless
   target_link_libraries(test_ui PRIVATE PkgConfig::test_imgui)
   if(XVFB_RUN AND XDOTOOL)
+    # Keys and playback, fixes 7, 8, 9 and 11 of issue 19: their own entry (they are slow).
+    set(ui_b_window_suites "TimelineWindow.*:RigEditsWindow.*:NavigationWindow.*")
+    add_test(NAME ui.TimelineAndNavigationUnderXvfb
+             COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_ui> --gtest_filter=${ui_b_window_suites})
+    set_tests_properties(ui.TimelineAndNavigationUnderXvfb PROPERTIES TIMEOUT 600)
     # WorkspaceInput needs no display and runs on its own below (its auto-rig of the bundled hand is long).
     add_test(NAME ui.EditorWindowUnderXvfb
-             COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_ui> --gtest_filter=-WorkspaceInput.*)
+             COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_ui> --gtest_filter=-WorkspaceInput.*:${ui_b_window_suites})
     set_tests_properties(ui.EditorWindowUnderXvfb PROPERTIES TIMEOUT 600)
   endif()
   add_test(NAME ui.StartWithoutDisplay COMMAND $<TARGET_FILE:test_ui> --gtest_filter=StartWithoutDisplay.*)

@@ -119,11 +119,13 @@ void Workspace::frame_selected() {
 void Workspace::save() {
   if (state().document().path.empty()) return show_file_dialog(FilePurpose::save_rig_as);
   editor_->save();
+  keep_animation_beside();
   note("saved " + state().document().path);
 }
 
 void Workspace::save_as(const std::string& path) {
   editor_->save_as(path);
+  keep_animation_beside();
   note("saved " + path);
   keep_user_settings(path);
 }
@@ -516,6 +518,11 @@ void Workspace::load_animation_beside() {
   const std::string path = editor::animation_path_for(state().document().path);
   if (!path.empty() && fs::exists(path)) animation = read_animation(path, &state().rig().skeleton);
   if (!animation.tracks.empty()) timeline_shown = true;
+}
+
+void Workspace::keep_animation_beside() {
+  const std::string path = editor::animation_path_for(state().document().path);
+  if (!path.empty() && (!animation.tracks.empty() || fs::exists(path))) handrig::save_animation(path, animation);
 }
 
 }  // namespace handrig::ui

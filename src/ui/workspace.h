@@ -85,7 +85,8 @@ class Workspace {
   void set_wake(std::function<void()> wake) { work_->set_wake(std::move(wake)); }
 
   // --- files --------------------------------------------------------------------------------
-  /// Saves to the rig's path (the Save As dialog when it has none).
+  /// Saves to the rig's path (the Save As dialog when it has none), and the timeline's keys
+  /// beside it (keep_animation_beside).
   void save();
   void save_as(const std::string& path);
   /// Opens another rig (on the worker thread), asking first when there are unsaved changes;
@@ -158,6 +159,9 @@ class Workspace {
   /// Playback: the cursor `seconds` on (looping to 0 past the last key, or stopping there).
   void advance(double seconds);
   void save_animation();
+  /// The keys beside the rig as saving the rig leaves them (save, save_as): written when there
+  /// are keys, or a file there to bring up to date.
+  void keep_animation_beside();
   /// Reads NAME.anim.json beside the rig when there is one (else an empty animation).
   void load_animation_beside();
   /// The same, a bad file a warning in the status line (the rig opens anyway).
