@@ -61,8 +61,9 @@ EditorProcess::EditorProcess(const std::string& rig, int width, int height, cons
   // Every editor starts from the default user settings (its own empty config folder), so that
   // one test's view or display toggles never reach the next.
   static int launches = 0;
-  const fs::path config = fs::temp_directory_path() / ("handrig-ui-config-" + std::to_string(::getpid()) + "-" + std::to_string(++launches));
+  fs::path config = fs::temp_directory_path() / ("handrig-ui-config-" + std::to_string(::getpid()) + "-" + std::to_string(++launches));
   fs::remove_all(config);
+  if (const char* kept = std::getenv("HANDRIG_UI_KEEP_CONFIG"); kept && *kept) config = kept;  // a test of what is kept between runs
   ::setenv("XDG_CONFIG_HOME", config.c_str(), 1);
   const int error = posix_spawn(&pid_, HANDRIG_EXE, &files, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&files);
