@@ -8,8 +8,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "editor/rig_lookup.h"
 #include "render/image.h"
@@ -154,13 +152,6 @@ std::optional<ImVec2> item_centre(ShadowPanels& shadow, const char* window, ImGu
   return ImVec2{r->centre_x(), r->centre_y()};
 }
 
-std::string text_of(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 /// HANDRIG_UI_KEEP_CONFIG (editor_process.cpp) names one settings folder for the editors the
 /// test starts, for as long as this lives.
 class KeptConfig {
@@ -194,8 +185,9 @@ TEST_F(NavigationWindow, TheViewTheDisplayAndTheRecentRigsAreKeptForTheNextRun) 
   // Another rig: the File menu's Open recent lists the finger; a click opens it.
   std::filesystem::copy_file(rig_, dir_ / "other.rig.json");
   const std::string other = path("other.rig.json");
+  const auto written = std::filesystem::last_write_time(settings);
   EditorProcess editor(other, kWidth, kHeight, path("editor-other.log"));
-  ASSERT_TRUE(wait_until([&] { return text_of(settings).find("other.rig.json") != std::string::npos; }));
+  ASSERT_TRUE(wait_until([&] { return std::filesystem::last_write_time(settings) != written; })) << "the editor kept no settings";
   ShadowPanels shadow(other, kWidth, kHeight, false);
   shadow.workspace().load_user_settings(settings);
   const auto file = item_centre(shadow, "##MainMenuBar", id_in("##MainMenuBar", {"##menubar", "File"}));
