@@ -142,7 +142,7 @@ TEST_F(RigEditsWindow, AnAngleTypedAs45Point8IsSavedAs45Point8) {
   ASSERT_TRUE(flex) << "no flex slider for the selected joint";
   editor->click(static_cast<int>(flex->x), static_cast<int>(flex->y), "ctrl");
   editor->type("45.8");
-  xdotool("keydown Return sleep 0.15 keyup Return");  // held a while: ImGui 1.86 misses a press and release in one frame
+  editor->key("Return");
   ASSERT_TRUE(wait_until([&] { return editor->title().ends_with(" *"); })) << "the typed angle changed nothing";
   save(*editor);
   const std::string text = text_of(rig_);

@@ -52,7 +52,7 @@ class TimelineWindow : public FingerWindowTest {
     ASSERT_TRUE(at) << "no " << id << " in " << window;
     editor_->click(static_cast<int>(at->x), static_cast<int>(at->y), "ctrl");
     editor_->type(value);
-    xdotool("keydown Return sleep 0.15 keyup Return");  // held a while: ImGui 1.86 misses a press and release in one frame
+    editor_->key("Return");
   }
   /// The cursor to `seconds` by typing into the time slider.
   void scrub(double seconds) {
