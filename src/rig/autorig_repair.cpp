@@ -2,13 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
-#include <optional>
-#include <unordered_map>
 #include <unordered_set>
 
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
+#include "dffd/box3.h"
 #include "dffd/error.h"
+#include "rig/natural_neighbor_sets.h"
 #include "rig/spacing_grid.h"
 
 namespace handrig {
@@ -87,84 +89,100 @@ std::vector<CrossingLink> crossing_links(const Rig& rig, const PointMotions& mot
 
 namespace {
 
-/// The repair pass's working state: the subset of the skin it freezes, the rig, the deformer.
+/// The repair pass's working state: the rig, the skin's vertices it checks and guards, and the
+/// natural neighbours of the skin found from the points' triangulation (natural_neighbor_sets.h):
+/// no freeze until the pass is done.
 class Repair {
  public:
-  Repair(Rig& rig, std::span<const glm::dvec3> rest, const BoneLayout& bones, double step, int threads)
-      : rig_(rig), bones_(bones), step_(step) {
-    options_ = rig.dffd;
-    options_.threads = threads;
-    // The free vertices are frozen (those bound to constraint points have the rows a freeze of
-    // the whole skin gives them), with the mesh's extreme vertices so that the cage (the box of the
-    // mesh and the points) is the one of the whole skin. Links are cut for the vertices beyond the
-    // webs; every free vertex guards against the points added.
+  Repair(Rig& rig, std::span<const glm::dvec3> rest, const BoneLayout& bones, double step)
+      : rig_(rig), rest_(rest), owner_(bones.owner), step_(step) {
+    // Links are cut for the free vertices beyond the webs; every free vertex guards against the
+    // points added. Vertices bound to constraint points follow them and take no other weight.
     const std::vector<char> beyond = beyond_the_webs(rest, rig.skeleton, bones);
-    std::vector<char> bound(rest.size(), 0);
+    guarded_.assign(rest.size(), 1);
     for (const RigPoint& p : rig.points)
-      if (p.vertex && *p.vertex >= 0 && static_cast<std::size_t>(*p.vertex) < rest.size()) bound[*p.vertex] = 1;
-    std::vector<char> extreme(rest.size(), 0);
-    for (int a = 0; a < 3; ++a) {
-      const auto [lo, hi] = std::minmax_element(rest.begin(), rest.end(), [&](const glm::dvec3& p, const glm::dvec3& q) { return p[a] < q[a]; });
-      extreme[lo - rest.begin()] = extreme[hi - rest.begin()] = 1;
-    }
-    for (std::size_t v = 0; v < rest.size(); ++v)
-      if (!bound[v] || extreme[v]) {
-        full_of_.push_back(static_cast<int>(v));
-        sub_rest_.push_back(rest[v]);
-        owner_.push_back(bones.owner[v]);
-        checked_.push_back(beyond[v] && !bound[v]);
-        guarded_.push_back(!bound[v]);
-      }
-    shrink_.assign(sub_rest_.size(), 0);
-    freeze();
+      if (p.vertex && *p.vertex >= 0 && static_cast<std::size_t>(*p.vertex) < rest.size()) guarded_[*p.vertex] = 0;
+    checked_.resize(rest.size());
+    for (std::size_t v = 0; v < rest.size(); ++v) checked_[v] = beyond[v] && guarded_[v];
+    for (const glm::dvec3& p : rest) mesh_box_.extend(p);
+    shrink_.assign(rest.size(), 0);
   }
 
   RepairResult run(int max_rounds);
 
  private:
-  void freeze() {
-    std::vector<ControlPoint> controls = rig_.control_points();
-    for (ControlPoint& c : controls)
-      if (c.vertex) c.vertex.reset(), c.kind = PointKind::Standard;
-    deformer_.reset();
-    deformer_.emplace(sub_rest_, std::move(controls), options_);
-    motions_ = assign_point_motions(rig_);
-    joints_ = point_joints(motions_);
-  }
+  /// What one look at the skin's natural neighbours found.
+  struct Scan {
+    std::vector<CrossingLink> links;  ///< crossing links of the checked vertices, by vertex then node
+    std::vector<int> harmful;         ///< ids of added points linked to guarded skin that may not follow them
+  };
+  Scan scan() const;
   Wrinkle* wrinkle_of(int j) {
     const auto w = std::find_if(rig_.wrinkles.begin(), rig_.wrinkles.end(), [&](const Wrinkle& w) { return w.joint == rig_.skeleton.joint(j).name; });
     return w == rig_.wrinkles.end() ? nullptr : &*w;
   }
-  std::vector<int> add_candidates(const std::vector<CrossingLink>& links);
-  std::vector<int> harmful(const std::vector<int>& ids) const;
+  std::vector<int> add_candidates(const Scan& now);
   void remove(const std::vector<int>& ids);
 
   Rig& rig_;
-  const BoneLayout& bones_;
+  std::span<const glm::dvec3> rest_;
+  std::span<const int> owner_;
   double step_;
-  DffdOptions options_;
-  std::vector<int> full_of_;  ///< subset vertex -> vertex
-  std::vector<glm::dvec3> sub_rest_;
-  std::vector<int> owner_;
+  Box3 mesh_box_;
   std::vector<char> checked_, guarded_;
-  std::vector<int> shrink_;  ///< per subset vertex: how often a point added for it was taken back
-  std::optional<Deformer> deformer_;
-  PointMotions motions_;
-  std::vector<std::vector<int>> joints_;  ///< per control point, the joints that move it (point_joints)
+  std::vector<int> shrink_;  ///< per vertex: how often a point added for it was taken back
   std::vector<RepairedLink> added_;  ///< the points added and kept so far
+  mutable std::vector<glm::dvec3> nodes_;  ///< the nodes of the last scan (cage corners first)
+  mutable int cage_ = 0;
 };
+
+Repair::Scan Repair::scan() const {
+  const std::vector<ControlPoint> controls = rig_.control_points();
+  nodes_ = cage_corners(rig_.dffd.cage, rig_box(mesh_box_, controls));
+  cage_ = static_cast<int>(nodes_.size());
+  for (const ControlPoint& c : controls) nodes_.push_back(c.rest);
+  const std::vector<std::vector<int>> joints = point_joints(assign_point_motions(rig_));
+  // allowed[(owner + 1) * nodes + node]: whether skin of that owner may take weight from the node.
+  const int nodes = static_cast<int>(nodes_.size());
+  const int joint_count = static_cast<int>(rig_.skeleton.size());
+  std::vector<char> allowed(static_cast<std::size_t>(joint_count + 1) * nodes);
+  static const std::vector<int> none;
+  for (int o = -1; o < joint_count; ++o)
+    for (int k = 0; k < nodes; ++k) allowed[(o + 1) * nodes + k] = link_allowed(rig_.skeleton, o, k < cage_ ? none : joints[k - cage_]);
+  std::vector<char> repair_node(nodes, 0);
+  for (const RepairedLink& r : added_) repair_node[cage_ + *rig_.point_index(r.point_id)] = 1;
+
+  tbb::enumerable_thread_specific<std::vector<CrossingLink>> links;
+  tbb::enumerable_thread_specific<std::vector<int>> harmful;
+  NaturalNeighborSets(nodes_).for_each(rest_, guarded_, [&](int v, std::span<const int> around) {
+    const char* ok = &allowed[static_cast<std::size_t>(owner_[v] + 1) * nodes];
+    for (const int k : around) {
+      if (ok[k]) continue;
+      if (checked_[v]) links.local().push_back({v, k});
+      if (repair_node[k]) harmful.local().push_back(k);
+    }
+  });
+  Scan out;
+  for (const auto& l : links) out.links.insert(out.links.end(), l.begin(), l.end());
+  std::sort(out.links.begin(), out.links.end(), [](const CrossingLink& a, const CrossingLink& b) { return std::pair(a.vertex, a.node) < std::pair(b.vertex, b.node); });
+  std::vector<char> bad(nodes, 0);
+  for (const auto& h : harmful)
+    for (const int k : h) bad[k] = 1;
+  for (int k = cage_; k < nodes; ++k)
+    if (bad[k]) out.harmful.push_back(rig_.points[k - cage_].id);
+  return out;
+}
 
 /// A point of the linked vertex's segment on the way to each far point, up to the step (halved for
 /// each point of that vertex taken back before), none within half its step of another.
-std::vector<int> Repair::add_candidates(const std::vector<CrossingLink>& links) {
-  const int cage = deformer_->cage_count();
+std::vector<int> Repair::add_candidates(const Scan& now) {
   SpacingGrid added(step_);
   int next_id = 0;
   for (const RigPoint& p : rig_.points) next_id = std::max(next_id, p.id + 1);
   std::vector<int> ids;
-  for (const CrossingLink& link : links) {
-    const glm::dvec3 x = sub_rest_[link.vertex];
-    const glm::dvec3 d = deformer_->nodes()[link.node] - x;
+  for (const CrossingLink& link : now.links) {
+    const glm::dvec3 x = rest_[link.vertex];
+    const glm::dvec3 d = nodes_[link.node] - x;
     const double far = glm::length(d);
     if (!(far > 0)) continue;
     const double s = std::min(0.5 * far, step_) * std::ldexp(1.0, -shrink_[link.vertex]);
@@ -176,40 +194,19 @@ std::vector<int> Repair::add_candidates(const std::vector<CrossingLink>& links) 
     const int id = next_id++;
     rig_.points.push_back({id, PointKind::Standard, q, 1.0, {}, {}, {}});
     if (o >= 0) wrinkle_of(o)->influenced_points.push_back(id);
-    added_.push_back({id, o >= 0 ? rig_.skeleton.joint(o).name : "", full_of_[link.vertex],
-                      link.node < cage ? -1 : rig_.points[link.node - cage].id});
+    added_.push_back({id, o >= 0 ? rig_.skeleton.joint(o).name : "", link.vertex,
+                      link.node < cage_ ? -1 : rig_.points[link.node - cage_].id});
     ids.push_back(id);
   }
   return ids;
-}
-
-/// Of the added points `ids`, those that are natural neighbours of a guarded vertex that may not
-/// take weight from them (another digit's skin, its webs included, or a segment two joints away).
-std::vector<int> Repair::harmful(const std::vector<int>& ids) const {
-  const int cage = deformer_->cage_count();
-  std::vector<char> candidate(deformer_->nodes().size(), 0);
-  for (const int id : ids) candidate[cage + *rig_.point_index(id)] = 1;
-  std::vector<char> bad(candidate.size(), 0);
-  const int vertices = static_cast<int>(sub_rest_.size());
-  for (int v = 0; v < vertices; ++v) {
-    if (!guarded_[v] || deformer_->binding(v) != VertexBinding::Free) continue;
-    for (const NeighborWeight& n : deformer_->row(v))
-      if (n.u > 0 && candidate[n.id] && !bad[n.id] && !link_allowed(rig_.skeleton, owner_[v], joints_[n.id - cage])) bad[n.id] = 1;
-  }
-  std::vector<int> out;
-  for (const int id : ids)
-    if (bad[cage + *rig_.point_index(id)]) out.push_back(id);
-  return out;
 }
 
 /// Takes the added points `ids` back out of the rig, and halves the step for their vertices.
 void Repair::remove(const std::vector<int>& ids) {
   if (ids.empty()) return;
   const std::unordered_set<int> gone(ids.begin(), ids.end());
-  std::unordered_map<int, int> sub_of;
-  for (std::size_t k = 0; k < full_of_.size(); ++k) sub_of[full_of_[k]] = static_cast<int>(k);
   for (const RepairedLink& r : added_)
-    if (gone.count(r.point_id)) ++shrink_[sub_of.at(r.vertex)];
+    if (gone.count(r.point_id)) ++shrink_[r.vertex];
   std::erase_if(added_, [&](const RepairedLink& r) { return gone.count(r.point_id) > 0; });
   std::erase_if(rig_.points, [&](const RigPoint& p) { return gone.count(p.id) > 0; });
   for (Wrinkle& w : rig_.wrinkles) std::erase_if(w.influenced_points, [&](int id) { return gone.count(id) > 0; });
@@ -217,29 +214,19 @@ void Repair::remove(const std::vector<int>& ids) {
 
 RepairResult Repair::run(int max_rounds) {
   RepairResult result;
-  const auto links = [&] { return crossing_links(rig_, motions_, *deformer_, owner_, checked_); };
-  std::vector<CrossingLink> now = links();
-  result.links_before = now.size();
-  for (int round = 0; round < max_rounds && !now.empty(); ++round) {
+  Scan now = scan();
+  result.links_before = now.links.size();
+  for (int round = 0; round < max_rounds && !now.links.empty(); ++round) {
     result.rounds = round + 1;
     const std::vector<int> tried = add_candidates(now);
     if (tried.empty()) break;
-    freeze();
     // Every point added so far that is now a natural neighbour of skin that may not follow it
     // goes, until none is (taking points out can make others' regions reach further).
-    for (;;) {
-      std::vector<int> all;
-      for (const RepairedLink& r : added_) all.push_back(r.point_id);
-      const std::vector<int> bad = harmful(all);
-      if (bad.empty()) break;
-      remove(bad);
-      freeze();
-    }
-    now = links();
+    for (now = scan(); !now.harmful.empty(); now = scan()) remove(now.harmful);
     // When every point of this round had to be taken back, the next would only try them nearer.
     if (std::none_of(added_.begin(), added_.end(), [&](const RepairedLink& r) { return r.point_id >= tried.front(); })) break;
   }
-  result.links_after = now.size();
+  result.links_after = now.links.size();
   result.added = added_;
   return result;
 }
@@ -249,7 +236,9 @@ RepairResult Repair::run(int max_rounds) {
 RepairResult repair_crossing_links(Rig& rig, std::span<const glm::dvec3> rest, const BoneLayout& bones, double step,
                                    int max_rounds, int threads) {
   if (!(step > 0)) throw InputError("repair_crossing_links: the step must be positive");
-  return Repair(rig, rest, bones, step, threads).run(max_rounds);
+  if (threads <= 0) return Repair(rig, rest, bones, step).run(max_rounds);
+  tbb::task_arena arena(threads);
+  return arena.execute([&] { return Repair(rig, rest, bones, step).run(max_rounds); });
 }
 
 }  // namespace handrig
