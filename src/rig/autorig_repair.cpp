@@ -1,6 +1,8 @@
 #include "rig/autorig_repair.h"
 
 #include <algorithm>
+#include <chrono>
+#include <iterator>
 #include <cmath>
 #include <unordered_set>
 
@@ -83,7 +85,7 @@ std::vector<CrossingLink> crossing_links(const Rig& rig, const PointMotions& mot
   for (int v = 0; v < vertices; ++v)
     if (flagged[v])
       for (const NeighborWeight& n : deformer.row(v))
-        if (n.u > 0 && bad(v, n.id)) links.push_back({v, n.id});
+        if (n.u > 0 && bad(v, n.id)) links.push_back({v, n.id, n.u});
   return links;
 }
 
@@ -94,8 +96,8 @@ namespace {
 /// no freeze until the pass is done.
 class Repair {
  public:
-  Repair(Rig& rig, std::span<const glm::dvec3> rest, const BoneLayout& bones, double step)
-      : rig_(rig), rest_(rest), owner_(bones.owner), step_(step) {
+  Repair(Rig& rig, std::span<const glm::dvec3> rest, const BoneLayout& bones, double step, double tolerance)
+      : rig_(rig), rest_(rest), owner_(bones.owner), step_(step), tolerance_(tolerance) {
     // Links are cut for the free vertices beyond the webs; every free vertex guards against the
     // points added. Vertices bound to constraint points follow them and take no other weight.
     const std::vector<char> beyond = beyond_the_webs(rest, rig.skeleton, bones);
@@ -114,7 +116,9 @@ class Repair {
   /// What one look at the skin's natural neighbours found.
   struct Scan {
     std::vector<CrossingLink> links;  ///< crossing links of the checked vertices, by vertex then node
-    std::vector<int> harmful;         ///< ids of added points linked to guarded skin that may not follow them
+    std::vector<int> harmful;         ///< ids of added points giving guarded skin that may not follow them more than the tolerance
+    std::size_t heavy = 0;            ///< links over kHeavyLink
+    double worst = 0;                 ///< the largest sum of a vertex's crossing coordinates
   };
   Scan scan() const;
   Wrinkle* wrinkle_of(int j) {
@@ -127,7 +131,7 @@ class Repair {
   Rig& rig_;
   std::span<const glm::dvec3> rest_;
   std::span<const int> owner_;
-  double step_;
+  double step_, tolerance_;
   Box3 mesh_box_;
   std::vector<char> checked_, guarded_;
   std::vector<int> shrink_;  ///< per vertex: how often a point added for it was taken back
@@ -152,14 +156,23 @@ Repair::Scan Repair::scan() const {
   std::vector<char> repair_node(nodes, 0);
   for (const RepairedLink& r : added_) repair_node[cage_ + *rig_.point_index(r.point_id)] = 1;
 
+  // The vertices that may have a link to cut or take weight from an added point they may not, by
+  // their natural neighbours; then their coordinates, for the weight of each link.
+  const NaturalNeighborSets sets(nodes_);
+  std::vector<char> suspect(rest_.size(), 0);
+  sets.for_each(rest_, guarded_, [&](int v, std::span<const int> around) {
+    const char* ok = &allowed[static_cast<std::size_t>(owner_[v] + 1) * nodes];
+    for (const int k : around)
+      if (!ok[k] && (checked_[v] || repair_node[k])) suspect[v] = 1;
+  });
   tbb::enumerable_thread_specific<std::vector<CrossingLink>> links;
   tbb::enumerable_thread_specific<std::vector<int>> harmful;
-  NaturalNeighborSets(nodes_).for_each(rest_, guarded_, [&](int v, std::span<const int> around) {
+  sets.for_each_coordinates(rest_, suspect, [&](int v, std::span<const NeighborWeight> row) {
     const char* ok = &allowed[static_cast<std::size_t>(owner_[v] + 1) * nodes];
-    for (const int k : around) {
-      if (ok[k]) continue;
-      if (checked_[v]) links.local().push_back({v, k});
-      if (repair_node[k]) harmful.local().push_back(k);
+    for (const NeighborWeight& n : row) {
+      if (ok[n.id] || !(n.u > 0)) continue;
+      if (checked_[v]) links.local().push_back({v, n.id, n.u});
+      if (repair_node[n.id] && n.u > tolerance_) harmful.local().push_back(n.id);
     }
   });
   Scan out;
@@ -170,6 +183,12 @@ Repair::Scan Repair::scan() const {
     for (const int k : h) bad[k] = 1;
   for (int k = cage_; k < nodes; ++k)
     if (bad[k]) out.harmful.push_back(rig_.points[k - cage_].id);
+  for (std::size_t i = 0, j = 0; i < out.links.size(); i = j) {
+    double sum = 0;
+    for (j = i; j < out.links.size() && out.links[j].vertex == out.links[i].vertex; ++j) sum += out.links[j].u;
+    out.worst = std::max(out.worst, sum);
+  }
+  out.heavy = static_cast<std::size_t>(std::count_if(out.links.begin(), out.links.end(), [&](const CrossingLink& l) { return l.u > kHeavyLink; }));
   return out;
 }
 
@@ -179,8 +198,10 @@ std::vector<int> Repair::add_candidates(const Scan& now) {
   SpacingGrid added(step_);
   int next_id = 0;
   for (const RigPoint& p : rig_.points) next_id = std::max(next_id, p.id + 1);
+  std::vector<CrossingLink> heavy;
+  std::copy_if(now.links.begin(), now.links.end(), std::back_inserter(heavy), [&](const CrossingLink& l) { return l.u > tolerance_; });
   std::vector<int> ids;
-  for (const CrossingLink& link : now.links) {
+  for (const CrossingLink& link : heavy) {
     const glm::dvec3 x = rest_[link.vertex];
     const glm::dvec3 d = nodes_[link.node] - x;
     const double far = glm::length(d);
@@ -213,9 +234,12 @@ void Repair::remove(const std::vector<int>& ids) {
 }
 
 RepairResult Repair::run(int max_rounds) {
+  const auto start = std::chrono::steady_clock::now();
   RepairResult result;
   Scan now = scan();
   result.links_before = now.links.size();
+  result.heavy_before = now.heavy;
+  result.worst_before = now.worst;
   for (int round = 0; round < max_rounds && !now.links.empty(); ++round) {
     result.rounds = round + 1;
     const std::vector<int> tried = add_candidates(now);
@@ -227,18 +251,21 @@ RepairResult Repair::run(int max_rounds) {
     if (std::none_of(added_.begin(), added_.end(), [&](const RepairedLink& r) { return r.point_id >= tried.front(); })) break;
   }
   result.links_after = now.links.size();
+  result.heavy_after = now.heavy;
+  result.worst_after = now.worst;
   result.added = added_;
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }
 
 }  // namespace
 
 RepairResult repair_crossing_links(Rig& rig, std::span<const glm::dvec3> rest, const BoneLayout& bones, double step,
-                                   int max_rounds, int threads) {
+                                   int max_rounds, int threads, double tolerance) {
   if (!(step > 0)) throw InputError("repair_crossing_links: the step must be positive");
-  if (threads <= 0) return Repair(rig, rest, bones, step).run(max_rounds);
+  if (threads <= 0) return Repair(rig, rest, bones, step, tolerance).run(max_rounds);
   tbb::task_arena arena(threads);
-  return arena.execute([&] { return Repair(rig, rest, bones, step).run(max_rounds); });
+  return arena.execute([&] { return Repair(rig, rest, bones, step, tolerance).run(max_rounds); });
 }
 
 }  // namespace handrig

@@ -21,7 +21,12 @@ namespace handrig {
 struct CrossingLink {
   int vertex;
   int node;
+  double u = 0;  ///< the vertex's Sibson coordinate for the node
 };
+
+/// A crossing link whose coordinate is over this moves its vertex by more than a thousandth of
+/// the far point's motion: the repair pass counts those apart (RepairResult::heavy_before).
+inline constexpr double kHeavyLink = 1e-3;
 
 /// Whether a vertex of the bone of joint `owner` (-1: below the root, which nothing moves) may take
 /// weight from a point moved by `joints` (empty: a point that stays still or a cage corner): one of
@@ -53,7 +58,12 @@ struct RepairedLink {
 struct RepairResult {
   std::vector<RepairedLink> added;
   std::size_t links_before = 0, links_after = 0;  ///< crossing links before the pass and after it
+  std::size_t heavy_before = 0, heavy_after = 0;  ///< those whose coordinate is over kHeavyLink
+  /// The largest weight a checked vertex takes from points that do not move with it (the sum of
+  /// its crossing links' coordinates), before and after.
+  double worst_before = 0, worst_after = 0;
   int rounds = 0;
+  double seconds = 0;  ///< wall time of the pass
 };
 
 /// Repairs `rig` (rest skin `rest`, V vertices, closed and welded; `bones` its layout) in place:
@@ -67,6 +77,6 @@ struct RepairResult {
 /// does not move with it, so it cannot pull a neighbouring digit's web along. `step` in mesh units
 /// (> 0). `threads` as the Deformer's.
 RepairResult repair_crossing_links(Rig& rig, std::span<const glm::dvec3> rest, const BoneLayout& bones, double step,
-                                   int max_rounds = 6, int threads = 0);
+                                   int max_rounds = 6, int threads = 0, double tolerance = 0);
 
 }  // namespace handrig

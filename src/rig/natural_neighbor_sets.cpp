@@ -95,4 +95,20 @@ void NaturalNeighborSets::for_each(std::span<const glm::dvec3> vertices, std::sp
   });
 }
 
+void NaturalNeighborSets::for_each_coordinates(std::span<const glm::dvec3> vertices, std::span<const char> which,
+                                               const std::function<void(int, std::span<const NeighborWeight>)>& visit) const {
+  const TetMesh& t = dt_->tets();
+  if (t.cell_count() == 0) return;
+  const int n = static_cast<int>(vertices.size());
+  tbb::parallel_for(tbb::blocked_range<int>(0, n, 512), [&](const tbb::blocked_range<int>& r) {
+    SibsonQuery query(t);
+    std::vector<NeighborWeight> row;
+    for (int v = r.begin(); v < r.end(); ++v) {
+      if (!which.empty() && !which[v]) continue;
+      query.compute(vertices[v], row);
+      visit(v, row);
+    }
+  });
+}
+
 }  // namespace handrig

@@ -11,6 +11,8 @@
 
 #include <glm/glm.hpp>
 
+#include "dffd/sibson.h"
+
 namespace handrig {
 
 class Delaunay;
@@ -29,6 +31,10 @@ class NaturalNeighborSets {
   /// chunks of neighbouring indices: `visit` must be safe to call concurrently.
   void for_each(std::span<const glm::dvec3> vertices, std::span<const char> which,
                 const std::function<void(int, std::span<const int>)>& visit) const;
+  /// The same with the Sibson coordinates (sorted by node, u > 0, summing to 1; empty outside the
+  /// hull): what a freeze of those vertices over these nodes computes, for a few vertices.
+  void for_each_coordinates(std::span<const glm::dvec3> vertices, std::span<const char> which,
+                            const std::function<void(int, std::span<const NeighborWeight>)>& visit) const;
 
  private:
   std::unique_ptr<Delaunay> dt_;

@@ -86,9 +86,10 @@ void expect_targets(const Mesh& mesh, const Skeleton& skeleton, const std::map<s
   for (const RepairedLink& r : result.repair.added) added[on_welded.deformer().node_of_control(*rig.point_index(r.point_id))] = 1;
   ASSERT_FALSE(result.repair.added.empty()) << what;
   for (const CrossingLink& l : crossing_links(on_welded.rig(), on_welded.motions(), on_welded.deformer(), welded_bones.owner))
-    EXPECT_FALSE(added[l.node]) << what << ": vertex " << l.vertex << " takes weight from repair point " << l.node;
+    EXPECT_FALSE(added[l.node]) << what << ": vertex " << l.vertex << " takes " << l.u << " from repair point " << l.node;
   EXPECT_GT(result.repair.links_before, 0u) << what;
   EXPECT_LT(result.repair.links_after, result.repair.links_before) << what;
+  EXPECT_LE(result.repair.heavy_after, result.repair.links_after) << what;
   EXPECT_EQ(crossing_links(on_welded.rig(), on_welded.motions(), on_welded.deformer(), welded_bones.owner,
                            beyond_the_webs(welded.positions, rig.skeleton, welded_bones)).size(), result.repair.links_after) << what;
 }
