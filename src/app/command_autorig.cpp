@@ -104,9 +104,9 @@ int run_autorig(std::span<const std::string> args) {
     std::printf("repair: %zu crossing links beyond the webs, %zu points added in %d rounds, %zu links left\n", result.repair.links_before,
                 result.repair.added.size(), result.repair.rounds, result.repair.links_after);
   if (rig_options.repair_rounds > 0)
-    std::printf("repair: links over a weight of %g: %zu before, %zu after; largest weight from points that do not follow the skin: %.4f before, %.4f after; %.2f s\n",
+    std::printf("repair: links over a weight of %g: %zu before, %zu after; largest weight from points that do not follow the skin: %.4f before, %.4f after; %.2f s (%.2f s of processor time)\n",
                 kHeavyLink, result.repair.heavy_before, result.repair.heavy_after, result.repair.worst_before, result.repair.worst_after,
-                result.repair.seconds);
+                result.repair.seconds, result.repair.cpu_seconds);
   std::size_t counts[3] = {0, 0, 0};
   for (const RigPoint& p : rig.points) ++counts[static_cast<int>(p.kind)];
   std::printf("rigged %zu vertices with %zu joints, %zu wrinkles, %zu control points (%zu standard, %zu constraint, %zu inflation) in %.1f s: wrote %s\n",

@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <iterator>
+#include <optional>
+#include <unordered_map>
 #include <cmath>
 #include <unordered_set>
 
@@ -12,6 +15,8 @@
 
 #include "dffd/box3.h"
 #include "dffd/error.h"
+#include "dffd/delaunay.h"
+#include "dffd/vertex_index.h"
 #include "rig/natural_neighbor_sets.h"
 #include "rig/spacing_grid.h"
 
@@ -120,7 +125,10 @@ class Repair {
     std::size_t heavy = 0;            ///< links over kHeavyLink
     double worst = 0;                 ///< the largest sum of a vertex's crossing coordinates
   };
-  Scan scan() const;
+  /// Looks again at the skin the edits since the last scan can have changed; with `weigh`, or a
+  /// tolerance, the coordinates of every link (else kUnweighed).
+  Scan scan(bool weigh = false) const;
+  static constexpr double kUnweighed = 1.0;
   Wrinkle* wrinkle_of(int j) {
     const auto w = std::find_if(rig_.wrinkles.begin(), rig_.wrinkles.end(), [&](const Wrinkle& w) { return w.joint == rig_.skeleton.joint(j).name; });
     return w == rig_.wrinkles.end() ? nullptr : &*w;
@@ -138,9 +146,29 @@ class Repair {
   std::vector<RepairedLink> added_;  ///< the points added and kept so far
   mutable std::vector<glm::dvec3> nodes_;  ///< the nodes of the last scan (cage corners first)
   mutable int cage_ = 0;
+  // What the last scan kept for the next, which looks again only at the vertices inside the
+  // circumspheres of the cells that changed: the triangulation, each node's label (a point's id,
+  // or -1 - k for cage corner k), and per vertex its crossing links as (label, coordinate).
+  mutable std::optional<NaturalNeighborSets> sets_;
+  mutable std::vector<int> labels_;
+  mutable std::vector<std::vector<std::pair<int, double>>> crossing_;
+  mutable std::optional<VertexIndex> index_;
 };
 
-Repair::Scan Repair::scan() const {
+/// The cells of `t` as their nodes' labels, sorted, with the cell's index.
+std::vector<std::pair<std::array<int, 4>, int>> labelled_cells(const TetMesh& t, const std::vector<int>& labels) {
+  std::vector<std::pair<std::array<int, 4>, int>> out(t.cell_count());
+  for (std::size_t c = 0; c < t.cell_count(); ++c) {
+    std::array<int, 4> key;
+    for (int i = 0; i < 4; ++i) key[i] = labels[t.cells[c][i]];
+    std::sort(key.begin(), key.end());
+    out[c] = {key, static_cast<int>(c)};
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+Repair::Scan Repair::scan(bool weigh) const {
   const std::vector<ControlPoint> controls = rig_.control_points();
   nodes_ = cage_corners(rig_.dffd.cage, rig_box(mesh_box_, controls));
   cage_ = static_cast<int>(nodes_.size());
@@ -156,24 +184,69 @@ Repair::Scan Repair::scan() const {
   std::vector<char> repair_node(nodes, 0);
   for (const RepairedLink& r : added_) repair_node[cage_ + *rig_.point_index(r.point_id)] = 1;
 
-  // The vertices that may have a link to cut or take weight from an added point they may not, by
-  // their natural neighbours; then their coordinates, for the weight of each link.
-  const NaturalNeighborSets sets(nodes_);
+  std::vector<int> labels(nodes);
+  for (int k = 0; k < nodes; ++k) labels[k] = k < cage_ ? -1 - k : rig_.points[k - cage_].id;
+  std::unordered_map<int, int> node_of;
+  for (int k = 0; k < nodes; ++k) node_of[labels[k]] = k;
+
+  // The vertices to look at: all the first time (or when the cage moved), else those inside the
+  // circumsphere of a cell the edits destroyed or created.
+  NaturalNeighborSets sets(nodes_);
+  std::vector<char> look(rest_.size(), 0);
+  const bool same_cage = sets_ && std::equal(nodes_.begin(), nodes_.begin() + cage_, sets_->tets().points.begin(),
+                                             sets_->tets().points.begin() + cage_) && cage_ > 0;
+  if (!same_cage) {
+    look = guarded_;
+    crossing_.assign(rest_.size(), {});
+  } else {
+    if (!index_) index_.emplace(rest_);
+    const auto before = labelled_cells(sets_->tets(), labels_), after = labelled_cells(sets.tets(), labels);
+    std::vector<Sphere> changed;
+    const auto differ = [&](const auto& a, const auto& b, const TetMesh& t) {
+      for (std::size_t i = 0, j = 0; i < a.size(); ++i) {
+        while (j < b.size() && b[j].first < a[i].first) ++j;
+        if (j == b.size() || b[j].first != a[i].first) changed.push_back({t.spheres[a[i].second].center, t.spheres[a[i].second].squared_radius});
+      }
+    };
+    differ(before, after, sets_->tets());
+    differ(after, before, sets.tets());
+    tbb::enumerable_thread_specific<std::vector<int>> found;
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, changed.size(), 16), [&](const tbb::blocked_range<std::size_t>& r) {
+      for (std::size_t i = r.begin(); i < r.end(); ++i) index_->in_ball(changed[i].center, changed[i].squared_radius, found.local());
+    });
+    for (const auto& f : found)
+      for (const int v : f) look[v] = guarded_[v];
+  }
+  // Of those, the ones with a natural neighbour they may not take weight from, and then their
+  // coordinates, for the weight of each link.
+  // coordinates, for the weight of each link (with no tolerance, whether a node is a natural
+  // neighbour is all the pass needs: the coordinates wait for weigh()).
   std::vector<char> suspect(rest_.size(), 0);
-  sets.for_each(rest_, guarded_, [&](int v, std::span<const int> around) {
+  sets.for_each(rest_, look, [&](int v, std::span<const int> around) {
     const char* ok = &allowed[static_cast<std::size_t>(owner_[v] + 1) * nodes];
+    crossing_[v].clear();
     for (const int k : around)
-      if (!ok[k] && (checked_[v] || repair_node[k])) suspect[v] = 1;
+      if (!ok[k]) suspect[v] = 1, crossing_[v].push_back({labels[k], kUnweighed});
   });
+  if (tolerance_ > 0 || weigh)
+    sets.for_each_coordinates(rest_, suspect, [&](int v, std::span<const NeighborWeight> row) {
+      const char* ok = &allowed[static_cast<std::size_t>(owner_[v] + 1) * nodes];
+      crossing_[v].clear();
+      for (const NeighborWeight& n : row)
+        if (!ok[n.id] && n.u > 0) crossing_[v].push_back({labels[n.id], n.u});
+    });
+  sets_.emplace(std::move(sets));
+  labels_ = std::move(labels);
+
   tbb::enumerable_thread_specific<std::vector<CrossingLink>> links;
   tbb::enumerable_thread_specific<std::vector<int>> harmful;
-  sets.for_each_coordinates(rest_, suspect, [&](int v, std::span<const NeighborWeight> row) {
-    const char* ok = &allowed[static_cast<std::size_t>(owner_[v] + 1) * nodes];
-    for (const NeighborWeight& n : row) {
-      if (ok[n.id] || !(n.u > 0)) continue;
-      if (checked_[v]) links.local().push_back({v, n.id, n.u});
-      if (repair_node[n.id] && n.u > tolerance_) harmful.local().push_back(n.id);
-    }
+  tbb::parallel_for(tbb::blocked_range<int>(0, static_cast<int>(rest_.size()), 8192), [&](const tbb::blocked_range<int>& r) {
+    for (int v = r.begin(); v < r.end(); ++v)
+      for (const auto& [label, u] : crossing_[v]) {
+        const int k = node_of.at(label);
+        if (checked_[v]) links.local().push_back({v, k, u});
+        if (repair_node[k] && u > tolerance_) harmful.local().push_back(k);
+      }
   });
   Scan out;
   for (const auto& l : links) out.links.insert(out.links.end(), l.begin(), l.end());
@@ -235,8 +308,9 @@ void Repair::remove(const std::vector<int>& ids) {
 
 RepairResult Repair::run(int max_rounds) {
   const auto start = std::chrono::steady_clock::now();
+  const std::clock_t cpu_start = std::clock();
   RepairResult result;
-  Scan now = scan();
+  Scan now = scan(true);
   result.links_before = now.links.size();
   result.heavy_before = now.heavy;
   result.worst_before = now.worst;
@@ -250,11 +324,13 @@ RepairResult Repair::run(int max_rounds) {
     // When every point of this round had to be taken back, the next would only try them nearer.
     if (std::none_of(added_.begin(), added_.end(), [&](const RepairedLink& r) { return r.point_id >= tried.front(); })) break;
   }
+  if (result.rounds > 0 && tolerance_ == 0) sets_.reset(), now = scan(true);  // the coordinates, for the report
   result.links_after = now.links.size();
   result.heavy_after = now.heavy;
   result.worst_after = now.worst;
   result.added = added_;
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
   return result;
 }
 

@@ -63,7 +63,8 @@ struct RepairResult {
   /// its crossing links' coordinates), before and after.
   double worst_before = 0, worst_after = 0;
   int rounds = 0;
-  double seconds = 0;  ///< wall time of the pass
+  double seconds = 0;      ///< wall time of the pass
+  double cpu_seconds = 0;  ///< processor time of the whole process (all threads) during it
 };
 
 /// Repairs `rig` (rest skin `rest`, V vertices, closed and welded; `bones` its layout) in place:

@@ -55,6 +55,7 @@ NaturalNeighborSets::NaturalNeighborSets(std::span<const glm::dvec3> nodes) {
 }
 
 NaturalNeighborSets::~NaturalNeighborSets() = default;
+const TetMesh& NaturalNeighborSets::tets() const { return dt_->tets(); }
 NaturalNeighborSets::NaturalNeighborSets(NaturalNeighborSets&&) noexcept = default;
 NaturalNeighborSets& NaturalNeighborSets::operator=(NaturalNeighborSets&&) noexcept = default;
 

@@ -12,6 +12,7 @@
 #include <glm/glm.hpp>
 
 #include "dffd/sibson.h"
+#include "dffd/tet_mesh.h"
 
 namespace handrig {
 
@@ -35,6 +36,9 @@ class NaturalNeighborSets {
   /// hull): what a freeze of those vertices over these nodes computes, for a few vertices.
   void for_each_coordinates(std::span<const glm::dvec3> vertices, std::span<const char> which,
                             const std::function<void(int, std::span<const NeighborWeight>)>& visit) const;
+
+  /// The triangulation (point indices as the nodes given).
+  const TetMesh& tets() const;
 
  private:
   std::unique_ptr<Delaunay> dt_;
