@@ -3,8 +3,11 @@
 // frozen deformer's rows) include a point that does not move with the vertex's segment — a point
 // of another digit, of a segment two or more joints away, a point that stays still or a cage corner
 // under a moving segment — gets a point of its own segment on the way to that point, which cuts the
-// link; the rows are re-frozen and the search repeats. An added point that would itself link skin
-// that does not move with it (a neighbouring digit's web) is taken back and tried nearer its vertex.
+// link; the search repeats. An added point that would itself link skin that does not move with it
+// (a neighbouring digit's web) is taken back and tried nearer its vertex. The pass freezes nothing:
+// it reads the natural neighbours off the points' triangulation (natural_neighbor_sets.h), looks
+// again after each edit only at the skin inside the circumspheres of the cells the edit changed,
+// and computes Sibson coordinates only for the linked vertices, to weigh the links it reports.
 #include <span>
 #include <string>
 #include <vector>
@@ -68,15 +71,17 @@ struct RepairResult {
 };
 
 /// Repairs `rig` (rest skin `rest`, V vertices, closed and welded; `bones` its layout) in place:
-/// up to `max_rounds` rounds of freeze, find crossing links beyond the webs, add for each linked vertex x and far
+/// up to `max_rounds` rounds of: find crossing links beyond the webs, add for each linked vertex x and far
 /// point p a standard point at x + min(|p - x| / 2, `step`) towards p, moved with x's bone (among
 /// its joint's wrinkle's influenced points; in no wrinkle below the root), none within half its
 /// step of another added in the same round. Then every added point that has become a natural
-/// neighbour of a free vertex that may not take weight from it (link_allowed: another digit's skin,
+/// neighbour of a free vertex that may not take weight from it with a coordinate over `tolerance`
+/// (0: any natural neighbour; link_allowed: another digit's skin,
 /// its webs and the palm included, or a segment two joints away) is taken out again, until none is,
 /// and its vertex's step is halved for the next round: the pass never links skin to a point that
 /// does not move with it, so it cannot pull a neighbouring digit's web along. `step` in mesh units
-/// (> 0). `threads` as the Deformer's.
+/// (> 0). `threads`: at most that many (0: all cores). With `tolerance` > 0 only links over it are
+/// cut (heaviest first is not implied: links are tried by vertex).
 RepairResult repair_crossing_links(Rig& rig, std::span<const glm::dvec3> rest, const BoneLayout& bones, double step,
                                    int max_rounds = 6, int threads = 0, double tolerance = 0);
 

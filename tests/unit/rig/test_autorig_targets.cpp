@@ -178,6 +178,23 @@ TEST(AutorigRepair, CutsAVertexsLinkToAnotherDigitsPoint) {
   a[4][0] = 60;
   EXPECT_LT(glm::distance(after.pose(a)[linked], rest[linked]), 1e-12);
   EXPECT_GT(glm::distance(RigDeformer(rig, rest).pose(a)[linked], rest[linked]), 1e-6);
+  // The weight it reports is the frozen rows': the linked vertex's coordinates of the far points
+  // before (the largest sum), none after.
+  double weight = 0;
+  {
+    const RigDeformer before(rig, rest);
+    for (const CrossingLink& l : crossing_links(before.rig(), before.motions(), before.deformer(), bones.owner))
+      if (l.vertex == linked) weight += l.u;
+  }
+  EXPECT_GT(weight, 0.0);
+  EXPECT_GE(result.worst_before, weight - 1e-12);
+  EXPECT_EQ(result.worst_after, 0.0);
+  // A tolerance over every link's coordinate leaves the rig as it was.
+  Rig tolerant = rig;
+  const RepairResult none = repair_crossing_links(tolerant, rest, bones, 0.3, 6, 0, 1.0);
+  EXPECT_TRUE(none.added.empty());
+  EXPECT_EQ(none.links_after, none.links_before);
+  EXPECT_EQ(tolerant.points.size(), rig.points.size());
 }
 
 }  // namespace
