@@ -1,14 +1,23 @@
 #include "rig/autorig_repair.h"
 
 #include <algorithm>
-#include <cmath>
+#include <chrono>
+#include <ctime>
+#include <iterator>
 #include <optional>
 #include <unordered_map>
+#include <cmath>
 #include <unordered_set>
 
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
+#include "dffd/box3.h"
 #include "dffd/error.h"
+#include "dffd/delaunay.h"
+#include "dffd/vertex_index.h"
+#include "rig/natural_neighbor_sets.h"
 #include "rig/spacing_grid.h"
 
 namespace handrig {
@@ -81,90 +90,193 @@ std::vector<CrossingLink> crossing_links(const Rig& rig, const PointMotions& mot
   for (int v = 0; v < vertices; ++v)
     if (flagged[v])
       for (const NeighborWeight& n : deformer.row(v))
-        if (n.u > 0 && bad(v, n.id)) links.push_back({v, n.id});
+        if (n.u > 0 && bad(v, n.id)) links.push_back({v, n.id, n.u});
   return links;
 }
 
 namespace {
 
-/// The repair pass's working state: the subset of the skin it freezes, the rig, the deformer.
+/// The repair pass's working state: the rig, the skin's vertices it checks and guards, and the
+/// natural neighbours of the skin found from the points' triangulation (natural_neighbor_sets.h):
+/// no freeze until the pass is done.
 class Repair {
  public:
-  Repair(Rig& rig, std::span<const glm::dvec3> rest, const BoneLayout& bones, double step, int threads)
-      : rig_(rig), bones_(bones), step_(step) {
-    options_ = rig.dffd;
-    options_.threads = threads;
-    // The free vertices are frozen (those bound to constraint points have the rows a freeze of
-    // the whole skin gives them), with the mesh's extreme vertices so that the cage (the box of the
-    // mesh and the points) is the one of the whole skin. Links are cut for the vertices beyond the
-    // webs; every free vertex guards against the points added.
+  Repair(Rig& rig, std::span<const glm::dvec3> rest, const BoneLayout& bones, double step, double tolerance)
+      : rig_(rig), rest_(rest), owner_(bones.owner), step_(step), tolerance_(tolerance) {
+    // Links are cut for the free vertices beyond the webs; every free vertex guards against the
+    // points added. Vertices bound to constraint points follow them and take no other weight.
     const std::vector<char> beyond = beyond_the_webs(rest, rig.skeleton, bones);
-    std::vector<char> bound(rest.size(), 0);
+    guarded_.assign(rest.size(), 1);
     for (const RigPoint& p : rig.points)
-      if (p.vertex && *p.vertex >= 0 && static_cast<std::size_t>(*p.vertex) < rest.size()) bound[*p.vertex] = 1;
-    std::vector<char> extreme(rest.size(), 0);
-    for (int a = 0; a < 3; ++a) {
-      const auto [lo, hi] = std::minmax_element(rest.begin(), rest.end(), [&](const glm::dvec3& p, const glm::dvec3& q) { return p[a] < q[a]; });
-      extreme[lo - rest.begin()] = extreme[hi - rest.begin()] = 1;
-    }
-    for (std::size_t v = 0; v < rest.size(); ++v)
-      if (!bound[v] || extreme[v]) {
-        full_of_.push_back(static_cast<int>(v));
-        sub_rest_.push_back(rest[v]);
-        owner_.push_back(bones.owner[v]);
-        checked_.push_back(beyond[v] && !bound[v]);
-        guarded_.push_back(!bound[v]);
-      }
-    shrink_.assign(sub_rest_.size(), 0);
-    freeze();
+      if (p.vertex && *p.vertex >= 0 && static_cast<std::size_t>(*p.vertex) < rest.size()) guarded_[*p.vertex] = 0;
+    checked_.resize(rest.size());
+    for (std::size_t v = 0; v < rest.size(); ++v) checked_[v] = beyond[v] && guarded_[v];
+    for (const glm::dvec3& p : rest) mesh_box_.extend(p);
+    shrink_.assign(rest.size(), 0);
   }
 
   RepairResult run(int max_rounds);
 
  private:
-  void freeze() {
-    std::vector<ControlPoint> controls = rig_.control_points();
-    for (ControlPoint& c : controls)
-      if (c.vertex) c.vertex.reset(), c.kind = PointKind::Standard;
-    deformer_.reset();
-    deformer_.emplace(sub_rest_, std::move(controls), options_);
-    motions_ = assign_point_motions(rig_);
-    joints_ = point_joints(motions_);
-  }
+  /// What one look at the skin's natural neighbours found.
+  struct Scan {
+    std::vector<CrossingLink> links;  ///< crossing links of the checked vertices, by vertex then node
+    std::vector<int> harmful;         ///< ids of added points giving guarded skin that may not follow them more than the tolerance
+    std::size_t heavy = 0;            ///< links over kHeavyLink
+    double worst = 0;                 ///< the largest sum of a vertex's crossing coordinates
+  };
+  /// Looks again at the skin the edits since the last scan can have changed; with `weigh`, or a
+  /// tolerance, the coordinates of every link (else kUnweighed).
+  Scan scan(bool weigh = false) const;
+  static constexpr double kUnweighed = 1.0;
   Wrinkle* wrinkle_of(int j) {
     const auto w = std::find_if(rig_.wrinkles.begin(), rig_.wrinkles.end(), [&](const Wrinkle& w) { return w.joint == rig_.skeleton.joint(j).name; });
     return w == rig_.wrinkles.end() ? nullptr : &*w;
   }
-  std::vector<int> add_candidates(const std::vector<CrossingLink>& links);
-  std::vector<int> harmful(const std::vector<int>& ids) const;
+  std::vector<int> add_candidates(const Scan& now);
   void remove(const std::vector<int>& ids);
 
   Rig& rig_;
-  const BoneLayout& bones_;
-  double step_;
-  DffdOptions options_;
-  std::vector<int> full_of_;  ///< subset vertex -> vertex
-  std::vector<glm::dvec3> sub_rest_;
-  std::vector<int> owner_;
+  std::span<const glm::dvec3> rest_;
+  std::span<const int> owner_;
+  double step_, tolerance_;
+  Box3 mesh_box_;
   std::vector<char> checked_, guarded_;
-  std::vector<int> shrink_;  ///< per subset vertex: how often a point added for it was taken back
-  std::optional<Deformer> deformer_;
-  PointMotions motions_;
-  std::vector<std::vector<int>> joints_;  ///< per control point, the joints that move it (point_joints)
+  std::vector<int> shrink_;  ///< per vertex: how often a point added for it was taken back
   std::vector<RepairedLink> added_;  ///< the points added and kept so far
+  mutable std::vector<glm::dvec3> nodes_;  ///< the nodes of the last scan (cage corners first)
+  mutable int cage_ = 0;
+  // What the last scan kept for the next, which looks again only at the vertices inside the
+  // circumspheres of the cells that changed: the triangulation, each node's label (a point's id,
+  // or -1 - k for cage corner k), and per vertex its crossing links as (label, coordinate).
+  mutable std::optional<NaturalNeighborSets> sets_;
+  mutable std::vector<int> labels_;
+  mutable std::vector<std::vector<std::pair<int, double>>> crossing_;
+  mutable std::optional<VertexIndex> index_;
 };
+
+/// The cells of `t` as their nodes' labels, sorted, with the cell's index.
+std::vector<std::pair<std::array<int, 4>, int>> labelled_cells(const TetMesh& t, const std::vector<int>& labels) {
+  std::vector<std::pair<std::array<int, 4>, int>> out(t.cell_count());
+  for (std::size_t c = 0; c < t.cell_count(); ++c) {
+    std::array<int, 4> key;
+    for (int i = 0; i < 4; ++i) key[i] = labels[t.cells[c][i]];
+    std::sort(key.begin(), key.end());
+    out[c] = {key, static_cast<int>(c)};
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+Repair::Scan Repair::scan(bool weigh) const {
+  const std::vector<ControlPoint> controls = rig_.control_points();
+  nodes_ = cage_corners(rig_.dffd.cage, rig_box(mesh_box_, controls));
+  cage_ = static_cast<int>(nodes_.size());
+  for (const ControlPoint& c : controls) nodes_.push_back(c.rest);
+  const std::vector<std::vector<int>> joints = point_joints(assign_point_motions(rig_));
+  // allowed[(owner + 1) * nodes + node]: whether skin of that owner may take weight from the node.
+  const int nodes = static_cast<int>(nodes_.size());
+  const int joint_count = static_cast<int>(rig_.skeleton.size());
+  std::vector<char> allowed(static_cast<std::size_t>(joint_count + 1) * nodes);
+  static const std::vector<int> none;
+  for (int o = -1; o < joint_count; ++o)
+    for (int k = 0; k < nodes; ++k) allowed[(o + 1) * nodes + k] = link_allowed(rig_.skeleton, o, k < cage_ ? none : joints[k - cage_]);
+  std::vector<char> repair_node(nodes, 0);
+  for (const RepairedLink& r : added_) repair_node[cage_ + *rig_.point_index(r.point_id)] = 1;
+
+  std::vector<int> labels(nodes);
+  for (int k = 0; k < nodes; ++k) labels[k] = k < cage_ ? -1 - k : rig_.points[k - cage_].id;
+  std::unordered_map<int, int> node_of;
+  for (int k = 0; k < nodes; ++k) node_of[labels[k]] = k;
+
+  // The vertices to look at: all the first time (or when the cage moved), else those inside the
+  // circumsphere of a cell the edits destroyed or created.
+  NaturalNeighborSets sets(nodes_);
+  std::vector<char> look(rest_.size(), 0);
+  const bool same_cage = sets_ && std::equal(nodes_.begin(), nodes_.begin() + cage_, sets_->tets().points.begin(),
+                                             sets_->tets().points.begin() + cage_) && cage_ > 0;
+  if (!same_cage) {
+    look = guarded_;
+    crossing_.assign(rest_.size(), {});
+  } else {
+    if (!index_) index_.emplace(rest_);
+    const auto before = labelled_cells(sets_->tets(), labels_), after = labelled_cells(sets.tets(), labels);
+    std::vector<Sphere> changed;
+    const auto differ = [&](const auto& a, const auto& b, const TetMesh& t) {
+      for (std::size_t i = 0, j = 0; i < a.size(); ++i) {
+        while (j < b.size() && b[j].first < a[i].first) ++j;
+        if (j == b.size() || b[j].first != a[i].first) changed.push_back({t.spheres[a[i].second].center, t.spheres[a[i].second].squared_radius});
+      }
+    };
+    differ(before, after, sets_->tets());
+    differ(after, before, sets.tets());
+    tbb::enumerable_thread_specific<std::vector<int>> found;
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, changed.size(), 16), [&](const tbb::blocked_range<std::size_t>& r) {
+      for (std::size_t i = r.begin(); i < r.end(); ++i) index_->in_ball(changed[i].center, changed[i].squared_radius, found.local());
+    });
+    for (const auto& f : found)
+      for (const int v : f) look[v] = guarded_[v];
+  }
+  // Of those, the ones with a natural neighbour they may not take weight from, and then their
+  // coordinates, for the weight of each link.
+  // coordinates, for the weight of each link (with no tolerance, whether a node is a natural
+  // neighbour is all the pass needs: the coordinates wait for weigh()).
+  std::vector<char> suspect(rest_.size(), 0);
+  sets.for_each(rest_, look, [&](int v, std::span<const int> around) {
+    const char* ok = &allowed[static_cast<std::size_t>(owner_[v] + 1) * nodes];
+    crossing_[v].clear();
+    for (const int k : around)
+      if (!ok[k]) suspect[v] = 1, crossing_[v].push_back({labels[k], kUnweighed});
+  });
+  if (tolerance_ > 0 || weigh)
+    sets.for_each_coordinates(rest_, suspect, [&](int v, std::span<const NeighborWeight> row) {
+      const char* ok = &allowed[static_cast<std::size_t>(owner_[v] + 1) * nodes];
+      crossing_[v].clear();
+      for (const NeighborWeight& n : row)
+        if (!ok[n.id] && n.u > 0) crossing_[v].push_back({labels[n.id], n.u});
+    });
+  sets_.emplace(std::move(sets));
+  labels_ = std::move(labels);
+
+  tbb::enumerable_thread_specific<std::vector<CrossingLink>> links;
+  tbb::enumerable_thread_specific<std::vector<int>> harmful;
+  tbb::parallel_for(tbb::blocked_range<int>(0, static_cast<int>(rest_.size()), 8192), [&](const tbb::blocked_range<int>& r) {
+    for (int v = r.begin(); v < r.end(); ++v)
+      for (const auto& [label, u] : crossing_[v]) {
+        const int k = node_of.at(label);
+        if (checked_[v]) links.local().push_back({v, k, u});
+        if (repair_node[k] && u > tolerance_) harmful.local().push_back(k);
+      }
+  });
+  Scan out;
+  for (const auto& l : links) out.links.insert(out.links.end(), l.begin(), l.end());
+  std::sort(out.links.begin(), out.links.end(), [](const CrossingLink& a, const CrossingLink& b) { return std::pair(a.vertex, a.node) < std::pair(b.vertex, b.node); });
+  std::vector<char> bad(nodes, 0);
+  for (const auto& h : harmful)
+    for (const int k : h) bad[k] = 1;
+  for (int k = cage_; k < nodes; ++k)
+    if (bad[k]) out.harmful.push_back(rig_.points[k - cage_].id);
+  for (std::size_t i = 0, j = 0; i < out.links.size(); i = j) {
+    double sum = 0;
+    for (j = i; j < out.links.size() && out.links[j].vertex == out.links[i].vertex; ++j) sum += out.links[j].u;
+    out.worst = std::max(out.worst, sum);
+  }
+  out.heavy = static_cast<std::size_t>(std::count_if(out.links.begin(), out.links.end(), [&](const CrossingLink& l) { return l.u > kHeavyLink; }));
+  return out;
+}
 
 /// A point of the linked vertex's segment on the way to each far point, up to the step (halved for
 /// each point of that vertex taken back before), none within half its step of another.
-std::vector<int> Repair::add_candidates(const std::vector<CrossingLink>& links) {
-  const int cage = deformer_->cage_count();
+std::vector<int> Repair::add_candidates(const Scan& now) {
   SpacingGrid added(step_);
   int next_id = 0;
   for (const RigPoint& p : rig_.points) next_id = std::max(next_id, p.id + 1);
+  std::vector<CrossingLink> heavy;
+  std::copy_if(now.links.begin(), now.links.end(), std::back_inserter(heavy), [&](const CrossingLink& l) { return l.u > tolerance_; });
   std::vector<int> ids;
-  for (const CrossingLink& link : links) {
-    const glm::dvec3 x = sub_rest_[link.vertex];
-    const glm::dvec3 d = deformer_->nodes()[link.node] - x;
+  for (const CrossingLink& link : heavy) {
+    const glm::dvec3 x = rest_[link.vertex];
+    const glm::dvec3 d = nodes_[link.node] - x;
     const double far = glm::length(d);
     if (!(far > 0)) continue;
     const double s = std::min(0.5 * far, step_) * std::ldexp(1.0, -shrink_[link.vertex]);
@@ -176,80 +288,60 @@ std::vector<int> Repair::add_candidates(const std::vector<CrossingLink>& links) 
     const int id = next_id++;
     rig_.points.push_back({id, PointKind::Standard, q, 1.0, {}, {}, {}});
     if (o >= 0) wrinkle_of(o)->influenced_points.push_back(id);
-    added_.push_back({id, o >= 0 ? rig_.skeleton.joint(o).name : "", full_of_[link.vertex],
-                      link.node < cage ? -1 : rig_.points[link.node - cage].id});
+    added_.push_back({id, o >= 0 ? rig_.skeleton.joint(o).name : "", link.vertex,
+                      link.node < cage_ ? -1 : rig_.points[link.node - cage_].id});
     ids.push_back(id);
   }
   return ids;
-}
-
-/// Of the added points `ids`, those that are natural neighbours of a guarded vertex that may not
-/// take weight from them (another digit's skin, its webs included, or a segment two joints away).
-std::vector<int> Repair::harmful(const std::vector<int>& ids) const {
-  const int cage = deformer_->cage_count();
-  std::vector<char> candidate(deformer_->nodes().size(), 0);
-  for (const int id : ids) candidate[cage + *rig_.point_index(id)] = 1;
-  std::vector<char> bad(candidate.size(), 0);
-  const int vertices = static_cast<int>(sub_rest_.size());
-  for (int v = 0; v < vertices; ++v) {
-    if (!guarded_[v] || deformer_->binding(v) != VertexBinding::Free) continue;
-    for (const NeighborWeight& n : deformer_->row(v))
-      if (n.u > 0 && candidate[n.id] && !bad[n.id] && !link_allowed(rig_.skeleton, owner_[v], joints_[n.id - cage])) bad[n.id] = 1;
-  }
-  std::vector<int> out;
-  for (const int id : ids)
-    if (bad[cage + *rig_.point_index(id)]) out.push_back(id);
-  return out;
 }
 
 /// Takes the added points `ids` back out of the rig, and halves the step for their vertices.
 void Repair::remove(const std::vector<int>& ids) {
   if (ids.empty()) return;
   const std::unordered_set<int> gone(ids.begin(), ids.end());
-  std::unordered_map<int, int> sub_of;
-  for (std::size_t k = 0; k < full_of_.size(); ++k) sub_of[full_of_[k]] = static_cast<int>(k);
   for (const RepairedLink& r : added_)
-    if (gone.count(r.point_id)) ++shrink_[sub_of.at(r.vertex)];
+    if (gone.count(r.point_id)) ++shrink_[r.vertex];
   std::erase_if(added_, [&](const RepairedLink& r) { return gone.count(r.point_id) > 0; });
   std::erase_if(rig_.points, [&](const RigPoint& p) { return gone.count(p.id) > 0; });
   for (Wrinkle& w : rig_.wrinkles) std::erase_if(w.influenced_points, [&](int id) { return gone.count(id) > 0; });
 }
 
 RepairResult Repair::run(int max_rounds) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::clock_t cpu_start = std::clock();
   RepairResult result;
-  const auto links = [&] { return crossing_links(rig_, motions_, *deformer_, owner_, checked_); };
-  std::vector<CrossingLink> now = links();
-  result.links_before = now.size();
-  for (int round = 0; round < max_rounds && !now.empty(); ++round) {
+  Scan now = scan(true);
+  result.links_before = now.links.size();
+  result.heavy_before = now.heavy;
+  result.worst_before = now.worst;
+  for (int round = 0; round < max_rounds && !now.links.empty(); ++round) {
     result.rounds = round + 1;
     const std::vector<int> tried = add_candidates(now);
     if (tried.empty()) break;
-    freeze();
     // Every point added so far that is now a natural neighbour of skin that may not follow it
     // goes, until none is (taking points out can make others' regions reach further).
-    for (;;) {
-      std::vector<int> all;
-      for (const RepairedLink& r : added_) all.push_back(r.point_id);
-      const std::vector<int> bad = harmful(all);
-      if (bad.empty()) break;
-      remove(bad);
-      freeze();
-    }
-    now = links();
+    for (now = scan(); !now.harmful.empty(); now = scan()) remove(now.harmful);
     // When every point of this round had to be taken back, the next would only try them nearer.
     if (std::none_of(added_.begin(), added_.end(), [&](const RepairedLink& r) { return r.point_id >= tried.front(); })) break;
   }
-  result.links_after = now.size();
+  if (result.rounds > 0 && tolerance_ == 0) sets_.reset(), now = scan(true);  // the coordinates, for the report
+  result.links_after = now.links.size();
+  result.heavy_after = now.heavy;
+  result.worst_after = now.worst;
   result.added = added_;
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
   return result;
 }
 
 }  // namespace
 
 RepairResult repair_crossing_links(Rig& rig, std::span<const glm::dvec3> rest, const BoneLayout& bones, double step,
-                                   int max_rounds, int threads) {
+                                   int max_rounds, int threads, double tolerance) {
   if (!(step > 0)) throw InputError("repair_crossing_links: the step must be positive");
-  return Repair(rig, rest, bones, step, threads).run(max_rounds);
+  if (threads <= 0) return Repair(rig, rest, bones, step, tolerance).run(max_rounds);
+  tbb::task_arena arena(threads);
+  return arena.execute([&] { return Repair(rig, rest, bones, step, tolerance).run(max_rounds); });
 }
 
 }  // namespace handrig

@@ -86,9 +86,10 @@ void expect_targets(const Mesh& mesh, const Skeleton& skeleton, const std::map<s
   for (const RepairedLink& r : result.repair.added) added[on_welded.deformer().node_of_control(*rig.point_index(r.point_id))] = 1;
   ASSERT_FALSE(result.repair.added.empty()) << what;
   for (const CrossingLink& l : crossing_links(on_welded.rig(), on_welded.motions(), on_welded.deformer(), welded_bones.owner))
-    EXPECT_FALSE(added[l.node]) << what << ": vertex " << l.vertex << " takes weight from repair point " << l.node;
+    EXPECT_FALSE(added[l.node]) << what << ": vertex " << l.vertex << " takes " << l.u << " from repair point " << l.node;
   EXPECT_GT(result.repair.links_before, 0u) << what;
   EXPECT_LT(result.repair.links_after, result.repair.links_before) << what;
+  EXPECT_LE(result.repair.heavy_after, result.repair.links_after) << what;
   EXPECT_EQ(crossing_links(on_welded.rig(), on_welded.motions(), on_welded.deformer(), welded_bones.owner,
                            beyond_the_webs(welded.positions, rig.skeleton, welded_bones)).size(), result.repair.links_after) << what;
 }
@@ -177,6 +178,23 @@ TEST(AutorigRepair, CutsAVertexsLinkToAnotherDigitsPoint) {
   a[4][0] = 60;
   EXPECT_LT(glm::distance(after.pose(a)[linked], rest[linked]), 1e-12);
   EXPECT_GT(glm::distance(RigDeformer(rig, rest).pose(a)[linked], rest[linked]), 1e-6);
+  // The weight it reports is the frozen rows': the linked vertex's coordinates of the far points
+  // before (the largest sum), none after.
+  double weight = 0;
+  {
+    const RigDeformer before(rig, rest);
+    for (const CrossingLink& l : crossing_links(before.rig(), before.motions(), before.deformer(), bones.owner))
+      if (l.vertex == linked) weight += l.u;
+  }
+  EXPECT_GT(weight, 0.0);
+  EXPECT_GE(result.worst_before, weight - 1e-12);
+  EXPECT_EQ(result.worst_after, 0.0);
+  // A tolerance over every link's coordinate leaves the rig as it was.
+  Rig tolerant = rig;
+  const RepairResult none = repair_crossing_links(tolerant, rest, bones, 0.3, 6, 0, 1.0);
+  EXPECT_TRUE(none.added.empty());
+  EXPECT_EQ(none.links_after, none.links_before);
+  EXPECT_EQ(tolerant.points.size(), rig.points.size());
 }
 
 }  // namespace
