@@ -87,19 +87,21 @@ if(ui_test_sources)
   find_package(X11 REQUIRED)  # x_window_capture reads the window's pixels without an event
   target_link_libraries(test_ui PRIVATE X11::X11)
   if(XVFB_RUN AND XDOTOOL)
+    # -noreset: Xvfb otherwise resets when its last client leaves (an editor that quit), and a test's
+    # next xdotool call in that moment cannot open the display.
     # Keys and playback, fixes 7, 8, 9 and 11 of issue 19: their own entry (they are slow).
     set(ui_b_window_suites "TimelineWindow.*:RigEditsWindow.*:NavigationWindow.*")
     add_test(NAME ui.TimelineAndNavigationUnderXvfb
-             COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_ui> --gtest_filter=${ui_b_window_suites})
+             COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24 -noreset" $<TARGET_FILE:test_ui> --gtest_filter=${ui_b_window_suites})
     set_tests_properties(ui.TimelineAndNavigationUnderXvfb PROPERTIES TIMEOUT 600)
     # WorkspaceInput needs no display and runs on its own below (its auto-rig of the bundled hand is long).
     add_test(NAME ui.EditorWindowUnderXvfb
-             COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_ui> --gtest_filter=-WorkspaceInput.*:StatusWindow.*:SelectionWindow.*:${ui_b_window_suites})
+             COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24 -noreset" $<TARGET_FILE:test_ui> --gtest_filter=-WorkspaceInput.*:StatusWindow.*:SelectionWindow.*:${ui_b_window_suites})
     set_tests_properties(ui.EditorWindowUnderXvfb PROPERTIES TIMEOUT 600)
     # Issue 19's fixes 1-4 and 6 in the window (test_status_window.cpp, test_selection_window.cpp).
     foreach(suite StatusWindow SelectionWindow)
       add_test(NAME ui.${suite}UnderXvfb
-               COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_ui> --gtest_filter=${suite}.*)
+               COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24 -noreset" $<TARGET_FILE:test_ui> --gtest_filter=${suite}.*)
       set_tests_properties(ui.${suite}UnderXvfb PROPERTIES TIMEOUT 600)
     endforeach()
   endif()

@@ -179,7 +179,7 @@ TEST(AutorigRepair, CutsAVertexsLinkToAnotherDigitsPoint) {
   EXPECT_LT(glm::distance(after.pose(a)[linked], rest[linked]), 1e-12);
   EXPECT_GT(glm::distance(RigDeformer(rig, rest).pose(a)[linked], rest[linked]), 1e-6);
   // The weight it reports is the frozen rows': the linked vertex's coordinates of the far points
-  // before (the largest sum), none after.
+  // before (the largest sum), none after; the rows hold them in single precision.
   double weight = 0;
   {
     const RigDeformer before(rig, rest);
@@ -187,7 +187,7 @@ TEST(AutorigRepair, CutsAVertexsLinkToAnotherDigitsPoint) {
       if (l.vertex == linked) weight += l.u;
   }
   EXPECT_GT(weight, 0.0);
-  EXPECT_GE(result.worst_before, weight - 1e-12);
+  EXPECT_GE(result.worst_before, weight - 1e-6);
   EXPECT_EQ(result.worst_after, 0.0);
   // A tolerance over every link's coordinate leaves the rig as it was.
   Rig tolerant = rig;
