@@ -1,5 +1,6 @@
 // The editor's real window loop (ui::EditorWindow, GLFW + Dear ImGui, OpenGL through Mesa) at
-// 1280x800 on the bundled hand, under an X server (xvfb-run): each iteration a joint is dragged
+// 1280x800 on the bundled hand (HANDRIG_BENCH_RIG=FILE: another rig, e.g. a scan's), under an X
+// server (xvfb-run): each iteration a joint is dragged
 // through the Workspace as the Pose tool drags it (one pose edit: posing and the CPU DFFD deform),
 // then one frame is drawn as the window draws it, its parts timed (ui::FrameBreakdown). The idle
 // benchmark, a frame with nothing changed, is the baseline of the same run. Without DISPLAY both
@@ -55,7 +56,11 @@ void window_loop(benchmark::State& state, bool drag) {
     state.SkipWithError("no DISPLAY: run under xvfb-run -s '-screen 0 1280x1024x24'");
     return;
   }
-  ui::Workspace workspace = ui::Workspace::open(std::string(HANDRIG_SOURCE_DIR) + "/assets/hand.rig.json");
+  const char* other = std::getenv("HANDRIG_BENCH_RIG");
+  const auto opening = std::chrono::steady_clock::now();
+  ui::Workspace workspace =
+      ui::Workspace::open(other && *other ? std::string(other) : std::string(HANDRIG_SOURCE_DIR) + "/assets/hand.rig.json");
+  const double open_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - opening).count();
   ui::EditorWindow window({.width = kWidth, .height = kHeight});
   workspace.editor().set_tool(editor::Tool::pose_joint);
   workspace.editor().select_joint("index_pip");
@@ -77,6 +82,7 @@ void window_loop(benchmark::State& state, bool drag) {
   workspace.end_drag();
   sums.report(state);
   state.counters["vertices"] = static_cast<double>(workspace.state().mesh().positions.size());
+  state.counters["open_s"] = open_s;  // reading, checking and freezing the rig
 }
 
 const bool registered = [] {
