@@ -147,8 +147,7 @@ void SibsonQuery::clear_accumulator() {
   }
 }
 
-SibsonStatus SibsonQuery::compute(const glm::dvec3& x, std::vector<NeighborWeight>& out) {
-  out.clear();
+SibsonStatus SibsonQuery::find_conflict_region(const glm::dvec3& x, int& at_point) {
   conflict_.clear();
   if (t_.cell_count() == 0) return SibsonStatus::Outside;
   bool outside = false;
@@ -157,7 +156,7 @@ SibsonStatus SibsonQuery::compute(const glm::dvec3& x, std::vector<NeighborWeigh
   if (outside) return SibsonStatus::Outside;
   for (int k = 0; k < 4; ++k)
     if (t_.points[t_.cells[c0][k]] == x) {
-      out.push_back({t_.cells[c0][k], 1.0});
+      at_point = t_.cells[c0][k];
       return SibsonStatus::AtPoint;
     }
 
@@ -184,6 +183,28 @@ SibsonStatus SibsonQuery::compute(const glm::dvec3& x, std::vector<NeighborWeigh
       if (marks_[n].stamp != epoch_) test_cell(n, x);
     }
   }
+  return SibsonStatus::Inside;
+}
+
+SibsonStatus SibsonQuery::neighbors(const glm::dvec3& x, std::vector<int>& out) {
+  out.clear();
+  int at_point = -1;
+  const SibsonStatus status = find_conflict_region(x, at_point);
+  if (status == SibsonStatus::AtPoint) out.push_back(at_point);
+  if (status != SibsonStatus::Inside) return status;
+  for (const int c : conflict_)
+    for (const int k : t_.cells[c]) out.push_back(k);
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return status;
+}
+
+SibsonStatus SibsonQuery::compute(const glm::dvec3& x, std::vector<NeighborWeight>& out) {
+  out.clear();
+  int at_point = -1;
+  const SibsonStatus status = find_conflict_region(x, at_point);
+  if (status == SibsonStatus::AtPoint) out.push_back({at_point, 1.0});
+  if (status != SibsonStatus::Inside) return status;
 
   clear_accumulator();
   if (!watson_volumes(x)) {

@@ -31,6 +31,10 @@ class SibsonQuery {
   /// Coordinates of `x`, written to `out` sorted by point index (u > 0, sum 1). `out` is empty
   /// when the result is Outside.
   SibsonStatus compute(const glm::dvec3& x, std::vector<NeighborWeight>& out);
+  /// The natural neighbours of `x` without their coordinates: the points of the cells whose
+  /// circumspheres hold x (Watson's conflict region, decided as compute() decides it), written to
+  /// `out` ascending; the one point for AtPoint, none when Outside.
+  SibsonStatus neighbors(const glm::dvec3& x, std::vector<int>& out);
 
   /// Queries so far that were too close to degenerate for the fast decomposition and took the
   /// robust one (for benchmarks and tests).
@@ -58,6 +62,8 @@ class SibsonQuery {
   std::vector<NeighborWeight> acc_;
 
   void next_epoch();
+  // Locates x and fills conflict_ (Inside), or sets `at_point` (AtPoint).
+  SibsonStatus find_conflict_region(const glm::dvec3& x, int& at_point);
   int locate(const glm::dvec3& x, bool& outside);
   void test_cell(int cell, const glm::dvec3& x);
   bool in_region(int cell) const { return marks_[cell].stamp == epoch_ && marks_[cell].local >= 0; }

@@ -3,7 +3,8 @@
 // triangulation alone (the nodes of the cells whose circumspheres hold the vertex: Watson's
 // conflict region), without the Sibson volumes a freeze computes: what the auto-rig's repair pass
 // asks many times (which vertex takes weight from which point), at a fraction of a freeze's cost.
-// In general position these are exactly the nodes with a positive Sibson coordinate.
+// In general position these are exactly the nodes with a positive Sibson coordinate (decided by
+// SibsonQuery::neighbors, as a freeze decides it).
 #include <functional>
 #include <memory>
 #include <span>

@@ -68,15 +68,6 @@ class EditorWindowTest : public testing::TempDirTest {
     ASSERT_TRUE(wait_until([&] { return fs::last_write_time(rig_) != before; })) << "Ctrl+S wrote nothing";
   }
 
-  /// The skin point facing the camera halfway up the proximal segment (between mcp and pip).
-  WindowGeometry::Point skin_between_joints(const WindowGeometry& geometry) const {
-    const auto& skin = geometry.workspace().state().skin();
-    std::size_t best = 0;
-    for (std::size_t v = 0; v < skin.size(); ++v)
-      if (std::abs(skin[v].y - 3.5) < 0.4 && skin[v].z > skin[best].z) best = v;
-    return geometry.of(skin[best]);
-  }
-
   std::string rig_;
 };
 
@@ -167,7 +158,7 @@ TEST_F(EditorWindowTest, PoseDragOnTheBundledHandMovesThatFingerAndNothingFarFro
 TEST_F(EditorWindowTest, PlaceClickOnTheSkinAddsOneControlPointThatCtrlSSaves) {
   const Rig before = load_rig(rig_).rig;
   const WindowGeometry geometry(rig_, kWidth, kHeight, view::NamedView::back);
-  const auto at = skin_between_joints(geometry);
+  const auto at = geometry.finger_skin_between_joints();
   auto editor = start();
   editor->key("2");
   editor->key("p");
@@ -196,7 +187,7 @@ TEST_F(EditorWindowTest, PlaceClickOnTheSkinAddsOneControlPointThatCtrlSSaves) {
 TEST_F(EditorWindowTest, PlaceWithShiftMakesAConstraintPointAndWithCtrlAnInflationPoint) {
   const std::size_t before = load_rig(rig_).rig.points.size();
   const WindowGeometry geometry(rig_, kWidth, kHeight, view::NamedView::back);
-  const auto at = skin_between_joints(geometry);
+  const auto at = geometry.finger_skin_between_joints();
   auto editor = start();
   editor->key("2");
   editor->key("p");
@@ -278,7 +269,7 @@ TEST_F(EditorWindowTest, PoseDragWithShiftTurnsTheSecondDofClampedToItsLimits) {
 TEST_F(EditorWindowTest, CtrlQWithUnsavedChangesAsksFirst) {
   const std::size_t before = load_rig(rig_).rig.points.size();
   const WindowGeometry geometry(rig_, kWidth, kHeight, view::NamedView::back);
-  const auto at = skin_between_joints(geometry);
+  const auto at = geometry.finger_skin_between_joints();
   auto editor = start();
   editor->key("2");
   editor->key("p");
@@ -302,7 +293,7 @@ TEST_F(EditorWindowTest, CtrlQWithUnsavedChangesAsksFirst) {
 TEST_F(EditorWindowTest, CtrlQWithUnsavedChangesSavesWhenAskedTo) {
   const std::size_t before = load_rig(rig_).rig.points.size();
   const WindowGeometry geometry(rig_, kWidth, kHeight, view::NamedView::back);
-  const auto at = skin_between_joints(geometry);
+  const auto at = geometry.finger_skin_between_joints();
   auto editor = start();
   editor->key("2");
   editor->key("p");

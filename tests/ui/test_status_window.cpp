@@ -44,14 +44,6 @@ class StatusWindow : public FingerWindowTest {
     render::write_png(shown_window(), file);
     keep_shot(file, name);
   }
-  /// The skin point facing the back view (largest z) halfway up the finger's proximal segment.
-  WindowGeometry::Point skin_between_joints(const WindowGeometry& geometry) const {
-    const auto& skin = geometry.workspace().state().skin();
-    std::size_t best = 0;
-    for (std::size_t v = 0; v < skin.size(); ++v)
-      if (std::abs(skin[v].y - 3.5) < 0.4 && skin[v].z > skin[best].z) best = v;
-    return geometry.of(skin[best]);
-  }
 
   ScreenText text_;
 };
@@ -86,7 +78,7 @@ TEST_F(StatusWindow, PlacingAConstraintPointOnATakenVertexSaysSoInRedAndTheNextC
   }
   ASSERT_TRUE(at) << "no constraint point to click on";
   const std::size_t before = state.rig().points.size();
-  const auto free = skin_between_joints(geometry);
+  const auto free = geometry.finger_skin_between_joints();
 
   auto editor = start();
   editor->key("2");

@@ -31,4 +31,12 @@ WindowGeometry::Point WindowGeometry::joint(const std::string& name) const {
   return of(centres[*j]);
 }
 
+WindowGeometry::Point WindowGeometry::finger_skin_between_joints() const {
+  const auto& skin = workspace_.state().skin();
+  std::size_t best = 0;
+  for (std::size_t v = 0; v < skin.size(); ++v)
+    if (std::abs(skin[v].y - 3.5) < 0.4 && skin[v].z > skin[best].z) best = v;
+  return of(skin[best]);
+}
+
 }  // namespace handrig::ui_test

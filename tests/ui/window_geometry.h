@@ -20,6 +20,9 @@ class WindowGeometry {
   Point of(const glm::dvec3& world) const;
   /// The posed centre of joint `name`.
   Point joint(const std::string& name) const;
+  /// On the finger rig: the skin point facing the camera (largest z) halfway up the proximal
+  /// segment (between mcp and pip).
+  Point finger_skin_between_joints() const;
   const ui::Workspace& workspace() const { return workspace_; }
 
  private:
