@@ -258,7 +258,10 @@ void Builder::add_inflation_points(std::vector<Wrinkle>& wrinkles) {
     w.inflation_curve = options_.inflation_curve;
     // No spawned points over the skin under it, so that it is that skin's natural neighbour and its
     // weight pulls the skin out.
-    const double clear = options_.inflation_clearance * spacing_;
+    // In the segment's own spacing: on coarse skin, where the points come closer, a clearance of the
+    // hand's spacing would leave the skin nearer the creases with no points of its own, and the
+    // inflation point's pull there folds the crease in a fist.
+    const double clear = options_.inflation_clearance * local_spacing_of(j);
     const glm::dvec3 foot = base + flexor * reach;
     for (std::size_t t = 0; t < mesh_.triangles.size(); ++t)
       for (const int k : mesh_.triangles[t])

@@ -55,8 +55,9 @@ struct AutorigOptions {
   bool tip_caps = false;
   /// The inflation curve of every wrinkle that has an inflation point: weight against flex angle.
   InflationCurve inflation_curve{{0, 1}, {90, 4}};
-  /// No standard points are spawned over the skin within this many `spacing`s of an inflation
-  /// point's foot, so that the skin there has it for a natural neighbour and bulges as it weighs more.
+  /// No standard points are spawned over the skin within this many spacings of an inflation
+  /// point's foot, so that the skin there has it for a natural neighbour and bulges as it weighs more:
+  /// the spacing of the points spawned over that segment (closer on coarse skin, see `coarse_edge`).
   double inflation_clearance = 0.8;
   /// The digits' tips where a file has tip joints (`index_tip`, ..., `thumb_tip`, mesh units): each
   /// shapes its last segment (bone_layout) instead of the skin found along the segment before.
