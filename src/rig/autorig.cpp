@@ -130,7 +130,11 @@ std::vector<int> Builder::wrinkle_line(int j, bool closed, bool standard_on_back
   e1 = glm::normalize(e1);
   const glm::dvec3 e2 = glm::cross(n, e1);
   const int parent = joint.parent;
-  const int sectors = options_.line_points;
+  // Around a finger's PIP and DIP on coarse skin more sectors, so that the line binds the ring of
+  // vertices about the joint instead of leaving some to blend the two segments' points across a
+  // single triangle (the fist folds them over).
+  const bool finger_ring = closed && parent >= 0 && !joint.name.starts_with("thumb");
+  const int sectors = coarse(j) && finger_ring ? std::max(options_.line_points, options_.coarse_line_points) : options_.line_points;
   std::vector<int> best(sectors, -1);
   std::vector<double> best_distance(sectors, INFINITY);
   // A quarter spacing either side of the joint's plane, or, on a coarse mesh whose edges are longer,

@@ -36,6 +36,13 @@ struct AutorigOptions {
   double offset = 0.015;
   /// Points on a closed wrinkle line (open lines get the share of them that lies in their band).
   int line_points = 12;
+  /// The same for a finger's PIP and DIP where the mesh resolves the joint's bone coarsely
+  /// (`coarse_edge`): the line takes the skin vertex nearest the joint's plane in each of this many
+  /// sectors about the bone, so that it binds the whole ring there. On the family's 1,200-vertex
+  /// hands 20 on every line turned the fewest of the fist's faces over of 8, 12, 16, 20, 24 and 32,
+  /// but on the MCPs' lines it added bent volume (short fingers 8.0% to 10.6%) and on the thumb's
+  /// crosstalk (tucked thumb 0.047% to 0.52%). The bundled hand is not coarse: its rig is unchanged.
+  int coarse_line_points = 20;
   /// Dense layers of points in the gaps between digits (digit_gap_layers.h), so that bending one
   /// finger leaves the others' skin still: over skin nearer than `gap_layer_reach` (a fraction of
   /// the length) to another digit and facing it (normal within acos(`gap_layer_facing`) of the way

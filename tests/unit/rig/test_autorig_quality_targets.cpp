@@ -89,10 +89,10 @@ void expect_targets(const Mesh& mesh, const Skeleton& skeleton, const std::map<s
 
 TEST(AutorigQualityTargets, FamilyHand) {
   const testing::FamilyHand& h = testing::metre_hand_down_y(HANDRIG_SOURCE_DIR);
-  // Met on this 1,374-vertex hand: the fist turns 0.79% of its faces over (1.08%, as the file's own
+  // Met on this 1,374-vertex hand: the fist turns 0.83% of its faces over (1.08%, as the file's own
   // LBS, before the points came closer on coarse skin; 0.96% before the inflation points' clearance
-  // followed them). Missed: the bent segments' volume changes by up to 9.3%, asserted at the best
-  // reached.
+  // and the PIP and DIP lines followed the coarse skin). Missed: the bent segments' volume changes
+  // by up to 9.3%, asserted at the best reached.
   expect_targets(h.mesh, h.truth, h.tips, "", {0.01, 0.094}, "family");
 }
 
@@ -102,8 +102,8 @@ TEST(AutorigQualityTargets, FamilyHand) {
 /// beyond the webs (the tucked thumb's 0.047%, 0.90% before the points came closer on coarse skin).
 /// Missed, asserted at the best reached (one run): the bent segments' volume on all (7.2% to
 /// 12.5%; the proportioned hand's ring MCP 90 gained 11.9% before, 12.5% now), the fist's faces
-/// turned over on three (1.13% to 1.58%; 1.25% to 1.67% before the inflation points' clearance
-/// followed the closer points of coarse skin), and on the short fingers the webs at ring and pinky MCP
+/// turned over on three (1.04% to 1.38%; 1.25% to 1.67% before the inflation points' clearance and
+/// the PIP and DIP lines followed the coarse skin), and on the short fingers the webs at ring and pinky MCP
 /// 90 move up to 0.86% of the length more with the repair than without it (1.4% before).
 struct MemberCase {
   std::string name;
@@ -132,9 +132,9 @@ INSTANTIATE_TEST_SUITE_P(
         MemberCase{"proportioned", [] { return down_y(testing::proportioned_family_hand(HANDRIG_SOURCE_DIR, 1200, 1.25, 0.8)); }, {0.0113, 0.126}},
         MemberCase{"short_fingers",
                    [] { return down_y(testing::proportioned_family_hand(HANDRIG_SOURCE_DIR, 1200, 0.8, 0.8)); },
-                   {0.0117, 0.083, 0.001, 0.009}},
+                   {0.0105, 0.083, 0.001, 0.009}},
         MemberCase{"spread_fingers", [] { return posed(testing::spread_fingers_pose(), "spread_fingers"); }, {0.01, 0.109}},
-        MemberCase{"curled", [] { return posed(testing::curled_fingers_pose(), "curled"); }, {0.0159, 0.073}},
+        MemberCase{"curled", [] { return posed(testing::curled_fingers_pose(), "curled"); }, {0.0138, 0.073}},
         MemberCase{"tucked_thumb", [] { return posed(testing::tucked_thumb_pose(), "tucked_thumb"); }, {0.01, 0.1}}),
     [](const auto& info) { return info.param.name; });
 
