@@ -130,7 +130,11 @@ std::vector<int> Builder::wrinkle_line(int j, bool closed, bool standard_on_back
   e1 = glm::normalize(e1);
   const glm::dvec3 e2 = glm::cross(n, e1);
   const int parent = joint.parent;
-  const int sectors = options_.line_points;
+  // Around a finger's PIP and DIP on coarse skin more sectors, so that the line binds the ring of
+  // vertices about the joint instead of leaving some to blend the two segments' points across a
+  // single triangle (the fist folds them over).
+  const bool finger_ring = closed && parent >= 0 && !joint.name.starts_with("thumb");
+  const int sectors = coarse(j) && finger_ring ? std::max(options_.line_points, options_.coarse_line_points) : options_.line_points;
   std::vector<int> best(sectors, -1);
   std::vector<double> best_distance(sectors, INFINITY);
   // A quarter spacing either side of the joint's plane, or, on a coarse mesh whose edges are longer,
@@ -258,7 +262,10 @@ void Builder::add_inflation_points(std::vector<Wrinkle>& wrinkles) {
     w.inflation_curve = options_.inflation_curve;
     // No spawned points over the skin under it, so that it is that skin's natural neighbour and its
     // weight pulls the skin out.
-    const double clear = options_.inflation_clearance * spacing_;
+    // In the segment's own spacing: on coarse skin, where the points come closer, a clearance of the
+    // hand's spacing would leave the skin nearer the creases with no points of its own, and the
+    // inflation point's pull there folds the crease in a fist.
+    const double clear = options_.inflation_clearance * local_spacing_of(j);
     const glm::dvec3 foot = base + flexor * reach;
     for (std::size_t t = 0; t < mesh_.triangles.size(); ++t)
       for (const int k : mesh_.triangles[t])

@@ -36,6 +36,13 @@ struct AutorigOptions {
   double offset = 0.015;
   /// Points on a closed wrinkle line (open lines get the share of them that lies in their band).
   int line_points = 12;
+  /// The same for a finger's PIP and DIP where the mesh resolves the joint's bone coarsely
+  /// (`coarse_edge`): the line takes the skin vertex nearest the joint's plane in each of this many
+  /// sectors about the bone, so that it binds the whole ring there. On the family's 1,200-vertex
+  /// hands 20 on every line turned the fewest of the fist's faces over of 8, 12, 16, 20, 24 and 32,
+  /// but on the MCPs' lines it added bent volume (short fingers 8.0% to 10.6%) and on the thumb's
+  /// crosstalk (tucked thumb 0.047% to 0.52%). The bundled hand is not coarse: its rig is unchanged.
+  int coarse_line_points = 20;
   /// Dense layers of points in the gaps between digits (digit_gap_layers.h), so that bending one
   /// finger leaves the others' skin still: over skin nearer than `gap_layer_reach` (a fraction of
   /// the length) to another digit and facing it (normal within acos(`gap_layer_facing`) of the way
@@ -55,8 +62,9 @@ struct AutorigOptions {
   bool tip_caps = false;
   /// The inflation curve of every wrinkle that has an inflation point: weight against flex angle.
   InflationCurve inflation_curve{{0, 1}, {90, 4}};
-  /// No standard points are spawned over the skin within this many `spacing`s of an inflation
-  /// point's foot, so that the skin there has it for a natural neighbour and bulges as it weighs more.
+  /// No standard points are spawned over the skin within this many spacings of an inflation
+  /// point's foot, so that the skin there has it for a natural neighbour and bulges as it weighs more:
+  /// the spacing of the points spawned over that segment (closer on coarse skin, see `coarse_edge`).
   double inflation_clearance = 0.8;
   /// The digits' tips where a file has tip joints (`index_tip`, ..., `thumb_tip`, mesh units): each
   /// shapes its last segment (bone_layout) instead of the skin found along the segment before.
