@@ -5,7 +5,7 @@
 #include "mesh/mesh_queries.h"
 #include "quality/crosstalk.h"
 #include "quality/non_finite.h"
-#include "quality/region_volume.h"
+#include "quality/bent_volume.h"
 #include "quality/turned_over_faces.h"
 
 namespace handrig::quality {
@@ -54,10 +54,7 @@ PoseMeasures measure_pose(const MeasuredHand& hand, const JointAngles& angles, c
   Mesh posed_welded = hand.welded;
   for (std::size_t u = 0; u < posed_welded.positions.size(); ++u) posed_welded.positions[u] = posed[hand.weld.first[u]];
   const std::vector<int> segments = bent_segments(skeleton, angles);
-  if (!segments.empty()) {
-    const double before = region_volume(hand.welded, hand.welded.positions, hand.welded_bones, segments);
-    m.bent_volume = region_volume(hand.welded, posed_welded.positions, hand.welded_bones, segments) / before - 1;
-  }
+  if (!segments.empty()) m.bent_volume = bent_volume_change(hand.welded, posed_welded.positions, hand.welded_bones, segments);
   m.skin_volume = enclosed_volume(posed_welded) / enclosed_volume(hand.welded) - 1;
   if (m.non_finite == 0) {
     const SkinContacts c = skin_contacts(hand.welded, posed_welded.positions);

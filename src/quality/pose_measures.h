@@ -16,7 +16,7 @@ namespace handrig::quality {
 struct PoseMeasures {
   int non_finite = 0;
   int turned_over = 0, turned_over_away = 0;  ///< faces; of them away from every crease
-  double bent_volume = 0;   ///< volume of the bent segments over their rest volume, minus 1
+  double bent_volume = 0;   ///< the skin's volume change over the bent segments' rest volume (bent_volume.h)
   double skin_volume = 0;   ///< the whole skin's, likewise
   long intersecting_pairs = 0, inside_vertices = 0;  ///< beyond the rest skin's; -1 when not measured (broken vertices)
   bool crosstalk_measured = false;  ///< the pose bends one digit and there are others
