@@ -2,14 +2,16 @@
 // The bent segments' volume change: how much volume a pose takes from (or gives to) the skin, over
 // the rest volume of the bent segments.
 //
-// The change is the closed skin's, not a cut-out region's: a region cut from the skin must be closed
-// by a surface nobody deforms (region_volume's fans), and when its cut runs where the bend moves
-// the skin (at an MCP, across the webs) that made-up surface swings with the skin and its volume is
-// counted as the segments'. On the family's coarse hand, the middle MCP 90 with the bundled rig's
-// own deformation, the palm cut's fan gained 11% of the segments' volume while the skin lost 19%
-// (the webs and the neighbours' skin drawn in), and the region measure read +6.6%. The closed skin
-// needs no such surface; in a pose that bends one digit the rest of it is still or carried rigidly,
-// so its change is the bend's.
+// Neither figure closes a cut-out region with a made-up surface (region_volume's fans). The change
+// is the closed skin's: where a cut runs where the bend moves the skin (at an MCP, across the webs)
+// a fan over it swings with the skin and its volume was counted as the segments'. On the family's
+// coarse hand, the middle MCP 90 with the bundled rig's own deformation, the palm cut's fan gained
+// 11% of the segments' volume while the skin lost 19% (the webs and the neighbours' skin drawn in),
+// and the region measure read +6.6%. In a pose that bends one digit the rest of the skin is still
+// or carried rigidly, so the skin's change is the bend's. The rest volume is each segment's skin
+// swept to its bone's line (segment_volume), which needs no surface over the cuts either: the fans
+// made the same segments 34% smaller on the family's 1,374-vertex hand than on the bundled one
+// (middle MCP's), the sweep 6%.
 #include <span>
 #include <vector>
 
@@ -18,15 +20,21 @@
 
 namespace handrig::quality {
 
-/// Signed volume of `triangles` at `positions` (tetrahedra from the origin), mesh units cubed: the
-/// enclosed volume of a closed skin; for an open one, its change between two sets of positions does
-/// not depend on the origin while the open edges stay where they are.
+/// Signed volume of `mesh`'s triangles at `positions` (tetrahedra from the origin), mesh units
+/// cubed: the enclosed volume of a closed skin; for an open one, its change between two sets of
+/// positions does not depend on the origin while the open edges stay where they are.
 double signed_volume(const Mesh& mesh, std::span<const glm::dvec3> positions);
 
-/// (signed_volume at `posed` - at the rest positions of `rest`) over the rest volume of the
-/// segments (region_volume of `segments`, bones.owner per vertex of `rest`): -0.05 is 5% of the
-/// bent segments' volume lost. `posed` has an entry per vertex of `rest`. 0 when the segments own
-/// no closed-up volume (no faces).
+/// Rest volume of the skin of `segments` (joints; bones.owner per vertex): each face's corners
+/// owned by one of them each take a third of the face's flux of (x - P(x)) / 2, P(x) the nearest
+/// point of the line through the owner's bone (its segment nearest the face) - a field of
+/// divergence 1 that crosses no cut square to the bone. Mesh units cubed; a tube around a
+/// straight bone, cut square to it, gives its volume exactly.
+double segment_volume(const Mesh& mesh, const BoneLayout& bones, const std::vector<int>& segments);
+
+/// (signed_volume at `posed` - at the rest positions of `rest`) over segment_volume(rest, bones,
+/// segments): -0.05 is 5% of the bent segments' volume lost. `posed` has an entry per vertex of
+/// `rest`. 0 when the segments own no skin.
 double bent_volume_change(const Mesh& rest, std::span<const glm::dvec3> posed, const BoneLayout& bones, const std::vector<int>& segments);
 
 }  // namespace handrig::quality

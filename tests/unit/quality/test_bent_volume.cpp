@@ -42,9 +42,11 @@ Mesh gridded_box() {
   return m;
 }
 
-/// Bone 0 owns the vertices at x <= 0, bone 1 the rest: bone 0's region is the half box cut at x = 0.
+/// Bone 0 (along the x axis, from x = -2 to 0) owns the vertices at x <= 0, bone 1 (on to x = 2)
+/// the rest: bone 0's region is the half box cut at x = 0.
 BoneLayout halves(const Mesh& m) {
   BoneLayout b;
+  b.segments = {{0, {-2, 0, 0}, {0, 0, 0}}, {1, {0, 0, 0}, {2, 0, 0}}};
   for (const glm::dvec3& p : m.positions) b.owner.push_back(p.x <= 0 ? 0 : 1);
   return b;
 }
@@ -53,6 +55,11 @@ TEST(BentVolume, TheGriddedBoxAndItsHalf) {
   const Mesh m = gridded_box();
   EXPECT_NEAR(signed_volume(m, m.positions), 16.0, 1e-12);
   EXPECT_NEAR(region_volume(m, m.positions, halves(m), {0}), 8.0, 1e-12);
+  // Swept to the bone's line: the whole box is both halves' (4 x 2 x 2); one half reaches halfway
+  // along the edges that leave it (its faces' corners at x = 0 take their share of the faces
+  // between x = 0 and 0.5): 2.25 x 2 x 2.
+  EXPECT_NEAR(segment_volume(m, halves(m), {0, 1}), 16.0, 1e-12);
+  EXPECT_NEAR(segment_volume(m, halves(m), {0}), 9.0, 1e-12);
 }
 
 TEST(BentVolume, AVolumeKeepingShearThatBendsTheCutChangesNothing) {
@@ -79,12 +86,12 @@ TEST(BentVolume, ARigidMotionChangesNothing) {
 }
 
 TEST(BentVolume, ALossIsItsShareOfTheSegmentsRestVolume) {
-  // The end at x = -2 pushed in to x = -1.5: the skin loses 0.5 x 2 x 2 = 2 of the half's 8.
+  // The end at x = -2 pushed in to x = -1.5: the skin loses 0.5 x 2 x 2 = 2 of the half's 9.
   const Mesh m = gridded_box();
   std::vector<glm::dvec3> pushed = m.positions;
   for (glm::dvec3& p : pushed)
     if (p.x == -2) p.x = -1.5;
-  EXPECT_NEAR(bent_volume_change(m, pushed, halves(m), {0}), -0.25, 1e-12);
+  EXPECT_NEAR(bent_volume_change(m, pushed, halves(m), {0}), -2.0 / 9.0, 1e-12);
   EXPECT_EQ(bent_volume_change(m, pushed, halves(m), {7}), 0);  // no segment of that bone: nothing measured
 }
 
