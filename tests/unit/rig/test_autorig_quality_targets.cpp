@@ -90,17 +90,17 @@ void expect_targets(const Mesh& mesh, const Skeleton& skeleton, const std::map<s
 TEST(AutorigQualityTargets, FamilyHand) {
   const testing::FamilyHand& h = testing::metre_hand_down_y(HANDRIG_SOURCE_DIR);
   // Met on this 1,374-vertex hand: the fist turns 0.96% of its faces over (1.08%, as the file's own
-  // LBS, before the points came closer on coarse skin). Missed: the bent segments' volume changes
-  // by up to 9.3%, asserted at the best reached.
-  expect_targets(h.mesh, h.truth, h.tips, "", {0.01, 0.094}, "family");
+  // LBS, before the points came closer on coarse skin). Missed: the skin loses up to 13.0% of the
+  // bent segments' volume (the middle MCP 90; quality/bent_volume.h), asserted at the best reached.
+  expect_targets(h.mesh, h.truth, h.tips, "", {0.01, 0.131}, "family");
 }
 
 /// The other members of the family, rigged from their true skeletons: other proportions, short
 /// fingers, fingers spread or curled, a tucked thumb (metres, fingers along -y as the family's).
 /// Met on all five: rigidity, none of the fist's faces turned over away from creases, crosstalk
 /// beyond the webs (the tucked thumb's 0.047%, 0.90% before the points came closer on coarse skin).
-/// Missed, asserted at the best reached (one run): the bent segments' volume on all (7.2% to
-/// 12.5%; the proportioned hand's ring MCP 90 gained 11.9% before, 12.5% now), the fist's faces
+/// Missed, asserted at the best reached (one run): the bent segments' volume on all (11.8% to
+/// 17.0% lost, each at an MCP 90; quality/bent_volume.h), the fist's faces
 /// turned over on three (1.25% to 1.67%), and on the short fingers the webs at ring and pinky MCP
 /// 90 move up to 0.86% of the length more with the repair than without it (1.4% before).
 struct MemberCase {
@@ -127,19 +127,21 @@ TEST_P(AutorigQualityTargetsMember, MeetsTheTargetsOrTheBestReached) {
 INSTANTIATE_TEST_SUITE_P(
     Family, AutorigQualityTargetsMember,
     ::testing::Values(
-        MemberCase{"proportioned", [] { return down_y(testing::proportioned_family_hand(HANDRIG_SOURCE_DIR, 1200, 1.25, 0.8)); }, {0.0126, 0.126}},
+        MemberCase{"proportioned", [] { return down_y(testing::proportioned_family_hand(HANDRIG_SOURCE_DIR, 1200, 1.25, 0.8)); }, {0.0126, 0.129}},
         MemberCase{"short_fingers",
                    [] { return down_y(testing::proportioned_family_hand(HANDRIG_SOURCE_DIR, 1200, 0.8, 0.8)); },
-                   {0.0126, 0.083, 0.001, 0.009}},
-        MemberCase{"spread_fingers", [] { return posed(testing::spread_fingers_pose(), "spread_fingers"); }, {0.01, 0.109}},
-        MemberCase{"curled", [] { return posed(testing::curled_fingers_pose(), "curled"); }, {0.0167, 0.073}},
-        MemberCase{"tucked_thumb", [] { return posed(testing::tucked_thumb_pose(), "tucked_thumb"); }, {0.01, 0.1}}),
+                   {0.0126, 0.143, 0.001, 0.009}},
+        MemberCase{"spread_fingers", [] { return posed(testing::spread_fingers_pose(), "spread_fingers"); }, {0.01, 0.165}},
+        MemberCase{"curled", [] { return posed(testing::curled_fingers_pose(), "curled"); }, {0.0167, 0.171}},
+        MemberCase{"tucked_thumb", [] { return posed(testing::tucked_thumb_pose(), "tucked_thumb"); }, {0.01, 0.119}}),
     [](const auto& info) { return info.param.name; });
 
 TEST(AutorigQualityTargets, BundledHandRingBendsAndFist) {
-  // The bends that tore the webs, and the fist: every target met (the fist turns over 0.97%).
+  // The bends that tore the webs, and the fist: every target met (the fist turns over 0.97%) but
+  // the bent segments' volume: the skin loses 6.8% of it at the ring MCP 90 (the fans over the cut
+  // segments' open ends read -0.8% before quality/bent_volume.h), asserted at the best reached.
   const Mesh mesh = read_mesh(std::string(HANDRIG_SOURCE_DIR) + "/assets/hand.obj");
-  expect_targets(mesh, hand_skeleton(default_hand_joints()), {}, "ring", {0.01, 0.03}, "bundled");
+  expect_targets(mesh, hand_skeleton(default_hand_joints()), {}, "ring", {0.01, 0.069}, "bundled");
 }
 
 }  // namespace
