@@ -30,17 +30,37 @@ void joint_node(const editor::EditorState& state, int j, Actions& actions) {
   ImGui::TreePop();
 }
 
+/// The wrinkles as a table, as Blender's outliner shows an item's name with its details in columns:
+/// the name (a row spanning the columns, selected by a click), the joint (and DOF) it turns with,
+/// the points on its line, the points it influences. Each column is as wide as its widest entry,
+/// so the rows fit the default side column; past that, the table's edge cuts the counts and a
+/// hover gives the whole row.
 void wrinkle_list(const editor::EditorState& state, Actions& actions) {
-  for (const Wrinkle& w : state.rig().wrinkles) {
-    const std::string label = w.name + "  (" + editor::wrinkle_label(w) + ", " + std::to_string(w.wrinkle_points.size()) +
-                              " line, " + std::to_string(w.influenced_points.size()) + " influenced)";
-    if (ImGui::Selectable(label.c_str(), state.selection.wrinkle == w.name))
+  const std::vector<Wrinkle>& wrinkles = state.rig().wrinkles;
+  if (wrinkles.empty()) return hint("none yet: select points, then Properties > Wrinkle");
+  if (!ImGui::BeginTable("wrinkles", 4, ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_RowBg)) return;
+  ImGui::TableSetupColumn("wrinkle");
+  ImGui::TableSetupColumn("joint");
+  ImGui::TableSetupColumn("line");
+  ImGui::TableSetupColumn("infl.");
+  ImGui::TableHeadersRow();
+  for (const Wrinkle& w : wrinkles) {
+    const std::string joint = editor::wrinkle_label(w);
+    ImGui::TableNextRow();
+    ImGui::TableNextColumn();
+    if (ImGui::Selectable(w.name.c_str(), state.selection.wrinkle == w.name, ImGuiSelectableFlags_SpanAllColumns))
       actions.add([name = w.name](Workspace& ws) { ws.editor().select_wrinkle(name); });
-    // A row wider than the panel: the whole of it on hover (and the panel's edge drags wider).
-    if (ImGui::IsItemHovered() && ImGui::CalcTextSize(label.c_str()).x > ImGui::GetContentRegionAvail().x)
-      ImGui::SetTooltip("%s", label.c_str());
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("%s: turns with %s; %zu points on its line, %zu influenced", w.name.c_str(), joint.c_str(),
+                        w.wrinkle_points.size(), w.influenced_points.size());
+    ImGui::TableNextColumn();
+    ImGui::TextUnformatted(joint.c_str());
+    ImGui::TableNextColumn();
+    ImGui::Text("%zu", w.wrinkle_points.size());
+    ImGui::TableNextColumn();
+    ImGui::Text("%zu", w.influenced_points.size());
   }
-  if (state.rig().wrinkles.empty()) hint("none yet: select points, then Properties > Wrinkle");
+  ImGui::EndTable();
 }
 
 /// Ids of the points no wrinkle names (posing never moves them).

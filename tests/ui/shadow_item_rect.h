@@ -34,6 +34,9 @@ struct IdStep {
 /// Throws std::runtime_error when the window is not there.
 ImGuiID id_in(const char* window, std::initializer_list<IdStep> path);
 
+/// The ID of wrinkle `name`'s row in the Outliner (a row of outliner_panel.cpp's "wrinkles" table).
+inline ImGuiID outliner_wrinkle_row(const std::string& name) { return id_in("Outliner", {"wrinkles", name}); }
+
 /// The extent of item `id` in window `window`, scanned over that window (nullopt: not there).
 std::optional<ItemRect> item_rect(ShadowPanels& shadow, const char* window, ImGuiID id);
 /// The same, the item named `label` at the window's top level.

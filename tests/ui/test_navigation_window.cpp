@@ -9,7 +9,6 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "editor/rig_lookup.h"
 #include "render/image.h"
 #include "shadow_item_rect.h"
 #include "shadow_panels.h"
@@ -74,11 +73,9 @@ TEST_F(NavigationWindow, FAndKeypadPeriodFrameTheSelectionHomeFramesAll) {
   ShadowPanels shadow(rig_, kWidth, kHeight, true);
   const Rig& rig = shadow.workspace().state().rig();
   const Wrinkle& pip = rig.wrinkles[*rig.wrinkle_index("pip")];
-  const std::string row = pip.name + "  (" + editor::wrinkle_label(pip) + ", " + std::to_string(pip.wrinkle_points.size()) + " line, " +
-                          std::to_string(pip.influenced_points.size()) + " influenced)";
-  const auto at = shadow.find("Outliner", row.c_str());
-  ASSERT_TRUE(at);
-  editor->click(static_cast<int>(at->x), static_cast<int>(at->y));
+  const auto at = item_rect(shadow, "Outliner", outliner_wrinkle_row(pip.name));
+  ASSERT_TRUE(at) << "no row of pip in the Outliner";
+  editor->click(static_cast<int>(at->centre_x()), static_cast<int>(at->centre_y()));
   const render::Image all = shot(*editor, "nav-all");
   editor->key("f");
   const render::Image framed = shot(*editor, "nav-framed-f");

@@ -1,8 +1,10 @@
 // The Pose panel in the real window: its Mirror button (index's pose mirrored onto middle, one undo
-// step) and its library (one click poses the hand as the pose file says, one undo step). The
+// step) and its library (one click poses the hand as the pose file says, one undo step; with the
+// blend slider at its middle, about halfway from the current pose, every DOF by one weight). The
 // panel's widgets are found where the editor's own panels put them (ShadowPanels).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "rig/pose_file.h"
@@ -106,6 +108,51 @@ TEST_F(PoseLibraryWindow, AClickOnFistPosesTheHandAsItsFileSaysAndCtrlZTakesItBa
     for (const auto& [joint, dofs] : *undone.pose)
       for (const auto& [dof, degrees] : dofs) EXPECT_EQ(degrees, 0) << joint << "." << dof;
   }
+  editor.key("ctrl+q");
+  EXPECT_EQ(editor.wait_exit(), 0);
+}
+
+
+TEST_F(PoseLibraryWindow, WithTheBlendSliderAtItsMiddleFistTakesEveryDofTheSameWayFromRest) {
+  if (!have_display()) GTEST_SKIP() << "no DISPLAY (ctest runs these tests under xvfb-run)";
+  const std::string source = std::string(HANDRIG_SOURCE_DIR) + "/assets/";
+  std::filesystem::copy_file(source + "hand.obj", dir_ / "hand.obj");
+  std::filesystem::copy_file(source + "hand.rig.json", dir_ / "hand.rig.json");
+  const std::string rig_path = path("hand.rig.json");
+
+  EditorProcess editor(rig_path, kWidth, kHeight, path("editor.log"));
+  ShadowPanels shadow(rig_path, kWidth, kHeight);
+  const auto click = [&](const char* id) {
+    const auto at = shadow.find("Properties", id);
+    ASSERT_TRUE(at) << "no " << id << " in Properties";
+    editor.click(static_cast<int>(at->x), static_cast<int>(at->y));
+    shadow.click(*at);
+  };
+  click("Pose");
+  click("##blend");  // a click on a slider sets it where it was clicked: its middle
+  click("fist");
+  ASSERT_TRUE(wait_until([&] { return editor.title().ends_with(" *"); })) << "the library's fist changed nothing";
+  keep_shot(editor.screenshot(), "library-fist-blended");
+  const auto before = std::filesystem::last_write_time(rig_path);
+  editor.key("ctrl+s");
+  ASSERT_TRUE(wait_until([&] { return std::filesystem::last_write_time(rig_path) != before; }));
+  const Rig posed = load_rig(rig_path).rig;
+  const PoseAngles fist = read_pose(source + "poses/fist.pose.json", posed.skeleton);
+  ASSERT_TRUE(posed.pose);
+  // The weight from the DOF that fist turns furthest; every other DOF at that share of its angle
+  // (within the 0.1 degree the blend rounds to).
+  double largest = 0, weight = 0;
+  for (const auto& [joint, dofs] : fist)
+    for (const auto& [dof, degrees] : dofs)
+      if (std::abs(degrees) > std::abs(largest)) largest = degrees, weight = posed.pose->at(joint).at(dof) / degrees;
+  EXPECT_GT(weight, 0.3) << "the slider's middle blends about halfway";
+  EXPECT_LT(weight, 0.7) << "the slider's middle blends about halfway";
+  for (const auto& [joint, dofs] : fist)
+    for (const auto& [dof, degrees] : dofs) {
+      ASSERT_TRUE(posed.pose->count(joint) && posed.pose->at(joint).count(dof)) << joint << "." << dof;
+      EXPECT_NEAR(posed.pose->at(joint).at(dof), weight * degrees, 0.1 + 0.05 * std::abs(degrees) / std::abs(largest))
+          << joint << "." << dof;
+    }
   editor.key("ctrl+q");
   EXPECT_EQ(editor.wait_exit(), 0);
 }

@@ -10,7 +10,6 @@
 #include <sstream>
 #include <thread>
 
-#include "editor/rig_lookup.h"
 #include "rig/rig_file.h"
 #include "shadow_item_rect.h"
 #include "shadow_panels.h"
@@ -106,10 +105,8 @@ TEST_F(RigEditsWindow, AWrinklesLineIsReorderedWithItsArrows) {
   const Rig& rig = shadow.workspace().state().rig();
   const Wrinkle pip = rig.wrinkles[*rig.wrinkle_index("pip")];
   ASSERT_GE(pip.wrinkle_points.size(), 3u);
-  const std::string row = pip.name + "  (" + editor::wrinkle_label(pip) + ", " + std::to_string(pip.wrinkle_points.size()) + " line, " +
-                          std::to_string(pip.influenced_points.size()) + " influenced)";
-  const auto wrinkle = shadow.find("Outliner", row.c_str());
-  ASSERT_TRUE(wrinkle) << "no " << row << " in the Outliner";
+  const auto wrinkle = centre(shadow, "Outliner", outliner_wrinkle_row(pip.name));
+  ASSERT_TRUE(wrinkle) << "no row of pip in the Outliner";
   click_both(*editor, shadow, *wrinkle);
   const auto tree = shadow.find("Properties", "line order");
   ASSERT_TRUE(tree) << "no line order in Properties > Wrinkle";
