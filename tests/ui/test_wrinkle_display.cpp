@@ -103,6 +103,10 @@ TEST_F(WrinkleDisplayWindow, OnlyTheSelectedWrinklesPointsThenItsInfluenceAsAHea
   const auto t = heat.at(tip.x, tip.y), b = heat.at(base.x, base.y), b0 = only.at(base.x, base.y);
   EXPECT_GT(t[0], 150);
   EXPECT_GT(t[0], t[2] + 60) << "tip " << int(t[0]) << " " << int(t[1]) << " " << int(t[2]);
+  // The skin's own colour has red high and blue low too: the tip's colour changed from it.
+  const auto t0 = only.at(tip.x, tip.y);
+  EXPECT_GT(std::abs(t[0] - t0[0]) + std::abs(t[1] - t0[1]) + std::abs(t[2] - t0[2]), 60)
+      << "the tip kept the skin's colour " << int(t0[0]) << " " << int(t0[1]) << " " << int(t0[2]);
   EXPECT_GT(b[2], b[0]) << "base " << int(b[0]) << " " << int(b[1]) << " " << int(b[2]);
   EXPECT_LT(b0[2], b0[0]) << "the base was skin-coloured before";
   // A light ring around a visible influenced point.
