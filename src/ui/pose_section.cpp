@@ -60,10 +60,16 @@ void library(const editor::EditorState& state, PanelScratch& scratch, Actions& a
   hint("Library: a click poses the hand, the slider blends from the current pose");
   ImGui::SetNextItemWidth(-1.0f);
   ImGui::SliderFloat("##blend", &scratch.pose_blend, 0.0f, 1.0f, "blend %.2f");
-  const float width = (ImGui::GetContentRegionAvail().x - 2 * ImGui::GetStyle().ItemSpacing.x) / 3;
+  // Three buttons a row, fewer when the longest name would not fit its button.
+  const ImGuiStyle& style = ImGui::GetStyle();
+  float widest = 0;
+  for (const editor::LibraryPose& pose : scratch.library) widest = std::max(widest, ImGui::CalcTextSize(pose.name.c_str()).x);
+  const float room = ImGui::GetContentRegionAvail().x;
+  const int columns = std::clamp(static_cast<int>((room + style.ItemSpacing.x) / (widest + 2 * style.FramePadding.x + style.ItemSpacing.x)), 1, 3);
+  const float width = (room - (columns - 1) * style.ItemSpacing.x) / columns;
   int column = 0;
   for (const editor::LibraryPose& pose : scratch.library) {
-    if (column++ % 3) ImGui::SameLine();
+    if (column++ % columns) ImGui::SameLine();
     if (ImGui::Button(pose.name.c_str(), {width, 0}))
       actions.add([pose, weight = static_cast<double>(scratch.pose_blend)](Workspace& w) {
         const Skeleton& skeleton = w.state().rig().skeleton;
@@ -80,8 +86,12 @@ void copy_digit(const editor::EditorState& state, std::vector<std::string> digit
   const int n = static_cast<int>(digits.size());
   scratch.copy_from = std::clamp(scratch.copy_from, 0, n - 1);
   scratch.copy_to = std::clamp(scratch.copy_to, 0, n - 1);
+  // Each combo as wide as the longest digit's name and its arrow.
+  float widest = 0;
+  for (const std::string& d : digits) widest = std::max(widest, ImGui::CalcTextSize(d.c_str()).x);
+  const float width = widest + 2 * ImGui::GetStyle().FramePadding.x + ImGui::GetFrameHeight();
   const auto combo = [&](const char* label, int& chosen) {
-    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x / 3);
+    ImGui::SetNextItemWidth(width);
     if (ImGui::BeginCombo(label, digits[chosen].c_str())) {
       for (int k = 0; k < n; ++k)
         if (ImGui::Selectable(digits[k].c_str(), k == chosen)) chosen = k;

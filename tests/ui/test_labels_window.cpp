@@ -1,9 +1,13 @@
 // Fix 5 of issue 19 in the real window, read from its pixels (screen_text.h): the Morphology
 // section names each finger's length in full ("finger_length.index", ...), where beside its slider the
-// Properties column cut all five finger lengths to "finger_length".
+// Properties column cut all five finger lengths to "finger_length". The Pose section of the
+// bundled hand at 1024x768 shows each library pose's name and the digits of its copy and mirror
+// combos in full (three buttons a row cut "tripod-grip", and the second combo "middle").
 #include <gtest/gtest.h>
 
 #include "render/image.h"
+#include "editor/pose_library.h"
+#include "shadow_item_rect.h"
 #include "rig/morphology.h"
 #include "screen_text.h"
 #include "shadow_panels.h"
@@ -46,6 +50,53 @@ TEST_F(LabelsWindow, MorphologyNamesEveryFingersLengthInFull) {
   EXPECT_TRUE(all);
   editor->key("ctrl+q");
   EXPECT_EQ(editor->wait_exit(), 0);
+}
+
+
+class PoseLabelsWindow : public testing::TempDirTest {};
+
+TEST_F(PoseLabelsWindow, ThePoseSectionShowsEveryLibraryPoseAndBothDigitsInFull) {
+  if (!have_display()) GTEST_SKIP() << "no DISPLAY (ctest runs these tests under xvfb-run)";
+  constexpr int kWidth = 1024, kHeight = 768;
+  const std::string source = std::string(HANDRIG_SOURCE_DIR) + "/assets/";
+  for (const char* file : {"hand.obj", "hand.rig.json"}) std::filesystem::copy_file(source + file, dir_ / file);
+  const std::string rig = path("hand.rig.json");
+  EditorProcess editor(rig, kWidth, kHeight, path("editor.log"));
+  ShadowPanels shadow(rig, kWidth, kHeight);
+  const auto header = shadow.find("Properties", "Pose");
+  ASSERT_TRUE(header) << "no Pose header in Properties";
+  editor.click(static_cast<int>(header->x), static_cast<int>(header->y));
+  shadow.click(*header);
+  const ui::PanelRect& p = shadow.layout().properties;
+  const PixelRegion column{static_cast<int>(p.x), static_cast<int>(p.y), static_cast<int>(p.x + p.width),
+                           static_cast<int>(p.y + p.height)};
+  std::vector<std::string> names;
+  for (const editor::LibraryPose& pose : editor::library_poses(source + "poses")) names.push_back(pose.name);
+  ASSERT_GE(names.size(), 8u);
+  // The two combos' rows: each shows its digit whole (index, middle by default).
+  const auto from = item_rect(shadow, "Properties", "to##copy_from"), to = item_rect(shadow, "Properties", "##copy_to");
+  ASSERT_TRUE(from && to) << "no copy combos";
+  const auto row_of = [](const ItemRect& r) {
+    return PixelRegion{static_cast<int>(r.x0) - 2, static_cast<int>(r.y0) - 2, static_cast<int>(r.x1) + 2, static_cast<int>(r.y1) + 3};
+  };
+  const ScreenText text;
+  render::Image shown;
+  const bool all = wait_until([&] {
+    shown = shown_window();
+    for (const std::string& name : names)
+      if (!text.find(shown, name, column)) return false;
+    return true;
+  });
+  if (const char* folder = std::getenv("HANDRIG_UI_SHOTS"); folder && *folder) {
+    std::filesystem::create_directories(folder);
+    render::write_png(shown, std::string(folder) + "/pose-section-names.png");
+  }
+  for (const std::string& name : names) EXPECT_TRUE(text.find(shown, name, column)) << "library pose " << name << " is not shown in full";
+  EXPECT_TRUE(all);
+  EXPECT_TRUE(text.find(shown, "index", row_of(*from))) << "the first combo does not show index in full";
+  EXPECT_TRUE(text.find(shown, "middle", row_of(*to))) << "the second combo does not show middle in full";
+  editor.key("ctrl+q");
+  EXPECT_EQ(editor.wait_exit(), 0);
 }
 
 }  // namespace
