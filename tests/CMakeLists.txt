@@ -94,9 +94,15 @@ if(ui_test_sources)
     add_test(NAME ui.TimelineAndNavigationUnderXvfb
              COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24 -noreset" $<TARGET_FILE:test_ui> --gtest_filter=${ui_b_window_suites})
     set_tests_properties(ui.TimelineAndNavigationUnderXvfb PROPERTIES TIMEOUT 600)
+    # The Pose panel, its library and mirror, the gizmo, and the labels at the default layout: most
+    # open the bundled hand (slow under load).
+    set(ui_pose_window_suites "Pose*Window.*:*OutlinerHandWindow.*")
+    add_test(NAME ui.PoseAndLabelsUnderXvfb
+             COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24 -noreset" $<TARGET_FILE:test_ui> --gtest_filter=${ui_pose_window_suites})
+    set_tests_properties(ui.PoseAndLabelsUnderXvfb PROPERTIES TIMEOUT 900)
     # WorkspaceInput needs no display and runs on its own below (its auto-rig of the bundled hand is long).
     add_test(NAME ui.EditorWindowUnderXvfb
-             COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24 -noreset" $<TARGET_FILE:test_ui> --gtest_filter=-WorkspaceInput.*:StatusWindow.*:SelectionWindow.*:${ui_b_window_suites})
+             COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24 -noreset" $<TARGET_FILE:test_ui> --gtest_filter=-WorkspaceInput.*:StatusWindow.*:SelectionWindow.*:${ui_b_window_suites}:${ui_pose_window_suites})
     set_tests_properties(ui.EditorWindowUnderXvfb PROPERTIES TIMEOUT 600)
     # Issue 19's fixes 1-4 and 6 in the window (test_status_window.cpp, test_selection_window.cpp).
     foreach(suite StatusWindow SelectionWindow)

@@ -49,6 +49,8 @@ class EditorProcess {
   std::string screenshot(bool holding_button = false);
 
   std::string title() const;
+  /// The editor's process ID.
+  pid_t pid() const { return pid_; }
   bool running();
   /// Waits for the editor to exit; its exit status, or nullopt when it still runs after `timeout`.
   std::optional<int> wait_exit(std::chrono::milliseconds timeout = std::chrono::seconds(20));

@@ -1,4 +1,5 @@
-// The Pose panel in the real window: its Mirror button (index's pose mirrored onto middle, one undo
+// The Pose panel in the real window: a digit's slider turns its DOF, the digit's reset button puts
+// only that digit back at rest (one undo step); its Mirror button (index's pose mirrored onto middle, one undo
 // step) and its library (one click poses the hand as the pose file says, one undo step; with the
 // blend slider at its middle, about halfway from the current pose, every DOF by one weight). The
 // panel's widgets are found where the editor's own panels put them (ShadowPanels).
@@ -10,6 +11,7 @@
 #include "rig/pose_file.h"
 #include "rig/rig_file.h"
 #include "support/temp_dir.h"
+#include "shadow_item_rect.h"
 #include "shadow_panels.h"
 #include "window_test.h"
 
@@ -153,6 +155,73 @@ TEST_F(PoseLibraryWindow, WithTheBlendSliderAtItsMiddleFistTakesEveryDofTheSameW
       EXPECT_NEAR(posed.pose->at(joint).at(dof), weight * degrees, 0.1 + 0.05 * std::abs(degrees) / std::abs(largest))
           << joint << "." << dof;
     }
+  editor.key("ctrl+q");
+  EXPECT_EQ(editor.wait_exit(), 0);
+}
+
+
+class PoseSlidersWindow : public testing::TempDirTest {};
+
+TEST_F(PoseSlidersWindow, ADigitsSliderTurnsItsDofAndItsResetPutsOnlyThatDigitAtRest) {
+  if (!have_display()) GTEST_SKIP() << "no DISPLAY (ctest runs these tests under xvfb-run)";
+  constexpr int kTall = 1024;  // the digit's sliders below the library without a scroll
+  const std::string source = std::string(HANDRIG_SOURCE_DIR) + "/assets/";
+  std::filesystem::copy_file(source + "hand.obj", dir_ / "hand.obj");
+  Rig rig = load_rig(source + "hand.rig.json").rig;
+  rig.pose = PoseAngles{{"index_mcp", {{"flex", 30}}}, {"middle_mcp", {{"flex", 20}}}};
+  const std::string rig_path = path("hand.rig.json");
+  save_rig(rig_path, rig);
+  const Joint& pip = rig.skeleton.joint(*rig.skeleton.find("index_pip"));
+  const Dof& flex = pip.dofs[*rig.skeleton.find_dof(*rig.skeleton.find("index_pip"), "flex")];
+
+  EditorProcess editor(rig_path, kWidth, kTall, path("editor.log"));
+  ShadowPanels shadow(rig_path, kWidth, kTall);
+  const auto click_at = [&](ImVec2 at) {
+    editor.click(static_cast<int>(at.x), static_cast<int>(at.y));
+    shadow.click(at);
+  };
+  const auto click = [&](const char* id) {
+    const auto at = shadow.find("Properties", id);
+    ASSERT_TRUE(at) << "no " << id << " in Properties";
+    click_at(*at);
+  };
+  const auto save = [&] {
+    const auto before = std::filesystem::last_write_time(rig_path);
+    editor.key("ctrl+s");
+    ASSERT_TRUE(wait_until([&] { return std::filesystem::last_write_time(rig_path) != before; }));
+  };
+  click("Pose");
+  click("index");  // the digit's tree: a label and a slider per DOF, and its reset
+  // A click on the slider sets it where it was clicked: the middle of its limits.
+  const auto slider = item_rect(shadow, "Properties", id_in("Properties", {"index", "##index_pip.flex"}));
+  ASSERT_TRUE(slider) << "no index_pip.flex slider";
+  click_at({slider->centre_x(), slider->centre_y()});
+  ASSERT_TRUE(wait_until([&] { return editor.title().ends_with(" *"); })) << "the slider changed nothing";
+  save();
+  Rig posed = load_rig(rig_path).rig;
+  ASSERT_TRUE(posed.pose && posed.pose->count("index_pip"));
+  EXPECT_NEAR(posed.pose->at("index_pip").at("flex"), (flex.min + flex.max) / 2, 0.1 * (flex.max - flex.min));
+  const double turned = posed.pose->at("index_pip").at("flex");
+
+  const auto reset = item_rect(shadow, "Properties", id_in("Properties", {"index", "reset index"}));
+  ASSERT_TRUE(reset) << "no reset index button";
+  click_at({reset->centre_x(), reset->centre_y()});
+  keep_shot(editor.screenshot(), "pose-digit-reset");
+  save();
+  posed = load_rig(rig_path).rig;
+  ASSERT_TRUE(posed.pose);
+  for (const auto& [joint, dofs] : *posed.pose)
+    for (const auto& [dof, degrees] : dofs)
+      if (joint.starts_with("index")) EXPECT_EQ(degrees, 0) << joint << "." << dof << " not reset";
+  ASSERT_TRUE(posed.pose->count("middle_mcp")) << "another digit was reset";
+  EXPECT_EQ(posed.pose->at("middle_mcp").at("flex"), 20) << "another digit was reset";
+  // One undo step gives the digit its angles back.
+  editor.key("ctrl+z");
+  save();
+  posed = load_rig(rig_path).rig;
+  ASSERT_TRUE(posed.pose && posed.pose->count("index_mcp") && posed.pose->count("index_pip")) << "Ctrl+Z did not give index its angles back";
+  EXPECT_EQ(posed.pose->at("index_mcp").at("flex"), 30);
+  EXPECT_EQ(posed.pose->at("index_pip").at("flex"), turned);
   editor.key("ctrl+q");
   EXPECT_EQ(editor.wait_exit(), 0);
 }
