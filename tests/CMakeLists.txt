@@ -99,7 +99,7 @@ if(ui_test_sources)
     set(ui_pose_window_suites "Pose*Window.*:*OutlinerHandWindow.*")
     add_test(NAME ui.PoseAndLabelsUnderXvfb
              COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24 -noreset" $<TARGET_FILE:test_ui> --gtest_filter=${ui_pose_window_suites})
-    set_tests_properties(ui.PoseAndLabelsUnderXvfb PROPERTIES TIMEOUT 900)
+    set_tests_properties(ui.PoseAndLabelsUnderXvfb PROPERTIES TIMEOUT 1200)
     # WorkspaceInput needs no display and runs on its own below (its auto-rig of the bundled hand is long).
     add_test(NAME ui.EditorWindowUnderXvfb
              COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24 -noreset" $<TARGET_FILE:test_ui> --gtest_filter=-WorkspaceInput.*:StatusWindow.*:SelectionWindow.*:${ui_b_window_suites}:${ui_pose_window_suites})

@@ -67,12 +67,18 @@ void point_properties(const editor::EditorState& state, PanelScratch& scratch, A
 
   if (ids.size() == 1) {
     float position[3] = {static_cast<float>(p.position.x), static_cast<float>(p.position.y), static_cast<float>(p.position.z)};
+    // The three fields leave room for their label (the default width ran it past the column).
+    ImGui::SetNextItemWidth(-(ImGui::CalcTextSize("rest position").x + ImGui::GetStyle().ItemInnerSpacing.x));
     if (buffered_drag("rest position", position, 3, scratch, 0.01f))
       actions.add([id = p.id, position](Workspace& w) {
         w.edit(editor::move_points({{id, glm::dvec3{position[0], position[1], position[2]}}}), EditKind::rest);
       });
     if (p.vertex) ImGui::TextDisabled("on vertex %d", *p.vertex);
-    if (p.triangle) ImGui::TextDisabled("spawned on triangle %d, offset %.3f", *p.triangle, p.offset.value_or(0));
+    if (p.triangle) {
+      // Two lines: as one it ran past the default side column (and wrapping split the number).
+      ImGui::TextDisabled("spawned on triangle %d,", *p.triangle);
+      ImGui::TextDisabled("offset %.3f", p.offset.value_or(0));
+    }
   }
   membership(rig, ids);
 }

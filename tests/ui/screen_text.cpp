@@ -31,6 +31,20 @@ PixelRegion status_bar_region(int width, int height) {
   return {static_cast<int>(s.x), static_cast<int>(s.y), static_cast<int>(s.x + s.width), static_cast<int>(s.y + s.height)};
 }
 
+std::vector<std::string> text_at_right_edge(const render::Image& image, PixelRegion panel, int margin) {
+  std::vector<std::string> cut;
+  const PixelRegion r = clipped(panel, image);
+  for (int y = r.y0 + 20; y < r.y1; ++y)
+    for (int x = r.x1 - 1; x >= r.x1 - margin; --x) {
+      const auto c = image.at(x, y);
+      if (c[0] + c[1] + c[2] > 330 && c[0] > 110) {
+        cut.push_back(std::to_string(y) + ":" + std::to_string(x));
+        break;
+      }
+    }
+  return cut;
+}
+
 ScreenText::ScreenText() : glyphs_(128) {
   ImGuiContext* kept = ImGui::GetCurrentContext();
   ImGuiContext* own = ImGui::CreateContext();

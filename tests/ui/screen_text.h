@@ -17,6 +17,13 @@ struct PixelRegion {
   int x0, y0, x1, y1;
 };
 
+/// The pixel rows of `panel` (below its 20-pixel title) whose text reaches its last `margin`
+/// columns, where ImGui's clipping cuts text wider than the panel (text that fits ends before the
+/// window padding, 8 px), each as "y:x" of the rightmost text pixel. Text is ink with red above
+/// 110: white, the disabled grey, the warnings' orange and red; not the blue of a hovered or
+/// clicked header, which spans the panel.
+std::vector<std::string> text_at_right_edge(const render::Image& image, PixelRegion panel, int margin = 8);
+
 /// The status bar of a `width` x `height` editor window (its panel layout at scale 1).
 PixelRegion status_bar_region(int width, int height);
 

@@ -2,8 +2,11 @@
 // section names each finger's length in full ("finger_length.index", ...), where beside its slider the
 // Properties column cut all five finger lengths to "finger_length". The Pose section of the
 // bundled hand at 1024x768 shows each library pose's name and the digits of its copy and mirror
-// combos in full (three buttons a row cut "tripod-grip", and the second combo "middle").
+// combos in full (three buttons a row cut "tripod-grip", and the second combo "middle"). A
+// selected point's properties end inside the column ("spawned on triangle T, offset O" ran past it).
 #include <gtest/gtest.h>
+
+#include <cstdio>
 
 #include "render/image.h"
 #include "editor/pose_library.h"
@@ -11,6 +14,7 @@
 #include "rig/morphology.h"
 #include "screen_text.h"
 #include "shadow_panels.h"
+#include "window_geometry.h"
 #include "window_status.h"
 #include "window_test.h"
 
@@ -52,6 +56,43 @@ TEST_F(LabelsWindow, MorphologyNamesEveryFingersLengthInFull) {
   EXPECT_EQ(editor->wait_exit(), 0);
 }
 
+
+TEST_F(LabelsWindow, ASelectedPointsPropertiesEndInsideTheColumn) {
+  const WindowGeometry geometry(rig_, kWidth, kHeight, view::NamedView::back);
+  const auto& state = geometry.workspace().state();
+  // The spawned point the camera sees whose triangle has the most digits (the longest line).
+  std::optional<int> id;
+  int triangle = -1;
+  for (const RigPoint& p : state.rig().points)
+    if (p.triangle && *p.triangle > triangle && geometry.workspace().editor().point_visible(p.id)) id = p.id, triangle = *p.triangle;
+  ASSERT_TRUE(id) << "no visible spawned point";
+  const auto at = geometry.of(state.control_pose().positions[*state.rig().point_index(*id)]);
+  auto editor = start();
+  editor->key("2");
+  editor->key("q");
+  editor->click(at.x, at.y);
+  ShadowPanels shadow(rig_, kWidth, kHeight);
+  const ui::PanelRect& p = shadow.layout().properties;
+  const PixelRegion column{static_cast<int>(p.x), static_cast<int>(p.y), static_cast<int>(p.x + p.width),
+                           static_cast<int>(p.y + p.height)};
+  const ScreenText text;
+  render::Image shown;
+  const std::string label = "point " + std::to_string(*id);
+  ASSERT_TRUE(wait_until([&] { return text.find(shown = shown_window(), label, column).has_value(); })) << "point " << *id << " not selected";
+  if (const char* folder = std::getenv("HANDRIG_UI_SHOTS"); folder && *folder) {
+    std::filesystem::create_directories(folder);
+    render::write_png(shown, std::string(folder) + "/point-properties.png");
+  }
+  const RigPoint& point = state.rig().points[*state.rig().point_index(*id)];
+  char offset[32];
+  std::snprintf(offset, sizeof offset, "offset %.3f", point.offset.value_or(0));
+  EXPECT_TRUE(text.find(shown, "spawned on triangle " + std::to_string(triangle), column)) << "no spawned-on line";
+  EXPECT_TRUE(text.find(shown, offset, column)) << "no whole " << offset;
+  const std::vector<std::string> cut = text_at_right_edge(shown, column);
+  EXPECT_TRUE(cut.empty()) << cut.size() << " pixel rows of Properties reach its edge, first " << cut.front();
+  editor->key("ctrl+q");
+  EXPECT_EQ(editor->wait_exit(), 0);
+}
 
 class PoseLabelsWindow : public testing::TempDirTest {};
 

@@ -18,36 +18,16 @@
 namespace handrig::ui_test {
 namespace {
 
-/// The rows (window pixel rows) of `image` whose text reaches the last `margin` columns of the
-/// panel `p` (where ImGui's clipping cuts text wider than the panel), as "y:x" of the rightmost
-/// text pixel. Text is ink (screen_text.h) with red above 110: white and the warnings' orange and
-/// red, not the blue of a hovered or clicked header, which spans the panel.
-std::vector<std::string> rows_at_the_edge(const render::Image& image, const ui::PanelRect& p, int margin) {
-  std::vector<std::string> cut;
-  const int x1 = static_cast<int>(p.x + p.width);
-  for (int y = static_cast<int>(p.y) + 20; y < static_cast<int>(p.y + p.height) && y < image.height; ++y)
-    for (int x = x1 - 1; x >= x1 - margin; --x) {
-      const auto c = image.at(x, y);
-      if (c[0] + c[1] + c[2] > 330 && c[0] > 110) {
-        cut.push_back(std::to_string(y) + ":" + std::to_string(x));
-        break;
-      }
-    }
-  return cut;
-}
-
 /// Opens `rig` in a `width` x `height` editor; checks every Outliner row as the file header says
 /// (the Skeleton section folded for the wrinkle rows, so that they all show without a scroll).
 void expect_outliner_rows_whole(const std::string& rig, int width, int height, const std::string& log, const std::string& shot) {
   EditorProcess editor(rig, width, height, log);
   ShadowPanels shadow(rig, width, height);
   const ui::PanelRect p = shadow.layout().outliner;
-  // ImGui cuts a window's text at its padding's half (4 px) from the edge; text that fits ends
-  // before the padding (8 px).
-  constexpr int kMargin = 8;
+  const PixelRegion panel{static_cast<int>(p.x), static_cast<int>(p.y), static_cast<int>(p.x + p.width), static_cast<int>(p.y + p.height)};
   render::Image shown;
   wait_until([&] { return (shown = shown_window()).width == width; });
-  const std::vector<std::string> tree_cut = rows_at_the_edge(shown, p, kMargin);
+  const std::vector<std::string> tree_cut = text_at_right_edge(shown, panel);
   EXPECT_TRUE(tree_cut.empty()) << tree_cut.size() << " pixel rows of the Outliner reach its edge, first " << tree_cut.front();
 
   const auto skeleton = shadow.find("Outliner", "Skeleton");
@@ -82,7 +62,7 @@ void expect_outliner_rows_whole(const std::string& rig, int width, int height, c
       if (at) row.x0 = at->first + 7 * static_cast<int>(part.size());
     }
   }
-  const std::vector<std::string> cut = rows_at_the_edge(shown, p, kMargin);
+  const std::vector<std::string> cut = text_at_right_edge(shown, panel);
   EXPECT_TRUE(cut.empty()) << cut.size() << " pixel rows of the Outliner reach its edge, first " << cut.front();
   editor.key("ctrl+q");
   EXPECT_EQ(editor.wait_exit(), 0);
