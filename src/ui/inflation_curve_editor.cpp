@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "editor/wrinkle_commands.h"
+#include "ui/panel_widgets.h"
 #include "ui/panels.h"
 
 namespace handrig::ui {
@@ -46,7 +48,7 @@ void inflation_curve_editor(const editor::EditorState& state, const Wrinkle& w, 
   if (dragging && knot < static_cast<int>(curve.size())) curve[knot] = {scratch.active_value[1], scratch.active_value[2]};
   const PlotRange r = range_of(w.inflation_curve, dof);
 
-  ImGui::TextDisabled("inflation weight over %s.%s (drag the knots)", w.joint.c_str(), dof.name.c_str());
+  hint(("inflation weight over " + w.joint + "." + dof.name + " (drag the knots)").c_str());  // wrapped: it ran past the column
   const ImVec2 size{ImGui::GetContentRegionAvail().x, 110};
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   ImGui::InvisibleButton("inflation curve", size);

@@ -94,6 +94,28 @@ TEST_F(LabelsWindow, ASelectedPointsPropertiesEndInsideTheColumn) {
   EXPECT_EQ(editor->wait_exit(), 0);
 }
 
+TEST_F(LabelsWindow, ASelectedWrinklesInflationCurveSaysWhatToDoInFull) {
+  auto editor = start();
+  ShadowPanels shadow(rig_, kWidth, kHeight);
+  const auto row = item_rect(shadow, "Outliner", outliner_wrinkle_row("pip"));
+  ASSERT_TRUE(row) << "no row of pip in the Outliner";
+  editor->click(static_cast<int>(row->centre_x()), static_cast<int>(row->centre_y()));
+  const ui::PanelRect& p = shadow.layout().properties;
+  const PixelRegion column{static_cast<int>(p.x), static_cast<int>(p.y), static_cast<int>(p.x + p.width),
+                           static_cast<int>(p.y + p.height)};
+  const ScreenText text;
+  render::Image shown;
+  const bool whole = wait_until([&] { return text.find(shown = shown_window(), "(drag the knots)", column).has_value(); });
+  if (const char* folder = std::getenv("HANDRIG_UI_SHOTS"); folder && *folder) {
+    std::filesystem::create_directories(folder);
+    render::write_png(shown, std::string(folder) + "/wrinkle-properties.png");
+  }
+  EXPECT_TRUE(whole) << "the inflation curve's line is not shown in full";
+  EXPECT_TRUE(text.find(shown, "Inflation: the 1", column)) << "the Inflation button is not shown in full";
+  editor->key("ctrl+q");
+  EXPECT_EQ(editor->wait_exit(), 0);
+}
+
 class PoseLabelsWindow : public testing::TempDirTest {};
 
 TEST_F(PoseLabelsWindow, ThePoseSectionShowsEveryLibraryPoseAndBothDigitsInFull) {
