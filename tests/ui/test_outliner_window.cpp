@@ -25,6 +25,8 @@ void expect_outliner_rows_whole(const std::string& rig, int width, int height, c
   ShadowPanels shadow(rig, width, height);
   const ui::PanelRect p = shadow.layout().outliner;
   const PixelRegion panel{static_cast<int>(p.x), static_cast<int>(p.y), static_cast<int>(p.x + p.width), static_cast<int>(p.y + p.height)};
+  // The pointer in the 3D view: left over a row by an earlier test, it would show that row's tooltip.
+  editor.move_to(width / 2, height * 9 / 10);
   render::Image shown;
   wait_until([&] { return (shown = shown_window()).width == width; });
   const std::vector<std::string> tree_cut = text_at_right_edge(shown, panel);
@@ -34,6 +36,7 @@ void expect_outliner_rows_whole(const std::string& rig, int width, int height, c
   ASSERT_TRUE(skeleton) << "no Skeleton header in the Outliner";
   editor.click(static_cast<int>(skeleton->x), static_cast<int>(skeleton->y));
   shadow.click(*skeleton);
+  editor.move_to(width / 2, height * 9 / 10);
   const auto header = shadow.find("Outliner", "Wrinkles"), points = shadow.find("Outliner", "Control points");
   ASSERT_TRUE(header && points) << "no Wrinkles or Control points header";
   const Rig& r = shadow.workspace().state().rig();
