@@ -18,6 +18,7 @@
 #include "dffd/delaunay.h"
 #include "dffd/vertex_index.h"
 #include "rig/natural_neighbor_sets.h"
+#include "rig/skin_by_owner.h"
 #include "rig/spacing_grid.h"
 
 namespace handrig {
@@ -152,8 +153,16 @@ class Repair {
   mutable std::optional<NaturalNeighborSets> sets_;
   mutable std::vector<int> labels_;
   mutable std::vector<std::vector<std::pair<int, double>>> crossing_;
-  mutable std::optional<VertexIndex> index_;
+  mutable std::optional<SkinByOwner> skin_;  ///< the guarded skin, by owner
 };
+
+/// The squared radius of a ball that holds every place the Sibson queries can find inside the cell's
+/// circumsphere `s` (their floating-point filter, TetMesh's CellSphere, decides exactly within its
+/// error bound of the rounded sphere): the bound at twice the radius, added.
+double query_radius2(const CellSphere& s) {
+  const double r = 2 * std::sqrt(s.squared_radius);
+  return s.squared_radius + s.error_slope * std::sqrt(3.0) * r + s.error_offset + 8 * 0x1p-52 * r * r;
+}
 
 /// The cells of `t` as their nodes' labels, sorted, with the cell's index.
 std::vector<std::pair<std::array<int, 4>, int>> labelled_cells(const TetMesh& t, const std::vector<int>& labels) {
@@ -189,34 +198,62 @@ Repair::Scan Repair::scan(bool weigh) const {
   std::unordered_map<int, int> node_of;
   for (int k = 0; k < nodes; ++k) node_of[labels[k]] = k;
 
-  // The vertices to look at: all the first time (or when the cage moved), else those inside the
-  // circumsphere of a cell the edits destroyed or created.
+  // The vertices to look at: the first time (or when the cage moved), those inside the
+  // circumsphere of a cell with a point their owner may not take weight from (elsewhere no node of
+  // their natural neighbours can be one); else those inside the circumsphere of a cell the edits
+  // destroyed or created.
   NaturalNeighborSets sets(nodes_);
   std::vector<char> look(rest_.size(), 0);
   const bool same_cage = sets_ && std::equal(nodes_.begin(), nodes_.begin() + cage_, sets_->tets().points.begin(),
                                              sets_->tets().points.begin() + cage_) && cage_ > 0;
+  if (!skin_) skin_.emplace(rest_, owner_, guarded_, joint_count);
+  const int owners = joint_count + 1;
+  // Per owner (+ 1), whether a cell of these nodes (-1: a point taken out since) has one the
+  // owner's skin may not take weight from. With a tolerance the coordinates of every vertex in a
+  // changed cell's sphere are needed again, whoever its nodes are.
+  const auto barred_by = [&](const std::array<int, 4>& ks, std::vector<char>& barred) {
+    bool any = false;
+    for (int o = 0; o < owners; ++o) {
+      barred[o] = tolerance_ > 0;
+      for (const int k : ks) barred[o] |= k < 0 || !allowed[static_cast<std::size_t>(o) * nodes + k];
+      any |= barred[o] != 0;
+    }
+    return any;
+  };
+  struct Cell {
+    CellSphere sphere;
+    std::array<int, 4> nodes;  ///< in this scan's numbering, -1 for a point no longer there
+  };
+  std::vector<Cell> cells;
   if (!same_cage) {
-    look = guarded_;
     crossing_.assign(rest_.size(), {});
+    const TetMesh& t = sets.tets();
+    for (std::size_t c = 0; c < t.cell_count(); ++c) cells.push_back({t.spheres[c], t.cells[c]});
   } else {
-    if (!index_) index_.emplace(rest_);
     const auto before = labelled_cells(sets_->tets(), labels_), after = labelled_cells(sets.tets(), labels);
-    std::vector<Sphere> changed;
     const auto differ = [&](const auto& a, const auto& b, const TetMesh& t) {
       for (std::size_t i = 0, j = 0; i < a.size(); ++i) {
         while (j < b.size() && b[j].first < a[i].first) ++j;
-        if (j == b.size() || b[j].first != a[i].first) changed.push_back({t.spheres[a[i].second].center, t.spheres[a[i].second].squared_radius});
+        if (j < b.size() && b[j].first == a[i].first) continue;
+        Cell c{t.spheres[a[i].second], {}};
+        for (int q = 0; q < 4; ++q) {
+          const auto k = node_of.find(a[i].first[q]);
+          c.nodes[q] = k == node_of.end() ? -1 : k->second;
+        }
+        cells.push_back(c);
       }
     };
     differ(before, after, sets_->tets());
     differ(after, before, sets.tets());
-    tbb::enumerable_thread_specific<std::vector<int>> found;
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, changed.size(), 16), [&](const tbb::blocked_range<std::size_t>& r) {
-      for (std::size_t i = r.begin(); i < r.end(); ++i) index_->in_ball(changed[i].center, changed[i].squared_radius, found.local());
-    });
-    for (const auto& f : found)
-      for (const int v : f) look[v] = guarded_[v];
   }
+  tbb::enumerable_thread_specific<std::vector<int>> found;
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cells.size(), 16), [&](const tbb::blocked_range<std::size_t>& r) {
+    std::vector<char> barred(owners);
+    for (std::size_t i = r.begin(); i < r.end(); ++i)
+      if (barred_by(cells[i].nodes, barred)) skin_->in_ball(cells[i].sphere.center, query_radius2(cells[i].sphere), barred, found.local());
+  });
+  for (const auto& f : found)
+    for (const int v : f) look[v] = guarded_[v];
   // Of those, the ones with a natural neighbour they may not take weight from, and then their
   // coordinates, for the weight of each link.
   // coordinates, for the weight of each link (with no tolerance, whether a node is a natural
