@@ -18,6 +18,7 @@
 #include "dffd/delaunay.h"
 #include "dffd/vertex_index.h"
 #include "rig/natural_neighbor_sets.h"
+#include "rig/circumsphere_test.h"
 #include "rig/skin_by_owner.h"
 #include "rig/spacing_grid.h"
 
@@ -154,15 +155,11 @@ class Repair {
   mutable std::vector<int> labels_;
   mutable std::vector<std::vector<std::pair<int, double>>> crossing_;
   mutable std::optional<SkinByOwner> skin_;  ///< the guarded skin, by owner
+  mutable std::unordered_map<int, std::vector<char>> barred_;  ///< per label: the owners (+ 1) it is barred to
+  /// Per vertex: for each point barred to its owner, how many cells holding the vertex have it.
+  mutable std::vector<std::vector<std::pair<int, int>>> counts_;
+  mutable std::vector<char> at_point_;  ///< per vertex: found exactly at a point
 };
-
-/// The squared radius of a ball that holds every place the Sibson queries can find inside the cell's
-/// circumsphere `s` (their floating-point filter, TetMesh's CellSphere, decides exactly within its
-/// error bound of the rounded sphere): the bound at twice the radius, added.
-double query_radius2(const CellSphere& s) {
-  const double r = 2 * std::sqrt(s.squared_radius);
-  return s.squared_radius + s.error_slope * std::sqrt(3.0) * r + s.error_offset + 8 * 0x1p-52 * r * r;
-}
 
 /// The cells of `t` as their nodes' labels, sorted, with the cell's index.
 std::vector<std::pair<std::array<int, 4>, int>> labelled_cells(const TetMesh& t, const std::vector<int>& labels) {
@@ -198,70 +195,124 @@ Repair::Scan Repair::scan(bool weigh) const {
   std::unordered_map<int, int> node_of;
   for (int k = 0; k < nodes; ++k) node_of[labels[k]] = k;
 
-  // The vertices to look at: the first time (or when the cage moved), those inside the
-  // circumsphere of a cell with a point their owner may not take weight from (elsewhere no node of
-  // their natural neighbours can be one); else those inside the circumsphere of a cell the edits
-  // destroyed or created.
+  // Each guarded vertex's crossing links are the points barred to its owner of the cells whose
+  // circumspheres hold it. Kept as counts per vertex and point, from the skin found inside each
+  // cell's sphere (the inverse of a natural-neighbour query): all cells the first time (or when the
+  // cage moved), else only those the edits destroyed (-1) or created (+1). A vertex whose counts
+  // changed is looked at again.
   NaturalNeighborSets sets(nodes_);
-  std::vector<char> look(rest_.size(), 0);
   const bool same_cage = sets_ && std::equal(nodes_.begin(), nodes_.begin() + cage_, sets_->tets().points.begin(),
                                              sets_->tets().points.begin() + cage_) && cage_ > 0;
   if (!skin_) skin_.emplace(rest_, owner_, guarded_, joint_count);
   const int owners = joint_count + 1;
-  // Per owner (+ 1), whether a cell of these nodes (-1: a point taken out since) has one the
-  // owner's skin may not take weight from. With a tolerance the coordinates of every vertex in a
-  // changed cell's sphere are needed again, whoever its nodes are.
-  const auto barred_by = [&](const std::array<int, 4>& ks, std::vector<char>& barred) {
-    bool any = false;
-    for (int o = 0; o < owners; ++o) {
-      barred[o] = tolerance_ > 0;
-      for (const int k : ks) barred[o] |= k < 0 || !allowed[static_cast<std::size_t>(o) * nodes + k];
-      any |= barred[o] != 0;
+  if (!same_cage) {
+    barred_.clear();
+    counts_.assign(rest_.size(), {});
+    crossing_.assign(rest_.size(), {});
+    at_point_.assign(rest_.size(), 0);
+  }
+  // Per point label, the owners (+ 1) barred from it; a point taken out keeps its entry for the
+  // cells that held it.
+  for (int k = 0; k < nodes; ++k)
+    if (!barred_.count(labels[k])) {
+      std::vector<char> b(owners);
+      for (int o = 0; o < owners; ++o) b[o] = !allowed[static_cast<std::size_t>(o) * nodes + k];
+      barred_.emplace(labels[k], std::move(b));
     }
-    return any;
-  };
   struct Cell {
-    CellSphere sphere;
-    std::array<int, 4> nodes;  ///< in this scan's numbering, -1 for a point no longer there
+    const TetMesh* t;
+    int index;
+    std::array<int, 4> labels;  ///< of t.cells[index]'s points, in that order
+    int sign;
   };
   std::vector<Cell> cells;
+  const auto cell_of = [](const TetMesh& t, const std::vector<int>& label_of, int c, int sign) {
+    Cell out{&t, c, {}, sign};
+    for (int q = 0; q < 4; ++q) out.labels[q] = label_of[t.cells[c][q]];
+    return out;
+  };
   if (!same_cage) {
-    crossing_.assign(rest_.size(), {});
-    const TetMesh& t = sets.tets();
-    for (std::size_t c = 0; c < t.cell_count(); ++c) cells.push_back({t.spheres[c], t.cells[c]});
+    for (std::size_t c = 0; c < sets.tets().cell_count(); ++c) cells.push_back(cell_of(sets.tets(), labels, static_cast<int>(c), 1));
   } else {
     const auto before = labelled_cells(sets_->tets(), labels_), after = labelled_cells(sets.tets(), labels);
-    const auto differ = [&](const auto& a, const auto& b, const TetMesh& t) {
+    const auto differ = [&](const auto& a, const auto& b, const TetMesh& t, const std::vector<int>& label_of, int sign) {
       for (std::size_t i = 0, j = 0; i < a.size(); ++i) {
         while (j < b.size() && b[j].first < a[i].first) ++j;
-        if (j < b.size() && b[j].first == a[i].first) continue;
-        Cell c{t.spheres[a[i].second], {}};
-        for (int q = 0; q < 4; ++q) {
-          const auto k = node_of.find(a[i].first[q]);
-          c.nodes[q] = k == node_of.end() ? -1 : k->second;
-        }
-        cells.push_back(c);
+        if (j == b.size() || b[j].first != a[i].first) cells.push_back(cell_of(t, label_of, a[i].second, sign));
       }
     };
-    differ(before, after, sets_->tets());
-    differ(after, before, sets.tets());
+    differ(before, after, sets_->tets(), labels_, -1);
+    differ(after, before, sets.tets(), labels, 1);
   }
-  tbb::enumerable_thread_specific<std::vector<int>> found;
+  struct Change {
+    int vertex, label, sign;
+  };
+  tbb::enumerable_thread_specific<std::vector<Change>> changes;
+  tbb::enumerable_thread_specific<std::vector<int>> at_point, in_changed;
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cells.size(), 16), [&](const tbb::blocked_range<std::size_t>& r) {
     std::vector<char> barred(owners);
-    for (std::size_t i = r.begin(); i < r.end(); ++i)
-      if (barred_by(cells[i].nodes, barred)) skin_->in_ball(cells[i].sphere.center, query_radius2(cells[i].sphere), barred, found.local());
+    std::vector<int> found;
+    for (std::size_t i = r.begin(); i < r.end(); ++i) {
+      const Cell& c = cells[i];
+      const std::array<const std::vector<char>*, 4> bars{&barred_.at(c.labels[0]), &barred_.at(c.labels[1]), &barred_.at(c.labels[2]),
+                                                         &barred_.at(c.labels[3])};
+      bool any = false;
+      for (int o = 0; o < owners; ++o) {
+        barred[o] = (*bars[0])[o] | (*bars[1])[o] | (*bars[2])[o] | (*bars[3])[o];
+        any |= barred[o] != 0;
+      }
+      const CellSphere& sphere = c.t->spheres[c.index];
+      const double radius2 = circumsphere_query_radius2(sphere);
+      // With a tolerance the coordinates matter, and those of every vertex in a changed cell's
+      // sphere change, whoever the cell's points are.
+      if (tolerance_ > 0 && same_cage) skin_->in_ball(sphere.center, radius2, std::vector<char>(owners, 1), in_changed.local());
+      if (!any) continue;
+      found.clear();
+      skin_->in_ball(sphere.center, radius2, barred, found);
+      for (const int v : found) {
+        const glm::dvec3& x = rest_[v];
+        bool at = false;
+        for (const int q : c.t->cells[c.index]) at |= c.t->points[q] == x;
+        if (at) {
+          at_point.local().push_back(v);
+          continue;
+        }
+        if (!inside_circumsphere(*c.t, c.index, x)) continue;
+        for (int q = 0; q < 4; ++q)
+          if ((*bars[q])[owner_[v] + 1]) changes.local().push_back({v, c.labels[q], c.sign});
+      }
+    }
   });
-  for (const auto& f : found)
-    for (const int v : f) look[v] = guarded_[v];
-  // Of those, the ones with a natural neighbour they may not take weight from, and then their
-  // coordinates, for the weight of each link.
-  // coordinates, for the weight of each link (with no tolerance, whether a node is a natural
-  // neighbour is all the pass needs: the coordinates wait for weigh()).
+  std::vector<char> look(rest_.size(), 0);
+  for (const auto& list : changes)
+    for (const Change& e : list) {
+      auto& row = counts_[e.vertex];
+      const auto it = std::find_if(row.begin(), row.end(), [&](const auto& c) { return c.first == e.label; });
+      if (it == row.end()) row.push_back({e.label, e.sign});
+      else if ((it->second += e.sign) == 0) row.erase(it);
+      look[e.vertex] = 1;
+    }
+  for (const auto& list : in_changed)
+    for (const int v : list) look[v] = 1;
+  for (const auto& list : at_point)
+    for (const int v : list) at_point_[v] = 1;
+  // Of those, the ones with a point they may not take weight from, and then their coordinates, for
+  // the weight of each link (with no tolerance, whether a point is a natural neighbour is all the
+  // pass needs: the coordinates wait for weigh()). A vertex exactly at a point (in no sphere
+  // strictly) has that point alone for its natural neighbour: the queries decide it.
   std::vector<char> suspect(rest_.size(), 0);
-  sets.for_each(rest_, look, [&](int v, std::span<const int> around) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rest_.size(), 8192), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t v = r.begin(); v < r.end(); ++v) {
+      if (!look[v] || at_point_[v]) continue;
+      crossing_[v].clear();
+      for (const auto& [label, count] : counts_[v]) crossing_[v].push_back({label, kUnweighed});
+      suspect[v] = !crossing_[v].empty();
+    }
+  });
+  sets.for_each(rest_, at_point_, [&](int v, std::span<const int> around) {
     const char* ok = &allowed[static_cast<std::size_t>(owner_[v] + 1) * nodes];
     crossing_[v].clear();
+    suspect[v] = 0;
     for (const int k : around)
       if (!ok[k]) suspect[v] = 1, crossing_[v].push_back({labels[k], kUnweighed});
   });
