@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numbers>
 #include <unordered_set>
 
@@ -82,6 +83,11 @@ class Builder {
   double local_spacing_of(int j) const { return coarse(j) ? std::min(spacing_, options_.radius_spacing * radii_[j]) : spacing_; }
   double local_offset_of(int j) const { return coarse(j) ? std::min(offset_, options_.radius_offset * radii_[j]) : offset_; }
   double bone_length(int j) const { return glm::distance(bones_.tips[j], skeleton_.joint(j).center); }
+  /// The skin's inside test, built once for the gap layers and the inflation points.
+  const MeshInsideTest& inside() {
+    if (!inside_) inside_ = std::make_unique<MeshInsideTest>(mesh_);
+    return *inside_;
+  }
 
   void add_inflation_points(std::vector<Wrinkle>& wrinkles);
   int add_point(RigPoint p);
@@ -108,6 +114,7 @@ class Builder {
   std::vector<RigPoint> points_;
   std::unordered_set<int> bound_vertices_;
   std::vector<bool> no_spawn_;
+  std::unique_ptr<MeshInsideTest> inside_;
 };
 
 int Builder::add_point(RigPoint p) {
@@ -212,7 +219,7 @@ void Builder::add_gap_layers(std::vector<Wrinkle>& wrinkles) {
   if (options_.gap_layer_reach <= 0) return;
   const GapLayerOptions layer{options_.gap_layer_fraction, options_.gap_layer_spacing, options_.gap_layer_reach * length_,
                               options_.gap_layer_min_gap * length_, options_.gap_layer_facing};
-  for (const GapLayerPoint& g : digit_gap_layers(mesh_, normals_, bones_, digit_, gaps_, layer)) {
+  for (const GapLayerPoint& g : digit_gap_layers(mesh_, normals_, bones_, digit_, gaps_, layer, &inside())) {
     const std::string& name = skeleton_.joint(g.joint).name;
     const auto w = std::find_if(wrinkles.begin(), wrinkles.end(), [&](const Wrinkle& w) { return w.joint == name; });
     if (w == wrinkles.end()) continue;
@@ -237,7 +244,7 @@ void Builder::add_tip_caps(std::vector<Wrinkle>& wrinkles) {
 /// An inflation point over the flexor side of each finger and thumb segment, 0.4 along its bone.
 void Builder::add_inflation_points(std::vector<Wrinkle>& wrinkles) {
   const int wrist = joint("wrist");
-  const MeshInsideTest inside(mesh_);
+  const MeshInsideTest& inside = this->inside();
   for (Wrinkle& w : wrinkles) {
     const int j = joint(w.joint);
     if (w.name.ends_with("_cmc") || j == wrist || w.name == "thumb_cmc") continue;

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <numeric>
+#include <optional>
 #include <unordered_map>
 
 #include <tbb/parallel_for.h>
@@ -43,7 +44,7 @@ std::vector<int> vertex_digits(const Skeleton& skeleton, const BoneLayout& bones
 
 std::vector<GapLayerPoint> digit_gap_layers(const Mesh& mesh, std::span<const glm::dvec3> normals, const BoneLayout& bones,
                                             const std::vector<int>& digit, const DigitGaps& gaps,
-                                            const GapLayerOptions& options) {
+                                            const GapLayerOptions& options, const MeshInsideTest* inside_test) {
   const auto& x = mesh.positions;
   // Skin that faces its gap across air; where the nearest other digit lies along the skin (the webs)
   // there is no gap to fill.
@@ -71,7 +72,8 @@ std::vector<GapLayerPoint> digit_gap_layers(const Mesh& mesh, std::span<const gl
   for (std::size_t v = 0; v < x.size(); ++v)
     if (digit[v] >= 0) skin.push_back(static_cast<int>(v)), skin_positions.push_back(x[v]);
   const VertexIndex index(skin_positions);
-  const MeshInsideTest inside(mesh);
+  std::optional<MeshInsideTest> own;
+  const MeshInsideTest& inside = inside_test ? *inside_test : own.emplace(mesh);
   std::unordered_map<int, SpacingGrid> taken;  // per digit
   const double cell = options.spacing * options.reach;
   std::vector<GapLayerPoint> out;

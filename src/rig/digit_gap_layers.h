@@ -12,6 +12,8 @@
 
 namespace handrig {
 
+class MeshInsideTest;
+
 /// Per mesh vertex, the digit of its skin: for vertices of bones two or more joints below the root
 /// (phalanges), the joint one below the root that their bone hangs from; the palm (the bones of the
 /// root's children but the thumb's metacarpal, `thumb_metacarpal`, which goes with its thumb) is
@@ -46,9 +48,10 @@ struct GapLayerPoint {
 /// The layers of all digits over `mesh` (closed, rest pose) with vertex normals `normals`: points
 /// out along the normal of digit skin narrower than `reach` from another digit and facing it, a `fraction` of its
 /// gap out, spread by Poisson-disk sampling of the vertices and triangle centres, narrowest first;
-/// none inside the skin or nearer another digit's skin than its own. Deterministic.
+/// none inside the skin or nearer another digit's skin than its own. Deterministic. `inside`: the
+/// mesh's inside test when the caller has one (null: built here).
 std::vector<GapLayerPoint> digit_gap_layers(const Mesh& mesh, std::span<const glm::dvec3> normals, const BoneLayout& bones,
                                             const std::vector<int>& digit, const DigitGaps& gaps,
-                                            const GapLayerOptions& options);
+                                            const GapLayerOptions& options, const MeshInsideTest* inside = nullptr);
 
 }  // namespace handrig
