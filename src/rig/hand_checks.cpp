@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <map>
 #include <set>
+#include <cstdint>
+#include <vector>
+
+#include <tbb/parallel_sort.h>
 
 #include "mesh/hand_generator.h"
 #include "mesh/mesh_queries.h"
@@ -76,11 +80,21 @@ HandFindings check_hand_skin(const Mesh& mesh, const Skeleton& skeleton) {
     out.notes.push_back("mesh: " + std::to_string(weld.copies()) + " seam copies welded onto " + std::to_string(weld.first.size()) +
                         " places (exactly equal positions); each moves with its place");
   const Mesh welded = welded_mesh(mesh, weld);
-  std::map<std::pair<int, int>, int> edges;
+  // Each triangle side as (lower, higher) vertex in one 64-bit key; sorted, a boundary edge is a
+  // key that occurs once.
+  std::vector<std::uint64_t> edges;
+  edges.reserve(3 * welded.triangles.size());
   for (const auto& t : welded.triangles)
-    for (int k = 0; k < 3; ++k) ++edges[std::minmax(t[k], t[(k + 1) % 3])];
+    for (int k = 0; k < 3; ++k) {
+      const auto [a, b] = std::minmax(t[k], t[(k + 1) % 3]);
+      edges.push_back(static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32 | static_cast<std::uint32_t>(b));
+    }
+  tbb::parallel_sort(edges.begin(), edges.end());
   std::size_t boundary = 0;
-  for (const auto& [edge, count] : edges) boundary += count == 1;
+  for (std::size_t i = 0, j = 0; i < edges.size(); i = j) {
+    for (j = i; j < edges.size() && edges[j] == edges[i]; ++j) {}
+    boundary += j - i == 1;
+  }
   if (boundary) {
     out.notes.push_back("mesh: open, " + std::to_string(boundary) + " boundary edges (a wrist without a cap?): rigged as it is; joints are not tested against the skin");
     return out;
