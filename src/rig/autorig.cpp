@@ -319,6 +319,7 @@ AutorigResult Builder::build(const std::string& mesh_path) {
   add_tip_caps(wrinkles);
   progress(0.4, "inflation points");
   add_inflation_points(wrinkles);  // before the spawned points, which keep clear of their skin
+  inside_.reset();  // its tree over every triangle is not needed past here: not held through the repair
   progress(0.45, "spawned points");
   spawn_over({-1});  // the forearm stump: in no wrinkle, it anchors the skin below the wrist
   for (Wrinkle& w : wrinkles) {
