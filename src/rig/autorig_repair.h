@@ -5,9 +5,11 @@
 // under a moving segment — gets a point of its own segment on the way to that point, which cuts the
 // link; the search repeats. An added point that would itself link skin that does not move with it
 // (a neighbouring digit's web) is taken back and tried nearer its vertex. The pass freezes nothing:
-// it reads the natural neighbours off the points' triangulation (natural_neighbor_sets.h), looks
-// again after each edit only at the skin inside the circumspheres of the cells the edit changed,
-// and computes Sibson coordinates only for the linked vertices, to weigh the links it reports.
+// a vertex's crossing links are the barred points of the cells of the points' triangulation whose
+// circumspheres hold it, counted from the skin found inside each cell's sphere (skin_by_owner.h,
+// circumsphere_test.h), over every cell once and then only over the cells each edit destroyed or
+// created; Sibson coordinates (natural_neighbor_sets.h) only for the linked vertices, to weigh the
+// links it reports. No per-vertex query, so its cost follows the skin near crossing cells.
 #include <span>
 #include <string>
 #include <vector>
