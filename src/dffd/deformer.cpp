@@ -35,22 +35,34 @@ std::vector<glm::dvec3> rest_positions(std::span<const ControlPoint> controls) {
   return p;
 }
 
-/// Throws InputError for a control set the deformer cannot freeze; returns, per mesh vertex, the
-/// constraint point bound to it or -1.
-std::vector<int> check_controls(std::span<const ControlPoint> controls, std::size_t vertex_count) {
+/// Throws InputError for a control set the deformer cannot freeze, in O(controls log controls)
+/// whatever the mesh's size (a local edit checks its new control set with it).
+void check_control_list(std::span<const ControlPoint> controls, std::size_t vertex_count) {
   check_control_set(controls, vertex_count, "DFFD");
   if (controls.size() < 4)
     throw InputError("DFFD needs at least 4 control points, got " + std::to_string(controls.size()));
   check_triangulable(rest_positions(controls), node_labels(0, controls.size()));
+  // Two points on one vertex: the first control point (in order) whose vertex an earlier one took.
+  std::vector<std::pair<int, int>> bound;  // vertex, control
+  for (std::size_t k = 0; k < controls.size(); ++k)
+    if (controls[k].vertex) bound.emplace_back(*controls[k].vertex, static_cast<int>(k));
+  std::sort(bound.begin(), bound.end());
+  std::optional<std::pair<int, int>> clash;  // (earlier, later), the later one smallest
+  for (std::size_t i = 1; i < bound.size(); ++i)
+    if (bound[i].first == bound[i - 1].first && bound[i - 1].first != (i > 1 ? bound[i - 2].first : -1) &&
+        (!clash || bound[i].second < clash->second))
+      clash = std::pair{bound[i - 1].second, bound[i].second};
+  if (clash)
+    throw InputError("control points " + std::to_string(clash->first) + " and " + std::to_string(clash->second) +
+                     " are both bound to vertex " + std::to_string(*controls[clash->second].vertex));
+}
+
+/// check_control_list, then, per mesh vertex, the constraint point bound to it or -1.
+std::vector<int> check_controls(std::span<const ControlPoint> controls, std::size_t vertex_count) {
+  check_control_list(controls, vertex_count);
   std::vector<int> owners(vertex_count, -1);
   for (std::size_t k = 0; k < controls.size(); ++k)
-    if (controls[k].vertex) {
-      int& owner = owners[*controls[k].vertex];
-      if (owner >= 0)
-        throw InputError("control points " + std::to_string(owner) + " and " + std::to_string(k) +
-                         " are both bound to vertex " + std::to_string(*controls[k].vertex));
-      owner = static_cast<int>(k);
-    }
+    if (controls[k].vertex) owners[*controls[k].vertex] = static_cast<int>(k);
   return owners;
 }
 
@@ -391,7 +403,7 @@ std::vector<Influence> Deformer::region_of_influence(int k) const {
 
 EditStats Deformer::apply_edit(std::vector<ControlPoint> next, const std::function<Change(Delaunay&)>& edit,
                                std::vector<int> extra_vertices, int removed_node) {
-  std::vector<int> owners = check_controls(next, vertex_count());
+  check_control_list(next, vertex_count());
   EditStats stats;
   if (!moves_cage(next)) {
     Change change;  // the edit throws (changing nothing) if the point collides
@@ -412,10 +424,15 @@ EditStats Deformer::apply_edit(std::vector<ControlPoint> next, const std::functi
       for (const auto& [slot, index] : slots) vertices.push_back(impl_->order->vertex[slot]);
       std::sort(vertices.begin(), vertices.end());
       stats.previous = saved_rows(vertices);  // before forget_node renumbers them
-      if (removed_node >= 0)
-        for (FrozenBlock& b : impl_->blocks) b.forget_node(removed_node);
+      if (removed_node >= 0)  // every row's node ids above it shift: on all cores
+        impl_->run([&] {
+          tbb::parallel_for(std::size_t(0), impl_->blocks.size(), [&](std::size_t b) { impl_->blocks[b].forget_node(removed_node); });
+        });
+      for (const ControlPoint& c : controls_)  // the bound vertices only, not a vertex-sized array
+        if (c.vertex) impl_->constraint_of_vertex[*c.vertex] = -1;
+      for (std::size_t k = 0; k < next.size(); ++k)
+        if (next[k].vertex) impl_->constraint_of_vertex[*next[k].vertex] = static_cast<int>(k);
       controls_ = std::move(next);
-      impl_->constraint_of_vertex = std::move(owners);
       impl_->set_context(controls_, cage_count_, options_);
       impl_->refreeze_slots(slots, cage_count_, nullptr, nullptr);
       stats.recomputed = vertices.size();
@@ -508,16 +525,27 @@ bool Deformer::moves_cage(std::span<const ControlPoint> controls) const {
 SavedRows Deformer::saved_rows(std::span<const int> vertices) const {
   SavedRows saved;
   saved.vertices.assign(vertices.begin(), vertices.end());
-  for (std::size_t k = 0; k < vertices.size(); ++k) {
+  const std::size_t n = vertices.size();
+  // Read block by block (in slot order), written in vertex order.
+  std::vector<std::pair<int, int>> by_slot(n);  // slot, index in vertices
+  for (std::size_t k = 0; k < n; ++k) {
     const int v = vertices[k];
     if (v < 0 || static_cast<std::size_t>(v) >= vertex_count() || (k > 0 && v <= vertices[k - 1]))
       throw std::invalid_argument("Deformer::saved_rows: vertices must be sorted, unique and < " + std::to_string(vertex_count()));
-    const int slot = impl_->order->slot[v];
+    by_slot[k] = {impl_->order->slot[v], static_cast<int>(k)};
+  }
+  std::sort(by_slot.begin(), by_slot.end());
+  saved.bindings.resize(n);
+  saved.ends.resize(n);
+  for (const auto& [slot, k] : by_slot) saved.ends[k] = impl_->blocks[slot / kBlockSize].row_size(slot % kBlockSize);
+  for (std::size_t k = 1; k < n; ++k) saved.ends[k] += saved.ends[k - 1];
+  saved.entries.resize(n ? saved.ends[n - 1] : 0);
+  for (const auto& [slot, k] : by_slot) {
     const FrozenBlock& b = impl_->blocks[slot / kBlockSize];
     const int local = slot % kBlockSize;
-    saved.bindings.push_back(b.binding(local));
-    for (std::size_t i = 0; i < b.row_size(local); ++i) saved.entries.push_back(b.entry(local, i));
-    saved.ends.push_back(saved.entries.size());
+    saved.bindings[k] = b.binding(local);
+    const std::size_t size = b.row_size(local), begin = saved.ends[k] - size;
+    for (std::size_t i = 0; i < size; ++i) saved.entries[begin + i] = b.entry(local, i);
   }
   return saved;
 }

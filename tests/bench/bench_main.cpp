@@ -21,15 +21,17 @@ void register_all() {
   using benchmark::RegisterBenchmark;
   const auto ms = benchmark::kMillisecond;
   // Wall-clock time throughout: the Deformer runs its work in a TBB arena, even with one thread.
+  // The deforms' and the hand's freezes' CPU column is the process's, all threads (on a shared
+  // machine the wall time includes waiting for a core).
   RegisterBenchmark("freeze_cgal", freeze_cgal)->Unit(ms)->UseRealTime()->Iterations(1);
   RegisterBenchmark("freeze_handrig", [](benchmark::State& s) { freeze_handrig(s, 1); })->Unit(ms)->UseRealTime();
   RegisterBenchmark("sibson_handrig", sibson_handrig)->Unit(ms)->UseRealTime();
   RegisterBenchmark("freeze_handrig_threads", [](benchmark::State& s) { freeze_handrig(s, 0); })
       ->Unit(ms)
       ->UseRealTime();
-  RegisterBenchmark("deform_lbs", deform_lbs)->Unit(ms)->UseRealTime();
-  RegisterBenchmark("deform_d1", [](benchmark::State& s) { deform_dffd(s, 1); })->Unit(ms)->UseRealTime();
-  RegisterBenchmark("deform_d3", [](benchmark::State& s) { deform_dffd(s, 3); })->Unit(ms)->UseRealTime();
+  RegisterBenchmark("deform_lbs", deform_lbs)->Unit(ms)->UseRealTime()->MeasureProcessCPUTime();
+  RegisterBenchmark("deform_d1", [](benchmark::State& s) { deform_dffd(s, 1); })->Unit(ms)->UseRealTime()->MeasureProcessCPUTime();
+  RegisterBenchmark("deform_d3", [](benchmark::State& s) { deform_dffd(s, 3); })->Unit(ms)->UseRealTime()->MeasureProcessCPUTime();
   RegisterBenchmark("freeze_full", [](benchmark::State& s) { freeze_handrig(s, 0); })->Unit(ms)->UseRealTime();
   RegisterBenchmark("refreeze_local", refreeze_local)->Unit(ms)->UseRealTime();
 }
@@ -41,14 +43,15 @@ void register_hand(int r) {
   const std::string p = "hand" + std::to_string(r) + "/";
   // One freeze at the large sizes: seconds each.
   auto* freeze = RegisterBenchmark((p + "freeze").c_str(), [r](benchmark::State& s) { hand_freeze(s, r); });
-  freeze->Unit(ms)->UseRealTime();
+  freeze->Unit(ms)->UseRealTime()->MeasureProcessCPUTime();
   if (r >= 2) freeze->Iterations(1);
-  RegisterBenchmark((p + "deform_lbs").c_str(), [r](benchmark::State& s) { hand_deform_lbs(s, r); })->Unit(ms)->UseRealTime();
-  RegisterBenchmark((p + "deform_d1").c_str(), [r](benchmark::State& s) { hand_deform_dffd(s, r, 1); })->Unit(ms)->UseRealTime();
-  RegisterBenchmark((p + "deform_d3").c_str(), [r](benchmark::State& s) { hand_deform_dffd(s, r, 3); })->Unit(ms)->UseRealTime();
+  RegisterBenchmark((p + "deform_lbs").c_str(), [r](benchmark::State& s) { hand_deform_lbs(s, r); })->Unit(ms)->UseRealTime()->MeasureProcessCPUTime();
+  RegisterBenchmark((p + "deform_d1").c_str(), [r](benchmark::State& s) { hand_deform_dffd(s, r, 1); })->Unit(ms)->UseRealTime()->MeasureProcessCPUTime();
+  RegisterBenchmark((p + "deform_d3").c_str(), [r](benchmark::State& s) { hand_deform_dffd(s, r, 3); })->Unit(ms)->UseRealTime()->MeasureProcessCPUTime();
   RegisterBenchmark((p + "refreeze_local").c_str(), [r](benchmark::State& s) { hand_refreeze_local(s, r); })
       ->Unit(ms)
-      ->UseRealTime();
+      ->UseRealTime()
+      ->MeasureProcessCPUTime();
   RegisterBenchmark((p + "normals_full").c_str(), [r](benchmark::State& s) { hand_normals(s, r, false); })
       ->Unit(ms)
       ->UseRealTime();
