@@ -69,6 +69,14 @@ TEST(Degenerate, ConstraintVertices) {
   bad.push_back({kVertices[3], PointKind::Constraint, 1.0, 3});
   bad.push_back({kVertices[3] + glm::dvec3{1e-3, 0, 0}, PointKind::Constraint, 1.0, 3});
   EXPECT_THAT(error_of(kVertices, bad), HasSubstr("are both bound to vertex 3"));
+  // Several clashes: the first point (in order) whose vertex an earlier one took, with that one.
+  bad = kGood;
+  bad.push_back({kVertices[5], PointKind::Constraint, 1.0, 5});   // 27
+  bad.push_back({kVertices[3], PointKind::Constraint, 1.0, 3});   // 28
+  bad.push_back({kVertices[5] + glm::dvec3{1e-3, 0, 0}, PointKind::Constraint, 1.0, 5});  // 29
+  bad.push_back({kVertices[3] + glm::dvec3{1e-3, 0, 0}, PointKind::Constraint, 1.0, 3});  // 30
+  bad.push_back({kVertices[3] + glm::dvec3{0, 1e-3, 0}, PointKind::Constraint, 1.0, 3});  // 31
+  EXPECT_THAT(error_of(kVertices, bad), HasSubstr("control points 27 and 29 are both bound to vertex 5"));
   bad = kGood;
   bad.push_back({kVertices[3], PointKind::Constraint, 1.0, 50});
   EXPECT_THAT(error_of(kVertices, bad), HasSubstr("vertex 50 is out of range"));

@@ -120,6 +120,37 @@ TEST(RefreezeEdits, AFailedEditChangesNothing) {
   expect_same_rows(d, Deformer(vertices, testing::as_controls(lattice)), -1);
 }
 
+// Local edits keep the constraint table at the bound vertices only: inserting a constraint point
+// on a taken vertex fails naming both and changes nothing; removing one shifts the others' indices,
+// and the rows then match a full freeze of the same points.
+TEST(RefreezeEdits, ConstraintPointsThroughLocalEdits) {
+  const auto vertices = testing::uniform_points(800, 51);
+  auto lattice = testing::jittered_grid(64, 0.2, 52);
+  for (auto& x : lattice) x = x * 1.2 - glm::dvec3{0.1, 0.1, 0.1};
+  std::vector<ControlPoint> controls = testing::as_controls(lattice);
+  for (const int v : {10, 20, 30}) controls.push_back({vertices[v], PointKind::Constraint, 1.0, v});
+  Deformer d(vertices, controls);
+  try {
+    d.insert_control_point({vertices[20] + glm::dvec3{1e-3, 0, 0}, PointKind::Constraint, 1.0, 20});
+    ADD_FAILURE() << "a second point on vertex 20 was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("control points 65 and 67 are both bound to vertex 20"), std::string::npos) << e.what();
+  }
+  expect_same_rows(d, Deformer(vertices, controls), -1);
+  ASSERT_FALSE(d.remove_control_point(64).full);  // the one on vertex 10: 65 and 66 become 64 and 65
+  controls.erase(controls.begin() + 64);
+  ASSERT_FALSE(d.insert_control_point({vertices[10], PointKind::Constraint, 1.0, 10}).full);
+  controls.push_back({vertices[10], PointKind::Constraint, 1.0, 10});
+  ASSERT_FALSE(d.remove_control_point(65).full);  // the one on vertex 30
+  controls.erase(controls.begin() + 65);
+  expect_same_rows(d, Deformer(vertices, controls), -1);
+  for (const int v : {10, 20}) EXPECT_EQ(d.binding(v), VertexBinding::Constraint) << v;
+  EXPECT_EQ(d.binding(30), VertexBinding::Free);
+  const auto row = d.row(10);
+  ASSERT_EQ(row.size(), 1u);
+  EXPECT_EQ(row[0].id, d.node_of_control(65));
+}
+
 TEST(RefreezeEdits, ChangingAWeightKeepsTheFastPathExact) {
   const auto vertices = testing::uniform_points(1000, 41);
   auto lattice = testing::jittered_grid(64, 0.2, 42);
