@@ -149,14 +149,6 @@ std::optional<ImVec2> item_centre(ShadowPanels& shadow, const char* window, ImGu
   return ImVec2{r->centre_x(), r->centre_y()};
 }
 
-/// HANDRIG_UI_KEEP_CONFIG (editor_process.cpp) names one settings folder for the editors the
-/// test starts, for as long as this lives.
-class KeptConfig {
- public:
-  explicit KeptConfig(const std::string& folder) { ::setenv("HANDRIG_UI_KEEP_CONFIG", folder.c_str(), 1); }
-  ~KeptConfig() { ::unsetenv("HANDRIG_UI_KEEP_CONFIG"); }
-};
-
 TEST_F(NavigationWindow, TheViewTheDisplayAndTheRecentRigsAreKeptForTheNextRun) {
   const KeptConfig config(path("config"));
   const std::string settings = path("config") + "/handrig/settings.txt";
@@ -170,8 +162,7 @@ TEST_F(NavigationWindow, TheViewTheDisplayAndTheRecentRigsAreKeptForTheNextRun) 
     editor->key("ctrl+q");
     ASSERT_EQ(editor->wait_exit(), 0);
   }
-  for (const auto& entry : std::filesystem::directory_iterator(dir_))  // the next editor numbers its shots from 1 again
-    if (entry.path().filename().string().starts_with("finger-shot-")) std::filesystem::remove(entry.path());
+  forget_shots();
   {
     auto editor = start();
     const render::Image reopened = shot(*editor, "kept-after-restart");

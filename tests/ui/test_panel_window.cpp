@@ -1,8 +1,10 @@
 // The rest of fixes 5 and 11 of issue 19 in the real window: a side panel's edge drags the
-// column wider; Shift+5 switches to an orthographic view and back.
+// column wider, and the next run opens with it as wide; Shift+5 switches to an orthographic view
+// and back.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 
 #include "render/image.h"
 #include "ui/panel_layout.h"
@@ -30,6 +32,28 @@ TEST_F(PanelWindow, DraggingTheOutlinersEdgeWidensTheLeftColumn) {
   EXPECT_GT(difference(before.at(edge + 40, y), panel), 20) << "the 3D view was there before";
   EXPECT_LT(difference(after.at(edge + 40, y), panel), 8) << "the panel did not widen";
   EXPECT_LT(difference(after.at(edge + 40, 150), after.at(edge / 2, 150)), 8) << "the Tools panel above did not follow";
+  editor->key("ctrl+q");
+  EXPECT_EQ(editor->wait_exit(), 0);
+}
+
+TEST_F(PanelWindow, AWidenedColumnIsKeptForTheNextRun) {
+  const KeptConfig config(path("config"));
+  const ui::PanelLayout layout = ui::layout_panels(kWidth, kHeight, 0, 1);
+  const int edge = static_cast<int>(layout.outliner.width), y = kHeight * 5 / 8;
+  {
+    auto editor = start();
+    editor->drag(edge - 1, y, edge + 79, y);
+    editor->screenshot();  // a frame after the drag, so that the sizes are in the workspace
+    editor->key("ctrl+q");
+    ASSERT_EQ(editor->wait_exit(), 0);
+  }
+  forget_shots();
+  auto editor = start();
+  const std::string shot = editor->screenshot();
+  keep_shot(shot, "outliner-widened-after-restart");
+  const render::Image reopened = render::read_png(shot);
+  EXPECT_LT(difference(reopened.at(edge + 40, y), reopened.at(edge / 2, y)), 8) << "the widened column was not kept";
+  EXPECT_GT(difference(reopened.at(edge + 120, y), reopened.at(edge / 2, y)), 20) << "the column took more than it was widened by";
   editor->key("ctrl+q");
   EXPECT_EQ(editor->wait_exit(), 0);
 }

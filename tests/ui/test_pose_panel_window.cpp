@@ -212,7 +212,9 @@ TEST_F(PoseSlidersWindow, ADigitsSliderTurnsItsDofAndItsResetPutsOnlyThatDigitAt
   ASSERT_TRUE(posed.pose);
   for (const auto& [joint, dofs] : *posed.pose)
     for (const auto& [dof, degrees] : dofs)
-      if (joint.starts_with("index")) EXPECT_EQ(degrees, 0) << joint << "." << dof << " not reset";
+      if (joint.starts_with("index")) {
+        EXPECT_EQ(degrees, 0) << joint << "." << dof << " not reset";
+      }
   ASSERT_TRUE(posed.pose->count("middle_mcp")) << "another digit was reset";
   EXPECT_EQ(posed.pose->at("middle_mcp").at("flex"), 20) << "another digit was reset";
   // One undo step gives the digit its angles back.

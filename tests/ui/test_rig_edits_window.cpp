@@ -92,9 +92,10 @@ TEST_F(RigEditsWindow, AutoRigAsksBeforeReplacingHandMadeWrinklesAndThePose) {
   const Rig replaced = saved();
   EXPECT_FALSE(replaced.wrinkle_index(hand_made)) << "the hand-made wrinkle is still there";
   EXPECT_FALSE(replaced.wrinkles.empty());
-  if (replaced.pose)
+  if (replaced.pose) {
     for (const auto& [joint, dofs] : *replaced.pose)
       for (const auto& [dof, degrees] : dofs) EXPECT_EQ(degrees, 0) << joint << "." << dof << ": the pose was kept";
+  }
   editor.key("ctrl+q");
   EXPECT_EQ(editor.wait_exit(), 0);
 }

@@ -29,6 +29,14 @@ inline void keep_shot(const std::string& shot, const std::string& name) {
   }
 }
 
+/// HANDRIG_UI_KEEP_CONFIG (editor_process.cpp) names one settings folder for the editors the
+/// test starts, for as long as this lives.
+class KeptConfig {
+ public:
+  explicit KeptConfig(const std::string& folder) { ::setenv("HANDRIG_UI_KEEP_CONFIG", folder.c_str(), 1); }
+  ~KeptConfig() { ::unsetenv("HANDRIG_UI_KEEP_CONFIG"); }
+};
+
 class FingerWindowTest : public testing::TempDirTest {
  protected:
   static constexpr int kWidth = 1024, kHeight = 768;
@@ -48,6 +56,13 @@ class FingerWindowTest : public testing::TempDirTest {
     const auto before = std::filesystem::last_write_time(rig_);
     editor.key("ctrl+s");
     ASSERT_TRUE(wait_until([&] { return std::filesystem::last_write_time(rig_) != before; })) << "Ctrl+S wrote nothing";
+  }
+
+  /// Removes the editor's screenshots from the test's folder: an editor started after another
+  /// numbers its shots from 1 again, and would be answered with the first one's pictures.
+  void forget_shots() {
+    for (const auto& entry : std::filesystem::directory_iterator(dir_))
+      if (entry.path().filename().string().starts_with("finger-shot-")) std::filesystem::remove(entry.path());
   }
 
   std::string rig_;
