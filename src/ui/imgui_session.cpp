@@ -15,22 +15,17 @@
 namespace handrig::ui {
 namespace {
 
-// A key pressed and released between two frames (a quick tap at a low frame rate, e.g. Enter
-// after typing into a field) reaches ImGui 1.86's KeysDown as nothing at all: its GLFW backend
-// writes the state, not the events. The release of a key pressed since the frame began waits
-// until ImGui has seen the key down for one frame.
-GLFWkeyfun backend_key = nullptr;  // the backend's callback (which calls the window's own first)
-std::vector<int> pressed_since_frame, released_early;
-
 void on_key(GLFWwindow* window, int key, int scancode, int action, int mods) {
-  if (backend_key) backend_key(window, key, scancode, action, mods);
   ImGuiIO& io = ImGui::GetIO();
+  auto& taps = *static_cast<ImGuiSession::KeyTaps*>(io.UserData);
+  if (taps.backend_key) taps.backend_key(window, key, scancode, action, mods);
   if (key < 0 || key >= IM_ARRAYSIZE(io.KeysDown)) return;
   if (action == GLFW_PRESS) {
-    pressed_since_frame.push_back(key);
-  } else if (action == GLFW_RELEASE && std::find(pressed_since_frame.begin(), pressed_since_frame.end(), key) != pressed_since_frame.end()) {
+    taps.pressed_since_frame.push_back(key);
+  } else if (action == GLFW_RELEASE &&
+             std::find(taps.pressed_since_frame.begin(), taps.pressed_since_frame.end(), key) != taps.pressed_since_frame.end()) {
     io.KeysDown[key] = true;
-    released_early.push_back(key);
+    taps.released_early.push_back(key);
   }
 }
 
@@ -53,6 +48,7 @@ ImGuiSession::ImGuiSession(GLFWwindow* window) {
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;
+  ImGui::GetIO().UserData = &taps_;  // on_key's state, with the context it serves
   float sx = 1, sy = 1;
   glfwGetWindowContentScale(window, &sx, &sy);
   apply_style(std::clamp(std::max(sx, sy), 1.0f, 4.0f));
@@ -60,7 +56,7 @@ ImGuiSession::ImGuiSession(GLFWwindow* window) {
     ImGui::DestroyContext();
     throw render::GlError("Dear ImGui's GLFW backend did not start");
   }
-  backend_key = glfwSetKeyCallback(window, on_key);  // the backend's shutdown puts the window's own back
+  taps_.backend_key = glfwSetKeyCallback(window, on_key);  // the backend's shutdown puts the window's own back
   if (!ImGui_ImplOpenGL3_Init("#version 330 core")) {
     ImGui_ImplGlfw_Shutdown();
     ImGui::DestroyContext();
@@ -78,9 +74,9 @@ void ImGuiSession::new_frame() {
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
   ImGui::NewFrame();
-  for (const int key : released_early) ImGui::GetIO().KeysDown[key] = false;
-  released_early.clear();
-  pressed_since_frame.clear();
+  for (const int key : taps_.released_early) ImGui::GetIO().KeysDown[key] = false;
+  taps_.released_early.clear();
+  taps_.pressed_since_frame.clear();
 }
 
 void ImGuiSession::render() {
