@@ -47,10 +47,11 @@ void check_control_list(std::span<const ControlPoint> controls, std::size_t vert
   for (std::size_t k = 0; k < controls.size(); ++k)
     if (controls[k].vertex) bound.emplace_back(*controls[k].vertex, static_cast<int>(k));
   std::sort(bound.begin(), bound.end());
+  // Within a vertex's run the controls ascend, so the smallest later one is a run's second, and
+  // the entry before it is that run's first.
   std::optional<std::pair<int, int>> clash;  // (earlier, later), the later one smallest
   for (std::size_t i = 1; i < bound.size(); ++i)
-    if (bound[i].first == bound[i - 1].first && bound[i - 1].first != (i > 1 ? bound[i - 2].first : -1) &&
-        (!clash || bound[i].second < clash->second))
+    if (bound[i].first == bound[i - 1].first && (!clash || bound[i].second < clash->second))
       clash = std::pair{bound[i - 1].second, bound[i].second};
   if (clash)
     throw InputError("control points " + std::to_string(clash->first) + " and " + std::to_string(clash->second) +

@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "dffd/delaunay.h"
+#include "dffd/in_circumsphere.h"
 
 namespace handrig {
 namespace {
@@ -87,26 +88,7 @@ int SibsonQuery::locate(const glm::dvec3& x, bool& outside) {
 void SibsonQuery::test_cell(int cell, const glm::dvec3& x) {
   CellMark& mark = marks_[cell];
   mark.stamp = epoch_;
-  // Floating-point filter on the stored sphere (TetMesh::spheres); decide exactly only near it.
-  constexpr double eps = 0x1p-52;
-  const CellSphere& sphere = t_.spheres[cell];
-  const glm::dvec3 d = x - sphere.center;
-  const double d2 = glm::dot(d, d);
-  const double value = d2 - sphere.squared_radius;
-  const double l1 = std::abs(d.x) + std::abs(d.y) + std::abs(d.z);
-  const double bound = sphere.error_slope * l1 + sphere.error_offset + 8 * eps * d2;
-  bool inside;
-  if (value < -bound) {
-    inside = true;
-  } else if (value > bound) {
-    inside = false;
-  } else {
-    // Cells are positively oriented: the positive side of their oriented sphere is the inside.
-    const auto& v = t_.cells[cell];
-    const auto& p = t_.points;
-    inside = CGAL::side_of_oriented_sphere(P(p[v[0]]), P(p[v[1]]), P(p[v[2]]), P(p[v[3]]), P(x)) ==
-             CGAL::ON_POSITIVE_SIDE;
-  }
+  const bool inside = inside_circumsphere(t_, cell, x);
   mark.local = inside ? static_cast<int>(conflict_.size()) : -1;
   if (inside) conflict_.push_back(cell);
 }

@@ -46,10 +46,11 @@ std::size_t self_intersecting_pairs(const Mesh& mesh) {
   return count;
 }
 
-double enclosed_volume(const Mesh& mesh) {
+double enclosed_volume(const Mesh& mesh) { return enclosed_volume(mesh, mesh.positions); }
+
+double enclosed_volume(const Mesh& mesh, std::span<const glm::dvec3> positions) {
   double six_volume = 0;
-  for (const auto& t : mesh.triangles)
-    six_volume += glm::dot(mesh.positions[t[0]], glm::cross(mesh.positions[t[1]], mesh.positions[t[2]]));
+  for (const auto& t : mesh.triangles) six_volume += glm::dot(positions[t[0]], glm::cross(positions[t[1]], positions[t[2]]));
   return six_volume / 6;
 }
 

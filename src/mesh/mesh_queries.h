@@ -4,6 +4,7 @@
 // mesh_queries.cpp.
 #include <cstddef>
 #include <memory>
+#include <span>
 
 #include "mesh/mesh.h"
 
@@ -21,6 +22,10 @@ std::size_t self_intersecting_pairs(const Mesh& mesh);
 /// Signed volume enclosed by a closed mesh, mesh units cubed: positive when its triangles are
 /// counter-clockwise seen from outside.
 double enclosed_volume(const Mesh& mesh);
+/// The same with the mesh's triangles at `positions` (an entry per vertex of `mesh`); for an open
+/// mesh, its change between two sets of positions does not depend on the origin while the open
+/// edges stay where they are.
+double enclosed_volume(const Mesh& mesh, std::span<const glm::dvec3> positions);
 
 /// Point-in-solid queries against a closed mesh (CGAL::Side_of_triangle_mesh over an AABB tree
 /// built once). The mesh is copied: it may change or go away afterwards.

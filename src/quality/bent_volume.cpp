@@ -2,13 +2,9 @@
 
 #include <algorithm>
 
-namespace handrig::quality {
+#include "mesh/mesh_queries.h"
 
-double signed_volume(const Mesh& mesh, std::span<const glm::dvec3> positions) {
-  double volume = 0;
-  for (const auto& t : mesh.triangles) volume += glm::dot(positions[t[0]], glm::cross(positions[t[1]], positions[t[2]]));
-  return volume / 6;
-}
+namespace handrig::quality {
 
 double segment_volume(const Mesh& mesh, const BoneLayout& bones, const std::vector<int>& segments) {
   const auto& x = mesh.positions;
@@ -38,7 +34,7 @@ double segment_volume(const Mesh& mesh, const BoneLayout& bones, const std::vect
 double bent_volume_change(const Mesh& rest, std::span<const glm::dvec3> posed, const BoneLayout& bones, const std::vector<int>& segments) {
   const double segments_rest = segment_volume(rest, bones, segments);
   if (segments_rest == 0) return 0;
-  return (signed_volume(rest, posed) - signed_volume(rest, rest.positions)) / segments_rest;
+  return (enclosed_volume(rest, posed) - enclosed_volume(rest)) / segments_rest;
 }
 
 }  // namespace handrig::quality

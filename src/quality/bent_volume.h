@@ -20,11 +20,6 @@
 
 namespace handrig::quality {
 
-/// Signed volume of `mesh`'s triangles at `positions` (tetrahedra from the origin), mesh units
-/// cubed: the enclosed volume of a closed skin; for an open one, its change between two sets of
-/// positions does not depend on the origin while the open edges stay where they are.
-double signed_volume(const Mesh& mesh, std::span<const glm::dvec3> positions);
-
 /// Rest volume of the skin of `segments` (joints; bones.owner per vertex): each face's corners
 /// owned by one of them each take a third of the face's flux of (x - P(x)) / 2, P(x) the nearest
 /// point of the line through the owner's bone (its segment nearest the face) - a field of
@@ -32,7 +27,7 @@ double signed_volume(const Mesh& mesh, std::span<const glm::dvec3> positions);
 /// straight bone, cut square to it, gives its volume exactly.
 double segment_volume(const Mesh& mesh, const BoneLayout& bones, const std::vector<int>& segments);
 
-/// (signed_volume at `posed` - at the rest positions of `rest`) over segment_volume(rest, bones,
+/// (enclosed_volume at `posed` - at the rest positions of `rest`, mesh_queries.h) over segment_volume(rest, bones,
 /// segments): -0.05 is 5% of the bent segments' volume lost. `posed` has an entry per vertex of
 /// `rest`. 0 when the segments own no skin.
 double bent_volume_change(const Mesh& rest, std::span<const glm::dvec3> posed, const BoneLayout& bones, const std::vector<int>& segments);

@@ -48,7 +48,6 @@ class Builder {
     }
     digit_ = vertex_digits(skeleton, bones_);
     features_ = bone_feature_sizes(mesh, bones_, spacing_);
-    for (const BoneFeatureSize& f : features_) radii_.push_back(f.radius);
     progress(0.05, "gaps between digits");
     gaps_ = digit_gaps(mesh.positions, digit_, std::max(2 * spacing_, options.gap_layer_reach * length_));
     // Where the other digit lies along the skin (a web's crotch) rather than across air, there is no
@@ -80,8 +79,8 @@ class Builder {
   /// options' fractions of the hand's length, or, where the mesh resolves the skin coarsely
   /// (AutorigOptions::coarse_edge), of the skin's distance from the bone where that is smaller.
   bool coarse(int j) const { return j >= 0 && features_[j].edge >= options_.coarse_edge * features_[j].radius; }
-  double local_spacing_of(int j) const { return coarse(j) ? std::min(spacing_, options_.radius_spacing * radii_[j]) : spacing_; }
-  double local_offset_of(int j) const { return coarse(j) ? std::min(offset_, options_.radius_offset * radii_[j]) : offset_; }
+  double local_spacing_of(int j) const { return coarse(j) ? std::min(spacing_, options_.radius_spacing * features_[j].radius) : spacing_; }
+  double local_offset_of(int j) const { return coarse(j) ? std::min(offset_, options_.radius_offset * features_[j].radius) : offset_; }
   double bone_length(int j) const { return glm::distance(bones_.tips[j], skeleton_.joint(j).center); }
   /// The skin's inside test, built once for the gap layers and the inflation points.
   const MeshInsideTest& inside() {
@@ -106,7 +105,6 @@ class Builder {
   std::vector<int> shared_with_;  ///< per vertex: a second metacarpal it turns with, or -1
   std::vector<int> digit_;        ///< per vertex: its digit (vertex_digits), or -1
   std::vector<BoneFeatureSize> features_;  ///< per joint: the skin's distance from its bone, the edges' length there
-  std::vector<double> radii_;              ///< per joint: features_' radius
   DigitGaps gaps_;                ///< per vertex: distance to the skin of another digit (capped), and its vertex
   std::vector<double> air_gaps_;  ///< per vertex: that distance where the skin faces the other digit, else 2 spacings
   double length_ = 0, spacing_ = 0, offset_ = 0;
@@ -236,7 +234,9 @@ void Builder::add_tip_caps(std::vector<Wrinkle>& wrinkles) {
   if (!options_.tip_caps) return;
   SpacingGrid taken(spacing_);
   for (const RigPoint& p : points_) taken.add(p.position);
-  for (const TipCapPoint& c : digit_tip_caps(mesh_, skeleton_, bones_, radii_, offset_, spacing_)) {
+  std::vector<double> radii;
+  for (const BoneFeatureSize& f : features_) radii.push_back(f.radius);
+  for (const TipCapPoint& c : digit_tip_caps(mesh_, skeleton_, bones_, radii, offset_, spacing_)) {
     const std::string& name = skeleton_.joint(c.joint).name;
     const auto w = std::find_if(wrinkles.begin(), wrinkles.end(), [&](const Wrinkle& w) { return w.joint == name; });
     if (w == wrinkles.end() || taken.any_within(c.position, 0.5 * spacing_)) continue;

@@ -1,12 +1,12 @@
 #include "rig/autorig_repair.h"
 
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <ctime>
 #include <iterator>
 #include <optional>
 #include <unordered_map>
-#include <cmath>
 #include <unordered_set>
 
 #include <tbb/enumerable_thread_specific.h>
@@ -15,10 +15,10 @@
 
 #include "dffd/box3.h"
 #include "dffd/error.h"
+#include "dffd/in_circumsphere.h"
 #include "dffd/delaunay.h"
 #include "dffd/vertex_index.h"
 #include "rig/natural_neighbor_sets.h"
-#include "rig/circumsphere_test.h"
 #include "rig/skin_by_owner.h"
 #include "rig/spacing_grid.h"
 
@@ -249,6 +249,7 @@ Repair::Scan Repair::scan(bool weigh) const {
   };
   tbb::enumerable_thread_specific<std::vector<Change>> changes;
   tbb::enumerable_thread_specific<std::vector<int>> at_point, in_changed;
+  const std::vector<char> every_owner(owners, 1);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cells.size(), 16), [&](const tbb::blocked_range<std::size_t>& r) {
     std::vector<char> barred(owners);
     std::vector<int> found;
@@ -265,7 +266,7 @@ Repair::Scan Repair::scan(bool weigh) const {
       const double radius2 = circumsphere_query_radius2(sphere);
       // With a tolerance the coordinates matter, and those of every vertex in a changed cell's
       // sphere change, whoever the cell's points are.
-      if (tolerance_ > 0 && same_cage) skin_->in_ball(sphere.center, radius2, std::vector<char>(owners, 1), in_changed.local());
+      if (tolerance_ > 0 && same_cage) skin_->in_ball(sphere.center, radius2, every_owner, in_changed.local());
       if (!any) continue;
       found.clear();
       skin_->in_ball(sphere.center, radius2, barred, found);

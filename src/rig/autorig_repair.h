@@ -7,7 +7,7 @@
 // (a neighbouring digit's web) is taken back and tried nearer its vertex. The pass freezes nothing:
 // a vertex's crossing links are the barred points of the cells of the points' triangulation whose
 // circumspheres hold it, counted from the skin found inside each cell's sphere (skin_by_owner.h,
-// circumsphere_test.h), over every cell once and then only over the cells each edit destroyed or
+// dffd/in_circumsphere.h), over every cell once and then only over the cells each edit destroyed or
 // created; Sibson coordinates (natural_neighbor_sets.h) only for the linked vertices, to weigh the
 // links it reports. No per-vertex query, so its cost follows the skin near crossing cells.
 #include <span>

@@ -52,7 +52,7 @@ HandFindings check_hand_skeleton(const Skeleton& skeleton, bool left) {
   const glm::dvec3 palmar = -frame.back;
   for (const Joint& j : skeleton.joints()) {
     const std::optional<int> flex = skeleton.find_dof(*skeleton.find(j.name), "flex");
-    if (!flex || j.name.ends_with("_cmc") && !j.name.starts_with("thumb")) continue;  // metacarpals: the palm's arch
+    if (!flex || (j.name.ends_with("_cmc") && !j.name.starts_with("thumb"))) continue;  // metacarpals: the palm's arch
     const std::string next = next_along(j.name);
     glm::dvec3 bone;
     if (!next.empty()) {

@@ -23,33 +23,48 @@ namespace {
 
 class LabelsWindow : public FingerWindowTest {};
 
-TEST_F(LabelsWindow, MorphologyNamesEveryFingersLengthInFull) {
-  auto editor = start();
-  ShadowPanels shadow(rig_, kWidth, kHeight);
-  const auto header = shadow.find("Properties", "Morphology");
-  ASSERT_TRUE(header) << "no Morphology header in Properties";
-  editor->click(static_cast<int>(header->x), static_cast<int>(header->y));
-  shadow.click(*header);
+/// Opens the Properties section `header` in the editor and in its shadow.
+void open_section(EditorProcess& editor, ShadowPanels& shadow, const char* header) {
+  const auto at = shadow.find("Properties", header);
+  ASSERT_TRUE(at) << "no " << header << " header in Properties";
+  editor.click(static_cast<int>(at->x), static_cast<int>(at->y));
+  shadow.click(*at);
+}
+
+/// The pixels of the Properties column.
+PixelRegion properties_column(const ShadowPanels& shadow) {
   const ui::PanelRect& p = shadow.layout().properties;
-  const PixelRegion column{static_cast<int>(p.x), static_cast<int>(p.y), static_cast<int>(p.x + p.width),
-                           static_cast<int>(p.y + p.height)};
-  const ScreenText text;
-  std::vector<std::string> names;  // the five the column cut (those below them may need a scroll)
-  for (const std::string& name : morph_parameter_names())
-    if (name.starts_with("finger_length.")) names.push_back(name);
-  ASSERT_EQ(names.size(), 5u);
+  return {static_cast<int>(p.x), static_cast<int>(p.y), static_cast<int>(p.x + p.width), static_cast<int>(p.y + p.height)};
+}
+
+/// The window as shown once each of `names` reads whole in `column` (a section opens on the
+/// editor's next frame), or when wait_until gives up; `all` says which. Kept as SHOT.png in
+/// HANDRIG_UI_SHOTS.
+render::Image shown_with(const ScreenText& text, const std::vector<std::string>& names, const PixelRegion& column, const std::string& shot,
+                         bool& all) {
   render::Image shown;
-  // The section opens on the editor's next frame.
-  const bool all = wait_until([&] {
+  all = wait_until([&] {
     shown = shown_window();
     for (const std::string& name : names)
       if (!text.find(shown, name, column)) return false;
     return true;
   });
-  if (const char* folder = std::getenv("HANDRIG_UI_SHOTS"); folder && *folder) {
-    std::filesystem::create_directories(folder);
-    render::write_png(shown, std::string(folder) + "/morphology-names.png");
-  }
+  keep_picture(shown, shot);
+  return shown;
+}
+
+TEST_F(LabelsWindow, MorphologyNamesEveryFingersLengthInFull) {
+  auto editor = start();
+  ShadowPanels shadow(rig_, kWidth, kHeight);
+  open_section(*editor, shadow, "Morphology");
+  const PixelRegion column = properties_column(shadow);
+  const ScreenText text;
+  std::vector<std::string> names;  // the five the column cut (those below them may need a scroll)
+  for (const std::string& name : morph_parameter_names())
+    if (name.starts_with("finger_length.")) names.push_back(name);
+  ASSERT_EQ(names.size(), 5u);
+  bool all = false;
+  const render::Image shown = shown_with(text, names, column, "morphology-names", all);
   for (const std::string& name : names) EXPECT_TRUE(text.find(shown, name, column)) << name << " is not shown in full";
   EXPECT_TRUE(all);
   editor->key("ctrl+q");
@@ -72,17 +87,12 @@ TEST_F(LabelsWindow, ASelectedPointsPropertiesEndInsideTheColumn) {
   editor->key("q");
   editor->click(at.x, at.y);
   ShadowPanels shadow(rig_, kWidth, kHeight);
-  const ui::PanelRect& p = shadow.layout().properties;
-  const PixelRegion column{static_cast<int>(p.x), static_cast<int>(p.y), static_cast<int>(p.x + p.width),
-                           static_cast<int>(p.y + p.height)};
+  const PixelRegion column = properties_column(shadow);
   const ScreenText text;
   render::Image shown;
   const std::string label = "point " + std::to_string(*id);
   ASSERT_TRUE(wait_until([&] { return text.find(shown = shown_window(), label, column).has_value(); })) << "point " << *id << " not selected";
-  if (const char* folder = std::getenv("HANDRIG_UI_SHOTS"); folder && *folder) {
-    std::filesystem::create_directories(folder);
-    render::write_png(shown, std::string(folder) + "/point-properties.png");
-  }
+  keep_picture(shown, "point-properties");
   const RigPoint& point = state.rig().points[*state.rig().point_index(*id)];
   char offset[32];
   std::snprintf(offset, sizeof offset, "offset %.3f", point.offset.value_or(0));
@@ -100,16 +110,11 @@ TEST_F(LabelsWindow, ASelectedWrinklesInflationCurveSaysWhatToDoInFull) {
   const auto row = item_rect(shadow, "Outliner", outliner_wrinkle_row("pip"));
   ASSERT_TRUE(row) << "no row of pip in the Outliner";
   editor->click(static_cast<int>(row->centre_x()), static_cast<int>(row->centre_y()));
-  const ui::PanelRect& p = shadow.layout().properties;
-  const PixelRegion column{static_cast<int>(p.x), static_cast<int>(p.y), static_cast<int>(p.x + p.width),
-                           static_cast<int>(p.y + p.height)};
+  const PixelRegion column = properties_column(shadow);
   const ScreenText text;
   render::Image shown;
   const bool whole = wait_until([&] { return text.find(shown = shown_window(), "(drag the knots)", column).has_value(); });
-  if (const char* folder = std::getenv("HANDRIG_UI_SHOTS"); folder && *folder) {
-    std::filesystem::create_directories(folder);
-    render::write_png(shown, std::string(folder) + "/wrinkle-properties.png");
-  }
+  keep_picture(shown, "wrinkle-properties");
   EXPECT_TRUE(whole) << "the inflation curve's line is not shown in full";
   EXPECT_TRUE(text.find(shown, "Inflation: the 1", column)) << "the Inflation button is not shown in full";
   editor->key("ctrl+q");
@@ -126,13 +131,8 @@ TEST_F(PoseLabelsWindow, ThePoseSectionShowsEveryLibraryPoseAndBothDigitsInFull)
   const std::string rig = path("hand.rig.json");
   EditorProcess editor(rig, kWidth, kHeight, path("editor.log"));
   ShadowPanels shadow(rig, kWidth, kHeight);
-  const auto header = shadow.find("Properties", "Pose");
-  ASSERT_TRUE(header) << "no Pose header in Properties";
-  editor.click(static_cast<int>(header->x), static_cast<int>(header->y));
-  shadow.click(*header);
-  const ui::PanelRect& p = shadow.layout().properties;
-  const PixelRegion column{static_cast<int>(p.x), static_cast<int>(p.y), static_cast<int>(p.x + p.width),
-                           static_cast<int>(p.y + p.height)};
+  open_section(editor, shadow, "Pose");
+  const PixelRegion column = properties_column(shadow);
   std::vector<std::string> names;
   for (const editor::LibraryPose& pose : editor::library_poses(source + "poses")) names.push_back(pose.name);
   ASSERT_GE(names.size(), 8u);
@@ -143,17 +143,8 @@ TEST_F(PoseLabelsWindow, ThePoseSectionShowsEveryLibraryPoseAndBothDigitsInFull)
     return PixelRegion{static_cast<int>(r.x0) - 2, static_cast<int>(r.y0) - 2, static_cast<int>(r.x1) + 2, static_cast<int>(r.y1) + 3};
   };
   const ScreenText text;
-  render::Image shown;
-  const bool all = wait_until([&] {
-    shown = shown_window();
-    for (const std::string& name : names)
-      if (!text.find(shown, name, column)) return false;
-    return true;
-  });
-  if (const char* folder = std::getenv("HANDRIG_UI_SHOTS"); folder && *folder) {
-    std::filesystem::create_directories(folder);
-    render::write_png(shown, std::string(folder) + "/pose-section-names.png");
-  }
+  bool all = false;
+  const render::Image shown = shown_with(text, names, column, "pose-section-names", all);
   for (const std::string& name : names) EXPECT_TRUE(text.find(shown, name, column)) << "library pose " << name << " is not shown in full";
   EXPECT_TRUE(all);
   EXPECT_TRUE(text.find(shown, "index", row_of(*from))) << "the first combo does not show index in full";

@@ -46,10 +46,7 @@ void expect_outliner_rows_whole(const std::string& rig, int width, int height, c
   const ScreenText text;
   // The fold shows on the editor's next frame: the last wrinkle's name in the section.
   wait_until([&] { return text.find(shown = shown_window(), r.wrinkles.back().name, section).has_value(); });
-  if (const char* folder = std::getenv("HANDRIG_UI_SHOTS"); folder && *folder) {
-    std::filesystem::create_directories(folder);
-    render::write_png(shown, std::string(folder) + "/" + shot + ".png");
-  }
+  keep_picture(shown, shot);
   for (const Wrinkle& w : r.wrinkles) {
     const auto name = text.find(shown, w.name, section);
     if (!name) {

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "editor_process.h"
+#include "render/image.h"
 #include "support/rig_fixtures.h"
 #include "support/temp_dir.h"
 
@@ -26,6 +27,16 @@ inline void keep_shot(const std::string& shot, const std::string& name) {
   if (const char* folder = std::getenv("HANDRIG_UI_SHOTS"); folder && *folder) {
     fs::create_directories(folder);
     fs::copy_file(shot, fs::path(folder) / (name + ".png"), fs::copy_options::overwrite_existing);
+  }
+}
+
+/// Writes `shown` (a picture read from the window) to HANDRIG_UI_SHOTS/NAME.png when that names a
+/// folder.
+inline void keep_picture(const render::Image& shown, const std::string& name) {
+  namespace fs = std::filesystem;
+  if (const char* folder = std::getenv("HANDRIG_UI_SHOTS"); folder && *folder) {
+    fs::create_directories(folder);
+    render::write_png(shown, (fs::path(folder) / (name + ".png")).string());
   }
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 
+#include "mesh/mesh_queries.h"
 #include "quality/bent_volume.h"
 #include "quality/region_volume.h"
 
@@ -53,7 +54,7 @@ BoneLayout halves(const Mesh& m) {
 
 TEST(BentVolume, TheGriddedBoxAndItsHalf) {
   const Mesh m = gridded_box();
-  EXPECT_NEAR(signed_volume(m, m.positions), 16.0, 1e-12);
+  EXPECT_NEAR(enclosed_volume(m, m.positions), 16.0, 1e-12);
   EXPECT_NEAR(region_volume(m, m.positions, halves(m), {0}), 8.0, 1e-12);
   // Swept to the bone's line: the whole box is both halves' (4 x 2 x 2); one half reaches halfway
   // along the edges that leave it (its faces' corners at x = 0 take their share of the faces
@@ -71,7 +72,7 @@ TEST(BentVolume, AVolumeKeepingShearThatBendsTheCutChangesNothing) {
   const BoneLayout bones = halves(m);
   std::vector<glm::dvec3> sheared = m.positions;
   for (glm::dvec3& p : sheared) p.x += 0.5 * std::abs(p.y);
-  EXPECT_NEAR(signed_volume(m, sheared), 16.0, 1e-12);
+  EXPECT_NEAR(enclosed_volume(m, sheared), 16.0, 1e-12);
   const double fans = region_volume(m, sheared, bones, {0}) / 8.0 - 1;
   EXPECT_GT(std::abs(fans), 0.01) << "the fan over the bent cut: " << 100 * fans << "%";
   EXPECT_NEAR(bent_volume_change(m, sheared, bones, {0}), 0.0, 1e-12);
