@@ -2,7 +2,10 @@
 // the paper's rig, built from a hand mesh and its skeleton (exchange/hand_import.h).
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "app/command_line.h"
 #include "app/commands.h"
@@ -41,6 +44,43 @@ constexpr const char* kHelp =
     "  --out RIG.json     where to write the rig (required); its mesh path is relative to it\n"
     "  --help             show this help\n";
 
+/// Wall and processor time (all threads) of each stage, in the order they came: printed at the end
+/// so that the cost of each is seen on any machine, whatever its load.
+class StageTimes {
+ public:
+  void start(const std::string& stage) {
+    if (!stages_.empty() && stages_.back().name == stage) return;
+    close();
+    stages_.push_back({stage, std::chrono::steady_clock::now(), std::clock(), 0, 0});
+  }
+  void close() {
+    if (stages_.empty() || stages_.back().open == false) return;
+    Stage& s = stages_.back();
+    s.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - s.wall_start).count();
+    s.cpu = static_cast<double>(std::clock() - s.cpu_start) / CLOCKS_PER_SEC;
+    s.open = false;
+  }
+  std::string text() const {
+    std::string out;
+    char buffer[160];
+    for (const Stage& s : stages_) {
+      std::snprintf(buffer, sizeof buffer, "%s%s %.2f s (%.2f s CPU)", out.empty() ? "" : ", ", s.name.c_str(), s.wall, s.cpu);
+      out += buffer;
+    }
+    return out;
+  }
+
+ private:
+  struct Stage {
+    std::string name;
+    std::chrono::steady_clock::time_point wall_start;
+    std::clock_t cpu_start;
+    double wall, cpu;
+    bool open = true;
+  };
+  std::vector<Stage> stages_;
+};
+
 const CommandSyntax kSyntax{"autorig",
                             kUsage,
                             kHelp,
@@ -63,6 +103,8 @@ int run_autorig(std::span<const std::string> args) {
 
   const auto start = std::chrono::steady_clock::now();
   ProgressBar bar("autorig", false);
+  StageTimes times;
+  times.start("mesh read and checks");
   exchange::HandImportOptions options;
   options.mesh_name = parsed.value("mesh").value_or("");
   options.skeleton = parsed.value("skeleton");
@@ -78,8 +120,12 @@ int run_autorig(std::span<const std::string> args) {
   rig_options.tips = hand.tips;
   if (parsed.has("repair") && parsed.has("no-repair")) throw UsageError("autorig: --repair and --no-repair exclude each other", kUsage);
   if (parsed.has("no-repair")) rig_options.repair_rounds = 0;
-  rig_options.progress = [&bar](double done, const std::string& stage) { bar.update(done, 1, stage); };
+  rig_options.progress = [&bar, &times](double done, const std::string& stage) {
+    times.start(stage);
+    bar.update(done, 1, stage);
+  };
   AutorigResult result;
+  times.start("weld and normals");
   try {
     result = autorig_with_report(hand.mesh, hand.skeleton, relative.empty() ? fs::absolute(mesh_file).string() : relative, rig_options);
   } catch (const InputError& e) {
@@ -93,7 +139,9 @@ int run_autorig(std::span<const std::string> args) {
   rig.up_axis = hand.info.up_axis;
   rig.left = hand.left;
   check_rig_mesh(rig, hand.mesh, *out);
+  times.start("rig check and save");
   save_rig(*out, rig);
+  times.close();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   for (const RepairedLink& r : result.repair.added)
@@ -107,6 +155,7 @@ int run_autorig(std::span<const std::string> args) {
     std::printf("repair: links over a weight of %g: %zu before, %zu after; largest weight from points that do not follow the skin: %.4f before, %.4f after; %.2f s (%.2f s of processor time)\n",
                 kHeavyLink, result.repair.heavy_before, result.repair.heavy_after, result.repair.worst_before, result.repair.worst_after,
                 result.repair.seconds, result.repair.cpu_seconds);
+  std::printf("stages: %s\n", times.text().c_str());
   std::size_t counts[3] = {0, 0, 0};
   for (const RigPoint& p : rig.points) ++counts[static_cast<int>(p.kind)];
   std::printf("rigged %zu vertices with %zu joints, %zu wrinkles, %zu control points (%zu standard, %zu constraint, %zu inflation) in %.1f s: wrote %s\n",

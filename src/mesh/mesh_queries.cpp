@@ -8,8 +8,12 @@
 
 #include <boost/iterator/function_output_iterator.hpp>
 
+#include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <string>
+
+#include "mesh/ray_parity_inside.h"
 
 namespace handrig {
 namespace {
@@ -54,17 +58,49 @@ double enclosed_volume(const Mesh& mesh, std::span<const glm::dvec3> positions) 
   return six_volume / 6;
 }
 
+/// A closed, consistently oriented mesh is asked by ray parity (ray_parity_inside.h), whose answer
+/// is the exact one, as CGAL's is; CGAL's AABB tree (built at the first point the rays along the
+/// three axes cannot decide) answers the rest, and every point of an open mesh, where parity
+/// depends on the ray and CGAL's own choice of rays is kept.
 struct MeshInsideTest::Impl {
-  SurfaceMesh surface;
-  CGAL::Side_of_triangle_mesh<SurfaceMesh, K> side;
-  explicit Impl(const Mesh& mesh) : surface(to_surface_mesh(mesh)), side(surface) {}
+  struct Cgal {
+    SurfaceMesh surface;
+    CGAL::Side_of_triangle_mesh<SurfaceMesh, K> side;
+    explicit Cgal(const Mesh& mesh) : surface(to_surface_mesh(mesh)), side(surface) {}
+  };
+  Mesh mesh;
+  std::optional<mesh_detail::RayParityInside> parity;
+  mutable std::once_flag once;
+  mutable std::unique_ptr<Cgal> cgal;
+
+  explicit Impl(const Mesh& m) {
+    for (std::size_t f = 0; f < m.face_count(); ++f)
+      for (int v : m.triangles[f])
+        if (v < 0 || static_cast<std::size_t>(v) >= m.vertex_count())
+          throw std::invalid_argument("triangle " + std::to_string(f) + " refers to missing vertex " + std::to_string(v));
+    if (mesh_detail::is_closed_oriented(m.vertex_count(), m.triangles)) {
+      mesh.positions = m.positions;
+      mesh.triangles = m.triangles;
+      parity.emplace(mesh.positions, mesh.triangles);
+    } else {
+      cgal = std::make_unique<Cgal>(m);
+    }
+  }
+  const Cgal& cgal_test() const {
+    std::call_once(once, [&] {
+      if (!cgal) cgal = std::make_unique<Cgal>(mesh);
+    });
+    return *cgal;
+  }
 };
 
 MeshInsideTest::MeshInsideTest(const Mesh& mesh) : impl_(std::make_unique<Impl>(mesh)) {}
 MeshInsideTest::~MeshInsideTest() = default;
 
 bool MeshInsideTest::contains(const glm::dvec3& p) const {
-  return impl_->side(K::Point_3(p.x, p.y, p.z)) == CGAL::ON_BOUNDED_SIDE;
+  if (impl_->parity)
+    if (const std::optional<bool> inside = impl_->parity->contains(p)) return *inside;
+  return impl_->cgal_test().side(K::Point_3(p.x, p.y, p.z)) == CGAL::ON_BOUNDED_SIDE;
 }
 
 bool point_inside_mesh(const Mesh& mesh, const glm::dvec3& p) { return MeshInsideTest(mesh).contains(p); }

@@ -27,8 +27,11 @@ double enclosed_volume(const Mesh& mesh);
 /// edges stay where they are.
 double enclosed_volume(const Mesh& mesh, std::span<const glm::dvec3> positions);
 
-/// Point-in-solid queries against a closed mesh (CGAL::Side_of_triangle_mesh over an AABB tree
-/// built once). The mesh is copied: it may change or go away afterwards.
+/// Point-in-solid queries against a closed mesh: by the exact parity of a ray's crossings on a
+/// grid of columns (O(triangles) to build) when every edge is shared by two triangles oriented
+/// alike, else (and where the rays along the axes meet edges or vertices) by
+/// CGAL::Side_of_triangle_mesh over an AABB tree; the answers are the same. The mesh is copied: it
+/// may change or go away afterwards.
 class MeshInsideTest {
  public:
   explicit MeshInsideTest(const Mesh& mesh);

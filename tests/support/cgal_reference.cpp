@@ -1,6 +1,8 @@
 #include "support/cgal_reference.h"
 
 #include <CGAL/Delaunay_triangulation_3.h>
+#include <CGAL/Side_of_triangle_mesh.h>
+#include <CGAL/Surface_mesh.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
@@ -80,6 +82,19 @@ glm::dvec3 exact_circumcenter(const glm::dvec3& p, const glm::dvec3& q, const gl
   auto P = [](const glm::dvec3& v) { return E::Point_3(v.x, v.y, v.z); };
   const E::Point_3 c = CGAL::circumcenter(P(p), P(q), P(r), P(s));
   return {CGAL::to_double(c.x()), CGAL::to_double(c.y()), CGAL::to_double(c.z())};
+}
+
+std::vector<char> cgal_inside(const Mesh& mesh, std::span<const glm::dvec3> points) {
+  using SurfaceMesh = CGAL::Surface_mesh<K::Point_3>;
+  SurfaceMesh surface;
+  for (const glm::dvec3& p : mesh.positions) surface.add_vertex({p.x, p.y, p.z});
+  for (const auto& t : mesh.triangles)
+    surface.add_face(SurfaceMesh::Vertex_index(t[0]), SurfaceMesh::Vertex_index(t[1]), SurfaceMesh::Vertex_index(t[2]));
+  const CGAL::Side_of_triangle_mesh<SurfaceMesh, K> side(surface);
+  std::vector<char> out;
+  out.reserve(points.size());
+  for (const glm::dvec3& p : points) out.push_back(side(K::Point_3(p.x, p.y, p.z)) == CGAL::ON_BOUNDED_SIDE);
+  return out;
 }
 
 }  // namespace handrig::testing

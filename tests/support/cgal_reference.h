@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "dffd/sibson.h"
+#include "mesh/mesh.h"
 
 namespace handrig::testing {
 
@@ -31,5 +32,9 @@ double cgal_farin(std::span<const NeighborWeight> coords, std::span<const glm::d
 
 /// The circumcentre of (p, q, r, s) computed exactly (CGAL's exact kernel), rounded to doubles.
 glm::dvec3 exact_circumcenter(const glm::dvec3& p, const glm::dvec3& q, const glm::dvec3& r, const glm::dvec3& s);
+
+/// Per point of `points`: 1 when CGAL::Side_of_triangle_mesh puts it strictly inside `mesh`
+/// (a valid Surface_mesh), else 0.
+std::vector<char> cgal_inside(const Mesh& mesh, std::span<const glm::dvec3> points);
 
 }  // namespace handrig::testing
