@@ -1,6 +1,9 @@
 // `handrig autorig MESH [--mesh NAME] [--skeleton S.json | --fit] [--joint-map M.json] --out RIG.json`:
 // the paper's rig, built from a hand mesh and its skeleton (exchange/hand_import.h).
+#include <malloc.h>
+
 #include <chrono>
+#include <climits>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
@@ -101,6 +104,12 @@ int run_autorig(std::span<const std::string> args) {
   if (parsed.has("fit") && parsed.has("skeleton")) throw UsageError("autorig: --fit and --skeleton exclude each other", kUsage);
   const std::string mesh_file = parsed.positionals[0];
 
+  // The rig is built from many vertex-sized arrays, made and dropped stage after stage. glibc
+  // would map each large one afresh and unmap it when freed, and every first touch of a page is a
+  // fault (on the 1.7M hand, a sixth of the run's processor time): kept on the heap and not given
+  // back until the command ends, their pages are reused instead.
+  mallopt(M_MMAP_MAX, 0);
+  mallopt(M_TRIM_THRESHOLD, INT_MAX);
   const auto start = std::chrono::steady_clock::now();
   ProgressBar bar("autorig", false);
   StageTimes times;

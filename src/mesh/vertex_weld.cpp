@@ -3,7 +3,7 @@
 
 #include <cstdint>
 #include <cstring>
-#include <unordered_map>
+#include <vector>
 
 namespace handrig {
 namespace {
@@ -35,12 +35,30 @@ Key key_of(const glm::dvec3& p) {
 VertexWeld weld_equal_positions(std::span<const glm::dvec3> positions) {
   VertexWeld weld;
   weld.welded.resize(positions.size());
-  std::unordered_map<Key, int, KeyHash> seen;
-  seen.reserve(positions.size());
+  // Open addressing over a power of two of slots, at most half full: each slot holds a place's
+  // number (-1: free), the place's key is that of its first copy. No allocation per vertex.
+  std::size_t slots = 16;
+  while (slots < 2 * positions.size()) slots *= 2;
+  std::vector<int> table(slots, -1);
+  std::vector<Key> keys;
+  keys.reserve(positions.size());
+  const KeyHash hash;
   for (std::size_t v = 0; v < positions.size(); ++v) {
-    const auto [it, inserted] = seen.try_emplace(key_of(positions[v]), static_cast<int>(weld.first.size()));
-    if (inserted) weld.first.push_back(static_cast<int>(v));
-    weld.welded[v] = it->second;
+    const Key k = key_of(positions[v]);
+    std::uint64_t h = hash(k);  // mixed (MurmurHash3's finaliser): the low bits of round numbers' hashes are alike
+    h ^= h >> 33;
+    h *= 0xff51afd7ed558ccdull;
+    h ^= h >> 33;
+    h *= 0xc4ceb9fe1a85ec53ull;
+    h ^= h >> 33;
+    std::size_t slot = static_cast<std::size_t>(h) & (slots - 1);
+    while (table[slot] >= 0 && !(keys[table[slot]] == k)) slot = (slot + 1) & (slots - 1);
+    if (table[slot] < 0) {
+      table[slot] = static_cast<int>(weld.first.size());
+      weld.first.push_back(static_cast<int>(v));
+      keys.push_back(k);
+    }
+    weld.welded[v] = table[slot];
   }
   return weld;
 }

@@ -130,6 +130,13 @@ class Repair {
   /// Looks again at the skin the edits since the last scan can have changed; with `weigh`, or a
   /// tolerance, the coordinates of every link (else kUnweighed).
   Scan scan(bool weigh = false) const;
+  /// The links of the current points with their coordinates, as scan(true) from scratch finds
+  /// them, but recomputed only for the skin whose natural neighbours differ from those of the
+  /// first scan's (the cells that differ between the two triangulations): the rest keeps the first
+  /// scan's coordinates.
+  Scan weigh_again() const;
+  /// The scan's result from `crossing_`: its links, harmful points and weights.
+  Scan collect(const std::vector<int>& labels, const std::unordered_map<int, int>& node_of, const std::vector<char>& repair_node) const;
   static constexpr double kUnweighed = 1.0;
   Wrinkle* wrinkle_of(int j) {
     const auto w = std::find_if(rig_.wrinkles.begin(), rig_.wrinkles.end(), [&](const Wrinkle& w) { return w.joint == rig_.skeleton.joint(j).name; });
@@ -159,6 +166,10 @@ class Repair {
   /// Per vertex: for each point barred to its owner, how many cells holding the vertex have it.
   mutable std::vector<std::vector<std::pair<int, int>>> counts_;
   mutable std::vector<char> at_point_;  ///< per vertex: found exactly at a point
+  // The first scan's triangulation, labels and crossing links with their coordinates, for weigh_again().
+  mutable std::optional<NaturalNeighborSets> first_sets_;
+  mutable std::vector<int> first_labels_;
+  mutable std::vector<std::vector<std::pair<int, double>>> first_crossing_;
 };
 
 /// The cells of `t` as their nodes' labels, sorted, with the cell's index.
@@ -324,9 +335,19 @@ Repair::Scan Repair::scan(bool weigh) const {
       for (const NeighborWeight& n : row)
         if (!ok[n.id] && n.u > 0) crossing_[v].push_back({labels[n.id], n.u});
     });
+  if (!first_sets_ && weigh) {
+    first_sets_.emplace(nodes_);
+    first_labels_ = labels;
+    first_crossing_ = crossing_;
+  }
   sets_.emplace(std::move(sets));
   labels_ = std::move(labels);
+  return collect(labels_, node_of, repair_node);
+}
 
+Repair::Scan Repair::collect(const std::vector<int>& labels, const std::unordered_map<int, int>& node_of,
+                             const std::vector<char>& repair_node) const {
+  const int nodes = static_cast<int>(labels.size());
   tbb::enumerable_thread_specific<std::vector<CrossingLink>> links;
   tbb::enumerable_thread_specific<std::vector<int>> harmful;
   tbb::parallel_for(tbb::blocked_range<int>(0, static_cast<int>(rest_.size()), 8192), [&](const tbb::blocked_range<int>& r) {
@@ -352,6 +373,75 @@ Repair::Scan Repair::scan(bool weigh) const {
   }
   out.heavy = static_cast<std::size_t>(std::count_if(out.links.begin(), out.links.end(), [&](const CrossingLink& l) { return l.u > kHeavyLink; }));
   return out;
+}
+
+Repair::Scan Repair::weigh_again() const {
+  if (!first_sets_ || !sets_) {
+    sets_.reset();
+    return scan(true);
+  }
+  const std::vector<ControlPoint> controls = rig_.control_points();
+  const std::vector<glm::dvec3> cage = cage_corners(rig_.dffd.cage, rig_box(mesh_box_, controls));
+  const TetMesh& now = sets_->tets();
+  const TetMesh& first = first_sets_->tets();
+  const int cage_count = static_cast<int>(cage.size());
+  // A cage that moved moves every vertex's neighbours: weigh everything afresh.
+  if (cage_count != cage_ || first.points.size() < cage.size() || now.points.size() < cage.size() ||
+      !std::equal(cage.begin(), cage.end(), first.points.begin()) || !std::equal(cage.begin(), cage.end(), now.points.begin())) {
+    sets_.reset();
+    return scan(true);
+  }
+  const int nodes = static_cast<int>(nodes_.size());
+  std::unordered_map<int, int> node_of;
+  for (int k = 0; k < nodes; ++k) node_of[labels_[k]] = k;
+  std::vector<char> repair_node(nodes, 0);
+  for (const RepairedLink& r : added_) repair_node[cage_ + *rig_.point_index(r.point_id)] = 1;
+  const std::vector<std::vector<int>> joints = point_joints(assign_point_motions(rig_));
+  const int joint_count = static_cast<int>(rig_.skeleton.size());
+  static const std::vector<int> none;
+  // The skin inside the spheres of the cells of either triangulation that the other lacks.
+  const auto before = labelled_cells(first, first_labels_), after = labelled_cells(now, labels_);
+  std::vector<std::pair<const TetMesh*, int>> differing;
+  const auto differ = [&](const auto& a, const auto& b, const TetMesh& t) {
+    for (std::size_t i = 0, j = 0; i < a.size(); ++i) {
+      while (j < b.size() && b[j].first < a[i].first) ++j;
+      if (j == b.size() || b[j].first != a[i].first) differing.push_back({&t, a[i].second});
+    }
+  };
+  differ(before, after, first);
+  differ(after, before, now);
+  const std::vector<char> every_owner(joint_count + 1, 1);
+  tbb::enumerable_thread_specific<std::vector<int>> touched_lists;
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, differing.size(), 16), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t i = r.begin(); i < r.end(); ++i) {
+      const CellSphere& sphere = differing[i].first->spheres[differing[i].second];
+      skin_->in_ball(sphere.center, circumsphere_query_radius2(sphere), every_owner, touched_lists.local());
+    }
+  });
+  std::vector<char> touched(rest_.size(), 0);
+  for (const auto& list : touched_lists)
+    for (const int v : list) touched[v] = 1;
+  for (std::size_t v = 0; v < rest_.size(); ++v) {
+    touched[v] |= at_point_[v];
+    if (!touched[v]) crossing_[v] = first_crossing_[v];
+  }
+  std::vector<char> allowed(static_cast<std::size_t>(joint_count + 1) * nodes);
+  for (int o = -1; o < joint_count; ++o)
+    for (int k = 0; k < nodes; ++k) allowed[(o + 1) * nodes + k] = link_allowed(rig_.skeleton, o, k < cage_ ? none : joints[k - cage_]);
+  // Of those, the ones with a natural neighbour they may not take weight from get their coordinates.
+  std::vector<char> suspect(rest_.size(), 0);
+  sets_->for_each(rest_, touched, [&](int v, std::span<const int> around) {
+    const char* ok = &allowed[static_cast<std::size_t>(owner_[v] + 1) * nodes];
+    crossing_[v].clear();
+    for (const int k : around) suspect[v] |= !ok[k];
+  });
+  sets_->for_each_coordinates(rest_, suspect, [&](int v, std::span<const NeighborWeight> row) {
+    const char* ok = &allowed[static_cast<std::size_t>(owner_[v] + 1) * nodes];
+    crossing_[v].clear();
+    for (const NeighborWeight& n : row)
+      if (!ok[n.id] && n.u > 0) crossing_[v].push_back({labels_[n.id], n.u});
+  });
+  return collect(labels_, node_of, repair_node);
 }
 
 /// A point of the linked vertex's segment on the way to each far point, up to the step (halved for
@@ -413,7 +503,7 @@ RepairResult Repair::run(int max_rounds) {
     // When every point of this round had to be taken back, the next would only try them nearer.
     if (std::none_of(added_.begin(), added_.end(), [&](const RepairedLink& r) { return r.point_id >= tried.front(); })) break;
   }
-  if (result.rounds > 0 && tolerance_ == 0) sets_.reset(), now = scan(true);  // the coordinates, for the report
+  if (result.rounds > 0 && tolerance_ == 0) now = weigh_again();  // the coordinates, for the report
   result.links_after = now.links.size();
   result.heavy_after = now.heavy;
   result.worst_after = now.worst;
