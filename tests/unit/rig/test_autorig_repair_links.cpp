@@ -1,5 +1,6 @@
 // The repair pass's crossing links (src/rig/autorig_repair.cpp: counted from the skin inside each
-// Delaunay cell's circumsphere, kept up to date cell by cell as points come and go) against the
+// Delaunay cell's circumsphere, kept up to date cell by cell as points come and go; after the pass
+// weighed again only where the natural neighbours differ from the first scan's) against the
 // definition: the frozen rows of every free vertex beyond the webs, on the bundled hand, before the
 // pass and after it.
 #include <gtest/gtest.h>
