@@ -27,6 +27,9 @@ constexpr double kLeastKnuckle = 0.025;
 /// How far to either side of a cut the back's knuckle is measured against, as a share of the
 /// digit's width.
 constexpr double kBackReach = 0.2;
+/// How far below the peak of the back over a metacarpal's head its crest ends towards the tip, as a
+/// share of the digit's width (back_knuckle).
+constexpr double kCrest = 0.01;
 
 glm::dmat3 rotation_onto(const glm::dvec3& a, const glm::dvec3& b) {
   const glm::dvec3 axis = glm::cross(a, b);
@@ -143,10 +146,17 @@ std::optional<glm::dvec3> free_side_knuckle(const Reading& r, double lo, double 
 /// straight along the proximal phalanx's line into the palm, on which the MCP lies): the head of
 /// the metacarpal bulges the back of the hand, and the back's distance from the line peaks over
 /// it. The peak (a cut whose distance is the greatest within `reach` of arc length to either
-/// side) within [lo, hi] of arc length nearest to `prior`, refined between the cuts by a
-/// parabola. The joint lies in that cut, at the line's depth, across the finger where `guess` (the
-/// palm fit's place) lies: the line's straight run into the palm drifts sideways more than the
-/// palm's fit does. None when the back shows no peak there.
+/// side) within [lo, hi] of arc length nearest to `prior`; but the back of the hand rises on
+/// towards the wrist, which moves the peak of the head's bulge that way off the head (on the
+/// family's hands the peak lies 0.3% to 2.5% of the hand's length nearer the wrist than the true
+/// MCP). The joint lies under the distal end of the crest instead: from the peak towards the tip,
+/// the last skin within kCrest of the digit's width of the peak's height (the head's top, where its
+/// distal face falls away to the finger, which the slope behind does not move), refined between
+/// the cuts; on the family's hands it lies 1.3% of the hand's length before to 1.5% behind the
+/// true MCP along the finger, 0.1% before on average, but 2.1% before where the knuckle's top is
+/// one flat facet of a coarse skin (the short fingers' middle finger). The joint lies in that cut, at the line's depth, across the
+/// finger where `guess` (the palm fit's place) lies: the line's straight run into the palm drifts
+/// sideways more than the palm's fit does. None when the back shows no peak there.
 std::optional<glm::dvec3> back_knuckle(const Reading& r, double lo, double hi, double prior, double reach, const glm::dvec3& guess) {
   const std::vector<DigitSection>& cuts = r.cuts;
   const std::size_t n = cuts.size();
@@ -162,12 +172,17 @@ std::optional<glm::dvec3> back_knuckle(const Reading& r, double lo, double hi, d
     if (peak && (!best || std::abs(cuts[i].s - prior) < std::abs(cuts[*best].s - prior))) best = i;
   }
   if (!best) return std::nullopt;
-  const double a = cuts[*best - 1].dorsal, b = cuts[*best].dorsal, e = cuts[*best + 1].dorsal;
-  const double curvature = a - 2 * b + e;
-  const double shift = curvature < 0 ? std::clamp(0.5 * (a - e) / curvature, -0.5, 0.5) : 0.0;
-  const DigitSection& c = cuts[*best];
+  // The crest's distal end: the cuts towards the tip while the back stands within kCrest of the
+  // width of the peak's height, refined to where it falls below that between two cuts.
+  const double level = cuts[*best].dorsal - kCrest * r.width;
+  std::size_t edge = *best;
+  while (edge > end && cuts[edge - 1].dorsal >= level) --edge;
+  double shift = 0;  // cuts towards the tip from `edge`
+  if (edge > 0 && cuts[edge - 1].dorsal > 0 && cuts[edge - 1].dorsal < level)
+    shift = (cuts[edge].dorsal - level) / (cuts[edge].dorsal - cuts[edge - 1].dorsal);
+  const DigitSection& c = cuts[edge];
   const glm::dvec3 across = glm::cross(c.back, c.along);
-  return c.origin + across * glm::dot(guess - c.origin, across) - c.along * (shift * r.step);
+  return c.origin + across * glm::dot(guess - c.origin, across) + c.along * (shift * r.step);
 }
 
 Reading read_profile(const Mesh& mesh, const DigitProbe& probe) {
@@ -330,7 +345,8 @@ void place_digit_joints(const Mesh& mesh, std::vector<HandJoint>& joints, const 
   // A finger whose back shows no knuckle (the little finger's line runs aslant into the palm,
   // under a back that rises all the way) moves its MCP along its proximal bone as far as its
   // nearest neighbour's found knuckle moved that one's: the knuckles lie on one arc across the
-  // palm.
+  // palm. (On the family's hands whose little finger shows none, its MCP so moved lies 0.3% to
+  // 1.2% of the hand's length from the true one.)
   for (int d = 1; d < 5; ++d) {
     if (shifts[d] || !ends[d]) continue;
     std::optional<double> shift;

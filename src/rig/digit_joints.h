@@ -26,9 +26,9 @@ namespace handrig {
 /// middle line; a middle joint without one goes onto the middle line where the default's place
 /// lies within the digit's half-width of it, else where the middle line comes within the
 /// default's bone length of the base. A finger's MCP moves along its proximal bone to the knuckle
-/// on the back of the hand (the back's peak over the metacarpal's head in the cuts past the webs,
-/// which go on straight along the proximal phalanx's line, within 40% of the bone's length of the
-/// default's place from the PIP found), keeping its place across the finger and taking the
+/// on the back of the hand (the distal end of the back's crest over the metacarpal's head in the
+/// cuts past the webs, which go on straight along the proximal phalanx's line; the crest's peak
+/// within 40% of the bone's length of the default's place from the PIP found), keeping its place across the finger and taking the
 /// line's depth; a finger without one moves its MCP along its bone as far as its nearest
 /// neighbour's moved. Each joint left without a knuckle gets a line in `notes`. The thumb's CMC
 /// stays where the palm's fit put it. Axes: a finger's flex axes are the normal of its plane of

@@ -223,11 +223,11 @@ INSTANTIATE_TEST_SUITE_P(
 
 INSTANTIATE_TEST_SUITE_P(
     Hands, HandFamilyFit,
-    ::testing::Values(Case{"right_m_down_y", "plain", kDownY, false, 0.015}, Case{"left", "plain", product(kMirrorX, kDownY), false, 0.015},
-                      Case{"thumb_spread", "thumb_spread", kDownY, false, 0.025},
-                      Case{"long_fingers", "long_fingers", kDownY, false, 0.024},
-                      Case{"rotated", "plain", product(kRotZ90, scaled(kRotX90, 0.01)), false, 0.015},
-                      Case{"open_wrist", "plain", kDownY, true, 0.028}),
+    ::testing::Values(Case{"right_m_down_y", "plain", kDownY, false, 0.012}, Case{"left", "plain", product(kMirrorX, kDownY), false, 0.012},
+                      Case{"thumb_spread", "thumb_spread", kDownY, false, 0.015},
+                      Case{"long_fingers", "long_fingers", kDownY, false, 0.015},
+                      Case{"rotated", "plain", product(kRotZ90, scaled(kRotX90, 0.01)), false, 0.012},
+                      Case{"open_wrist", "plain", kDownY, true, 0.026}),
     [](const auto& info) { return info.param.name; });
 
 }  // namespace

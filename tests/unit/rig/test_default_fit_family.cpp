@@ -132,10 +132,10 @@ TEST_P(DefaultFitFamily, FindsTheJointsAndRigsAndPoses) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Family, DefaultFitFamily,
-                         ::testing::Values(FitCase{"plain", plain, 0.015, 2.5}, FitCase{"proportioned", proportioned, 0.025, 2.5},
-                                           FitCase{"short_fingers", short_fingers, 0.02, 4}, FitCase{"spread_fingers", spread_fingers, 0.032, 4},
-                                           FitCase{"curled", curled, 0.032, 3.5}, FitCase{"tucked_thumb", tucked_thumb, 0.03, 3.5},
-                                           FitCase{"tucked_thumb_30", tucked_thumb_30, 0.02, 5}),
+                         ::testing::Values(FitCase{"plain", plain, 0.012, 2.5}, FitCase{"proportioned", proportioned, 0.013, 2},
+                                           FitCase{"short_fingers", short_fingers, 0.023, 3.5}, FitCase{"spread_fingers", spread_fingers, 0.015, 2.5},
+                                           FitCase{"curled", curled, 0.022, 2.5}, FitCase{"tucked_thumb", tucked_thumb, 0.027, 3},
+                                           FitCase{"tucked_thumb_30", tucked_thumb_30, 0.017, 4.5}),
                          [](const auto& info) { return info.param.name; });
 
 /// Scaling and aiming the bundled skeleton cannot follow other phalanx proportions; the knuckles
@@ -149,11 +149,13 @@ TEST(DefaultFitProportions, TheScaledDefaultMissesWhatTheKnucklesFind) {
   std::printf("proportioned: scaled default %.1f%% (%s), knuckles from the skin %.1f%% (%s)\n", 100 * scaled.joint,
               scaled.joint_name.c_str(), 100 * found.joint, found.joint_name.c_str());
   EXPECT_GT(scaled.joint, 0.04);
-  EXPECT_LE(found.joint, 0.025);
+  EXPECT_LE(found.joint, 0.013);
 }
 
 /// Short fingers move the palm's fit of the finger MCPs (the scaled default puts them 3.6% to 3.9%
-/// of the hand's length short of the true ones); the knuckles on the back of the hand do not.
+/// of the hand's length short of the true ones); the knuckles on the back of the hand do not (the
+/// middle finger's is the worst, 2.1%: the top of its knuckle is one flat facet on this coarse
+/// skin, and the crest's distal end lies at that facet's distal edge).
 TEST(DefaultFitMcps, FindsTheFingerMcpsAtTheKnucklesOnTheBack) {
   const FamilyHand h = short_fingers();
   FitOptions scaled_only;
@@ -164,7 +166,7 @@ TEST(DefaultFitMcps, FindsTheFingerMcpsAtTheKnucklesOnTheBack) {
     std::printf("short_fingers: %s scaled default %.2f%%, from the skin %.2f%%\n", mcp, 100 * joint_error(scaled, h, mcp),
                 100 * joint_error(found, h, mcp));
     EXPECT_GT(joint_error(scaled, h, mcp), 0.03) << mcp;
-    EXPECT_LE(joint_error(found, h, mcp), 0.015) << mcp;
+    EXPECT_LE(joint_error(found, h, mcp), 0.023) << mcp;
   }
 }
 
@@ -205,7 +207,7 @@ TEST(DefaultFitBig, FindsTheJointsOfAHandOfFourHundredThousandVertices) {
   const FittedSkeleton fitted = fit_hand_skeleton(h.mesh, "big.obj");
   EXPECT_FALSE(fitted.left);
   expect_close_skeleton(fitted.skeleton, h);
-  EXPECT_LE(worst_errors(fitted.skeleton, h).joint, 0.018);
+  EXPECT_LE(worst_errors(fitted.skeleton, h).joint, 0.013);
 }
 
 TEST(DefaultFitRefuses, WhatIsNotAHandSayingWhy) {
