@@ -24,6 +24,10 @@ constexpr double kWindow = 0.4;
 /// side. (On the family's 1,200-vertex hands the knuckles show 0.03 to 0.06, a phalanx's pads at
 /// most 0.02.)
 constexpr double kLeastKnuckle = 0.025;
+/// The least bulge of the thumb's free side over its MCP (free_side_knuckle), as a share of the
+/// thumb's width: on the family's 1,200-vertex hands it bulges 0.021 (a rounder thumb than the
+/// bundled one) to 0.056 (a flatter one), a finger's pads at most 0.02 (kLeastKnuckle).
+constexpr double kLeastFreeBulge = 0.02;
 /// How far to either side of a cut the back's knuckle is measured against, as a share of the
 /// digit's width.
 constexpr double kBackReach = 0.2;
@@ -91,17 +95,19 @@ struct Reading {
 /// (it sits at the first web, past which a cut's thickness is the palm's): the web reaches one
 /// side across the thumb only, and the other, free side still bulges over the joint's head. The
 /// strongest bulge of the free side's distance from the middle line within [lo, hi] of arc length
-/// in the cuts past the web (standing at least kLeastKnuckle of the width above the mean of the
+/// in the cuts past the web (standing at least kLeastFreeBulge of the width above the mean of the
 /// distances a fifth of the width to either side; the free side is the one nearer the middle line
 /// over those cuts), refined between the cuts by a parabola. The joint lies in that cut, centred
 /// between the back and the palm side, as deep under the free side's skin as the mean of the
 /// thumb's half-thickness there and its half-width through the thumb alone (the median width of
-/// the cuts before the web). On the family's 1,200-vertex hands the free side bulges 0.036 to
-/// 0.052 of the width there, about 0.4% of the hand's length before the true MCP; the depth puts
-/// the joint within 0.8% of the hand's length of it. That depth is a choice made on this family,
-/// not a rule read from the geometry: either half alone (a round thumb, as deep under its side as
-/// under its back: the half-thickness; or the half-width before the web) puts the joint 1.0% to
-/// 1.4% of the hand's length off on the same hands, across the thumb one way or the other.
+/// the cuts before the web). On the family's 1,200-vertex hands with the bundled thumb's shape the
+/// free side bulges 0.036 to 0.052 of the width there, about 0.4% of the hand's length before the
+/// true MCP; the depth puts the joint within 0.8% of the hand's length of it. That depth was
+/// chosen on those hands; it holds on thumbs of other shapes (the family's
+/// flatter thumb, 1.2 times as wide and 0.85 times as thick, and its rounder one, 0.85 times as
+/// wide and 1.15 times as thick: 0.65% and 0.83%), where either half alone (a round thumb, as deep
+/// under its side as under its back: the half-thickness; or the half-width before the web) puts
+/// the joint 1.0% to 1.4% of the hand's length off, across the thumb one way or the other.
 /// None when no such bulge stands out.
 std::optional<glm::dvec3> free_side_knuckle(const Reading& r, double lo, double hi) {
   const std::vector<DigitSection>& cuts = r.cuts;
@@ -123,7 +129,7 @@ std::optional<glm::dvec3> free_side_knuckle(const Reading& r, double lo, double 
   const bool right = far_right < far_left;
   const std::size_t h = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(0.2 * r.width / r.step)));
   std::optional<std::size_t> best;
-  double strongest = kLeastKnuckle;
+  double strongest = kLeastFreeBulge;
   for (std::size_t i = std::max(end, h); i + h < n; ++i) {
     if (cuts[i].s < lo || cuts[i].s > hi) continue;
     const double f = distance(i, right);

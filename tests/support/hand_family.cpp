@@ -612,6 +612,40 @@ FamilyHand proportioned_family_hand(const std::string& source_dir, int vertices,
   return finished("proportioned", rest, Skeleton(joints), tips, vertices);
 }
 
+FamilyHand thumb_shaped_family_hand(const std::string& source_dir, int vertices, double across, double through, const std::string& name) {
+  const Bundled b = bundled(source_dir);
+  const Skeleton& s = b.rig.skeleton;
+  const BoneLayout layout = bone_layout(b.mesh.positions, s);
+  const int chain[3] = {*s.find("thumb_cmc"), *s.find("thumb_mcp"), *s.find("thumb_ip")};
+  const glm::dvec3 points[4] = {s.joint(chain[0]).center, s.joint(chain[1]).center, s.joint(chain[2]).center, b.tips.at("thumb_tip")};
+  const double metacarpal = glm::distance(points[0], points[1]);
+  Mesh rest = b.mesh;
+  for (std::size_t v = 0; v < rest.positions.size(); ++v) {
+    if (layout.owner[v] != chain[0] && layout.owner[v] != chain[1] && layout.owner[v] != chain[2]) continue;
+    const glm::dvec3 x = b.mesh.positions[v];
+    // The nearest point of the chain, its bone and its arc length from the CMC.
+    double best = INFINITY, arc = 0, from = 0;
+    glm::dvec3 near(0.0), bone(0.0);
+    int k_best = 0;
+    for (int k = 0; k < 3; ++k) {
+      const glm::dvec3 way = points[k + 1] - points[k];
+      const double length = glm::length(way);
+      const double t = std::clamp(glm::dot(x - points[k], way) / (length * length), 0.0, 1.0);
+      const glm::dvec3 p = points[k] + way * t;
+      if (const double d = glm::distance(x, p); d < best) best = d, near = p, bone = way / length, arc = from + t * length, k_best = k;
+      from += length;
+    }
+    const glm::dvec3 flex = s.joint(chain[k_best]).dofs[0].axis;
+    const glm::dvec3 a = glm::normalize(flex - bone * glm::dot(flex, bone)), c = glm::cross(bone, a);
+    const double w = std::clamp((arc / metacarpal - 0.3) / 0.5, 0.0, 1.0);
+    const double share = w * w * (3 - 2 * w);
+    const glm::dvec3 o = x - near;
+    rest.positions[v] = near + bone * glm::dot(o, bone) + a * (glm::dot(o, a) * (1 + share * (across - 1))) +
+                        c * (glm::dot(o, c) * (1 + share * (through - 1)));
+  }
+  return finished(name, rest, s, b.tips, vertices);
+}
+
 FamilyHand subdivided_family_hand(const std::string& source_dir, int levels) {
   const Bundled b = bundled(source_dir);
   Mesh big = b.mesh;

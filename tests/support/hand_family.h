@@ -63,6 +63,14 @@ FamilyHand posed_family_hand(const std::string& source_dir, int vertices, const 
 /// with seams; the true joints and tips moved the same way.
 FamilyHand proportioned_family_hand(const std::string& source_dir, int vertices, double proximal, double distal);
 
+/// The bundled hand with another thumb: the skin its thumb's bones own (bone_layout) scaled about
+/// the nearest point of the thumb's chain (CMC, MCP, IP, tip), `across` times along that bone's
+/// flex axis (across the thumb) and `through` times square to it and the bone (back to pad); the
+/// scaling comes in from none at 30% to all at 80% of the metacarpal's length from the CMC, so that
+/// the thenar keeps its place. Then decimated to about `vertices` with seams; the true joints and
+/// tips stay (they lie on the bones). A flatter or a rounder thumb than the bundled one.
+FamilyHand thumb_shaped_family_hand(const std::string& source_dir, int vertices, double across, double through, const std::string& name);
+
 /// The bundled hand as bundled (assets/hand.obj, no decimation), midpoint-subdivided `levels`
 /// times (about 4x the vertices each), with seams: a big mesh (two levels: about 424,000 vertices).
 FamilyHand subdivided_family_hand(const std::string& source_dir, int levels);

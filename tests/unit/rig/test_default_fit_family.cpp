@@ -1,6 +1,7 @@
 // The default fit without any skeleton (fit_hand_skeleton) on hands of the family whose shape is
 // not the bundled hand's moved (tests/support/hand_family.h): other phalanx proportions, short
-// fingers, curled fingers, fingers spread, a thumb tucked (CMC 20 and 30 degrees), and a big mesh;
+// fingers, curled fingers, fingers spread, a thumb tucked (CMC 20 and 30 degrees), a flatter and a
+// rounder thumb, and a big mesh;
 // the plain member too.
 // Fitted joints within 4% of the hand's length of the true ones and flex axes within 15 degrees; rigged and posed (index PIP 90, middle MCP 90, a fist)
 // with no non-finite vertex and every seam closed.
@@ -10,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <tuple>
 
 #include "dffd/error.h"
 #include "mesh/primitives.h"
@@ -197,6 +199,25 @@ TEST(DefaultFitThumb, FindsTheThumbsMcpFromTheSkin) {
   std::printf("plain: thumb_mcp scaled default %.2f%%, from the skin %.2f%% of the hand's length\n", 100 * scaled, 100 * found);
   EXPECT_LE(found, 0.01);
   EXPECT_LT(found, scaled);
+}
+
+/// The thumb's MCP from the free side of a thumb of another shape: flatter (wider across, thinner
+/// from back to pad) or rounder than the bundled one; its depth under the free side is the mean of
+/// the thumb's half-thickness and its half-width, which must hold on either.
+TEST(DefaultFitThumb, FindsTheMcpOfAFlatterOrRounderThumb) {
+  for (const auto& [name, across, through] : {std::tuple{"flat_thumb", 1.2, 0.85}, std::tuple{"round_thumb", 0.85, 1.15}}) {
+    const FamilyHand h = testing::transformed(testing::thumb_shaped_family_hand(HANDRIG_SOURCE_DIR, 1200, across, through, name), kDownY,
+                                              {0.01, -0.02, 0.03}, name);
+    const FittedSkeleton fitted = fit_hand_skeleton(h.mesh, h.name + ".obj");
+    for (const std::string& note : fitted.notes) {
+      std::printf("%s: %s\n", h.name.c_str(), note.c_str());
+      EXPECT_EQ(note.find("thumb_mcp"), std::string::npos) << name << ": " << note;
+    }
+    expect_close_skeleton(fitted.skeleton, h);
+    const double found = joint_error(fitted.skeleton, h, "thumb_mcp");
+    std::printf("%s: thumb_mcp %.2f%% of the hand's length\n", name, 100 * found);
+    EXPECT_LE(found, 0.01) << name;
+  }
 }
 
 /// A big mesh: the bundled hand midpoint-subdivided twice (about 424,000 vertices), in metres,
