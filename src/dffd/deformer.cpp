@@ -259,6 +259,10 @@ std::size_t Deformer::frozen_bytes() const {
   return bytes;
 }
 std::span<const glm::dvec3> Deformer::nodes() const { return impl_->tets().points; }
+const glm::dvec3& Deformer::rest_vertex(int v) const { return impl_->order->rest[impl_->order->slot.at(v)]; }
+bool Deformer::weighted_node(int node) const { return impl_->ctx.weighted.at(node) != 0; }
+glm::dvec3 Deformer::origin() const { return impl_->ctx.origin; }
+void Deformer::run_in_arena(const std::function<void()>& f) const { impl_->run(f); }
 
 std::vector<NeighborWeight> Deformer::row(int v) const {
   const int slot = impl_->order->slot.at(v);
@@ -348,6 +352,19 @@ void Deformer::deform(const ControlPose& pose, std::span<glm::dvec3> out) const 
       for (int r = 0; r < block.size(); ++r) out[vertex[r]] = here[r];
     });
   });
+}
+
+void Deformer::deform_vertices(const ControlPose& pose, std::span<const int> vertices, std::span<glm::dvec3> out) const {
+  if (out.size() != vertex_count())
+    throw InputError("output has " + std::to_string(out.size()) + " vertices, the mesh " +
+                     std::to_string(vertex_count()));
+  if (vertices.empty()) return;
+  const FramePose f = frame_pose(pose);
+  for (const int v : vertices) {
+    const int slot = impl_->order->slot.at(v);
+    const FrozenBlock& block = impl_->blocks[slot / kBlockSize];
+    out[v] = block.deform_row(slot % kBlockSize, impl_->order->rest[slot], f, impl_->ctx);
+  }
 }
 
 std::vector<glm::dvec3> Deformer::deform(const ControlPose& pose) const {

@@ -95,6 +95,15 @@ class Deformer {
   const DffdOptions& options() const { return options_; }
   /// Rest positions of all nodes (cage corners, then control points).
   std::span<const glm::dvec3> nodes() const;
+  /// Mesh vertex v at rest, as frozen.
+  const glm::dvec3& rest_vertex(int v) const;
+  /// Whether the rows treat node `node` as weighted (an inflation point or a weight other than 1
+  /// at the freeze): only such nodes may take other weights without the slow general path.
+  bool weighted_node(int node) const;
+  /// The centre of the mesh's box: what single-precision positions are relative to.
+  glm::dvec3 origin() const;
+  /// Runs f in the deformer's task arena (options().threads threads).
+  void run_in_arena(const std::function<void()>& f) const;
 
   /// Frozen coordinates of vertex v over the nodes, sorted by node index: as the deformer keeps
   /// them, rounded to float unless DffdOptions::double_coefficients. A copy (the rows are stored
@@ -105,6 +114,10 @@ class Deformer {
   /// The deformed mesh for `pose`. `out` has vertex_count() entries.
   void deform(const ControlPose& pose, std::span<glm::dvec3> out) const;
   std::vector<glm::dvec3> deform(const ControlPose& pose) const;
+  /// Only the vertices `vertices` (each < vertex_count()), from their coordinates in double:
+  /// out[v] for v in `vertices`, the rest of `out` (vertex_count() entries) untouched. For the few
+  /// rows another evaluator leaves to this one (grouped_deformer.h).
+  void deform_vertices(const ControlPose& pose, std::span<const int> vertices, std::span<glm::dvec3> out) const;
   /// The same, summing the Bezier simplex term by term (a reference for tests; slow).
   std::vector<glm::dvec3> deform_reference(const ControlPose& pose) const;
 

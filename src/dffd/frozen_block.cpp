@@ -153,6 +153,20 @@ glm::dvec3 FrozenBlock::deform_generic(int local, const glm::dvec3& rest, const 
   return x;
 }
 
+glm::dvec3 FrozenBlock::deform_row(int local, const glm::dvec3& rest, const FramePose& f, const RowContext& ctx) const {
+  switch (kind_[local]) {
+    case RowKind::Fixed:
+      return rest;
+    case RowKind::Single:
+      return f.positions[nodes_[offsets_[local]]];
+    default: {
+      std::vector<double> v, a;
+      std::vector<glm::dvec3> p, b;
+      return deform_generic(local, rest, f, ctx, v, p, a, b);
+    }
+  }
+}
+
 void FrozenBlock::deform(const FramePose& f, const RowContext& ctx, const glm::dvec3* here, glm::dvec3* to) const {
   std::vector<double> v, a;
   std::vector<glm::dvec3> p, b;

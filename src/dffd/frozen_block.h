@@ -88,6 +88,8 @@ class FrozenBlock {
   /// Node `node` was removed: node indices above it shift down by one.
   void forget_node(int node);
 
+  /// Row `local` alone, at rest at `rest`, from its coordinates in double (any kind, any weights).
+  glm::dvec3 deform_row(int local, const glm::dvec3& rest, const FramePose& f, const RowContext& ctx) const;
   /// Writes the deformed positions of this block's size() vertices, at rest at `rest`, into `out`.
   void deform(const FramePose& f, const RowContext& ctx, const glm::dvec3* rest, glm::dvec3* out) const;
 

@@ -151,21 +151,28 @@ ControlPose pose_control_points(const Rig& rig, const PointMotions& motions, con
   const std::size_t n = rig.points.size();
   pose.positions.resize(n);
   pose.jacobians.resize(n);
-  pose.weights.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
-    const PointMotion& m = motions.motions[k];
-    const Rigid t = point_transform(rig.skeleton, m, angles, world);
+    const Rigid t = point_transform(rig.skeleton, motions.motions[k], angles, world);
     pose.positions[k] = t(rig.points[k].position);
     pose.jacobians[k] = t.rotation;
-    pose.weights[k] = rig.points[k].weight;
+  }
+  pose.weights = pose_weights(rig, motions, angles);
+  return pose;
+}
+
+std::vector<double> pose_weights(const Rig& rig, const PointMotions& motions, const JointAngles& angles) {
+  std::vector<double> weights(rig.points.size());
+  for (std::size_t k = 0; k < weights.size(); ++k) {
+    const PointMotion& m = motions.motions[k];
+    weights[k] = rig.points[k].weight;
     if (m.inflation_wrinkle >= 0) {
       const Wrinkle& w = rig.wrinkles[m.inflation_wrinkle];
       const int j = *rig.skeleton.find(w.joint);
       const int d = w.dof ? *rig.skeleton.find_dof(j, *w.dof) : 0;
-      pose.weights[k] = evaluate_curve(w.inflation_curve, angles[j][d]);
+      weights[k] = evaluate_curve(w.inflation_curve, angles[j][d]);
     }
   }
-  return pose;
+  return weights;
 }
 
 }  // namespace handrig

@@ -48,6 +48,9 @@ ResolvedPose resolve_pose(const Skeleton& skeleton, const PoseAngles& pose, cons
 Rigid point_transform(const Skeleton& skeleton, const PointMotion& m, const JointAngles& angles,
                       const std::vector<Rigid>& world);
 
+/// The weights of the rig's control points for `angles` (inflation points follow their curves).
+std::vector<double> pose_weights(const Rig& rig, const PointMotions& motions, const JointAngles& angles);
+
 /// Deformed positions, Jacobians and weights of the rig's control points for `angles`.
 ControlPose pose_control_points(const Rig& rig, const PointMotions& motions, const JointAngles& angles);
 

@@ -14,6 +14,8 @@ RigDeformer::RigDeformer(Rig rig, std::span<const glm::dvec3> rest_vertices, int
     : rig_(std::move(rig)),
       motions_(assign_point_motions(rig_)),
       deformer_(rest_vertices, rig_.control_points(), with_threads(rig_.dffd, threads)),
+      groups_(group_points(motions_)),
+      grouped_(deformer_, groups_.group_of_point, static_cast<int>(groups_.motion.size())),
       weld_(weld_equal_positions(rest_vertices)) {}
 
 ControlPose RigDeformer::control_pose(const JointAngles& angles) const {
@@ -21,7 +23,7 @@ ControlPose RigDeformer::control_pose(const JointAngles& angles) const {
 }
 
 void RigDeformer::pose(const JointAngles& angles, std::span<glm::dvec3> out) const {
-  deformer_.deform(control_pose(angles), out);
+  grouped_.deform(deformer_, group_motions(rig_.skeleton, groups_, angles), pose_weights(rig_, motions_, angles), out);
   close_seams(weld_, out);
 }
 

@@ -1,10 +1,14 @@
 #pragma once
-// A rig frozen once, posed many times: pose -> control points (posing.h) -> DFFD of the skin.
+// A rig frozen once, posed many times: pose -> control points (posing.h) -> DFFD of the skin,
+// evaluated per rigid group of points (point_groups.h, grouped_deformer.h): the same skin as
+// Deformer::deform of control_pose() to float rounding, at about the cost of skinning.
 #include <span>
 #include <vector>
 
 #include "dffd/deformer.h"
+#include "dffd/grouped_deformer.h"
 #include "mesh/vertex_weld.h"
+#include "rig/point_groups.h"
 #include "rig/posing.h"
 #include "rig/rig.h"
 
@@ -20,6 +24,8 @@ class RigDeformer {
   const Rig& rig() const { return rig_; }
   const PointMotions& motions() const { return motions_; }
   const Deformer& deformer() const { return deformer_; }
+  const PointGroups& groups() const { return groups_; }
+  const GroupedDeformer& grouped() const { return grouped_; }
 
   /// Deformed positions, Jacobians and weights of the control points for `angles`.
   ControlPose control_pose(const JointAngles& angles) const;
@@ -32,6 +38,8 @@ class RigDeformer {
   Rig rig_;
   PointMotions motions_;
   Deformer deformer_;
+  PointGroups groups_;
+  GroupedDeformer grouped_;
   VertexWeld weld_;
 };
 
