@@ -1,6 +1,7 @@
 // handrig_bench: registers the benchmarks in report order and describes the scene in the context.
 // Own flags (before Google Benchmark's): --hands=R[,R...] picks the generated hand's resolutions
 // for the hand benchmarks (0: 26k vertices, the default; 2: 424k; 3: 1.7M; "none": skip them);
+// --rig=FILE runs them also on a rig file and its mesh (as "rigfile/...");
 // --hands_table prints their scaling table (markdown) after the run.
 #include <tbb/info.h>
 
@@ -40,7 +41,7 @@ void register_all() {
 void register_hand(int r) {
   using benchmark::RegisterBenchmark;
   const auto ms = benchmark::kMillisecond;
-  const std::string p = "hand" + std::to_string(r) + "/";
+  const std::string p = r < 0 ? std::string("rigfile/") : "hand" + std::to_string(r) + "/";
   // One freeze at the large sizes: seconds each.
   auto* freeze = RegisterBenchmark((p + "freeze").c_str(), [r](benchmark::State& s) { hand_freeze(s, r); });
   freeze->Unit(ms)->UseRealTime()->MeasureProcessCPUTime();
@@ -48,6 +49,14 @@ void register_hand(int r) {
   RegisterBenchmark((p + "deform_lbs").c_str(), [r](benchmark::State& s) { hand_deform_lbs(s, r); })->Unit(ms)->UseRealTime()->MeasureProcessCPUTime();
   RegisterBenchmark((p + "deform_d1").c_str(), [r](benchmark::State& s) { hand_deform_dffd(s, r, 1); })->Unit(ms)->UseRealTime()->MeasureProcessCPUTime();
   RegisterBenchmark((p + "deform_d3").c_str(), [r](benchmark::State& s) { hand_deform_dffd(s, r, 3); })->Unit(ms)->UseRealTime()->MeasureProcessCPUTime();
+  RegisterBenchmark((p + "deform_grouped").c_str(), [r](benchmark::State& s) { hand_deform_grouped(s, r); })
+      ->Unit(ms)
+      ->UseRealTime()
+      ->MeasureProcessCPUTime();
+  RegisterBenchmark((p + "deform_lbs_again").c_str(), [r](benchmark::State& s) { hand_deform_lbs(s, r); })
+      ->Unit(ms)
+      ->UseRealTime()
+      ->MeasureProcessCPUTime();
   RegisterBenchmark((p + "refreeze_local").c_str(), [r](benchmark::State& s) { hand_refreeze_local(s, r); })
       ->Unit(ms)
       ->UseRealTime()
@@ -63,6 +72,7 @@ void register_hand(int r) {
 // Takes --hands=... and --hands_table out of argv; returns the resolutions.
 std::vector<int> hand_flags(int& argc, char** argv, bool& table) {
   std::vector<int> resolutions{0};
+  bool rig_file = false;
   int kept = 1;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -75,6 +85,9 @@ std::vector<int> hand_flags(int& argc, char** argv, bool& table) {
           throw std::invalid_argument("--hands: resolutions are 0 to 3 (or none), got " + item);
         resolutions.push_back(item[0] - '0');
       }
+    } else if (a.starts_with("--rig=")) {
+      set_rig_file(a.substr(6));
+      rig_file = true;
     } else if (a == "--hands_table") {
       table = true;
     } else {
@@ -82,6 +95,7 @@ std::vector<int> hand_flags(int& argc, char** argv, bool& table) {
     }
   }
   argc = kept;
+  if (rig_file) resolutions.push_back(-1);
   return resolutions;
 }
 

@@ -3,6 +3,8 @@
 // bench_main.cpp in the order they are reported. All run on the shared scene (bench_scene.h).
 #include <benchmark/benchmark.h>
 
+#include <string>
+
 namespace handrig::bench {
 
 /// CGAL's sibson_natural_neighbor_coordinates_3 at every mesh vertex, in mesh order, one thread.
@@ -30,6 +32,11 @@ void hand_freeze(benchmark::State& state, int resolution);
 void hand_deform_lbs(benchmark::State& state, int resolution);
 /// Deformer::deform of the posed hand at `degree`, all cores.
 void hand_deform_dffd(benchmark::State& state, int resolution, int degree);
+/// GroupedDeformer::deform of the same posed hand (degree 3), its groups from the rig's point
+/// motions, all cores.
+void hand_deform_grouped(benchmark::State& state, int resolution);
+/// The rig file the hand benchmarks of resolution -1 use (bench_main.cpp's --rig).
+void set_rig_file(const std::string& path);
 /// Inserting one standard point near the index finger (local re-freeze), all cores.
 void hand_refreeze_local(benchmark::State& state, int resolution);
 /// Vertex normals of the posed hand: over IncrementalNormals after the rest frame, or in full.

@@ -38,26 +38,15 @@ JointAngles fist(const Skeleton& skeleton) {
   return angles;
 }
 
-HandScene build(int resolution) {
-  HandScene s;
-  s.resolution = resolution;
-  s.mesh = make_hand({.resolution = resolution}).mesh;
-  s.rig = read_rig(std::string(HANDRIG_SOURCE_DIR) + "/assets/hand.rig.json");
+// The poses, bones and probe of a scene whose mesh and rig are set.
+void finish(HandScene& s) {
   const std::vector<glm::dvec3>& V = s.mesh.positions;
-  std::vector<RigPoint*> bound;
-  for (RigPoint& p : s.rig.points)
-    if (p.vertex) bound.push_back(&p);
-  tbb::parallel_for(std::size_t(0), bound.size(), [&](std::size_t i) {
-    const int v = nearest_vertex(V, bound[i]->position);
-    bound[i]->vertex = v;
-    bound[i]->position = V[v];
-    bound[i]->triangle.reset(), bound[i]->offset.reset();
-  });
   glm::dvec3 lo = V[0], hi = V[0];
   for (const glm::dvec3& p : V) lo = glm::min(lo, p), hi = glm::max(hi, p);
   s.size = glm::distance(lo, hi);
 
-  const JointAngles angles = fist(s.rig.skeleton);
+  s.angles = fist(s.rig.skeleton);
+  const JointAngles& angles = s.angles;
   const PointMotions motions = assign_point_motions(s.rig);
   s.pose = pose_control_points(s.rig, motions, angles);
   s.rest_pose = pose_control_points(s.rig, motions, s.rig.skeleton.rest_angles());
@@ -76,6 +65,24 @@ HandScene build(int resolution) {
   const int v = nearest_vertex(V, target);
   const std::vector<glm::dvec3> normals = vertex_normals(V, s.mesh.triangles);
   s.probe = {V[v] + normals[v] * (0.002 * s.size), PointKind::Standard, 1.0, std::nullopt};
+}
+
+HandScene build(int resolution) {
+  HandScene s;
+  s.resolution = resolution;
+  s.mesh = make_hand({.resolution = resolution}).mesh;
+  s.rig = read_rig(std::string(HANDRIG_SOURCE_DIR) + "/assets/hand.rig.json");
+  const std::vector<glm::dvec3>& V = s.mesh.positions;
+  std::vector<RigPoint*> bound;
+  for (RigPoint& p : s.rig.points)
+    if (p.vertex) bound.push_back(&p);
+  tbb::parallel_for(std::size_t(0), bound.size(), [&](std::size_t i) {
+    const int v = nearest_vertex(V, bound[i]->position);
+    bound[i]->vertex = v;
+    bound[i]->position = V[v];
+    bound[i]->triangle.reset(), bound[i]->offset.reset();
+  });
+  finish(s);
   return s;
 }
 
@@ -87,6 +94,22 @@ const HandScene& hand_scene(int resolution) {
   std::lock_guard<std::mutex> lock(mutex);
   auto& s = scenes[resolution];
   if (!s) s = std::make_unique<HandScene>(build(resolution));
+  return *s;
+}
+
+const HandScene& rig_file_scene(const std::string& path) {
+  static std::mutex mutex;
+  static std::map<std::string, std::unique_ptr<HandScene>> scenes;
+  std::lock_guard<std::mutex> lock(mutex);
+  auto& s = scenes[path];
+  if (!s) {
+    LoadedRig loaded = load_rig(path);
+    s = std::make_unique<HandScene>();
+    s->resolution = -1;
+    s->mesh = std::move(loaded.mesh);
+    s->rig = std::move(loaded.rig);
+    finish(*s);
+  }
   return *s;
 }
 

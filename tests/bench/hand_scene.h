@@ -4,6 +4,7 @@
 // `handrig autorig` on the resolution-0 hand: the same hand, so the same points fit every
 // resolution; each constraint point re-bound to the vertex nearest to it), posed into a loose fist,
 // and the same pose as linear blend skinning with 4 influences over the skeleton's bones.
+#include <string>
 #include <vector>
 
 #include "bench/lbs.h"
@@ -17,6 +18,7 @@ struct HandScene {
   int resolution = 0;
   Mesh mesh;
   Rig rig;                      ///< the bundled rig, constraint points re-bound to this mesh
+  JointAngles angles;           ///< the loose fist
   ControlPose pose;             ///< control points posed (each Jacobian its rotation)
   ControlPose rest_pose;        ///< every angle 0 (inflation points at their curves' rest weights)
   ControlPose one_joint;        ///< only index_pip flexed by 60 degrees: a joint drag's frame
@@ -28,6 +30,10 @@ struct HandScene {
 
 /// Built on first use for each resolution and kept (a resolution-3 hand takes minutes to mesh).
 const HandScene& hand_scene(int resolution);
+
+/// The same for a rig file and its mesh (its constraint points already bound), resolution -1;
+/// built on first use for each path and kept.
+const HandScene& rig_file_scene(const std::string& path);
 
 /// The vertex count make_hand gives at `resolution`, as the scene was built (builds it).
 std::size_t hand_vertices(int resolution);
