@@ -3,7 +3,6 @@
 #include <algorithm>
 
 #include "dffd/error.h"
-#include "rig/point_groups.h"
 
 namespace handrig::editor {
 namespace {
@@ -57,13 +56,11 @@ FrozenRig LiveDeformer::frozen(const Rig& rig) const {
 }
 
 void LiveDeformer::rebuild(const Rig& rig) {
-  grouped_ = {};
   now_ = frozen(rig);
   last_update_ = {true, rest_.size()};
 }
 
 FrozenChange LiveDeformer::update(const Rig& from, const Rig& to, const PointEdits& edits) {
-  grouped_ = {};
   FrozenChange change;
   // A full freeze either way: done here, so that the step can keep the deformer it replaces.
   if (!same_settings(from.dffd, to.dffd) || now_.deformer.moves_cage(to.control_points())) {
@@ -99,7 +96,6 @@ FrozenChange LiveDeformer::update(const Rig& from, const Rig& to, const PointEdi
 }
 
 void LiveDeformer::replay(const Rig& from, const Rig& to, const PointEdits& edits, FrozenChange& change, bool undo) {
-  grouped_ = {};
   if (change.kind == FrozenChange::Kind::full) {
     std::swap(now_, *change.other);
     last_update_ = {true, rest_.size()};
@@ -215,20 +211,8 @@ void LiveDeformer::deform(const Rig& rig, const ControlPose& pose, std::span<glm
     ordered.jacobians[k] = pose.jacobians.empty() ? std::nullopt : pose.jacobians[i];
     ordered.weights[k] = pose.weights.empty() ? rig.points[i].weight : pose.weights[i];
   }
-  const GroupedDeformer* grouped = grouped_for(rig);
-  grouped_.used = grouped && grouped->deform(now_.deformer, ordered, out);
-  if (!grouped) now_.deformer.deform(ordered, out);
+  now_.deformer.deform(ordered, out);
   close_seams(weld_, out);
-}
-
-const GroupedDeformer* LiveDeformer::grouped_for(const Rig& rig) const {
-  if (grouped_.deformer || ++grouped_.deforms < 2) return grouped_.deformer.get();
-  // The rig's points in the Deformer's control order.
-  const PointGroups groups = group_points(assign_point_motions(rig));
-  std::vector<int> group_of_control(now_.ids.size());
-  for (std::size_t i = 0; i < rig.points.size(); ++i) group_of_control[now_.control.at(rig.points[i].id)] = groups.group_of_point[i];
-  grouped_.deformer = std::make_unique<GroupedDeformer>(now_.deformer, group_of_control, static_cast<int>(groups.motion.size()));
-  return grouped_.deformer.get();
 }
 
 }  // namespace handrig::editor

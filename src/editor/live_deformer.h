@@ -11,7 +11,6 @@
 #include <vector>
 
 #include "dffd/deformer.h"
-#include "dffd/grouped_deformer.h"
 #include "mesh/vertex_weld.h"
 #include "rig/rig.h"
 
@@ -85,12 +84,8 @@ class LiveDeformer {
   const UpdateStats& last_update() const { return last_update_; }
 
   /// The posed skin: `pose` holds the control points in the rig's order (pose_control_points);
-  /// `out` has V entries. From the second deform after a change of the frozen state on, through
-  /// the rig's rigid point groups (grouped_deformer.h) when `pose` moves them rigidly (built
-  /// then, once: not during a drag at rest, which changes the state every frame).
+  /// `out` has V entries.
   void deform(const Rig& rig, const ControlPose& pose, std::span<glm::dvec3> out) const;
-  /// Whether the last deform took the grouped path.
-  bool last_deform_grouped() const { return grouped_.used; }
 
  private:
   FrozenRig frozen(const Rig& rig) const;
@@ -109,14 +104,6 @@ class LiveDeformer {
   VertexWeld weld_;  ///< copies of one rest position (seams), closed after every deform
   int threads_;
   FrozenRig now_;
-  /// The grouped evaluator of now_ and how many deforms it has seen; reset by every change.
-  struct GroupedCache {
-    std::unique_ptr<GroupedDeformer> deformer;
-    int deforms = 0;
-    bool used = false;
-  };
-  mutable GroupedCache grouped_;
-  const GroupedDeformer* grouped_for(const Rig& rig) const;
   UpdateStats last_update_;
 };
 
