@@ -15,6 +15,7 @@
 #include "rig/bone_feature_size.h"
 #include "rig/digit_gap_layers.h"
 #include "rig/digit_tip_caps.h"
+#include "rig/knuckle_points.h"
 #include "rig/spacing_grid.h"
 
 namespace handrig {
@@ -89,6 +90,8 @@ class Builder {
   }
 
   void add_inflation_points(std::vector<Wrinkle>& wrinkles);
+  void add_knuckle_points();
+  void insert_knuckle_wrinkles(std::vector<Wrinkle>& wrinkles) const;
   int add_point(RigPoint p);
   int spawn_on_triangle(int t, double offset);
   void add_gap_layers(std::vector<Wrinkle>& wrinkles);
@@ -113,6 +116,7 @@ class Builder {
   std::unordered_set<int> bound_vertices_;
   std::vector<bool> no_spawn_;
   std::unique_ptr<MeshInsideTest> inside_;
+  std::vector<std::pair<int, int>> knuckles_;  ///< (joint, point id) of each knuckle point
 };
 
 int Builder::add_point(RigPoint p) {
@@ -280,6 +284,40 @@ void Builder::add_inflation_points(std::vector<Wrinkle>& wrinkles) {
   }
 }
 
+/// A knuckle point (knuckle_points.h) for each MCP, with no spawned points over the skin within
+/// `knuckle_clearance` of the segment's spacing from its foot (so that the knuckle's skin has it for
+/// a natural neighbour), in a wrinkle of its own (`knuckles_`, listed before the MCP's by
+/// insert_knuckle_wrinkles): on its line (half the angle), its inflation point.
+void Builder::add_knuckle_points() {
+  if (options_.knuckle_reach <= 0) return;
+  for (const KnucklePoint& k : knuckle_points(mesh_.positions, skeleton_, bones_, options_.knuckle_reach)) {
+    const int id = add_point({0, PointKind::Inflation, k.position, 1.0, {}, {}, {}});
+    knuckles_.emplace_back(k.joint, id);
+    const double clear = options_.knuckle_clearance * local_spacing_of(k.joint);
+    for (std::size_t t = 0; t < mesh_.triangles.size(); ++t)
+      for (const int v : mesh_.triangles[t])
+        if (glm::distance(mesh_.positions[v], k.foot) < clear) no_spawn_[t] = true;
+  }
+}
+
+/// Each knuckle point's wrinkle before its MCP's, its axis the MCP's: fitting the skeleton to the
+/// wrinkles (skeleton_fit.h) then ends with the MCP's own line, as without it.
+void Builder::insert_knuckle_wrinkles(std::vector<Wrinkle>& wrinkles) const {
+  for (const auto& [j, id] : knuckles_) {
+    const std::string& name = skeleton_.joint(j).name;
+    const auto at = std::find_if(wrinkles.begin(), wrinkles.end(), [&](const Wrinkle& w) { return w.joint == name; });
+    if (at == wrinkles.end()) continue;
+    Wrinkle w;
+    w.name = name + "_knuckle";
+    w.joint = name;
+    w.wrinkle_points = {id};
+    w.axis_from = at->name;
+    w.inflation_point = id;
+    w.inflation_curve = options_.knuckle_curve;
+    wrinkles.insert(at, std::move(w));
+  }
+}
+
 AutorigResult Builder::build(const std::string& mesh_path) {
   progress(0.15, "wrinkle lines");
   no_spawn_.assign(mesh_.triangles.size(), false);
@@ -326,6 +364,7 @@ AutorigResult Builder::build(const std::string& mesh_path) {
   add_tip_caps(wrinkles);
   progress(0.4, "inflation points");
   add_inflation_points(wrinkles);  // before the spawned points, which keep clear of their skin
+  add_knuckle_points();  // the same
   inside_.reset();  // its tree over every triangle is not needed past here: not held through the repair
   progress(0.45, "spawned points");
   spawn_over({-1});  // the forearm stump: in no wrinkle, it anchors the skin below the wrist
@@ -348,6 +387,7 @@ AutorigResult Builder::build(const std::string& mesh_path) {
       }
     }
   }
+  insert_knuckle_wrinkles(wrinkles);
   rig.points = points_;
   rig.wrinkles = std::move(wrinkles);
   AutorigResult out{std::move(rig), {}};

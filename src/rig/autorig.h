@@ -19,6 +19,10 @@ namespace handrig {
 /// hand tested (the bundled and family hands stop after 2 to 4, when a round keeps no new point).
 inline constexpr int kRepairRounds = 6;
 
+/// AutorigOptions::knuckle_reach that puts the knuckle points at the corner of the two bones' backs
+/// at 90 degrees (1 / cos 45 degrees).
+inline constexpr double kKnuckleReach = 1.41421356237309515;
+
 struct AutorigOptions {
   /// Spacing of the spawned standard points, as a fraction of the hand's length (the skeleton's
   /// root-to-fingertip extent).
@@ -62,6 +66,19 @@ struct AutorigOptions {
   bool tip_caps = false;
   /// The inflation curve of every wrinkle that has an inflation point: weight against flex angle.
   InflationCurve inflation_curve{{0, 1}, {90, 4}};
+  /// Knuckle points (knuckle_points.h): over the back of each MCP, `knuckle_reach` times the skin's
+  /// distance from the joint's centre out (sqrt 2: at 90 degrees, the corner of the two bones'
+  /// backs), turned by half the angle, weighing `knuckle_curve` against flex. Reach 0: none. At the
+  /// middle MCP 90 of the family's coarse hand the bent segments lose 13.3% without them, 12.4%,
+  /// 11.7% and 10.7% with weights 4, 10 and 30 at 90 degrees (the bundled hand's 7.6%, 6.6%, 6.2%,
+  /// 5.9%); 30 turned over more of the fist's faces on three of the family (proportioned 27 to 31),
+  /// 10 none more on any. Off by default until the bundled rig (assets/hand.rig.json) is
+  /// regenerated with them (`kKnuckleReach` turns them on).
+  double knuckle_reach = 0;
+  InflationCurve knuckle_curve{{0, 1}, {90, 10}};
+  /// No standard points are spawned over the skin within this many of the segment's spacings of a
+  /// knuckle point's foot (as `inflation_clearance`).
+  double knuckle_clearance = 0.8;
   /// No standard points are spawned over the skin within this many spacings of an inflation
   /// point's foot, so that the skin there has it for a natural neighbour and bulges as it weighs more:
   /// the spacing of the points spawned over that segment (closer on coarse skin, see `coarse_edge`).

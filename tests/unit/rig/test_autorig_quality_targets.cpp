@@ -25,6 +25,7 @@ namespace {
 /// per pose) and the fist.
 struct Worst {
   double beyond_webs = 0, rigidity = 0, bent_volume = 0;
+  std::string bent_pose;  ///< where bent_volume is ("middle MCP 90")
   std::map<std::string, double> webs;  ///< per pose ("ring MCP 90"): the webs' crosstalk
   quality::PoseMeasures fist;
   int fist_faces = 0;
@@ -48,7 +49,7 @@ Worst measure(const Rig& rig, const quality::MeasuredHand& hand, std::span<const
     w.beyond_webs = std::max(w.beyond_webs, m.crosstalk_beyond_webs);
     w.webs[p.digit + " " + p.kind] = m.crosstalk_webs;
     if (m.rigidity.vertex >= 0) w.rigidity = std::max(w.rigidity, m.rigidity.distance);
-    w.bent_volume = std::max(w.bent_volume, std::abs(m.bent_volume));
+    if (std::abs(m.bent_volume) > w.bent_volume) w.bent_volume = std::abs(m.bent_volume), w.bent_pose = p.digit + " " + p.kind;
   }
   return w;
 }
@@ -66,13 +67,14 @@ void expect_targets(const Mesh& mesh, const Skeleton& skeleton, const std::map<s
   const double length = hand.hand_length;
   AutorigOptions options;
   options.tips = tips;
+  options.knuckle_reach = kKnuckleReach;  // rig/knuckle_points.h (off by default until the bundled rig has them)
   const Rig repaired = autorig(mesh, skeleton, what + ".glb", options);
   options.repair_rounds = 0;
   const Rig plain = autorig(mesh, skeleton, what + ".glb", options);
   const Worst w = measure(repaired, hand, mesh.positions, digit), before = measure(plain, hand, mesh.positions, digit);
   for (const auto& [name, w0] : std::vector<std::pair<std::string, const Worst*>>{{"without the repair", &before}, {"with it", &w}})
-    std::printf("%s %s: beyond the webs %.3f%%, rigidity %.3f%%, bent volume %.1f%%, fist %d of %d faces turned over (%d away)\n",
-                what.c_str(), name.c_str(), 100 * w0->beyond_webs / length, 100 * w0->rigidity / length, 100 * w0->bent_volume,
+    std::printf("%s %s: beyond the webs %.3f%%, rigidity %.3f%%, bent volume %.2f%% (%s), fist %d of %d faces turned over (%d away)\n",
+                what.c_str(), name.c_str(), 100 * w0->beyond_webs / length, 100 * w0->rigidity / length, 100 * w0->bent_volume, w0->bent_pose.c_str(),
                 w0->fist.turned_over, w0->fist_faces, w0->fist.turned_over_away);
   EXPECT_EQ(w.non_finite, 0);
   EXPECT_LT(w.beyond_webs, expected.beyond_webs * length) << what << ": crosstalk beyond the webs (target 0.1%)";
@@ -89,19 +91,22 @@ void expect_targets(const Mesh& mesh, const Skeleton& skeleton, const std::map<s
 
 TEST(AutorigQualityTargets, FamilyHand) {
   const testing::FamilyHand& h = testing::metre_hand_down_y(HANDRIG_SOURCE_DIR);
-  // Met on this 1,374-vertex hand: the fist turns 0.83% of its faces over (1.08%, as the file's own
+  // Met on this 1,374-vertex hand: the fist turns 0.79% of its faces over (1.08%, as the file's own
   // LBS, before the points came closer on coarse skin; 0.96% before the inflation points' clearance
-  // and the PIP and DIP lines followed the coarse skin). Missed: the skin loses up to 13.3% of the
-  // bent segments' volume (the middle MCP 90; quality/bent_volume.h), asserted at the best reached.
-  expect_targets(h.mesh, h.truth, h.tips, "", {0.01, 0.134}, "family");
+  // and the PIP and DIP lines followed the coarse skin; 0.83% before the knuckle points). Missed
+  // (target within 3%): the skin loses up to 11.7% of the bent segments' volume (the middle MCP 90;
+  // 13.3% before the knuckle points, rig/knuckle_points.h; the skin carried rigidly by each vertex's
+  // own bone loses 12.1% there), asserted at the best reached.
+  expect_targets(h.mesh, h.truth, h.tips, "", {0.01, 0.118}, "family");
 }
 
 /// The other members of the family, rigged from their true skeletons: other proportions, short
 /// fingers, fingers spread or curled, a tucked thumb (metres, fingers along -y as the family's).
 /// Met on all five: rigidity, none of the fist's faces turned over away from creases, crosstalk
 /// beyond the webs (the tucked thumb's 0.047%, 0.90% before the points came closer on coarse skin).
-/// Missed, asserted at the best reached (one run): the bent segments' volume on all (12.2% to
-/// 17.0% lost, each at an MCP 90; quality/bent_volume.h), the fist's faces
+/// Missed, asserted at the best reached (one run): the bent segments' volume on all (target within
+/// 3%: 11.1% to 16.4% lost, each at an MCP 90, quality/bent_volume.h; 12.2% to 17.0% before the
+/// knuckle points, rig/knuckle_points.h), the fist's faces
 /// turned over on three (1.04% to 1.38%; 1.25% to 1.67% before the inflation points' clearance and
 /// the PIP and DIP lines followed the coarse skin), and on the short fingers the webs at ring and pinky MCP
 /// 90 move up to 0.86% of the length more with the repair than without it (1.4% before).
@@ -129,21 +134,22 @@ TEST_P(AutorigQualityTargetsMember, MeetsTheTargetsOrTheBestReached) {
 INSTANTIATE_TEST_SUITE_P(
     Family, AutorigQualityTargetsMember,
     ::testing::Values(
-        MemberCase{"proportioned", [] { return down_y(testing::proportioned_family_hand(HANDRIG_SOURCE_DIR, 1200, 1.25, 0.8)); }, {0.0113, 0.123}},
+        MemberCase{"proportioned", [] { return down_y(testing::proportioned_family_hand(HANDRIG_SOURCE_DIR, 1200, 1.25, 0.8)); }, {0.0113, 0.115}},
         MemberCase{"short_fingers",
                    [] { return down_y(testing::proportioned_family_hand(HANDRIG_SOURCE_DIR, 1200, 0.8, 0.8)); },
-                   {0.0105, 0.148, 0.001, 0.009}},
-        MemberCase{"spread_fingers", [] { return posed(testing::spread_fingers_pose(), "spread_fingers"); }, {0.01, 0.170}},
-        MemberCase{"curled", [] { return posed(testing::curled_fingers_pose(), "curled"); }, {0.0138, 0.171}},
-        MemberCase{"tucked_thumb", [] { return posed(testing::tucked_thumb_pose(), "tucked_thumb"); }, {0.01, 0.125}}),
+                   {0.0105, 0.128, 0.001, 0.009}},
+        MemberCase{"spread_fingers", [] { return posed(testing::spread_fingers_pose(), "spread_fingers"); }, {0.01, 0.164}},
+        MemberCase{"curled", [] { return posed(testing::curled_fingers_pose(), "curled"); }, {0.0138, 0.159}},
+        MemberCase{"tucked_thumb", [] { return posed(testing::tucked_thumb_pose(), "tucked_thumb"); }, {0.01, 0.112}}),
     [](const auto& info) { return info.param.name; });
 
 TEST(AutorigQualityTargets, BundledHandRingBendsAndFist) {
   // The bends that tore the webs, and the fist: every target met (the fist turns over 0.97%) but
-  // the bent segments' volume: the skin loses 6.8% of it at the ring MCP 90 (the fans over the cut
-  // segments' open ends read -0.8% before quality/bent_volume.h), asserted at the best reached.
+  // the bent segments' volume (target within 3%): the skin loses 5.95% of it at the ring MCP 90
+  // (6.8% before the knuckle points, rig/knuckle_points.h; the fans over the cut segments' open
+  // ends read -0.8% before quality/bent_volume.h), asserted at the best reached.
   const Mesh mesh = read_mesh(std::string(HANDRIG_SOURCE_DIR) + "/assets/hand.obj");
-  expect_targets(mesh, hand_skeleton(default_hand_joints()), {}, "ring", {0.01, 0.069}, "bundled");
+  expect_targets(mesh, hand_skeleton(default_hand_joints()), {}, "ring", {0.01, 0.0600}, "bundled");
 }
 
 }  // namespace
