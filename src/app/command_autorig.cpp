@@ -16,7 +16,7 @@ namespace handrig::app {
 namespace {
 
 constexpr const char* kUsage =
-    "usage: handrig autorig MESH [--mesh NAME] [--skeleton SKELETON.json | --fit] [--joint-map MAP.json] [--no-repair] --out RIG.json\n";
+    "usage: handrig autorig MESH [--mesh NAME] [--skeleton SKELETON.json | --fit] [--joint-map MAP.json] [--no-repair] [--knuckles] --out RIG.json\n";
 
 constexpr const char* kHelp =
     "Rigs a hand mesh (glTF .glb/.gltf, FBX, Collada, OBJ, OFF, PLY, STL), right or left, as the paper\n"
@@ -38,6 +38,8 @@ constexpr const char* kHelp =
     "  --joint-map FILE   the file's joint names -> the hand's (\"handrig-joint-map\")\n"
     "  --no-repair        skip the repair pass (above)\n"
     "  --repair           run it (the default; kept for scripts)\n"
+    "  --knuckles         an inflation point over the back of each MCP, turned by half its angle\n"
+    "                     (off by default)\n"
     "  --out RIG.json     where to write the rig (required); its mesh path is relative to it\n"
     "  --help             show this help\n";
 
@@ -50,7 +52,8 @@ const CommandSyntax kSyntax{"autorig",
                              {"joint-map", true},
                              {.name = "out", .takes_value = true, .required = "RIG.json"},
                              {"repair", false},
-                             {"no-repair", false}},
+                             {"no-repair", false},
+                             {"knuckles", false}},
                             {"MESH"}};
 
 int run_autorig(std::span<const std::string> args) {
@@ -78,6 +81,7 @@ int run_autorig(std::span<const std::string> args) {
   rig_options.tips = hand.tips;
   if (parsed.has("repair") && parsed.has("no-repair")) throw UsageError("autorig: --repair and --no-repair exclude each other", kUsage);
   if (parsed.has("no-repair")) rig_options.repair_rounds = 0;
+  if (parsed.has("knuckles")) rig_options.knuckle_reach = kKnuckleReach;
   rig_options.progress = [&bar](double done, const std::string& stage) { bar.update(done, 1, stage); };
   AutorigResult result;
   try {
