@@ -6,11 +6,14 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <map>
+#include <optional>
 
 #include "mesh/mesh_io.h"
 #include "quality/measured_hand.h"
 #include "quality/pose_measures.h"
 #include "quality/quality_poses.h"
+#include "quality/skinning.h"
 #include "rig/autorig.h"
 #include "rig/hand_skeleton.h"
 #include "rig/pose_file.h"
@@ -21,6 +24,11 @@
 namespace handrig {
 namespace {
 
+/// Vertices inside the skin and self-intersecting pairs (beyond the rest skin's).
+struct Contacts {
+  long inside = 0, pairs = 0;
+};
+
 /// The worst of each measure over the single bends (crosstalk, rigidity, bent volume, the webs
 /// per pose) and the fist.
 struct Worst {
@@ -29,9 +37,19 @@ struct Worst {
   quality::PoseMeasures fist;
   int fist_faces = 0;
   int non_finite = 0;
+  /// Per kind of pose ("PIP 90", "MCP 90", "fist"), the worst over the digits, as `handrig
+  /// quality` reports it: the DFFD's, and LBS's with the file's weights when measured with them.
+  std::map<std::string, Contacts> contacts, file_lbs;
 };
 
-Worst measure(const Rig& rig, const quality::MeasuredHand& hand, std::span<const glm::dvec3> rest, const std::string& digit) {
+void worsen(Contacts& worst, const quality::PoseMeasures& m) {
+  worst.inside = std::max(worst.inside, m.inside_vertices);
+  worst.pairs = std::max(worst.pairs, m.intersecting_pairs);
+}
+
+/// `file`: the file's skin weights, for the LBS baseline's contacts (null: not measured).
+Worst measure(const Rig& rig, const quality::MeasuredHand& hand, std::span<const glm::dvec3> rest, const std::string& digit,
+              const quality::VertexWeights* file = nullptr) {
   const RigDeformer deformer(rig, rest);
   std::vector<quality::QualityPose> poses = quality::single_bends(rig.skeleton, digit.empty() ? std::nullopt : std::optional(digit), "rig");
   poses.push_back({"fist", "", read_pose(std::string(HANDRIG_SOURCE_DIR) + "/assets/poses/fist.pose.json", rig.skeleton)});
@@ -40,6 +58,11 @@ Worst measure(const Rig& rig, const quality::MeasuredHand& hand, std::span<const
     const JointAngles angles = resolve_pose(rig.skeleton, p.angles, p.kind).angles;
     const quality::PoseMeasures m = quality::measure_pose(hand, angles, forward_kinematics(rig.skeleton, angles), deformer.pose(angles));
     w.non_finite = std::max(w.non_finite, m.non_finite);
+    worsen(w.contacts[p.kind], m);
+    if (file) {
+      const std::vector<Rigid> world = forward_kinematics(rig.skeleton, angles);
+      worsen(w.file_lbs[p.kind], quality::measure_pose(hand, angles, world, quality::linear_blend(rest, *file, world)));
+    }
     if (p.kind == "fist") {
       w.fist = m;
       w.fist_faces = static_cast<int>(hand.rest.triangles.size());
@@ -58,10 +81,15 @@ struct Expected {
   double bent_volume;  ///< largest bent-segment volume change (target 3%)
   double beyond_webs = 0.001;  ///< crosstalk beyond the webs, a share of the length (target 0.1%)
   double webs_extra = 0.001;   ///< how much more the webs may move than without the repair (length)
+  /// Per kind of pose where the file's LBS is not matched: the DFFD's contacts asserted instead
+  /// (the target: no more than the file's LBS; a kind not named is bound at the file's LBS).
+  std::map<std::string, Contacts> contacts_missed = {};
 };
 
+/// `file`: the mesh file's skin weights (per vertex, joint name and weight), or empty for none.
 void expect_targets(const Mesh& mesh, const Skeleton& skeleton, const std::map<std::string, glm::dvec3>& tips, const std::string& digit,
-                    const Expected& expected, const std::string& what) {
+                    const Expected& expected, const std::string& what,
+                    const std::vector<std::vector<std::pair<std::string, double>>>& file_weights = {}) {
   const quality::MeasuredHand hand = quality::measured_hand(mesh, skeleton, tips);
   const double length = hand.hand_length;
   AutorigOptions options;
@@ -69,7 +97,9 @@ void expect_targets(const Mesh& mesh, const Skeleton& skeleton, const std::map<s
   const Rig repaired = autorig(mesh, skeleton, what + ".glb", options);
   options.repair_rounds = 0;
   const Rig plain = autorig(mesh, skeleton, what + ".glb", options);
-  const Worst w = measure(repaired, hand, mesh.positions, digit), before = measure(plain, hand, mesh.positions, digit);
+  std::optional<quality::VertexWeights> file;
+  if (!file_weights.empty()) file = quality::named_weights(file_weights, skeleton, mesh.vertex_count(), what);
+  const Worst w = measure(repaired, hand, mesh.positions, digit, file ? &*file : nullptr), before = measure(plain, hand, mesh.positions, digit);
   for (const auto& [name, w0] : std::vector<std::pair<std::string, const Worst*>>{{"without the repair", &before}, {"with it", &w}})
     std::printf("%s %s: beyond the webs %.3f%%, rigidity %.3f%%, bent volume %.1f%%, fist %d of %d faces turned over (%d away)\n",
                 what.c_str(), name.c_str(), 100 * w0->beyond_webs / length, 100 * w0->rigidity / length, 100 * w0->bent_volume,
@@ -85,6 +115,17 @@ void expect_targets(const Mesh& mesh, const Skeleton& skeleton, const std::map<s
   EXPECT_EQ(w.fist.turned_over_away, 0) << what << ": fist faces turned over away from creases (target: none)";
   EXPECT_LE(w.fist.turned_over, expected.fist_share * w.fist_faces) << what << ": fist faces turned over (target under 1%)";
   EXPECT_LE(w.bent_volume, expected.bent_volume) << what << ": bent-segment volume (target within 3%)";
+  // Vertices inside the skin and self-intersecting pairs: no more than the file's own LBS in each
+  // kind of pose (target), or, where that is missed, no more than the measure reached.
+  for (const auto& [kind, lbs] : w.file_lbs) {
+    const Contacts dffd = w.contacts.at(kind);
+    const auto missed = expected.contacts_missed.find(kind);
+    const Contacts allowed = missed == expected.contacts_missed.end() ? Contacts{} : missed->second;
+    std::printf("%s %s: vertices inside the skin %ld (the file's LBS %ld), self-intersecting pairs %ld (%ld)\n", what.c_str(), kind.c_str(),
+                dffd.inside, lbs.inside, dffd.pairs, lbs.pairs);
+    EXPECT_LE(dffd.inside, std::max(lbs.inside, allowed.inside)) << what << " " << kind << ": vertices inside the skin (target: the file's LBS, " << lbs.inside << ")";
+    EXPECT_LE(dffd.pairs, std::max(lbs.pairs, allowed.pairs)) << what << " " << kind << ": self-intersecting pairs (target: the file's LBS, " << lbs.pairs << ")";
+  }
 }
 
 TEST(AutorigQualityTargets, FamilyHand) {
@@ -93,7 +134,11 @@ TEST(AutorigQualityTargets, FamilyHand) {
   // LBS, before the points came closer on coarse skin; 0.96% before the inflation points' clearance
   // and the PIP and DIP lines followed the coarse skin). Missed: the skin loses up to 13.3% of the
   // bent segments' volume (the middle MCP 90; quality/bent_volume.h), asserted at the best reached.
-  expect_targets(h.mesh, h.truth, h.tips, "", {0.01, 0.134}, "family");
+  // Against the file's own LBS (its blended weights): fewer self-intersecting pairs in every kind
+  // of pose; more vertices inside the skin at the IP, an MCP and in the fist (target: the file's
+  // LBS), asserted at the measure reached (one run).
+  expect_targets(h.mesh, h.truth, h.tips, "", {0.01, 0.134, 0.001, 0.001, {{"IP 90", {2, 0}}, {"MCP 90", {5, 0}}, {"fist", {31, 0}}}}, "family",
+                 testing::blended_weights(h));
 }
 
 /// The other members of the family, rigged from their true skeletons: other proportions, short
@@ -104,7 +149,11 @@ TEST(AutorigQualityTargets, FamilyHand) {
 /// 17.0% lost, each at an MCP 90; quality/bent_volume.h), the fist's faces
 /// turned over on three (1.04% to 1.38%; 1.25% to 1.67% before the inflation points' clearance and
 /// the PIP and DIP lines followed the coarse skin), and on the short fingers the webs at ring and pinky MCP
-/// 90 move up to 0.86% of the length more with the repair than without it (1.4% before).
+/// 90 move up to 0.86% of the length more with the repair than without it (1.4% before). Against the
+/// file's own LBS (its blended weights; target: no more than it in each kind of pose), the vertices
+/// inside the skin and self-intersecting pairs asserted at the measure reached where missed (one
+/// run): more vertices inside in the fist on all five, more pairs there on the proportioned,
+/// spread and curled hands, and more of both in the curled hand's PIP, DIP and IP bends.
 struct MemberCase {
   std::string name;
   testing::FamilyHand (*make)();
@@ -123,19 +172,28 @@ class AutorigQualityTargetsMember : public ::testing::TestWithParam<MemberCase> 
 
 TEST_P(AutorigQualityTargetsMember, MeetsTheTargetsOrTheBestReached) {
   const testing::FamilyHand h = GetParam().make();
-  expect_targets(h.mesh, h.truth, h.tips, "", GetParam().expected, GetParam().name);
+  expect_targets(h.mesh, h.truth, h.tips, "", GetParam().expected, GetParam().name, testing::blended_weights(h));
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Family, AutorigQualityTargetsMember,
     ::testing::Values(
-        MemberCase{"proportioned", [] { return down_y(testing::proportioned_family_hand(HANDRIG_SOURCE_DIR, 1200, 1.25, 0.8)); }, {0.0113, 0.123}},
+        MemberCase{"proportioned",
+                   [] { return down_y(testing::proportioned_family_hand(HANDRIG_SOURCE_DIR, 1200, 1.25, 0.8)); },
+                   {0.0113, 0.123, 0.001, 0.001, {{"IP 90", {2, 0}}, {"PIP 90", {1, 0}}, {"fist", {33, 103}}}}},
         MemberCase{"short_fingers",
                    [] { return down_y(testing::proportioned_family_hand(HANDRIG_SOURCE_DIR, 1200, 0.8, 0.8)); },
-                   {0.0105, 0.148, 0.001, 0.009}},
-        MemberCase{"spread_fingers", [] { return posed(testing::spread_fingers_pose(), "spread_fingers"); }, {0.01, 0.170}},
-        MemberCase{"curled", [] { return posed(testing::curled_fingers_pose(), "curled"); }, {0.0138, 0.171}},
-        MemberCase{"tucked_thumb", [] { return posed(testing::tucked_thumb_pose(), "tucked_thumb"); }, {0.01, 0.125}}),
+                   {0.0105, 0.148, 0.001, 0.009, {{"IP 90", {2, 0}}, {"MCP 90", {7, 0}}, {"fist", {52, 0}}}}},
+        MemberCase{"spread_fingers",
+                   [] { return posed(testing::spread_fingers_pose(), "spread_fingers"); },
+                   {0.01, 0.170, 0.001, 0.001, {{"IP 90", {2, 0}}, {"PIP 90", {1, 0}}, {"fist", {57, 191}}}}},
+        MemberCase{"curled",
+                   [] { return posed(testing::curled_fingers_pose(), "curled"); },
+                   {0.0138, 0.171, 0.001, 0.001,
+                    {{"DIP 90", {5, 15}}, {"IP 90", {10, 31}}, {"MCP 90", {29, 0}}, {"PIP 90", {40, 105}}, {"fist", {233, 668}}}}},
+        MemberCase{"tucked_thumb",
+                   [] { return posed(testing::tucked_thumb_pose(), "tucked_thumb"); },
+                   {0.01, 0.125, 0.001, 0.001, {{"MCP 90", {47, 0}}, {"fist", {25, 0}}}}}),
     [](const auto& info) { return info.param.name; });
 
 TEST(AutorigQualityTargets, BundledHandRingBendsAndFist) {
