@@ -139,7 +139,11 @@ std::vector<int> Builder::wrinkle_line(int j, bool closed, bool standard_on_back
   // vertices about the joint instead of leaving some to blend the two segments' points across a
   // single triangle (the fist folds them over).
   const bool finger_ring = closed && parent >= 0 && !joint.name.starts_with("thumb");
-  const int sectors = coarse(j) && finger_ring ? std::max(options_.line_points, options_.coarse_line_points) : options_.line_points;
+  const bool finger_mcp = !closed && parent >= 0 && joint.name.ends_with("_mcp") && !joint.name.starts_with("thumb");
+  const int sectors = !coarse(j)   ? options_.line_points
+                      : finger_ring ? std::max(options_.line_points, options_.coarse_line_points)
+                      : finger_mcp  ? options_.line_points
+                                    : std::max(options_.line_points, options_.coarse_other_line_points);
   std::vector<int> best(sectors, -1);
   std::vector<double> best_distance(sectors, INFINITY);
   // A quarter spacing either side of the joint's plane, or, on a coarse mesh whose edges are longer,
@@ -272,7 +276,7 @@ void Builder::add_inflation_points(std::vector<Wrinkle>& wrinkles) {
     // In the segment's own spacing: on coarse skin, where the points come closer, a clearance of the
     // hand's spacing would leave the skin nearer the creases with no points of its own, and the
     // inflation point's pull there folds the crease in a fist.
-    const double clear = options_.inflation_clearance * local_spacing_of(j);
+    const double clear = (coarse(j) ? options_.coarse_inflation_clearance : options_.inflation_clearance) * local_spacing_of(j);
     const glm::dvec3 foot = base + flexor * reach;
     for (std::size_t t = 0; t < mesh_.triangles.size(); ++t)
       for (const int k : mesh_.triangles[t])

@@ -43,6 +43,11 @@ struct AutorigOptions {
   /// but on the MCPs' lines it added bent volume (short fingers 8.0% to 10.6%) and on the thumb's
   /// crosstalk (tucked thumb 0.047% to 0.52%). The bundled hand is not coarse: its rig is unchanged.
   int coarse_line_points = 20;
+  /// The same for the thumb's lines and the wrist's where the joint's bone is resolved coarsely.
+  /// The fingers' MCP lines keep `line_points`: 16 there turned fewer of the fist's faces over on
+  /// the family's 1,200-vertex hands (the curled one 30 to 24, with a clearance of 0.5 below) but
+  /// lost more of the curled hand's bent volume at its middle MCP 90 (17.2% to 18.7%).
+  int coarse_other_line_points = 16;
   /// Dense layers of points in the gaps between digits (digit_gap_layers.h), so that bending one
   /// finger leaves the others' skin still: over skin nearer than `gap_layer_reach` (a fraction of
   /// the length) to another digit and facing it (normal within acos(`gap_layer_facing`) of the way
@@ -66,6 +71,12 @@ struct AutorigOptions {
   /// point's foot, so that the skin there has it for a natural neighbour and bulges as it weighs more:
   /// the spacing of the points spawned over that segment (closer on coarse skin, see `coarse_edge`).
   double inflation_clearance = 0.8;
+  /// The same where the segment's bone is resolved coarsely (`coarse_edge`), in that segment's
+  /// closer spacing: at 0.8 the skin between the inflation point's foot and the creases keeps too
+  /// few points of its own, and the fist presses it into the palm (on the family's 1,200-vertex
+  /// hands 0.6, with `coarse_other_line_points`, leaves 1 to 5 fewer of the fist's vertices inside the
+  /// skin on every member; 0.5 lost more of the curled hand's bent volume, 0.65 kept more inside).
+  double coarse_inflation_clearance = 0.6;
   /// The digits' tips where a file has tip joints (`index_tip`, ..., `thumb_tip`, mesh units): each
   /// shapes its last segment (bone_layout) instead of the skin found along the segment before.
   std::map<std::string, glm::dvec3> tips;

@@ -130,30 +130,34 @@ void expect_targets(const Mesh& mesh, const Skeleton& skeleton, const std::map<s
 
 TEST(AutorigQualityTargets, FamilyHand) {
   const testing::FamilyHand& h = testing::metre_hand_down_y(HANDRIG_SOURCE_DIR);
-  // Met on this 1,374-vertex hand: the fist turns 0.83% of its faces over (1.08%, as the file's own
-  // LBS, before the points came closer on coarse skin; 0.96% before the inflation points' clearance
-  // and the PIP and DIP lines followed the coarse skin). Missed: the skin loses up to 13.3% of the
+  // Met on this 1,374-vertex hand: the fist turns 0.79% of its faces over (0.83% before the
+  // thumb's lines and the inflation points' clearance followed the coarse skin; 1.08%, as the file's
+  // own LBS, before the points came closer on coarse skin). Missed: the skin loses up to 13.3% of the
   // bent segments' volume (the middle MCP 90; quality/bent_volume.h), asserted at the best reached.
   // Against the file's own LBS (its blended weights): fewer self-intersecting pairs in every kind
-  // of pose; more vertices inside the skin at the IP, an MCP and in the fist (target: the file's
-  // LBS), asserted at the measure reached (one run).
-  expect_targets(h.mesh, h.truth, h.tips, "", {0.01, 0.134, 0.001, 0.001, {{"IP 90", {2, 0}}, {"MCP 90", {5, 0}}, {"fist", {31, 0}}}}, "family",
+  // of pose; more vertices inside the skin at the IP, an MCP and in the fist (28 against 15; 31
+  // before the clearance followed the coarse skin, which took the MCP's from 5 to 8; target: the
+  // file's LBS), asserted at the measure reached (one run).
+  expect_targets(h.mesh, h.truth, h.tips, "", {0.01, 0.134, 0.001, 0.001, {{"IP 90", {2, 0}}, {"MCP 90", {8, 0}}, {"fist", {28, 0}}}}, "family",
                  testing::blended_weights(h));
 }
 
 /// The other members of the family, rigged from their true skeletons: other proportions, short
 /// fingers, fingers spread or curled, a tucked thumb (metres, fingers along -y as the family's).
 /// Met on all five: rigidity, none of the fist's faces turned over away from creases, crosstalk
-/// beyond the webs (the tucked thumb's 0.047%, 0.90% before the points came closer on coarse skin).
+/// beyond the webs (the tucked thumb's 0.003%; 0.047% before the thumb's lines followed the coarse
+/// skin, 0.90% before the points came closer on coarse skin), the fist's faces turned over on three
+/// (spread 0.71%, short fingers 0.96%, tucked thumb 0.67%).
 /// Missed, asserted at the best reached (one run): the bent segments' volume on all (12.2% to
-/// 17.0% lost, each at an MCP 90; quality/bent_volume.h), the fist's faces
-/// turned over on three (1.04% to 1.38%; 1.25% to 1.67% before the inflation points' clearance and
-/// the PIP and DIP lines followed the coarse skin), and on the short fingers the webs at ring and pinky MCP
+/// 16.9% lost, each at an MCP 90; quality/bent_volume.h), the fist's faces
+/// turned over on two (proportioned 24 faces, 1.00%; curled 1.33%; 1.13% and 1.38% before the
+/// thumb's lines and the inflation points' clearance followed the coarse skin), and on the short fingers the webs at ring and pinky MCP
 /// 90 move up to 0.86% of the length more with the repair than without it (1.4% before). Against the
 /// file's own LBS (its blended weights; target: no more than it in each kind of pose), the vertices
 /// inside the skin and self-intersecting pairs asserted at the measure reached where missed (one
-/// run): more vertices inside in the fist on all five, more pairs there on the proportioned,
-/// spread and curled hands, and more of both in the curled hand's PIP, DIP and IP bends.
+/// run): more vertices inside in the fist on all five (1 to 5 fewer than before the clearance
+/// followed the coarse skin), more pairs there on the proportioned and spread hands, and more of
+/// both in the curled hand's PIP, DIP and IP bends.
 struct MemberCase {
   std::string name;
   testing::FamilyHand (*make)();
@@ -180,20 +184,20 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         MemberCase{"proportioned",
                    [] { return down_y(testing::proportioned_family_hand(HANDRIG_SOURCE_DIR, 1200, 1.25, 0.8)); },
-                   {0.0113, 0.123, 0.001, 0.001, {{"IP 90", {2, 0}}, {"PIP 90", {1, 0}}, {"fist", {33, 103}}}}},
+                   {0.0101, 0.123, 0.001, 0.001, {{"IP 90", {3, 0}}, {"PIP 90", {1, 0}}, {"fist", {32, 101}}}}},
         MemberCase{"short_fingers",
                    [] { return down_y(testing::proportioned_family_hand(HANDRIG_SOURCE_DIR, 1200, 0.8, 0.8)); },
-                   {0.0105, 0.148, 0.001, 0.009, {{"IP 90", {2, 0}}, {"MCP 90", {7, 0}}, {"fist", {52, 0}}}}},
+                   {0.01, 0.148, 0.001, 0.009, {{"IP 90", {2, 0}}, {"MCP 90", {7, 0}}, {"fist", {50, 0}}}}},
         MemberCase{"spread_fingers",
                    [] { return posed(testing::spread_fingers_pose(), "spread_fingers"); },
-                   {0.01, 0.170, 0.001, 0.001, {{"IP 90", {2, 0}}, {"PIP 90", {1, 0}}, {"fist", {57, 191}}}}},
+                   {0.01, 0.170, 0.001, 0.001, {{"IP 90", {2, 0}}, {"PIP 90", {1, 0}}, {"fist", {56, 191}}}}},
         MemberCase{"curled",
                    [] { return posed(testing::curled_fingers_pose(), "curled"); },
-                   {0.0138, 0.171, 0.001, 0.001,
-                    {{"DIP 90", {5, 15}}, {"IP 90", {10, 31}}, {"MCP 90", {29, 0}}, {"PIP 90", {40, 105}}, {"fist", {233, 668}}}}},
+                   {0.0134, 0.171, 0.001, 0.001,
+                    {{"DIP 90", {4, 14}}, {"IP 90", {6, 19}}, {"MCP 90", {29, 0}}, {"PIP 90", {37, 97}}, {"fist", {228, 0}}}}},
         MemberCase{"tucked_thumb",
                    [] { return posed(testing::tucked_thumb_pose(), "tucked_thumb"); },
-                   {0.01, 0.125, 0.001, 0.001, {{"MCP 90", {47, 0}}, {"fist", {25, 0}}}}}),
+                   {0.01, 0.125, 0.001, 0.001, {{"MCP 90", {47, 0}}, {"fist", {22, 0}}}}}),
     [](const auto& info) { return info.param.name; });
 
 TEST(AutorigQualityTargets, BundledHandRingBendsAndFist) {
