@@ -14,7 +14,7 @@ target_link_libraries(handrig_dffd PUBLIC glm::glm PRIVATE TBB::tbb Eigen3::Eige
 handrig_use_cgal(handrig_dffd)
 
 handrig_library(handrig_mesh mesh)
-target_link_libraries(handrig_mesh PUBLIC handrig_dffd PRIVATE OpenMeshCore)
+target_link_libraries(handrig_mesh PUBLIC handrig_dffd PRIVATE OpenMeshCore TBB::tbb)
 target_compile_definitions(handrig_mesh PRIVATE _USE_MATH_DEFINES)
 handrig_use_cgal(handrig_mesh)
 
@@ -72,7 +72,7 @@ handrig_library(handrig_render render)
 target_sources(handrig_render PRIVATE ${glad_dir}/src/gl.c ${embedded_shaders})
 target_include_directories(handrig_render PUBLIC ${glad_dir}/include)
 target_link_libraries(handrig_render PUBLIC handrig_view handrig_mesh
-                      PRIVATE OpenGL::EGL glfw PkgConfig::stb ${CMAKE_DL_LIBS})
+                      PRIVATE OpenGL::EGL glfw PkgConfig::stb TBB::tbb ${CMAKE_DL_LIBS})
 
 # The rig's picture (rig -> render::Scene), the editor window and its Dear ImGui panels. ImGui
 # comes through pkg-config; its GLFW and OpenGL 3 backends ship as sources in libimgui-dev and are

@@ -81,7 +81,7 @@ void Editor::set_viewport(view::Viewport viewport) {
 
 void Editor::set_view(view::NamedView named) {
   state_.view.named_view = named;
-  set_camera(view::frame_box(box_of(state_.skin()), named, state_.view.viewport.aspect()));
+  set_camera(view::frame_box(state_.skin_box(), named, state_.view.viewport.aspect()));
 }
 
 void Editor::orbit(double dyaw_deg, double dpitch_deg) { state_.view.camera.orbit(dyaw_deg, dpitch_deg); }
@@ -147,7 +147,7 @@ bool Editor::visible_at(std::size_t index, double tolerance) const {
 
 bool Editor::point_visible(int id) const { return visible_at(static_cast<std::size_t>(point_index_of(state_.rig(), id)), visibility_tolerance()); }
 
-double Editor::visibility_tolerance() const { return 0.005 * box_of(state_.skin()).diagonal(); }
+double Editor::visibility_tolerance() const { return 0.005 * state_.skin_box().diagonal(); }
 
 void Editor::select_wrinkle(const std::string& name) {
   wrinkle_index_of(state_.rig(), name);

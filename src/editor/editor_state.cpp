@@ -6,6 +6,7 @@
 
 #include "dffd/box3.h"
 #include "dffd/error.h"
+#include "mesh/vertex_changes.h"
 #include "rig/rig_file.h"
 
 namespace handrig::editor {
@@ -48,39 +49,60 @@ EditorState::EditorState(PreparedDocument prepared, view::Viewport viewport, int
     : document_(std::move(prepared.document)),
       threads_(threads),
       deformer_(std::move(prepared.deformer)),
-      topology_version_(fresh_version()) {
+      topology_version_(fresh_version()),
+      frozen_version_(fresh_version()),
+      rest_box_(box_of(document_.mesh.positions)) {
   repose();
   view.viewport = viewport;
   view.camera = view::frame_box(box_of(skin_), view.named_view, viewport.aspect());
 }
 
+const Box3& EditorState::skin_box() const {
+  if (!skin_box_) skin_box_ = box_of(skin_);
+  return *skin_box_;
+}
+
+void EditorState::take_skin(bool known) {
+  if (known && spare_.size() == skin_.size()) {
+    changed_vertices(skin_, spare_, skin_change_.vertices);
+    skin_change_.from = skin_version_;
+  } else {
+    skin_change_ = {};
+  }
+  std::swap(skin_, spare_);
+  skin_version_ = fresh_version();
+  skin_box_.reset();
+}
+
 void EditorState::repose() {
   Posed p = pose_rig(document_.rig);
-  std::vector<glm::dvec3> skin(document_.mesh.vertex_count());
-  deformer_.deform(document_.rig, p.control_pose, skin);
+  spare_.resize(document_.mesh.vertex_count());
+  deformer_.deform(document_.rig, p.control_pose, spare_);
   motions_ = std::move(p.motions);
   angles_ = std::move(p.angles);
   control_pose_ = std::move(p.control_pose);
-  skin_ = std::move(skin);
-  skin_version_ = fresh_version();
+  take_skin(false);
 }
 
 FrozenChange EditorState::change_rig(Rig next, const PointEdits& edits) {
   FrozenChange change;
-  adopt(std::move(next), [&](const Rig& to) { change = deformer_.update(document_.rig, to, edits); });
+  const bool rows_change = !edits.empty() || !(next.dffd.degree == rig().dffd.degree && next.dffd.cage.enabled == rig().dffd.cage.enabled &&
+                                                 next.dffd.cage.scale == rig().dffd.cage.scale);
+  adopt(std::move(next), [&](const Rig& to) { change = deformer_.update(document_.rig, to, edits); }, rows_change);
   return change;
 }
 
 void EditorState::replay_rig(Rig next, const PointEdits& edits, FrozenChange& change, bool undo) {
-  adopt(std::move(next), [&](const Rig& to) { deformer_.replay(document_.rig, to, edits, change, undo); });
+  adopt(std::move(next), [&](const Rig& to) { deformer_.replay(document_.rig, to, edits, change, undo); }, true);
 }
 
-void EditorState::adopt(Rig next, const std::function<void(const Rig&)>& refreeze) {
+void EditorState::adopt(Rig next, const std::function<void(const Rig&)>& refreeze, bool rows_change) {
   Posed p = pose_rig(next);
+  if (rows_change) frozen_version_ = fresh_version();  // before the refreeze: a failed one may have changed rows
   refreeze(next);
-  std::vector<glm::dvec3> skin(document_.mesh.vertex_count());
+  spare_.resize(document_.mesh.vertex_count());
   try {
-    deformer_.deform(next, p.control_pose, skin);
+    deformer_.deform(next, p.control_pose, spare_);
   } catch (const InputError&) {
     deformer_.rebuild(document_.rig);
     throw;
@@ -89,14 +111,14 @@ void EditorState::adopt(Rig next, const std::function<void(const Rig&)>& refreez
   motions_ = std::move(p.motions);
   angles_ = std::move(p.angles);
   control_pose_ = std::move(p.control_pose);
-  skin_ = std::move(skin);
-  skin_version_ = fresh_version();
+  take_skin(true);
 }
 
 void EditorState::swap_document(PreparedDocument& other) {
   Posed p = pose_rig(other.document.rig);
   std::vector<glm::dvec3> skin(other.document.mesh.vertex_count());
   other.deformer.deform(other.document.rig, p.control_pose, skin);
+  Box3 rest_box = box_of(other.document.mesh.positions);
   std::swap(document_.rig, other.document.rig);
   std::swap(document_.mesh, other.document.mesh);
   std::swap(document_.mesh_file, other.document.mesh_file);
@@ -105,9 +127,11 @@ void EditorState::swap_document(PreparedDocument& other) {
   motions_ = std::move(p.motions);
   angles_ = std::move(p.angles);
   control_pose_ = std::move(p.control_pose);
-  skin_ = std::move(skin);
-  skin_version_ = fresh_version();
+  spare_ = std::move(skin);
+  take_skin(false);
   topology_version_ = fresh_version();
+  frozen_version_ = fresh_version();
+  rest_box_ = rest_box;
 }
 
 void EditorState::relocate(const std::string& path, const std::string& mesh_file, const std::string& mesh_path) {

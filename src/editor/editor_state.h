@@ -23,6 +23,13 @@
 
 namespace handrig::editor {
 
+/// How the posed skin last changed: the vertices whose positions differ from those of skin version
+/// `from` (ascending). `from` 0: unknown (a new mesh or the first pose), anything may differ.
+struct SkinChange {
+  std::uint64_t from = 0;
+  std::vector<std::uint32_t> vertices;
+};
+
 /// The camera, the viewport it renders into, and the named view last chosen.
 struct ViewState {
   view::Camera camera;
@@ -54,6 +61,17 @@ class EditorState {
   /// mesh's triangles may have. Both are unique in the process: another editor's never match.
   std::uint64_t skin_version() const { return skin_version_; }
   std::uint64_t topology_version() const { return topology_version_; }
+  /// The vertices the last deform moved, from the skin version before it (the renderer then sends
+  /// only those and their neighbours' normals).
+  const SkinChange& skin_change() const { return skin_change_; }
+  /// Changes whenever the frozen rows may have (a rest edit, undo, a new document); a pose edit
+  /// keeps it. Caches of the rows (heat maps) compare it.
+  std::uint64_t frozen_version() const { return frozen_version_; }
+  /// The axis-aligned box of the rest mesh (kept with it) and of the posed skin (computed when
+  /// first asked after the skin changed): framing and overlay sizes without a pass over the vertices
+  /// every frame.
+  const Box3& rest_box() const { return rest_box_; }
+  const Box3& skin_box() const;
 
   /// Replaces the rig by `next`, which differs from the current rig by `edits` at the point level
   /// (and maybe in its DFFD settings): re-freezes only the affected vertices (everything when the
@@ -83,8 +101,12 @@ class EditorState {
 
  private:
   void repose();
-  /// Poses `next`, re-freezes through `refreeze(next)`, deforms, and only then takes it.
-  void adopt(Rig next, const std::function<void(const Rig&)>& refreeze);
+  /// Poses `next`, re-freezes through `refreeze(next)`, deforms, and only then takes it;
+  /// `rows_change`: the refreeze may change the frozen rows.
+  void adopt(Rig next, const std::function<void(const Rig&)>& refreeze, bool rows_change);
+  /// `spare_` (just deformed) becomes the skin; `known`: it has the previous skin's vertex count
+  /// and topology, so the change is listed.
+  void take_skin(bool known);
 
   RigDocument document_;
   int threads_;
@@ -93,8 +115,13 @@ class EditorState {
   JointAngles angles_;
   ControlPose control_pose_;
   std::vector<glm::dvec3> skin_;
+  std::vector<glm::dvec3> spare_;  // the skin before the last deform, the next deform's output
+  SkinChange skin_change_;
   std::uint64_t skin_version_ = 0;  // fresh_version() from the first pose on
   std::uint64_t topology_version_;
+  std::uint64_t frozen_version_;
+  Box3 rest_box_;
+  mutable std::optional<Box3> skin_box_;
 };
 
 /// The axis-aligned box of a set of points (the posed skin, for framing).

@@ -51,7 +51,7 @@ std::vector<GizmoRing> joint_rings(const EditorState& state, int joint) {
   const Joint& jt = skeleton.joint(joint);
   const std::vector<Rigid> world = forward_kinematics(skeleton, state.angles());
   const glm::dmat3 parent = jt.parent >= 0 ? world[jt.parent].rotation : glm::dmat3(1.0);
-  const double diagonal = view::bounds_of(state.mesh().positions).diagonal();
+  const double diagonal = state.rest_box().diagonal();
   const glm::dvec3 bone = bone_direction(skeleton, joint);
   const auto& angles = state.angles()[joint];
   std::vector<GizmoRing> rings;

@@ -7,9 +7,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iterator>
 #include <optional>
 
 #include "dffd/box3.h"
+#include "mesh/vertex_changes.h"
 #include "render/closed_surface.h"
 #include "render/damage_rect.h"
 #include "render/frame_key.h"
@@ -163,44 +165,64 @@ struct Renderer::Gpu {
     }
     if (topology_changed || skin.positions_version == 0 || uploaded.positions != skin.positions_version) {
       Clock::time_point t = Clock::now();
-      const auto vertex_normals = normals.update(skin.positions, skin.triangles, topology_changed);
+      const std::size_t V = skin.positions.size();
+      // What moved: as the scene says (a drag), else found by comparing every vertex.
+      const bool hinted = !topology_changed && skin.changed_since != 0 && uploaded.positions == skin.changed_since &&
+                          drawn_positions.size() == V;
+      const bool whole = topology_changed || drawn_positions.size() != V;
+      if (!whole && !hinted) changed_vertices(drawn_positions, skin.positions, found);
+      const std::span<const std::uint32_t> moved = hinted ? std::span<const std::uint32_t>(skin.changed) : std::span<const std::uint32_t>(found);
+      const auto vertex_normals = whole ? normals.update(skin.positions, skin.triangles, topology_changed)
+                                        : normals.update_at(skin.positions, skin.triangles, moved);
       times.normals += ms_since(t);
       t = Clock::now();
-      add_skin_damage(skin, damage);
-      this->skin.update_positions(skin.positions, vertex_normals);
+      if (whole) {
+        if (V > 0) damage.add_all();
+        drawn_positions.assign(skin.positions.begin(), skin.positions.end());
+        corner_mark.assign(V, 0);
+        if (!topology_changed) chunks.move_all(skin.positions);
+        this->skin.update_positions(skin.positions, vertex_normals);
+      } else {
+        add_skin_damage(skin, moved, damage);
+        // The vertices whose position or normal changed, sent in runs.
+        const auto renormed = normals.renormed();
+        if (normals.recomputed() == V) {
+          this->skin.update_positions(skin.positions, vertex_normals);
+        } else {
+          sent.clear();
+          std::merge(moved.begin(), moved.end(), renormed.begin(), renormed.end(), std::back_inserter(sent));
+          sent.erase(std::unique(sent.begin(), sent.end()), sent.end());
+          this->skin.update_positions_at(skin.positions, vertex_normals, sent);
+          ++counts.positions_in_runs;
+        }
+      }
       uploaded.positions = skin.positions_version;
       ++counts.positions;
-      const bool heat_usable = skin.heat.size() == skin.positions.size();
-      this->skin.update_heat(heat_usable ? std::span<const float>(skin.heat) : std::span<const float>());
-      if (heat_usable && skin.heat != drawn_heat) damage.add_all();
-      drawn_heat.assign(skin.heat.begin(), skin.heat.end());
-      ++counts.heat;
+      if (!hinted) {
+        const bool heat_usable = skin.heat.size() == skin.positions.size();
+        this->skin.update_heat(heat_usable ? std::span<const float>(skin.heat) : std::span<const float>());
+        if (heat_usable && skin.heat != drawn_heat) damage.add_all();
+        drawn_heat.assign(skin.heat.begin(), skin.heat.end());
+        ++counts.heat;
+      }
       times.upload += ms_since(t);
     }
     if (skin.texture && skin.texture != texture_image) upload_texture(skin.texture), damage.add_all();
   }
 
-  /// After normals.update(): the triangles whose corners moved or whose normals changed (those
-  /// with a corner in a moved vertex's triangles), their corners where they were and are now.
-  void add_skin_damage(const Skin& skin, DamageRect& damage) {
-    const std::size_t V = skin.positions.size();
-    if (drawn_positions.size() != V) {
-      if (V > 0) damage.add_all();
-      drawn_positions.assign(skin.positions.begin(), skin.positions.end());
-      corner_mark.assign(V, 0);
-      return;
-    }
+  /// After normals.update_at(): the triangles whose corners moved (`moved`) or whose normals
+  /// changed (those with a corner in a moved vertex's triangles), their corners where they were
+  /// and are now; the chunks holding them get new boxes.
+  void add_skin_damage(const Skin& skin, std::span<const std::uint32_t> moved, DamageRect& damage) {
+    if (moved.empty()) return;
     // Marks: 1 moved, 2 a corner of a moved vertex's triangle (its normal changed), 3 damaged.
-    const auto mark_corners = [&](std::vector<std::uint32_t>& from, std::uint8_t mark, std::vector<std::uint32_t>& to) {
+    const auto mark_corners = [&](std::span<const std::uint32_t> from, std::uint8_t mark, std::vector<std::uint32_t>& to) {
       for (const std::uint32_t v : from)
         for (const std::uint32_t f : normals.triangles_of(v))
           for (const int k : skin.triangles[f])
             if (corner_mark[k] < mark) corner_mark[k] = mark, to.push_back(static_cast<std::uint32_t>(k));
     };
-    moved.clear();
-    for (std::uint32_t v = 0; v < V; ++v)
-      if (skin.positions[v] != drawn_positions[v]) moved.push_back(v), corner_mark[v] = 1;
-    if (moved.empty()) return;
+    for (const std::uint32_t v : moved) corner_mark[v] = 1;
     renormed.clear();
     mark_corners(moved, 2, renormed);
     corners.clear();
@@ -212,7 +234,12 @@ struct Renderer::Gpu {
       corner_mark[k] = 0;
     }
     for (const std::uint32_t k : renormed) corner_mark[k] = 0;
-    for (const std::uint32_t k : moved) corner_mark[k] = 0;  // one in no triangle
+    for (const std::uint32_t k : moved) corner_mark[k] = 0, drawn_positions[k] = skin.positions[k];  // one in no triangle
+    // The chunks of the triangles whose corners moved: those of the moved vertices.
+    moved_faces.clear();
+    for (const std::uint32_t v : moved)
+      for (const std::uint32_t f : normals.triangles_of(v)) moved_faces.push_back(f);
+    chunks.moved_at(skin.positions, moved_faces);
   }
 
   /// The base-colour texture, with mipmaps; the image is held so that its address stays its own.
@@ -352,7 +379,8 @@ struct Renderer::Gpu {
   OverlayInstances culled;     ///< scratch: the overlays meeting a partial frame's pixels
   std::vector<glm::dvec3> drawn_positions;  ///< the uploaded skin's positions
   std::vector<float> drawn_heat;           ///< and its heat values
-  std::vector<std::uint32_t> moved, renormed, corners;  ///< scratch: vertices moved, renormalised, of damaged triangles
+  std::vector<std::uint32_t> found, renormed, corners;  ///< scratch: vertices moved, renormalised, of damaged triangles
+  std::vector<std::uint32_t> sent, moved_faces;        ///< scratch: vertices uploaded, triangles whose corners moved
   std::vector<std::uint8_t> corner_mark;   ///< scratch, per vertex
   GridPlacement grid, last_grid;           ///< of the frame being drawn, of the last one
   DrawTimes times;
@@ -409,9 +437,14 @@ bool Renderer::draw_frame(const Scene& scene, const view::Camera& camera, int wi
     // the others have none there, so the pixels are those of a full frame.
     const bool partial = !damage.all();
     Runs runs;
-    if (partial && has_skin) runs = g.chunks.runs_meeting(scene.skin.positions, m.projection * m.view, width, height, rect, 2);
+    if (partial && has_skin) runs = g.chunks.runs_meeting(m.projection * m.view, width, height, rect, 2);
     if (partial) instances_meeting(g.next.overlays, m.projection * m.view, width, height, rect, 2, g.culled);
     const Runs* skin_runs = partial ? &runs : nullptr;
+    if (has_skin) {
+      std::size_t sent = 0;
+      for (const auto& run : runs) sent += run.second;
+      g.times.triangles_fraction = partial ? static_cast<double>(sent) / static_cast<double>(g.chunks.ordered().size()) : 1.0;
+    }
     g.begin(width, height, rect);
     if (scene.display.background_gradient) g.draw_background();
     const bool xray = scene.display.xray;

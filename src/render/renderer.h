@@ -15,15 +15,17 @@ namespace handrig::render {
 struct UploadCounts {
   int topology = 0;   ///< triangle uploads
   int positions = 0;  ///< position + normal uploads (normals recomputed each time)
+  int positions_in_runs = 0;  ///< of those, sent only where positions or normals changed
   int heat = 0;       ///< heat map uploads
 };
 
 /// What the last frame drawn cost, milliseconds, with set_timing(true) (glFinish before each stamp):
 /// `normals` the skin's normals (recomputed where it moved), `upload` sending positions, normals
 /// and heat (and what else the GPU still had to do before the frame), `draw` the drawing and the
-/// resolve; `drawn_fraction` the part of the target's pixels redrawn (1: all of it).
+/// resolve; `triangles_fraction` the part of the skin's triangles drawn; `drawn_fraction` the part of the target's pixels redrawn (1: all of it).
 struct DrawTimes {
   double normals = 0, upload = 0, draw = 0, drawn_fraction = 0;
+  double triangles_fraction = 0;  ///< the part of the skin's triangles sent to be drawn
 };
 
 class Renderer {

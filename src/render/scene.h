@@ -24,6 +24,12 @@ struct Skin {
   /// means "unknown": always upload. Bump them when you change the data.
   std::uint64_t topology_version = 0;
   std::uint64_t positions_version = 0;
+  /// Optional hint (the editor's drag): the positions differ from those of positions version
+  /// `changed_since` only at the vertices `changed` (ascending), and the heat values not at all.
+  /// A renderer holding that version then recomputes, bounds and sends only those vertices and
+  /// their neighbours' normals instead of comparing every vertex; 0: no hint.
+  std::uint64_t changed_since = 0;
+  std::vector<std::uint32_t> changed;
   /// Optional heat map: V values in [0, 1] (e.g. one control point's Sibson coordinates), drawn
   /// over the skin when `Display::heat` is set; empty for none. Uploaded with the positions.
   std::vector<float> heat;

@@ -48,6 +48,29 @@ void SkinBuffers::update_positions(std::span<const glm::dvec3> positions, std::s
   gl_.BufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(normals.size_bytes()), normals.data());
 }
 
+void SkinBuffers::update_positions_at(std::span<const glm::dvec3> positions, std::span<const std::array<float, 3>> normals,
+                                      std::span<const std::uint32_t> vertices) {
+  constexpr std::uint32_t kGap = 32;  // vertices: a run spans gaps this short
+  runs_sent_ = 0;
+  std::size_t k = 0;
+  while (k < vertices.size()) {
+    const std::uint32_t first = vertices[k];
+    std::uint32_t last = first;
+    while (k < vertices.size() && vertices[k] <= last + kGap) last = vertices[k++];
+    const std::size_t count = last - first + 1;
+    scratch_.resize(count * 3);
+    for (std::size_t i = 0; i < count; ++i)
+      for (int c = 0; c < 3; ++c) scratch_[3 * i + c] = static_cast<float>(positions[first + i][c]);
+    const auto offset = static_cast<GLintptr>(first * 3 * sizeof(float));
+    const auto bytes = static_cast<GLsizeiptr>(count * 3 * sizeof(float));
+    gl_.BindBuffer(GL_ARRAY_BUFFER, positions_.id());
+    gl_.BufferSubData(GL_ARRAY_BUFFER, offset, bytes, scratch_.data());
+    gl_.BindBuffer(GL_ARRAY_BUFFER, normals_.id());
+    gl_.BufferSubData(GL_ARRAY_BUFFER, offset, bytes, normals.data() + first);
+    ++runs_sent_;
+  }
+}
+
 void SkinBuffers::update_heat(std::span<const float> heat) {
   gl_.BindVertexArray(vao_.id());
   if (heat.empty()) {

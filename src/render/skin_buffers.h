@@ -3,6 +3,8 @@
 // (when the positions change), heat values (with the positions). Attribute locations: 0 position,
 // 1 normal, 2 heat (constant 0 when there is no heat map), 3 uv (constant (0, 0) when none).
 #include <array>
+#include <cstdint>
+#include <vector>
 #include <span>
 #include <utility>
 
@@ -22,6 +24,12 @@ class SkinBuffers {
   void set_topology(std::span<const std::array<int, 3>> triangles, std::size_t vertex_count);
   /// Uploads V positions (cm) and V unit normals.
   void update_positions(std::span<const glm::dvec3> positions, std::span<const std::array<float, 3>> normals);
+  /// The same for the vertices `vertices` only (ascending, each < V): runs of nearby vertices
+  /// sent with glBufferSubData, the few unchanged ones between them sent again.
+  void update_positions_at(std::span<const glm::dvec3> positions, std::span<const std::array<float, 3>> normals,
+                           std::span<const std::uint32_t> vertices);
+  /// The runs update_positions_at() sent last time (for tests and timings).
+  std::size_t runs_sent() const { return runs_sent_; }
   /// Uploads V heat values, or turns the heat attribute off (constant 0) when empty.
   void update_heat(std::span<const float> heat);
   /// Uploads V texture coordinates, or turns the uv attribute off (constant (0, 0)) when empty.
@@ -38,6 +46,8 @@ class SkinBuffers {
   GlBuffer positions_, normals_, heat_, uvs_, indices_;
   std::size_t vertex_count_ = 0;
   GLsizei index_count_ = 0;
+  std::vector<float> scratch_;
+  std::size_t runs_sent_ = 0;
 };
 
 }  // namespace handrig::render

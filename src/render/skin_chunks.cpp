@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <numeric>
 
+#include <tbb/parallel_for.h>
+
 #include "dffd/box3.h"
 
 namespace handrig::render {
@@ -41,22 +43,48 @@ void SkinChunks::build(std::span<const glm::dvec3> positions, std::span<const st
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return code[a] < code[b]; });
   ordered_.resize(triangles.size());
-  for (std::size_t k = 0; k < order.size(); ++k) ordered_[k] = triangles[order[k]];
+  chunk_of_.resize(triangles.size());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    ordered_[k] = triangles[order[k]];
+    chunk_of_[order[k]] = static_cast<std::uint32_t>(k / kTrianglesPerChunk);
+  }
+  boxes_.resize((ordered_.size() + kTrianglesPerChunk - 1) / kTrianglesPerChunk);
+  stale_.assign(boxes_.size(), 0);
+  move_all(positions);
 }
 
-std::vector<std::pair<std::size_t, std::size_t>> SkinChunks::runs_meeting(std::span<const glm::dvec3> positions,
-                                                                          const glm::mat4& view_projection, int width,
+void SkinChunks::bound(std::span<const glm::dvec3> positions, std::size_t chunk) {
+  const std::size_t first = chunk * kTrianglesPerChunk, end = std::min(ordered_.size(), first + kTrianglesPerChunk);
+  glm::vec3 lo(INFINITY), hi(-INFINITY);
+  for (std::size_t f = first; f < end; ++f)
+    for (const int v : ordered_[f]) {
+      const glm::vec3 p(positions[v]);
+      lo = glm::min(lo, p), hi = glm::max(hi, p);
+    }
+  boxes_[chunk] = {lo, hi};
+}
+
+void SkinChunks::move_all(std::span<const glm::dvec3> positions) {
+  tbb::parallel_for(std::size_t(0), boxes_.size(), [&](std::size_t c) { bound(positions, c); });
+}
+
+void SkinChunks::moved_at(std::span<const glm::dvec3> positions, std::span<const std::uint32_t> triangles) {
+  stale_list_.clear();
+  for (const std::uint32_t f : triangles)
+    if (const std::uint32_t c = chunk_of_[f]; !stale_[c]) stale_[c] = 1, stale_list_.push_back(c);
+  tbb::parallel_for(std::size_t(0), stale_list_.size(), [&](std::size_t i) {
+    bound(positions, stale_list_[i]);
+    stale_[stale_list_[i]] = 0;
+  });
+}
+
+std::vector<std::pair<std::size_t, std::size_t>> SkinChunks::runs_meeting(const glm::mat4& view_projection, int width,
                                                                           int height, const PixelRect& rect,
                                                                           int margin) const {
   std::vector<std::pair<std::size_t, std::size_t>> runs;
   for (std::size_t first = 0; first < ordered_.size(); first += kTrianglesPerChunk) {
     const std::size_t count = std::min(kTrianglesPerChunk, ordered_.size() - first);
-    glm::vec3 lo(INFINITY), hi(-INFINITY);
-    for (std::size_t f = first; f < first + count; ++f)
-      for (const int v : ordered_[f]) {
-        const glm::vec3 p(positions[v]);
-        lo = glm::min(lo, p), hi = glm::max(hi, p);
-      }
+    const auto& [lo, hi] = boxes_[first / kTrianglesPerChunk];
     DamageRect chunk(view_projection, width, height);
     for (int k = 0; k < 8; ++k) chunk.add_point({k & 1 ? hi.x : lo.x, k & 2 ? hi.y : lo.y, k & 4 ? hi.z : lo.z});
     if (!meet(chunk.rect(margin), rect)) continue;

@@ -2,7 +2,8 @@
 // The skin's triangles in spatial chunks, so that a frame redrawing only some pixels (DamageRect)
 // sends only the triangles that can reach them: triangles ordered along a Morton curve of their
 // centroids (as the topology is uploaded), cut into runs of kTrianglesPerChunk; each frame the
-// runs whose (posed) bounding box's image meets the damaged pixels are drawn. No GL.
+// runs whose (posed) bounding box's image meets the damaged pixels are drawn. The boxes are kept
+// between frames and recomputed for the chunks holding moved vertices. No GL.
 #include <array>
 #include <cstdint>
 #include <span>
@@ -19,20 +20,29 @@ class SkinChunks {
  public:
   static constexpr std::size_t kTrianglesPerChunk = 256;
 
-  /// Orders `triangles` (over `positions`, V vertices) and cuts them into chunks.
+  /// Orders `triangles` (over `positions`, V vertices) and cuts them into chunks, their boxes at
+  /// `positions`.
   void build(std::span<const glm::dvec3> positions, std::span<const std::array<int, 3>> triangles);
+  /// The boxes again for new `positions` (the same V): all of them, or (moved_at) those of the
+  /// chunks holding the triangles `triangles` (indices into the triangles given to build()).
+  void move_all(std::span<const glm::dvec3> positions);
+  void moved_at(std::span<const glm::dvec3> positions, std::span<const std::uint32_t> triangles);
   /// The triangles in chunk order: what goes into the index buffer.
   std::span<const std::array<int, 3>> ordered() const { return ordered_; }
-  /// The runs of triangles [first, first + count) of the chunks whose bounding box at `positions`
-  /// (the same V vertices), projected with `view_projection` on a `width` x `height` target and
+  /// The runs of triangles [first, first + count) of the chunks whose bounding box (at the last
+  /// positions given), projected with `view_projection` on a `width` x `height` target and
   /// grown by `margin` pixels, meets `rect`; adjacent chunks merged into one run. A chunk reaching
   /// behind the near plane is always drawn.
-  std::vector<std::pair<std::size_t, std::size_t>> runs_meeting(std::span<const glm::dvec3> positions,
-                                                                const glm::mat4& view_projection, int width,
-                                                                int height, const PixelRect& rect, int margin) const;
+  std::vector<std::pair<std::size_t, std::size_t>> runs_meeting(const glm::mat4& view_projection, int width, int height,
+                                                                const PixelRect& rect, int margin) const;
 
  private:
+  void bound(std::span<const glm::dvec3> positions, std::size_t chunk);
   std::vector<std::array<int, 3>> ordered_;
+  std::vector<std::uint32_t> chunk_of_;  ///< per triangle given to build(): its chunk
+  std::vector<std::array<glm::vec3, 2>> boxes_;  ///< per chunk: lo, hi
+  std::vector<std::uint8_t> stale_;  ///< scratch, per chunk
+  std::vector<std::uint32_t> stale_list_;
 };
 
 /// The pixels both rectangles hold.

@@ -1,6 +1,9 @@
 #include "render/vertex_normals.h"
 
+#include <algorithm>
 #include <cmath>
+
+#include <tbb/parallel_for.h>
 
 namespace handrig::render {
 namespace {
@@ -46,8 +49,56 @@ void IncrementalNormals::rebuild(std::span<const glm::dvec3> positions, std::spa
   mark_.assign(V, 0);
   face_mark_.assign(triangles.size(), 0);
   normals_.resize(V);
-  for (std::size_t v = 0; v < V; ++v) normal_of(static_cast<std::uint32_t>(v));
+  tbb::parallel_for(std::size_t(0), V, [&](std::size_t v) { normal_of(static_cast<std::uint32_t>(v)); });
   recomputed_ = V;
+  renormed_all_ = true;
+}
+
+void IncrementalNormals::all_anew(std::span<const glm::dvec3> positions, std::span<const std::array<int, 3>> triangles) {
+  // Each vertex sums its triangles in ascending order from zero, as area_weighted_normals does.
+  tbb::parallel_for(std::size_t(0), triangles.size(), [&](std::size_t f) { face_[f] = face_normal(positions, triangles[f]); });
+  tbb::parallel_for(std::size_t(0), positions.size(), [&](std::size_t v) { normal_of(static_cast<std::uint32_t>(v)); });
+  recomputed_ = positions.size();
+  renormed_all_ = true;
+}
+
+void IncrementalNormals::renormalise(std::span<const glm::dvec3> positions, std::span<const std::array<int, 3>> triangles) {
+  // The triangles of the moved vertices, each once, then the vertices of those triangles.
+  faces_.clear();
+  for (const std::uint32_t v : dirty_)
+    for (std::uint32_t i = first_face_[v]; i < first_face_[v + 1]; ++i)
+      if (!face_mark_[faces_of_[i]]) face_mark_[faces_of_[i]] = 1, faces_.push_back(faces_of_[i]);
+  dirty_.clear();
+  for (const std::uint32_t f : faces_) {
+    face_mark_[f] = 0;
+    for (int k : triangles[f])
+      if (!mark_[k]) mark_[k] = 1, dirty_.push_back(static_cast<std::uint32_t>(k));
+  }
+  tbb::parallel_for(std::size_t(0), faces_.size(), [&](std::size_t i) { face_[faces_[i]] = face_normal(positions, triangles[faces_[i]]); });
+  std::sort(dirty_.begin(), dirty_.end());
+  tbb::parallel_for(std::size_t(0), dirty_.size(), [&](std::size_t i) {
+    normal_of(dirty_[i]);
+    mark_[dirty_[i]] = 0;
+  });
+  recomputed_ = dirty_.size();
+  renormed_all_ = false;
+}
+
+std::span<const std::array<float, 3>> IncrementalNormals::update_at(std::span<const glm::dvec3> positions,
+                                                                    std::span<const std::array<int, 3>> triangles,
+                                                                    std::span<const std::uint32_t> moved) {
+  if (positions.size() != previous_.size() || triangles.size() != face_.size()) {
+    rebuild(positions, triangles);
+    return normals_;
+  }
+  for (const std::uint32_t v : moved) previous_[v] = positions[v];
+  if (moved.size() > positions.size() / 8) {
+    all_anew(positions, triangles);
+    return normals_;
+  }
+  dirty_.assign(moved.begin(), moved.end());
+  renormalise(positions, triangles);
+  return normals_;
 }
 
 void IncrementalNormals::normal_of(std::uint32_t v) {
@@ -67,35 +118,11 @@ std::span<const std::array<float, 3>> IncrementalNormals::update(std::span<const
   for (std::uint32_t v = 0; v < positions.size(); ++v)
     if (positions[v] != previous_[v]) previous_[v] = positions[v], dirty_.push_back(v);
   if (dirty_.size() > positions.size() / 8) {
-    // Most of the skin moved: one pass over the triangles is cheaper than the lists, and sums
-    // each vertex's triangles in the same order.
-    std::vector<glm::dvec3>& sum = sum_;
-    sum.assign(positions.size(), glm::dvec3{});
-    for (std::size_t f = 0; f < triangles.size(); ++f) {
-      face_[f] = face_normal(positions, triangles[f]);
-      for (int k : triangles[f]) sum[k] += face_[f];
-    }
-    for (std::size_t v = 0; v < positions.size(); ++v) normals_[v] = unit(sum[v]);
-    recomputed_ = positions.size();
+    // Most of the skin moved: one pass over the triangles is cheaper than the lists.
+    all_anew(positions, triangles);
     return normals_;
   }
-  // The triangles of the moved vertices, each once, then the vertices of those triangles.
-  faces_.clear();
-  for (const std::uint32_t v : dirty_)
-    for (std::uint32_t i = first_face_[v]; i < first_face_[v + 1]; ++i)
-      if (!face_mark_[faces_of_[i]]) face_mark_[faces_of_[i]] = 1, faces_.push_back(faces_of_[i]);
-  dirty_.clear();
-  for (const std::uint32_t f : faces_) {
-    face_mark_[f] = 0;
-    face_[f] = face_normal(positions, triangles[f]);
-    for (int k : triangles[f])
-      if (!mark_[k]) mark_[k] = 1, dirty_.push_back(static_cast<std::uint32_t>(k));
-  }
-  for (const std::uint32_t v : dirty_) {
-    normal_of(v);
-    mark_[v] = 0;
-  }
-  recomputed_ = dirty_.size();
+  renormalise(positions, triangles);
   return normals_;
 }
 

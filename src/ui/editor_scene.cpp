@@ -32,6 +32,7 @@ void shown_joint_centres(const editor::EditorState& state, bool rest, std::vecto
 
 void EditorScene::update_wrinkle_heat(const editor::EditorState& state, const std::string& wrinkle) {
   if (heat_wrinkle_ == wrinkle && heat_skin_version_ == state.skin_version()) return;
+  heat_changed_ = true;
   const std::vector<double> motion = editor::wrinkle_motion(state, wrinkle);
   const double top = motion.empty() ? 0.0 : *std::max_element(motion.begin(), motion.end());
   heat_.resize(motion.size());
@@ -49,10 +50,13 @@ void EditorScene::update_heat(const editor::EditorState& state, std::optional<in
     return;
   }
   heat_wrinkle_.clear();
-  if (heat_point_ == point && heat_skin_version_ == state.skin_version()) return;
+  // The rows alone make the heat map: a pose edit keeps it.
+  if (heat_point_ == point && heat_frozen_version_ == state.frozen_version()) return;
+  heat_changed_ = true;
   heat_of_control(state.deformer().deformer(), state.deformer().control_of_id(*point), heat_);
   heat_point_ = point;
-  heat_skin_version_ = state.skin_version();
+  heat_frozen_version_ = state.frozen_version();
+  heat_skin_version_ = 0;
 }
 
 const std::shared_ptr<const render::Image>& EditorScene::texture_of(const editor::EditorState& state) {
@@ -69,6 +73,7 @@ const render::Scene& EditorScene::build(const editor::EditorState& state, const 
   if (!state.selection.points.empty() && rig.point_index(state.selection.points.front()))
     first_selected = state.selection.points.front();
   RigLayers layers = layers_of(display, first_selected);
+  heat_changed_ = false;
   // The wrinkle's motion takes the heat layer over from the point's (posed skin only).
   const bool wrinkle_heat = display.influence && !display.show_rest && state.selection.wrinkle &&
                             rig.wrinkle_index(*state.selection.wrinkle).has_value();
@@ -80,13 +85,20 @@ const render::Scene& EditorScene::build(const editor::EditorState& state, const 
     update_heat(state, layers.heat_point);
   }
 
+  std::uint64_t changed_since = 0;
   if (state.skin_version() != shown_skin_version_ || display.show_rest != shown_rest_ || layers.heat_point != shown_heat_point_ ||
-      heat_wrinkle_ != shown_heat_wrinkle_) {
+      heat_wrinkle_ != shown_heat_wrinkle_ || heat_changed_) {
+    // Only the posed skin moved, by the vertices the state lists: the scene copies those alone.
+    const bool moved_only = !display.show_rest && shown_rest_ == display.show_rest && layers.heat_point == shown_heat_point_ &&
+                            heat_wrinkle_ == shown_heat_wrinkle_ && !heat_changed_ && shown_skin_version_ != 0 &&
+                            state.skin_change().from == shown_skin_version_ && shown_topology_version_ == state.topology_version();
+    if (moved_only) changed_since = positions_version_;
     ++positions_version_;
     shown_skin_version_ = state.skin_version();
     shown_rest_ = display.show_rest;
     shown_heat_point_ = layers.heat_point;
     shown_heat_wrinkle_ = heat_wrinkle_;
+    shown_topology_version_ = state.topology_version();
   }
   shown_joint_centres(state, display.show_rest, joints_);
   RigFrameView frame{.skin = state.skin(),
@@ -96,7 +108,9 @@ const render::Scene& EditorScene::build(const editor::EditorState& state, const 
                      .heat = heat_,
                      .cage = cage_of(state.deformer().deformer()),
                      .topology_version = state.topology_version(),
-                     .positions_version = positions_version_};
+                     .positions_version = positions_version_,
+                     .changed_since = changed_since,
+                     .changed = state.skin_change().vertices};
   if (display.show_rest) {
     rest_points_.clear();
     for (const RigPoint& p : rig.points) rest_points_.push_back(p.position);
@@ -105,7 +119,7 @@ const render::Scene& EditorScene::build(const editor::EditorState& state, const 
     frame.point_weights = {};
   }
   const RigSelection selection{state.selection.points, state.selection.wrinkle, state.selection.joint};
-  const Box3 rest_box = view::bounds_of(state.mesh().positions);
+  const Box3& rest_box = state.rest_box();
   const OverlaySizes sizes = OverlaySizes::for_diagonal(rest_box.diagonal());
   scene_.display.grid = display.grid;
   build_rig_scene(rig, state.mesh(), frame, selection, layers, sizes, scene_);

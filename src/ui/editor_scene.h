@@ -38,7 +38,10 @@ class EditorScene {
   std::optional<int> heat_point_;
   std::string heat_wrinkle_;  // non-empty: heat_ holds this wrinkle's motion
   std::string shown_heat_wrinkle_;
-  std::uint64_t heat_skin_version_ = 0;
+  std::uint64_t heat_skin_version_ = 0;   // the wrinkle heat's skin
+  std::uint64_t heat_frozen_version_ = 0;  // the point heat's rows
+  bool heat_changed_ = false;              // this frame's build recomputed the heat values
+  std::uint64_t shown_topology_version_ = 0;
   std::uint64_t shown_skin_version_ = 0;
   bool shown_rest_ = false;
   std::optional<int> shown_heat_point_;

@@ -214,6 +214,7 @@ void EditorWindow::frame(Workspace& workspace, FrameBreakdown* breakdown) {
       const render::DrawTimes& times = p.renderer.times();
       breakdown->normals = times.normals, breakdown->upload = times.upload, breakdown->draw = times.draw;
       breakdown->drawn_fraction = times.drawn_fraction;
+      breakdown->triangles_fraction = times.triangles_fraction;
     }
     t = Clock::now();
     p.renderer.present(width, height);

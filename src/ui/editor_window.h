@@ -22,7 +22,7 @@ struct EditorWindowOptions {
 /// `ui` the panels and ImGui's drawing, `swap` the buffer swap, `total` all of the frame.
 struct FrameBreakdown {
   double scene = 0, normals = 0, upload = 0, draw = 0, present = 0, ui = 0, swap = 0, total = 0;
-  double drawn_fraction = 0;
+  double drawn_fraction = 0, triangles_fraction = 0;
 };
 
 class EditorWindow {

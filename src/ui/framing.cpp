@@ -19,12 +19,12 @@ double radians(double degrees) { return degrees * std::numbers::pi / 180; }
 }  // namespace
 
 view::Camera framed_view(const editor::EditorState& state, view::NamedView named, double free_fraction) {
-  return view::frame_box(editor::box_of(state.skin()), named, free_aspect(state.view.viewport, free_fraction),
+  return view::frame_box(state.skin_box(), named, free_aspect(state.view.viewport, free_fraction),
                          state.view.camera.fov_y_deg);
 }
 
 view::Camera framed_all(const editor::EditorState& state, double free_fraction) {
-  return framed_box(state, editor::box_of(state.skin()), free_fraction);
+  return framed_box(state, state.skin_box(), free_fraction);
 }
 
 view::Camera framed_selection(const editor::EditorState& state, double free_fraction) {
@@ -50,7 +50,7 @@ view::Camera framed_selection(const editor::EditorState& state, double free_frac
   if (points.empty()) return framed_all(state, free_fraction);
   Box3 box = editor::box_of(points);
   // A margin of 5% of the skin's size, so that one point is framed with the skin around it.
-  const double pad = 0.05 * editor::box_of(state.skin()).diagonal();
+  const double pad = 0.05 * state.skin_box().diagonal();
   box.lo = box.lo - glm::dvec3{pad, pad, pad};
   box.hi = box.hi + glm::dvec3{pad, pad, pad};
   return framed_box(state, box, free_fraction);

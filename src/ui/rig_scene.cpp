@@ -52,9 +52,20 @@ void fill_skin(const Mesh& mesh, const RigFrameView& frame, bool heat, render::S
   const bool same_positions = !new_topology && frame.positions_version != 0 &&
                               skin.positions_version == frame.positions_version &&
                               skin.positions.size() == frame.skin.size() && skin.heat.empty() != heat;
+  const bool hinted = !new_topology && !same_positions && frame.changed_since != 0 && frame.positions_version != 0 &&
+                      skin.positions_version == frame.changed_since && skin.positions.size() == frame.skin.size() &&
+                      skin.heat.empty() != heat;
   skin.topology_version = frame.topology_version;
   skin.positions_version = frame.positions_version;
   if (same_positions) return;  // an idle frame: nothing to copy
+  if (hinted) {  // a drag: the vertices that moved, the heat as it was
+    for (const std::uint32_t v : frame.changed) skin.positions[v] = frame.skin[v];
+    skin.changed_since = frame.changed_since;
+    skin.changed.assign(frame.changed.begin(), frame.changed.end());
+    return;
+  }
+  skin.changed_since = 0;
+  skin.changed.clear();
   skin.positions.assign(frame.skin.begin(), frame.skin.end());
   if (heat) skin.heat.assign(frame.heat.begin(), frame.heat.end());
   else skin.heat.clear();

@@ -77,6 +77,11 @@ struct RigFrameView {
   /// "unknown": the renderer re-uploads every frame.
   std::uint64_t topology_version = 0;
   std::uint64_t positions_version = 0;
+  /// Optional: the skin differs from that of positions version `changed_since` only at the
+  /// vertices `changed` (ascending), the heat values not at all; a scene holding that version
+  /// copies only those and hands the hint on (render::Skin::changed_since). 0: no hint.
+  std::uint64_t changed_since = 0;
+  std::span<const std::uint32_t> changed;
 };
 
 /// Refills `scene` with the rig's picture: the skin (triangles copied only when

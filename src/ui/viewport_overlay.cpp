@@ -98,7 +98,7 @@ void ring_point(ImDrawList* draw, const Workspace& workspace, int id, double rad
 void draw_point_rings(const Workspace& workspace, bool moving) {
   const editor::EditorState& state = workspace.state();
   if (workspace.display.show_rest || !workspace.display.controls) return;
-  const double radius = OverlaySizes::for_diagonal(view::bounds_of(state.mesh().positions).diagonal()).point_radius;
+  const double radius = OverlaySizes::for_diagonal(state.rest_box().diagonal()).point_radius;
   ImDrawList* draw = ImGui::GetBackgroundDrawList();
   if (workspace.display.influence && state.selection.wrinkle)
     if (const auto w = state.rig().wrinkle_index(*state.selection.wrinkle)) {

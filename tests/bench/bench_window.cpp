@@ -26,11 +26,12 @@ bool have_display() {
 }
 
 struct Sums {
-  double deform = 0, scene = 0, normals = 0, upload = 0, draw = 0, present = 0, ui = 0, swap = 0, total = 0, drawn = 0;
+  double deform = 0, scene = 0, normals = 0, upload = 0, draw = 0, present = 0, ui = 0, swap = 0, total = 0, drawn = 0, triangles = 0;
   int n = 0;
   void add(double deform_ms, const ui::FrameBreakdown& b) {
     deform += deform_ms, scene += b.scene, normals += b.normals, upload += b.upload, draw += b.draw;
     present += b.present, ui += b.ui, swap += b.swap, drawn += b.drawn_fraction;
+    triangles += b.triangles_fraction;
     total += deform_ms + b.total;
     ++n;
   }
@@ -46,6 +47,7 @@ struct Sums {
     state.counters["ui_ms"] = mean(ui);
     state.counters["swap_ms"] = mean(swap);
     state.counters["drawn_pct"] = 100 * mean(drawn);
+    state.counters["tris_pct"] = 100 * mean(triangles);
     state.counters["frame_ms"] = mean(total);
     state.counters["fps"] = 1000.0 / mean(total);
   }
@@ -64,9 +66,12 @@ void window_loop(benchmark::State& state, bool drag) {
   ui::EditorWindow window({.width = kWidth, .height = kHeight});
   workspace.editor().set_tool(editor::Tool::pose_joint);
   workspace.editor().select_joint("index_pip");
-  for (int k = 0; k < 5; ++k) window.timed_frame(workspace);  // the first frames upload and settle ImGui
+  // The first frame uploads the mesh (chunks, normals, the closed-surface test): part of opening.
+  const double first_frame_s = window.timed_frame(workspace).total / 1000;
+  for (int k = 0; k < 4; ++k) window.timed_frame(workspace);  // the next frames settle ImGui
   Sums sums;
   int step = 0;
+  double moved = 0;  // the vertices each pose edit moved (EditorState::skin_change), summed
   for (auto _ : state) {
     double deform_ms = 0;
     if (drag) {
@@ -76,13 +81,17 @@ void window_loop(benchmark::State& state, bool drag) {
       const auto start = std::chrono::steady_clock::now();
       workspace.drag(editor::set_joint_angle("index_pip", "flex", angle), ui::EditKind::pose);
       deform_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+      moved += static_cast<double>(workspace.state().skin_change().vertices.size());
     }
     sums.add(deform_ms, window.timed_frame(workspace));
   }
   workspace.end_drag();
   sums.report(state);
-  state.counters["vertices"] = static_cast<double>(workspace.state().mesh().positions.size());
+  const auto vertices = static_cast<double>(workspace.state().mesh().positions.size());
+  state.counters["vertices"] = vertices;
+  if (drag && sums.n > 0) state.counters["moved_pct"] = 100 * moved / sums.n / vertices;
   state.counters["open_s"] = open_s;  // reading, checking and freezing the rig
+  state.counters["first_frame_s"] = first_frame_s;
 }
 
 const bool registered = [] {

@@ -2,6 +2,7 @@
 // picture is the one a full draw() gives, and only a part of the target was drawn.
 #include <gtest/gtest.h>
 
+#include "mesh/vertex_changes.h"
 #include "render/damage_rect.h"
 #include "render/offscreen.h"
 #include "render_support.h"
@@ -69,6 +70,52 @@ TEST(PartialRedraw, ADraggedJointRedrawsOnlyItsPixelsAndTheFrameEqualsAFullDraw)
     ASSERT_TRUE(c.same_size);
     EXPECT_EQ(c.differing, 0u) << "pip " << pip << ": the partial frame differs from the full one (largest channel error "
                                << c.max_channel_error << ")";
+  }
+}
+
+TEST(PartialRedraw, TheEditorsListOfMovedVerticesGivesTheFullUploadsPicture) {
+  // The scene says which vertices moved since the version the renderer holds (Skin::changed):
+  // only those and their neighbours' normals are sent, in runs; the picture is the one a full
+  // upload of the same positions gives. A hint from another version than the one held is ignored.
+  Drag drag;
+  OffscreenRenderer offscreen;
+  Renderer& renderer = offscreen.renderer();
+  renderer.set_timing(true);
+  const RigShot rest = shoot(drag.rig, {}, drag.layers);
+  const view::Camera camera = framing(rest, view::NamedView::side, 4.0 / 3.0);
+  constexpr int kW = 320, kH = 240;
+  Scene last = drag.posed(0, 1);
+  ASSERT_TRUE(renderer.draw_if_changed(last, camera, kW, kH));
+  std::uint64_t version = 1;
+  for (const double pip : {20.0, 45.0, 30.0}) {
+    Scene scene = drag.posed(pip, ++version);
+    // Every third moved vertex takes its new place (fewer than an eighth of them: the normals
+    // are renewed where they moved, not everywhere), the others stay.
+    std::vector<std::uint32_t> moved;
+    changed_vertices(last.skin.positions, scene.skin.positions, moved);
+    std::vector<glm::dvec3> next = last.skin.positions;
+    for (std::size_t k = 0; k < moved.size() && k / 3 < next.size() / 10; k += 3) next[moved[k]] = scene.skin.positions[moved[k]];
+    scene.skin.positions = next;
+    changed_vertices(last.skin.positions, scene.skin.positions, scene.skin.changed);
+    ASSERT_FALSE(scene.skin.changed.empty());
+    const int runs_before = renderer.uploads().positions_in_runs;
+    scene.skin.changed_since = pip == 30.0 ? 99 : version - 1;  // the last: a version never drawn
+    ASSERT_TRUE(renderer.draw_if_changed(scene, camera, kW, kH));
+    EXPECT_LT(renderer.times().drawn_fraction, 0.6) << "pip " << pip;
+    EXPECT_EQ(renderer.uploads().positions_in_runs, runs_before + 1) << "pip " << pip << ": sent whole";
+    const Image partial = renderer.capture();
+    Scene whole = scene;
+    whole.skin.changed_since = 0;
+    whole.skin.changed.clear();
+    whole.skin.positions_version = 0;  // unknown: everything is sent again
+    renderer.draw(whole, camera, kW, kH);
+    const Comparison c = compare(partial, renderer.capture(), {.channel_tolerance = 0});
+    ASSERT_TRUE(c.same_size);
+    EXPECT_EQ(c.differing, 0u) << "pip " << pip << ": the hinted upload differs from a full one (largest channel error "
+                               << c.max_channel_error << ")";
+    // Back to the hinted scene's version, as the next frame's hint expects.
+    renderer.draw(scene, camera, kW, kH);
+    last = std::move(scene);
   }
 }
 

@@ -61,3 +61,48 @@ TEST(IncrementalNormals, EqualsTheFullRecomputationWhereverTheSkinMoved) {
 
 }  // namespace
 }  // namespace handrig::render
+
+namespace handrig::render {
+namespace {
+
+TEST(IncrementalNormals, GivenTheMovedVerticesEqualsTheFullRecomputationAndListsWhatItRenormed) {
+  const Mesh mesh = make_capsule(0.1, 0.8, 6, 40, 32);
+  std::vector<glm::dvec3> p = mesh.positions;
+  IncrementalNormals normals;
+  normals.update(p, mesh.triangles);
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> g(0.0, 0.002);
+  std::uniform_int_distribution<std::uint32_t> pick(0, static_cast<std::uint32_t>(p.size() - 1));
+  for (int frame = 0; frame < 5; ++frame) {
+    // Scattered vertices move (not a patch): each recomputed normal must still be the full one.
+    std::vector<std::uint32_t> moved;
+    for (int k = 0; k < 40; ++k) moved.push_back(pick(rng));
+    std::sort(moved.begin(), moved.end());
+    moved.erase(std::unique(moved.begin(), moved.end()), moved.end());
+    const auto before = area_weighted_normals(p, mesh.triangles);
+    for (const std::uint32_t v : moved) p[v] += glm::dvec3{g(rng), g(rng), g(rng)};
+    expect_equal_to_full(normals.update_at(p, mesh.triangles, moved), p, mesh.triangles);
+    const auto renormed = normals.renormed();
+    ASSERT_EQ(renormed.size(), normals.recomputed());
+    EXPECT_TRUE(std::is_sorted(renormed.begin(), renormed.end()));
+    EXPECT_LT(renormed.size(), p.size() / 4);
+    // Every normal that changed is in the list.
+    const auto after = area_weighted_normals(p, mesh.triangles);
+    for (std::uint32_t v = 0; v < p.size(); ++v)
+      if (after[v] != before[v]) {
+        EXPECT_TRUE(std::binary_search(renormed.begin(), renormed.end(), v)) << "vertex " << v;
+      }
+  }
+  // Most of it moves, said so: the whole-mesh pass, and an empty list (all of them).
+  std::vector<std::uint32_t> all(p.size());
+  for (std::uint32_t v = 0; v < p.size(); ++v) all[v] = v, p[v] += glm::dvec3{g(rng), g(rng), g(rng)};
+  expect_equal_to_full(normals.update_at(p, mesh.triangles, all), p, mesh.triangles);
+  EXPECT_EQ(normals.recomputed(), p.size());
+  EXPECT_TRUE(normals.renormed().empty());
+  // The moved list kept the comparison's copy in step: a plain update() now finds nothing moved.
+  normals.update(p, mesh.triangles);
+  EXPECT_EQ(normals.recomputed(), 0u);
+}
+
+}  // namespace
+}  // namespace handrig::render
