@@ -153,7 +153,7 @@ struct Renderer::Gpu {
                                   uploaded.triangle_count != skin.triangles.size();
     if (topology_changed) {
       chunks.build(skin.positions, skin.triangles);
-      this->skin.set_topology(chunks.ordered(), skin.positions.size());
+      this->skin.set_topology(chunks.slotted(), chunks.vertex_at());
       cull_skin = is_closed_outward(skin.positions, skin.triangles);
       uploaded.topology = skin.topology_version;
       uploaded.vertex_count = skin.positions.size();
@@ -189,8 +189,12 @@ struct Renderer::Gpu {
         if (normals.recomputed() == V) {
           this->skin.update_positions(skin.positions, vertex_normals);
         } else {
+          // In slots: where the chunks put them, together.
+          const auto slot_of = chunks.slot_of();
           sent.clear();
-          std::merge(moved.begin(), moved.end(), renormed.begin(), renormed.end(), std::back_inserter(sent));
+          for (const std::uint32_t v : moved) sent.push_back(slot_of[v]);
+          for (const std::uint32_t v : renormed) sent.push_back(slot_of[v]);
+          std::sort(sent.begin(), sent.end());
           sent.erase(std::unique(sent.begin(), sent.end()), sent.end());
           this->skin.update_positions_at(skin.positions, vertex_normals, sent);
           ++counts.positions_in_runs;

@@ -20,14 +20,16 @@ class SkinBuffers {
  public:
   explicit SkinBuffers(const GladGLContext& gl);
 
-  /// Uploads F triangles over V vertices; positions must follow before drawing.
-  void set_topology(std::span<const std::array<int, 3>> triangles, std::size_t vertex_count);
+  /// Uploads F triangles over V slots, vertex `vertex_at[s]` in slot s (a permutation of the V
+  /// vertices; every per-vertex upload below is given in the mesh's order and placed by it);
+  /// positions must follow before drawing.
+  void set_topology(std::span<const std::array<int, 3>> triangles, std::span<const std::uint32_t> vertex_at);
   /// Uploads V positions (cm) and V unit normals.
   void update_positions(std::span<const glm::dvec3> positions, std::span<const std::array<float, 3>> normals);
-  /// The same for the vertices `vertices` only (ascending, each < V): runs of nearby vertices
-  /// sent with glBufferSubData, the few unchanged ones between them sent again.
+  /// The same for the slots `slots` only (ascending, each < V): runs of nearby slots sent with
+  /// glBufferSubData, the few unchanged ones between them sent again.
   void update_positions_at(std::span<const glm::dvec3> positions, std::span<const std::array<float, 3>> normals,
-                           std::span<const std::uint32_t> vertices);
+                           std::span<const std::uint32_t> slots);
   /// The runs update_positions_at() sent last time (for tests and timings).
   std::size_t runs_sent() const { return runs_sent_; }
   /// Uploads V heat values, or turns the heat attribute off (constant 0) when empty.
@@ -46,7 +48,10 @@ class SkinBuffers {
   GlBuffer positions_, normals_, heat_, uvs_, indices_;
   std::size_t vertex_count_ = 0;
   GLsizei index_count_ = 0;
-  std::vector<float> scratch_;
+  std::vector<std::uint32_t> vertex_at_;
+  std::vector<float> scratch_, scratch_normals_;
+  /// Slots [first, first + count) of the positions and normals.
+  void send(std::span<const glm::dvec3> positions, std::span<const std::array<float, 3>> normals, std::size_t first, std::size_t count);
   std::size_t runs_sent_ = 0;
 };
 

@@ -48,9 +48,26 @@ void SkinChunks::build(std::span<const glm::dvec3> positions, std::span<const st
     ordered_[k] = triangles[order[k]];
     chunk_of_[order[k]] = static_cast<std::uint32_t>(k / kTrianglesPerChunk);
   }
+  constexpr std::uint32_t kNone = ~std::uint32_t(0);
+  slot_of_.assign(positions.size(), kNone);
+  vertex_at_.clear();
+  vertex_at_.reserve(positions.size());
+  for (const auto& t : ordered_)
+    for (const int v : t)
+      if (slot_of_[v] == kNone) slot_of_[v] = static_cast<std::uint32_t>(vertex_at_.size()), vertex_at_.push_back(static_cast<std::uint32_t>(v));
+  for (std::uint32_t v = 0; v < positions.size(); ++v)
+    if (slot_of_[v] == kNone) slot_of_[v] = static_cast<std::uint32_t>(vertex_at_.size()), vertex_at_.push_back(v);
   boxes_.resize((ordered_.size() + kTrianglesPerChunk - 1) / kTrianglesPerChunk);
   stale_.assign(boxes_.size(), 0);
   move_all(positions);
+}
+
+std::vector<std::array<int, 3>> SkinChunks::slotted() const {
+  std::vector<std::array<int, 3>> out(ordered_.size());
+  tbb::parallel_for(std::size_t(0), ordered_.size(), [&](std::size_t f) {
+    for (int k = 0; k < 3; ++k) out[f][k] = static_cast<int>(slot_of_[ordered_[f][k]]);
+  });
+  return out;
 }
 
 void SkinChunks::bound(std::span<const glm::dvec3> positions, std::size_t chunk) {

@@ -27,8 +27,15 @@ class SkinChunks {
   /// chunks holding the triangles `triangles` (indices into the triangles given to build()).
   void move_all(std::span<const glm::dvec3> positions);
   void moved_at(std::span<const glm::dvec3> positions, std::span<const std::uint32_t> triangles);
-  /// The triangles in chunk order: what goes into the index buffer.
+  /// The triangles in chunk order, over the mesh's vertex numbers.
   std::span<const std::array<int, 3>> ordered() const { return ordered_; }
+  /// The vertices renumbered in the order the chunks first use them (those in no triangle last),
+  /// so that a chunk's vertices, and the vertices a drag moves, lie together in the GPU's
+  /// buffers: `vertex_at()[slot]` is the mesh vertex in that slot, `slot_of()[v]` the slot of v.
+  std::span<const std::uint32_t> vertex_at() const { return vertex_at_; }
+  std::span<const std::uint32_t> slot_of() const { return slot_of_; }
+  /// ordered() over the slots: what goes into the index buffer.
+  std::vector<std::array<int, 3>> slotted() const;
   /// The runs of triangles [first, first + count) of the chunks whose bounding box (at the last
   /// positions given), projected with `view_projection` on a `width` x `height` target and
   /// grown by `margin` pixels, meets `rect`; adjacent chunks merged into one run. A chunk reaching
@@ -39,6 +46,7 @@ class SkinChunks {
  private:
   void bound(std::span<const glm::dvec3> positions, std::size_t chunk);
   std::vector<std::array<int, 3>> ordered_;
+  std::vector<std::uint32_t> vertex_at_, slot_of_;
   std::vector<std::uint32_t> chunk_of_;  ///< per triangle given to build(): its chunk
   std::vector<std::array<glm::vec3, 2>> boxes_;  ///< per chunk: lo, hi
   std::vector<std::uint8_t> stale_;  ///< scratch, per chunk
