@@ -1,6 +1,6 @@
 // The editor's real window loop (ui::EditorWindow, GLFW + Dear ImGui, OpenGL through Mesa) at
 // 1280x800 on the bundled hand (HANDRIG_BENCH_RIG=FILE: another rig, e.g. a scan's), under an X
-// server (xvfb-run): each iteration a joint is dragged
+// server (xvfb-run; HANDRIG_BENCH_SHOT=FILE.png keeps a screenshot of the window mid-drag): each iteration a joint is dragged
 // through the Workspace as the Pose tool drags it (one pose edit: posing and the CPU DFFD deform),
 // then one frame is drawn as the window draws it, its parts timed (ui::FrameBreakdown). The idle
 // benchmark, a frame with nothing changed, is the baseline of the same run. Without DISPLAY both
@@ -84,6 +84,11 @@ void window_loop(benchmark::State& state, bool drag) {
       moved += static_cast<double>(workspace.state().skin_change().vertices.size());
     }
     sums.add(deform_ms, window.timed_frame(workspace));
+  }
+  // HANDRIG_BENCH_SHOT=FILE.png: the window as the drag left it (the drag not ended), to look at.
+  if (const char* shot = std::getenv("HANDRIG_BENCH_SHOT"); drag && shot && *shot) {
+    workspace.request_screenshot(shot);
+    window.timed_frame(workspace);
   }
   workspace.end_drag();
   sums.report(state);
