@@ -50,7 +50,7 @@ int run_pose(std::span<const std::string> args) {
   LoadedRig loaded = load_rig(parsed.positionals[0]);
   const ResolvedPose pose = pose_from_args(parsed, loaded.rig, kUsage);
   const auto frozen = std::chrono::steady_clock::now();
-  const RigDeformer rig = frozen_rig(loaded);
+  const RigDeformer rig = frozen_rig(loaded, PoseEvaluation::Rows);  // one pose
   const auto posed = std::chrono::steady_clock::now();
   Mesh mesh = std::move(loaded.mesh);
   mesh.positions = rig.pose(pose.angles);

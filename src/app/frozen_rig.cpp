@@ -4,9 +4,9 @@
 
 namespace handrig::app {
 
-RigDeformer frozen_rig(const LoadedRig& loaded) {
+RigDeformer frozen_rig(const LoadedRig& loaded, PoseEvaluation evaluation) {
   try {
-    return RigDeformer(loaded.rig, loaded.mesh.positions);
+    return RigDeformer(loaded.rig, loaded.mesh.positions, 0, evaluation);
   } catch (const InputError& e) {
     throw InputError(loaded.path + ": " + e.what());
   }

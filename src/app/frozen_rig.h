@@ -8,6 +8,6 @@ namespace handrig::app {
 
 /// RigDeformer of `loaded`'s rig over its mesh's rest vertices. Throws InputError naming the rig
 /// file when the rig cannot be frozen (what RigDeformer refuses).
-RigDeformer frozen_rig(const LoadedRig& loaded);
+RigDeformer frozen_rig(const LoadedRig& loaded, PoseEvaluation evaluation = PoseEvaluation::Grouped);
 
 }  // namespace handrig::app

@@ -2,6 +2,7 @@
 // A rig frozen once, posed many times: pose -> control points (posing.h) -> DFFD of the skin,
 // evaluated per rigid group of points (point_groups.h, grouped_deformer.h): the same skin as
 // Deformer::deform of control_pose() to float rounding, at about the cost of skinning.
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -14,18 +15,26 @@
 
 namespace handrig {
 
+/// How RigDeformer::pose evaluates the skin. Grouped costs about 95 bytes a vertex and a pass
+/// over the rows at the freeze, and then poses at the cost of skinning: for many poses. Rows, for
+/// a pose or two, evaluates Deformer::deform (about 8x the cost of skinning a pose, nothing more
+/// kept).
+enum class PoseEvaluation { Grouped, Rows };
+
 class RigDeformer {
  public:
   /// Freezes the rig's control points over `rest_vertices` (V vertices) with the rig's DFFD
   /// settings on `threads` threads (0: all cores). Throws InputError for a control set DFFD cannot
   /// use.
-  RigDeformer(Rig rig, std::span<const glm::dvec3> rest_vertices, int threads = 0);
+  RigDeformer(Rig rig, std::span<const glm::dvec3> rest_vertices, int threads = 0,
+              PoseEvaluation evaluation = PoseEvaluation::Grouped);
 
   const Rig& rig() const { return rig_; }
   const PointMotions& motions() const { return motions_; }
   const Deformer& deformer() const { return deformer_; }
   const PointGroups& groups() const { return groups_; }
-  const GroupedDeformer& grouped() const { return grouped_; }
+  /// The grouped evaluator; only with PoseEvaluation::Grouped.
+  const GroupedDeformer& grouped() const { return *grouped_; }
 
   /// Deformed positions, Jacobians and weights of the control points for `angles`.
   ControlPose control_pose(const JointAngles& angles) const;
@@ -39,7 +48,7 @@ class RigDeformer {
   PointMotions motions_;
   Deformer deformer_;
   PointGroups groups_;
-  GroupedDeformer grouped_;
+  std::optional<GroupedDeformer> grouped_;
   VertexWeld weld_;
 };
 
