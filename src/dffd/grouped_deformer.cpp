@@ -1,4 +1,5 @@
 #include "dffd/grouped_deformer.h"
+#include "dffd/float_lanes.h"
 
 #include <tbb/parallel_for.h>
 
@@ -27,21 +28,12 @@ struct alignas(64) GroupFrame {
 
 namespace {
 
-typedef float Four __attribute__((vector_size(16)));
-typedef float Eight __attribute__((vector_size(32)));
-
-inline __attribute__((always_inline)) Four load(const float* p) { return *reinterpret_cast<const Four*>(p); }
-inline __attribute__((always_inline)) Eight pair(const Four& a, const Four& b) {
-  return __builtin_shufflevector(a, b, 0, 1, 2, 3, 4, 5, 6, 7);
-}
-inline __attribute__((always_inline)) Four halves(const Eight& v) {
-  return __builtin_shufflevector(v, v, 0, 1, 2, 3) + __builtin_shufflevector(v, v, 4, 5, 6, 7);
-}
-inline __attribute__((always_inline)) glm::dvec3 total(const Four& x, const Four& y, const Four& z) {
-  return {(double(x[0]) + double(x[1])) + (double(x[2]) + double(x[3])),
-          (double(y[0]) + double(y[1])) + (double(y[2]) + double(y[3])),
-          (double(z[0]) + double(z[1])) + (double(z[2]) + double(z[3]))};
-}
+using float_lanes::Eight;
+using float_lanes::Four;
+using float_lanes::halves;
+using float_lanes::load;
+using float_lanes::pair;
+using float_lanes::total;
 
 // The arrays one chunk of rows reads.
 struct ChunkView {

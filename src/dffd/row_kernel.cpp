@@ -1,4 +1,5 @@
 #include "dffd/row_kernel.h"
+#include "dffd/float_lanes.h"
 
 // Each kernel is compiled twice, for AVX2 + FMA and for baseline x86-64, and the first call picks
 // one by what the CPU supports. (GCC's target_clones("arch=haswell") tests for that very CPU
@@ -26,25 +27,12 @@ NodeFrame node_frame(const glm::dvec3& rest, const glm::dvec3& deformed, const g
 
 namespace {
 
-// Four and eight float lanes (GCC and Clang vector extension); NodeFrame's rows are 16-byte aligned.
-typedef float Four __attribute__((vector_size(16)));
-typedef float Eight __attribute__((vector_size(32)));
-
-inline __attribute__((always_inline)) Four load(const float* p) { return *reinterpret_cast<const Four*>(p); }
-
-inline __attribute__((always_inline)) Eight pair(const Four& a, const Four& b) {
-  return __builtin_shufflevector(a, b, 0, 1, 2, 3, 4, 5, 6, 7);
-}
-
-inline __attribute__((always_inline)) Four halves(const Eight& v) {
-  return __builtin_shufflevector(v, v, 0, 1, 2, 3) + __builtin_shufflevector(v, v, 4, 5, 6, 7);
-}
-
-inline __attribute__((always_inline)) glm::dvec3 total(const Four& x, const Four& y, const Four& z) {
-  return {(double(x[0]) + double(x[1])) + (double(x[2]) + double(x[3])),
-          (double(y[0]) + double(y[1])) + (double(y[2]) + double(y[3])),
-          (double(z[0]) + double(z[1])) + (double(z[2]) + double(z[3]))};
-}
+using float_lanes::Eight;
+using float_lanes::Four;
+using float_lanes::halves;
+using float_lanes::load;
+using float_lanes::pair;
+using float_lanes::total;
 
 // What a row's loop needs: its entries' scale (v_i = scale u_i, and w times that at entry k), 1 - Q,
 // C and the point X (relative to the origin, lane 3 = 2 so that lane 3 of the coefficient vector
