@@ -29,6 +29,11 @@ struct DffdOptions {
   bool double_coefficients = false;
 };
 
+/// Whether `a` and `b` freeze the same rows (degree and cage alike; threads and precision aside).
+inline bool same_rows_settings(const DffdOptions& a, const DffdOptions& b) {
+  return a.degree == b.degree && a.cage.enabled == b.cage.enabled && a.cage.scale == b.cage.scale;
+}
+
 /// How a mesh vertex is tied to the nodes.
 enum class VertexBinding : std::uint8_t {
   Free,        ///< natural-neighbour coordinates over the nodes

@@ -86,8 +86,7 @@ void EditorState::repose() {
 
 FrozenChange EditorState::change_rig(Rig next, const PointEdits& edits) {
   FrozenChange change;
-  const bool rows_change = !edits.empty() || !(next.dffd.degree == rig().dffd.degree && next.dffd.cage.enabled == rig().dffd.cage.enabled &&
-                                                 next.dffd.cage.scale == rig().dffd.cage.scale);
+  const bool rows_change = !edits.empty() || !same_rows_settings(next.dffd, rig().dffd);
   adopt(std::move(next), [&](const Rig& to) { change = deformer_.update(document_.rig, to, edits); }, rows_change);
   return change;
 }

@@ -15,10 +15,6 @@ DffdOptions options_of(const Rig& rig, int threads) {
 
 ControlPoint control_of(const RigPoint& p) { return {p.position, p.kind, p.weight, p.vertex}; }
 
-bool same_settings(const DffdOptions& a, const DffdOptions& b) {
-  return a.degree == b.degree && a.cage.enabled == b.cage.enabled && a.cage.scale == b.cage.scale;
-}
-
 /// `into` with the rows of `more` for the vertices it does not hold yet (both sorted).
 SavedRows merge_first(const SavedRows& into, const SavedRows& more) {
   SavedRows out;
@@ -63,7 +59,7 @@ void LiveDeformer::rebuild(const Rig& rig) {
 FrozenChange LiveDeformer::update(const Rig& from, const Rig& to, const PointEdits& edits) {
   FrozenChange change;
   // A full freeze either way: done here, so that the step can keep the deformer it replaces.
-  if (!same_settings(from.dffd, to.dffd) || now_.deformer.moves_cage(to.control_points())) {
+  if (!same_rows_settings(from.dffd, to.dffd) || now_.deformer.moves_cage(to.control_points())) {
     change.other = std::make_shared<FrozenRig>(frozen(to));
     std::swap(now_, *change.other);
     last_update_ = {true, rest_.size()};

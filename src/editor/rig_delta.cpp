@@ -5,10 +5,6 @@
 namespace handrig::editor {
 namespace {
 
-bool same_settings(const DffdOptions& a, const DffdOptions& b) {
-  return a.degree == b.degree && a.cage.enabled == b.cage.enabled && a.cage.scale == b.cage.scale;
-}
-
 template <class T>
 void record(std::optional<Swap<T>>& slot, const T& a, const T& b) {
   if (!(a == b)) slot = Swap<T>{a, b};
@@ -44,7 +40,7 @@ RigDelta RigDelta::between(const Rig& a, const Rig& b) {
   for (std::size_t k = 0; k < b.points.size(); ++k)
     if (!kept_in_b[k]) d.b_.only.push_back({static_cast<int>(k), b.points[k]});
   record(d.mesh_path_, a.mesh_path, b.mesh_path);
-  if (!same_settings(a.dffd, b.dffd)) d.dffd_ = Swap<DffdOptions>{a.dffd, b.dffd};
+  if (!same_rows_settings(a.dffd, b.dffd)) d.dffd_ = Swap<DffdOptions>{a.dffd, b.dffd};
   record(d.skeleton_, a.skeleton, b.skeleton);
   record(d.wrinkles_, a.wrinkles, b.wrinkles);
   record(d.pose_, a.pose, b.pose);
