@@ -224,7 +224,10 @@ SibsonStatus SibsonQuery::compute(const glm::dvec3& x, std::vector<NeighborWeigh
 // signed terms are huge and cancel, and the sum would lose digits. The test is on the cancellation
 // itself: the terms' magnitudes may add up to at most kMaxCancellation times the result.
 bool SibsonQuery::watson_volumes(const glm::dvec3& x) {
-  constexpr double kMaxCancellation = 1e2;  // costs at most ~2 digits of the 16
+  // Costs at most ~3 digits of the 16. Measured on the auto-rig's rig of the 424k hand against the
+  // edge walk: coordinates within 4e-11, where 1e2 sent 24% of the queries (skin vertices near the
+  // planes of facets between constraint points on the skin) to the edge walk, 1e3 3.4%.
+  constexpr double kMaxCancellation = 1e3;
   double total = 0, magnitude = 0;
   for (const int c : conflict_) {
     const auto& v = t_.cells[c];

@@ -117,6 +117,26 @@ std::vector<AgreementParam> agreement_params() {
 INSTANTIATE_TEST_SUITE_P(PointSets, SibsonAgreesWithCgal, ::testing::ValuesIn(agreement_params()),
                          [](const auto& info) { return layout_name(info.param.layout) + std::to_string(info.param.n); });
 
+// As a rig lays its points on a skin: constraint points on a closed surface (here a sphere), a
+// shell of standard points 3% outside it, a few inside; the queries are skin vertices, on the
+// same surface between the constraint points, so nearly in the planes of the facets that join
+// them. There Watson's decomposition cancels most (sibson.cpp); its coordinates must still agree
+// with CGAL's, to the near-degenerate sets' tolerance (CGAL's own edge walk is not exact there).
+TEST(Sibson, SkinLikeQueriesNearFacetPlanesAgreeWithCgal) {
+  std::mt19937_64 rng(41);
+  std::normal_distribution<double> g(0.0, 1.0);
+  auto on_sphere = [&](double radius) {
+    const glm::dvec3 d{g(rng), g(rng), g(rng)};
+    return radius * glm::normalize(d);
+  };
+  Case c{"SkinLike", {}, {}, 1e-7};
+  for (int i = 0; i < 600; ++i) c.points.push_back(on_sphere(1.0));
+  for (int i = 0; i < 300; ++i) c.points.push_back(on_sphere(1.03));
+  for (int i = 0; i < 20; ++i) c.points.push_back(on_sphere(0.5));
+  for (int i = 0; i < 10000; ++i) c.queries.push_back(on_sphere(1.0));
+  EXPECT_GT(compare_with_cgal(c), 9000u) << "the queries are inside the shell";
+}
+
 TEST(Sibson, DeltaPropertyAtThePoints) {
   const auto points = testing::uniform_points(200, 3);
   Delaunay dt(points, {});
