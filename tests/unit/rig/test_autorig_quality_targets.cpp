@@ -210,5 +210,50 @@ TEST(AutorigQualityTargets, BundledHandRingBendsAndFist) {
   expect_targets(mesh, hand_skeleton(default_hand_joints()), {}, "ring", {0.01, 0.069}, "bundled");
 }
 
+/// The fist's faces turned over and vertices inside the skin, split into its thumb's part (the
+/// thumb's angles alone) and its fingers' part (the rest), DFFD and the file's LBS, on the
+/// proportioned hand, where the whole fist misses both targets (24 faces, 1.00%, against 13; 32
+/// vertices inside against 22). Each part turns more faces over than the file's LBS. In the whole
+/// fist the faces turned over on the palm over the index metacarpal, beside the thumb, have the
+/// thumb's points (its MCP line, points spawned over it) among their vertices' natural neighbours,
+/// so the palm's skin there moves with the thumb though no finger bends it; the others lie on the
+/// palm's side of the fingers' MCP creases. On the family hand the fingertips (rigid with their
+/// bones in both) end up inside the palm's skin by the MCP creases, which the file's LBS pulls in
+/// with the finger (about 3% of the hand's length by the little finger) and the DFFD leaves where
+/// it was, or, by the index, pushes out with the thumb (as much). Asserted at the measures reached
+/// (one run); the target is the file's LBS.
+TEST(AutorigQualityTargets, ProportionedFistByThumbAndFingers) {
+  const testing::FamilyHand h = down_y(testing::proportioned_family_hand(HANDRIG_SOURCE_DIR, 1200, 1.25, 0.8));
+  const quality::MeasuredHand hand = quality::measured_hand(h.mesh, h.truth, h.tips);
+  AutorigOptions options;
+  options.tips = h.tips;
+  const Rig rig = autorig(h.mesh, h.truth, "proportioned.glb", options);
+  const RigDeformer deformer(rig, h.mesh.positions);
+  const quality::VertexWeights file = quality::named_weights(testing::blended_weights(h), h.truth, h.mesh.vertex_count(), "proportioned");
+  const PoseAngles fist = read_pose(std::string(HANDRIG_SOURCE_DIR) + "/assets/poses/fist.pose.json", rig.skeleton);
+  struct Part {
+    const char* name;
+    const char* part;
+    bool thumb;
+    int faces, lbs_faces;
+    long inside, lbs_inside;
+  };
+  for (const Part& part : {Part{"thumb", "thumb's", true, 13, 7, 0, 2}, Part{"fingers", "fingers'", false, 12, 6, 11, 7}}) {
+    PoseAngles pose;
+    for (const auto& [joint, dofs] : fist)
+      if (joint.starts_with("thumb") == part.thumb) pose[joint] = dofs;
+    const JointAngles angles = resolve_pose(rig.skeleton, pose, part.name).angles;
+    const std::vector<Rigid> world = forward_kinematics(rig.skeleton, angles);
+    const quality::PoseMeasures dffd = quality::measure_pose(hand, angles, world, deformer.pose(angles));
+    const quality::PoseMeasures lbs = quality::measure_pose(hand, angles, world, quality::linear_blend(h.mesh.positions, file, world));
+    std::printf("proportioned fist, the %s part: faces turned over %d (the file's LBS %d), vertices inside the skin %ld (%ld)\n", part.part,
+                dffd.turned_over, lbs.turned_over, dffd.inside_vertices, lbs.inside_vertices);
+    EXPECT_EQ(lbs.turned_over, part.lbs_faces) << part.name;
+    EXPECT_EQ(lbs.inside_vertices, part.lbs_inside) << part.name;
+    EXPECT_LE(dffd.turned_over, part.faces) << part.name << ": faces turned over (target: the file's LBS, " << lbs.turned_over << ")";
+    EXPECT_LE(dffd.inside_vertices, std::max(part.inside, lbs.inside_vertices)) << part.name << ": vertices inside the skin";
+  }
+}
+
 }  // namespace
 }  // namespace handrig
