@@ -20,7 +20,7 @@
 
 namespace handrig::quality {
 
-/// Rest volume of the skin of `segments` (joints; bones.owner per vertex): each face's corners
+/// rig/segment_volume.h's segments_rest_volume: rest volume of the skin of `segments` (joints; bones.owner per vertex): each face's corners
 /// owned by one of them each take a third of the face's flux of (x - P(x)) / 2, P(x) the nearest
 /// point of the line through the owner's bone (its segment nearest the face) - a field of
 /// divergence 1 that crosses no cut square to the bone. Mesh units cubed; a tube around a

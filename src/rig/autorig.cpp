@@ -399,6 +399,10 @@ AutorigResult Builder::build(const std::string& mesh_path) {
     progress(0.65, "repair pass");
     out.repair = repair_crossing_links(out.rig, mesh_.positions, bones_, options_.repair_step * length_, options_.repair_rounds);
   }
+  if (options_.calibrate_inflation) {
+    progress(0.9, "inflation calibration");
+    out.calibration = calibrate_inflation(out.rig, mesh_, bones_, options_.calibration);
+  }
   progress(1.0, "done");
   return out;
 }

@@ -11,6 +11,7 @@
 
 #include "mesh/mesh.h"
 #include "rig/autorig_repair.h"
+#include "rig/inflation_calibration.h"
 #include "rig/rig.h"
 
 namespace handrig {
@@ -103,6 +104,10 @@ struct AutorigOptions {
   /// (`autorig --no-repair`).
   int repair_rounds = kRepairRounds;
   double repair_step = 0.025;
+  /// After the repair pass, each joint's inflation curve calibrated by measurement so that the
+  /// bent segments keep their volume (inflation_calibration.h). Off by default.
+  bool calibrate_inflation = false;
+  InflationCalibrationOptions calibration;
   /// Called now and then from the calling thread with the share done (0 to 1) and the stage's name.
   std::function<void(double, const std::string&)> progress;
 };
@@ -111,6 +116,7 @@ struct AutorigOptions {
 struct AutorigResult {
   Rig rig;
   RepairResult repair;  ///< the points it added (ids in `rig`), the links before and after
+  std::vector<CalibratedJoint> calibration;  ///< what the inflation calibration measured, if it ran
 };
 
 /// Rigs `mesh` (rest pose; `mesh_path` is stored in the rig as written) with `skeleton`, whose

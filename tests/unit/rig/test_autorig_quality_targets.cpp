@@ -212,3 +212,65 @@ TEST(AutorigQualityTargets, BundledHandRingBendsAndFist) {
 
 }  // namespace
 }  // namespace handrig
+
+namespace handrig {
+namespace {
+
+/// Per kind of pose, the worst bent-segment volume change (its sign kept) and where.
+struct KindVolume {
+  double change = 0;
+  std::string digit;
+};
+
+std::map<std::string, KindVolume> bent_volumes(const Rig& rig, const quality::MeasuredHand& hand, std::span<const glm::dvec3> rest,
+                                               std::map<std::string, quality::PoseMeasures>* worst = nullptr) {
+  const RigDeformer deformer(rig, rest);
+  std::vector<quality::QualityPose> poses = quality::single_bends(rig.skeleton, std::nullopt, "rig");
+  poses.push_back({"fist", "", read_pose(std::string(HANDRIG_SOURCE_DIR) + "/assets/poses/fist.pose.json", rig.skeleton)});
+  std::map<std::string, KindVolume> out;
+  for (const quality::QualityPose& p : poses) {
+    const JointAngles angles = resolve_pose(rig.skeleton, p.angles, p.kind).angles;
+    const quality::PoseMeasures m = quality::measure_pose(hand, angles, forward_kinematics(rig.skeleton, angles), deformer.pose(angles));
+    KindVolume& k = out[p.kind];
+    if (std::abs(m.bent_volume) >= std::abs(k.change)) k = {m.bent_volume, p.digit};
+    if (worst) {
+      quality::PoseMeasures& w = (*worst)[p.kind];
+      w.turned_over = std::max(w.turned_over, m.turned_over);
+      w.turned_over_away = std::max(w.turned_over_away, m.turned_over_away);
+      w.intersecting_pairs = std::max(w.intersecting_pairs, m.intersecting_pairs);
+      w.inside_vertices = std::max(w.inside_vertices, m.inside_vertices);
+    }
+  }
+  return out;
+}
+
+void print_calibration(const std::string& what, const AutorigResult& r) {
+  for (const CalibratedJoint& j : r.calibration)
+    for (const CalibratedAngle& a : j.angles)
+      std::printf("%s %s %.0f: %+.2f%% -> %+.2f%% (factor %.3g, near faces turned %d -> %d)\n", what.c_str(), j.joint.c_str(), a.angle,
+                  100 * a.before, 100 * a.after, a.factor, a.turned_before, a.turned_after);
+}
+
+void print_kinds(const std::string& what, const std::map<std::string, KindVolume>& v, const std::map<std::string, quality::PoseMeasures>& m) {
+  for (const auto& [kind, k] : v)
+    std::printf("%s %s: bent volume %+.2f%% (%s), faces turned %d (away %d), pairs %ld, inside %ld\n", what.c_str(), kind.c_str(), 100 * k.change,
+                k.digit.c_str(), m.at(kind).turned_over, m.at(kind).turned_over_away, m.at(kind).intersecting_pairs, m.at(kind).inside_vertices);
+}
+
+TEST(AutorigInflationCalibration, FamilyHand) {
+  const testing::FamilyHand& h = testing::metre_hand_down_y(HANDRIG_SOURCE_DIR);
+  const quality::MeasuredHand hand = quality::measured_hand(h.mesh, h.truth, h.tips);
+  AutorigOptions options;
+  options.tips = h.tips;
+  const Rig plain = autorig(h.mesh, h.truth, "family.glb", options);
+  options.calibrate_inflation = true;
+  const AutorigResult calibrated = autorig_with_report(h.mesh, h.truth, "family.glb", options);
+  print_calibration("family", calibrated);
+  std::map<std::string, quality::PoseMeasures> m0, m1;
+  const auto before = bent_volumes(plain, hand, h.mesh.positions, &m0), after = bent_volumes(calibrated.rig, hand, h.mesh.positions, &m1);
+  print_kinds("family default", before, m0);
+  print_kinds("family calibrated", after, m1);
+}
+
+}  // namespace
+}  // namespace handrig
