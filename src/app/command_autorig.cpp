@@ -22,7 +22,7 @@ namespace handrig::app {
 namespace {
 
 constexpr const char* kUsage =
-    "usage: handrig autorig MESH [--mesh NAME] [--skeleton SKELETON.json | --fit] [--joint-map MAP.json] [--no-repair] [--knuckles] --out RIG.json\n";
+    "usage: handrig autorig MESH [--mesh NAME] [--skeleton SKELETON.json | --fit] [--joint-map MAP.json] [--no-repair] [--knuckles] [--calibrate-inflation] --out RIG.json\n";
 
 constexpr const char* kHelp =
     "Rigs a hand mesh (glTF .glb/.gltf, FBX, Collada, OBJ, OFF, PLY, STL), right or left, as the paper\n"
@@ -46,6 +46,9 @@ constexpr const char* kHelp =
     "  --repair           run it (the default; kept for scripts)\n"
     "  --knuckles         an inflation point over the back of each MCP, turned by half its angle\n"
     "                     (off by default)\n"
+    "  --calibrate-inflation  bend each joint to 45 and 90 degrees and solve its inflation curve so\n"
+    "                     that the bent segments keep their volume, as handrig quality measures it\n"
+    "                     (a line per joint and angle on stdout; off by default)\n"
     "  --out RIG.json     where to write the rig (required); its mesh path is relative to it\n"
     "  --help             show this help\n";
 
@@ -96,7 +99,8 @@ const CommandSyntax kSyntax{"autorig",
                              {.name = "out", .takes_value = true, .required = "RIG.json"},
                              {"repair", false},
                              {"no-repair", false},
-                             {"knuckles", false}},
+                             {"knuckles", false},
+                             {"calibrate-inflation", false}},
                             {"MESH"}};
 
 int run_autorig(std::span<const std::string> args) {
@@ -133,6 +137,7 @@ int run_autorig(std::span<const std::string> args) {
   if (parsed.has("repair") && parsed.has("no-repair")) throw UsageError("autorig: --repair and --no-repair exclude each other", kUsage);
   if (parsed.has("no-repair")) rig_options.repair_rounds = 0;
   if (parsed.has("knuckles")) rig_options.knuckle_reach = kKnuckleReach;
+  rig_options.calibrate_inflation = parsed.has("calibrate-inflation");
   rig_options.progress = [&bar, &times](double done, const std::string& stage) {
     times.start(stage);
     bar.update(done, 1, stage);
@@ -168,6 +173,10 @@ int run_autorig(std::span<const std::string> args) {
     std::printf("repair: links over a weight of %g: %zu before, %zu after; largest weight from points that do not follow the skin: %.4f before, %.4f after; %.2f s (%.2f s of processor time)\n",
                 kHeavyLink, result.repair.heavy_before, result.repair.heavy_after, result.repair.worst_before, result.repair.worst_after,
                 result.repair.seconds, result.repair.cpu_seconds);
+  for (const CalibratedJoint& j : result.calibration)
+    for (const CalibratedAngle& a : j.angles)
+      std::printf("inflation: %s at %g degrees: bent segments' volume %+.2f%% with the default curve, %+.2f%% calibrated (weights' rise x%.3g)\n",
+                  j.joint.c_str(), a.angle, 100 * a.before, 100 * a.after, a.factor);
   std::printf("stages: %s\n", times.text().c_str());
   std::size_t counts[3] = {0, 0, 0};
   for (const RigPoint& p : rig.points) ++counts[static_cast<int>(p.kind)];

@@ -15,45 +15,68 @@ namespace {
 
 double tet(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) { return glm::dot(a, glm::cross(b, c)) / 6.0; }
 
-/// One joint's bends measured on the skin near it.
-class JointProbe {
- public:
-  JointProbe(const Rig& rig, const PointMotions& motions, const Mesh& mesh, const BoneLayout& bones, int joint, double reach)
-      : rig_(rig), motions_(motions), mesh_(mesh), bones_(bones) {
-    const glm::dvec3 centre = rig.skeleton.joint(joint).center;
-    const double radius = reach * glm::distance(bones.tips[joint], centre);
-    local_.assign(mesh.vertex_count(), -1);
-    const auto take = [&](std::size_t v) {
-      if (local_[v] < 0) local_[v] = static_cast<int>(vertices_.size()), vertices_.push_back(static_cast<int>(v));
-    };
-    for (std::size_t v = 0; v < mesh.vertex_count(); ++v)
-      if (glm::distance(mesh.positions[v], centre) < radius) take(v);
-    // The extreme vertices keep the box, and so the cage, of the whole skin.
-    for (int axis = 0; axis < 3; ++axis) {
-      const auto [lo, hi] = std::minmax_element(mesh.positions.begin(), mesh.positions.end(),
-                                                [&](const glm::dvec3& a, const glm::dvec3& b) { return a[axis] < b[axis]; });
-      take(static_cast<std::size_t>(lo - mesh.positions.begin()));
-      take(static_cast<std::size_t>(hi - mesh.positions.begin()));
-    }
-    std::vector<glm::dvec3> rest;
-    for (const int v : vertices_) rest.push_back(mesh.positions[v]);
-    std::vector<ControlPoint> controls = rig.control_points();
-    for (ControlPoint& c : controls) {
-      if (!c.vertex) continue;
-      if (local_[*c.vertex] >= 0) {
-        c.vertex = local_[*c.vertex];
-      } else {  // its vertex is carried rigidly here: the point only shapes its neighbours' rows
-        c.vertex.reset();
-        c.kind = PointKind::Standard;
+/// The skin near the calibrated joints, frozen once: the vertices within `reach` bone lengths of
+/// any of their centres, and the mesh's extreme vertices, which keep the box (and so the cage) of
+/// the whole skin.
+struct NearSkin {
+  std::vector<int> local;     ///< per mesh vertex: its index in the frozen skin, or -1
+  std::vector<int> vertices;  ///< the frozen skin's mesh vertices
+  std::unique_ptr<Deformer> deformer;
+};
+
+NearSkin freeze_near(const Rig& rig, const Mesh& mesh, const std::vector<int>& joints, const BoneLayout& bones, double reach) {
+  NearSkin out;
+  out.local.assign(mesh.vertex_count(), -1);
+  const auto take = [&](std::size_t v) {
+    if (out.local[v] < 0) out.local[v] = static_cast<int>(out.vertices.size()), out.vertices.push_back(static_cast<int>(v));
+  };
+  for (std::size_t v = 0; v < mesh.vertex_count(); ++v)
+    for (const int j : joints) {
+      const glm::dvec3 centre = rig.skeleton.joint(j).center;
+      if (glm::distance(mesh.positions[v], centre) < reach * glm::distance(bones.tips[j], centre)) {
+        take(v);
+        break;
       }
     }
-    DffdOptions dffd = rig.dffd;
-    deformer_ = std::make_unique<Deformer>(rest, std::move(controls), dffd);
+  for (int axis = 0; axis < 3; ++axis) {
+    const auto [lo, hi] = std::minmax_element(mesh.positions.begin(), mesh.positions.end(),
+                                              [&](const glm::dvec3& a, const glm::dvec3& b) { return a[axis] < b[axis]; });
+    take(static_cast<std::size_t>(lo - mesh.positions.begin()));
+    take(static_cast<std::size_t>(hi - mesh.positions.begin()));
+  }
+  std::vector<glm::dvec3> rest;
+  for (const int v : out.vertices) rest.push_back(mesh.positions[v]);
+  std::vector<ControlPoint> controls = rig.control_points();
+  for (ControlPoint& c : controls) {
+    if (!c.vertex) continue;
+    if (out.local[*c.vertex] >= 0) {
+      c.vertex = out.local[*c.vertex];
+    } else {  // its vertex is carried rigidly here: the point only shapes its neighbours' rows
+      c.vertex.reset();
+      c.kind = PointKind::Standard;
+    }
+  }
+  out.deformer = std::make_unique<Deformer>(rest, std::move(controls), rig.dffd);
+  return out;
+}
+
+/// One joint's bends measured on the skin near it (the frozen skin within `reach` of its centre),
+/// the rest carried rigidly by its bone.
+class JointProbe {
+ public:
+  JointProbe(const Rig& rig, const PointMotions& motions, const Mesh& mesh, const BoneLayout& bones, const NearSkin& near, int joint,
+             double reach)
+      : rig_(rig), motions_(motions), mesh_(mesh), bones_(bones), near_skin_(near) {
+    const glm::dvec3 centre = rig.skeleton.joint(joint).center;
+    const double radius = reach * glm::distance(bones.tips[joint], centre);
+    std::vector<bool> mine(mesh.vertex_count(), false);
+    for (const int v : near.vertices)
+      if (glm::distance(mesh.positions[v], centre) < radius) mine[v] = true, vertices_.push_back(near.local[v]);
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
       const auto& f = mesh.triangles[t];
-      (local_[f[0]] >= 0 || local_[f[1]] >= 0 || local_[f[2]] >= 0 ? near_ : far_).push_back(static_cast<int>(t));
+      (mine[f[0]] || mine[f[1]] || mine[f[2]] ? near_ : far_).push_back(static_cast<int>(t));
     }
-    rest_volume_ = enclosed_volume(mesh);
+    frozen_.resize(near.vertices.size());
   }
 
   /// Poses `angles` once: the control points, the rigid skin and the far faces' volume.
@@ -74,12 +97,11 @@ class JointProbe {
 
   ControlPose& pose() { return pose_; }
 
-  /// The skin's volume change (mesh units cubed) and the near faces turned over, for the pose's
-  /// control points as they are now.
-  std::pair<double, int> measure() {
-    std::vector<glm::dvec3> out(vertices_.size());
-    deformer_->deform(pose_, out);
-    for (std::size_t k = 0; k < vertices_.size(); ++k) posed_[vertices_[k]] = out[k];
+  /// The skin's volume change from rest (mesh units cubed) and the near faces turned over, for
+  /// the pose's control points as they are now.
+  std::pair<double, int> measure(double rest_volume) {
+    near_skin_.deformer->deform_vertices(pose_, vertices_, frozen_);
+    for (const int k : vertices_) posed_[near_skin_.vertices[k]] = frozen_[k];
     double volume = far_volume_;
     int turned = 0;
     const auto& x = mesh_.positions;
@@ -91,7 +113,7 @@ class JointProbe {
       const glm::dvec3 turned_rest = o < 0 ? rest_normal : world_[o].rotation * rest_normal;
       if (glm::dot(glm::cross(posed_[f[1]] - posed_[f[0]], posed_[f[2]] - posed_[f[0]]), turned_rest) < 0) ++turned;
     }
-    return {volume - rest_volume_, turned};
+    return {volume - rest_volume, turned};
   }
 
  private:
@@ -99,13 +121,14 @@ class JointProbe {
   const PointMotions& motions_;
   const Mesh& mesh_;
   const BoneLayout& bones_;
-  std::vector<int> local_, vertices_;
-  std::vector<int> near_, far_;  ///< faces touching the frozen skin, and the others
-  std::unique_ptr<Deformer> deformer_;
+  const NearSkin& near_skin_;
+  std::vector<int> vertices_;    ///< this joint's skin: indices into the frozen skin
+  std::vector<int> near_, far_;  ///< faces touching this joint's skin, and the others
+  std::vector<glm::dvec3> frozen_;
   ControlPose pose_;
   std::vector<Rigid> world_;
   std::vector<glm::dvec3> posed_;
-  double far_volume_ = 0, rest_volume_ = 0;
+  double far_volume_ = 0;
 };
 
 /// One joint's inflation points: rig point index and default weight at the angle being calibrated.
@@ -121,18 +144,29 @@ std::vector<CalibratedJoint> calibrate_inflation(Rig& rig, const Mesh& mesh, con
   std::unordered_map<int, int> index;
   for (std::size_t k = 0; k < rig.points.size(); ++k) index[rig.points[k].id] = static_cast<int>(k);
   const PointMotions motions = assign_point_motions(rig);
-  std::vector<CalibratedJoint> out;
+  // The joints to calibrate and, per joint, its wrinkles with an inflation curve on its first DOF.
+  std::vector<int> joints;
+  std::vector<std::vector<int>> joint_wrinkles;
   for (int j = 0; j < static_cast<int>(rig.skeleton.size()); ++j) {
     const Joint& joint = rig.skeleton.joint(j);
     const bool wanted = std::any_of(options.suffixes.begin(), options.suffixes.end(), [&](const std::string& s) { return joint.name.ends_with(s); });
     if (!wanted || joint.dofs.empty() || joint.parent < 0) continue;
-    std::vector<int> wrinkles;  // the joint's wrinkles with an inflation curve on its first DOF
+    std::vector<int> wrinkles;
     for (std::size_t w = 0; w < rig.wrinkles.size(); ++w) {
       const Wrinkle& wr = rig.wrinkles[w];
       if (wr.joint == joint.name && wr.inflation_point && !wr.inflation_curve.empty() && (!wr.dof || *rig.skeleton.find_dof(j, *wr.dof) == 0))
         wrinkles.push_back(static_cast<int>(w));
     }
-    if (wrinkles.empty()) continue;
+    if (!wrinkles.empty()) joints.push_back(j), joint_wrinkles.push_back(std::move(wrinkles));
+  }
+  std::vector<CalibratedJoint> out;
+  if (joints.empty()) return out;
+  const NearSkin near = freeze_near(rig, mesh, joints, bones, options.reach);
+  const double rest_volume = enclosed_volume(mesh);
+  for (std::size_t n = 0; n < joints.size(); ++n) {
+    const int j = joints[n];
+    const Joint& joint = rig.skeleton.joint(j);
+    const std::vector<int>& wrinkles = joint_wrinkles[n];
     const double segments = segments_rest_volume(mesh, bones, {j, joint.parent});
     if (!(segments > 0)) continue;
     std::vector<double> angles;
@@ -143,7 +177,7 @@ std::vector<CalibratedJoint> calibrate_inflation(Rig& rig, const Mesh& mesh, con
     std::sort(angles.begin(), angles.end());
     if (angles.empty()) continue;
 
-    JointProbe probe(rig, motions, mesh, bones, j, options.reach);
+    JointProbe probe(rig, motions, mesh, bones, near, j, options.reach);
     CalibratedJoint report{joint.name, {}};
     for (const double a : angles) {
       JointAngles pose = rig.skeleton.rest_angles();
@@ -159,7 +193,7 @@ std::vector<CalibratedJoint> calibrate_inflation(Rig& rig, const Mesh& mesh, con
       CalibratedAngle c{a, 0, 0, 1, 0, 0};
       const auto eval = [&](double s) {
         for (const Inflation& p : points) probe.pose().weights[p.point] = std::max(1e-3, 1 + s * (p.base - 1));
-        const auto [change, turned] = probe.measure();
+        const auto [change, turned] = probe.measure(rest_volume);
         return std::pair{change / segments, turned};
       };
       std::tie(c.before, c.turned_before) = eval(1);

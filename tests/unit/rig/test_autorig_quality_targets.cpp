@@ -5,6 +5,7 @@
 // check asserts the best reached and says so.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cstdio>
 #include <map>
 #include <optional>
@@ -257,19 +258,91 @@ void print_kinds(const std::string& what, const std::map<std::string, KindVolume
                 k.digit.c_str(), m.at(kind).turned_over, m.at(kind).turned_over_away, m.at(kind).intersecting_pairs, m.at(kind).inside_vertices);
 }
 
-TEST(AutorigInflationCalibration, FamilyHand) {
+/// The calibrated rig of `h` (knuckle points on: over the back of each MCP they hold the skin the
+/// flexor side's point cannot), its calibration report, and the same rig uncalibrated.
+struct Calibrated {
+  Rig plain;
+  AutorigResult calibrated;
+};
+
+Calibrated calibrated_rigs(const testing::FamilyHand& h) {
+  AutorigOptions options;
+  options.tips = h.tips;
+  options.knuckle_reach = kKnuckleReach;
+  Calibrated out{autorig(h.mesh, h.truth, h.name + ".glb", options), {}};
+  options.calibrate_inflation = true;
+  out.calibrated = autorig_with_report(h.mesh, h.truth, h.name + ".glb", options);
+  return out;
+}
+
+TEST(AutorigInflationCalibration, FamilyHandMeasuresAsQualityAndKeepsMoreVolume) {
   const testing::FamilyHand& h = testing::metre_hand_down_y(HANDRIG_SOURCE_DIR);
   const quality::MeasuredHand hand = quality::measured_hand(h.mesh, h.truth, h.tips);
   AutorigOptions options;
   options.tips = h.tips;
-  const Rig plain = autorig(h.mesh, h.truth, "family.glb", options);
-  options.calibrate_inflation = true;
-  const AutorigResult calibrated = autorig_with_report(h.mesh, h.truth, "family.glb", options);
-  print_calibration("family", calibrated);
+  const Rig today = autorig(h.mesh, h.truth, "family.glb", options);
+  const Calibrated c = calibrated_rigs(h);
+  print_calibration("family", c.calibrated);
+  ASSERT_FALSE(c.calibrated.calibration.empty());
+  // What the calibration measured on the skin near each joint (the rest carried rigidly) is what
+  // handrig quality measures on the whole posed skin, before and after.
+  const RigDeformer plain(c.plain, h.mesh.positions), calibrated(c.calibrated.rig, h.mesh.positions);
+  int joints = 0;
+  for (const CalibratedJoint& j : c.calibrated.calibration) {
+    ++joints;
+    for (const CalibratedAngle& a : j.angles) {
+      JointAngles angles = h.truth.rest_angles();
+      angles[*c.plain.skeleton.find(j.joint)][0] = a.angle;
+      const std::vector<Rigid> world = forward_kinematics(c.plain.skeleton, angles);
+      const double before = quality::measure_pose(hand, angles, world, plain.pose(angles)).bent_volume;
+      const double after = quality::measure_pose(hand, angles, world, calibrated.pose(angles)).bent_volume;
+      EXPECT_NEAR(before, a.before, 1e-4) << j.joint << " " << a.angle;
+      EXPECT_NEAR(after, a.after, 1e-4) << j.joint << " " << a.angle;
+      EXPECT_LE(std::abs(a.after), std::abs(a.before) + 1e-12) << j.joint << " " << a.angle;
+      EXPECT_LE(a.turned_after, a.turned_before) << j.joint << " " << a.angle;
+    }
+  }
+  EXPECT_EQ(joints, 14);  // 5 MCPs, 4 PIPs, 4 DIPs, the IP
   std::map<std::string, quality::PoseMeasures> m0, m1;
-  const auto before = bent_volumes(plain, hand, h.mesh.positions, &m0), after = bent_volumes(calibrated.rig, hand, h.mesh.positions, &m1);
+  const auto before = bent_volumes(today, hand, h.mesh.positions, &m0), after = bent_volumes(c.calibrated.rig, hand, h.mesh.positions, &m1);
   print_kinds("family default", before, m0);
   print_kinds("family calibrated", after, m1);
+  // Measured (one run): the MCP 90 from -13.3% (the middle's) to -9.5%, the fist -2.8% to -0.9%,
+  // the IP -2.1% to -0.7%; the PIP 90 -4.2% to -3.8% and the DIP 90 -3.5% to -3.1% (the pinky's,
+  // at the largest weight allowed). Target (within 3%) missed at the MCPs, PIPs and DIPs.
+  EXPECT_LT(std::abs(after.at("MCP 90").change), 0.096);
+  EXPECT_LT(std::abs(after.at("fist").change), 0.01);
+  for (const auto& [kind, v] : after) {
+    EXPECT_LE(std::abs(v.change), std::abs(before.at(kind).change) + 1e-9) << kind;
+    EXPECT_EQ(m1.at(kind).turned_over_away, 0) << kind;
+    EXPECT_LE(m1.at(kind).turned_over, m0.at(kind).turned_over + 1) << kind;
+  }
+}
+
+}  // namespace
+}  // namespace handrig
+
+namespace handrig {
+namespace {
+
+TEST(AutorigInflationCalibration, BundledHand) {
+  const Mesh mesh = read_mesh(std::string(HANDRIG_SOURCE_DIR) + "/assets/hand.obj");
+  const Skeleton skeleton = hand_skeleton(default_hand_joints());
+  const quality::MeasuredHand hand = quality::measured_hand(mesh, skeleton, {});
+  AutorigOptions options;
+  auto t0 = std::chrono::steady_clock::now();
+  const Rig plain = autorig(mesh, skeleton, "hand.obj", options);
+  auto t1 = std::chrono::steady_clock::now();
+  if (getenv("EXP_KNUCKLE")) options.knuckle_reach = kKnuckleReach;
+  options.calibrate_inflation = true;
+  const AutorigResult calibrated = autorig_with_report(mesh, skeleton, "hand.obj", options);
+  auto t2 = std::chrono::steady_clock::now();
+  std::printf("autorig %.2f s, calibrated %.2f s\n", std::chrono::duration<double>(t1 - t0).count(), std::chrono::duration<double>(t2 - t1).count());
+  print_calibration("bundled", calibrated);
+  std::map<std::string, quality::PoseMeasures> m0, m1;
+  const auto before = bent_volumes(plain, hand, mesh.positions, &m0), after = bent_volumes(calibrated.rig, hand, mesh.positions, &m1);
+  print_kinds("bundled default", before, m0);
+  print_kinds("bundled calibrated", after, m1);
 }
 
 }  // namespace
