@@ -5,7 +5,6 @@
 // check asserts the best reached and says so.
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cstdio>
 #include <map>
 #include <optional>
@@ -330,20 +329,77 @@ TEST(AutorigInflationCalibration, BundledHand) {
   const Skeleton skeleton = hand_skeleton(default_hand_joints());
   const quality::MeasuredHand hand = quality::measured_hand(mesh, skeleton, {});
   AutorigOptions options;
-  auto t0 = std::chrono::steady_clock::now();
   const Rig plain = autorig(mesh, skeleton, "hand.obj", options);
-  auto t1 = std::chrono::steady_clock::now();
-  if (getenv("EXP_KNUCKLE")) options.knuckle_reach = kKnuckleReach;
+  options.knuckle_reach = kKnuckleReach;
   options.calibrate_inflation = true;
   const AutorigResult calibrated = autorig_with_report(mesh, skeleton, "hand.obj", options);
-  auto t2 = std::chrono::steady_clock::now();
-  std::printf("autorig %.2f s, calibrated %.2f s\n", std::chrono::duration<double>(t1 - t0).count(), std::chrono::duration<double>(t2 - t1).count());
   print_calibration("bundled", calibrated);
   std::map<std::string, quality::PoseMeasures> m0, m1;
   const auto before = bent_volumes(plain, hand, mesh.positions, &m0), after = bent_volumes(calibrated.rig, hand, mesh.positions, &m1);
   print_kinds("bundled default", before, m0);
   print_kinds("bundled calibrated", after, m1);
+  // Measured (one run): the MCP 90 from -8.4% (the thumb's, at its limit of 60 degrees) to -7.6%
+  // (the middle's from -6.2% to -5.3%), the fist from -0.9% to -0.15%; the PIPs, DIPs and the IP
+  // were within 1% already and keep their curves. Target (within 3%) missed at the MCPs.
+  EXPECT_LT(std::abs(after.at("MCP 90").change), 0.0765);
+  EXPECT_LT(std::abs(after.at("fist").change), 0.005);
+  const double faces = static_cast<double>(mesh.triangles.size());
+  EXPECT_LE(m1.at("fist").turned_over, 0.01 * faces);
+  for (const auto& [kind, v] : after) {
+    EXPECT_LE(std::abs(v.change), std::abs(before.at(kind).change) + 1e-9) << kind;
+    EXPECT_LE(m1.at(kind).turned_over_away, m0.at(kind).turned_over_away) << kind;
+  }
 }
+
+}  // namespace
+}  // namespace handrig
+
+namespace handrig {
+namespace {
+
+/// The other members of the family (as AutorigQualityTargetsMember), calibrated against today's
+/// default rig, the bound on the worst MCP 90 measured with the calibration (one run) and the faces
+/// it may turn over away from creases in a kind of pose beyond today's rig (the spread hand's ring
+/// MCP 90 turns one more).
+struct CalibratedMember {
+  std::string name;
+  testing::FamilyHand (*make)();
+  double mcp_bound;
+  int away_extra = 0;
+};
+
+class AutorigInflationCalibrationMember : public ::testing::TestWithParam<CalibratedMember> {};
+
+TEST_P(AutorigInflationCalibrationMember, KeepsMoreVolume) {
+  const testing::FamilyHand h = GetParam().make();
+  const quality::MeasuredHand hand = quality::measured_hand(h.mesh, h.truth, h.tips);
+  AutorigOptions options;
+  options.tips = h.tips;
+  const Rig today = autorig(h.mesh, h.truth, h.name + ".glb", options);
+  const Calibrated c = calibrated_rigs(h);
+  std::map<std::string, quality::PoseMeasures> m0, m1;
+  const auto before = bent_volumes(today, hand, h.mesh.positions, &m0), after = bent_volumes(c.calibrated.rig, hand, h.mesh.positions, &m1);
+  print_kinds(GetParam().name + " default", before, m0);
+  print_kinds(GetParam().name + " calibrated", after, m1);
+  EXPECT_LT(std::abs(after.at("MCP 90").change), GetParam().mcp_bound);
+  for (const auto& [kind, v] : after) {
+    EXPECT_LE(std::abs(v.change), std::abs(before.at(kind).change) + 1e-9) << kind;
+    EXPECT_LE(m1.at(kind).turned_over_away, m0.at(kind).turned_over_away + GetParam().away_extra) << kind;
+  }
+}
+
+// Measured (one run), the worst MCP 90 from today's rig to the calibrated one: proportioned -12.2%
+// to -10.9%, short fingers -14.7% to -9.7%, spread -16.9% to -15.1%, curled -16.9% to -14.6%,
+// tucked thumb -12.4% to -9.1%. Target (within 3%) missed on all.
+INSTANTIATE_TEST_SUITE_P(
+    Family, AutorigInflationCalibrationMember,
+    ::testing::Values(
+        CalibratedMember{"proportioned", [] { return down_y(testing::proportioned_family_hand(HANDRIG_SOURCE_DIR, 1200, 1.25, 0.8)); }, 0.109},
+        CalibratedMember{"short_fingers", [] { return down_y(testing::proportioned_family_hand(HANDRIG_SOURCE_DIR, 1200, 0.8, 0.8)); }, 0.098},
+        CalibratedMember{"spread_fingers", [] { return posed(testing::spread_fingers_pose(), "spread_fingers"); }, 0.152, 1},
+        CalibratedMember{"curled", [] { return posed(testing::curled_fingers_pose(), "curled"); }, 0.147},
+        CalibratedMember{"tucked_thumb", [] { return posed(testing::tucked_thumb_pose(), "tucked_thumb"); }, 0.092}),
+    [](const auto& info) { return info.param.name; });
 
 }  // namespace
 }  // namespace handrig
