@@ -257,3 +257,194 @@ TEST(AutorigQualityTargets, ProportionedFistByThumbAndFingers) {
 
 }  // namespace
 }  // namespace handrig
+
+namespace handrig {
+namespace {
+
+/// Per kind of pose, the worst bent-segment volume change (its sign kept) and where.
+struct KindVolume {
+  double change = 0;
+  std::string digit;
+};
+
+std::map<std::string, KindVolume> bent_volumes(const Rig& rig, const quality::MeasuredHand& hand, std::span<const glm::dvec3> rest,
+                                               std::map<std::string, quality::PoseMeasures>* worst = nullptr) {
+  const RigDeformer deformer(rig, rest);
+  std::vector<quality::QualityPose> poses = quality::single_bends(rig.skeleton, std::nullopt, "rig");
+  poses.push_back({"fist", "", read_pose(std::string(HANDRIG_SOURCE_DIR) + "/assets/poses/fist.pose.json", rig.skeleton)});
+  std::map<std::string, KindVolume> out;
+  for (const quality::QualityPose& p : poses) {
+    const JointAngles angles = resolve_pose(rig.skeleton, p.angles, p.kind).angles;
+    const quality::PoseMeasures m = quality::measure_pose(hand, angles, forward_kinematics(rig.skeleton, angles), deformer.pose(angles));
+    KindVolume& k = out[p.kind];
+    if (std::abs(m.bent_volume) >= std::abs(k.change)) k = {m.bent_volume, p.digit};
+    if (worst) {
+      quality::PoseMeasures& w = (*worst)[p.kind];
+      w.turned_over = std::max(w.turned_over, m.turned_over);
+      w.turned_over_away = std::max(w.turned_over_away, m.turned_over_away);
+      w.intersecting_pairs = std::max(w.intersecting_pairs, m.intersecting_pairs);
+      w.inside_vertices = std::max(w.inside_vertices, m.inside_vertices);
+    }
+  }
+  return out;
+}
+
+void print_calibration(const std::string& what, const AutorigResult& r) {
+  for (const CalibratedJoint& j : r.calibration)
+    for (const CalibratedAngle& a : j.angles)
+      std::printf("%s %s %.0f: %+.2f%% -> %+.2f%% (factor %.3g, near faces turned %d -> %d)\n", what.c_str(), j.joint.c_str(), a.angle,
+                  100 * a.before, 100 * a.after, a.factor, a.turned_before, a.turned_after);
+}
+
+void print_kinds(const std::string& what, const std::map<std::string, KindVolume>& v, const std::map<std::string, quality::PoseMeasures>& m) {
+  for (const auto& [kind, k] : v)
+    std::printf("%s %s: bent volume %+.2f%% (%s), faces turned %d (away %d), pairs %ld, inside %ld\n", what.c_str(), kind.c_str(), 100 * k.change,
+                k.digit.c_str(), m.at(kind).turned_over, m.at(kind).turned_over_away, m.at(kind).intersecting_pairs, m.at(kind).inside_vertices);
+}
+
+/// The calibrated rig of `h` (knuckle points on: over the back of each MCP they hold the skin the
+/// flexor side's point cannot), its calibration report, and the same rig uncalibrated.
+struct Calibrated {
+  Rig plain;
+  AutorigResult calibrated;
+};
+
+Calibrated calibrated_rigs(const testing::FamilyHand& h) {
+  AutorigOptions options;
+  options.tips = h.tips;
+  options.knuckle_reach = kKnuckleReach;
+  Calibrated out{autorig(h.mesh, h.truth, h.name + ".glb", options), {}};
+  options.calibrate_inflation = true;
+  out.calibrated = autorig_with_report(h.mesh, h.truth, h.name + ".glb", options);
+  return out;
+}
+
+TEST(AutorigInflationCalibration, FamilyHandMeasuresAsQualityAndKeepsMoreVolume) {
+  const testing::FamilyHand& h = testing::metre_hand_down_y(HANDRIG_SOURCE_DIR);
+  const quality::MeasuredHand hand = quality::measured_hand(h.mesh, h.truth, h.tips);
+  AutorigOptions options;
+  options.tips = h.tips;
+  const Rig today = autorig(h.mesh, h.truth, "family.glb", options);
+  const Calibrated c = calibrated_rigs(h);
+  print_calibration("family", c.calibrated);
+  ASSERT_FALSE(c.calibrated.calibration.empty());
+  // What the calibration measured on the skin near each joint (the rest carried rigidly) is what
+  // handrig quality measures on the whole posed skin, before and after.
+  const RigDeformer plain(c.plain, h.mesh.positions), calibrated(c.calibrated.rig, h.mesh.positions);
+  int joints = 0;
+  for (const CalibratedJoint& j : c.calibrated.calibration) {
+    ++joints;
+    for (const CalibratedAngle& a : j.angles) {
+      JointAngles angles = h.truth.rest_angles();
+      angles[*c.plain.skeleton.find(j.joint)][0] = a.angle;
+      const std::vector<Rigid> world = forward_kinematics(c.plain.skeleton, angles);
+      const double before = quality::measure_pose(hand, angles, world, plain.pose(angles)).bent_volume;
+      const double after = quality::measure_pose(hand, angles, world, calibrated.pose(angles)).bent_volume;
+      EXPECT_NEAR(before, a.before, 1e-4) << j.joint << " " << a.angle;
+      EXPECT_NEAR(after, a.after, 1e-4) << j.joint << " " << a.angle;
+      EXPECT_LE(std::abs(a.after), std::abs(a.before) + 1e-12) << j.joint << " " << a.angle;
+      EXPECT_LE(a.turned_after, a.turned_before) << j.joint << " " << a.angle;
+    }
+  }
+  EXPECT_EQ(joints, 14);  // 5 MCPs, 4 PIPs, 4 DIPs, the IP
+  std::map<std::string, quality::PoseMeasures> m0, m1;
+  const auto before = bent_volumes(today, hand, h.mesh.positions, &m0), after = bent_volumes(c.calibrated.rig, hand, h.mesh.positions, &m1);
+  print_kinds("family default", before, m0);
+  print_kinds("family calibrated", after, m1);
+  // Measured (one run): the MCP 90 from -13.3% (the middle's) to -9.5%, the fist -2.8% to -0.9%,
+  // the IP -2.1% to -0.7%; the PIP 90 -4.2% to -3.8% and the DIP 90 -3.5% to -3.1% (the pinky's,
+  // at the largest weight allowed). Target (within 3%) missed at the MCPs, PIPs and DIPs.
+  EXPECT_LT(std::abs(after.at("MCP 90").change), 0.096);
+  EXPECT_LT(std::abs(after.at("fist").change), 0.01);
+  for (const auto& [kind, v] : after) {
+    EXPECT_LE(std::abs(v.change), std::abs(before.at(kind).change) + 1e-9) << kind;
+    EXPECT_EQ(m1.at(kind).turned_over_away, 0) << kind;
+    EXPECT_LE(m1.at(kind).turned_over, m0.at(kind).turned_over + 1) << kind;
+  }
+}
+
+}  // namespace
+}  // namespace handrig
+
+namespace handrig {
+namespace {
+
+TEST(AutorigInflationCalibration, BundledHand) {
+  const Mesh mesh = read_mesh(std::string(HANDRIG_SOURCE_DIR) + "/assets/hand.obj");
+  const Skeleton skeleton = hand_skeleton(default_hand_joints());
+  const quality::MeasuredHand hand = quality::measured_hand(mesh, skeleton, {});
+  AutorigOptions options;
+  const Rig plain = autorig(mesh, skeleton, "hand.obj", options);
+  options.knuckle_reach = kKnuckleReach;
+  options.calibrate_inflation = true;
+  const AutorigResult calibrated = autorig_with_report(mesh, skeleton, "hand.obj", options);
+  print_calibration("bundled", calibrated);
+  std::map<std::string, quality::PoseMeasures> m0, m1;
+  const auto before = bent_volumes(plain, hand, mesh.positions, &m0), after = bent_volumes(calibrated.rig, hand, mesh.positions, &m1);
+  print_kinds("bundled default", before, m0);
+  print_kinds("bundled calibrated", after, m1);
+  // Measured (one run): the MCP 90 from -8.4% (the thumb's, at its limit of 60 degrees) to -7.6%
+  // (the middle's from -6.2% to -5.3%), the fist from -0.9% to -0.15%; the PIPs, DIPs and the IP
+  // were within 1% already and keep their curves. Target (within 3%) missed at the MCPs.
+  EXPECT_LT(std::abs(after.at("MCP 90").change), 0.0765);
+  EXPECT_LT(std::abs(after.at("fist").change), 0.005);
+  const double faces = static_cast<double>(mesh.triangles.size());
+  EXPECT_LE(m1.at("fist").turned_over, 0.01 * faces);
+  for (const auto& [kind, v] : after) {
+    EXPECT_LE(std::abs(v.change), std::abs(before.at(kind).change) + 1e-9) << kind;
+    EXPECT_LE(m1.at(kind).turned_over_away, m0.at(kind).turned_over_away) << kind;
+  }
+}
+
+}  // namespace
+}  // namespace handrig
+
+namespace handrig {
+namespace {
+
+/// The other members of the family (as AutorigQualityTargetsMember), calibrated against today's
+/// default rig, the bound on the worst MCP 90 measured with the calibration (one run) and the faces
+/// it may turn over away from creases in a kind of pose beyond today's rig (the spread hand's ring
+/// MCP 90 turns one more).
+struct CalibratedMember {
+  std::string name;
+  testing::FamilyHand (*make)();
+  double mcp_bound;
+  int away_extra = 0;
+};
+
+class AutorigInflationCalibrationMember : public ::testing::TestWithParam<CalibratedMember> {};
+
+TEST_P(AutorigInflationCalibrationMember, KeepsMoreVolume) {
+  const testing::FamilyHand h = GetParam().make();
+  const quality::MeasuredHand hand = quality::measured_hand(h.mesh, h.truth, h.tips);
+  AutorigOptions options;
+  options.tips = h.tips;
+  const Rig today = autorig(h.mesh, h.truth, h.name + ".glb", options);
+  const Calibrated c = calibrated_rigs(h);
+  std::map<std::string, quality::PoseMeasures> m0, m1;
+  const auto before = bent_volumes(today, hand, h.mesh.positions, &m0), after = bent_volumes(c.calibrated.rig, hand, h.mesh.positions, &m1);
+  print_kinds(GetParam().name + " default", before, m0);
+  print_kinds(GetParam().name + " calibrated", after, m1);
+  EXPECT_LT(std::abs(after.at("MCP 90").change), GetParam().mcp_bound);
+  for (const auto& [kind, v] : after) {
+    EXPECT_LE(std::abs(v.change), std::abs(before.at(kind).change) + 1e-9) << kind;
+    EXPECT_LE(m1.at(kind).turned_over_away, m0.at(kind).turned_over_away + GetParam().away_extra) << kind;
+  }
+}
+
+// Measured (one run), the worst MCP 90 from today's rig to the calibrated one: proportioned -12.2%
+// to -10.9%, short fingers -14.7% to -9.7%, spread -16.9% to -15.1%, curled -16.9% to -14.6%,
+// tucked thumb -12.4% to -9.1%. Target (within 3%) missed on all.
+INSTANTIATE_TEST_SUITE_P(
+    Family, AutorigInflationCalibrationMember,
+    ::testing::Values(
+        CalibratedMember{"proportioned", [] { return down_y(testing::proportioned_family_hand(HANDRIG_SOURCE_DIR, 1200, 1.25, 0.8)); }, 0.109},
+        CalibratedMember{"short_fingers", [] { return down_y(testing::proportioned_family_hand(HANDRIG_SOURCE_DIR, 1200, 0.8, 0.8)); }, 0.098},
+        CalibratedMember{"spread_fingers", [] { return posed(testing::spread_fingers_pose(), "spread_fingers"); }, 0.152, 1},
+        CalibratedMember{"curled", [] { return posed(testing::curled_fingers_pose(), "curled"); }, 0.147},
+        CalibratedMember{"tucked_thumb", [] { return posed(testing::tucked_thumb_pose(), "tucked_thumb"); }, 0.092}),
+    [](const auto& info) { return info.param.name; });
+
+}  // namespace
+}  // namespace handrig
