@@ -34,6 +34,11 @@ constexpr double kBackReach = 0.2;
 /// How far below the peak of the back over a metacarpal's head its crest ends towards the tip, as a
 /// share of the digit's width (back_knuckle).
 constexpr double kCrest = 0.01;
+/// How far a finger's PIP and DIP lie from the cuts' middle towards the palm, as a share of the
+/// finger's thickness there (back to palm side): the default skeleton's joints do not lie midway
+/// through the finger. Measured on the bundled hand with its skeleton (cuts along the true
+/// joints): 0.060 to 0.069 at 1,200 and at 26,000 vertices (a test keeps it in step).
+constexpr double kJointDepth = 0.064;
 
 glm::dmat3 rotation_onto(const glm::dvec3& a, const glm::dvec3& b) {
   const glm::dvec3 axis = glm::cross(a, b);
@@ -53,6 +58,16 @@ struct Reading {
     const double k = std::clamp(s / step - 1, 0.0, static_cast<double>(cuts.size() - 1));
     const std::size_t i = std::min(static_cast<std::size_t>(k), cuts.size() - 1), j = std::min(i + 1, cuts.size() - 1);
     return cuts[i].centre + (cuts[j].centre - cuts[i].centre) * (k - static_cast<double>(i));
+  }
+
+  /// Where a finger's joint lies in the cut at arc length s: the middle moved kJointDepth of the
+  /// finger's thickness there towards the palm (when both rays meet the finger's skin).
+  glm::dvec3 joint_at(double s) const {
+    const glm::dvec3 middle = centre(s);
+    const std::size_t i = std::min(static_cast<std::size_t>(std::max(0.0, std::round(s / step - 1))), cuts.size() - 1);
+    const DigitSection& c = cuts[i];
+    if (!(c.dorsal > 0) || !(c.palmar > 0) || c.dorsal + c.palmar > 3 * width) return middle;
+    return middle - c.back * (kJointDepth * (c.dorsal + c.palmar));
   }
 
   /// The arc length of the cut whose centre is nearest to `p`.
@@ -325,7 +340,8 @@ void place_digit_joints(const Mesh& mesh, std::vector<HandJoint>& joints, const 
                         kChains[d][0]);
       }
     }
-    const glm::dvec3 new_last = profile.centre(s_last), new_middle = kept_middle.value_or(profile.centre(s_middle));
+    const glm::dvec3 new_last = d > 0 ? profile.joint_at(s_last) : profile.centre(s_last);
+    const glm::dvec3 new_middle = kept_middle.value_or(d > 0 ? profile.joint_at(s_middle) : profile.centre(s_middle));
     // The digit's end on its middle line: where the distal bone is aimed.
     ends[d] = profile.centre(std::min(0.5 * profile.width, 0.5 * s_last));
     joints[chain[1]].center = new_middle;
@@ -333,8 +349,25 @@ void place_digit_joints(const Mesh& mesh, std::vector<HandJoint>& joints, const 
     if (d > 0) {
       // The MCP moves along the finger's proximal bone to the knuckle on the back.
       const glm::dvec3 way = glm::normalize(new_middle - old_base);
-      if (const std::optional<glm::dvec3> mcp = back_knuckle(profile, s_middle + (1 - kWindow) * proximal, s_middle + (1 + kWindow) * proximal,
-                                                             s_middle + proximal, kBackReach * profile.width, old_base)) {
+      std::optional<glm::dvec3> mcp = back_knuckle(profile, s_middle + (1 - kWindow) * proximal, s_middle + (1 + kWindow) * proximal,
+                                                   s_middle + proximal, kBackReach * profile.width, old_base);
+      if (!mcp) {
+        // The finger's line may run aslant into the palm, past the side of its knuckle (the little
+        // finger's, often): the back's crest looked for on the straight line from the PIP found to
+        // where the palm's fit put the MCP.
+        DigitProbe line = probe;
+        line.tip = new_middle;
+        line.inward = glm::normalize(old_base - new_middle);
+        line.straight = true;
+        line.reach = proximal * (1 + kWindow) + kBackReach * profile.width;
+        Reading straight = read_profile(mesh, line);
+        straight.width = profile.width;
+        if (straight.cuts.size() >= 8)
+          if ((mcp = back_knuckle(straight, (1 - kWindow) * proximal, (1 + kWindow) * proximal, proximal, kBackReach * profile.width, old_base)))
+            notes.push_back(std::string(kChains[d][0]) + ": the knuckle on the back of the hand found on the line from " + kChains[d][1] +
+                            " to the palm's fit, not on the finger's line");
+      }
+      if (mcp) {
         shifts[d] = glm::dot(*mcp - old_base, way);
         joints[chain[0]].center = *mcp;
       }

@@ -138,6 +138,12 @@ std::vector<DigitSection> digit_profile(const Mesh& mesh, const DigitProbe& prob
     // Re-centred between the skin on either side while within the digit (a ray that leaves the
     // digit's skin and meets other skin farther off does not count); beyond, straight on.
     const bool through = section.dorsal > 0 && section.palmar > 0 && section.dorsal + section.palmar < 3 * probe.radius;
+    if (probe.straight) {
+      section.centre = centre;
+      out.push_back(section);
+      centre -= along * probe.step;
+      continue;
+    }
     if (!left_digit && through) centre += b * (0.5 * (section.dorsal - section.palmar));
     if (section.in_digit) centre += a * (0.5 * (section.right - section.left));
     section.centre = centre;

@@ -30,6 +30,9 @@ struct DigitProbe {
   double radius = 0;    ///< about the digit's half-width, mesh units (> 0)
   double step = 0;      ///< distance between cuts, mesh units (> 0)
   double reach = 0;     ///< how far from the tip to cut, mesh units
+  /// The cuts go straight on along `inward` from `tip`, neither re-centred nor turned (a line
+  /// through the palm chosen by the caller, rather than the digit's middle).
+  bool straight = false;
 };
 
 /// The cuts of `mesh` (closed or not; seam copies need not be welded) along the digit from

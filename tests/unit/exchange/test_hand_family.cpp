@@ -209,6 +209,12 @@ TEST_P(HandFamilyFit, RiggedByTheDefaultFit) {
   for (const Joint& truth : h.truth.joints())
     EXPECT_LE(glm::distance(fitted.skeleton.joint(*fitted.skeleton.find(truth.name)).center, truth.center), GetParam().fit_bound * h.length)
         << h.name << ": " << truth.name;
+  std::cout << h.name << " (default fit):" << std::fixed << std::setprecision(2);
+  for (const char* name : {"thumb_cmc", "thumb_mcp", "pinky_mcp", "pinky_pip", "pinky_dip"})
+    std::cout << " " << name << " "
+              << 100 * glm::distance(fitted.skeleton.joint(*fitted.skeleton.find(name)).center, h.truth.joint(*h.truth.find(name)).center) / h.length
+              << "%";
+  std::cout << " of the hand's length\n" << std::defaultfloat << std::setprecision(6);
   const Rig rig = autorig(fitted.mesh, fitted.skeleton, file);
   expect_poses(rig, fitted.mesh, fitted.left, h.name + " (default fit)");
 }

@@ -69,6 +69,15 @@ void expect_close_skeleton(const Skeleton& got, const FamilyHand& hand) {
               100 * w.joint, w.joint_name.c_str(), w.axis, w.axis_name.c_str());
 }
 
+/// Prints the errors of the joints the fit finds hardest (thumb CMC and MCP, the little finger's
+/// three), share of the hand's length.
+void print_watched_joints(const Skeleton& got, const FamilyHand& hand) {
+  std::printf("%s:", hand.name.c_str());
+  for (const char* name : {"thumb_cmc", "thumb_mcp", "pinky_mcp", "pinky_pip", "pinky_dip"})
+    std::printf(" %s %.2f%%", name, 100 * joint_error(got, hand, name));
+  std::printf(" of the hand's length\n");
+}
+
 /// Poses the rig over the hand's vertices: no non-finite vertex, every seam copy equal to its
 /// first copy to the bit.
 void expect_poses(const Rig& rig, const Mesh& mesh, const std::string& what) {
@@ -128,7 +137,7 @@ TEST_P(DefaultFitFamily, FindsTheJointsAndRigsAndPoses) {
   const Worst w = worst_errors(fitted.skeleton, h);
   EXPECT_LE(w.joint, GetParam().joint_bound) << h.name << ": " << w.joint_name;
   EXPECT_LE(w.axis, GetParam().axis_bound) << h.name << ": " << w.axis_name;
-  std::printf("%s: thumb_mcp %.2f%% of the hand's length\n", h.name.c_str(), 100 * joint_error(fitted.skeleton, h, "thumb_mcp"));
+  print_watched_joints(fitted.skeleton, h);
   const Rig rig = autorig(h.mesh, fitted.skeleton, h.name + ".obj");
   expect_poses(rig, h.mesh, h.name);
 }
@@ -215,7 +224,7 @@ TEST(DefaultFitThumb, FindsTheMcpOfAFlatterOrRounderThumb) {
     }
     expect_close_skeleton(fitted.skeleton, h);
     const double found = joint_error(fitted.skeleton, h, "thumb_mcp");
-    std::printf("%s: thumb_mcp %.2f%% of the hand's length\n", name, 100 * found);
+    print_watched_joints(fitted.skeleton, h);
     EXPECT_LE(found, 0.01) << name;
   }
 }
@@ -228,6 +237,7 @@ TEST(DefaultFitBig, FindsTheJointsOfAHandOfFourHundredThousandVertices) {
   const FittedSkeleton fitted = fit_hand_skeleton(h.mesh, "big.obj");
   EXPECT_FALSE(fitted.left);
   expect_close_skeleton(fitted.skeleton, h);
+  print_watched_joints(fitted.skeleton, h);
   EXPECT_LE(worst_errors(fitted.skeleton, h).joint, 0.013);
 }
 
