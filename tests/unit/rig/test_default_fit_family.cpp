@@ -10,6 +10,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <map>
+#include <string>
 #include <numbers>
 #include <tuple>
 
@@ -18,6 +20,8 @@
 #include "mesh/vertex_weld.h"
 #include "rig/autorig.h"
 #include "rig/default_skeleton_fit.h"
+#include "rig/digit_profile.h"
+#include "rig/knuckle_frame.h"
 #include "support/hand_family.h"
 
 namespace handrig {
@@ -227,6 +231,50 @@ TEST(DefaultFitThumb, FindsTheMcpOfAFlatterOrRounderThumb) {
     print_watched_joints(fitted.skeleton, h);
     EXPECT_LE(found, 0.01) << name;
   }
+}
+
+/// The depth at which the fit puts a finger's PIP and DIP (digit_joints.cpp's kJointDepth, 0.064
+/// of the finger's thickness palmward of the cuts' middle) is where the default skeleton has them
+/// in the bundled hand: measured in cuts along each finger from its true tip through its true
+/// joints, at 1,200 and at 26,000 vertices.
+TEST(DefaultFitDepth, TheFingerJointsLieWhereTheDefaultSkeletonHasThem) {
+  for (const FamilyHand& h : {testing::bundled_family_hand(HANDRIG_SOURCE_DIR, 1200), testing::subdivided_family_hand(HANDRIG_SOURCE_DIR, 0)}) {
+    const Mesh mesh = welded_mesh(h.mesh, weld_equal_positions(h.mesh.positions));
+    std::map<std::string, glm::dvec3> c;
+    for (const Joint& j : h.truth.joints()) c[j.name] = j.center;
+    const glm::dvec3 back = knuckle_frame(c, false).back;
+    for (const std::string finger : {"index", "middle", "ring", "pinky"}) {
+      DigitProbe probe;
+      probe.tip = h.tips.at(finger + "_tip");
+      probe.inward = glm::normalize(c.at(finger + "_dip") - probe.tip);
+      probe.back = back;
+      probe.radius = 0.05 * h.length;
+      probe.step = 0.004 * h.length;
+      probe.reach = 0.5 * h.length;
+      const std::vector<DigitSection> cuts = digit_profile(mesh, probe);
+      ASSERT_FALSE(cuts.empty());
+      for (const std::string joint : {finger + "_dip", finger + "_pip"}) {
+        const DigitSection* nearest = &cuts[0];
+        for (const DigitSection& cut : cuts)
+          if (glm::distance(cut.centre, c.at(joint)) < glm::distance(nearest->centre, c.at(joint))) nearest = &cut;
+        const double depth = -glm::dot(c.at(joint) - nearest->centre, nearest->back) / (nearest->dorsal + nearest->palmar);
+        std::printf("%s, %zu vertices: %s %.3f of the finger's thickness palmward\n", h.name.c_str(), mesh.vertex_count(), joint.c_str(), depth);
+        EXPECT_NEAR(depth, 0.064, 0.008) << h.name << ": " << joint;
+      }
+    }
+  }
+}
+
+/// Put at that depth, the plain member's finger PIPs and DIPs lie within 0.6% of the hand's length
+/// of the true ones (on the cuts' middle they lay 0.6% to 0.8% off, towards the back).
+TEST(DefaultFitDepth, PutsTheFingerJointsAtTheirDepth) {
+  const FamilyHand h = plain();
+  const Skeleton fitted = fit_hand_skeleton(h.mesh, "plain.obj").skeleton;
+  for (const std::string finger : {"index", "middle", "ring", "pinky"})
+    for (const std::string joint : {finger + "_pip", finger + "_dip"}) {
+      std::printf("plain: %s %.2f%% of the hand's length\n", joint.c_str(), 100 * joint_error(fitted, h, joint));
+      EXPECT_LE(joint_error(fitted, h, joint), 0.006) << joint;
+    }
 }
 
 /// A big mesh: the bundled hand midpoint-subdivided twice (about 424,000 vertices), in metres,
