@@ -225,6 +225,28 @@ glm::dvec3 wrist_end_middle(const Mesh& mesh, const HandFrame& frame) {
       sum += mesh.positions[v] * area[v];
       total += area[v];
     }
+  // A skin open at the wrist (no cap) gets the cap it lacks: each edge of its open rim within
+  // that band fanned to the rim's middle, so that its end weighs as a closed skin's does.
+  std::map<std::pair<int, int>, int> edges;
+  for (const auto& t : mesh.triangles)
+    for (int k = 0; k < 3; ++k) ++edges[std::minmax(t[k], t[(k + 1) % 3])];
+  const auto in_band = [&](int v) { return glm::dot(mesh.positions[v] - frame.centre, frame.y) <= frame.wrist_end + 0.05 * frame.length; };
+  std::vector<std::pair<int, int>> rim;
+  glm::dvec3 rim_middle(0.0);
+  for (const auto& [edge, count] : edges)
+    if (count == 1 && in_band(edge.first) && in_band(edge.second)) {
+      rim.push_back(edge);
+      rim_middle += (mesh.positions[edge.first] + mesh.positions[edge.second]) * 0.5;
+    }
+  if (!rim.empty()) {
+    rim_middle /= static_cast<double>(rim.size());
+    for (const auto& [a, b] : rim) {
+      const glm::dvec3 &p = mesh.positions[a], &q = mesh.positions[b];
+      const double cap = 0.5 * glm::length(glm::cross(p - rim_middle, q - rim_middle));
+      for (const glm::dvec3& corner : {p, q, rim_middle}) sum += corner * (cap / 3);
+      total += cap;
+    }
+  }
   const glm::dvec3 c = total > 0 ? sum / total : frame.centre;
   return c + frame.y * (frame.wrist_end - glm::dot(c - frame.centre, frame.y));
 }

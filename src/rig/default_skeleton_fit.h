@@ -36,7 +36,9 @@ bool is_left_hand(const Mesh& mesh, const HandFrame& frame);
 /// The middle of the skin's wrist end: the area centroid of the skin within 5% of the hand's length
 /// of its wrist end (HandFrame::wrist_end), moved along the frame's y to the end's level. Unlike the
 /// point on the principal axis at that level, it stays on the forearm's axis when a spread thumb
-/// tilts the principal axes.
+/// tilts the principal axes. A skin open at the wrist counts the cap it lacks: its open rim's edges
+/// within that band fanned to the rim's middle (without, a missing cap moved the point across the
+/// forearm by 1.8% of the hand's length on the family's open-wrist hand).
 glm::dvec3 wrist_end_middle(const Mesh& mesh, const HandFrame& frame);
 /// wrist_end_middle() of the bundled hand in kBundledHandFrame (a test keeps it in step).
 extern const glm::dvec3 kBundledWristEndMiddle;

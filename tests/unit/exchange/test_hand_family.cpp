@@ -233,7 +233,7 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"thumb_spread", "thumb_spread", kDownY, false, 0.015},
                       Case{"long_fingers", "long_fingers", kDownY, false, 0.015},
                       Case{"rotated", "plain", product(kRotZ90, scaled(kRotX90, 0.01)), false, 0.012},
-                      Case{"open_wrist", "plain", kDownY, true, 0.026}),
+                      Case{"open_wrist", "plain", kDownY, true, 0.012}),
     [](const auto& info) { return info.param.name; });
 
 }  // namespace
