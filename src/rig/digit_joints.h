@@ -29,8 +29,11 @@ namespace handrig {
 /// on the back of the hand (the distal end of the back's crest over the metacarpal's head in the
 /// cuts past the webs, which go on straight along the proximal phalanx's line; the crest's peak
 /// within 40% of the bone's length of the default's place from the PIP found), keeping its place across the finger and taking the
-/// line's depth; a finger without one moves its MCP along its bone as far as its nearest
-/// neighbour's moved. Each joint left without a knuckle gets a line in `notes`. The thumb's CMC
+/// line's depth; where the finger's line shows none, the same crest on the straight line from the
+/// PIP found to the palm's fit of the MCP (a note says so); a finger without either moves its MCP
+/// along its bone as far as its nearest neighbour's moved (a note says so). A finger's PIP and DIP
+/// lie in their cuts kJointDepth (0.064) of the finger's thickness palmward of the middle line,
+/// where the default skeleton has them in the bundled hand. Each joint left without a knuckle gets a line in `notes`. The thumb's CMC
 /// stays where the palm's fit put it. Axes: a finger's flex axes are the normal of its plane of
 /// flexion (its proximal bone x the palm side, `back` being the palm's normal out of the back of a
 /// right hand) made square to each bone; the thumb's MCP and IP axes turn with its distal bone.
