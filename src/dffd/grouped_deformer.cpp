@@ -159,12 +159,43 @@ void row_coefficients(std::span<const NeighborWeight> row, const glm::dvec3& x, 
 
 }  // namespace
 
-GroupedDeformer::GroupedDeformer(const Deformer& deformer, std::span<const int> group_of_control, int group_count)
-    : group_count_(group_count), control_count_(deformer.control_count()), cage_count_(deformer.cage_count()) {
-  if (group_of_control.size() != control_count_)
-    throw std::invalid_argument("GroupedDeformer: expected " + std::to_string(control_count_) + " groups, got " +
+// Rows frozen one after another: each row's kind and term count, then what its kind keeps.
+struct GroupedDeformer::Rows {
+  std::vector<Kind> kinds;
+  std::vector<std::uint32_t> sizes;
+  std::vector<Term> terms;
+  std::vector<std::uint16_t> group;
+  std::vector<WeightedRow> weighted;
+  std::vector<std::uint32_t> single;
+  std::vector<int> generic;
+  // Scratch.
+  std::vector<double> v, alpha;
+  std::vector<glm::dvec3> p, beta, S;
+  std::vector<double> A;
+  std::vector<int> slot, present;  // group -> place among the row's groups
+};
+
+GroupedDeformer::GroupedDeformer(const Deformer& deformer, std::span<const int> group_of_control, int group_count) {
+  const std::size_t n = deformer.vertex_count();
+  rest_.resize(n);
+  for (std::size_t x = 0; x < n; ++x) rest_[x] = deformer.rest_vertex(static_cast<int>(x));
+  rest_low_ = rest_.empty() ? glm::dvec3{} : rest_[0], rest_high_ = rest_low_;
+  for (const glm::dvec3& q : rest_) rest_low_ = glm::min(rest_low_, q), rest_high_ = glm::max(rest_high_, q);
+  set_nodes(deformer, group_of_control, group_count);
+  freeze_all(deformer);
+}
+
+void GroupedDeformer::set_nodes(const Deformer& deformer, std::span<const int> group_of_control, int group_count) {
+  const std::size_t controls = deformer.control_count();
+  if (group_of_control.size() != controls)
+    throw std::invalid_argument("GroupedDeformer: expected " + std::to_string(controls) + " groups, got " +
                                 std::to_string(group_of_control.size()));
   if (group_count < 0 || group_count >= 65535) throw std::invalid_argument("GroupedDeformer: 0 to 65534 groups");
+  for (const int g : group_of_control)
+    if (g < 0 || g >= group_count) throw std::invalid_argument("GroupedDeformer: group " + std::to_string(g) + " out of range");
+  group_count_ = group_count;
+  control_count_ = controls;
+  cage_count_ = deformer.cage_count();
   const auto nodes = deformer.nodes();
   node_rest_.assign(nodes.begin(), nodes.end());
   group_of_node_.assign(nodes.size(), group_count);
@@ -172,125 +203,240 @@ GroupedDeformer::GroupedDeformer(const Deformer& deformer, std::span<const int> 
   first_of_group_.assign(group_count, -1);
   for (std::size_t k = 0; k < control_count_; ++k) {
     const int g = group_of_control[k];
-    if (g < 0 || g >= group_count) throw std::invalid_argument("GroupedDeformer: group " + std::to_string(g) + " out of range");
     group_of_node_[cage_count_ + k] = g;
     if (first_of_group_[g] < 0) first_of_group_[g] = static_cast<int>(k);
   }
   for (std::size_t i = 0; i < nodes.size(); ++i) weighted_[i] = deformer.weighted_node(static_cast<int>(i));
   origin_ = deformer.origin();
-  const std::size_t n = deformer.vertex_count();
-  rest_.resize(n);
-  kind_.resize(n);
-  const int degree = deformer.options().degree;
+  glm::dvec3 lo = rest_low_, hi = rest_high_;
+  for (const glm::dvec3& q : node_rest_) lo = glm::min(lo, q), hi = glm::max(hi, q);
+  size_ = glm::distance(lo, hi);
+}
 
+void GroupedDeformer::freeze_row(const Deformer& deformer, int vx, Rows& r) const {
+  const std::size_t x = static_cast<std::size_t>(vx);
+  const std::vector<NeighborWeight> row = deformer.row(vx);
+  std::uint32_t size = 0;
+  int nweighted = 0, k = -1;
+  for (std::size_t e = 0; e < row.size(); ++e)
+    if (weighted_[row[e].id]) ++nweighted, k = static_cast<int>(e);
+  Kind kind;
+  if (deformer.binding(vx) == VertexBinding::Outside || row.empty()) {
+    kind = Kind::Fixed;
+  } else if (row.size() == 1) {
+    kind = Kind::Single;
+    r.single.push_back(static_cast<std::uint32_t>(row[0].id));
+  } else if (nweighted > 1) {
+    kind = Kind::Generic;
+    r.generic.push_back(vx);
+  } else {
+    const int sets = nweighted == 1 ? 4 : 1;
+    kind = nweighted == 1 ? Kind::Weighted : Kind::Grouped;
+    r.slot.resize(group_count_ + 1, -1);
+    r.present.clear();
+    for (const NeighborWeight& e : row) {
+      const int g = group_of_node_[e.id];
+      if (r.slot[g] < 0) r.slot[g] = static_cast<int>(r.present.size()), r.present.push_back(g);
+    }
+    r.S.assign(r.present.size() * sets, glm::dvec3{});
+    r.A.assign(r.present.size() * sets, 0.0);
+    for (int j = 0; j < sets; ++j) {
+      // Weighted: the row at the weighted neighbour's coordinate j / 3.
+      row_coefficients(row, rest_[x], node_rest_, deformer.options().degree, sets == 1 ? -1 : k, j / 3.0, r.v, r.p, r.alpha,
+                       r.beta);
+      for (std::size_t e = 0; e < row.size(); ++e) {
+        const int s = r.slot[group_of_node_[row[e].id]];
+        r.S[s * sets + j] += r.alpha[e] * (node_rest_[row[e].id] - origin_) + r.beta[e];
+        r.A[s * sets + j] += r.alpha[e];
+      }
+    }
+    for (std::size_t s = 0; s < r.present.size(); ++s)
+      for (int m = 0; m < sets; ++m) {
+        const glm::dvec3& q = r.S[s * sets + m];
+        r.terms.push_back({{float(q.x), float(q.y), float(q.z)}, float(r.A[s * sets + m])});
+        r.group.push_back(static_cast<std::uint16_t>(r.present[s]));
+      }
+    size = static_cast<std::uint32_t>(r.present.size() * sets);
+    if (sets == 4) {
+      WeightedRow wr{};
+      for (std::size_t e = 0; e < row.size(); ++e)
+        if (static_cast<int>(e) != k) wr.others += row[e].u;
+      wr.u = row[k].u;
+      wr.node = static_cast<std::uint32_t>(row[k].id);
+      r.weighted.push_back(wr);
+    }
+    for (const int g : r.present) r.slot[g] = -1;
+  }
+  r.kinds.push_back(kind);
+  r.sizes.push_back(size);
+}
+
+void GroupedDeformer::freeze_all(const Deformer& deformer) {
+  const std::size_t n = rest_.size();
+  // What a freeze before this one kept goes first.
+  offsets_ = {}, terms_ = {}, group_ = {}, weighted_rows_ = {}, single_node_ = {}, chunk_start_ = {}, generic_ = {};
+  kind_.resize(n);
   // Rows per chunk, built in parallel, then concatenated.
-  struct Part {
-    std::vector<std::uint32_t> sizes;
-    std::vector<Term> terms;
-    std::vector<std::uint16_t> group;
-    std::vector<WeightedRow> weighted;
-    std::vector<std::uint32_t> single;
-    std::vector<int> generic;
-  };
   const std::size_t chunks = (n + kChunk - 1) / kChunk;
-  std::vector<Part> parts(chunks);
+  std::vector<Rows> parts(chunks);
   deformer.run_in_arena([&] {
     tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t ch) {
-      Part& part = parts[ch];
-      std::vector<double> v, alpha;
-      std::vector<glm::dvec3> p, beta;
-      std::vector<int> slot(group_count + 1, -1);  // group -> place among the row's groups
-      std::vector<int> present;
-      std::vector<glm::dvec3> S;
-      std::vector<double> A;
-      for (std::size_t x = ch * kChunk; x < std::min(n, (ch + 1) * kChunk); ++x) {
-        const int vx = static_cast<int>(x);
-        rest_[x] = deformer.rest_vertex(vx);
-        const std::vector<NeighborWeight> row = deformer.row(vx);
-        std::uint32_t size = 0;
-        int nweighted = 0, k = -1;
-        for (std::size_t e = 0; e < row.size(); ++e)
-          if (weighted_[row[e].id]) ++nweighted, k = static_cast<int>(e);
-        if (deformer.binding(vx) == VertexBinding::Outside || row.empty()) {
-          kind_[x] = Kind::Fixed;
-        } else if (row.size() == 1) {
-          kind_[x] = Kind::Single;
-          part.single.push_back(static_cast<std::uint32_t>(row[0].id));
-        } else if (nweighted > 1) {
-          kind_[x] = Kind::Generic;
-          part.generic.push_back(vx);
-        } else {
-          const int sets = nweighted == 1 ? 4 : 1;
-          kind_[x] = nweighted == 1 ? Kind::Weighted : Kind::Grouped;
-          present.clear();
-          for (const NeighborWeight& e : row) {
-            const int g = group_of_node_[e.id];
-            if (slot[g] < 0) slot[g] = static_cast<int>(present.size()), present.push_back(g);
-          }
-          S.assign(present.size() * sets, glm::dvec3{});
-          A.assign(present.size() * sets, 0.0);
-          WeightedRow wr{};
-          for (int j = 0; j < sets; ++j) {
-            // Weighted: the row at the weighted neighbour's coordinate j / 3.
-            row_coefficients(row, rest_[x], node_rest_, degree, sets == 1 ? -1 : k, j / 3.0, v, p, alpha, beta);
-            for (std::size_t e = 0; e < row.size(); ++e) {
-              const int s = slot[group_of_node_[row[e].id]];
-              S[s * sets + j] += alpha[e] * (node_rest_[row[e].id] - origin_) + beta[e];
-              A[s * sets + j] += alpha[e];
-            }
-          }
-          for (std::size_t s = 0; s < present.size(); ++s)
-            for (int m = 0; m < sets; ++m) {
-              const glm::dvec3& q = S[s * sets + m];
-              part.terms.push_back({{float(q.x), float(q.y), float(q.z)}, float(A[s * sets + m])});
-              part.group.push_back(static_cast<std::uint16_t>(present[s]));
-            }
-          size = static_cast<std::uint32_t>(present.size() * sets);
-          if (sets == 4) {
-            for (std::size_t e = 0; e < row.size(); ++e)
-              if (static_cast<int>(e) != k) wr.others += row[e].u;
-            wr.u = row[k].u;
-            wr.node = static_cast<std::uint32_t>(row[k].id);
-            part.weighted.push_back(wr);
-          }
-          for (const int g : present) slot[g] = -1;
-        }
-        part.sizes.push_back(size);
-      }
+      for (std::size_t x = ch * kChunk; x < std::min(n, (ch + 1) * kChunk); ++x) freeze_row(deformer, static_cast<int>(x), parts[ch]);
     });
   });
   offsets_.reserve(n + 1);
   offsets_.push_back(0);
   chunk_start_.resize(chunks);
   std::size_t terms = 0, weighted = 0, single = 0, generic = 0;
-  for (const Part& part : parts) terms += part.terms.size(), weighted += part.weighted.size(), single += part.single.size(),
+  for (const Rows& part : parts) terms += part.terms.size(), weighted += part.weighted.size(), single += part.single.size(),
                                  generic += part.generic.size();
   terms_.reserve(terms), group_.reserve(terms), weighted_rows_.reserve(weighted), single_node_.reserve(single),
       generic_.reserve(generic);
   for (std::size_t ch = 0; ch < chunks; ++ch) {
-    Part& part = parts[ch];
+    Rows& part = parts[ch];
     chunk_start_[ch] = {static_cast<std::uint32_t>(weighted_rows_.size()), static_cast<std::uint32_t>(single_node_.size())};
+    std::copy(part.kinds.begin(), part.kinds.end(), kind_.begin() + ch * kChunk);
     for (const std::uint32_t s : part.sizes) offsets_.push_back(offsets_.back() + s);
     terms_.insert(terms_.end(), part.terms.begin(), part.terms.end());
     group_.insert(group_.end(), part.group.begin(), part.group.end());
     weighted_rows_.insert(weighted_rows_.end(), part.weighted.begin(), part.weighted.end());
     single_node_.insert(single_node_.end(), part.single.begin(), part.single.end());
     generic_.insert(generic_.end(), part.generic.begin(), part.generic.end());
-    part = Part{};
+    part = Rows{};
   }
-  for (std::size_t v = 0; v < n; ++v)
-    if (kind_[v] == Kind::Weighted) counts_.weighted_terms += offsets_[v + 1] - offsets_[v];
-  for (const Kind k : kind_) {
+  count_rows();
+}
+
+void GroupedDeformer::count_rows() {
+  counts_ = {};
+  for (std::size_t v = 0; v < kind_.size(); ++v) {
+    const Kind k = kind_[v];
+    if (k == Kind::Weighted) counts_.weighted_terms += offsets_[v + 1] - offsets_[v];
     counts_.grouped += k == Kind::Grouped || k == Kind::Single;
     counts_.weighted += k == Kind::Weighted;
     counts_.generic += k == Kind::Generic;
     counts_.fixed += k == Kind::Fixed;
   }
   counts_.terms = terms_.size();
-  glm::dvec3 lo = rest_.empty() ? glm::dvec3{} : rest_[0], hi = lo;
-  for (const glm::dvec3& q : rest_) lo = glm::min(lo, q), hi = glm::max(hi, q);
-  for (const glm::dvec3& q : node_rest_) lo = glm::min(lo, q), hi = glm::max(hi, q);
-  size_ = glm::distance(lo, hi);
+}
+
+bool GroupedDeformer::update(const Deformer& deformer, std::span<const int> group_of_control, int group_count,
+                             std::span<const int> node_of_old, std::span<const int> vertices) {
+  const std::size_t n = rest_.size();
+  if (deformer.vertex_count() != n) throw std::invalid_argument("GroupedDeformer::update: another mesh");
+  if (node_of_old.size() != node_rest_.size())
+    throw std::invalid_argument("GroupedDeformer::update: expected " + std::to_string(node_rest_.size()) + " old nodes, got " +
+                                std::to_string(node_of_old.size()));
+  const int nodes = static_cast<int>(deformer.nodes().size());
+  for (const int j : node_of_old)
+    if (j < -1 || j >= nodes) throw std::invalid_argument("GroupedDeformer::update: node " + std::to_string(j) + " out of range");
+  for (std::size_t k = 0; k < vertices.size(); ++k)
+    if (vertices[k] < 0 || static_cast<std::size_t>(vertices[k]) >= n || (k && vertices[k] <= vertices[k - 1]))
+      throw std::invalid_argument("GroupedDeformer::update: vertices must be sorted, unique and in the mesh");
+  const std::vector<int> old_group_of_node = group_of_node_;
+  const int old_group_count = group_count_;
+  set_nodes(deformer, group_of_control, group_count);
+
+  // Old group -> new group, from the nodes both have; it must be one to one.
+  std::vector<int> group_map(old_group_count + 1, -1), back(group_count + 1, -1);
+  bool renumbered = true, nodes_same = static_cast<int>(node_of_old.size()) == nodes;
+  for (std::size_t i = 0; i < node_of_old.size(); ++i) {
+    const int j = node_of_old[i];
+    nodes_same = nodes_same && j == static_cast<int>(i);
+    if (j < 0) continue;
+    const int a = old_group_of_node[i], b = group_of_node_[j];
+    if (group_map[a] < 0 && back[b] < 0) {
+      group_map[a] = b, back[b] = a;
+    } else if (group_map[a] != b || back[b] != a) {
+      renumbered = false;
+    }
+  }
+  if (!renumbered) {
+    freeze_all(deformer);
+    return true;
+  }
+  bool groups_same = true;
+  for (std::size_t a = 0; a < group_map.size(); ++a) groups_same = groups_same && (group_map[a] < 0 || group_map[a] == static_cast<int>(a));
+  if (vertices.empty() && nodes_same && groups_same) return false;
+
+  // The changed rows, frozen in parallel in blocks.
+  const std::size_t blocks = (vertices.size() + kChunk - 1) / kChunk;
+  std::vector<Rows> fresh(blocks);
+  deformer.run_in_arena([&] {
+    tbb::parallel_for(std::size_t(0), blocks, [&](std::size_t b) {
+      for (std::size_t k = b * kChunk; k < std::min(vertices.size(), (b + 1) * kChunk); ++k) freeze_row(deformer, vertices[k], fresh[b]);
+    });
+  });
+
+  // The rows merged in vertex order: the changed ones from `fresh`, the others renumbered.
+  std::vector<std::uint32_t> offsets;
+  offsets.reserve(n + 1);
+  offsets.push_back(0);
+  std::vector<Term> terms;
+  std::vector<std::uint16_t> group;
+  std::vector<WeightedRow> weighted;
+  std::vector<std::uint32_t> single;
+  std::vector<int> generic;
+  std::vector<ChunkStart> chunk_start;
+  chunk_start.reserve(chunk_start_.size());
+  std::size_t total = terms_.size();
+  for (const Rows& r : fresh) total += r.terms.size();
+  for (const int v : vertices) total -= offsets_[v + 1] - offsets_[v];
+  terms.reserve(total), group.reserve(total);
+  weighted.reserve(weighted_rows_.size() + vertices.size()), single.reserve(single_node_.size() + vertices.size());
+  generic.reserve(generic_.size() + vertices.size());
+  std::size_t next = 0, ow = 0, os = 0;  // cursors: into `vertices`, the old weighted rows, the old Single rows
+  std::size_t fb = 0, fk = 0, ft = 0, fw = 0, fs = 0;  // into `fresh`: block, row, term, weighted row, Single row
+  bool stale = false;  // a kept row names a removed node or group
+  const auto node_now = [&](std::uint32_t old) {
+    const int j = node_of_old[old];
+    stale = stale || j < 0;
+    return static_cast<std::uint32_t>(std::max(j, 0));
+  };
+  for (std::size_t v = 0; v < n; ++v) {
+    if (v % kChunk == 0) chunk_start.push_back({static_cast<std::uint32_t>(weighted.size()), static_cast<std::uint32_t>(single.size())});
+    const Kind old = kind_[v];
+    if (next < vertices.size() && static_cast<std::size_t>(vertices[next]) == v) {
+      ++next;
+      ow += old == Kind::Weighted, os += old == Kind::Single;
+      if (fk == fresh[fb].kinds.size()) ++fb, fk = ft = fw = fs = 0;
+      const Rows& r = fresh[fb];
+      const Kind kind = r.kinds[fk];
+      const std::uint32_t size = r.sizes[fk++];
+      terms.insert(terms.end(), r.terms.begin() + ft, r.terms.begin() + ft + size);
+      group.insert(group.end(), r.group.begin() + ft, r.group.begin() + ft + size);
+      ft += size;
+      if (kind == Kind::Weighted) weighted.push_back(r.weighted[fw++]);
+      if (kind == Kind::Single) single.push_back(r.single[fs++]);
+      if (kind == Kind::Generic) generic.push_back(static_cast<int>(v));
+      kind_[v] = kind;
+    } else {
+      const std::uint32_t begin = offsets_[v], end = offsets_[v + 1];
+      terms.insert(terms.end(), terms_.begin() + begin, terms_.begin() + end);
+      for (std::uint32_t e = begin; e < end; ++e) {
+        const int g = group_map[group_[e]];
+        stale = stale || g < 0;
+        group.push_back(static_cast<std::uint16_t>(std::max(g, 0)));
+      }
+      if (old == Kind::Weighted) {
+        WeightedRow w = weighted_rows_[ow++];
+        w.node = node_now(w.node);
+        stale = stale || !weighted_[w.node];
+        weighted.push_back(w);
+      }
+      if (old == Kind::Single) single.push_back(node_now(single_node_[os++]));
+      if (old == Kind::Generic) generic.push_back(static_cast<int>(v));
+    }
+    offsets.push_back(static_cast<std::uint32_t>(terms.size()));
+  }
+  if (stale) {  // the edits changed rows they did not list
+    freeze_all(deformer);
+    return true;
+  }
+  offsets_ = std::move(offsets), terms_ = std::move(terms), group_ = std::move(group), weighted_rows_ = std::move(weighted),
+  single_node_ = std::move(single), generic_ = std::move(generic), chunk_start_ = std::move(chunk_start);
+  count_rows();
+  return false;
 }
 
 std::size_t GroupedDeformer::bytes() const {

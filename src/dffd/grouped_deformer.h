@@ -44,12 +44,14 @@ enum class Kind : std::uint8_t { Fixed, Single, Grouped, Weighted, Generic };
 struct alignas(16) Term {
   float s[3];
   float a;
+  bool operator==(const Term&) const = default;
 };
 /// A row with one weighted neighbour: D = others + w u, l = w u / D.
 struct WeightedRow {
   double others;  ///< the sum of the other neighbours' coordinates
   double u;       ///< the weighted neighbour's coordinate as the Deformer keeps it
   std::uint32_t node;
+  bool operator==(const WeightedRow&) const = default;
 };
 }  // namespace grouped
 
@@ -61,6 +63,7 @@ struct GroupedRowCounts {
   std::size_t fixed = 0;     ///< outside the hull: at rest
   std::size_t terms = 0;     ///< group terms over all rows (16 bytes each)
   std::size_t weighted_terms = 0;  ///< of which in the weighted rows (four a group)
+  bool operator==(const GroupedRowCounts&) const = default;
 };
 
 class GroupedDeformer {
@@ -70,6 +73,25 @@ class GroupedDeformer {
   /// and form a group of their own. On all cores of `deformer`'s options. Throws
   /// std::invalid_argument for a group index out of range or a wrong count.
   GroupedDeformer(const Deformer& deformer, std::span<const int> group_of_control, int group_count);
+
+  /// Brings the terms in step with `deformer` after local edits of the one they were frozen from
+  /// (Deformer::insert_control_point, remove_control_point, move_control_point,
+  /// set_control_point_weight, restore_rows): `node_of_old` maps each node the terms were frozen
+  /// over to its index in `deformer` now (-1: removed); `vertices` (sorted, unique) are the rows
+  /// the edits changed — every row holding a removed, moved or re-weighted node among them, as the
+  /// Deformer's EditStats::previous lists them; `group_of_control` and `group_count` the groups
+  /// now, as for the constructor. Those rows are frozen anew from their content alone; the others
+  /// keep their terms, their node and group indices renumbered. When the groups changed other than
+  /// by renumbering (a point put in another group, two groups merged), every row is frozen anew
+  /// (in parallel), as it is when a kept row is seen to name a removed node or to be weighted by
+  /// a node no longer weighted (rows the edits changed but did not list). The result equals
+  /// GroupedDeformer(deformer, group_of_control, group_count) (operator==). Returns whether every
+  /// row was frozen anew. Throws std::invalid_argument for wrong sizes or indices.
+  bool update(const Deformer& deformer, std::span<const int> group_of_control, int group_count,
+              std::span<const int> node_of_old, std::span<const int> vertices);
+
+  /// The same frozen state (terms compared as numbers; capacities aside).
+  bool operator==(const GroupedDeformer&) const = default;
 
   int group_count() const { return group_count_; }
   std::size_t vertex_count() const { return rest_.size(); }
@@ -101,7 +123,16 @@ class GroupedDeformer {
   static constexpr std::size_t kChunk = 256;  // rows a task takes
   struct ChunkStart {
     std::uint32_t weighted = 0, single = 0;  // indices of the chunk's first weighted row and Single row
+    bool operator==(const ChunkStart&) const = default;
   };
+  struct Rows;  // some rows frozen, one after another (grouped_deformer.cpp)
+  // The node-level state (groups, rest positions, weighted flags, first points, size) for `deformer`.
+  void set_nodes(const Deformer& deformer, std::span<const int> group_of_control, int group_count);
+  // Every row frozen anew, over the node-level state.
+  void freeze_all(const Deformer& deformer);
+  // Freezes row `v` onto `rows`.
+  void freeze_row(const Deformer& deformer, int v, Rows& rows) const;
+  void count_rows();
   // Rows of chunk `chunk` but the Generic ones into out (by vertex); frames and motions by group
   // (the cage's last), weights by node.
   void deform_chunk(std::size_t chunk, const GroupFrame* frames, const GroupMotion* motions, const double* node_weights,
@@ -115,6 +146,7 @@ class GroupedDeformer {
   int cage_count_ = 0;
   glm::dvec3 origin_{};
   double size_ = 0;  // the box diagonal of nodes and mesh
+  glm::dvec3 rest_low_{}, rest_high_{};  // the mesh's box
   std::vector<int> group_of_node_;        // cage corners: group_count_
   std::vector<std::uint8_t> weighted_;    // by node, as the Deformer saw them
   std::vector<glm::dvec3> node_rest_;     // by node

@@ -1,10 +1,14 @@
 // GroupedDeformer (grouped_deformer.h) against Deformer::deform on random vertices in a jittered
 // lattice of control points moving in three rigid groups, with an inflation point and a weighted
 // point (so rows with one and with several weighted neighbours are there), at degrees 1 and 3;
-// the inference of group motions from a ControlPose and its refusal of a point moved alone.
+// the inference of group motions from a ControlPose and its refusal of a point moved alone; local
+// updates after random edits equal a fresh freeze bit for bit.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <numeric>
+#include <random>
 #include <stdexcept>
 
 #include "dffd/deformer.h"
@@ -176,6 +180,110 @@ TEST(GroupedDeformer, RejectsBadGroupsAndSizes) {
   weights[100] = -1;
   EXPECT_THROW(g.deform(d, s.motions(), weights, out), InputError);
   EXPECT_GT(g.bytes(), s.vertices.size() * sizeof(glm::dvec3));
+}
+
+// Random local edits (moves, inserts, removals, weight changes, groups renumbered or a point put in
+// a group of its own), each followed by update(): the grouped state equals a fresh freeze of the
+// edited Deformer, and its skin that freeze's bit for bit and the Deformer's to float rounding.
+void expect_updates_equal_fresh_freezes(int degree) {
+  const Scene s;
+  DffdOptions options;
+  options.degree = degree;
+  options.threads = 1;
+  Deformer d(s.vertices, s.controls, options);
+  std::vector<int> groups = s.groups;
+  int count = 3;
+  GroupedDeformer g(d, groups, count);
+  std::mt19937 rng(20261217 + degree);
+  const auto real = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+  const auto pick = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
+  // A control point well inside the mesh's box, so that no edit moves the cage.
+  const auto interior = [&] {
+    for (;;) {
+      const int k = pick(0, static_cast<int>(d.control_count()) - 1);
+      const glm::dvec3 p = d.controls()[k].rest;
+      if (glm::all(glm::greaterThan(p, glm::dvec3(0.1))) && glm::all(glm::lessThan(p, glm::dvec3(0.9)))) return k;
+    }
+  };
+  int local = 0, anew = 0;
+  for (int step = 0; step < 36; ++step) {
+    const int cage = d.cage_count();
+    std::vector<int> node_of_old(d.nodes().size());
+    std::iota(node_of_old.begin(), node_of_old.end(), 0);
+    EditStats stats;
+    switch (step % 6) {
+      case 0:
+      case 1: {
+        const int k = interior();
+        stats = d.move_control_point(k, d.controls()[k].rest + glm::dvec3{real(-0.04, 0.04), real(-0.04, 0.04), real(-0.04, 0.04)});
+        break;
+      }
+      case 2: {
+        stats = d.insert_control_point({{real(0.15, 0.85), real(0.15, 0.85), real(0.15, 0.85)}});
+        groups.push_back(pick(0, count - 1));
+        break;
+      }
+      case 3: {
+        const int k = interior();
+        stats = d.remove_control_point(k);
+        node_of_old[cage + k] = -1;
+        for (std::size_t j = cage + k + 1; j < node_of_old.size(); ++j) node_of_old[j] = static_cast<int>(j) - 1;
+        groups.erase(groups.begin() + k);
+        break;
+      }
+      case 4: {
+        const int k = interior();
+        stats = d.set_control_point_weight(k, PointKind::Standard, d.controls()[k].weight == 1.0 ? 2.5 : 1.0);
+        break;
+      }
+      default:
+        if (step % 12 == 5) {
+          for (int& b : groups) b = b == 1 ? 2 : b == 2 ? 1 : b;  // renumbered: the same groups
+        } else {
+          groups[interior()] = count++;  // a point in a group of its own
+        }
+    }
+    ASSERT_FALSE(stats.full) << "step " << step;
+    const bool all = g.update(d, groups, count, node_of_old, stats.previous.vertices);
+    all ? ++anew : ++local;
+    const GroupedDeformer fresh(d, groups, count);
+    ASSERT_TRUE(g == fresh) << "step " << step;
+    std::vector<GroupMotion> motions(count);
+    for (int b = 0; b < count; ++b) motions[b] = s.motions()[b % 3];
+    std::vector<glm::dvec3> out(s.vertices.size()), expected(s.vertices.size());
+    g.deform(d, motions, {}, out);
+    fresh.deform(d, motions, {}, expected);
+    ASSERT_EQ(std::memcmp(out.data(), expected.data(), out.size() * sizeof(glm::dvec3)), 0) << "step " << step;
+    ControlPose pose;
+    for (std::size_t k = 0; k < d.control_count(); ++k) {
+      const GroupMotion& m = motions[groups[k]];
+      pose.positions.push_back(m.rotation * d.controls()[k].rest + m.translation);
+      pose.jacobians.push_back(m.rotation);
+    }
+    EXPECT_LT(max_distance(out, d.deform(pose)), 1e-6) << "step " << step;
+  }
+  EXPECT_EQ(anew, 3);  // the points put in groups of their own
+  EXPECT_EQ(local, 33);
+}
+
+TEST(GroupedDeformer, LocalUpdatesEqualAFreshFreezeAtDegree3) { expect_updates_equal_fresh_freezes(3); }
+TEST(GroupedDeformer, LocalUpdatesEqualAFreshFreezeAtDegree1) { expect_updates_equal_fresh_freezes(1); }
+
+TEST(GroupedDeformer, RejectsBadUpdates) {
+  const Scene s;
+  const Deformer d(s.vertices, s.controls);
+  GroupedDeformer g(d, s.groups, 3);
+  std::vector<int> same(d.nodes().size());
+  std::iota(same.begin(), same.end(), 0);
+  EXPECT_THROW(g.update(d, s.groups, 3, std::vector<int>(same.size() + 1, 0), {}), std::invalid_argument);
+  EXPECT_THROW(g.update(d, s.groups, 3, same, std::vector<int>{5, 3}), std::invalid_argument);
+  std::vector<int> far = same;
+  far[9] = static_cast<int>(same.size());
+  EXPECT_THROW(g.update(d, s.groups, 3, far, {}), std::invalid_argument);
+  EXPECT_THROW(g.update(d, std::vector<int>(4, 0), 3, same, {}), std::invalid_argument);
+  EXPECT_TRUE(g == GroupedDeformer(d, s.groups, 3));  // a refused update changed nothing
+  EXPECT_FALSE(g.update(d, s.groups, 3, same, {}));
+  EXPECT_TRUE(g == GroupedDeformer(d, s.groups, 3));
 }
 
 }  // namespace
