@@ -45,6 +45,7 @@ struct ChunkView {
   const glm::dvec3* rest;
   const std::uint32_t* single_node;  // from the chunk's first Single row
   const glm::dvec3* node_rest;
+  const glm::dvec3* node_posed;  // the nodes' positions in the frame
   const int* group_of_node;
   const grouped::WeightedRow* weighted;  // from the chunk's first weighted row
   const GroupFrame* frames;
@@ -65,12 +66,9 @@ inline __attribute__((always_inline)) void chunk(const ChunkView& c, glm::dvec3*
       case Kind::Fixed:
         out[v] = c.rest[v];
         break;
-      case Kind::Single: {
-        const std::uint32_t node = *single++;
-        const GroupMotion& m = c.motions[c.group_of_node[node]];
-        out[v] = m.rotation * c.node_rest[node] + m.translation;
+      case Kind::Single:  // on its node, as the Deformer puts it
+        out[v] = c.node_posed[*single++];
         break;
-      }
       case Kind::Grouped: {
         Eight x8{}, y8{}, z8{};
         std::uint32_t e = 0;
@@ -447,7 +445,7 @@ std::size_t GroupedDeformer::bytes() const {
 }
 
 void GroupedDeformer::deform_chunk(std::size_t ch, const GroupFrame* frames, const GroupMotion* motions,
-                                   const double* node_weights, glm::dvec3* out) const {
+                                   const double* node_weights, const glm::dvec3* node_posed, glm::dvec3* out) const {
   static_assert(sizeof(Term) == 4 * sizeof(float));
   const ChunkView c{ch * kChunk,
                     std::min(rest_.size(), (ch + 1) * kChunk),
@@ -458,6 +456,7 @@ void GroupedDeformer::deform_chunk(std::size_t ch, const GroupFrame* frames, con
                     rest_.data(),
                     single_node_.data() + chunk_start_[ch].single,
                     node_rest_.data(),
+                    node_posed,
                     group_of_node_.data(),
                     weighted_rows_.data() + chunk_start_[ch].weighted,
                     frames,
@@ -482,6 +481,11 @@ ControlPose GroupedDeformer::control_pose(const Deformer& deformer, std::span<co
 
 void GroupedDeformer::deform(const Deformer& deformer, std::span<const GroupMotion> motions, std::span<const double> weights,
                              std::span<glm::dvec3> out) const {
+  deform(deformer, motions, weights, nullptr, out);
+}
+
+void GroupedDeformer::deform(const Deformer& deformer, std::span<const GroupMotion> motions, std::span<const double> weights,
+                             const ControlPose* pose, std::span<glm::dvec3> out) const {
   if (deformer.vertex_count() != rest_.size() || deformer.control_count() != control_count_)
     throw std::invalid_argument("GroupedDeformer::deform: not the Deformer it was frozen from");
   if (motions.size() != static_cast<std::size_t>(group_count_))
@@ -510,13 +514,18 @@ void GroupedDeformer::deform(const Deformer& deformer, std::span<const GroupMoti
       frames[b].row[r][3] = float(t[r]);
     }
   }
-  if (general) return deformer.deform(control_pose(deformer, motions, weights), out);
+  if (general) return deformer.deform(pose ? *pose : control_pose(deformer, motions, weights), out);
+  std::vector<glm::dvec3> node_posed(node_rest_);
+  for (std::size_t k = 0; k < control_count_; ++k) {
+    const GroupMotion& m = all[group_of_node_[cage_count_ + k]];
+    node_posed[cage_count_ + k] = pose ? pose->positions[k] : m.rotation * node_rest_[cage_count_ + k] + m.translation;
+  }
   const std::size_t chunks = chunk_start_.size();
   deformer.run_in_arena([&] {
     tbb::parallel_for(std::size_t(0), chunks,
-                      [&](std::size_t ch) { deform_chunk(ch, frames.data(), all.data(), node_weights.data(), out.data()); });
+                      [&](std::size_t ch) { deform_chunk(ch, frames.data(), all.data(), node_weights.data(), node_posed.data(), out.data()); });
   });
-  if (!generic_.empty()) deformer.deform_vertices(control_pose(deformer, motions, weights), generic_, out);
+  if (!generic_.empty()) deformer.deform_vertices(pose ? *pose : control_pose(deformer, motions, weights), generic_, out);
 }
 
 std::optional<std::vector<GroupMotion>> GroupedDeformer::motions_of(const Deformer& deformer, const ControlPose& pose) const {
@@ -545,7 +554,7 @@ bool GroupedDeformer::deform(const Deformer& deformer, const ControlPose& pose, 
     deformer.deform(pose, out);
     return false;
   }
-  deform(deformer, *motions, pose.weights, out);
+  deform(deformer, *motions, pose.weights, &pose, out);
   return true;
 }
 

@@ -113,7 +113,9 @@ class GroupedDeformer {
   std::optional<std::vector<GroupMotion>> motions_of(const Deformer& deformer, const ControlPose& pose) const;
 
   /// deform(motions_of(pose)) when the pose is group-rigid, else deformer.deform(pose). Returns
-  /// whether the grouped path was taken.
+  /// whether the grouped path was taken. Vertices bound to one control point (constraint points)
+  /// are put exactly on its position in `pose`, as Deformer::deform puts them, and the rows left
+  /// to the Deformer are evaluated for `pose` itself.
   bool deform(const Deformer& deformer, const ControlPose& pose, std::span<glm::dvec3> out) const;
 
  private:
@@ -136,7 +138,11 @@ class GroupedDeformer {
   // Rows of chunk `chunk` but the Generic ones into out (by vertex); frames and motions by group
   // (the cage's last), weights by node.
   void deform_chunk(std::size_t chunk, const GroupFrame* frames, const GroupMotion* motions, const double* node_weights,
-                    glm::dvec3* out) const;
+                    const glm::dvec3* node_posed, glm::dvec3* out) const;
+  // deform(motions, weights, out) with the control points' positions, the Deformer's paths' pose
+  // and the rows bound to one node taken from `pose` (its motions `motions`) when given.
+  void deform(const Deformer& deformer, std::span<const GroupMotion> motions, std::span<const double> weights,
+              const ControlPose* pose, std::span<glm::dvec3> out) const;
   // A ControlPose of the same motions and weights, for the Deformer's paths.
   ControlPose control_pose(const Deformer& deformer, std::span<const GroupMotion> motions,
                            std::span<const double> weights) const;

@@ -1,8 +1,11 @@
 #include "editor/live_deformer.h"
 
 #include <algorithm>
+#include <iterator>
 
 #include "dffd/error.h"
+#include "rig/point_groups.h"
+#include "rig/posing.h"
 
 namespace handrig::editor {
 namespace {
@@ -37,10 +40,50 @@ SavedRows merge_first(const SavedRows& into, const SavedRows& more) {
   return out;
 }
 
+/// The union of two sorted vertex lists.
+std::vector<int> united(const std::vector<int>& a, const std::vector<int>& b) {
+  std::vector<int> out;
+  out.reserve(a.size() + b.size());
+  std::set_union(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(out));
+  return out;
+}
+
 }  // namespace
 
 LiveDeformer::LiveDeformer(const Rig& rig, std::span<const glm::dvec3> rest_vertices, int threads)
-    : rest_(rest_vertices.begin(), rest_vertices.end()), weld_(weld_equal_positions(rest_)), threads_(threads), now_(frozen(rig)) {}
+    : rest_(rest_vertices.begin(), rest_vertices.end()), weld_(weld_equal_positions(rest_)), threads_(threads), now_(frozen(rig)) {
+  regroup_all(rig);
+}
+
+std::vector<int> LiveDeformer::groups_of_controls(const Rig& rig, int& count) const {
+  const PointGroups groups = group_points(assign_point_motions(rig));
+  std::unordered_map<int, int> index;  // rig id -> index in rig.points
+  for (std::size_t i = 0; i < rig.points.size(); ++i) index[rig.points[i].id] = static_cast<int>(i);
+  std::vector<int> out(now_.ids.size());
+  for (std::size_t k = 0; k < out.size(); ++k) out[k] = groups.group_of_point[index.at(now_.ids[k])];
+  count = static_cast<int>(groups.motion.size());
+  return out;
+}
+
+void LiveDeformer::regroup_all(const Rig& rig) {
+  int count = 0;
+  const std::vector<int> groups = groups_of_controls(rig, count);
+  grouped_.reset();  // its memory first
+  grouped_.emplace(now_.deformer, groups, count);
+}
+
+void LiveDeformer::regroup(const Rig& rig, const std::vector<int>& old_ids, const std::vector<int>& vertices) {
+  int count = 0;
+  const std::vector<int> groups = groups_of_controls(rig, count);
+  const int cage = now_.deformer.cage_count();
+  std::vector<int> node_of_old(cage + old_ids.size());
+  for (int c = 0; c < cage; ++c) node_of_old[c] = c;
+  for (std::size_t j = 0; j < old_ids.size(); ++j) {
+    const auto k = now_.control.find(old_ids[j]);
+    node_of_old[cage + j] = k == now_.control.end() ? -1 : cage + k->second;
+  }
+  grouped_->update(now_.deformer, groups, count, node_of_old, vertices);
+}
 
 FrozenRig LiveDeformer::frozen(const Rig& rig) const {
   FrozenRig f{Deformer(rest_, rig.control_points(), options_of(rig, threads_)), {}, {}};
@@ -52,7 +95,10 @@ FrozenRig LiveDeformer::frozen(const Rig& rig) const {
 }
 
 void LiveDeformer::rebuild(const Rig& rig) {
-  now_ = frozen(rig);
+  FrozenRig f = frozen(rig);  // may throw: then nothing changed
+  grouped_.reset();           // its memory first
+  now_ = std::move(f);
+  regroup_all(rig);
   last_update_ = {true, rest_.size()};
 }
 
@@ -62,12 +108,14 @@ FrozenChange LiveDeformer::update(const Rig& from, const Rig& to, const PointEdi
   if (!same_rows_settings(from.dffd, to.dffd) || now_.deformer.moves_cage(to.control_points())) {
     change.other = std::make_shared<FrozenRig>(frozen(to));
     std::swap(now_, *change.other);
+    regroup_all(to);
     last_update_ = {true, rest_.size()};
     change.kind = FrozenChange::Kind::full;
     return change;
   }
   last_update_ = {};
   SavedRows first_seen;
+  const std::vector<int> old_ids = now_.ids;
   try {
     apply_locally(edits, first_seen);
   } catch (const InputError&) {
@@ -82,8 +130,12 @@ FrozenChange LiveDeformer::update(const Rig& from, const Rig& to, const PointEdi
     return change;
   }
   if (last_update_.full) {  // the cage moved: the Deformer froze everything anew
+    regroup_all(to);
     change.kind = FrozenChange::Kind::inexact;
-  } else if (!first_seen.vertices.empty()) {
+    return change;
+  }
+  regroup(to, old_ids, first_seen.vertices);
+  if (!first_seen.vertices.empty()) {
     change.kind = FrozenChange::Kind::local;
     change.after = current(first_seen.vertices);
     change.before = std::move(first_seen);
@@ -94,6 +146,7 @@ FrozenChange LiveDeformer::update(const Rig& from, const Rig& to, const PointEdi
 void LiveDeformer::replay(const Rig& from, const Rig& to, const PointEdits& edits, FrozenChange& change, bool undo) {
   if (change.kind == FrozenChange::Kind::full) {
     std::swap(now_, *change.other);
+    regroup_all(to);
     last_update_ = {true, rest_.size()};
     return;
   }
@@ -103,16 +156,24 @@ void LiveDeformer::replay(const Rig& from, const Rig& to, const PointEdits& edit
   }
   last_update_ = {};
   SavedRows first_seen;
+  const std::vector<int> old_ids = now_.ids;
   try {
     apply_locally(edits, first_seen);
   } catch (const InputError&) {
     rebuild(to);
     return;
   }
-  if (last_update_.full) return;
+  if (last_update_.full) {
+    regroup_all(to);
+    return;
+  }
   const SavedRows& target = undo ? change.before : change.after;
   // What only this replay touched goes back to how it was; the step's own rows to the target.
-  if (restore(rows_without(first_seen, target.vertices))) restore(target);
+  if (restore(rows_without(first_seen, target.vertices)) && restore(target)) {
+    regroup(to, old_ids, united(first_seen.vertices, target.vertices));
+  } else {
+    regroup(to, old_ids, first_seen.vertices);
+  }
 }
 
 FrozenChange LiveDeformer::merged(const FrozenChange& first, const FrozenChange& second) const {
@@ -207,7 +268,7 @@ void LiveDeformer::deform(const Rig& rig, const ControlPose& pose, std::span<glm
     ordered.jacobians[k] = pose.jacobians.empty() ? std::nullopt : pose.jacobians[i];
     ordered.weights[k] = pose.weights.empty() ? rig.points[i].weight : pose.weights[i];
   }
-  now_.deformer.deform(ordered, out);
+  grouped_->deform(now_.deformer, ordered, out);
   close_seams(weld_, out);
 }
 

@@ -3,14 +3,22 @@
 // re-freeze. Control points are tracked by rig id, not by index: after a point is deleted and the
 // deletion undone, the rig has it back at its old index while the Deformer has it appended, so
 // the Deformer's control order is a permutation of the rig's.
+//
+// Beside the Deformer it keeps a GroupedDeformer over the rig's rigid point groups (point_groups.h),
+// kept in step with every edit: a local re-freeze re-freezes the grouped terms of the rows it
+// changed, a change of the groups or a full freeze all of them. The grouped terms are a function of
+// the rows and the groups only, so the posed skin for a frozen state and a pose does not depend on
+// the edits that led there (an undo that puts rows back bit for bit gives the skin back bit for bit).
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <span>
 #include <unordered_map>
 #include <utility>
 #include <vector>
 
 #include "dffd/deformer.h"
+#include "dffd/grouped_deformer.h"
 #include "mesh/vertex_weld.h"
 #include "rig/rig.h"
 
@@ -62,6 +70,8 @@ class LiveDeformer {
   LiveDeformer(const Rig& rig, std::span<const glm::dvec3> rest_vertices, int threads = 0);
 
   const Deformer& deformer() const { return now_.deformer; }
+  /// The grouped evaluator of deformer()'s rows over the rig's point groups.
+  const GroupedDeformer& grouped() const { return *grouped_; }
   /// The rig id of the Deformer's control point k.
   int id_of_control(int k) const { return now_.ids[k]; }
   /// The Deformer's index of the point with rig id `id`.
@@ -84,7 +94,9 @@ class LiveDeformer {
   const UpdateStats& last_update() const { return last_update_; }
 
   /// The posed skin: `pose` holds the control points in the rig's order (pose_control_points);
-  /// `out` has V entries.
+  /// `out` has V entries. A pose that moves every point group rigidly (any posed rig) takes the
+  /// grouped evaluator, within float rounding of Deformer::deform; any other pose (a point
+  /// dragged alone, a weight the rows did not expect) Deformer::deform.
   void deform(const Rig& rig, const ControlPose& pose, std::span<glm::dvec3> out) const;
 
  private:
@@ -99,11 +111,19 @@ class LiveDeformer {
   SavedRows current(const std::vector<int>& vertices) const;
   /// Puts keyed rows back; false (and nothing restored) when one names a point not here.
   bool restore(const SavedRows& rows);
+  /// `rig`'s point groups by Deformer control index; their count in `count`.
+  std::vector<int> groups_of_controls(const Rig& rig, int& count) const;
+  /// The grouped terms frozen anew over `rig`'s groups.
+  void regroup_all(const Rig& rig);
+  /// The grouped terms brought in step after local edits from the control order `old_ids` that
+  /// changed the rows of `vertices` (sorted, unique).
+  void regroup(const Rig& rig, const std::vector<int>& old_ids, const std::vector<int>& vertices);
 
   std::vector<glm::dvec3> rest_;
   VertexWeld weld_;  ///< copies of one rest position (seams), closed after every deform
   int threads_;
   FrozenRig now_;
+  std::optional<GroupedDeformer> grouped_;  ///< over now_.deformer's rows
   UpdateStats last_update_;
 };
 
