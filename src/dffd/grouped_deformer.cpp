@@ -45,7 +45,7 @@ struct ChunkView {
   const glm::dvec3* rest;
   const std::uint32_t* single_node;  // from the chunk's first Single row
   const glm::dvec3* node_rest;
-  const glm::dvec3* node_posed;  // the nodes' positions in the frame
+  const glm::dvec3* node_posed;  // the nodes' positions in the pose, or null
   const int* group_of_node;
   const grouped::WeightedRow* weighted;  // from the chunk's first weighted row
   const GroupFrame* frames;
@@ -66,9 +66,12 @@ inline __attribute__((always_inline)) void chunk(const ChunkView& c, glm::dvec3*
       case Kind::Fixed:
         out[v] = c.rest[v];
         break;
-      case Kind::Single:  // on its node, as the Deformer puts it
-        out[v] = c.node_posed[*single++];
+      case Kind::Single: {  // on its node: where the pose puts it, else its group's motion of it
+        const std::uint32_t node = *single++;
+        const GroupMotion& m = c.motions[c.group_of_node[node]];
+        out[v] = c.node_posed ? c.node_posed[node] : m.rotation * c.node_rest[node] + m.translation;
         break;
+      }
       case Kind::Grouped: {
         Eight x8{}, y8{}, z8{};
         std::uint32_t e = 0;
@@ -515,15 +518,15 @@ void GroupedDeformer::deform(const Deformer& deformer, std::span<const GroupMoti
     }
   }
   if (general) return deformer.deform(pose ? *pose : control_pose(deformer, motions, weights), out);
-  std::vector<glm::dvec3> node_posed(node_rest_);
-  for (std::size_t k = 0; k < control_count_; ++k) {
-    const GroupMotion& m = all[group_of_node_[cage_count_ + k]];
-    node_posed[cage_count_ + k] = pose ? pose->positions[k] : m.rotation * node_rest_[cage_count_ + k] + m.translation;
+  std::vector<glm::dvec3> node_posed;
+  if (pose) {
+    node_posed = node_rest_;
+    for (std::size_t k = 0; k < control_count_; ++k) node_posed[cage_count_ + k] = pose->positions[k];
   }
   const std::size_t chunks = chunk_start_.size();
   deformer.run_in_arena([&] {
     tbb::parallel_for(std::size_t(0), chunks,
-                      [&](std::size_t ch) { deform_chunk(ch, frames.data(), all.data(), node_weights.data(), node_posed.data(), out.data()); });
+                      [&](std::size_t ch) { deform_chunk(ch, frames.data(), all.data(), node_weights.data(), pose ? node_posed.data() : nullptr, out.data()); });
   });
   if (!generic_.empty()) deformer.deform_vertices(pose ? *pose : control_pose(deformer, motions, weights), generic_, out);
 }
