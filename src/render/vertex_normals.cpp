@@ -1,8 +1,11 @@
 #include "render/vertex_normals.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 namespace handrig::render {
@@ -63,19 +66,36 @@ void IncrementalNormals::all_anew(std::span<const glm::dvec3> positions, std::sp
 }
 
 void IncrementalNormals::renormalise(std::span<const glm::dvec3> positions, std::span<const std::array<int, 3>> triangles) {
-  // The triangles of the moved vertices, each once, then the vertices of those triangles.
+  // In parallel: the triangles of the moved vertices, each claimed once (an atomic mark) by the
+  // thread that recomputes it, then the corners of those triangles, each claimed once.
+  const auto claim = [](std::uint8_t& mark) { return std::atomic_ref<std::uint8_t>(mark).exchange(1, std::memory_order_relaxed) == 0; };
+  tbb::enumerable_thread_specific<std::vector<std::uint32_t>> claimed;
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, dirty_.size()), [&](const tbb::blocked_range<std::size_t>& r) {
+    std::vector<std::uint32_t>& mine = claimed.local();
+    for (std::size_t i = r.begin(); i < r.end(); ++i)
+      for (std::uint32_t k = first_face_[dirty_[i]]; k < first_face_[dirty_[i] + 1]; ++k)
+        if (const std::uint32_t f = faces_of_[k]; claim(face_mark_[f])) face_[f] = face_normal(positions, triangles[f]), mine.push_back(f);
+  });
   faces_.clear();
-  for (const std::uint32_t v : dirty_)
-    for (std::uint32_t i = first_face_[v]; i < first_face_[v + 1]; ++i)
-      if (!face_mark_[faces_of_[i]]) face_mark_[faces_of_[i]] = 1, faces_.push_back(faces_of_[i]);
+  for (std::vector<std::uint32_t>& mine : claimed) faces_.insert(faces_.end(), mine.begin(), mine.end()), mine.clear();
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, faces_.size()), [&](const tbb::blocked_range<std::size_t>& r) {
+    std::vector<std::uint32_t>& mine = claimed.local();
+    for (std::size_t i = r.begin(); i < r.end(); ++i) {
+      face_mark_[faces_[i]] = 0;
+      for (const int k : triangles[faces_[i]])
+        if (claim(mark_[k])) mine.push_back(static_cast<std::uint32_t>(k));
+    }
+  });
   dirty_.clear();
-  for (const std::uint32_t f : faces_) {
-    face_mark_[f] = 0;
-    for (int k : triangles[f])
-      if (!mark_[k]) mark_[k] = 1, dirty_.push_back(static_cast<std::uint32_t>(k));
+  for (const std::vector<std::uint32_t>& mine : claimed) dirty_.insert(dirty_.end(), mine.begin(), mine.end());
+  // Ascending: sorted when few, else read off the marks (a pass over V bytes beats n log n).
+  if (dirty_.size() * 32 < positions.size()) {
+    std::sort(dirty_.begin(), dirty_.end());
+  } else {
+    dirty_.clear();
+    for (std::uint32_t v = 0; v < positions.size(); ++v)
+      if (mark_[v]) dirty_.push_back(v);
   }
-  tbb::parallel_for(std::size_t(0), faces_.size(), [&](std::size_t i) { face_[faces_[i]] = face_normal(positions, triangles[faces_[i]]); });
-  std::sort(dirty_.begin(), dirty_.end());
   tbb::parallel_for(std::size_t(0), dirty_.size(), [&](std::size_t i) {
     normal_of(dirty_[i]);
     mark_[dirty_[i]] = 0;

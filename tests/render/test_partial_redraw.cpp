@@ -7,6 +7,7 @@
 #include "render/offscreen.h"
 #include "render_support.h"
 #include "rig_shots.h"
+#include "test_scenes.h"
 #include "view/camera.h"
 
 namespace handrig::render::testing {
@@ -30,6 +31,7 @@ TEST(DamageRect, BoundsWhatWasAddedInPixelsAndGivesUpBehindTheEye) {
   EXPECT_EQ(all.area(), 100 * 50);
 }
 
+/// The finger rig bent at its PIP, as the editor's scene gives it while the joint is dragged.
 struct Drag {
   TestRig rig = load_test_rig(finger_rig_path());
   ui::RigLayers layers{.skin = true, .controls = true, .wrinkles = true, .skeleton = true};
@@ -44,14 +46,18 @@ struct Drag {
   }
 };
 
-TEST(PartialRedraw, ADraggedJointRedrawsOnlyItsPixelsAndTheFrameEqualsAFullDraw) {
+/// A renderer with its timing on and the camera of the finger's side view, 320 x 240.
+class PartialRedraw : public ::testing::Test {
+ protected:
+  static constexpr int kW = 320, kH = 240;
   Drag drag;
   OffscreenRenderer offscreen;
   Renderer& renderer = offscreen.renderer();
-  renderer.set_timing(true);
-  const RigShot rest = shoot(drag.rig, {}, drag.layers);
-  const view::Camera camera = framing(rest, view::NamedView::side, 4.0 / 3.0);
-  constexpr int kW = 320, kH = 240;
+  view::Camera camera = framing(shoot(drag.rig, {}, drag.layers), view::NamedView::side, 4.0 / 3.0);
+  void SetUp() override { renderer.set_timing(true); }
+};
+
+TEST_F(PartialRedraw, ADraggedJointRedrawsOnlyItsPixelsAndTheFrameEqualsAFullDraw) {
   ASSERT_TRUE(renderer.draw_if_changed(drag.posed(0, 1), camera, kW, kH));
   EXPECT_EQ(renderer.times().drawn_fraction, 1.0) << "the first frame is drawn whole";
   std::uint64_t version = 1;
@@ -73,17 +79,10 @@ TEST(PartialRedraw, ADraggedJointRedrawsOnlyItsPixelsAndTheFrameEqualsAFullDraw)
   }
 }
 
-TEST(PartialRedraw, TheEditorsListOfMovedVerticesGivesTheFullUploadsPicture) {
+TEST_F(PartialRedraw, TheEditorsListOfMovedVerticesGivesTheFullUploadsPicture) {
   // The scene says which vertices moved since the version the renderer holds (Skin::changed):
   // only those and their neighbours' normals are sent, in runs; the picture is the one a full
   // upload of the same positions gives. A hint from another version than the one held is ignored.
-  Drag drag;
-  OffscreenRenderer offscreen;
-  Renderer& renderer = offscreen.renderer();
-  renderer.set_timing(true);
-  const RigShot rest = shoot(drag.rig, {}, drag.layers);
-  const view::Camera camera = framing(rest, view::NamedView::side, 4.0 / 3.0);
-  constexpr int kW = 320, kH = 240;
   Scene last = drag.posed(0, 1);
   ASSERT_TRUE(renderer.draw_if_changed(last, camera, kW, kH));
   std::uint64_t version = 1;
@@ -119,13 +118,8 @@ TEST(PartialRedraw, TheEditorsListOfMovedVerticesGivesTheFullUploadsPicture) {
   }
 }
 
-TEST(PartialRedraw, ACameraMoveOrAHeatChangeRedrawsEverything) {
-  Drag drag;
-  OffscreenRenderer offscreen;
-  Renderer& renderer = offscreen.renderer();
-  renderer.set_timing(true);
-  const RigShot rest = shoot(drag.rig, {}, drag.layers);
-  view::Camera camera = framing(rest, view::NamedView::side, 1.0);
+TEST_F(PartialRedraw, ACameraMoveOrAHeatChangeRedrawsEverything) {
+  camera = framing(shoot(drag.rig, {}, drag.layers), view::NamedView::side, 1.0);
   Scene scene = drag.posed(10, 1);
   renderer.draw_if_changed(scene, camera, 96, 96);
   camera.orbit(3, 0);
