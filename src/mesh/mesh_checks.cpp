@@ -1,10 +1,110 @@
+#include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <string>
+#include <utility>
+#include <vector>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
 
 #include "dffd/finite.h"
 #include "mesh/mesh_io_detail.h"
 
 namespace handrig::mesh_io_detail {
+namespace {
+
+/// Whether the directed edges (a, b), (b, c), (c, a) of `triangles` occur once each.
+bool directed_edges_once(const std::vector<std::array<int, 3>>& triangles) {
+  std::vector<std::uint64_t> edges(3 * triangles.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, triangles.size(), 1 << 14), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t f = r.begin(); f < r.end(); ++f)
+      for (int k = 0; k < 3; ++k)
+        edges[3 * f + k] = static_cast<std::uint64_t>(static_cast<std::uint32_t>(triangles[f][k])) << 32 |
+                           static_cast<std::uint32_t>(triangles[f][(k + 1) % 3]);
+  });
+  tbb::parallel_sort(edges.begin(), edges.end());
+  std::atomic<bool> once = true;
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(1, std::max<std::size_t>(edges.size(), 1), 1 << 16), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t e = r.begin(); e < r.end(); ++e)
+      if (edges[e] == edges[e - 1]) once = false;
+  });
+  return once;
+}
+
+/// Whether the link of every vertex (the edges (b, c) opposite it in its triangles (v, b, c)) is
+/// one path or one cycle, given directed edges that occur once (so no link vertex starts or ends
+/// two link edges).
+bool single_fans(std::size_t vertex_count, const std::vector<std::array<int, 3>>& triangles) {
+  std::vector<std::atomic<int>> count(vertex_count + 1);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, triangles.size(), 1 << 14), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t f = r.begin(); f < r.end(); ++f)
+      for (const int v : triangles[f]) count[v + 1].fetch_add(1, std::memory_order_relaxed);
+  });
+  std::vector<int> first(vertex_count + 1, 0);
+  for (std::size_t v = 1; v <= vertex_count; ++v) first[v] = first[v - 1] + count[v].load(std::memory_order_relaxed);
+  for (std::size_t v = 0; v < vertex_count; ++v) count[v].store(first[v], std::memory_order_relaxed);
+  std::vector<std::pair<int, int>> link(first.back());  // per vertex, its link edges (b, c), in any order
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, triangles.size(), 1 << 14), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t f = r.begin(); f < r.end(); ++f)
+      for (int k = 0; k < 3; ++k)
+        link[count[triangles[f][k]].fetch_add(1, std::memory_order_relaxed)] = {triangles[f][(k + 1) % 3], triangles[f][(k + 2) % 3]};
+  });
+  std::atomic<bool> single = true;
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, vertex_count, 1 << 12), [&](const tbb::blocked_range<std::size_t>& r) {
+    std::vector<std::pair<int, int>> edges;
+    std::vector<int> ends;
+    for (std::size_t v = r.begin(); v < r.end() && single.load(std::memory_order_relaxed); ++v) {
+      if (first[v] == first[v + 1]) continue;
+      edges.assign(link.begin() + first[v], link.begin() + first[v + 1]);
+      std::sort(edges.begin(), edges.end());  // by start: each link vertex starts at most one edge
+      ends.clear();
+      for (const auto& e : edges) ends.push_back(e.second);
+      std::sort(ends.begin(), ends.end());
+      // An open fan starts at the one link vertex that ends no edge; a closed one anywhere.
+      std::size_t start = 0;
+      for (std::size_t i = 0; i < edges.size(); ++i)
+        if (!std::binary_search(ends.begin(), ends.end(), edges[i].first)) {
+          start = i;
+          break;
+        }
+      std::size_t walked = 1;
+      for (int at = edges[start].second; walked < edges.size(); ++walked) {
+        const auto next = std::lower_bound(edges.begin(), edges.end(), std::pair<int, int>{at, INT32_MIN});
+        if (next == edges.end() || next->first != at || next - edges.begin() == static_cast<std::ptrdiff_t>(start)) break;
+        at = next->second;
+      }
+      if (walked != edges.size()) single = false;
+    }
+  });
+  return single;
+}
+
+/// A sufficient test for OpenMesh's halfedge structure to take every triangle, in parallel: no
+/// index out of range, no triangle with a repeated corner, every directed edge once, every vertex
+/// in one fan. When it fails, OpenMesh (check_manifold) decides and names the first triangle.
+bool plainly_manifold(const Mesh& mesh) {
+  const std::size_t n = mesh.positions.size();
+  if (n >= static_cast<std::size_t>(INT32_MAX)) return false;
+  std::atomic<bool> plain = true;
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.triangles.size(), 1 << 14), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t f = r.begin(); f < r.end(); ++f) {
+      const auto& t = mesh.triangles[f];
+      for (const int v : t)
+        if (v < 0 || static_cast<std::size_t>(v) >= n) plain = false;
+      if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0]) plain = false;
+    }
+  });
+  return plain && directed_edges_once(mesh.triangles) && single_fans(n, mesh.triangles);
+}
+
+}  // namespace
+
+void check_manifold_fast(const std::string& path, const Mesh& mesh, const Origins& origins) {
+  if (!plainly_manifold(mesh)) check_manifold(path, mesh, origins);
+}
 
 void check_finite(const std::string& path, const Mesh& mesh, const std::string& consequence) {
   for (std::size_t i = 0; i < mesh.positions.size(); ++i)
@@ -20,7 +120,7 @@ void check_read_mesh(const std::string& path, const Mesh& mesh, const Origins& o
   if (mesh.positions.empty()) fail(path, "has no vertices");
   if (mesh.triangles.empty()) fail(path, "has no faces");
   check_finite(path, mesh, "");
-  check_manifold(path, mesh, origins);
+  check_manifold_fast(path, mesh, origins);
 }
 
 void check_writable(const std::string& path, const Mesh& mesh) {

@@ -56,7 +56,7 @@ void check_registered_mesh(const std::string& path, const Mesh& mesh) {
   Origins origins;
   origins.face_of_triangle.resize(welded.triangles.size());
   for (std::size_t t = 0; t < welded.triangles.size(); ++t) origins.face_of_triangle[t] = static_cast<int>(t);
-  check_manifold(path, welded, origins);
+  check_manifold_fast(path, welded, origins);
 }
 
 }  // namespace

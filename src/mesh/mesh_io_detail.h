@@ -61,6 +61,11 @@ std::string openmesh_bytes(const std::string& path, const Mesh& mesh, const std:
 /// Fails unless OpenMesh's halfedge structure takes every triangle: none degenerate, no
 /// non-manifold edge or vertex, no orientation opposite to a neighbour's.
 void check_manifold(const std::string& path, const Mesh& mesh, const Origins& origins);
+/// check_manifold's verdict, found in parallel (mesh_checks.cpp) when every index is in range, no
+/// triangle repeats a corner, every directed edge occurs once and every vertex lies in one fan
+/// (then OpenMesh takes every triangle); only a mesh that fails that is built in OpenMesh, for the
+/// first triangle it cannot add.
+void check_manifold_fast(const std::string& path, const Mesh& mesh, const Origins& origins);
 
 // ---- Checks shared by all formats (mesh_checks.cpp) ---------------------------------------------
 

@@ -1,7 +1,14 @@
 #include "mesh/ray_parity_inside.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <cstdint>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
+#include <tbb/parallel_sort.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
@@ -15,8 +22,15 @@ using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 RayParityInside::RayParityInside(std::span<const glm::dvec3> positions, std::span<const std::array<int, 3>> triangles)
     : x_(positions), t_(triangles) {
   if (x_.empty() || t_.empty()) return;
-  lo_ = hi_ = x_[0];
-  for (const glm::dvec3& p : x_) lo_ = glm::min(lo_, p), hi_ = glm::max(hi_, p);
+  using Box = std::pair<glm::dvec3, glm::dvec3>;
+  const Box box = tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, x_.size(), 1 << 16), Box{x_[0], x_[0]},
+      [&](const tbb::blocked_range<std::size_t>& r, Box b) {
+        for (std::size_t i = r.begin(); i < r.end(); ++i) b.first = glm::min(b.first, x_[i]), b.second = glm::max(b.second, x_[i]);
+        return b;
+      },
+      [](const Box& a, const Box& b) { return Box{glm::min(a.first, b.first), glm::max(a.second, b.second)}; });
+  lo_ = box.first, hi_ = box.second;
   // Cells of about twice the triangles' mean (y, z) extent: a few triangles per cell and surface
   // layer crossed by the column.
   const double ey = hi_.y - lo_.y, ez = hi_.z - lo_.z;
@@ -27,26 +41,37 @@ RayParityInside::RayParityInside(std::span<const glm::dvec3> positions, std::spa
   inv_h_ = 1 / h;
   ny_ = std::clamp(static_cast<int>(std::ceil(ey * inv_h_)), 1, 4096);
   nz_ = std::clamp(static_cast<int>(std::ceil(ez * inv_h_)), 1, 4096);
-  const auto range = [&](const std::array<int, 3>& t) {
-    const glm::dvec3 &a = x_[t[0]], &b = x_[t[1]], &c = x_[t[2]];
-    const int c0 = cell_of(std::min({a.y, b.y, c.y}), std::min({a.z, b.z, c.z}));
-    const int c1 = cell_of(std::max({a.y, b.y, c.y}), std::max({a.z, b.z, c.z}));
-    return std::array<int, 4>{c0 / nz_, c1 / nz_, c0 % nz_, c1 % nz_};
-  };
-  first_.assign(static_cast<std::size_t>(ny_) * nz_ + 1, 0);
-  for (const auto& t : t_) {
-    const auto r = range(t);
-    for (int i = r[0]; i <= r[1]; ++i)
-      for (int j = r[2]; j <= r[3]; ++j) ++first_[static_cast<std::size_t>(i) * nz_ + j + 1];
-  }
-  for (std::size_t c = 1; c < first_.size(); ++c) first_[c] += first_[c - 1];
+  // Each triangle's range of cells, then the cells' triangles by a counting sort: counted and
+  // filled in parallel (atomic counters), each cell's list then sorted, so that it holds its
+  // triangles in ascending order whatever the threads did.
+  std::vector<std::array<int, 4>> ranges(t_.size());
+  const std::size_t cell_count = static_cast<std::size_t>(ny_) * nz_;
+  std::vector<std::atomic<int>> count(cell_count + 1);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, t_.size(), 1 << 14), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t f = r.begin(); f < r.end(); ++f) {
+      const glm::dvec3 &a = x_[t_[f][0]], &b = x_[t_[f][1]], &c = x_[t_[f][2]];
+      const int c0 = cell_of(std::min({a.y, b.y, c.y}), std::min({a.z, b.z, c.z}));
+      const int c1 = cell_of(std::max({a.y, b.y, c.y}), std::max({a.z, b.z, c.z}));
+      ranges[f] = {c0 / nz_, c1 / nz_, c0 % nz_, c1 % nz_};
+      for (int i = ranges[f][0]; i <= ranges[f][1]; ++i)
+        for (int j = ranges[f][2]; j <= ranges[f][3]; ++j)
+          count[static_cast<std::size_t>(i) * nz_ + j + 1].fetch_add(1, std::memory_order_relaxed);
+    }
+  });
+  first_.resize(cell_count + 1);
+  first_[0] = 0;
+  for (std::size_t c = 1; c <= cell_count; ++c) first_[c] = first_[c - 1] + count[c].load(std::memory_order_relaxed);
+  for (std::size_t c = 0; c < cell_count; ++c) count[c].store(first_[c], std::memory_order_relaxed);
   cells_.resize(first_.back());
-  std::vector<int> fill(first_.begin(), first_.end() - 1);
-  for (std::size_t f = 0; f < t_.size(); ++f) {
-    const auto r = range(t_[f]);
-    for (int i = r[0]; i <= r[1]; ++i)
-      for (int j = r[2]; j <= r[3]; ++j) cells_[fill[static_cast<std::size_t>(i) * nz_ + j]++] = static_cast<int>(f);
-  }
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, t_.size(), 1 << 14), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t f = r.begin(); f < r.end(); ++f)
+      for (int i = ranges[f][0]; i <= ranges[f][1]; ++i)
+        for (int j = ranges[f][2]; j <= ranges[f][3]; ++j)
+          cells_[count[static_cast<std::size_t>(i) * nz_ + j].fetch_add(1, std::memory_order_relaxed)] = static_cast<int>(f);
+  });
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cell_count, 1 << 12), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t c = r.begin(); c < r.end(); ++c) std::sort(cells_.begin() + first_[c], cells_.begin() + first_[c + 1]);
+  });
 }
 
 int RayParityInside::cell_of(double y, double z) const {
@@ -113,26 +138,28 @@ std::optional<bool> RayParityInside::contains(const glm::dvec3& p) const {
 }
 
 bool is_closed_oriented(std::size_t vertex_count, std::span<const std::array<int, 3>> triangles) {
-  // The directed edges grouped by their first vertex (a counting sort), then each looked up.
-  std::vector<int> first(vertex_count + 1, 0);
-  for (const auto& t : triangles)
-    for (int k = 0; k < 3; ++k) {
-      if (t[k] < 0 || static_cast<std::size_t>(t[k]) >= vertex_count) return false;
-      ++first[t[k] + 1];
+  // Every directed edge (a, b) as one 64-bit key, sorted in parallel: each must occur once, and its
+  // reverse too.
+  std::vector<std::uint64_t> edges(3 * triangles.size());
+  std::atomic<bool> ok = true;
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, triangles.size(), 1 << 14), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t f = r.begin(); f < r.end(); ++f)
+      for (int k = 0; k < 3; ++k) {
+        const int a = triangles[f][k], b = triangles[f][(k + 1) % 3];
+        if (a < 0 || b < 0 || static_cast<std::size_t>(a) >= vertex_count || a == b) ok = false;
+        edges[3 * f + k] = static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32 | static_cast<std::uint32_t>(b);
+      }
+  });
+  if (!ok) return false;
+  tbb::parallel_sort(edges.begin(), edges.end());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, edges.size(), 1 << 14), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t e = r.begin(); e < r.end() && ok.load(std::memory_order_relaxed); ++e) {
+      if (e + 1 < edges.size() && edges[e + 1] == edges[e]) ok = false;
+      const std::uint64_t reverse = edges[e] << 32 | edges[e] >> 32;
+      if (!std::binary_search(edges.begin(), edges.end(), reverse)) ok = false;
     }
-  for (std::size_t v = 1; v <= vertex_count; ++v) first[v] += first[v - 1];
-  std::vector<int> to(first.back()), fill(first.begin(), first.end() - 1);
-  for (const auto& t : triangles)
-    for (int k = 0; k < 3; ++k) to[fill[t[k]]++] = t[(k + 1) % 3];
-  const auto count = [&](int from, int target) {
-    return std::count(to.begin() + first[from], to.begin() + first[from + 1], target);
-  };
-  for (std::size_t a = 0; a < vertex_count; ++a)
-    for (int e = first[a]; e < first[a + 1]; ++e) {
-      const int b = to[e];
-      if (b == static_cast<int>(a) || count(static_cast<int>(a), b) != 1 || count(b, static_cast<int>(a)) != 1) return false;
-    }
-  return true;
+  });
+  return ok;
 }
 
 }  // namespace handrig::mesh_detail

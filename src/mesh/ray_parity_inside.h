@@ -3,7 +3,7 @@
 // the crossings of a ray along +x with a closed mesh, the triangles binned in a grid of columns
 // over the (y, z) plane. Every test is an exact predicate (CGAL's filtered orientations), so the
 // answer is the exact one wherever the ray meets no edge or vertex; there it says it cannot tell
-// and rays along the other axes are tried, then the caller asks another test. Built in O(triangles) time and memory (a few ints each).
+// and rays along the other axes are tried, then the caller asks another test. Built in O(triangles) time and memory (a few ints each), in parallel (TBB), the same grid whatever the threads.
 #include <array>
 #include <optional>
 #include <span>
@@ -38,6 +38,7 @@ class RayParityInside {
 
 /// True when every directed edge (a, b) of `triangles` occurs once and (b, a) occurs too: a closed
 /// surface, oriented alike, on which the parity of a ray's crossings does not depend on the ray.
+/// In parallel (TBB).
 bool is_closed_oriented(std::size_t vertex_count, std::span<const std::array<int, 3>> triangles);
 
 }  // namespace handrig::mesh_detail
