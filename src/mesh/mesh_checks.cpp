@@ -8,7 +8,6 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
-#include <tbb/parallel_sort.h>
 
 #include "dffd/finite.h"
 #include "mesh/mesh_io_detail.h"
@@ -16,27 +15,11 @@
 namespace handrig::mesh_io_detail {
 namespace {
 
-/// Whether the directed edges (a, b), (b, c), (c, a) of `triangles` occur once each.
-bool directed_edges_once(const std::vector<std::array<int, 3>>& triangles) {
-  std::vector<std::uint64_t> edges(3 * triangles.size());
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, triangles.size(), 1 << 14), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t f = r.begin(); f < r.end(); ++f)
-      for (int k = 0; k < 3; ++k)
-        edges[3 * f + k] = static_cast<std::uint64_t>(static_cast<std::uint32_t>(triangles[f][k])) << 32 |
-                           static_cast<std::uint32_t>(triangles[f][(k + 1) % 3]);
-  });
-  tbb::parallel_sort(edges.begin(), edges.end());
-  std::atomic<bool> once = true;
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(1, std::max<std::size_t>(edges.size(), 1), 1 << 16), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t e = r.begin(); e < r.end(); ++e)
-      if (edges[e] == edges[e - 1]) once = false;
-  });
-  return once;
-}
-
-/// Whether the link of every vertex (the edges (b, c) opposite it in its triangles (v, b, c)) is
-/// one path or one cycle, given directed edges that occur once (so no link vertex starts or ends
-/// two link edges).
+/// Whether every directed edge occurs once and the link of every vertex (the edges (b, c) opposite
+/// it in its triangles (v, b, c)) is one path or one cycle. Edge (v, b) occurs once when b starts
+/// one link edge of v; then no link vertex ends two either (that is edge (c, v) twice), and a walk
+/// along the link from its start (the one vertex that ends no edge, or any on a cycle) meets every
+/// link edge exactly when the link is one path or cycle.
 bool single_fans(std::size_t vertex_count, const std::vector<std::array<int, 3>>& triangles) {
   std::vector<std::atomic<int>> count(vertex_count + 1);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, triangles.size(), 1 << 14), [&](const tbb::blocked_range<std::size_t>& r) {
@@ -59,22 +42,48 @@ bool single_fans(std::size_t vertex_count, const std::vector<std::array<int, 3>>
     for (std::size_t v = r.begin(); v < r.end() && single.load(std::memory_order_relaxed); ++v) {
       if (first[v] == first[v + 1]) continue;
       edges.assign(link.begin() + first[v], link.begin() + first[v + 1]);
-      std::sort(edges.begin(), edges.end());  // by start: each link vertex starts at most one edge
-      ends.clear();
-      for (const auto& e : edges) ends.push_back(e.second);
-      std::sort(ends.begin(), ends.end());
+      const std::size_t d = edges.size();
+      const bool small = d <= 16;
+      bool once = true;
+      if (small) {
+        for (std::size_t i = 0; i < d; ++i)
+          for (std::size_t j = i + 1; j < d; ++j) once &= edges[i].first != edges[j].first;
+      } else {
+        std::sort(edges.begin(), edges.end());  // by start
+        for (std::size_t i = 1; i < d; ++i) once &= edges[i].first != edges[i - 1].first;
+        ends.clear();
+        for (const auto& e : edges) ends.push_back(e.second);
+        std::sort(ends.begin(), ends.end());
+      }
+      if (!once) {
+        single = false;
+        break;
+      }
+      const auto ends_an_edge = [&](int u) {
+        if (!small) return std::binary_search(ends.begin(), ends.end(), u);
+        return std::any_of(edges.begin(), edges.end(), [&](const auto& e) { return e.second == u; });
+      };
+      const auto starting = [&](int u) -> std::ptrdiff_t {
+        if (!small) {
+          const auto it = std::lower_bound(edges.begin(), edges.end(), std::pair<int, int>{u, INT32_MIN});
+          return it != edges.end() && it->first == u ? it - edges.begin() : -1;
+        }
+        for (std::size_t i = 0; i < d; ++i)
+          if (edges[i].first == u) return static_cast<std::ptrdiff_t>(i);
+        return -1;
+      };
       // An open fan starts at the one link vertex that ends no edge; a closed one anywhere.
-      std::size_t start = 0;
-      for (std::size_t i = 0; i < edges.size(); ++i)
-        if (!std::binary_search(ends.begin(), ends.end(), edges[i].first)) {
-          start = i;
+      std::ptrdiff_t start = 0;
+      for (std::size_t i = 0; i < d; ++i)
+        if (!ends_an_edge(edges[i].first)) {
+          start = static_cast<std::ptrdiff_t>(i);
           break;
         }
       std::size_t walked = 1;
-      for (int at = edges[start].second; walked < edges.size(); ++walked) {
-        const auto next = std::lower_bound(edges.begin(), edges.end(), std::pair<int, int>{at, INT32_MIN});
-        if (next == edges.end() || next->first != at || next - edges.begin() == static_cast<std::ptrdiff_t>(start)) break;
-        at = next->second;
+      for (int at = edges[start].second; walked < d; ++walked) {
+        const std::ptrdiff_t next = starting(at);
+        if (next < 0 || next == start) break;
+        at = edges[next].second;
       }
       if (walked != edges.size()) single = false;
     }
@@ -97,7 +106,7 @@ bool plainly_manifold(const Mesh& mesh) {
       if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0]) plain = false;
     }
   });
-  return plain && directed_edges_once(mesh.triangles) && single_fans(n, mesh.triangles);
+  return plain && single_fans(n, mesh.triangles);
 }
 
 }  // namespace

@@ -138,8 +138,8 @@ std::optional<bool> RayParityInside::contains(const glm::dvec3& p) const {
 }
 
 bool is_closed_oriented(std::size_t vertex_count, std::span<const std::array<int, 3>> triangles) {
-  // Every directed edge (a, b) as one 64-bit key, sorted in parallel: each must occur once, and its
-  // reverse too.
+  // Every directed edge (a, b) as its undirected edge (low, high) and one bit for its direction,
+  // sorted in parallel: each edge must occur twice, once each way.
   std::vector<std::uint64_t> edges(3 * triangles.size());
   std::atomic<bool> ok = true;
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, triangles.size(), 1 << 14), [&](const tbb::blocked_range<std::size_t>& r) {
@@ -147,17 +147,15 @@ bool is_closed_oriented(std::size_t vertex_count, std::span<const std::array<int
       for (int k = 0; k < 3; ++k) {
         const int a = triangles[f][k], b = triangles[f][(k + 1) % 3];
         if (a < 0 || b < 0 || static_cast<std::size_t>(a) >= vertex_count || a == b) ok = false;
-        edges[3 * f + k] = static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32 | static_cast<std::uint32_t>(b);
+        const std::uint64_t lo = static_cast<std::uint32_t>(std::min(a, b)), hi = static_cast<std::uint32_t>(std::max(a, b));
+        edges[3 * f + k] = (lo << 32 | hi) << 1 | (a > b ? 1 : 0);
       }
   });
-  if (!ok) return false;
+  if (!ok || edges.size() % 2) return false;
   tbb::parallel_sort(edges.begin(), edges.end());
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, edges.size(), 1 << 14), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t e = r.begin(); e < r.end() && ok.load(std::memory_order_relaxed); ++e) {
-      if (e + 1 < edges.size() && edges[e + 1] == edges[e]) ok = false;
-      const std::uint64_t reverse = edges[e] << 32 | edges[e] >> 32;
-      if (!std::binary_search(edges.begin(), edges.end(), reverse)) ok = false;
-    }
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, edges.size() / 2, 1 << 14), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t e = r.begin(); e < r.end(); ++e)
+      if ((edges[2 * e] & 1) != 0 || edges[2 * e + 1] != edges[2 * e] + 1) ok = false;
   });
   return ok;
 }

@@ -295,15 +295,42 @@ Repair::Scan Repair::scan(bool weigh) const {
       }
     }
   });
+  // The changes merged into the counts in parallel: bucketed by block of vertices (a counting
+  // sort over the threads' lists), then each block's merged by one task. A vertex's counts are
+  // sums, the same in whatever order its changes come.
+  std::vector<const std::vector<Change>*> lists;
+  for (const auto& list : changes) lists.push_back(&list);
+  constexpr std::size_t kBlock = 4096;
+  const std::size_t blocks = (rest_.size() + kBlock - 1) / kBlock;
+  std::vector<std::vector<std::size_t>> at(lists.size(), std::vector<std::size_t>(blocks + 1, 0));
+  tbb::parallel_for(std::size_t(0), lists.size(), [&](std::size_t l) {
+    for (const Change& e : *lists[l]) ++at[l][e.vertex / kBlock + 1];
+  });
+  std::vector<std::size_t> block_first(blocks + 1, 0);
+  for (std::size_t b = 0; b < blocks; ++b) {
+    std::size_t next = block_first[b];
+    for (auto& a : at) {
+      const std::size_t n = a[b + 1];
+      a[b] = next;  // where list l's changes of block b go
+      next += n;
+    }
+    block_first[b + 1] = next;
+  }
+  std::vector<Change> bucketed(block_first.back());
+  tbb::parallel_for(std::size_t(0), lists.size(), [&](std::size_t l) {
+    for (const Change& e : *lists[l]) bucketed[at[l][e.vertex / kBlock]++] = e;
+  });
   std::vector<char> look(rest_.size(), 0);
-  for (const auto& list : changes)
-    for (const Change& e : list) {
+  tbb::parallel_for(std::size_t(0), blocks, [&](std::size_t b) {
+    for (std::size_t i = block_first[b]; i < block_first[b + 1]; ++i) {
+      const Change& e = bucketed[i];
       auto& row = counts_[e.vertex];
       const auto it = std::find_if(row.begin(), row.end(), [&](const auto& c) { return c.first == e.label; });
       if (it == row.end()) row.push_back({e.label, e.sign});
       else if ((it->second += e.sign) == 0) row.erase(it);
       look[e.vertex] = 1;
     }
+  });
   for (const auto& list : in_changed)
     for (const int v : list) look[v] = 1;
   for (const auto& list : at_point)

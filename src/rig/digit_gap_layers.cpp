@@ -77,23 +77,40 @@ std::vector<GapLayerPoint> digit_gap_layers(const Mesh& mesh, std::span<const gl
   std::unordered_map<int, SpacingGrid> taken;  // per digit
   const double cell = options.spacing * options.reach;
   std::vector<GapLayerPoint> out;
-  std::vector<int> near;
-  for (const int i : order) {
-    const Candidate& c = candidates[i];
-    const glm::dvec3 p = c.skin + c.normal * (options.fraction * c.gap);
-    const double r = options.spacing * c.gap;
-    SpacingGrid& grid = taken.try_emplace(c.digit, cell).first->second;
-    if (grid.any_within(p, r)) continue;
-    // Its own digit's skin must be the nearest: a normal that leans over another digit is no use.
-    near.clear();
-    index.in_ball(p, c.gap * c.gap, near);
-    double nearest = INFINITY;
-    int nearest_digit = -1;
-    for (const int k : near)
-      if (const double d = glm::distance(p, skin_positions[k]); d < nearest) nearest = d, nearest_digit = digit[skin[k]];
-    if (nearest_digit != c.digit || inside.contains(p)) continue;
-    grid.add(p);
-    out.push_back({p, c.joint, c.gap, c.across});
+  // Whether a candidate may take a point apart from the spacing (its own digit's skin the nearest,
+  // outside the skin) does not depend on the points taken: asked in parallel for a batch at a time
+  // of those the points taken before the batch leave free, then the batch is walked in order.
+  // The result is the one of a walk in order asking each candidate in turn.
+  constexpr std::size_t kBatch = 256;
+  const auto place = [&](const Candidate& c) { return c.skin + c.normal * (options.fraction * c.gap); };
+  std::vector<char> fits(kBatch);
+  for (std::size_t first = 0; first < order.size(); first += kBatch) {
+    const std::size_t last = std::min(order.size(), first + kBatch);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(first, last, 8), [&](const tbb::blocked_range<std::size_t>& r) {
+      std::vector<int> near;
+      for (std::size_t i = r.begin(); i < r.end(); ++i) {
+        const Candidate& c = candidates[order[i]];
+        const glm::dvec3 p = place(c);
+        fits[i - first] = 0;
+        if (const auto grid = taken.find(c.digit); grid != taken.end() && grid->second.any_within(p, options.spacing * c.gap)) continue;
+        // Its own digit's skin must be the nearest: a normal that leans over another digit is no use.
+        near.clear();
+        index.in_ball(p, c.gap * c.gap, near);
+        double nearest = INFINITY;
+        int nearest_digit = -1;
+        for (const int k : near)
+          if (const double d = glm::distance(p, skin_positions[k]); d < nearest) nearest = d, nearest_digit = digit[skin[k]];
+        fits[i - first] = nearest_digit == c.digit && !inside.contains(p);
+      }
+    });
+    for (std::size_t i = first; i < last; ++i) {
+      const Candidate& c = candidates[order[i]];
+      const glm::dvec3 p = place(c);
+      SpacingGrid& grid = taken.try_emplace(c.digit, cell).first->second;
+      if (!fits[i - first] || grid.any_within(p, options.spacing * c.gap)) continue;
+      grid.add(p);
+      out.push_back({p, c.joint, c.gap, c.across});
+    }
   }
   return out;
 }

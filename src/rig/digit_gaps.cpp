@@ -110,9 +110,19 @@ DigitGaps digit_gaps(std::span<const glm::dvec3> positions, const std::vector<in
       skin.push_back(static_cast<int>(v));
     }
   const LabelledTree tree(positions, skin, rank);
+  // Each query starts from the vertex the one before it in its chunk found (mesh order keeps
+  // neighbours near), when that is of another digit and within the cap: a bound that prunes most of
+  // the tree. The answer is the same from any start: every point at the least distance is still
+  // looked at (boxes at that distance are never skipped), and ties go to the lower index.
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, positions.size(), 1024), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t v = r.begin(); v < r.end(); ++v)
-      if (rank[v] >= 0) tree.nearest_other(positions[v], rank[v], gaps.gap[v], gaps.across[v]);
+    int last = -1;
+    for (std::size_t v = r.begin(); v < r.end(); ++v) {
+      if (rank[v] < 0) continue;
+      if (last >= 0 && rank[last] != rank[v])
+        if (const double d = glm::distance(positions[v], positions[last]); d < cap) gaps.gap[v] = d, gaps.across[v] = last;
+      tree.nearest_other(positions[v], rank[v], gaps.gap[v], gaps.across[v]);
+      if (gaps.across[v] >= 0) last = gaps.across[v];
+    }
   });
   return gaps;
 }

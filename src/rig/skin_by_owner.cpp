@@ -23,9 +23,9 @@ SkinByOwner::SkinByOwner(std::span<const glm::dvec3> rest, std::span<const int> 
 void SkinByOwner::in_ball(const glm::dvec3& center, double squared_radius, std::span<const char> owners, std::vector<int>& out) const {
   for (std::size_t o = 0; o < groups_.size(); ++o) {
     if (!owners[o] || groups_[o].vertices.empty()) continue;
-    std::vector<int> found;
-    groups_[o].index.in_ball(center, squared_radius, found);
-    for (const int i : found) out.push_back(groups_[o].vertices[i]);
+    const std::size_t before = out.size();
+    groups_[o].index.in_ball(center, squared_radius, out);
+    for (std::size_t i = before; i < out.size(); ++i) out[i] = groups_[o].vertices[out[i]];
   }
 }
 

@@ -4,6 +4,7 @@
 #include "support/temp_dir.h"
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -11,6 +12,7 @@
 
 #include "dffd/error.h"
 #include "mesh/mesh_io.h"
+#include "mesh/mesh_io_detail.h"
 #include "mesh/primitives.h"
 
 namespace handrig {
@@ -252,6 +254,59 @@ TEST_F(MeshIoErrors, NonManifoldMeshCannotBeWrittenThroughOpenMesh) {
   }
   write_mesh(path("fin.obj"), fin);  // OBJ is written as it is
   EXPECT_TRUE(fs::exists(path("fin.obj")));
+}
+
+}  // namespace
+}  // namespace handrig
+
+namespace handrig {
+namespace {
+
+/// Whether `check` throws an InputError for `mesh`, and its message.
+template <class Check>
+std::string verdict(Check check, const Mesh& mesh) {
+  mesh_io_detail::Origins origins;
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) origins.face_of_triangle.push_back(static_cast<int>(t));
+  return input_error([&] { check("m.obj", mesh, origins); });
+}
+
+TEST(FastManifoldCheck, GivesOpenMeshsVerdictAndMessage) {
+  std::vector<Mesh> meshes;
+  meshes.push_back(make_uv_sphere(1.0, 12, 40));  // poles of 40 triangles: the sorted path
+  Mesh open = meshes[0];
+  open.triangles.erase(open.triangles.begin() + 7);
+  meshes.push_back(open);
+  Mesh flipped = meshes[0];
+  std::swap(flipped.triangles[3][1], flipped.triangles[3][2]);
+  meshes.push_back(flipped);
+  Mesh twice = meshes[0];
+  twice.triangles.push_back(twice.triangles[5]);
+  meshes.push_back(twice);
+  Mesh fan;  // one polygon of 30 corners as a fan: an open disc, its first vertex in 28 triangles
+  for (int k = 0; k < 30; ++k) fan.positions.push_back({std::cos(k * 0.2), std::sin(k * 0.2), 0});
+  for (int k = 1; k + 1 < 30; ++k) fan.triangles.push_back({0, k, k + 1});
+  meshes.push_back(fan);
+  Mesh bowtie;  // two triangles meeting at one vertex: two fans there
+  bowtie.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {-1, 0, 0}, {-1, -1, 0}};
+  bowtie.triangles = {{0, 1, 2}, {0, 3, 4}};
+  meshes.push_back(bowtie);
+  Mesh pinched = meshes[0];  // two spheres sharing a vertex: two closed fans there
+  const Mesh other = make_uv_sphere(1.0, 12, 40);
+  const int base = static_cast<int>(pinched.positions.size());
+  pinched.positions.insert(pinched.positions.end(), other.positions.begin(), other.positions.end());
+  const int shared = pinched.triangles[0][0], theirs = other.triangles[0][0];
+  for (auto t : other.triangles) {
+    for (int& v : t) v = v == theirs ? shared : v + base;
+    pinched.triangles.push_back(t);
+  }
+  meshes.push_back(pinched);
+  std::set<std::string> outcomes;
+  for (const Mesh& m : meshes) {
+    const std::string slow = verdict(mesh_io_detail::check_manifold, m);
+    EXPECT_EQ(verdict(mesh_io_detail::check_manifold_fast, m), slow);
+    outcomes.insert(slow);
+  }
+  EXPECT_GT(outcomes.size(), 2u);  // accepted and refused meshes, not one verdict for all
 }
 
 }  // namespace
