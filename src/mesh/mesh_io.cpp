@@ -1,8 +1,10 @@
 // Mesh files: the format is chosen by the extension. OBJ is read and written in obj_format.cpp,
 // ASCII OFF is read in off_format.cpp, PLY in ply_format.cpp, STL in stl_format.cpp; OFF, PLY and
 // STL are written by OpenMesh in openmesh_format.cpp.
-// Every mesh read, whatever its format, is then rebuilt in OpenMesh's halfedge structure, which
-// rejects non-manifold and inconsistently oriented triangles, so no renumbered mesh gets through.
+// Every mesh read, whatever its format, is then checked as OpenMesh's halfedge structure would take
+// it (check_manifold_fast: in parallel, and built in OpenMesh only when that finds a fault, for the
+// first triangle OpenMesh cannot add), so no non-manifold, inconsistently oriented or renumbered
+// mesh gets through.
 #include "mesh/mesh_io.h"
 
 #include <algorithm>
