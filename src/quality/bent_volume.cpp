@@ -5,12 +5,8 @@
 
 namespace handrig::quality {
 
-double segment_volume(const Mesh& mesh, const BoneLayout& bones, const std::vector<int>& segments) {
-  return handrig::segments_rest_volume(mesh, bones, segments);
-}
-
 double bent_volume_change(const Mesh& rest, std::span<const glm::dvec3> posed, const BoneLayout& bones, const std::vector<int>& segments) {
-  const double segments_rest = segment_volume(rest, bones, segments);
+  const double segments_rest = segments_rest_volume(rest, bones, segments);
   if (segments_rest == 0) return 0;
   return (enclosed_volume(rest, posed) - enclosed_volume(rest)) / segments_rest;
 }

@@ -9,9 +9,9 @@
 // 11% of the segments' volume while the skin lost 19% (the webs and the neighbours' skin drawn in),
 // and the region measure read +6.6%. In a pose that bends one digit the rest of the skin is still
 // or carried rigidly, so the skin's change is the bend's. The rest volume is each segment's skin
-// swept to its bone's line (segment_volume), which needs no surface over the cuts either: the fans
-// made the same segments 34% smaller on the family's 1,374-vertex hand than on the bundled one
-// (middle MCP's), the sweep 6%.
+// swept to its bone's line (rig/segment_volume.h: segments_rest_volume), which needs no surface
+// over the cuts either: the fans made the same segments 34% smaller on the family's 1,374-vertex
+// hand than on the bundled one (middle MCP's), the sweep 6%.
 #include <span>
 #include <vector>
 
@@ -20,15 +20,8 @@
 
 namespace handrig::quality {
 
-/// rig/segment_volume.h's segments_rest_volume: rest volume of the skin of `segments` (joints; bones.owner per vertex): each face's corners
-/// owned by one of them each take a third of the face's flux of (x - P(x)) / 2, P(x) the nearest
-/// point of the line through the owner's bone (its segment nearest the face) - a field of
-/// divergence 1 that crosses no cut square to the bone. Mesh units cubed; a tube around a
-/// straight bone, cut square to it, gives its volume exactly.
-double segment_volume(const Mesh& mesh, const BoneLayout& bones, const std::vector<int>& segments);
-
-/// (enclosed_volume at `posed` - at the rest positions of `rest`, mesh_queries.h) over segment_volume(rest, bones,
-/// segments): -0.05 is 5% of the bent segments' volume lost. `posed` has an entry per vertex of
+/// (enclosed_volume at `posed` - at the rest positions of `rest`, mesh_queries.h) over segments_rest_volume(rest,
+/// bones, segments): -0.05 is 5% of the bent segments' volume lost. `posed` has an entry per vertex of
 /// `rest`. 0 when the segments own no skin.
 double bent_volume_change(const Mesh& rest, std::span<const glm::dvec3> posed, const BoneLayout& bones, const std::vector<int>& segments);
 

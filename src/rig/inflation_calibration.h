@@ -14,9 +14,10 @@
 // largest weight allowed. An s that turns more of the skin's faces over (against the rest normal
 // turned by the face's bone) than the default curve does is not taken.
 //
-// Cost: only the skin near the joint is frozen (vertices within `reach` bone lengths of its
-// centre, plus the mesh's extreme vertices, so the cage is the same); the rest is carried rigidly
-// by its bone, as the DFFD carries it in a single bend.
+// Cost: one freeze, of the skin near the calibrated joints only (vertices within `reach` bone
+// lengths of one of their centres, plus the mesh's extreme vertices, so the cage is the same);
+// each joint's bends are evaluated on its own part of it, the rest carried rigidly by its bone, as
+// the DFFD carries it in a single bend.
 #include <span>
 #include <string>
 #include <vector>

@@ -8,6 +8,7 @@
 #include "mesh/mesh_queries.h"
 #include "quality/bent_volume.h"
 #include "quality/region_volume.h"
+#include "rig/segment_volume.h"
 
 namespace handrig::quality {
 namespace {
@@ -59,8 +60,8 @@ TEST(BentVolume, TheGriddedBoxAndItsHalf) {
   // Swept to the bone's line: the whole box is both halves' (4 x 2 x 2); one half reaches halfway
   // along the edges that leave it (its faces' corners at x = 0 take their share of the faces
   // between x = 0 and 0.5): 2.25 x 2 x 2.
-  EXPECT_NEAR(segment_volume(m, halves(m), {0, 1}), 16.0, 1e-12);
-  EXPECT_NEAR(segment_volume(m, halves(m), {0}), 9.0, 1e-12);
+  EXPECT_NEAR(segments_rest_volume(m, halves(m), {0, 1}), 16.0, 1e-12);
+  EXPECT_NEAR(segments_rest_volume(m, halves(m), {0}), 9.0, 1e-12);
 }
 
 TEST(BentVolume, AVolumeKeepingShearThatBendsTheCutChangesNothing) {
